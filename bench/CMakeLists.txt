@@ -1,0 +1,1 @@
+# Benchmarks: programs that print their figures; see bench/README.md for the commands and results.

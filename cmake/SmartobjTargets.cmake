@@ -1,0 +1,28 @@
+# Shared build conventions: warnings, include root, and helpers that give every module
+# the same shape (one folder, one target, one namespaced alias).
+
+add_library(smartobj_warnings INTERFACE)
+target_compile_options(smartobj_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${SMARTOBJ_WERROR}>:-Werror>)
+
+# smartobj_module(<name> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
+# Creates library target <name> with alias smartobj::<name>; sources are listed explicitly.
+# Headers are included as "core/slam/ekf_slam.hpp" from the project root.
+function(smartobj_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  add_library(smartobj::${name} ALIAS ${name})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE smartobj_warnings ${ARG_PRIVATE_LIBS})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# smartobj_test(<name> SOURCES ... LIBS ...): one GoogleTest executable, tests discovered by ctest.
+# Tests run from the project root so they can read tests/data files by relative path.
+function(smartobj_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock smartobj_warnings)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "SMARTOBJ_BUILD_DIR=${PROJECT_BINARY_DIR}")
+endfunction()

@@ -1,0 +1,2 @@
+# core/: the robot-and-mote software. Links Eigen and OpenCV only, never anything of sim/.
+add_subdirectory(common)

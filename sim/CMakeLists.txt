@@ -1,0 +1,2 @@
+# sim/: the co-simulator that hosts core/ and plays the world, the radio and the camera.
+add_subdirectory(kernel)

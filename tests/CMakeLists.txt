@@ -1,0 +1,3 @@
+# Tests mirror the source tree.
+add_subdirectory(core/common)
+add_subdirectory(sim/kernel)
