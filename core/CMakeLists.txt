@@ -1,2 +1,3 @@
 # core/: the robot-and-mote software. Links Eigen and OpenCV only, never anything of sim/.
 add_subdirectory(common)
+add_subdirectory(ports)
