@@ -1,3 +1,4 @@
 # core/: the robot-and-mote software. Links Eigen and OpenCV only, never anything of sim/.
 add_subdirectory(common)
 add_subdirectory(ports)
+add_subdirectory(protocol)

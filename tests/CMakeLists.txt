@@ -1,3 +1,5 @@
 # Tests mirror the source tree.
 add_subdirectory(core/common)
 add_subdirectory(sim/kernel)
+add_subdirectory(sim/textures)
+add_subdirectory(core/protocol)
