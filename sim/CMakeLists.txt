@@ -1,2 +1,3 @@
 # sim/: the co-simulator that hosts core/ and plays the world, the radio and the camera.
 add_subdirectory(kernel)
+add_subdirectory(textures)

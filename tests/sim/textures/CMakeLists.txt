@@ -1,0 +1,1 @@
+smartobj_test(sim_textures_tests SOURCES texture_catalog_test.cpp LIBS smartobj::sim_textures opencv_features2d opencv_imgcodecs)
