@@ -1,0 +1,101 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "sim/scenario/did_you_mean.hpp"
+#include "sim/scenario/section_parsers.hpp"
+
+namespace smartobj::sim::scenario {
+
+namespace {
+
+bool inside(const Bounds& b, const Point2D& p) {
+  constexpr double kSlack = 1e-9;
+  return p.x >= b.min.x - kSlack && p.x <= b.max.x + kSlack && p.y >= b.min.y - kSlack && p.y <= b.max.y + kSlack;
+}
+
+std::string xy(const Point2D& p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%g, %g)", p.x, p.y);
+  return buf;
+}
+
+double distance_to_segment(const Point2D& p, const Point2D& a, const Point2D& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
+bool inside_footprint(const Point2D& p, const Pose2D& centre, double sx, double sy, double margin) {
+  const Point2D local = centre.inverse().transform(p);
+  return std::abs(local.x) < sx / 2 + margin && std::abs(local.y) < sy / 2 + margin;
+}
+
+}  // namespace
+
+void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
+  std::vector<std::string> material_names;
+  for (const auto& [name, m] : s.materials) material_names.push_back(name);
+  for (std::size_t i = 0; i < s.walls.size(); ++i) {
+    const Wall& w = s.walls[i];
+    const std::string what = "world.walls[" + std::to_string(i) + "]";
+    if (!s.materials.count(w.material)) {
+      std::string message = what + ".material: unknown material '" + w.material + "'";
+      if (const auto m = closest_match(w.material, material_names)) message += " (did you mean '" + *m + "'?)";
+      else message += "; define it under world.materials";
+      throw ScenarioError(w.where, message);
+    }
+    for (const Point2D& p : w.points)
+      if (!inside(s.bounds, p)) throw ScenarioError(w.where, what + ": point " + xy(p) + " is outside world.bounds");
+  }
+  for (std::size_t i = 0; i < s.furniture.size(); ++i)
+    if (!inside(s.bounds, {s.furniture[i].pose.x, s.furniture[i].pose.y}))
+      throw ScenarioError(s.furniture[i].where, "world.furniture[" + std::to_string(i) + "]: centre is outside world.bounds");
+
+  std::map<std::string, std::size_t> names;
+  std::map<std::uint16_t, std::size_t> motes;
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const SceneObject& o = s.objects[i];
+    const std::string what = "objects[" + std::to_string(i) + "]";
+    if (!inside(s.bounds, {o.pose.x, o.pose.y}))
+      throw ScenarioError(o.where, what + ": position " + xy({o.pose.x, o.pose.y}) + " is outside world.bounds");
+    if (auto [it, fresh] = names.emplace(o.name, i); !fresh)
+      throw ScenarioError(o.where, what + ".name: '" + o.name + "' is already used by objects[" +
+                                       std::to_string(it->second) + "]");
+    if (o.mote_id) {
+      if (auto [it, fresh] = motes.emplace(*o.mote_id, i); !fresh)
+        throw ScenarioError(o.where, what + ".mote_id: " + std::to_string(*o.mote_id) + " is already used by objects[" +
+                                         std::to_string(it->second) + "]");
+    }
+  }
+
+  const Robot& r = s.robot;
+  const Point2D start{r.start.x, r.start.y};
+  const SourceLocation& robot_where = r.where;
+  if (!inside(s.bounds, start)) throw ScenarioError(robot_where, "robot.start: " + xy(start) + " is outside world.bounds");
+  const double half_width = r.body_width_m / 2;
+  for (std::size_t i = 0; i < s.walls.size(); ++i) {
+    const auto& pts = s.walls[i].points;
+    const std::size_t n = s.walls[i].closed ? pts.size() : pts.size() - 1;
+    for (std::size_t k = 0; k < n; ++k)
+      if (distance_to_segment(start, pts[k], pts[(k + 1) % pts.size()]) < half_width + s.walls[i].thickness_m / 2)
+        throw ScenarioError(robot_where,
+                            "robot.start: " + xy(start) + " overlaps world.walls[" + std::to_string(i) + "]");
+  }
+  for (std::size_t i = 0; i < s.furniture.size(); ++i) {
+    const Furniture& f = s.furniture[i];
+    if (inside_footprint(start, f.pose, f.size_x_m, f.size_y_m, half_width))
+      throw ScenarioError(robot_where, "robot.start: " + xy(start) + " overlaps world.furniture[" + std::to_string(i) + "]");
+  }
+  for (std::size_t i = 0; i < s.route.waypoints.size(); ++i)
+    if (!inside(s.bounds, s.route.waypoints[i]))
+      throw ScenarioError(s.route.where, "route.waypoints[" + std::to_string(i) + "]: " + xy(s.route.waypoints[i]) +
+                                             " is outside world.bounds");
+  if (!s.route.waypoints.empty() && s.route.cruise_speed_mps > r.max_wheel_speed_mps)
+    throw ScenarioError(s.route.where, "route.cruise_speed_mps: " + std::to_string(s.route.cruise_speed_mps) +
+                                           " exceeds robot.max_wheel_speed_mps (" +
+                                           std::to_string(r.max_wheel_speed_mps) + ")");
+}
+
+}  // namespace smartobj::sim::scenario

@@ -1,0 +1,56 @@
+#include "sim/scenario/load_scenario.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/scenario/section_parsers.hpp"
+
+namespace smartobj::sim::scenario {
+
+namespace {
+
+Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
+  if (!root || root.IsNull()) throw ScenarioError({ctx.file, 1, 1}, "scenario: the file is empty");
+  MapReader top(root, "", ctx.file);
+  Scenario s;
+  s.source_file = ctx.file;
+  s.name = top.string("name", std::filesystem::path(ctx.file).stem().string());
+  parse_world(top.required_child("world"), ctx, s);
+  if (const YAML::Node objects = top.child("objects")) parse_objects(objects, ctx, s);
+  parse_robot(top.required_child("robot"), ctx, s.robot);
+  if (const YAML::Node route = top.child("route")) parse_route(route, ctx, s.route);
+  if (const YAML::Node run = top.child("run")) parse_run(run, ctx, s.run);
+  top.finish();
+  check_consistency(s, ctx);
+  return s;
+}
+
+Scenario load_text(const std::string& yaml, const std::string& file, const LoadOptions& options) {
+  ParseContext ctx{file, std::filesystem::absolute(std::filesystem::path(file)).parent_path(), &options};
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+  }
+  return parse_document(root, ctx);
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const LoadOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw ScenarioError({path, 0, 0}, "scenario file not found");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError({path, 0, 0}, "cannot read the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_text(text.str(), path, options);
+}
+
+Scenario load_scenario_from_string(const std::string& yaml, const std::string& file, const LoadOptions& options) {
+  return load_text(yaml, file, options);
+}
+
+}  // namespace smartobj::sim::scenario

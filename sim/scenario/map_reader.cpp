@@ -1,0 +1,176 @@
+#include "sim/scenario/map_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "sim/scenario/did_you_mean.hpp"
+
+namespace smartobj::sim::scenario {
+
+namespace {
+
+std::string format_number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
+
+}  // namespace
+
+bool Range::contains(double v) const {
+  if (min_exclusive ? v <= min : v < min) return false;
+  if (max_exclusive ? v >= max : v > max) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  const bool has_min = min > -1e299, has_max = max < 1e299;
+  if (has_min && has_max) return "a number in [" + format_number(min) + ", " + format_number(max) + "]";
+  if (has_min) return std::string("a number ") + (min_exclusive ? "> " : ">= ") + format_number(min);
+  if (has_max) return std::string("a number ") + (max_exclusive ? "< " : "<= ") + format_number(max);
+  return "a number";
+}
+
+SourceLocation location_of(const YAML::Node& node, const std::string& file) {
+  const YAML::Mark mark = node.Mark();
+  return {file, mark.line + 1, mark.column + 1};
+}
+
+void fail_at(const YAML::Node& node, const std::string& file, const std::string& message) {
+  throw ScenarioError(location_of(node, file), message);
+}
+
+std::string describe_node(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "nothing (null)";
+    case YAML::NodeType::Scalar:
+      return (is_quoted(node) ? "the string \"" : "'") + node.Scalar() + (is_quoted(node) ? "\"" : "'");
+    default: return "an undefined value";
+  }
+}
+
+double to_number(const YAML::Node& node, const std::string& what, const std::string& file, Range range) {
+  double v = 0.0;
+  if (!node.IsScalar() || is_quoted(node) || !YAML::convert<double>::decode(node, v) || !std::isfinite(v))
+    fail_at(node, file, what + ": expected " + range.describe() + ", got " + describe_node(node));
+  if (!range.contains(v))
+    fail_at(node, file, what + ": expected " + range.describe() + ", got " + format_number(v));
+  return v;
+}
+
+std::int64_t to_integer(const YAML::Node& node, const std::string& what, const std::string& file, Range range) {
+  std::int64_t v = 0;
+  const std::string& s = node.IsScalar() ? node.Scalar() : std::string();
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  const std::string expected = "an integer" + (range.describe() == "a number" ? "" : range.describe().substr(8));
+  if (!node.IsScalar() || is_quoted(node) || ec != std::errc() || end != s.data() + s.size())
+    fail_at(node, file, what + ": expected " + expected + ", got " + describe_node(node));
+  if (!range.contains(static_cast<double>(v)))
+    fail_at(node, file, what + ": expected " + expected + ", got " + std::to_string(v));
+  return v;
+}
+
+bool to_boolean(const YAML::Node& node, const std::string& what, const std::string& file) {
+  bool v = false;
+  if (!node.IsScalar() || is_quoted(node) || !YAML::convert<bool>::decode(node, v))
+    fail_at(node, file, what + ": expected true or false, got " + describe_node(node));
+  return v;
+}
+
+std::string to_string(const YAML::Node& node, const std::string& what, const std::string& file) {
+  if (!node.IsScalar()) fail_at(node, file, what + ": expected a string, got " + describe_node(node));
+  return node.Scalar();
+}
+
+void expect_sequence(const YAML::Node& node, const std::string& what, const std::string& file) {
+  if (!node.IsSequence()) fail_at(node, file, what + ": expected a list, got " + describe_node(node));
+}
+
+MapReader::MapReader(const YAML::Node& node, std::string path, const std::string& file)
+    : node_(node), path_(std::move(path)), file_(file) {
+  if (!node_.IsMap())
+    fail_at(node_, file_, (path_.empty() ? std::string("scenario") : path_) + ": expected a mapping, got " +
+                              describe_node(node_));
+}
+
+bool MapReader::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+YAML::Node MapReader::child(const std::string& key) {
+  known_.push_back(key);
+  return node_[key];
+}
+
+YAML::Node MapReader::required_child(const std::string& key) {
+  YAML::Node n = child(key);
+  if (!n) missing(key);
+  return n;
+}
+
+double MapReader::number(const std::string& key, double fallback, Range range) {
+  const YAML::Node n = child(key);
+  return n ? to_number(n, path_of(key), file_, range) : fallback;
+}
+
+double MapReader::required_number(const std::string& key, Range range) {
+  return to_number(required_child(key), path_of(key), file_, range);
+}
+
+std::int64_t MapReader::integer(const std::string& key, std::int64_t fallback, Range range) {
+  const YAML::Node n = child(key);
+  return n ? to_integer(n, path_of(key), file_, range) : fallback;
+}
+
+bool MapReader::boolean(const std::string& key, bool fallback) {
+  const YAML::Node n = child(key);
+  return n ? to_boolean(n, path_of(key), file_) : fallback;
+}
+
+std::string MapReader::string(const std::string& key, const std::string& fallback) {
+  const YAML::Node n = child(key);
+  return n ? to_string(n, path_of(key), file_) : fallback;
+}
+
+std::string MapReader::required_string(const std::string& key) {
+  return to_string(required_child(key), path_of(key), file_);
+}
+
+SourceLocation MapReader::location() const { return scenario::location_of(node_, file_); }
+
+SourceLocation MapReader::location_of(const std::string& key) const {
+  for (const auto& kv : node_)
+    if (kv.first.Scalar() == key) return scenario::location_of(kv.first, file_);
+  return location();
+}
+
+void MapReader::missing(const std::string& key) const {
+  throw ScenarioError(location(), (path_.empty() ? std::string("scenario") : path_) +
+                                      ": missing required key '" + key + "'");
+}
+
+void MapReader::finish() const {
+  std::vector<std::string> seen;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("<non-scalar key>");
+    // yaml-cpp keeps the first of two equal keys silently; a scenario with both is ambiguous.
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw ScenarioError(scenario::location_of(kv.first, file_),
+                          (path_.empty() ? std::string("scenario") : path_) + ": duplicate key '" + key + "'");
+    seen.push_back(key);
+    if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
+    std::string message = (path_.empty() ? std::string("scenario") : path_) + ": unknown key '" + key + "'";
+    if (const auto suggestion = closest_match(key, known_)) message += " (did you mean '" + *suggestion + "'?)";
+    else {
+      message += "; expected one of:";
+      for (const auto& k : known_) message += " " + k;
+    }
+    throw ScenarioError(scenario::location_of(kv.first, file_), message);
+  }
+}
+
+}  // namespace smartobj::sim::scenario

@@ -1,0 +1,88 @@
+#include <algorithm>
+#include <filesystem>
+
+#include "sim/scenario/did_you_mean.hpp"
+#include "sim/scenario/parse_helpers.hpp"
+#include "sim/scenario/section_parsers.hpp"
+
+namespace smartobj::sim::scenario {
+
+void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, std::string& file, bool required) {
+  const bool has_name = map.has("texture"), has_file = map.has("texture_file");
+  if (has_name && has_file)
+    throw ScenarioError(map.location_of("texture_file"),
+                        map.path() + ": give either 'texture' (a built-in name) or 'texture_file', not both");
+  if (required && !has_name && !has_file)
+    throw ScenarioError(map.location(), map.path() + ": missing required key 'texture' (or 'texture_file')");
+  if (has_name) {
+    name = map.string("texture", "");
+    const auto& known = ctx.options->known_textures;
+    if (!known.empty() && std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string message = map.path_of("texture") + ": unknown built-in texture '" + name + "'";
+      if (const auto s = closest_match(name, known)) message += " (did you mean '" + *s + "'?)";
+      throw ScenarioError(map.location_of("texture"), message);
+    }
+  } else {
+    map.child("texture");
+  }
+  if (has_file) {
+    const std::string given = map.string("texture_file", "");
+    const std::filesystem::path resolved = std::filesystem::path(given).is_absolute() ? std::filesystem::path(given) : ctx.base_dir / given;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(resolved, ec))
+      throw ScenarioError(map.location_of("texture_file"), map.path_of("texture_file") + ": file not found: '" +
+                                                                given + "' (looked for " + resolved.string() + ")");
+    file = std::filesystem::weakly_canonical(resolved).string();
+  } else {
+    map.child("texture_file");
+  }
+}
+
+namespace {
+
+SceneObject parse_object(const YAML::Node& node, const std::string& what, const ParseContext& ctx) {
+  MapReader map(node, what, ctx.file);
+  SceneObject o;
+  o.where = map.location();
+  o.name = map.required_string("name");
+  if (map.has("mote_id"))
+    o.mote_id = static_cast<std::uint16_t>(map.integer("mote_id", 0, Range{1, 65534}));
+  else
+    map.child("mote_id");
+  o.pose = parse_pose(map.required_child("pose"), what + ".pose", ctx.file);
+  o.base_z_m = map.number("base_z_m", 0.0, Range{0.0, 3.0});
+  const std::string shape = map.string("shape", "box");
+  if (shape == "box") {
+    o.shape = Shape::kBox;
+    const YAML::Node size = map.required_child("size_m");
+    const Point2D s = parse_point(size, what + ".size_m", ctx.file);
+    if (s.x <= 0.0 || s.y <= 0.0) fail_at(size, ctx.file, what + ".size_m: expected two sizes > 0");
+    o.size_x_m = s.x;
+    o.size_y_m = s.y;
+    if (map.has("diameter_m"))
+      throw ScenarioError(map.location_of("diameter_m"), what + ".diameter_m: only a cylinder has a diameter");
+    map.child("diameter_m");
+  } else if (shape == "cylinder") {
+    o.shape = Shape::kCylinder;
+    o.size_x_m = o.size_y_m = map.required_number("diameter_m", Range::positive());
+    if (map.has("size_m"))
+      throw ScenarioError(map.location_of("size_m"), what + ".size_m: a cylinder takes 'diameter_m', not 'size_m'");
+    map.child("size_m");
+  } else {
+    throw ScenarioError(map.location_of("shape"), what + ".shape: expected 'box' or 'cylinder', got '" + shape + "'");
+  }
+  o.height_m = map.required_number("height_m", Range{0.01, 3.0});
+  parse_texture(map, ctx, o.texture, o.texture_file, true);
+  map.finish();
+  return o;
+}
+
+}  // namespace
+
+void parse_objects(const YAML::Node& node, const ParseContext& ctx, Scenario& out) {
+  expect_sequence(node, "objects", ctx.file);
+  for (std::size_t i = 0; i < node.size(); ++i)
+    out.objects.push_back(parse_object(node[i], "objects[" + std::to_string(i) + "]", ctx));
+}
+
+}  // namespace smartobj::sim::scenario

@@ -1,0 +1,91 @@
+#include <algorithm>
+
+#include "sim/scenario/parse_helpers.hpp"
+#include "sim/scenario/section_parsers.hpp"
+
+namespace smartobj::sim::scenario {
+
+namespace {
+
+// Typical 2.4 GHz losses of one crossing (PAPER.md, "Published radio facts").
+const std::map<std::string, Material> kBuiltinMaterials = {
+    {"drywall", {4.0}}, {"concrete", {12.0}}, {"brick", {8.0}}, {"glass", {2.0}}, {"wood", {3.0}}, {"metal", {20.0}},
+};
+
+Wall parse_wall(const YAML::Node& node, const std::string& what, const ParseContext& ctx) {
+  MapReader map(node, what, ctx.file);
+  Wall wall;
+  wall.where = map.location();
+  const bool has_points = map.has("points"), has_polygon = map.has("polygon");
+  if (has_points == has_polygon)
+    throw ScenarioError(map.location(), what + ": give exactly one of 'points' (a polyline) or 'polygon' (closed)");
+  if (has_points) wall.points = parse_points(map.child("points"), what + ".points", ctx.file, 2);
+  else {
+    wall.points = parse_points(map.child("polygon"), what + ".polygon", ctx.file, 3);
+    wall.closed = true;
+  }
+  map.child(has_points ? "polygon" : "points");  // the other spelling is known too, for suggestions
+  wall.material = map.string("material", wall.material);
+  wall.thickness_m = map.number("thickness_m", wall.thickness_m, Range{0.01, 2.0});
+  wall.height_m = map.number("height_m", wall.height_m, Range{0.1, 10.0});
+  map.finish();
+  return wall;
+}
+
+Furniture parse_furniture(const YAML::Node& node, const std::string& what, const ParseContext& ctx) {
+  MapReader map(node, what, ctx.file);
+  Furniture f;
+  f.where = map.location();
+  f.name = map.string("name", "");
+  f.pose = parse_pose(map.required_child("pose"), what + ".pose", ctx.file);
+  const YAML::Node size = map.required_child("size_m");
+  const Point2D s = parse_point(size, what + ".size_m", ctx.file);
+  if (s.x <= 0.0 || s.y <= 0.0) fail_at(size, ctx.file, what + ".size_m: expected two sizes > 0");
+  f.size_x_m = s.x;
+  f.size_y_m = s.y;
+  f.height_m = map.number("height_m", f.height_m, Range{0.01, 5.0});
+  std::string unused_file;
+  parse_texture(map, ctx, f.texture, unused_file, false);
+  if (f.texture.empty()) f.texture = unused_file.empty() ? "wood" : "";
+  map.finish();
+  return f;
+}
+
+}  // namespace
+
+void parse_world(const YAML::Node& node, const ParseContext& ctx, Scenario& out) {
+  MapReader map(node, "world", ctx.file);
+  const YAML::Node bounds_node = map.required_child("bounds");
+  {
+    MapReader bounds(bounds_node, "world.bounds", ctx.file);
+    out.bounds.min = parse_point(bounds.required_child("min"), "world.bounds.min", ctx.file);
+    out.bounds.max = parse_point(bounds.required_child("max"), "world.bounds.max", ctx.file);
+    bounds.finish();
+    if (out.bounds.max.x <= out.bounds.min.x || out.bounds.max.y <= out.bounds.min.y)
+      fail_at(bounds_node, ctx.file, "world.bounds: expected max > min on both axes");
+  }
+  out.materials = kBuiltinMaterials;
+  if (const YAML::Node materials = map.child("materials")) {
+    MapReader list(materials, "world.materials", ctx.file);
+    for (const auto& kv : materials) {
+      const std::string name = kv.first.Scalar();
+      MapReader m(list.child(name), "world.materials." + name, ctx.file);
+      out.materials[name].loss_db = m.required_number("loss_db", Range{0.0, 100.0});
+      m.finish();
+    }
+    list.finish();
+  }
+  if (const YAML::Node walls = map.child("walls")) {
+    expect_sequence(walls, "world.walls", ctx.file);
+    for (std::size_t i = 0; i < walls.size(); ++i)
+      out.walls.push_back(parse_wall(walls[i], "world.walls[" + std::to_string(i) + "]", ctx));
+  }
+  if (const YAML::Node furniture = map.child("furniture")) {
+    expect_sequence(furniture, "world.furniture", ctx.file);
+    for (std::size_t i = 0; i < furniture.size(); ++i)
+      out.furniture.push_back(parse_furniture(furniture[i], "world.furniture[" + std::to_string(i) + "]", ctx));
+  }
+  map.finish();
+}
+
+}  // namespace smartobj::sim::scenario

@@ -1,0 +1,133 @@
+#pragma once
+// The typed scenario: what a run *is* (MuJoCo's model, as opposed to a run's state). Built only by
+// load_scenario() after full validation; every number here is in SI units, angles in radians.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/pose2d.hpp"
+#include "sim/scenario/source_location.hpp"
+
+namespace smartobj::sim::scenario {
+
+using core::common::Point2D;
+using core::common::Pose2D;
+
+struct Bounds {
+  Point2D min{0.0, 0.0};
+  Point2D max{10.0, 8.0};
+};
+
+// A wall is a polyline (or a closed polygon) of straight segments with a thickness, a height for the
+// camera and a material for the radio.
+struct Wall {
+  std::vector<Point2D> points;
+  bool closed = false;
+  std::string material = "drywall";
+  double thickness_m = 0.1;
+  double height_m = 2.5;
+  SourceLocation where;
+};
+
+// Radio attenuation of one wall crossing at 2.4 GHz, by material name.
+struct Material {
+  double loss_db = 4.0;
+};
+
+struct Furniture {
+  std::string name;
+  Pose2D pose;              // centre of the footprint
+  double size_x_m = 1.0;    // along the furniture's own x axis
+  double size_y_m = 0.6;
+  double height_m = 0.75;
+  std::string texture = "wood";
+  SourceLocation where;
+};
+
+enum class Shape { kBox, kCylinder };
+
+struct SceneObject {
+  std::string name;
+  std::optional<std::uint16_t> mote_id;  // smart objects carry a mote; dummies do not
+  Pose2D pose;
+  double base_z_m = 0.0;  // height of the surface it stands on (0 = floor, else a desk or shelf)
+  Shape shape = Shape::kBox;
+  double size_x_m = 0.2;  // box: footprint; cylinder: diameter = size_x_m
+  double size_y_m = 0.2;
+  double height_m = 0.3;
+  std::string texture;       // a built-in texture name, or empty when texture_file is set
+  std::string texture_file;  // absolute path, resolved against the scenario's folder
+  SourceLocation where;
+  bool is_smart() const { return mote_id.has_value(); }
+};
+
+struct Mount {
+  double x_m = 0.0, y_m = 0.0, z_m = 0.0;
+  double yaw = 0.0, pitch = 0.0;
+};
+
+// Odometry error of a real base: systematic (each wheel's radius and the wheel base are not what the
+// software believes) plus random error growing with the square root of the distance each wheel rolls.
+struct OdometryError {
+  double left_radius_scale = 1.0;   // true radius / nominal radius
+  double right_radius_scale = 1.0;
+  double wheel_base_scale = 1.0;    // true base / nominal base
+  double wheel_sigma_per_sqrt_m = 0.0;  // std dev [m] of a wheel's travel after 1 m of rolling
+};
+
+struct Robot {
+  Pose2D start;
+  double wheel_base_m = 0.33;     // Pioneer 2 DX
+  double wheel_radius_m = 0.0825;
+  double body_length_m = 0.44;
+  double body_width_m = 0.38;
+  double mass_kg = 9.0;
+  double max_wheel_speed_mps = 0.75;
+  double max_wheel_accel_mps2 = 1.0;
+  int encoder_ticks_per_rev = 500;
+  OdometryError odometry_error;
+  Mount camera_mount{0.15, 0.0, 0.45, 0.0, 0.0};
+  Mount mote_mount{0.0, 0.0, 0.40, 0.0, 0.0};
+  SourceLocation where;  // of robot.start, for errors found later
+};
+
+struct Route {
+  std::vector<Point2D> waypoints;
+  bool loop = false;
+  double cruise_speed_mps = 0.4;
+  double goal_tolerance_m = 0.15;
+  SourceLocation where;
+};
+
+struct Outputs {
+  bool map_png = true;
+  bool events = true;
+  bool frames = false;  // PNG dump of camera frames
+  bool video = false;
+};
+
+struct Run {
+  double duration_s = 600.0;
+  double physics_step_s = 0.01;
+  double odometry_rate_hz = 50.0;
+  double controller_rate_hz = 20.0;
+  std::uint64_t seed = 1;
+  Outputs outputs;
+};
+
+struct Scenario {
+  std::string name;
+  std::string source_file;  // as given on the command line
+  Bounds bounds;
+  std::map<std::string, Material> materials;  // always holds at least the built-in materials
+  std::vector<Wall> walls;
+  std::vector<Furniture> furniture;
+  std::vector<SceneObject> objects;
+  Robot robot;
+  Route route;
+  Run run;
+};
+
+}  // namespace smartobj::sim::scenario

@@ -1,0 +1,31 @@
+#pragma once
+// One parser per top-level section of a scenario file; internal to sim/scenario.
+#include <filesystem>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "sim/scenario/load_scenario.hpp"
+#include "sim/scenario/map_reader.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace smartobj::sim::scenario {
+
+struct ParseContext {
+  std::string file;
+  std::filesystem::path base_dir;  // relative files are resolved against the scenario's folder
+  const LoadOptions* options = nullptr;
+};
+
+void parse_world(const YAML::Node& node, const ParseContext& ctx, Scenario& out);
+void parse_objects(const YAML::Node& node, const ParseContext& ctx, Scenario& out);
+void parse_robot(const YAML::Node& node, const ParseContext& ctx, Robot& out);
+void parse_route(const YAML::Node& node, const ParseContext& ctx, Route& out);
+void parse_run(const YAML::Node& node, const ParseContext& ctx, Run& out);
+// Checks that need the whole scenario: ids, names, things inside the bounds, known materials.
+void check_consistency(const Scenario& scenario, const ParseContext& ctx);
+
+// Texture name or file of a furniture or object entry, validated.
+void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, std::string& file, bool required);
+
+}  // namespace smartobj::sim::scenario
