@@ -1,5 +1,6 @@
 # Tests mirror the source tree.
 add_subdirectory(core/common)
+add_subdirectory(core/robot)
 add_subdirectory(sim/kernel)
 add_subdirectory(sim/textures)
 add_subdirectory(core/protocol)

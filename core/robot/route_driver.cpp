@@ -1,0 +1,19 @@
+#include "core/robot/route_driver.hpp"
+
+namespace smartobj::core::robot {
+
+RouteDriver::RouteDriver(ports::Drive& drive, ports::Odometry& odometry, ports::Timer& timer,
+                         WaypointFollowerConfig config, common::Pose2D start, common::Time control_period)
+    : drive_(drive), timer_(timer), dead_reckoning_(start), follower_(std::move(config)), period_(control_period) {
+  odometry.set_handler([this](const ports::OdometryIncrement& inc) { dead_reckoning_.apply(inc); });
+}
+
+void RouteDriver::start() { tick(); }
+
+void RouteDriver::tick() {
+  const WheelSpeeds speeds = follower_.update(dead_reckoning_.pose());
+  drive_.set_wheel_speeds(speeds.left_mps, speeds.right_mps);
+  if (!follower_.finished()) timer_.call_in(period_, [this] { tick(); });
+}
+
+}  // namespace smartobj::core::robot

@@ -1,0 +1,31 @@
+#pragma once
+// The robot application of the Foundation: dead-reckons from the Odometry port and drives a route with
+// the waypoint follower at a fixed controller rate. The mission state machine replaces it later.
+#include "core/ports/drive.hpp"
+#include "core/ports/odometry.hpp"
+#include "core/ports/timer.hpp"
+#include "core/robot/dead_reckoning.hpp"
+#include "core/robot/waypoint_follower.hpp"
+
+namespace smartobj::core::robot {
+
+class RouteDriver {
+ public:
+  RouteDriver(ports::Drive& drive, ports::Odometry& odometry, ports::Timer& timer, WaypointFollowerConfig config,
+              common::Pose2D start, common::Time control_period);
+
+  void start();
+  const DeadReckoning& odometry_estimate() const { return dead_reckoning_; }
+  const WaypointFollower& follower() const { return follower_; }
+
+ private:
+  void tick();
+
+  ports::Drive& drive_;
+  ports::Timer& timer_;
+  DeadReckoning dead_reckoning_;
+  WaypointFollower follower_;
+  common::Time period_;
+};
+
+}  // namespace smartobj::core::robot

@@ -1,0 +1,52 @@
+#include "core/robot/waypoint_follower.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace smartobj::core::robot {
+
+WaypointFollower::WaypointFollower(WaypointFollowerConfig config) : config_(std::move(config)) {
+  finished_ = config_.waypoints.empty();
+}
+
+WheelSpeeds WaypointFollower::command(double v, double omega) const {
+  double left = v - omega * config_.wheel_base_m / 2;
+  double right = v + omega * config_.wheel_base_m / 2;
+  // Scale both wheels together so a saturated turn keeps its curvature.
+  const double peak = std::max(std::abs(left), std::abs(right));
+  if (peak > config_.max_wheel_speed_mps) {
+    left *= config_.max_wheel_speed_mps / peak;
+    right *= config_.max_wheel_speed_mps / peak;
+  }
+  return {left, right};
+}
+
+WheelSpeeds WaypointFollower::update(const common::Pose2D& pose) {
+  if (finished_) return {};
+  const auto& wps = config_.waypoints;
+  // Skip every waypoint already reached (a fast robot may reach two in one tick).
+  for (;;) {
+    const common::Point2D goal = wps[index_];
+    if (std::hypot(goal.x - pose.x, goal.y - pose.y) > config_.goal_tolerance_m) break;
+    if (++index_ == wps.size()) {
+      index_ = 0;
+      ++laps_;
+      if (!config_.loop) {
+        finished_ = true;
+        return {};
+      }
+    }
+  }
+  const common::Point2D goal = wps[index_];
+  const double dx = goal.x - pose.x, dy = goal.y - pose.y;
+  const double distance = std::hypot(dx, dy);
+  const double error = common::wrap_angle(std::atan2(dy, dx) - pose.theta);
+  const double omega = config_.heading_gain * error;
+  if (std::abs(error) > config_.turn_in_place_rad) return command(0.0, omega);
+  double v = config_.cruise_speed_mps * std::cos(error);
+  const bool last = !config_.loop && index_ + 1 == wps.size();
+  if (last) v *= std::min(1.0, distance / config_.slow_down_radius_m + 0.2);
+  return command(v, omega);
+}
+
+}  // namespace smartobj::core::robot

@@ -1,0 +1,1 @@
+smartobj_test(core_robot_tests SOURCES waypoint_follower_test.cpp LIBS smartobj::core_robot)
