@@ -1,0 +1,2 @@
+# Ranging: RSSI -> dBm -> range by the path-loss model of PAPER.md eq. (1), and the calibration table.
+smartobj_module(core_ranging SOURCES path_loss.cpp calibration_table.cpp)

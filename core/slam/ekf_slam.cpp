@@ -1,0 +1,112 @@
+#include "core/slam/ekf_slam.hpp"
+
+#include <cassert>
+#include <cmath>
+
+namespace smartobj::core::slam {
+
+EkfSlam::EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& initial_cov, MotionNoise noise)
+    : noise_(noise) {
+  reserve(3 + 2 * 8);
+  mu_.head<3>() << initial_pose.x, initial_pose.y, common::wrap_angle(initial_pose.theta);
+  P_.topLeftCorner<3, 3>() = 0.5 * (initial_cov + initial_cov.transpose());
+}
+
+void EkfSlam::reserve(std::size_t dim) {
+  const auto cap = static_cast<std::size_t>(mu_.size());
+  if (dim <= cap) return;
+  std::size_t new_cap = cap == 0 ? dim : cap;
+  while (new_cap < dim) new_cap *= 2;
+  const auto nc = static_cast<Eigen::Index>(new_cap);
+  const auto d = static_cast<Eigen::Index>(dim_);
+  Eigen::VectorXd mu = Eigen::VectorXd::Zero(nc);
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(nc, nc);
+  if (cap > 0) {
+    mu.head(d) = mu_.head(d);
+    p.topLeftCorner(d, d) = P_.topLeftCorner(d, d);
+  }
+  mu_.swap(mu);
+  P_.swap(p);
+}
+
+void EkfSlam::predict(const ports::OdometryIncrement& u) {
+  const common::Pose2D before = pose();
+  const MotionJacobians j = motion_jacobians(before, u.delta_distance_m, u.delta_theta_rad);
+  const Eigen::Matrix2d q = odometry_noise(noise_, u.delta_distance_m, u.delta_theta_rad);
+  const common::Pose2D after = apply_odometry(before, u.delta_distance_m, u.delta_theta_rad);
+  mu_.head<3>() << after.x, after.y, after.theta;
+
+  const Eigen::Matrix3d prr = P_.topLeftCorner<3, 3>();
+  Eigen::Matrix3d prr_new = j.f_x * prr * j.f_x.transpose() + j.f_u * q * j.f_u.transpose();
+  P_.topLeftCorner<3, 3>() = 0.5 * (prr_new + prr_new.transpose());
+  const auto m = static_cast<Eigen::Index>(dim_) - 3;
+  if (m > 0) {
+    // Robot-mote cross terms: P_rm <- F P_rm, a 3 x m product (Eigen evaluates it into a 3 x m temporary).
+    P_.block(0, 3, 3, m) = j.f_x * P_.block(0, 3, 3, m);
+    P_.block(3, 0, m, 3) = P_.block(0, 3, 3, m).transpose();
+  }
+}
+
+bool EkfSlam::add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov) {
+  if (index_.count(id) != 0) return false;
+  reserve(dim_ + 2);
+  const auto n = static_cast<Eigen::Index>(dim_);
+  mu_.segment<2>(n) = mean;
+  // m = p + delta: rows of m equal the rows of p (robot x, y) against everything already in the state.
+  P_.block(n, 0, 2, n) = P_.block(0, 0, 2, n);
+  P_.block(0, n, n, 2) = P_.block(0, 0, n, 2);
+  const Eigen::Matrix2d sym = 0.5 * (offset_cov + offset_cov.transpose());
+  P_.block<2, 2>(n, n) = P_.topLeftCorner<2, 2>() + sym;
+  index_[id] = n;
+  order_.push_back(id);
+  dim_ += 2;
+  return true;
+}
+
+UpdateOutcome EkfSlam::update(std::uint16_t id, const ScalarMeasurement& meas, double gate_nis) {
+  assert(meas.variance > 0.0);
+  const Eigen::Index j = offset_of(id);
+  const auto n = static_cast<Eigen::Index>(dim_);
+  auto p = P_.topLeftCorner(n, n);
+  const double hx = meas.d_robot(0), hy = meas.d_robot(1), hmx = meas.d_mote(0), hmy = meas.d_mote(1);
+
+  // v = P H^T from four columns of P; H P H^T from the 4 x 4 sub-block (read through v).
+  Eigen::VectorXd v = p.col(0) * hx + p.col(1) * hy + p.col(j) * hmx + p.col(j + 1) * hmy;
+  const double hph = hx * v(0) + hy * v(1) + hmx * v(j) + hmy * v(j + 1);
+  const double s = hph + meas.variance;
+  UpdateOutcome out;
+  out.nis = meas.innovation * meas.innovation / s;
+  if (!(s > 0.0) || (gate_nis > 0.0 && out.nis > gate_nis)) return out;
+
+  const Eigen::VectorXd k = v / s;
+  mu_.head(n) += k * meas.innovation;
+  mu_(2) = common::wrap_angle(mu_(2));
+  // Joseph form, scalar case: P <- P + w w^T - (k v^T + v k^T), w = sqrt(s) k. Entry (r, c) and (c, r)
+  // are the same products summed in swapped order, so the result is bit-exactly symmetric.
+  const Eigen::VectorXd w = std::sqrt(s) * k;
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const double kc = k(c), vc = v(c), wc = w(c);
+    for (Eigen::Index r = 0; r < n; ++r) p(r, c) += w(r) * wc - (k(r) * vc + v(r) * kc);
+  }
+  out.applied = true;
+  return out;
+}
+
+Eigen::Index EkfSlam::offset_of(std::uint16_t id) const {
+  const auto it = index_.find(id);
+  assert(it != index_.end());
+  return it->second;
+}
+
+Eigen::Vector2d EkfSlam::mote_mean(std::uint16_t id) const { return mu_.segment<2>(offset_of(id)); }
+
+Eigen::Matrix2d EkfSlam::mote_cov(std::uint16_t id) const {
+  const Eigen::Index j = offset_of(id);
+  return P_.block<2, 2>(j, j);
+}
+
+Eigen::Matrix<double, 2, 3> EkfSlam::mote_pose_cross_cov(std::uint16_t id) const {
+  return P_.block<2, 3>(offset_of(id), 0);
+}
+
+}  // namespace smartobj::core::slam

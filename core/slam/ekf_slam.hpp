@@ -1,0 +1,84 @@
+#pragma once
+// EKF for range-only SLAM (PAPER.md 3.1): state [x, y, theta, x_m1, y_m1, ...], growing as motes join.
+//
+// Cost model (why the code looks the way it does):
+//  - predict touches the robot rows/columns only: O(n) (F is identity on the motes);
+//  - a scalar update has H with 4 non-zeros (robot x, y; mote x, y), so P H^T is 4 columns of P (O(n))
+//    and the covariance update is one symmetric rank-two correction over the live n x n block: O(n^2),
+//    with no n x n temporary;
+//  - joining reserves capacity by doubling, so a map of n motes costs O(n^2) amortised to build.
+// The covariance update is the Joseph form (I-KH)P(I-KH)^T + K R K^T written out for a scalar
+// measurement: P - K v^T - v K^T + s K K^T with v = P H^T, s = H P H^T + R. Each entry is computed by
+// an expression symmetric in (i, j), so P stays bit-exactly symmetric; Joseph keeps it PSD under
+// rounding and under a suboptimal gain.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/common/pose2d.hpp"
+#include "core/ports/odometry.hpp"
+#include "core/slam/motion_model.hpp"
+
+namespace smartobj::core::slam {
+
+// One linearised scalar measurement of a mote already in the state.
+struct ScalarMeasurement {
+  double innovation = 0.0;      // z - h(mu)
+  double variance = 0.0;        // R > 0
+  Eigen::Vector2d d_robot;      // d h / d (robot x, y)
+  Eigen::Vector2d d_mote;       // d h / d (mote x, y)
+};
+
+struct UpdateOutcome {
+  bool applied = false;
+  double nis = 0.0;             // normalised innovation squared, y^2 / S
+};
+
+class EkfSlam {
+ public:
+  EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& initial_cov, MotionNoise noise);
+
+  void predict(const ports::OdometryIncrement& u);
+
+  // Joins a mote by the inverse observation model m = p_robot + delta, delta ~ N(mean - p_robot, offset_cov),
+  // independent of the state: P_mm = P_pp + offset_cov, P_m,* = P_p,*. This carries the cross-covariance
+  // with the robot pose (and through it with every mote) that the initialiser's estimate has because it
+  // was measured from the robot. Returns false if `id` is already in the state.
+  bool add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov);
+
+  // Kalman update; rejected (state untouched) if y^2/S > gate_nis (gate_nis <= 0 disables gating).
+  UpdateOutcome update(std::uint16_t id, const ScalarMeasurement& m, double gate_nis);
+
+  bool has_mote(std::uint16_t id) const { return index_.count(id) != 0; }
+  std::size_t mote_count() const { return index_.size(); }
+  std::size_t dimension() const { return dim_; }
+  common::Pose2D pose() const { return {mu_(0), mu_(1), mu_(2)}; }
+  Eigen::Vector2d robot_xy() const { return mu_.head<2>(); }
+  Eigen::Matrix3d pose_cov() const { return P_.topLeftCorner<3, 3>(); }
+  Eigen::Vector2d mote_mean(std::uint16_t id) const;
+  Eigen::Matrix2d mote_cov(std::uint16_t id) const;
+  Eigen::Matrix<double, 2, 3> mote_pose_cross_cov(std::uint16_t id) const;
+  // Mote ids in join order (the order of their blocks in the state).
+  const std::vector<std::uint16_t>& mote_ids() const { return order_; }
+  // Views of the live state (for tests and diagnostics).
+  Eigen::Ref<const Eigen::VectorXd> mean() const { return mu_.head(static_cast<Eigen::Index>(dim_)); }
+  Eigen::Ref<const Eigen::MatrixXd> covariance() const {
+    return P_.topLeftCorner(static_cast<Eigen::Index>(dim_), static_cast<Eigen::Index>(dim_));
+  }
+
+ private:
+  Eigen::Index offset_of(std::uint16_t id) const;
+  void reserve(std::size_t dim);
+
+  MotionNoise noise_;
+  Eigen::VectorXd mu_;     // capacity-sized; entries >= dim_ are unused
+  Eigen::MatrixXd P_;      // capacity x capacity; the live block is the top-left dim_ x dim_
+  std::size_t dim_ = 3;
+  std::map<std::uint16_t, Eigen::Index> index_;  // ordered: no hash order can leak into outputs
+  std::vector<std::uint16_t> order_;
+};
+
+}  // namespace smartobj::core::slam

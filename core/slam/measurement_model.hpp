@@ -1,0 +1,41 @@
+#pragma once
+// The two measurement models of a received packet (PAPER.md 3.1 and issue 4):
+//  - range domain: z = d from eq. (1), h = |m - r|, noise sigma_d from the calibration table (the paper);
+//  - dB domain:    z = P in dBm,     h = A - 10 n_p log10(|m - r| / d0), noise sigma_dB.
+// Why both: log-normal shadowing is Gaussian in dB, so the dB model is the exact likelihood; inverting
+// eq. (1) turns it into a skewed range with mean d * exp((sigma_dB ln10 / (10 n_p))^2 / 2), i.e. a bias
+// of +11 % at 4 dB and +53 % at 8 dB. The benchmark measures what that costs.
+//
+// The antenna is at the robot's centre, so h does not depend on theta: H has four non-zeros
+// (robot x, y and mote x, y). The EKF exploits exactly that sparsity.
+#include <Eigen/Core>
+
+#include "core/ranging/path_loss.hpp"
+
+namespace smartobj::core::slam {
+
+enum class MeasurementDomain { kRange, kDb };
+
+struct MeasurementPrediction {
+  double h = 0.0;              // expected measurement
+  double distance_m = 0.0;     // |m - r|
+  Eigen::Vector2d d_robot;     // d h / d (robot x, y)
+  Eigen::Vector2d d_mote;      // d h / d (mote x, y)
+};
+
+// Distances below this are not linearisable (h and its slope blow up); updates there are skipped.
+inline constexpr double kMinLinearisableDistanceM = 0.05;
+
+MeasurementPrediction predict_range(const Eigen::Vector2d& robot_xy, const Eigen::Vector2d& mote_xy);
+MeasurementPrediction predict_db(const Eigen::Vector2d& robot_xy, const Eigen::Vector2d& mote_xy,
+                                 const ranging::PathLossModel& model);
+inline MeasurementPrediction predict_measurement(MeasurementDomain domain, const Eigen::Vector2d& robot_xy,
+                                                 const Eigen::Vector2d& mote_xy,
+                                                 const ranging::PathLossModel& model) {
+  return domain == MeasurementDomain::kRange ? predict_range(robot_xy, mote_xy)
+                                             : predict_db(robot_xy, mote_xy, model);
+}
+
+const char* to_string(MeasurementDomain d);
+
+}  // namespace smartobj::core::slam

@@ -1,0 +1,129 @@
+#include "core/slam/range_only_slam.hpp"
+
+#include <utility>
+
+namespace smartobj::core::slam {
+
+const char* to_string(InitMethod m) { return m == InitMethod::kParticleFilter ? "pf" : "trilateration"; }
+
+namespace {
+ranging::CalibrationTable table_for(const RangeOnlySlamConfig& c) {
+  return c.calibration ? *c.calibration : ranging::CalibrationTable::analytic(c.path_loss, c.sigma_db);
+}
+}  // namespace
+
+RangeOnlySlam::RangeOnlySlam(RangeOnlySlamConfig config, common::Rng rng)
+    : config_(std::move(config)),
+      table_(table_for(config_)),
+      rng_(rng),
+      ekf_(config_.initial_pose, config_.initial_pose_cov, config_.motion),
+      median_(config_.median_window) {}
+
+void RangeOnlySlam::predict(const ports::OdometryIncrement& u) { ekf_.predict(u); }
+
+double RangeOnlySlam::range_sigma(double distance_m) const { return table_.sigma_at(distance_m); }
+
+void RangeOnlySlam::observe(const RangeObservation& obs) {
+  const double p = median_.push(obs.mote_id, obs.rssi_dbm);
+  ++book_[obs.mote_id].observations;
+  if (ekf_.has_mote(obs.mote_id)) {
+    ekf_update(obs.mote_id, p);
+  } else {
+    feed_initializer(obs.mote_id, p, obs.time);
+  }
+}
+
+void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm) {
+  const MeasurementPrediction pred =
+      predict_measurement(config_.domain, ekf_.robot_xy(), ekf_.mote_mean(id), config_.path_loss);
+  // On top of the mote the range Jacobian is undefined and the dB model explodes: skip, as a real
+  // robot would (it is then close enough to see the object anyway).
+  if (pred.distance_m < kMinLinearisableDistanceM) return;
+  ScalarMeasurement m;
+  m.d_robot = pred.d_robot;
+  m.d_mote = pred.d_mote;
+  if (config_.domain == MeasurementDomain::kRange) {
+    // Sigma at the predicted distance, not the measured one: a short (loud) reading would otherwise get
+    // a small sigma and pull the estimate in, a systematic bias towards the robot.
+    const double s = range_sigma(pred.distance_m);
+    m.innovation = config_.path_loss.range_from_dbm(rssi_dbm) - pred.h;
+    m.variance = s * s;
+  } else {
+    m.innovation = rssi_dbm - pred.h;
+    m.variance = config_.sigma_db * config_.sigma_db;
+  }
+  const UpdateOutcome out = ekf_.update(id, m, config_.gate_nis);
+  if (!out.applied) ++book_[id].rejected;
+}
+
+void RangeOnlySlam::feed_initializer(std::uint16_t id, double rssi_dbm, common::Time time) {
+  Pending& pend = pending_[id];
+  const Eigen::Vector2d robot = ekf_.robot_xy();
+  if (config_.init == InitMethod::kParticleFilter) {
+    if (!pend.pf)
+      pend.pf = std::make_unique<RingParticleFilter>(config_.particle_filter, config_.bounds, config_.domain,
+                                                     config_.path_loss, table_, config_.sigma_db);
+    RingMeasurement m;
+    m.robot_xy = robot;
+    m.robot_xy_cov = ekf_.pose_cov().topLeftCorner<2, 2>();
+    m.rssi_dbm = rssi_dbm;
+    pend.pf->update(m, rng_);
+    if (!pend.pf->converged()) return;
+    // The cloud is in the world frame but was measured from the robot: join as robot + offset, with the
+    // cloud's covariance as the offset's. P_mm = P_pp + cov_pf is conservative (the robot uncertainty
+    // already widened the weights), which we prefer to an overconfident first estimate.
+    const ClusterEstimate& e = pend.pf->estimate();
+    ekf_.add_mote(id, e.mean, e.cov);
+  } else {
+    if (!pend.tri) pend.tri = std::make_unique<TrilaterationInitializer>(config_.trilateration);
+    const double r = config_.path_loss.range_from_dbm(rssi_dbm);
+    pend.tri->add(robot, r, range_sigma(r));
+    if (!pend.tri->ready()) return;
+    const auto fix = pend.tri->solve();
+    if (!fix) return;  // degenerate geometry: keep collecting
+    ekf_.add_mote(id, fix->mean, fix->cov);
+  }
+  book_[id].init_time = time;
+  pending_.erase(id);
+}
+
+std::optional<MoteEstimate> RangeOnlySlam::mote(std::uint16_t id) const {
+  const auto b = book_.find(id);
+  if (b == book_.end()) return std::nullopt;
+  MoteEstimate e;
+  e.id = id;
+  e.observations = b->second.observations;
+  e.rejected = b->second.rejected;
+  e.init_time = b->second.init_time;
+  if (ekf_.has_mote(id)) {
+    e.initialized = true;
+    e.mean = ekf_.mote_mean(id);
+    e.cov = ekf_.mote_cov(id);
+    return e;
+  }
+  const auto p = pending_.find(id);
+  if (p != pending_.end() && p->second.pf && p->second.pf->updates() > 0) {
+    e.mean = p->second.pf->estimate().mean;
+    e.cov = p->second.pf->estimate().cov;
+  } else {
+    // Trilateration has no estimate before three positions: report "somewhere", flagged uninitialised.
+    e.mean = ekf_.robot_xy();
+    e.cov = Eigen::Matrix2d::Identity() * 1e6;
+  }
+  return e;
+}
+
+std::vector<MoteEstimate> RangeOnlySlam::motes() const {
+  std::vector<MoteEstimate> out;
+  for (const auto& [id, book] : book_) out.push_back(*mote(id));
+  return out;
+}
+
+std::vector<ParticleCloud> RangeOnlySlam::particle_clouds() const {
+  std::vector<ParticleCloud> out;
+  for (const auto& [id, pend] : pending_)
+    if (pend.pf && pend.pf->updates() > 0) out.push_back({id, pend.pf->particles()});
+  return out;
+}
+
+}  // namespace smartobj::core::slam

@@ -1,0 +1,213 @@
+#include "core/slam/ring_particle_filter.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace smartobj::core::slam {
+namespace {
+
+constexpr double kMinRhoM = 0.05;
+
+double largest_eigenvalue(const Eigen::Matrix2d& c) {
+  const double tr = c(0, 0) + c(1, 1);
+  const double det = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0);
+  return 0.5 * tr + std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+}
+
+}  // namespace
+
+RingParticleFilter::RingParticleFilter(const RingParticleFilterConfig& config, const EnvironmentBounds& bounds,
+                                       MeasurementDomain domain, const ranging::PathLossModel& model,
+                                       const ranging::CalibrationTable& table, double sigma_db)
+    : config_(config), bounds_(bounds), domain_(domain), model_(model), table_(table), sigma_db_(sigma_db) {
+  assert(config_.num_particles > 0 && bounds_.area() > 0.0);
+  const double diag = std::hypot(bounds_.width(), bounds_.height());
+  // Floor density: an outlier is uniform over the measurement's plausible span in the environment.
+  const double span = domain_ == MeasurementDomain::kRange
+                          ? diag
+                          : model_.expected_dbm(kMinRhoM) - model_.expected_dbm(std::max(diag, 2 * kMinRhoM));
+  log_floor_density_ = std::log(config_.outlier_probability / span);
+}
+
+RingParticleFilter::Sigma RingParticleFilter::measurement(const RingMeasurement& m) const {
+  if (domain_ == MeasurementDomain::kRange) {
+    const double r = model_.range_from_dbm(m.rssi_dbm);
+    const double s = table_.sigma_at(r);
+    return {r, s * s};
+  }
+  return {m.rssi_dbm, sigma_db_ * sigma_db_};
+}
+
+double RingParticleFilter::dz_drho(double rho) const {
+  return domain_ == MeasurementDomain::kRange ? 1.0 : model_.dbm_slope_per_m(rho);
+}
+
+double RingParticleFilter::expected_z(double rho) const {
+  return domain_ == MeasurementDomain::kRange ? rho : model_.expected_dbm(rho);
+}
+
+double RingParticleFilter::log_likelihood(const Sigma& s, const RingMeasurement& m, double px, double py) const {
+  const double dx = px - m.robot_xy.x(), dy = py - m.robot_xy.y();
+  const double rho = std::max(std::hypot(dx, dy), kMinRhoM);
+  const double ux = dx / rho, uy = dy / rho;
+  const double proj = ux * ux * m.robot_xy_cov(0, 0) + 2.0 * ux * uy * m.robot_xy_cov(0, 1) + uy * uy * m.robot_xy_cov(1, 1);
+  const double slope = dz_drho(rho);
+  const double var = s.var_z + slope * slope * std::max(0.0, proj);
+  const double e = s.z - expected_z(rho);
+  const double gauss = std::exp(-0.5 * e * e / var) / std::sqrt(2.0 * std::numbers::pi * var);
+  return std::log((1.0 - config_.outlier_probability) * gauss + std::exp(log_floor_density_));
+}
+
+void RingParticleFilter::draw_uniform(Particle& p, common::Rng& rng) const {
+  p.x = rng.uniform(bounds_.min_x, bounds_.max_x);
+  p.y = rng.uniform(bounds_.min_y, bounds_.max_y);
+}
+
+void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
+  const auto n = static_cast<std::size_t>(config_.num_particles);
+  xs_.assign(n, 0.0);
+  ys_.assign(n, 0.0);
+  logw_.assign(n, 0.0);
+  const Sigma s = measurement(m);
+  const double r0 = std::max(domain_ == MeasurementDomain::kRange ? s.z : model_.range_from_dbm(s.z), kMinRhoM);
+  // Proposal: annulus around the robot, Gaussian in the measurement domain, widened isotropically by the
+  // robot's position uncertainty; the importance weights below correct for any mismatch.
+  const double slope0 = dz_drho(r0);
+  const double sample_sigma = std::sqrt(s.var_z + slope0 * slope0 * 0.5 * m.robot_xy_cov.trace());
+  const auto ring_count = static_cast<std::size_t>(std::llround((1.0 - config_.uniform_fraction) * static_cast<double>(n)));
+  const double ring_share = static_cast<double>(ring_count) / static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Particle p;
+    if (i < ring_count) {
+      double rho = -1.0;
+      for (int tries = 0; tries < 16 && !(rho >= kMinRhoM); ++tries) {
+        const double z = rng.normal(s.z, sample_sigma);
+        rho = domain_ == MeasurementDomain::kRange ? z : model_.range_from_dbm(z);
+      }
+      rho = std::max(rho, kMinRhoM);
+      const double a = rng.uniform(-std::numbers::pi, std::numbers::pi);
+      p.x = m.robot_xy.x() + rho * std::cos(a);
+      p.y = m.robot_xy.y() + rho * std::sin(a);
+    } else {
+      draw_uniform(p, rng);
+    }
+    xs_[i] = p.x;
+    ys_[i] = p.y;
+    if (!bounds_.contains(p.x, p.y)) {
+      logw_[i] = -std::numeric_limits<double>::infinity();
+      continue;
+    }
+    const double rho = std::max(std::hypot(p.x - m.robot_xy.x(), p.y - m.robot_xy.y()), kMinRhoM);
+    const double e = (s.z - expected_z(rho)) / sample_sigma;
+    const double q_ring = std::exp(-0.5 * e * e) / (std::sqrt(2.0 * std::numbers::pi) * sample_sigma) *
+                          std::abs(dz_drho(rho)) / (2.0 * std::numbers::pi * rho);
+    const double q = ring_share * q_ring + (1.0 - ring_share) / bounds_.area();
+    logw_[i] = log_likelihood(s, m, p.x, p.y) - std::log(q);
+  }
+}
+
+void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
+  if (xs_.empty()) {
+    seed(m, rng);
+  } else {
+    const auto n = xs_.size();
+    const auto inject = static_cast<std::size_t>(std::llround(config_.uniform_fraction * static_cast<double>(n)));
+    for (std::size_t k = 0; k < inject; ++k) {
+      const auto i = static_cast<std::size_t>(rng.uniform_int(n));
+      Particle p;
+      draw_uniform(p, rng);
+      xs_[i] = p.x;
+      ys_[i] = p.y;
+    }
+    const Sigma s = measurement(m);
+    for (std::size_t i = 0; i < n; ++i) {
+      // Roughening can push a particle out of the environment, where the prior is zero.
+      logw_[i] = bounds_.contains(xs_[i], ys_[i]) ? logw_[i] + log_likelihood(s, m, xs_[i], ys_[i])
+                                                  : -std::numeric_limits<double>::infinity();
+    }
+  }
+  ++updates_;
+  normalise_and_estimate();
+  resample_and_roughen(rng);
+}
+
+void RingParticleFilter::normalise_and_estimate() {
+  const auto n = xs_.size();
+  double max_lw = -std::numeric_limits<double>::infinity();
+  for (double lw : logw_) max_lw = std::max(max_lw, lw);
+  shown_.resize(n);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = std::isfinite(max_lw) ? std::exp(logw_[i] - max_lw) : 1.0;
+    shown_[i] = {xs_[i], ys_[i], w};
+    sum += w;
+  }
+  double sum_sq = 0.0;
+  for (auto& p : shown_) {
+    p.weight /= sum;
+    sum_sq += p.weight * p.weight;
+  }
+  last_ess_ = 1.0 / sum_sq;
+
+  // Dominant cluster by a few mean-shift steps with a flat kernel of radius cluster_radius_m.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : shown_) mean += p.weight * Eigen::Vector2d(p.x, p.y);
+  const double r2 = config_.cluster_radius_m * config_.cluster_radius_m;
+  double mass = 0.0;
+  for (int it = 0; it < 6; ++it) {
+    Eigen::Vector2d acc = Eigen::Vector2d::Zero();
+    mass = 0.0;
+    for (const auto& p : shown_) {
+      if ((Eigen::Vector2d(p.x, p.y) - mean).squaredNorm() > r2) continue;
+      acc += p.weight * Eigen::Vector2d(p.x, p.y);
+      mass += p.weight;
+    }
+    if (mass <= 0.0) break;
+    mean = acc / mass;
+  }
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  double in_mass = 0.0;
+  for (const auto& p : shown_) {
+    const Eigen::Vector2d d = Eigen::Vector2d(p.x, p.y) - mean;
+    if (d.squaredNorm() > r2) continue;
+    cov += p.weight * d * d.transpose();
+    in_mass += p.weight;
+  }
+  if (in_mass > 0.0) cov /= in_mass;
+  estimate_.mean = mean;
+  estimate_.cov = cov;
+  estimate_.mass = in_mass;
+  estimate_.spread_m = std::sqrt(largest_eigenvalue(cov));
+  converged_ = updates_ >= config_.min_updates && in_mass >= config_.min_cluster_mass &&
+               estimate_.spread_m <= config_.max_spread_m &&
+               last_ess_ >= config_.min_ess_fraction * static_cast<double>(n);
+}
+
+void RingParticleFilter::resample_and_roughen(common::Rng& rng) {
+  const auto n = shown_.size();
+  // Jitter scale from the global weighted spread (Gordon et al.'s roughening, K * E * N^(-1/d), d = 2).
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : shown_) mean += p.weight * Eigen::Vector2d(p.x, p.y);
+  Eigen::Vector2d var = Eigen::Vector2d::Zero();
+  for (const auto& p : shown_) var += p.weight * (Eigen::Vector2d(p.x, p.y) - mean).cwiseAbs2();
+  const double scale = config_.roughening * 4.0 / std::sqrt(static_cast<double>(n));
+  const double jx = std::max(config_.min_roughening_m, scale * std::sqrt(var.x()));
+  const double jy = std::max(config_.min_roughening_m, scale * std::sqrt(var.y()));
+
+  const double step = 1.0 / static_cast<double>(n);
+  double u = rng.uniform() * step;
+  double cum = shown_[0].weight;
+  std::size_t src = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (u > cum && src + 1 < n) cum += shown_[++src].weight;
+    xs_[i] = shown_[src].x + rng.normal(0.0, jx);
+    ys_[i] = shown_[src].y + rng.normal(0.0, jy);
+    logw_[i] = 0.0;
+    u += step;
+  }
+}
+
+}  // namespace smartobj::core::slam

@@ -1,0 +1,117 @@
+#pragma once
+// Per-mote particle filter for delayed initialisation, PAPER.md section 3.2.
+//
+// First range: particles on the annulus of radius r around the robot (Gaussian across the ring), plus a
+// fraction drawn uniformly over the environment. Every further range: re-inject that fraction uniformly
+// (so a wrong start is recoverable, as in the kidnapped-robot problem), weight every particle by the
+// Gaussian likelihood of the range, compute the effective sample size, test convergence, then SIR
+// (systematic resampling) and a small roughening jitter (motes are static, so without it resampling
+// collapses the cloud onto a few distinct points).
+//
+// Decisions:
+//  - The likelihood works in the configured domain: range (z = eq. (1), sigma from the calibration table
+//    at the measured range: the paper's annulus) or dB (z = P, sigma_dB: the exact log-normal model).
+//  - The robot's position uncertainty widens the likelihood: var = var_z + (dz/drho)^2 u^T P_xy u, with u the
+//    unit vector robot -> particle (first-order projection of the pose covariance on the range direction).
+//  - A small outlier floor, L = (1 - eps) N + eps / span, keeps one gross error from wiping out the
+//    particles that are right (RSSI indoors has heavy tails).
+//  - The first ring is an importance sample: weight = likelihood / proposal density, the prior being
+//    uniform over the environment (particles outside the bounds get zero weight).
+//  - Convergence: a mean-shift step finds the dominant cluster (weight within cluster_radius_m of its mean);
+//    converged when it holds >= min_cluster_mass of the weight (a single cluster), its spread
+//    sqrt(lambda_max(cov)) <= max_spread_m, ESS is not degenerate and at least min_updates ranges were used.
+//    Statistics are taken over the cluster so the always-present recovery particles do not inflate them.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/common/rng.hpp"
+#include "core/common/time.hpp"
+#include "core/ranging/calibration_table.hpp"
+#include "core/ranging/path_loss.hpp"
+#include "core/slam/environment_bounds.hpp"
+#include "core/slam/measurement_model.hpp"
+
+namespace smartobj::core::slam {
+
+struct RingParticleFilterConfig {
+  int num_particles = 2000;
+  double uniform_fraction = 0.05;       // PAPER.md 3.2: "about 5 %"
+  double outlier_probability = 0.05;    // eps of the likelihood floor
+  double roughening = 0.2;              // jitter sigma = roughening * cloud sigma * N^(-1/2) per axis
+  double min_roughening_m = 0.01;
+  double cluster_radius_m = 2.0;
+  double min_cluster_mass = 0.85;       // below 1 - uniform_fraction: the recovery particles are not cluster
+  double max_spread_m = 0.6;
+  double min_ess_fraction = 0.02;
+  int min_updates = 5;
+};
+
+// What the filter is told by each packet: the robot position (and its uncertainty) and the measurement.
+struct RingMeasurement {
+  Eigen::Vector2d robot_xy;
+  Eigen::Matrix2d robot_xy_cov = Eigen::Matrix2d::Zero();
+  double rssi_dbm = 0.0;
+};
+
+struct Particle {
+  double x = 0.0;
+  double y = 0.0;
+  double weight = 0.0;   // normalised, sums to 1 after each update
+};
+
+struct ClusterEstimate {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();
+  double mass = 0.0;          // weight inside the cluster
+  double spread_m = 0.0;      // sqrt(largest eigenvalue of cov)
+};
+
+class RingParticleFilter {
+ public:
+  RingParticleFilter(const RingParticleFilterConfig& config, const EnvironmentBounds& bounds,
+                     MeasurementDomain domain, const ranging::PathLossModel& model,
+                     const ranging::CalibrationTable& table, double sigma_db);
+
+  // First packet: seed the annulus. Later packets: SIR step.
+  void update(const RingMeasurement& m, common::Rng& rng);
+
+  bool converged() const { return converged_; }
+  int updates() const { return updates_; }
+  double last_ess() const { return last_ess_; }
+  const ClusterEstimate& estimate() const { return estimate_; }
+  // The weighted cloud of the last update (before resampling), for drawing.
+  const std::vector<Particle>& particles() const { return shown_; }
+
+ private:
+  struct Sigma {
+    double z;      // measurement as used in the likelihood (range m or dBm)
+    double var_z;  // its variance without pose uncertainty
+  };
+  Sigma measurement(const RingMeasurement& m) const;
+  double dz_drho(double rho) const;
+  double expected_z(double rho) const;
+  double log_likelihood(const Sigma& s, const RingMeasurement& m, double px, double py) const;
+  void seed(const RingMeasurement& m, common::Rng& rng);
+  void normalise_and_estimate();
+  void resample_and_roughen(common::Rng& rng);
+  void draw_uniform(Particle& p, common::Rng& rng) const;
+
+  RingParticleFilterConfig config_;
+  EnvironmentBounds bounds_;
+  MeasurementDomain domain_;
+  ranging::PathLossModel model_;
+  ranging::CalibrationTable table_;
+  double sigma_db_;
+  double log_floor_density_;
+
+  std::vector<double> xs_, ys_, logw_;
+  std::vector<Particle> shown_;
+  ClusterEstimate estimate_;
+  double last_ess_ = 0.0;
+  int updates_ = 0;
+  bool converged_ = false;
+};
+
+}  // namespace smartobj::core::slam
