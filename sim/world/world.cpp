@@ -1,0 +1,239 @@
+#include "sim/world/world.hpp"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sim/world/wheel_motors.hpp"
+
+namespace smartobj::sim::world {
+namespace {
+
+constexpr double kGravity = 9.81;  // only for the traction force: the simulation itself is top-down
+// Fixture user data: obstacle index + 1, so 0 marks the robot.
+constexpr std::uintptr_t kRobotTag = 0;
+
+double positive(double v, const std::string& name) {
+  if (!(v > 0.0) || !std::isfinite(v)) {
+    throw std::invalid_argument(name + " is " + std::to_string(v) + ", expected a finite value > 0");
+  }
+  return v;
+}
+
+b2Vec2 vec(double x, double y) { return b2Vec2(static_cast<float>(x), static_cast<float>(y)); }
+
+void add_obstacle_fixture(b2Body* ground, const Obstacle& o, std::size_t index) {
+  b2FixtureDef fd;
+  fd.friction = 0.5f;
+  fd.userData.pointer = static_cast<std::uintptr_t>(index) + 1;
+  if (o.shape == ObstacleShape::kCircle) {
+    b2CircleShape circle;
+    circle.m_p = vec(o.pose.x, o.pose.y);
+    circle.m_radius = static_cast<float>(o.radius_m);
+    fd.shape = &circle;
+    ground->CreateFixture(&fd);
+  } else {
+    b2PolygonShape box;
+    box.SetAsBox(static_cast<float>(o.half_x_m), static_cast<float>(o.half_y_m), vec(o.pose.x, o.pose.y),
+                 static_cast<float>(o.pose.theta));
+    fd.shape = &box;
+    ground->CreateFixture(&fd);
+  }
+}
+
+// Collects every static fixture the ray enters; Box2D's order is deterministic but not sorted.
+class AllHits final : public b2RayCastCallback {
+ public:
+  explicit AllHits(std::vector<RayHit>& out) : out_(out) {}
+  float ReportFixture(b2Fixture* fixture, const b2Vec2& point, const b2Vec2&, float fraction) override {
+    const std::uintptr_t tag = fixture->GetUserData().pointer;
+    if (tag == kRobotTag) return -1.0f;  // filter the robot out, keep the ray's length
+    out_.push_back({{point.x, point.y}, fraction, static_cast<std::size_t>(tag - 1)});
+    return 1.0f;
+  }
+
+ private:
+  std::vector<RayHit>& out_;
+};
+
+}  // namespace
+
+struct World::Impl final : b2ContactListener {
+  Impl(const scenario::Scenario& s, core::common::Rng rng, WorldOptions opt);
+
+  void BeginContact(b2Contact* contact) override {
+    if (involves_robot(contact)) {
+      ++contacts;
+      ++touching;
+    }
+  }
+  void EndContact(b2Contact* contact) override {
+    if (involves_robot(contact)) --touching;
+  }
+  bool involves_robot(b2Contact* c) const { return c->GetFixtureA() == robot_fixture || c->GetFixtureB() == robot_fixture; }
+
+  void apply_traction(double v_des, double omega_des, double dt);
+  double forward_speed() const;
+  Pose2D pose() const {
+    const b2Vec2 p = robot->GetPosition();
+    return {p.x, p.y, core::common::wrap_angle(robot->GetAngle())};
+  }
+
+  WorldOptions options;
+  std::vector<Obstacle> obstacles;
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  b2Body* robot = nullptr;
+  b2Fixture* robot_fixture = nullptr;
+  WheelMotors motors;
+  WheelEncoders encoders;
+  PoseHistory history;
+  double left_scale, right_scale, true_base_m, traction_force_n;
+  Time now;
+  double distance_m = 0.0;
+  std::uint64_t contacts = 0;
+  int touching = 0;
+  b2Vec2 last_position;
+  double last_dt = 0.0;
+};
+
+World::Impl::Impl(const scenario::Scenario& s, core::common::Rng rng, WorldOptions opt)
+    : options(opt),
+      obstacles(build_static_geometry(s, opt.geometry)),
+      motors(positive(s.robot.max_wheel_speed_mps, "robot.max_wheel_speed_mps"),
+             positive(s.robot.max_wheel_accel_mps2, "robot.max_wheel_accel_mps2")),
+      encoders(s.robot, rng),
+      history(static_cast<std::size_t>(std::ceil(positive(opt.history_s, "world history_s") /
+                                                 positive(s.run.physics_step_s, "run.physics_step_s"))) + 1),
+      left_scale(positive(s.robot.odometry_error.left_radius_scale, "robot.odometry_error.left_radius_scale")),
+      right_scale(positive(s.robot.odometry_error.right_radius_scale, "robot.odometry_error.right_radius_scale")),
+      true_base_m(positive(s.robot.wheel_base_m, "robot.wheel_base_m") *
+                  positive(s.robot.odometry_error.wheel_base_scale, "robot.odometry_error.wheel_base_scale")),
+      traction_force_n(positive(opt.traction_mu, "world traction_mu") * positive(s.robot.mass_kg, "robot.mass_kg") *
+                       kGravity),
+      now(opt.start_time) {
+  const scenario::Robot& r = s.robot;
+  const double length = positive(r.body_length_m, "robot.body_length_m");
+  const double width = positive(r.body_width_m, "robot.body_width_m");
+  if (opt.velocity_iterations < 1 || opt.position_iterations < 1) {
+    throw std::invalid_argument("world solver iterations must be >= 1");
+  }
+
+  b2BodyDef ground_def;  // static by default
+  b2Body* ground = world.CreateBody(&ground_def);
+  for (std::size_t i = 0; i < obstacles.size(); ++i) add_obstacle_fixture(ground, obstacles[i], i);
+
+  b2BodyDef body_def;
+  body_def.type = b2_dynamicBody;
+  body_def.position = vec(r.start.x, r.start.y);
+  body_def.angle = static_cast<float>(r.start.theta);
+  body_def.allowSleep = false;  // it is driven every step; waking rules would only add branches
+  robot = world.CreateBody(&body_def);
+  b2PolygonShape box;
+  box.SetAsBox(static_cast<float>(length / 2.0), static_cast<float>(width / 2.0));
+  b2FixtureDef fd;
+  fd.shape = &box;
+  fd.density = static_cast<float>(r.mass_kg / (length * width));
+  fd.friction = static_cast<float>(opt.body_friction);
+  fd.restitution = 0.0f;
+  fd.userData.pointer = kRobotTag;
+  robot_fixture = robot->CreateFixture(&fd);
+  world.SetContactListener(this);
+  last_position = robot->GetPosition();
+  history.push(now, pose());
+}
+
+// Top-down car pattern: one angular impulse drives the turn rate, bounded by the torque both wheels'
+// traction gives at +-base/2; one linear impulse cancels the sideways velocity and drives the forward
+// velocity toward the wheels' speed, bounded by the traction force (a friction circle). "Forward" is the
+// heading at mid-step: Box2D moves the body along its velocity and then turns it, so a velocity along
+// the start-of-step heading would spiral outward on an arc (forward Euler); the mid-step chord is the
+// exact arc's direction.
+void World::Impl::apply_traction(double v_des, double omega_des, double dt) {
+  const double ja_max = traction_force_n * dt * true_base_m / 2.0;
+  const double ja = std::clamp(robot->GetInertia() * (omega_des - robot->GetAngularVelocity()), -ja_max, ja_max);
+  robot->ApplyAngularImpulse(static_cast<float>(ja), true);
+
+  const double mid_heading = robot->GetAngle() + robot->GetAngularVelocity() * dt / 2.0;
+  const b2Vec2 fwd = vec(std::cos(mid_heading), std::sin(mid_heading));
+  const b2Vec2 side(-fwd.y, fwd.x);
+  const b2Vec2 vel = robot->GetLinearVelocity();
+  const double mass = robot->GetMass();
+  double jf = mass * (v_des - b2Dot(vel, fwd));
+  double js = -mass * b2Dot(vel, side);
+  const double j_max = traction_force_n * dt;
+  const double j = std::hypot(jf, js);
+  if (j > j_max) {
+    jf *= j_max / j;
+    js *= j_max / j;
+  }
+  robot->ApplyLinearImpulseToCenter(static_cast<float>(jf) * fwd + static_cast<float>(js) * side, true);
+}
+
+double World::Impl::forward_speed() const {
+  // Along the heading of the last step's middle, where the velocity was aimed (see apply_traction).
+  const double mid_heading = robot->GetAngle() - robot->GetAngularVelocity() * last_dt / 2.0;
+  return b2Dot(robot->GetLinearVelocity(), vec(std::cos(mid_heading), std::sin(mid_heading)));
+}
+
+World::World(const scenario::Scenario& scenario, core::common::Rng rng, WorldOptions options)
+    : impl_(std::make_unique<Impl>(scenario, rng, options)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::set_wheel_speeds(double left_mps, double right_mps) { impl_->motors.set_targets(left_mps, right_mps); }
+
+void World::step(double dt_s) {
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
+    throw std::invalid_argument("World::step: dt must be a finite value > 0, got " + std::to_string(dt_s));
+  }
+  Impl& m = *impl_;
+  m.motors.update(dt_s);
+  const double ground_left = m.motors.left_mps() * m.left_scale;
+  const double ground_right = m.motors.right_mps() * m.right_scale;
+  m.apply_traction((ground_left + ground_right) / 2.0, (ground_right - ground_left) / m.true_base_m, dt_s);
+  m.world.Step(static_cast<float>(dt_s), m.options.velocity_iterations, m.options.position_iterations);
+
+  // Box2D integrates the position with the post-solve velocity, so this is the step's rolling.
+  m.last_dt = dt_s;
+  const double v = m.forward_speed();
+  const double half_turn = m.robot->GetAngularVelocity() * m.true_base_m / 2.0;
+  m.encoders.add_travel((v - half_turn) * dt_s, (v + half_turn) * dt_s);
+
+  const b2Vec2 p = m.robot->GetPosition();
+  m.distance_m += std::hypot(static_cast<double>(p.x) - m.last_position.x, static_cast<double>(p.y) - m.last_position.y);
+  m.last_position = p;
+  m.now += Time::from_seconds(dt_s);
+  m.history.push(m.now, m.pose());
+}
+
+Time World::now() const { return impl_->now; }
+Pose2D World::pose() const { return impl_->pose(); }
+BodyVelocity World::velocity() const {
+  return {impl_->forward_speed(), impl_->robot->GetAngularVelocity()};
+}
+double World::distance_travelled_m() const { return impl_->distance_m; }
+std::uint64_t World::contact_count() const { return impl_->contacts; }
+bool World::in_contact() const { return impl_->touching > 0; }
+double World::motor_left_mps() const { return impl_->motors.left_mps(); }
+double World::motor_right_mps() const { return impl_->motors.right_mps(); }
+const PoseHistory& World::history() const { return impl_->history; }
+core::ports::OdometryIncrement World::take_odometry(Time now) { return impl_->encoders.take_odometry(now); }
+WheelTicks World::encoder_ticks() const { return impl_->encoders.ticks(); }
+const std::vector<Obstacle>& World::obstacles() const { return impl_->obstacles; }
+
+std::vector<RayHit> World::ray_cast(Point2D a, Point2D b) const {
+  std::vector<RayHit> hits;
+  if (core::common::distance(a, b) <= 0.0) return hits;  // Box2D asserts on a zero-length ray
+  AllHits callback(hits);
+  impl_->world.RayCast(&callback, vec(a.x, a.y), vec(b.x, b.y));
+  std::sort(hits.begin(), hits.end(), [](const RayHit& x, const RayHit& y) {
+    return x.fraction < y.fraction || (x.fraction == y.fraction && x.obstacle < y.obstacle);
+  });
+  return hits;
+}
+
+}  // namespace smartobj::sim::world

@@ -1,0 +1,136 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sim/world/world.hpp"
+#include "tests/sim/world/test_scenarios.hpp"
+
+namespace smartobj::sim::world {
+namespace {
+using core::common::Time;
+using testing::DeadReckoning;
+using testing::open_floor;
+
+struct RunResult {
+  Pose2D truth;
+  Pose2D odometry;
+  std::vector<WheelTicks> ticks;
+};
+
+// A square-ish loop: straight, in-place quarter turn, straight; odometry taken at 50 Hz.
+RunResult run_route(const scenario::Scenario& s, std::uint64_t seed) {
+  World w(s, core::common::Rng::stream(seed, "encoders"));
+  DeadReckoning dr;
+  dr.pose = s.robot.start;
+  RunResult r;
+  const struct {
+    double left, right, seconds;
+  } legs[] = {{0.5, 0.5, 6.0}, {-0.2, 0.2, 1.3}, {0.5, 0.5, 6.0}, {0.0, 0.0, 1.0}};
+  int step = 0;
+  for (const auto& leg : legs) {
+    w.set_wheel_speeds(leg.left, leg.right);
+    for (int i = 0; i < static_cast<int>(std::lround(leg.seconds / 0.01)); ++i) {
+      w.step(0.01);
+      if (++step % 2 == 0) {
+        dr.add(w.take_odometry(w.now()));
+        r.ticks.push_back(w.encoder_ticks());
+      }
+    }
+  }
+  r.truth = w.pose();
+  r.odometry = dr.pose;
+  return r;
+}
+
+double position_error(const RunResult& r) { return std::hypot(r.truth.x - r.odometry.x, r.truth.y - r.odometry.y); }
+
+TEST(Odometry, WithoutErrorItMatchesTheTruthToTheTickResolution) {
+  const RunResult r = run_route(open_floor(), 1);
+  EXPECT_LT(position_error(r), 0.01);
+  EXPECT_NEAR(core::common::wrap_angle(r.truth.theta - r.odometry.theta), 0.0, 0.01);
+}
+
+TEST(Odometry, ErrorGrowsWithTheConfiguredNoise) {
+  double sum_low = 0.0, sum_high = 0.0;
+  const int seeds = 6;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    scenario::Scenario s = open_floor();
+    s.robot.odometry_error.wheel_sigma_per_sqrt_m = 0.002;
+    sum_low += position_error(run_route(s, static_cast<std::uint64_t>(seed)));
+    s.robot.odometry_error.wheel_sigma_per_sqrt_m = 0.02;
+    sum_high += position_error(run_route(s, static_cast<std::uint64_t>(seed)));
+  }
+  EXPECT_GT(sum_high / seeds, 0.02);
+  EXPECT_GT(sum_high, 3.0 * sum_low) << "low " << sum_low / seeds << " high " << sum_high / seeds;
+}
+
+TEST(Odometry, NoiseDoesNotMoveTheTruth) {
+  scenario::Scenario s = open_floor();
+  const RunResult clean = run_route(s, 3);
+  s.robot.odometry_error.wheel_sigma_per_sqrt_m = 0.05;
+  const RunResult noisy = run_route(s, 3);
+  EXPECT_DOUBLE_EQ(clean.truth.x, noisy.truth.x);
+  EXPECT_DOUBLE_EQ(clean.truth.theta, noisy.truth.theta);
+}
+
+TEST(Odometry, SameSeedSameTicksOtherSeedOtherTicks) {
+  scenario::Scenario s = open_floor();
+  s.robot.odometry_error.wheel_sigma_per_sqrt_m = 0.01;
+  const RunResult a = run_route(s, 7), b = run_route(s, 7), c = run_route(s, 8);
+  ASSERT_EQ(a.ticks.size(), b.ticks.size());
+  bool differs = false;
+  for (std::size_t i = 0; i < a.ticks.size(); ++i) {
+    EXPECT_EQ(a.ticks[i].left, b.ticks[i].left);
+    EXPECT_EQ(a.ticks[i].right, b.ticks[i].right);
+    differs |= a.ticks[i].left != c.ticks[i].left || a.ticks[i].right != c.ticks[i].right;
+  }
+  EXPECT_EQ(a.odometry.x, b.odometry.x);
+  EXPECT_EQ(a.odometry.theta, b.odometry.theta);
+  EXPECT_TRUE(differs);
+}
+
+TEST(Odometry, RightWheelTooLargeGivesTheExpectedHeadingDrift) {
+  // Equal commands: the larger right wheel rolls further, so the robot curves left, while the encoders
+  // count equal revolutions and the odometry believes it went straight.
+  scenario::Scenario s = open_floor();
+  s.robot.odometry_error.right_radius_scale = 1.02;
+  World w(s, core::common::Rng(1));
+  testing::drive(w, 0.4, 0.4, 5.0);
+  const auto inc = w.take_odometry(w.now());
+  const double left_travel = 0.4 * 5.0 - 0.4 * 0.4 / 2.0;  // minus the ramp
+  const double expected_drift = 0.02 * left_travel / s.robot.wheel_base_m;
+  EXPECT_NEAR(w.pose().theta, expected_drift, 0.03 * expected_drift);
+  EXPECT_NEAR(inc.delta_theta_rad, 0.0, 2.0 * (2.0 * M_PI * s.robot.wheel_radius_m / 500.0) / s.robot.wheel_base_m);
+  EXPECT_NEAR(inc.delta_distance_m, left_travel, 0.01);
+}
+
+TEST(Odometry, WiderTrueBaseMakesOdometryOverestimateTurns) {
+  scenario::Scenario s = open_floor();
+  s.robot.odometry_error.wheel_base_scale = 1.1;
+  World w(s, core::common::Rng(1));
+  testing::drive(w, -0.2, 0.2, 2.0);
+  testing::drive(w, 0.0, 0.0, 0.5);
+  const double true_turn = w.pose().theta;
+  EXPECT_NEAR(true_turn, 0.8 / (1.1 * s.robot.wheel_base_m), 2e-3);
+  EXPECT_NEAR(w.take_odometry(w.now()).delta_theta_rad, 1.1 * true_turn, 0.01);
+}
+
+TEST(Odometry, IncrementsCarryTheirTimeAndSumToTheTotal) {
+  World w(open_floor(), core::common::Rng(1));
+  w.set_wheel_speeds(0.3, 0.3);
+  double sum = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    w.step(0.01);
+    if (i % 5 == 4) {
+      const auto inc = w.take_odometry(w.now());
+      EXPECT_EQ(inc.time, w.now());
+      sum += inc.delta_distance_m;
+    }
+  }
+  EXPECT_NEAR(sum, w.pose().x - 5.0, 0.002);
+  EXPECT_DOUBLE_EQ(w.take_odometry(w.now()).delta_distance_m, 0.0);
+}
+
+}  // namespace
+}  // namespace smartobj::sim::world
