@@ -1,0 +1,206 @@
+#include "sim/scenario/write_scenario.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+#include <yaml-cpp/yaml.h>
+
+namespace smartobj::sim::scenario {
+
+namespace {
+
+// Shortest decimal that parses back to exactly `v` (std::to_chars' guarantee); yaml-cpp's own
+// double output uses a fixed precision, which is either lossy or noisy ("0.10000000000000001").
+std::string number(double v) {
+  if (v == 0.0) return "0";  // also folds -0 into 0, which the loader cannot tell apart anyway
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  if (ec != std::errc()) return "0";  // unreachable for finite doubles: 64 bytes always suffice
+  return std::string(buf, end);
+}
+
+void point(YAML::Emitter& out, const Point2D& p) {
+  out << YAML::Flow << YAML::BeginSeq << number(p.x) << number(p.y) << YAML::EndSeq;
+}
+
+void points(YAML::Emitter& out, const std::vector<Point2D>& ps) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (const Point2D& p : ps) point(out, p);
+  out << YAML::EndSeq;
+}
+
+void pose(YAML::Emitter& out, const Pose2D& p) {
+  out << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << number(p.x) << YAML::Key << "y"
+      << YAML::Value << number(p.y) << YAML::Key << "theta" << YAML::Value << number(p.theta) << YAML::EndMap;
+}
+
+void kv(YAML::Emitter& out, const char* key, double v) { out << YAML::Key << key << YAML::Value << number(v); }
+void kv(YAML::Emitter& out, const char* key, bool v) {
+  out << YAML::Key << key << YAML::Value << YAML::TrueFalseBool << YAML::LowerCase << v;
+}
+void kv(YAML::Emitter& out, const char* key, std::int64_t v) {
+  out << YAML::Key << key << YAML::Value << std::to_string(v);
+}
+// User text (names, files) always double-quoted: a name such as "null", "true" or "1e3" must stay a string.
+void kv(YAML::Emitter& out, const char* key, const std::string& v) {
+  out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << v;
+}
+
+void write_world(YAML::Emitter& out, const Scenario& s) {
+  out << YAML::Key << "world" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "bounds" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "min" << YAML::Value;
+  point(out, s.bounds.min);
+  out << YAML::Key << "max" << YAML::Value;
+  point(out, s.bounds.max);
+  out << YAML::EndMap;
+
+  // All materials, the built-in ones too: a later change of a built-in value must not change this run.
+  out << YAML::Key << "materials" << YAML::Value << YAML::BeginMap;
+  for (const auto& [name, m] : s.materials) {
+    out << YAML::Key << YAML::DoubleQuoted << name << YAML::Value << YAML::Flow << YAML::BeginMap;
+    kv(out, "loss_db", m.loss_db);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+
+  out << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;
+  for (const Wall& w : s.walls) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << (w.closed ? "polygon" : "points") << YAML::Value;
+    points(out, w.points);
+    kv(out, "material", w.material);
+    kv(out, "thickness_m", w.thickness_m);
+    kv(out, "height_m", w.height_m);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+
+  out << YAML::Key << "furniture" << YAML::Value << YAML::BeginSeq;
+  for (const Furniture& f : s.furniture) {
+    out << YAML::Flow << YAML::BeginMap;
+    kv(out, "name", f.name);
+    out << YAML::Key << "pose" << YAML::Value;
+    pose(out, f.pose);
+    out << YAML::Key << "size_m" << YAML::Value;
+    point(out, {f.size_x_m, f.size_y_m});
+    kv(out, "height_m", f.height_m);
+    // Furniture keeps no texture file (the loader drops it and leaves the name empty); an empty name
+    // is omitted so the file still loads.
+    if (!f.texture.empty()) kv(out, "texture", f.texture);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+}
+
+void write_objects(YAML::Emitter& out, const Scenario& s) {
+  out << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
+  for (const SceneObject& o : s.objects) {
+    out << YAML::Flow << YAML::BeginMap;
+    kv(out, "name", o.name);
+    if (o.mote_id) kv(out, "mote_id", static_cast<std::int64_t>(*o.mote_id));
+    out << YAML::Key << "pose" << YAML::Value;
+    pose(out, o.pose);
+    kv(out, "base_z_m", o.base_z_m);
+    if (o.shape == Shape::kCylinder) {
+      out << YAML::Key << "shape" << YAML::Value << "cylinder";
+      kv(out, "diameter_m", o.size_x_m);
+    } else {
+      out << YAML::Key << "shape" << YAML::Value << "box";
+      out << YAML::Key << "size_m" << YAML::Value;
+      point(out, {o.size_x_m, o.size_y_m});
+    }
+    kv(out, "height_m", o.height_m);
+    if (!o.texture_file.empty()) kv(out, "texture_file", o.texture_file);
+    else kv(out, "texture", o.texture);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+void mount(YAML::Emitter& out, const char* key, const Mount& m) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+  kv(out, "x_m", m.x_m);
+  kv(out, "y_m", m.y_m);
+  kv(out, "z_m", m.z_m);
+  kv(out, "yaw", m.yaw);
+  kv(out, "pitch", m.pitch);
+  out << YAML::EndMap;
+}
+
+void write_robot(YAML::Emitter& out, const Robot& r) {
+  out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "start" << YAML::Value;
+  pose(out, r.start);
+  kv(out, "wheel_base_m", r.wheel_base_m);
+  kv(out, "wheel_radius_m", r.wheel_radius_m);
+  kv(out, "body_length_m", r.body_length_m);
+  kv(out, "body_width_m", r.body_width_m);
+  kv(out, "mass_kg", r.mass_kg);
+  kv(out, "max_wheel_speed_mps", r.max_wheel_speed_mps);
+  kv(out, "max_wheel_accel_mps2", r.max_wheel_accel_mps2);
+  kv(out, "encoder_ticks_per_rev", static_cast<std::int64_t>(r.encoder_ticks_per_rev));
+  out << YAML::Key << "odometry_error" << YAML::Value << YAML::BeginMap;
+  kv(out, "left_radius_scale", r.odometry_error.left_radius_scale);
+  kv(out, "right_radius_scale", r.odometry_error.right_radius_scale);
+  kv(out, "wheel_base_scale", r.odometry_error.wheel_base_scale);
+  kv(out, "wheel_sigma_per_sqrt_m", r.odometry_error.wheel_sigma_per_sqrt_m);
+  out << YAML::EndMap;
+  mount(out, "camera_mount", r.camera_mount);
+  mount(out, "mote_mount", r.mote_mount);
+  out << YAML::EndMap;
+}
+
+void write_route(YAML::Emitter& out, const Route& r) {
+  // The loader requires at least one waypoint, so a scenario without a route is written without one.
+  if (r.waypoints.empty()) return;
+  out << YAML::Key << "route" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "waypoints" << YAML::Value << YAML::BeginSeq;
+  for (const Point2D& p : r.waypoints) point(out, p);
+  out << YAML::EndSeq;
+  kv(out, "loop", r.loop);
+  kv(out, "cruise_speed_mps", r.cruise_speed_mps);
+  kv(out, "goal_tolerance_m", r.goal_tolerance_m);
+  out << YAML::EndMap;
+}
+
+void write_run(YAML::Emitter& out, const Run& r, std::uint64_t seed) {
+  out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
+  kv(out, "duration_s", r.duration_s);
+  kv(out, "physics_step_s", r.physics_step_s);
+  kv(out, "odometry_rate_hz", r.odometry_rate_hz);
+  kv(out, "controller_rate_hz", r.controller_rate_hz);
+  out << YAML::Key << "seed" << YAML::Value << std::to_string(seed);
+  out << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap;
+  kv(out, "map_png", r.outputs.map_png);
+  kv(out, "events", r.outputs.events);
+  kv(out, "frames", r.outputs.frames);
+  kv(out, "video", r.outputs.video);
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
+  YAML::Emitter out;
+  out.SetIndent(2);
+  out << YAML::Comment("Resolved scenario: every value as the run used it (SI units, angles in radians).");
+  out << YAML::Newline;
+  out << YAML::Comment("program: " + info.program_version);
+  out << YAML::Newline;
+  out << YAML::Comment("seed: " + std::to_string(info.seed));
+  out << YAML::Newline;
+  out << YAML::BeginMap;
+  kv(out, "name", s.name);
+  write_world(out, s);
+  write_objects(out, s);
+  write_robot(out, s.robot);
+  write_route(out, s.route);
+  write_run(out, s.run, info.seed);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace smartobj::sim::scenario
