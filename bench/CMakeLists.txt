@@ -1,1 +1,2 @@
 # Benchmarks: programs that print their figures; see bench/README.md for the commands and results.
+add_subdirectory(world)
