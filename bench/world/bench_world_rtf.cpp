@@ -1,13 +1,16 @@
 // Physics real-time factor: the office world driven around its waypoint loop by a pure-pursuit
 // follower for 10 simulated minutes under the discrete-event kernel (physics 100 Hz, odometry 50 Hz,
-// controller 20 Hz, as in a run), printing simulated seconds per wall second. The follower steers on
-// the TRUE pose so the robot keeps to the route; odometry is still integrated to show its drift.
+// controller 20 Hz, as in a run), printing simulated seconds per wall second. By default the follower
+// steers on the TRUE pose so the robot keeps to the route (odometry is still integrated, to show its
+// drift); with --steer-on-odometry it steers on dead reckoning, drifts and hits walls, which measures
+// the cost of contacts.
 //
-// Usage: bench_world_rtf [SIMULATED_SECONDS]   (default 600)
+// Usage: bench_world_rtf [SIMULATED_SECONDS] [--steer-on-odometry]   (default 600 s, true pose)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string_view>
 
 #include "bench/world/allocation_counter.hpp"
 #include "bench/world/office_world.hpp"
@@ -62,11 +65,18 @@ class PurePursuit {
 
 int main(int argc, char** argv) {
   double sim_seconds = 600.0;
-  if (argc > 1) {
+  bool steer_on_odometry = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg(argv[i]);
+    if (arg == "--steer-on-odometry") {
+      steer_on_odometry = true;
+      continue;
+    }
     char* end = nullptr;
-    sim_seconds = std::strtod(argv[1], &end);
-    if (end == argv[1] || *end != '\0' || !(sim_seconds > 0.0)) {
-      std::fprintf(stderr, "bench_world_rtf: SIMULATED_SECONDS must be a number > 0, got '%s'\n", argv[1]);
+    sim_seconds = std::strtod(argv[i], &end);
+    if (end == argv[i] || *end != '\0' || !(sim_seconds > 0.0)) {
+      std::fprintf(stderr, "bench_world_rtf: expected SIMULATED_SECONDS > 0 or --steer-on-odometry, got '%s'\n",
+                   argv[i]);
       return 1;
     }
   }
@@ -76,7 +86,7 @@ int main(int argc, char** argv) {
   smartobj::sim::kernel::Simulator sim;
   PurePursuit follower(scenario);
   Pose2D odometry = scenario.robot.start;
-  std::size_t step_allocations = 0, steps = 0;
+  std::size_t step_allocations = 0, steps = 0, steps_in_contact = 0;
 
   const Time dt = Time::from_seconds(scenario.run.physics_step_s);
   sim.schedule_periodic(dt, dt, [&] {
@@ -84,6 +94,7 @@ int main(int argc, char** argv) {
     world.step(scenario.run.physics_step_s);
     step_allocations += smartobj::bench::allocation_count() - before;
     ++steps;
+    steps_in_contact += world.in_contact() ? 1 : 0;
   });
   sim.schedule_periodic(Time::ms(20), Time::ms(20), [&] {
     const auto inc = world.take_odometry(sim.now());
@@ -94,7 +105,7 @@ int main(int argc, char** argv) {
   });
   sim.schedule_periodic(Time::zero(), Time::ms(50), [&] {
     double left = 0.0, right = 0.0;
-    follower.command(world.pose(), left, right);
+    follower.command(steer_on_odometry ? odometry : world.pose(), left, right);
     world.set_wheel_speeds(left, right);
   });
 
@@ -103,9 +114,9 @@ int main(int argc, char** argv) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   const Pose2D truth = world.pose();
-  std::printf("bench_world_rtf: office %gx%g m, %zu static obstacles, step %g ms\n",
+  std::printf("bench_world_rtf: office %gx%g m, %zu static obstacles, step %g ms, steering on %s\n",
               scenario.bounds.max.x - scenario.bounds.min.x, scenario.bounds.max.y - scenario.bounds.min.y,
-              world.obstacles().size(), scenario.run.physics_step_s * 1e3);
+              world.obstacles().size(), scenario.run.physics_step_s * 1e3, steer_on_odometry ? "odometry" : "truth");
   std::printf("sim_time_s          %.1f\n", sim_seconds);
   std::printf("wall_time_s         %.4f\n", wall_s);
   std::printf("real_time_factor    %.0f\n", sim_seconds / wall_s);
@@ -116,6 +127,7 @@ int main(int argc, char** argv) {
   std::printf("laps                %d\n", follower.laps());
   std::printf("distance_m          %.2f\n", world.distance_travelled_m());
   std::printf("contacts            %llu\n", static_cast<unsigned long long>(world.contact_count()));
+  std::printf("steps_in_contact    %zu\n", steps_in_contact);
   std::printf("odometry_final_error_m %.3f\n", std::hypot(truth.x - odometry.x, truth.y - odometry.y));
   return 0;
 }
