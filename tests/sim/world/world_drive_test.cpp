@@ -106,6 +106,41 @@ TEST(WorldDrive, DiagonalApproachNeverCrossesTheWall) {
   EXPECT_TRUE(w.in_contact());
 }
 
+TEST(WorldDrive, ObliqueStallTurnsTheBodyAndOdometryFollowsIt) {
+  // Pushing a wall at an angle: the traction-limited push at the leading corner pivots the body square
+  // to the wall. The wheels turn with the body, so the odometry sees that turn.
+  scenario::Scenario s = open_floor();
+  scenario::Wall wall;
+  wall.points = {{7.0, 0.0}, {7.0, 20.0}};
+  s.walls.push_back(wall);
+  s.robot.start = {5.0, 5.0, 0.5};
+  World w(s, core::common::Rng(1));
+  drive(w, 0.5, 0.5, 8.0);
+  EXPECT_NEAR(w.pose().theta, 0.0, 0.02);
+  EXPECT_NEAR(w.take_odometry(w.now()).delta_theta_rad, w.pose().theta - 0.5, 0.02);
+}
+
+TEST(WorldDrive, SameScenarioGivesBitIdenticalTruthThroughContacts) {
+  scenario::Scenario s = open_floor();
+  scenario::Wall wall;
+  wall.points = {{7.0, 0.0}, {7.0, 20.0}};
+  s.walls.push_back(wall);
+  s.robot.start = {5.0, 5.0, 0.7};
+  World a(s, core::common::Rng(4)), b(s, core::common::Rng(4));
+  for (int i = 0; i < 800; ++i) {
+    const double l = 0.5 + 0.2 * std::sin(i * 0.01), r = 0.5 - 0.1 * std::cos(i * 0.013);
+    a.set_wheel_speeds(l, r);
+    b.set_wheel_speeds(l, r);
+    a.step(0.01);
+    b.step(0.01);
+  }
+  EXPECT_GE(a.contact_count(), 1u);
+  EXPECT_EQ(a.pose().x, b.pose().x);
+  EXPECT_EQ(a.pose().y, b.pose().y);
+  EXPECT_EQ(a.pose().theta, b.pose().theta);
+  EXPECT_EQ(a.encoder_ticks().left, b.encoder_ticks().left);
+}
+
 TEST(WorldDrive, FloorObjectsBlockAndDeskObjectsDoNot) {
   scenario::Scenario s = open_floor();
   scenario::SceneObject bin;
