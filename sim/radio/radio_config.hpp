@@ -1,0 +1,69 @@
+#pragma once
+// Every parameter of the radio model, with defaults that reproduce the paper (eq. 1) and the published
+// IEEE 802.15.4 / CC2420 figures (PAPER.md, "Published radio facts"). The scenario's `radio:` section maps
+// onto these structs key for key (the names below are the YAML keys); units are SI or suffixed.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/common/time.hpp"
+
+namespace smartobj::sim::radio {
+
+using core::common::Time;
+
+struct ChannelConfig {
+  // Eq. (1): P(d) = A + (tx_power - 0 dBm) - 10 n_p log10(d / d0) - walls + shadowing + fading.
+  double reference_power_dbm = -45.0;  // A: mean received power at d0 for the reference TX power of 0 dBm
+  double reference_distance_m = 1.071467;  // d0
+  double path_loss_exponent = 2.0;         // n_p
+  double min_distance_m = 0.1;  // closer than this is evaluated at this distance (near field, no singularity)
+  // Log-normal shadowing, per link, correlated along the motion of either end (Gudmundson 1991):
+  // corr(delta) = exp(-delta / decorrelation_distance_m), delta = distance the link's ends moved.
+  double shadowing_sigma_db = 4.0;  // indoor 4-8 dB; 0 disables
+  double decorrelation_distance_m = 2.0;
+  // Per-packet fast fading: Rician power gain with K factor `fading_k_db` (Rayleigh if fading_rayleigh).
+  // Mean power gain 1, so fading adds spread, not bias; fading_enabled false leaves mean + shadowing only.
+  bool fading_enabled = true;
+  bool fading_rayleigh = false;
+  double fading_k_db = 10.0;
+};
+
+struct PhyConfig {
+  double noise_floor_dbm = -100.0;
+  double sensitivity_dbm = -95.0;  // a frame weaker than this is never synchronised
+  double cca_threshold_dbm = -77.0;
+  double tx_power_dbm = 0.0;       // default for every node; must be a CC2420 level (phy.hpp)
+  double rssi_offset_dbm = -45.0;  // P = RSSI_VAL + RSSI_OFFSET
+  int rssi_register_min = -128;    // the register is an int8; a tighter range models a saturating front end
+  int rssi_register_max = 127;
+  std::size_t payload_bytes = 28;  // TinyOS TOSH_DATA_LENGTH; header 11 + payload + FCS 2 <= 127 (PSDU)
+};
+
+struct MacConfig {
+  int min_be = 3;           // macMinBE
+  int max_be = 5;           // macMaxBE
+  int max_csma_backoffs = 4;  // macMaxCSMABackoffs
+  std::size_t tx_queue_capacity = 8;
+};
+
+// CC2420 currents at `supply_v` (datasheet); TX current follows the power level (phy.hpp table).
+struct EnergyConfig {
+  double supply_v = 3.0;
+  double rx_ma = 18.8;
+  double idle_ma = 0.426;
+  double sleep_ma = 0.020;
+};
+
+struct RadioConfig {
+  ChannelConfig channel;
+  PhyConfig phy;
+  MacConfig mac;
+  EnergyConfig energy;
+};
+
+// Human-readable problems with the configuration, empty when valid (the lead's YAML layer reports these
+// with file/line; the Medium throws std::invalid_argument on the first).
+std::vector<std::string> validate(const RadioConfig& config);
+
+}  // namespace smartobj::sim::radio
