@@ -1,0 +1,7 @@
+# Camera: OSMesa (software GL, no display) rendering of the scene, motion blur over the exposure from the
+# pose history, sensor noise and exposure policy; frames go to the core through core::ports::Camera.
+smartobj_module(sim_camera
+  SOURCES camera_config.cpp scene.cpp gl_geometry.cpp scene_renderer.cpp sensor_model.cpp distortion.cpp
+          simulated_camera.cpp
+  PUBLIC_LIBS smartobj::core_common smartobj::core_ports opencv_core
+  PRIVATE_LIBS smartobj::sim_textures opencv_imgproc PkgConfig::OSMesa)

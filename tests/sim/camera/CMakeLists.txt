@@ -1,0 +1,1 @@
+smartobj_test(sim_camera_tests SOURCES projection_test.cpp motion_blur_test.cpp sensor_test.cpp LIBS smartobj::sim_camera opencv_imgproc)
