@@ -45,6 +45,39 @@ RunResult run_route(const scenario::Scenario& s, std::uint64_t seed) {
 
 double position_error(const RunResult& r) { return std::hypot(r.truth.x - r.odometry.x, r.truth.y - r.odometry.y); }
 
+TEST(WheelEncoders, TravelErrorVarianceGrowsLinearlyWithDistance) {
+  // sigma is the std dev after 1 m of rolling; after 4 m it must be 2 sigma, whatever the step size.
+  scenario::Robot robot;
+  robot.odometry_error.wheel_sigma_per_sqrt_m = 0.01;
+  const int trials = 2000;
+  double sq_1m = 0.0, sq_4m = 0.0;
+  for (int t = 0; t < trials; ++t) {
+    WheelEncoders enc(robot, core::common::Rng::stream(static_cast<std::uint64_t>(t), "encoders"));
+    for (int i = 0; i < 100; ++i) enc.add_travel(0.01, -0.01);
+    const double e1 = enc.measured_left_m() - 1.0;
+    for (int i = 0; i < 150; ++i) enc.add_travel(0.02, -0.02);
+    const double e4 = enc.measured_right_m() + 4.0;
+    sq_1m += e1 * e1;
+    sq_4m += e4 * e4;
+  }
+  // 2000 samples: the std dev estimate is within about +-5 % (3 sigma of its sampling error: 4.7 %).
+  EXPECT_NEAR(std::sqrt(sq_1m / trials), 0.01, 0.0005);
+  EXPECT_NEAR(std::sqrt(sq_4m / trials), 0.02, 0.001);
+}
+
+TEST(WheelEncoders, TicksQuantiseTheTrueRevolutions) {
+  scenario::Robot robot;  // 500 ticks per revolution of a 0.0825 m wheel
+  robot.odometry_error.left_radius_scale = 1.01;
+  WheelEncoders enc(robot, core::common::Rng(1));
+  const double rev_left = 2.0 * M_PI * robot.wheel_radius_m * 1.01;
+  enc.add_travel(rev_left * 0.999, -2.0 * M_PI * robot.wheel_radius_m / 500.0 * 0.5);
+  EXPECT_EQ(enc.ticks().left, 499);
+  EXPECT_EQ(enc.ticks().right, -1);
+  // One true revolution reads as one nominal circumference: the radius error stays in the odometry.
+  const auto inc = enc.take_odometry(core::common::Time::ms(10));
+  EXPECT_NEAR(inc.delta_distance_m, (499.0 - 1.0) / 2.0 * 2.0 * M_PI * robot.wheel_radius_m / 500.0, 1e-12);
+}
+
 TEST(Odometry, WithoutErrorItMatchesTheTruthToTheTickResolution) {
   const RunResult r = run_route(open_floor(), 1);
   EXPECT_LT(position_error(r), 0.01);
