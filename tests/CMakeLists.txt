@@ -2,6 +2,7 @@
 add_subdirectory(core/common)
 add_subdirectory(core/robot)
 add_subdirectory(sim/kernel)
+add_subdirectory(sim/scenario)
 add_subdirectory(sim/textures)
 add_subdirectory(sim/camera)
 add_subdirectory(core/protocol)

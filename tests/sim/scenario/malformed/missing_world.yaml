@@ -1,0 +1,3 @@
+name: no_world
+robot:
+  start: {x: 1, y: 1}

@@ -1,0 +1,5 @@
+world:
+  bounds: {min: [0, 0], max: [10, 8]}
+robot:
+  start: {x: 1, y: 1}
+  wheel_base_m: -0.33

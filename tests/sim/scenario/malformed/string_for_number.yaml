@@ -1,0 +1,6 @@
+# robot.wheel_base_m must be a number.
+world:
+  bounds: {min: [0, 0], max: [10, 8]}
+robot:
+  start: {x: 1, y: 1}
+  wheel_base_m: wide

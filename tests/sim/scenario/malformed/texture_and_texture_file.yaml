@@ -1,0 +1,6 @@
+world:
+  bounds: {min: [0, 0], max: [10, 8]}
+objects:
+  - {name: book, pose: {x: 3, y: 3}, size_m: [0.1, 0.2], height_m: 0.3, texture: book, texture_file: book.png}
+robot:
+  start: {x: 1, y: 1}

@@ -1,0 +1,5 @@
+# The smallest valid scenario: everything else takes its default.
+world:
+  bounds: {min: [0, 0], max: [10, 8]}
+robot:
+  start: {x: 1, y: 1}

@@ -1,0 +1,184 @@
+// The resolved scenario written to a run directory: deterministic text that loads back to the same
+// structs, field by field (exact doubles, not "near").
+#include "sim/scenario/write_scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "sim/scenario/load_scenario.hpp"
+
+namespace smartobj::sim::scenario {
+namespace {
+
+void expect_same_point(const Point2D& a, const Point2D& b, const std::string& what) {
+  EXPECT_EQ(a.x, b.x) << what;
+  EXPECT_EQ(a.y, b.y) << what;
+}
+void expect_same_pose(const Pose2D& a, const Pose2D& b, const std::string& what) {
+  EXPECT_EQ(a.x, b.x) << what;
+  EXPECT_EQ(a.y, b.y) << what;
+  EXPECT_EQ(a.theta, b.theta) << what;
+}
+void expect_same_mount(const Mount& a, const Mount& b, const std::string& what) {
+  EXPECT_EQ(a.x_m, b.x_m) << what;
+  EXPECT_EQ(a.y_m, b.y_m) << what;
+  EXPECT_EQ(a.z_m, b.z_m) << what;
+  EXPECT_EQ(a.yaw, b.yaw) << what;
+  EXPECT_EQ(a.pitch, b.pitch) << what;
+}
+
+// Every field but source_file and the SourceLocations, which say where the text was, not what it means.
+void expect_same(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  expect_same_point(a.bounds.min, b.bounds.min, "bounds.min");
+  expect_same_point(a.bounds.max, b.bounds.max, "bounds.max");
+  ASSERT_EQ(a.materials.size(), b.materials.size());
+  for (const auto& [name, m] : a.materials) {
+    ASSERT_TRUE(b.materials.count(name)) << name;
+    EXPECT_EQ(m.loss_db, b.materials.at(name).loss_db) << name;
+  }
+  ASSERT_EQ(a.walls.size(), b.walls.size());
+  for (std::size_t i = 0; i < a.walls.size(); ++i) {
+    const Wall &x = a.walls[i], &y = b.walls[i];
+    const std::string what = "walls[" + std::to_string(i) + "]";
+    ASSERT_EQ(x.points.size(), y.points.size()) << what;
+    for (std::size_t k = 0; k < x.points.size(); ++k) expect_same_point(x.points[k], y.points[k], what);
+    EXPECT_EQ(x.closed, y.closed) << what;
+    EXPECT_EQ(x.material, y.material) << what;
+    EXPECT_EQ(x.thickness_m, y.thickness_m) << what;
+    EXPECT_EQ(x.height_m, y.height_m) << what;
+  }
+  ASSERT_EQ(a.furniture.size(), b.furniture.size());
+  for (std::size_t i = 0; i < a.furniture.size(); ++i) {
+    const Furniture &x = a.furniture[i], &y = b.furniture[i];
+    const std::string what = "furniture[" + std::to_string(i) + "]";
+    EXPECT_EQ(x.name, y.name) << what;
+    expect_same_pose(x.pose, y.pose, what);
+    EXPECT_EQ(x.size_x_m, y.size_x_m) << what;
+    EXPECT_EQ(x.size_y_m, y.size_y_m) << what;
+    EXPECT_EQ(x.height_m, y.height_m) << what;
+    EXPECT_EQ(x.texture, y.texture) << what;
+  }
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  for (std::size_t i = 0; i < a.objects.size(); ++i) {
+    const SceneObject &x = a.objects[i], &y = b.objects[i];
+    const std::string what = "objects[" + std::to_string(i) + "]";
+    EXPECT_EQ(x.name, y.name) << what;
+    EXPECT_EQ(x.mote_id, y.mote_id) << what;
+    expect_same_pose(x.pose, y.pose, what);
+    EXPECT_EQ(x.base_z_m, y.base_z_m) << what;
+    EXPECT_EQ(x.shape, y.shape) << what;
+    EXPECT_EQ(x.size_x_m, y.size_x_m) << what;
+    EXPECT_EQ(x.size_y_m, y.size_y_m) << what;
+    EXPECT_EQ(x.height_m, y.height_m) << what;
+    EXPECT_EQ(x.texture, y.texture) << what;
+    EXPECT_EQ(x.texture_file, y.texture_file) << what;
+  }
+  const Robot &r = a.robot, &q = b.robot;
+  expect_same_pose(r.start, q.start, "robot.start");
+  EXPECT_EQ(r.wheel_base_m, q.wheel_base_m);
+  EXPECT_EQ(r.wheel_radius_m, q.wheel_radius_m);
+  EXPECT_EQ(r.body_length_m, q.body_length_m);
+  EXPECT_EQ(r.body_width_m, q.body_width_m);
+  EXPECT_EQ(r.mass_kg, q.mass_kg);
+  EXPECT_EQ(r.max_wheel_speed_mps, q.max_wheel_speed_mps);
+  EXPECT_EQ(r.max_wheel_accel_mps2, q.max_wheel_accel_mps2);
+  EXPECT_EQ(r.encoder_ticks_per_rev, q.encoder_ticks_per_rev);
+  EXPECT_EQ(r.odometry_error.left_radius_scale, q.odometry_error.left_radius_scale);
+  EXPECT_EQ(r.odometry_error.right_radius_scale, q.odometry_error.right_radius_scale);
+  EXPECT_EQ(r.odometry_error.wheel_base_scale, q.odometry_error.wheel_base_scale);
+  EXPECT_EQ(r.odometry_error.wheel_sigma_per_sqrt_m, q.odometry_error.wheel_sigma_per_sqrt_m);
+  expect_same_mount(r.camera_mount, q.camera_mount, "camera_mount");
+  expect_same_mount(r.mote_mount, q.mote_mount, "mote_mount");
+  ASSERT_EQ(a.route.waypoints.size(), b.route.waypoints.size());
+  for (std::size_t i = 0; i < a.route.waypoints.size(); ++i)
+    expect_same_point(a.route.waypoints[i], b.route.waypoints[i], "route.waypoints");
+  EXPECT_EQ(a.route.loop, b.route.loop);
+  EXPECT_EQ(a.route.cruise_speed_mps, b.route.cruise_speed_mps);
+  EXPECT_EQ(a.route.goal_tolerance_m, b.route.goal_tolerance_m);
+  EXPECT_EQ(a.run.duration_s, b.run.duration_s);
+  EXPECT_EQ(a.run.physics_step_s, b.run.physics_step_s);
+  EXPECT_EQ(a.run.odometry_rate_hz, b.run.odometry_rate_hz);
+  EXPECT_EQ(a.run.controller_rate_hz, b.run.controller_rate_hz);
+  EXPECT_EQ(a.run.seed, b.run.seed);
+  EXPECT_EQ(a.run.outputs.map_png, b.run.outputs.map_png);
+  EXPECT_EQ(a.run.outputs.events, b.run.outputs.events);
+  EXPECT_EQ(a.run.outputs.frames, b.run.outputs.frames);
+  EXPECT_EQ(a.run.outputs.video, b.run.outputs.video);
+}
+
+// load -> write -> load -> write: the two texts are identical and the structs match.
+void check_round_trip(const std::string& path) {
+  SCOPED_TRACE(path);
+  const Scenario first = load_scenario(path);
+  const WriteInfo info{"smartobj 0.1.0", first.run.seed};
+  const std::string text = write_scenario_yaml(first, info);
+  const Scenario second = load_scenario_from_string(text, "run/scenario.yaml");
+  EXPECT_EQ(write_scenario_yaml(second, info), text);
+  expect_same(first, second);
+}
+
+TEST(WriteScenario, OfficeRoundTripsExactly) { check_round_trip("scenarios/office.yaml"); }
+TEST(WriteScenario, MinimalRoundTripsExactly) { check_round_trip("tests/sim/scenario/valid/minimal.yaml"); }
+TEST(WriteScenario, TexturedRoundTripsExactly) { check_round_trip("tests/sim/scenario/valid/textured.yaml"); }
+
+TEST(WriteScenario, IsDeterministicAndCarriesProvenanceInAComment) {
+  const Scenario s = load_scenario("scenarios/office.yaml");
+  const std::string a = write_scenario_yaml(s, {"smartobj 0.1.0", 77});
+  EXPECT_EQ(a, write_scenario_yaml(load_scenario("scenarios/office.yaml"), {"smartobj 0.1.0", 77}));
+  EXPECT_EQ(a.rfind("# Resolved scenario", 0), 0u);
+  EXPECT_NE(a.find("\n# program: smartobj 0.1.0\n"), std::string::npos);
+  EXPECT_NE(a.find("\n# seed: 77\n"), std::string::npos);
+  EXPECT_EQ(a.find("provenance"), std::string::npos);  // no extra key: the file is a plain scenario
+  // The seed the run used wins over the file's, so running the written file reproduces the run.
+  EXPECT_EQ(load_scenario_from_string(a, "run/scenario.yaml").run.seed, 77u);
+  EXPECT_NE(a, write_scenario_yaml(s, {"smartobj 0.1.0", 78}));
+  EXPECT_NE(a, write_scenario_yaml(s, {"smartobj 0.2.0", 77}));
+}
+
+TEST(WriteScenario, WritesDefaultsAndRadians) {
+  const std::string text =
+      write_scenario_yaml(load_scenario("tests/sim/scenario/valid/minimal.yaml"), {"smartobj test", 1});
+  // Defaults are spelled out, not left implicit.
+  EXPECT_NE(text.find("wheel_base_m: 0.33\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("physics_step_s: 0.01\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("camera_mount: {x_m: 0.15, y_m: 0, z_m: 0.45, yaw: 0, pitch: 0}"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"drywall\": {loss_db: 4}"), std::string::npos) << text;
+  // No route was given, so none is written (the loader wants at least one waypoint in a route).
+  EXPECT_EQ(text.find("route:"), std::string::npos) << text;
+
+  const std::string office =
+      write_scenario_yaml(load_scenario("scenarios/office.yaml"), {"smartobj test", 1});
+  EXPECT_EQ(office.find("_deg"), std::string::npos);
+  const std::string textured =
+      write_scenario_yaml(load_scenario("tests/sim/scenario/valid/textured.yaml"), {"smartobj test", 1});
+  EXPECT_EQ(textured.find("_deg"), std::string::npos);
+  EXPECT_NE(textured.find("start: {x: -3, y: -3, theta: -0.7853981633974483}"), std::string::npos) << textured;
+}
+
+TEST(WriteScenario, DoublesUseTheShortestExactForm) {
+  const Scenario s = load_scenario("tests/sim/scenario/valid/textured.yaml");
+  const std::string text = write_scenario_yaml(s, {"smartobj test", s.run.seed});
+  EXPECT_NE(text.find("cruise_speed_mps: 0.30000000000000004\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("duration_s: 12.5\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("diameter_m: 0.066,"), std::string::npos) << text;
+}
+
+TEST(WriteScenario, QuotesNamesThatWouldReadAsOtherTypes) {
+  Scenario s = load_scenario("tests/sim/scenario/valid/minimal.yaml");
+  s.name = "null";
+  SceneObject o;
+  o.name = "true";
+  o.pose = {2.0, 2.0, 0.0};
+  o.texture = "1e3";
+  s.objects.push_back(o);
+  const Scenario back = load_scenario_from_string(write_scenario_yaml(s, {"t", 1}), "run/scenario.yaml");
+  EXPECT_EQ(back.name, "null");
+  ASSERT_EQ(back.objects.size(), 1u);
+  EXPECT_EQ(back.objects[0].name, "true");
+  EXPECT_EQ(back.objects[0].texture, "1e3");
+}
+
+}  // namespace
+}  // namespace smartobj::sim::scenario
