@@ -1,7 +1,7 @@
 # A cluttered office of 10 m x 8 m in three rooms (the paper's section 5 experiment, re-created).
 #   West room  (x 0-4):            the entrance is at its south-west corner, where the robot starts.
-#   South-east (x 4-10, y 0-4.5):  reached through the door at x = 4, y 3-4.
-#   North-east (x 4-10, y 4.5-8):  doors at x = 4, y 6-7 (from the west room) and y = 4.5, x 6.5-7.5.
+#   South-east (x 4-10, y 0-4.5):  reached through the door at x = 4, y 2.9-4.1.
+#   North-east (x 4-10, y 4.5-8):  doors at x = 4, y 5.9-7.1 (from the west room) and y = 4.5, x 6.4-7.6.
 # Eight smart objects (mote ids 1-8) stand among sixteen dummies, two of them look-alikes of smart
 # objects (same shape and colours, another pattern). Units are SI; angles in radians or *_deg.
 name: office
@@ -10,11 +10,11 @@ world:
   bounds: {min: [0, 0], max: [10, 8]}
   walls:
     - {polygon: [[0, 0], [10, 0], [10, 8], [0, 8]], material: concrete, thickness_m: 0.2}
-    - {points: [[4, 0], [4, 3]], material: drywall}
-    - {points: [[4, 4], [4, 6]], material: drywall}
-    - {points: [[4, 7], [4, 8]], material: drywall}
-    - {points: [[4, 4.5], [6.5, 4.5]], material: drywall}
-    - {points: [[7.5, 4.5], [10, 4.5]], material: drywall}
+    - {points: [[4, 0], [4, 2.9]], material: drywall}
+    - {points: [[4, 4.1], [4, 5.9]], material: drywall}
+    - {points: [[4, 7.1], [4, 8]], material: drywall}
+    - {points: [[4, 4.5], [6.4, 4.5]], material: drywall}
+    - {points: [[7.6, 4.5], [10, 4.5]], material: drywall}
   furniture:
     - {name: west_desk_north, pose: {x: 1.5, y: 7.3}, size_m: [1.4, 0.7], height_m: 0.75, texture: wood}
     - {name: west_desk_south, pose: {x: 2.5, y: 2.0}, size_m: [1.4, 0.7], height_m: 0.75, texture: wood}
@@ -49,7 +49,7 @@ objects:
   - {name: bin_2, pose: {x: 7.0, y: 0.3}, shape: cylinder, diameter_m: 0.3, height_m: 0.4, texture: plain_plastic}
   - {name: paper_stack_1, pose: {x: 1.2, y: 7.3}, base_z_m: 0.75, shape: box, size_m: [0.3, 0.22], height_m: 0.12, texture: paper_stack}
   - {name: paper_stack_2, pose: {x: 8.8, y: 0.6}, base_z_m: 0.75, shape: box, size_m: [0.3, 0.22], height_m: 0.1, texture: paper_stack}
-  - {name: cushion, pose: {x: 2.0, y: 4.6}, shape: box, size_m: [0.45, 0.45], height_m: 0.15, texture: fabric}
+  - {name: cushion, pose: {x: 2.7, y: 4.9}, shape: box, size_m: [0.45, 0.45], height_m: 0.15, texture: fabric}
   - {name: metal_box, pose: {x: 9.7, y: 1.2}, shape: box, size_m: [0.3, 0.3], height_m: 0.3, texture: metal}
   - {name: toolbox, pose: {x: 5.5, y: 7.6}, shape: box, size_m: [0.4, 0.2], height_m: 0.2, texture: metal}
   - {name: binder, pose: {x: 5.7, y: 7.4}, base_z_m: 0.75, shape: box, size_m: [0.08, 0.3], height_m: 0.32, texture: plain_plastic}
@@ -66,14 +66,14 @@ robot:
   max_wheel_accel_mps2: 1.0
   encoder_ticks_per_rev: 500
   odometry_error:
-    left_radius_scale: 1.003
-    right_radius_scale: 0.997
-    wheel_base_scale: 1.01
-    wheel_sigma_per_sqrt_m: 0.01
+    left_radius_scale: 1.001
+    right_radius_scale: 0.999
+    wheel_base_scale: 1.005
+    wheel_sigma_per_sqrt_m: 0.004
   camera_mount: {x_m: 0.15, y_m: 0.0, z_m: 0.45, pitch_deg: 0}
   mote_mount: {x_m: 0.0, y_m: 0.0, z_m: 0.40}
 
-# Through the west room, into the north-east room, the south-east room and back west.
+# One pass: through the west room, into the north-east room, the south-east room and back west.
 route:
   waypoints:
     - [1.4, 1.2]
@@ -90,7 +90,7 @@ route:
     - [4.8, 3.5]
     - [3.3, 3.5]
     - [1.4, 3.2]
-  loop: true
+  loop: false
   cruise_speed_mps: 0.4
   goal_tolerance_m: 0.2
 

@@ -22,8 +22,9 @@ class Time {
   static constexpr Time max() { return Time(std::numeric_limits<std::int64_t>::max()); }
 
   constexpr std::int64_t count_ns() const { return ns_; }
-  constexpr double seconds() const { return static_cast<double>(ns_) * 1e-9; }
-  constexpr double milliseconds() const { return static_cast<double>(ns_) * 1e-6; }
+  // Division, not multiplication by 1e-9: it is correctly rounded, so 6.8 s prints as 6.8.
+  constexpr double seconds() const { return static_cast<double>(ns_) / 1e9; }
+  constexpr double milliseconds() const { return static_cast<double>(ns_) / 1e6; }
 
   constexpr auto operator<=>(const Time&) const = default;
   constexpr Time operator+(Time o) const { return Time(ns_ + o.ns_); }

@@ -11,7 +11,9 @@ RouteDriver::RouteDriver(ports::Drive& drive, ports::Odometry& odometry, ports::
 void RouteDriver::start() { tick(); }
 
 void RouteDriver::tick() {
-  const WheelSpeeds speeds = follower_.update(dead_reckoning_.pose());
+  WheelSpeeds speeds = follower_.update(dead_reckoning_.pose());
+  if (const auto recovery = stall_recovery_.override_command(timer_.now(), dead_reckoning_.pose(), speeds))
+    speeds = *recovery;
   drive_.set_wheel_speeds(speeds.left_mps, speeds.right_mps);
   if (!follower_.finished()) timer_.call_in(period_, [this] { tick(); });
 }

@@ -5,6 +5,7 @@
 #include "core/ports/odometry.hpp"
 #include "core/ports/timer.hpp"
 #include "core/robot/dead_reckoning.hpp"
+#include "core/robot/stall_recovery.hpp"
 #include "core/robot/waypoint_follower.hpp"
 
 namespace smartobj::core::robot {
@@ -17,6 +18,7 @@ class RouteDriver {
   void start();
   const DeadReckoning& odometry_estimate() const { return dead_reckoning_; }
   const WaypointFollower& follower() const { return follower_; }
+  const StallRecovery& stall_recovery() const { return stall_recovery_; }
 
  private:
   void tick();
@@ -25,6 +27,7 @@ class RouteDriver {
   ports::Timer& timer_;
   DeadReckoning dead_reckoning_;
   WaypointFollower follower_;
+  StallRecovery stall_recovery_;
   common::Time period_;
 };
 

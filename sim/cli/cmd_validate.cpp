@@ -1,0 +1,31 @@
+#include <iostream>
+#include <memory>
+
+#include "sim/cli/commands.hpp"
+#include "sim/cli/exit_codes.hpp"
+#include "sim/cli/scenario_loading.hpp"
+
+namespace smartobj::sim::cli {
+
+void add_validate_command(CLI::App& app, CommandResult& result) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  CLI::App* cmd = app.add_subcommand("validate", "Check scenario files without running them");
+  cmd->add_option("FILE", *files, "Scenario file(s) (YAML); globs allowed")->required();
+  cmd->callback([files, &result] {
+    result.exit_code = kExitOk;
+    for (const std::string& path : expand_globs(*files)) {
+      const auto s = load_or_report(path);
+      if (!s) {
+        result.exit_code = kExitScenario;
+        continue;
+      }
+      std::size_t smart = 0;
+      for (const auto& o : s->objects) smart += o.is_smart();
+      std::cout << path << ": ok (" << s->walls.size() << " walls, " << s->furniture.size() << " furniture, " << smart
+                << " smart and " << s->objects.size() - smart << " dummy objects, " << s->route.waypoints.size()
+                << " waypoints)\n";
+    }
+  });
+}
+
+}  // namespace smartobj::sim::cli

@@ -1,0 +1,15 @@
+#pragma once
+// One function per subcommand registers it on the CLI11 app; its action returns an exit code through
+// `result`. main.cpp only lists them.
+#include <CLI/CLI.hpp>
+
+namespace smartobj::sim::cli {
+
+struct CommandResult {
+  int exit_code = 0;
+};
+
+void add_run_command(CLI::App& app, CommandResult& result);
+void add_validate_command(CLI::App& app, CommandResult& result);
+
+}  // namespace smartobj::sim::cli

@@ -1,0 +1,16 @@
+#pragma once
+// Loads a scenario the way every subcommand should: with the built-in texture catalogue, printing a
+// compiler-style error and returning nullopt on failure.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/scenario/scenario.hpp"
+
+namespace smartobj::sim::cli {
+
+std::optional<scenario::Scenario> load_or_report(const std::string& path);
+// Expands shell-style globs ("scenarios/*.yaml") that the shell did not expand; keeps plain paths as given.
+std::vector<std::string> expand_globs(const std::vector<std::string>& patterns);
+
+}  // namespace smartobj::sim::cli

@@ -1,0 +1,137 @@
+#include "sim/cosim/co_simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/robot/route_driver.hpp"
+#include "sim/cosim/sim_odometry.hpp"
+#include "sim/cosim/sim_timer.hpp"
+#include "sim/kernel/random_streams.hpp"
+#include "sim/kernel/simulator.hpp"
+#include "sim/world/world.hpp"
+
+namespace smartobj::sim::cosim {
+
+using core::common::Time;
+
+scenario::Scenario resolve(scenario::Scenario s, const RunOptions& options) {
+  if (options.seed) s.run.seed = *options.seed;
+  if (options.duration_s) s.run.duration_s = *options.duration_s;
+  return s;
+}
+
+namespace {
+
+core::robot::WaypointFollowerConfig follower_config(const scenario::Scenario& s) {
+  core::robot::WaypointFollowerConfig c;
+  c.waypoints = s.route.waypoints;
+  c.loop = s.route.loop;
+  c.cruise_speed_mps = s.route.cruise_speed_mps;
+  c.goal_tolerance_m = s.route.goal_tolerance_m;
+  // The robot's software knows only the nominal geometry, never the true (scaled) one.
+  c.wheel_base_m = s.robot.wheel_base_m;
+  c.max_wheel_speed_mps = s.robot.max_wheel_speed_mps;
+  return c;
+}
+
+Time period_of_rate(double hz) { return Time::from_seconds(1.0 / hz); }
+
+constexpr Time kTrajectorySamplePeriod = Time::ms(100);
+
+}  // namespace
+
+struct CoSimulation::Impl {
+  scenario::Scenario scenario;
+  RunOptions options;
+  kernel::Simulator sim;
+  kernel::RandomStreams streams;
+  world::World world;
+  SimTimer timer;
+  SimOdometry odometry;
+  core::robot::RouteDriver driver;
+  output::RunRecord record;
+  std::uint64_t contacts_seen = 0;
+  std::size_t last_target = 0;
+  std::size_t waypoints_reached = 0;
+
+  Impl(const scenario::Scenario& s, RunOptions o)
+      : scenario(resolve(s, o)),
+        options(std::move(o)),
+        streams(scenario.run.seed),
+        world(scenario, streams.stream("world.encoders")),
+        timer(sim),
+        odometry(sim, world, period_of_rate(scenario.run.odometry_rate_hz), Time::zero()),
+        driver(world, odometry, timer, follower_config(scenario), scenario.robot.start,
+               period_of_rate(scenario.run.controller_rate_hz)) {
+    record.scenario = &scenario;
+    record.program_version = options.program_version;
+    record.events = output::EventLog(scenario.run.outputs.events);
+  }
+
+  void on_physics_step() {
+    world.step(scenario.run.physics_step_s);
+    if (world.contact_count() != contacts_seen) {
+      contacts_seen = world.contact_count();
+      const auto p = world.pose();
+      record.events.add(sim.now(), "collision", {{"x", p.x}, {"y", p.y}});
+    }
+  }
+
+  void on_sample() {
+    record.truth.push_back({sim.now(), world.pose()});
+    record.odometry.push_back({sim.now(), driver.odometry_estimate().pose()});
+    const auto& f = driver.follower();
+    if (f.target_index() != last_target || (f.finished() && last_target != scenario.route.waypoints.size())) {
+      ++waypoints_reached;
+      record.events.add(sim.now(), "waypoint_reached", {{"index", last_target}, {"lap", f.laps()}});
+      last_target = f.finished() ? scenario.route.waypoints.size() : f.target_index();
+    }
+  }
+
+  void finish_metrics() {
+    const auto truth = world.pose();
+    const auto odom = driver.odometry_estimate().pose();
+    auto& m = record.metrics;
+    m["scenario"] = scenario.name;
+    m["seed"] = scenario.run.seed;
+    m["sim_time_s"] = sim.now().seconds();
+    m["distance_m"] = world.distance_travelled_m();
+    m["odometry_final_error_m"] = std::hypot(truth.x - odom.x, truth.y - odom.y);
+    m["odometry_final_heading_error_rad"] = std::abs(core::common::wrap_angle(truth.theta - odom.theta));
+    m["waypoints_reached"] = waypoints_reached;
+    m["laps"] = driver.follower().laps();
+    m["route_finished"] = driver.follower().finished();
+    m["collisions"] = world.contact_count();
+    m["stall_recoveries"] = driver.stall_recovery().recoveries();
+    m["events_dispatched"] = sim.dispatched_count();
+  }
+
+  output::RunRecord run() {
+    const auto wall_start = std::chrono::steady_clock::now();
+    const Time end = Time::from_seconds(scenario.run.duration_s);
+    const Time step = Time::from_seconds(scenario.run.physics_step_s);
+    record.events.add(sim.now(), "run_start", {{"scenario", scenario.name}, {"seed", scenario.run.seed}});
+    sim.schedule_periodic(step, step, [this] { on_physics_step(); });
+    sim.schedule_periodic(Time::zero(), kTrajectorySamplePeriod, [this] { on_sample(); });
+    driver.start();
+    sim.run_until(end, [this] { return driver.follower().finished(); });
+    on_sample();
+    record.events.add(sim.now(), "run_end", {{"route_finished", driver.follower().finished()}});
+    finish_metrics();
+    record.map.title = scenario.name + "  seed " + std::to_string(scenario.run.seed) + "  t = " +
+                       std::to_string(static_cast<long long>(std::llround(sim.now().seconds()))) + " s";
+    record.map.paths.push_back({"odometry", record.odometry, cv::Scalar(40, 40, 220)});
+    record.map.paths.push_back({"true path", record.truth, cv::Scalar(60, 170, 60)});
+    record.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return std::move(record);
+  }
+};
+
+CoSimulation::CoSimulation(const scenario::Scenario& scenario, RunOptions options)
+    : impl_(std::make_unique<Impl>(scenario, std::move(options))) {}
+CoSimulation::~CoSimulation() = default;
+output::RunRecord CoSimulation::run() { return impl_->run(); }
+const scenario::Scenario& CoSimulation::scenario() const { return impl_->scenario; }
+
+}  // namespace smartobj::sim::cosim

@@ -1,0 +1,37 @@
+#pragma once
+// The run's map picture: floor plan, furniture, objects, paths, mote estimates with 3-sigma ellipses and
+// live particle clouds. Drawn with OpenCV primitives only, so equal inputs give equal PNG bytes.
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "sim/output/trajectory.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace smartobj::sim::output {
+
+struct PathLayer {
+  std::string label;
+  Trajectory path;
+  cv::Scalar color;  // BGR
+};
+
+struct MoteEstimateMark {
+  std::string label;
+  core::common::Point2D mean;
+  double cov_xx = 0, cov_xy = 0, cov_yy = 0;  // drawn as a 3-sigma ellipse
+};
+
+struct MapContent {
+  const scenario::Scenario* scenario = nullptr;
+  std::vector<PathLayer> paths;
+  std::vector<MoteEstimateMark> motes;
+  std::vector<std::vector<core::common::Point2D>> particle_clouds;
+  std::string title;
+};
+
+cv::Mat draw_map(const MapContent& content, double pixels_per_m = 80.0);
+void write_map_png(const MapContent& content, const std::string& path);
+
+}  // namespace smartobj::sim::output

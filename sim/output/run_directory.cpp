@@ -1,0 +1,58 @@
+#include "sim/output/run_directory.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <stdexcept>
+
+namespace smartobj::sim::output {
+
+namespace fs = std::filesystem;
+
+namespace {
+fs::path sibling(const fs::path& p, const std::string& tag) {
+  // Built by appending: gcc 12 at -O3 warns falsely (-Wrestrict) on chained operator+ here.
+  std::string name(".");
+  name.append(p.filename().string()).append(".").append(tag).append("-").append(std::to_string(::getpid()));
+  return p.parent_path() / name;
+}
+}  // namespace
+
+RunDirectory::RunDirectory(fs::path final_path) : final_(std::move(final_path)) {
+  if (final_.filename().empty()) final_ = final_.parent_path();
+  if (!final_.parent_path().empty()) fs::create_directories(final_.parent_path());
+  temp_ = sibling(final_, "partial");
+  fs::remove_all(temp_);
+  fs::create_directory(temp_);
+}
+
+RunDirectory::~RunDirectory() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(temp_, ec);
+  }
+}
+
+void RunDirectory::write_text(const std::string& name, const std::string& content) const {
+  std::ofstream out(file(name), std::ios::binary);
+  out << content;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + file(name).string());
+}
+
+void RunDirectory::commit() {
+  std::error_code ec;
+  if (fs::exists(final_, ec)) {
+    if (!fs::is_directory(final_, ec))
+      throw std::runtime_error("output path " + final_.string() + " exists and is not a directory");
+    const fs::path old = sibling(final_, "old");
+    fs::rename(final_, old);
+    fs::rename(temp_, final_);
+    fs::remove_all(old, ec);
+  } else {
+    fs::rename(temp_, final_);
+  }
+  committed_ = true;
+}
+
+}  // namespace smartobj::sim::output

@@ -1,0 +1,34 @@
+#pragma once
+// Everything a finished run leaves behind, gathered by the co-simulator and written by write_run().
+// Keeping the record apart from the writer lets a batch runner or a test inspect a run without files.
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/output/event_log.hpp"
+#include "sim/output/map_picture.hpp"
+#include "sim/output/trajectory.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace smartobj::sim::output {
+
+struct RunRecord {
+  const scenario::Scenario* scenario = nullptr;  // as run (seed and duration already applied)
+  std::string program_version;
+  Trajectory truth;
+  Trajectory odometry;
+  EventLog events;
+  nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+  MapContent map;                               // paths, motes, particle clouds (scenario filled in by the writer)
+  std::map<std::string, std::string> extra_files;  // name -> content (CSV tables, logs), deterministic
+  // Wall-clock figures: the only part of a run allowed to differ between identical runs.
+  double wall_time_s = 0.0;
+};
+
+// Writes the run directory atomically: scenario.yaml, truth.tum, odometry.tum, events.jsonl,
+// metrics.json, timing.json, map.png and the extra files.
+void write_run(const RunRecord& record, const std::string& out_dir);
+
+}  // namespace smartobj::sim::output

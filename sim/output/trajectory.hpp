@@ -1,0 +1,21 @@
+#pragma once
+// A sampled trajectory and its TUM text form ("timestamp tx ty tz qx qy qz qw", readable by evo).
+#include <string>
+#include <vector>
+
+#include "core/common/pose2d.hpp"
+#include "core/common/time.hpp"
+
+namespace smartobj::sim::output {
+
+struct StampedPose {
+  core::common::Time time;
+  core::common::Pose2D pose;
+};
+
+using Trajectory = std::vector<StampedPose>;
+
+// Fixed-precision text, so equal trajectories give equal bytes.
+std::string to_tum(const Trajectory& trajectory);
+
+}  // namespace smartobj::sim::output

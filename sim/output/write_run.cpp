@@ -1,0 +1,32 @@
+#include <cmath>
+
+#include "sim/output/run_directory.hpp"
+#include "sim/output/run_record.hpp"
+#include "sim/scenario/write_scenario.hpp"
+
+namespace smartobj::sim::output {
+
+void write_run(const RunRecord& record, const std::string& out_dir) {
+  const scenario::Scenario& s = *record.scenario;
+  RunDirectory dir(out_dir);
+  dir.write_text("scenario.yaml", scenario::write_scenario_yaml(s, {record.program_version, s.run.seed}));
+  dir.write_text("truth.tum", to_tum(record.truth));
+  dir.write_text("odometry.tum", to_tum(record.odometry));
+  dir.write_text("events.jsonl", record.events.text());
+  dir.write_text("metrics.json", record.metrics.dump(2) + "\n");
+  nlohmann::ordered_json timing;
+  timing["wall_time_s"] = record.wall_time_s;
+  const double sim_time = record.metrics.value("sim_time_s", 0.0);
+  if (record.wall_time_s > 0) timing["real_time_factor"] = sim_time / record.wall_time_s;
+  else timing["real_time_factor"] = nullptr;
+  dir.write_text("timing.json", timing.dump(2) + "\n");
+  for (const auto& [name, content] : record.extra_files) dir.write_text(name, content);
+  if (s.run.outputs.map_png) {
+    MapContent map = record.map;
+    map.scenario = &s;
+    write_map_png(map, dir.file("map.png").string());
+  }
+  dir.commit();
+}
+
+}  // namespace smartobj::sim::output
