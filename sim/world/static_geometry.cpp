@@ -29,6 +29,7 @@ void add_wall_segment(std::vector<Obstacle>& out, const Point2D& a, const Point2
   o.height_m = wall.height_m;
   o.source_index = wall_index;
   o.material = wall.material;
+  o.name = "wall " + std::to_string(wall_index);
   out.push_back(o);
 }
 
@@ -57,12 +58,14 @@ void add_boundaries(std::vector<Obstacle>& out, const scenario::Scenario& s, con
   const double cx = (lo.x + hi.x) / 2.0, cy = (lo.y + hi.y) / 2.0;
   const double hx = (hi.x - lo.x) / 2.0 + t, hy = (hi.y - lo.y) / 2.0 + t;  // overlap at the corners
   const Obstacle sides[4] = {
-      {ObstacleKind::kBoundary, ObstacleShape::kBox, {cx, lo.y - t / 2.0, 0.0}, hx, t / 2.0, 0.0, 0.0, 0, {}},
-      {ObstacleKind::kBoundary, ObstacleShape::kBox, {hi.x + t / 2.0, cy, 0.0}, t / 2.0, hy, 0.0, 0.0, 1, {}},
-      {ObstacleKind::kBoundary, ObstacleShape::kBox, {cx, hi.y + t / 2.0, 0.0}, hx, t / 2.0, 0.0, 0.0, 2, {}},
-      {ObstacleKind::kBoundary, ObstacleShape::kBox, {lo.x - t / 2.0, cy, 0.0}, t / 2.0, hy, 0.0, 0.0, 3, {}},
+      {ObstacleKind::kBoundary, ObstacleShape::kBox, {cx, lo.y - t / 2.0, 0.0}, hx, t / 2.0, 0.0, 0.0, 0, {}, {}},
+      {ObstacleKind::kBoundary, ObstacleShape::kBox, {hi.x + t / 2.0, cy, 0.0}, t / 2.0, hy, 0.0, 0.0, 1, {}, {}},
+      {ObstacleKind::kBoundary, ObstacleShape::kBox, {cx, hi.y + t / 2.0, 0.0}, hx, t / 2.0, 0.0, 0.0, 2, {}, {}},
+      {ObstacleKind::kBoundary, ObstacleShape::kBox, {lo.x - t / 2.0, cy, 0.0}, t / 2.0, hy, 0.0, 0.0, 3, {}, {}},
   };
+  const char* side_names[4] = {"bounds (bottom)", "bounds (right)", "bounds (top)", "bounds (left)"};
   for (Obstacle o : sides) {
+    o.name = side_names[o.source_index];
     o.height_m = 2.5;
     o.material = opt.boundary_material;
     out.push_back(o);
@@ -83,6 +86,7 @@ void add_furniture(std::vector<Obstacle>& out, const scenario::Scenario& s) {
     o.half_y_m = f.size_y_m / 2.0;
     o.height_m = f.height_m;
     o.source_index = i;
+    o.name = "furniture '" + f.name + "'";
     out.push_back(o);
   }
 }
@@ -105,6 +109,7 @@ void add_objects(std::vector<Obstacle>& out, const scenario::Scenario& s, const 
     o.radius_m = cylinder ? obj.size_x_m / 2.0 : 0.0;
     o.height_m = obj.base_z_m + obj.height_m;
     o.source_index = i;
+    o.name = "object '" + obj.name + "'";
     out.push_back(o);
   }
 }

@@ -29,6 +29,7 @@ struct Obstacle {
   double height_m = 0.0;
   std::size_t source_index = 0;
   std::string material;  // walls and boundaries only
+  std::string name;      // for messages and labels: "wall 2", "bounds (bottom)", or the scenario's name
 };
 
 struct GeometryOptions {

@@ -1,5 +1,6 @@
 #include "sim/world/world.hpp"
 
+#include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 
 #include <algorithm>
@@ -41,6 +42,32 @@ void add_obstacle_fixture(b2Body* ground, const Obstacle& o, std::size_t index) 
                  static_cast<float>(o.pose.theta));
     fd.shape = &box;
     ground->CreateFixture(&fd);
+  }
+}
+
+// The robot's body must start clear of every obstacle: Box2D would otherwise shove it out on the
+// first step, somewhere the scenario never said. Geometric overlap (Box2D's skins excluded).
+void check_start_is_free(b2Fixture* robot_fixture, b2Body* ground, const std::vector<Obstacle>& obstacles,
+                         const scenario::Robot& robot) {
+  b2DistanceProxy body;
+  body.Set(robot_fixture->GetShape(), 0);
+  for (b2Fixture* f = ground->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+    b2DistanceInput input;
+    input.proxyA = body;
+    input.proxyB.Set(f->GetShape(), 0);
+    input.transformA = robot_fixture->GetBody()->GetTransform();
+    input.transformB = ground->GetTransform();
+    input.useRadii = false;
+    b2SimplexCache cache;
+    cache.count = 0;
+    b2DistanceOutput output;
+    b2Distance(&output, &cache, &input);
+    const float margin = f->GetShape()->GetType() == b2Shape::e_circle ? f->GetShape()->m_radius : 0.0f;
+    if (output.distance < margin + 1e-4f) {
+      const Obstacle& o = obstacles[f->GetUserData().pointer - 1];
+      throw std::invalid_argument("robot.start (" + std::to_string(robot.start.x) + ", " +
+                                  std::to_string(robot.start.y) + ") puts the robot's body inside " + o.name);
+    }
   }
 }
 
@@ -140,6 +167,7 @@ World::Impl::Impl(const scenario::Scenario& s, core::common::Rng rng, WorldOptio
   fd.restitution = 0.0f;
   fd.userData.pointer = kRobotTag;
   robot_fixture = robot->CreateFixture(&fd);
+  check_start_is_free(robot_fixture, ground, obstacles, r);
   world.SetContactListener(this);
   last_position = robot->GetPosition();
   history.push(now, pose());

@@ -184,6 +184,25 @@ TEST(WorldDrive, InvalidRobotParametersNameTheField) {
   }
 }
 
+TEST(WorldDrive, AStartInsideAnObstacleIsAnErrorNamingIt) {
+  scenario::Scenario s = open_floor();
+  scenario::Furniture desk;
+  desk.name = "desk";
+  desk.pose = {5.6, 5.0, 0.0};  // its edge at 5.1 cuts the body (front at 5.22)
+  s.furniture.push_back(desk);
+  try {
+    World w(s, core::common::Rng(1));
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("furniture 'desk'"), std::string::npos) << e.what();
+  }
+  s.furniture[0].pose.x = 5.75;  // edge at 5.25: 3 cm clear
+  EXPECT_NO_THROW(World(s, core::common::Rng(1)));
+  s.furniture.clear();
+  s.robot.start = {0.1, 5.0, 0.0};  // through the left bound
+  EXPECT_THROW(World(s, core::common::Rng(1)), std::invalid_argument);
+}
+
 TEST(WorldDrive, RayCastReportsWallCrossingsNearestFirst) {
   scenario::Scenario s = open_floor();
   scenario::Wall a;
