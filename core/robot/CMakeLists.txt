@@ -1,4 +1,4 @@
 # The robot's software: dead reckoning, route following, discovery and (later) the mission.
 smartobj_module(core_robot
-  SOURCES waypoint_follower.cpp route_driver.cpp stall_recovery.cpp discovery.cpp discovery.cpp
+  SOURCES waypoint_follower.cpp route_driver.cpp stall_recovery.cpp discovery.cpp
   PUBLIC_LIBS smartobj::core_ports smartobj::core_protocol)
