@@ -1,2 +1,3 @@
 # Benchmarks: programs that print their figures; see bench/README.md for the commands and results.
 add_subdirectory(world)
+add_subdirectory(kernel)
