@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# One-command set-up for smartobj on Debian 12 (run as root, or with sudo available).
+#   bash .ci/setup.sh run    install missing packages, build (Release), run scenarios/office.yaml
+#   bash .ci/setup.sh test   install missing packages, build (Release), run the whole test suite (ctest)
+# Idempotent: packages already present are not reinstalled, and an unchanged tree rebuilds nothing.
+# Environment: SMARTOBJ_WERROR=ON turns warnings into errors (CI); SMARTOBJ_BUILD_DIR (default build/release);
+#              SMARTOBJ_JOBS (default: number of cores).
+set -euo pipefail
+
+mode=${1:-}
+case "$mode" in
+  run|test|build) ;;
+  *) echo "usage: bash .ci/setup.sh run|test|build" >&2; exit 1 ;;
+esac
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+
+packages=(
+  g++ cmake ninja-build pkg-config
+  libeigen3-dev libopencv-dev libbox2d-dev libosmesa6-dev libyaml-cpp-dev
+  libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-matplotlib
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "smartobj setup: installing ${missing[*]}"
+  sudo=""
+  [[ $(id -u) -eq 0 ]] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+build_dir=${SMARTOBJ_BUILD_DIR:-build/release}
+jobs=${SMARTOBJ_JOBS:-$(nproc)}
+werror=${SMARTOBJ_WERROR:-OFF}
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSMARTOBJ_WERROR="$werror" >/dev/null
+cmake --build "$build_dir" -j "$jobs"
+
+case "$mode" in
+  run)
+    "$build_dir/sim/cli/smartobj" run scenarios/office.yaml
+    ;;
+  test)
+    ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
+    ;;
+esac

@@ -1,0 +1,3 @@
+smartobj_test(sim_cli_tests SOURCES cli_test.cpp LIBS)
+# The tests run the program itself.
+add_dependencies(sim_cli_tests smartobj)

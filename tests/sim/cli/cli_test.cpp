@@ -1,0 +1,71 @@
+// Drives the real smartobj binary: exit codes, messages and the run directory, as a user sees them.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+Result smartobj(const std::string& args) {
+  const char* build = std::getenv("SMARTOBJ_BUILD_DIR");
+  const std::string exe = std::string(build ? build : "build/release") + "/sim/cli/smartobj";
+  FILE* pipe = ::popen((exe + " " + args + " 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST(Cli, VersionAndHelpExitZero) {
+  const Result v = smartobj("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_NE(v.output.find("smartobj "), std::string::npos);
+  EXPECT_EQ(smartobj("--help").exit_code, 0);
+  EXPECT_EQ(smartobj("run --help").exit_code, 0);
+}
+
+TEST(Cli, UsageErrorsExitOne) {
+  EXPECT_EQ(smartobj("").exit_code, 1);
+  EXPECT_EQ(smartobj("fly").exit_code, 1);
+  EXPECT_EQ(smartobj("run").exit_code, 1);
+  EXPECT_EQ(smartobj("run scenarios/office.yaml --seed banana").exit_code, 1);
+  EXPECT_EQ(smartobj("run scenarios/office.yaml --duration -3").exit_code, 1);
+}
+
+TEST(Cli, ValidateAcceptsTheOfficeAndRejectsABadFileWithItsLocation) {
+  const Result ok = smartobj("validate scenarios/office.yaml");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("8 smart"), std::string::npos) << ok.output;
+  const Result bad = smartobj("validate tests/sim/scenario/malformed/unknown_key_nested.yaml");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("unknown_key_nested.yaml:"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("did you mean"), std::string::npos) << bad.output;
+  EXPECT_EQ(smartobj("validate no/such/file.yaml").exit_code, 2);
+}
+
+TEST(Cli, RunWritesTheRunDirectoryAndABadScenarioWritesNothing) {
+  const fs::path out = fs::temp_directory_path() / "smartobj-cli-run";
+  fs::remove_all(out);
+  const Result r = smartobj("run scenarios/office.yaml --seed 4 --duration 5 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
+  for (const char* f : {"scenario.yaml", "truth.tum", "odometry.tum", "events.jsonl", "metrics.json", "timing.json", "map.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  fs::remove_all(out);
+  const Result bad = smartobj("run tests/sim/scenario/malformed/unknown_key_nested.yaml --out " + out.string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace

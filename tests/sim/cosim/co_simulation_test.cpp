@@ -1,0 +1,65 @@
+#include "sim/cosim/co_simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/scenario/load_scenario.hpp"
+
+namespace smartobj::sim::cosim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path run_office(std::uint64_t seed, const std::string& tag) {
+  const scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
+  CoSimulation cosim(s, {seed, 30.0, "smartobj test"});
+  const output::RunRecord record = cosim.run();
+  const fs::path out = fs::temp_directory_path() / ("smartobj-cosim-test-" + tag);
+  output::write_run(record, out.string());
+  return out;
+}
+
+TEST(CoSimulation, SameSeedGivesByteIdenticalFilesAndAnotherSeedChangesOdometry) {
+  const fs::path a = run_office(7, "a"), b = run_office(7, "b"), c = run_office(8, "c");
+  for (const char* name : {"scenario.yaml", "truth.tum", "odometry.tum", "events.jsonl", "metrics.json", "map.png"}) {
+    ASSERT_TRUE(fs::exists(a / name)) << name;
+    EXPECT_EQ(slurp(a / name), slurp(b / name)) << name << " differs between identical runs";
+  }
+  EXPECT_TRUE(fs::exists(a / "timing.json"));
+  EXPECT_NE(slurp(a / "odometry.tum"), slurp(c / "odometry.tum"));
+  for (const auto& p : {a, b, c}) fs::remove_all(p);
+}
+
+TEST(CoSimulation, MetricsDescribeTheRun) {
+  const scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
+  CoSimulation cosim(s, {3, 20.0, "smartobj test"});
+  const output::RunRecord r = cosim.run();
+  EXPECT_DOUBLE_EQ(r.metrics.at("sim_time_s").get<double>(), 20.0);
+  // 20 s at a 0.4 m/s cruise, minus turns and the ramp-up: several metres, never more than 8.
+  EXPECT_GT(r.metrics.at("distance_m").get<double>(), 3.0);
+  EXPECT_LT(r.metrics.at("distance_m").get<double>(), 8.0);
+  EXPECT_GE(r.metrics.at("odometry_final_error_m").get<double>(), 0.0);
+  EXPECT_EQ(r.truth.size(), r.odometry.size());
+  EXPECT_EQ(r.truth.size(), 202u);  // 10 Hz for 20 s, plus the samples at 0 and at the end
+}
+
+TEST(CoSimulation, OptionsOverrideSeedAndDuration) {
+  const scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
+  const scenario::Scenario r = resolve(s, {99, 5.0, ""});
+  EXPECT_EQ(r.run.seed, 99u);
+  EXPECT_DOUBLE_EQ(r.run.duration_s, 5.0);
+  EXPECT_EQ(resolve(s, {}).run.seed, s.run.seed);
+}
+
+}  // namespace
+}  // namespace smartobj::sim::cosim
