@@ -109,4 +109,12 @@ Eigen::Matrix<double, 2, 3> EkfSlam::mote_pose_cross_cov(std::uint16_t id) const
   return P_.block<2, 3>(offset_of(id), 0);
 }
 
+
+
+Eigen::Matrix2d EkfSlam::relative_cov(std::uint16_t id) const {
+  const Eigen::Index j = offset_of(id);
+  const Eigen::Matrix2d cross = P_.block<2, 2>(j, 0);
+  return P_.block<2, 2>(j, j) + P_.topLeftCorner<2, 2>() - cross - cross.transpose();
+}
+
 }  // namespace smartobj::core::slam

@@ -61,6 +61,8 @@ class EkfSlam {
   Eigen::Vector2d mote_mean(std::uint16_t id) const;
   Eigen::Matrix2d mote_cov(std::uint16_t id) const;
   Eigen::Matrix<double, 2, 3> mote_pose_cross_cov(std::uint16_t id) const;
+  // cov(m - p_robot): what the measurement actually depends on.
+  Eigen::Matrix2d relative_cov(std::uint16_t id) const;
   // Mote ids in join order (the order of their blocks in the state).
   const std::vector<std::uint16_t>& mote_ids() const { return order_; }
   // Views of the live state (for tests and diagnostics).

@@ -1,6 +1,7 @@
 #include "core/slam/measurement_model.hpp"
 
 #include <algorithm>
+#include <numbers>
 
 namespace smartobj::core::slam {
 
@@ -24,6 +25,22 @@ MeasurementPrediction predict_db(const Eigen::Vector2d& robot_xy, const Eigen::V
   p.d_mote *= slope;
   p.d_robot *= slope;
   return p;
+}
+
+Eigen::Matrix2d measurement_hessian(MeasurementDomain domain, const Eigen::Vector2d& delta,
+                                    const ranging::PathLossModel& model) {
+  const double d = std::max(delta.norm(), kMinLinearisableDistanceM);
+  const Eigen::Vector2d u = delta / d;
+  const Eigen::Matrix2d uu = u * u.transpose();
+  if (domain == MeasurementDomain::kRange) return (Eigen::Matrix2d::Identity() - uu) / d;
+  const double k = 10.0 * model.n_p / std::numbers::ln10;
+  return -k * (Eigen::Matrix2d::Identity() - 2.0 * uu) / (d * d);
+}
+
+SecondOrderTerms second_order_terms(MeasurementDomain domain, const Eigen::Vector2d& delta,
+                                    const Eigen::Matrix2d& delta_cov, const ranging::PathLossModel& model) {
+  const Eigen::Matrix2d hs = measurement_hessian(domain, delta, model) * delta_cov;
+  return {0.5 * hs.trace(), 0.5 * (hs * hs).trace()};
 }
 
 const char* to_string(MeasurementDomain d) { return d == MeasurementDomain::kRange ? "range" : "db"; }

@@ -36,6 +36,21 @@ inline MeasurementPrediction predict_measurement(MeasurementDomain domain, const
                                              : predict_db(robot_xy, mote_xy, model);
 }
 
+// Second-order EKF terms (Gelb 1974): with Hs the Hessian of h w.r.t. delta = m - r and S = cov(delta),
+//   E[h] ~ h + tr(Hs S) / 2,   var[h] ~ J S J^T + tr(Hs S Hs S) / 2.
+// Why: the robot passes within a metre or two of motes, where both models bend sharply (range: curvature
+// 1/d across the line of sight; dB: 1/d^2); a first-order EKF there is overconfident and its NEES shows it.
+// range: Hs = (I - u u^T) / d;  dB: Hs = -(10 n_p / ln 10) (I - 2 u u^T) / d^2.
+struct SecondOrderTerms {
+  double mean = 0.0;      // add to h
+  double variance = 0.0;  // add to R
+};
+SecondOrderTerms second_order_terms(MeasurementDomain domain, const Eigen::Vector2d& delta,
+                                    const Eigen::Matrix2d& delta_cov, const ranging::PathLossModel& model);
+// The Hessian itself (exposed for the numerical-derivative test).
+Eigen::Matrix2d measurement_hessian(MeasurementDomain domain, const Eigen::Vector2d& delta,
+                                    const ranging::PathLossModel& model);
+
 const char* to_string(MeasurementDomain d);
 
 }  // namespace smartobj::core::slam

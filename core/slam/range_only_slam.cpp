@@ -42,15 +42,19 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm) {
   ScalarMeasurement m;
   m.d_robot = pred.d_robot;
   m.d_mote = pred.d_mote;
+  SecondOrderTerms so;
+  if (config_.second_order)
+    so = second_order_terms(config_.domain, ekf_.mote_mean(id) - ekf_.robot_xy(), ekf_.relative_cov(id),
+                            config_.path_loss);
   if (config_.domain == MeasurementDomain::kRange) {
     // Sigma at the predicted distance, not the measured one: a short (loud) reading would otherwise get
     // a small sigma and pull the estimate in, a systematic bias towards the robot.
     const double s = range_sigma(pred.distance_m);
-    m.innovation = config_.path_loss.range_from_dbm(rssi_dbm) - pred.h;
-    m.variance = s * s;
+    m.innovation = config_.path_loss.range_from_dbm(rssi_dbm) - (pred.h + so.mean);
+    m.variance = s * s + so.variance;
   } else {
-    m.innovation = rssi_dbm - pred.h;
-    m.variance = config_.sigma_db * config_.sigma_db;
+    m.innovation = rssi_dbm - (pred.h + so.mean);
+    m.variance = config_.sigma_db * config_.sigma_db + so.variance;
   }
   const UpdateOutcome out = ekf_.update(id, m, config_.gate_nis);
   if (!out.applied) ++book_[id].rejected;

@@ -48,6 +48,7 @@ struct RangeOnlySlamConfig {
   MotionNoise motion;
   double gate_nis = 9.0;                 // chi^2(1) at 99.7 % (3 sigma); <= 0 disables gating
   int median_window = 1;                 // 1 = no pre-filter
+  bool second_order = true;              // second-order EKF terms (measurement_model.hpp)
   EnvironmentBounds bounds;              // where motes can be (PF prior and recovery particles)
   RingParticleFilterConfig particle_filter;
   TrilaterationConfig trilateration;

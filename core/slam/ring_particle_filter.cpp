@@ -115,12 +115,20 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
   } else {
     const auto n = xs_.size();
     const auto inject = static_cast<std::size_t>(std::llround(config_.uniform_fraction * static_cast<double>(n)));
+    // Reference: how well the cloud's current estimate explains the recent ranges.
+    double ref = 0.0;
+    for (const auto& h : history_) ref += log_likelihood(h.s, h.m, estimate_.mean.x(), estimate_.mean.y());
     for (std::size_t k = 0; k < inject; ++k) {
       const auto i = static_cast<std::size_t>(rng.uniform_int(n));
       Particle p;
       draw_uniform(p, rng);
       xs_[i] = p.x;
       ys_[i] = p.y;
+      // A fresh particle starts as an average particle (weight 1/N) scaled by how much better or worse
+      // than the cloud's estimate it explains the recent ranges.
+      double lw = -std::log(static_cast<double>(n)) - ref;
+      for (const auto& h : history_) lw += log_likelihood(h.s, h.m, p.x, p.y);
+      logw_[i] = lw;
     }
     const Sigma s = measurement(m);
     for (std::size_t i = 0; i < n; ++i) {
@@ -129,9 +137,11 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
                                                   : -std::numeric_limits<double>::infinity();
     }
   }
+  history_.push_back({m, measurement(m)});
+  while (static_cast<int>(history_.size()) > config_.history_window) history_.pop_front();
   ++updates_;
   normalise_and_estimate();
-  resample_and_roughen(rng);
+  if (last_ess_ < config_.resample_ess_fraction * static_cast<double>(xs_.size())) resample_and_roughen(rng);
 }
 
 void RingParticleFilter::normalise_and_estimate() {
@@ -151,6 +161,8 @@ void RingParticleFilter::normalise_and_estimate() {
     sum_sq += p.weight * p.weight;
   }
   last_ess_ = 1.0 / sum_sq;
+  // Keep the normalised log weights: without resampling they carry the history to the next range.
+  for (std::size_t i = 0; i < n; ++i) logw_[i] = std::log(shown_[i].weight);
 
   // Dominant cluster by a few mean-shift steps with a flat kernel of radius cluster_radius_m.
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
@@ -205,7 +217,7 @@ void RingParticleFilter::resample_and_roughen(common::Rng& rng) {
     while (u > cum && src + 1 < n) cum += shown_[++src].weight;
     xs_[i] = shown_[src].x + rng.normal(0.0, jx);
     ys_[i] = shown_[src].y + rng.normal(0.0, jy);
-    logw_[i] = 0.0;
+    logw_[i] = -std::log(static_cast<double>(n));
     u += step;
   }
 }

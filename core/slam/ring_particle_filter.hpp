@@ -15,6 +15,12 @@
 //    unit vector robot -> particle (first-order projection of the pose covariance on the range direction).
 //  - A small outlier floor, L = (1 - eps) N + eps / span, keeps one gross error from wiping out the
 //    particles that are right (RSSI indoors has heavy tails).
+//  - Re-injected particles are weighted against the cloud, not given a resampled particle's weight: a fresh
+//    particle x gets log w = sum over the last history_window ranges of [log L(x) - log L(cloud mean)].
+//    Given equal weight, fresh particles would keep a fixed share of the cloud whatever the data say,
+//    so the filter would forget at a rate of uniform_fraction per range and never sharpen (measured: the
+//    cluster stayed ~1 m wide for hundreds of ranges). Weighted so, they die when the cloud is right and
+//    take over within a few ranges when it is wrong (the outlier-start recovery the paper wants).
 //  - The first ring is an importance sample: weight = likelihood / proposal density, the prior being
 //    uniform over the environment (particles outside the bounds get zero weight).
 //  - Convergence: a mean-shift step finds the dominant cluster (weight within cluster_radius_m of its mean);
@@ -22,6 +28,7 @@
 //    sqrt(lambda_max(cov)) <= max_spread_m, ESS is not degenerate and at least min_updates ranges were used.
 //    Statistics are taken over the cluster so the always-present recovery particles do not inflate them.
 #include <cstdint>
+#include <deque>
 #include <vector>
 
 #include <Eigen/Core>
@@ -36,16 +43,23 @@
 namespace smartobj::core::slam {
 
 struct RingParticleFilterConfig {
-  int num_particles = 2000;
+  int num_particles = 1000;
   double uniform_fraction = 0.05;       // PAPER.md 3.2: "about 5 %"
   double outlier_probability = 0.05;    // eps of the likelihood floor
   double roughening = 0.2;              // jitter sigma = roughening * cloud sigma * N^(-1/2) per axis
   double min_roughening_m = 0.01;
-  double cluster_radius_m = 2.0;
+  // The EKF refines after the join; the PF only has to be unambiguous (one cluster) and roughly right.
+  double cluster_radius_m = 3.0;
   double min_cluster_mass = 0.85;       // below 1 - uniform_fraction: the recovery particles are not cluster
-  double max_spread_m = 0.6;
+  double max_spread_m = 1.0;
   double min_ess_fraction = 0.02;
-  int min_updates = 5;
+  int min_updates = 10;
+  int history_window = 30;              // ranges used to weigh re-injected particles
+  // Resample when ESS < this fraction of N. Not on every range: along a straight stretch of the route the
+  // likelihood is mirror-symmetric about the robot's line, and resampling every time lets random drift
+  // pick one mirror mode, which the cluster test then accepts as converged (measured at sigma_dB = 2:
+  // mote NEES ~100). Weighting still happens on every range (SIR); only the resampling is adaptive.
+  double resample_ess_fraction = 0.5;
 };
 
 // What the filter is told by each packet: the robot position (and its uncertainty) and the measurement.
@@ -106,7 +120,12 @@ class RingParticleFilter {
   double sigma_db_;
   double log_floor_density_;
 
+  struct Stored {
+    RingMeasurement m;
+    Sigma s;
+  };
   std::vector<double> xs_, ys_, logw_;
+  std::deque<Stored> history_;
   std::vector<Particle> shown_;
   ClusterEstimate estimate_;
   double last_ess_ = 0.0;

@@ -1,0 +1,149 @@
+// Monte Carlo accuracy of range-only SLAM (issue 4): particle-filter vs trilateration initialisation,
+// range vs dB update domain, against the Cramer-Rao bound. One CSV row per (scenario, sigma_dB, variant):
+//   scenario,sigma_db,init,domain,runs,mean_error_m,rms_error_m,crlb_rms_m,diverged
+// Errors are Euclidean, per mote, at the end of the run, over all motes of all runs (a mote still
+// initialising is scored at its initialiser's current estimate). `diverged` counts mote estimates more
+// than 5 m off at the end. crlb_rms_m is sqrt(mean CRLB^2) over the same motes, from the true robot
+// positions of the packets actually received. Seeds are paired: every variant sees the same data and the
+// same filter random stream (common random numbers), so differences between rows are the method's.
+//
+//   bench_slam_accuracy [--quick] [--runs N] [--extended]
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench/slam/synthetic_source.hpp"
+#include "core/slam/replay_run.hpp"
+#include "sim/scoring/consistency.hpp"
+#include "sim/scoring/crlb.hpp"
+
+namespace {
+
+using namespace smartobj;
+using bench::slam::SlamDataSource;
+
+std::vector<std::unique_ptr<SlamDataSource>> make_sources() {
+  std::vector<std::unique_ptr<SlamDataSource>> s;
+  s.push_back(std::make_unique<bench::slam::SyntheticSource>(bench::slam::hall_config()));
+  s.push_back(std::make_unique<bench::slam::SyntheticSource>(bench::slam::office_config()));
+  return s;
+}
+
+struct Accum {
+  std::vector<double> errors;
+  std::vector<double> crlb_sq;
+  std::vector<double> mote_nees;
+  std::vector<double> pose_nees;
+  std::vector<double> init_times;
+  int diverged = 0;
+  int uninitialised = 0;
+};
+
+// True robot position at each received packet, per mote (the truth pose at or before the packet).
+std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(const core::slam::ReplayLog& log) {
+  std::map<std::uint16_t, std::vector<core::common::Point2D>> out;
+  std::size_t k = 0;
+  for (const auto& e : log.events) {
+    const auto* o = std::get_if<core::slam::RangeObservation>(&e);
+    if (!o) continue;
+    while (k + 1 < log.truth_poses.size() && log.truth_poses[k + 1].time <= o->time) ++k;
+    out[o->mote_id].push_back({log.truth_poses[k].pose.x, log.truth_poses[k].pose.y});
+  }
+  return out;
+}
+
+int usage(const char* argv0) {
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended]\n", argv0);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 100;
+  bool extended = false;
+  std::vector<double> sigmas = {2.0, 4.0, 6.0, 8.0};
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) {
+      runs = 12;
+    } else if (std::strcmp(argv[i], "--extended") == 0) {
+      extended = true;
+    } else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
+      char* end = nullptr;
+      const long v = std::strtol(argv[++i], &end, 10);
+      if (*end != '\0' || v < 1 || v > 100000) {
+        std::fprintf(stderr, "--runs: expected an integer in 1..100000, got '%s'\n", argv[i]);
+        return 2;
+      }
+      runs = static_cast<int>(v);
+    } else {
+      return usage(argv[0]);
+    }
+  }
+  const core::slam::InitMethod inits[] = {core::slam::InitMethod::kParticleFilter, core::slam::InitMethod::kTrilateration};
+  const core::slam::MeasurementDomain domains[] = {core::slam::MeasurementDomain::kRange, core::slam::MeasurementDomain::kDb};
+
+  std::printf("scenario,sigma_db,init,domain,runs,mean_error_m,rms_error_m,crlb_rms_m,diverged%s\n",
+              extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees" : "");
+  for (const auto& source : make_sources()) {
+    for (double sigma : sigmas) {
+      std::map<std::pair<int, int>, Accum> acc;
+      for (int run = 0; run < runs; ++run) {
+        const auto seed = static_cast<std::uint64_t>(run);
+        const core::slam::ReplayLog log = source->generate(seed, sigma);
+        const auto positions = packet_positions(log);
+        for (int ii = 0; ii < 2; ++ii) {
+          for (int di = 0; di < 2; ++di) {
+            core::slam::RangeOnlySlamConfig cfg;
+            cfg.sigma_db = sigma;
+            cfg.bounds = source->bounds();
+            cfg.init = inits[ii];
+            cfg.domain = domains[di];
+            cfg.initial_pose = log.truth_poses.front().pose;
+            const core::slam::ReplayResult res = core::slam::run_replay(log, cfg, seed);
+            Accum& a = acc[{ii, di}];
+            a.pose_nees.push_back(sim::scoring::pose_nees(res.final_pose, log.truth_poses.back().pose, res.final_pose_cov));
+            for (const auto& [id, truth] : log.truth_motes) {
+              const auto pos = positions.find(id);
+              if (pos == positions.end()) continue;  // never heard: nothing to score
+              const double crlb = sim::scoring::rss_crlb_rms(pos->second, truth, sigma, cfg.path_loss.n_p);
+              a.crlb_sq.push_back(crlb * crlb);
+              const core::slam::MoteEstimate* est = nullptr;
+              for (const auto& m : res.motes)
+                if (m.id == id) est = &m;
+              if (!est) continue;
+              const double err = sim::scoring::position_error(est->mean, truth);
+              a.errors.push_back(err);
+              if (err > 5.0) ++a.diverged;
+              if (!est->initialized) {
+                ++a.uninitialised;
+              } else {
+                a.mote_nees.push_back(sim::scoring::position_nees(est->mean, truth, est->cov));
+                a.init_times.push_back(est->init_time->seconds());
+              }
+            }
+          }
+        }
+      }
+      for (int ii = 0; ii < 2; ++ii) {
+        for (int di = 0; di < 2; ++di) {
+          const Accum& a = acc[{ii, di}];
+          std::printf("%s,%g,%s,%s,%d,%.4f,%.4f,%.4f,%d", source->name().c_str(), sigma, core::slam::to_string(inits[ii]),
+                      core::slam::to_string(domains[di]), runs, sim::scoring::mean(a.errors), sim::scoring::rms(a.errors),
+                      std::sqrt(sim::scoring::mean(a.crlb_sq)), a.diverged);
+          if (extended)
+            std::printf(",%d,%.2f,%.3f,%.3f", a.uninitialised, sim::scoring::mean(a.init_times),
+                        sim::scoring::mean(a.mote_nees), sim::scoring::mean(a.pose_nees));
+          std::printf("\n");
+          std::fflush(stdout);
+        }
+      }
+    }
+  }
+  return 0;
+}

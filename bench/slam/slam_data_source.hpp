@@ -1,0 +1,26 @@
+#pragma once
+// Where the SLAM benchmark gets its data: anything that, for a seed and a shadowing sigma, yields a
+// replay log (odometry increments, RSSI observations, ground truth). Using the replay-log type as the
+// interchange means a source can be a synthetic generator, the office scenario's simulated radio, or a
+// recorded file, and the benchmark runs exactly what `smartobj replay` would.
+//
+// To add a source (e.g. the office scenario with the real simulated radio): implement SlamDataSource and
+// add it to make_sources() in bench_slam_accuracy.cpp.
+#include <cstdint>
+#include <string>
+
+#include "core/slam/environment_bounds.hpp"
+#include "core/slam/replay_log.hpp"
+
+namespace smartobj::bench::slam {
+
+class SlamDataSource {
+ public:
+  virtual ~SlamDataSource() = default;
+  virtual std::string name() const = 0;
+  virtual core::slam::EnvironmentBounds bounds() const = 0;
+  // Must fill truth_motes and a truth_pose at (or before) every observation's time. Deterministic in seed.
+  virtual core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const = 0;
+};
+
+}  // namespace smartobj::bench::slam
