@@ -1,3 +1,4 @@
 # Benchmarks: programs that print their figures; see bench/README.md for the commands and results.
 add_subdirectory(world)
 add_subdirectory(kernel)
+add_subdirectory(slam)
