@@ -1,5 +1,6 @@
 # Tests mirror the source tree.
 add_subdirectory(core/common)
+add_subdirectory(core/vision)
 add_subdirectory(core/robot)
 add_subdirectory(sim/kernel)
 add_subdirectory(sim/scenario)
@@ -9,3 +10,6 @@ add_subdirectory(core/protocol)
 add_subdirectory(sim/world)
 add_subdirectory(sim/radio)
 add_subdirectory(core/mote)
+add_subdirectory(sim/output)
+add_subdirectory(sim/cosim)
+add_subdirectory(sim/cli)

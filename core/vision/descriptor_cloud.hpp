@@ -1,0 +1,74 @@
+#pragma once
+// Descriptor clouds (paper section 4.2): the descriptors of all reference views of one object merged
+// into one set, so a frame is matched once against the cloud rather than once per view.
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/vision/features.hpp"
+
+namespace smartobj::core::vision {
+
+// One cloud descriptor and what the recogniser needs to turn a match into an object position,
+// extent and distance.
+struct CloudEntry {
+  std::vector<std::uint8_t> descriptor;  // method_descriptor_bytes(method) bytes
+  float ref_dx = 0, ref_dy = 0;          // keypoint minus object centre in its reference view (px)
+  float size = 0;                        // keypoint diameter in the reference view (px)
+  float angle_deg = 0;                   // keypoint orientation in the reference view
+  float response = 0;
+  std::uint8_t view_id = 0;
+  float view_distance_m = 0;             // camera-object distance of the reference view
+  float half_width = 0, half_height = 0; // object extent in the reference view (px)
+  std::uint16_t support = 1;             // views in which this descriptor was seen (merge hits)
+};
+
+struct ReferenceView {
+  cv::Mat image;            // CV_8UC1/CV_8UC3
+  cv::Mat mask;             // optional CV_8UC1, non-zero on the object
+  double distance_m = 1.0;  // camera-object distance when taken (simulator: 1, 3, 5 m)
+  double yaw_rad = 0.0;     // viewpoint around the object (information only)
+};
+
+struct CloudParams {
+  // Merge: a new descriptor closer than this to one already in the cloud is a duplicate (its support
+  // is counted on the kept one). L2 on uint8 SIFT-like vectors (norm ~512) and Hamming bits for binary
+  // descriptors. Values chosen from bench_recognition --merge-stats (see bench/recognition/README.md):
+  // the same physical point in views 30 deg apart is mostly within these, different points almost never.
+  double merge_l2 = 150.0;
+  double merge_hamming = 40.0;
+  // Distinctiveness within one view: a descriptor whose nearest other descriptor in the same view
+  // is closer than `distinct_factor x merge` is ambiguous (repeated pattern) and dropped with its twin.
+  double distinct_factor = 1.0;
+  // Byte budget of the whole cloud (0 = unlimited); each entry costs its block size.
+  std::size_t byte_budget = 0;
+  int max_features_per_view = 400;  // strongest responses per reference view
+};
+
+struct DescriptorCloud {
+  Method method = Method::kMobif;
+  std::vector<CloudEntry> entries;
+  DescriptorNorm norm() const { return method_norm(method); }
+  std::size_t size() const { return entries.size(); }
+  // Descriptors as a CV_8U matrix, one row per entry (for the matcher).
+  cv::Mat descriptor_matrix() const;
+};
+
+// Distance between two descriptors under the method's norm.
+double descriptor_distance(const std::uint8_t* a, const std::uint8_t* b, int bytes, DescriptorNorm norm);
+
+// Adds one view's features; object centre/extent from the mask (or the whole image). Incremental:
+// a descriptor too similar to one already in the cloud is dropped and that entry's support grows.
+void merge_view(DescriptorCloud& cloud, const FeatureSet& features, const cv::Size& image_size, const cv::Mat& mask,
+                double distance_m, std::uint8_t view_id, const CloudParams& params = {});
+
+// Keeps the most useful entries that fit in `byte_budget`: usefulness = support (seen in many views,
+// so likely seen again) first, then detector response (stable under noise and blur).
+void apply_budget(DescriptorCloud& cloud, std::size_t byte_budget);
+
+// The entry point for `smartobj cloud` and the co-simulator: extract, merge and budget.
+DescriptorCloud build_cloud(const std::vector<ReferenceView>& views, const FeatureExtractor& extractor,
+                            const CloudParams& params = {});
+
+}  // namespace smartobj::core::vision

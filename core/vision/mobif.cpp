@@ -1,0 +1,166 @@
+#include "core/vision/mobif.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/vision/opencv_extractors.hpp"
+
+namespace smartobj::core::vision {
+namespace {
+
+cv::Mat normalise_contrast(const cv::Mat& gray, const cv::Mat& mask, double target_std) {
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(gray, mean, stddev, mask);
+  cv::Mat out;
+  const double g = target_std / std::max(stddev[0], 1.0);
+  // Only amplify: a well-exposed frame is left alone, so the reference views are not distorted.
+  if (g <= 1.0) {
+    gray.convertTo(out, CV_32F);
+    return out;
+  }
+  gray.convertTo(out, CV_32F, g, 128.0 - g * mean[0]);
+  return out;
+}
+
+cv::Mat wiener_deconvolve(const cv::Mat& img, const cv::Mat& kernel, double nsr) {
+  const int m = cv::getOptimalDFTSize(img.rows + kernel.rows);
+  const int n = cv::getOptimalDFTSize(img.cols + kernel.cols);
+  cv::Mat padded;
+  cv::copyMakeBorder(img, padded, 0, m - img.rows, 0, n - img.cols, cv::BORDER_REFLECT);
+  cv::Mat k = cv::Mat::zeros(m, n, CV_32F);
+  const int kr = kernel.rows / 2, kc = kernel.cols / 2;
+  for (int i = 0; i < kernel.rows; ++i)
+    for (int j = 0; j < kernel.cols; ++j)
+      k.at<float>((i - kr + m) % m, (j - kc + n) % n) = kernel.at<float>(i, j);
+  cv::Mat fi, fk;
+  cv::dft(padded, fi, cv::DFT_COMPLEX_OUTPUT);
+  cv::dft(k, fk, cv::DFT_COMPLEX_OUTPUT);
+  // W = conj(H) / (|H|^2 + nsr)
+  cv::Mat planes[2];
+  cv::split(fk, planes);
+  cv::Mat mag2 = planes[0].mul(planes[0]) + planes[1].mul(planes[1]) + nsr;
+  cv::Mat w_re, w_im;
+  cv::divide(planes[0], mag2, w_re);
+  cv::divide(-planes[1], mag2, w_im);
+  cv::Mat w;
+  cv::merge(std::vector<cv::Mat>{w_re, w_im}, w);
+  cv::Mat prod, out;
+  cv::mulSpectrums(fi, w, prod, 0);
+  cv::idft(prod, out, cv::DFT_REAL_OUTPUT | cv::DFT_SCALE);
+  return out(cv::Rect(0, 0, img.cols, img.rows)).clone();
+}
+
+}  // namespace
+
+cv::Mat line_kernel(double angle_rad, double length_px) {
+  const int half = static_cast<int>(std::ceil(length_px / 2.0)) + 1;
+  const int size = 2 * half + 1;
+  cv::Mat k = cv::Mat::zeros(size, size, CV_32F);
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  const int steps = std::max(2, static_cast<int>(std::ceil(length_px * 4)));
+  for (int i = 0; i <= steps; ++i) {
+    const double t = -length_px / 2 + length_px * i / steps;
+    const double x = half + t * c, y = half + t * s;
+    const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+    const double fx = x - x0, fy = y - y0;
+    // Bilinear splat keeps sub-pixel lengths and angles.
+    k.at<float>(y0, x0) += static_cast<float>((1 - fx) * (1 - fy));
+    k.at<float>(y0, x0 + 1) += static_cast<float>(fx * (1 - fy));
+    k.at<float>(y0 + 1, x0) += static_cast<float>((1 - fx) * fy);
+    k.at<float>(y0 + 1, x0 + 1) += static_cast<float>(fx * fy);
+  }
+  k /= cv::sum(k)[0];
+  return k;
+}
+
+cv::Mat MobifExtractor::compensated(const cv::Mat& gray, const PsfMap& psf, double& scale) const {
+  cv::Mat img = params_.normalise_contrast ? normalise_contrast(gray, cv::Mat(), params_.target_stddev)
+                                           : cv::Mat();
+  if (img.empty()) gray.convertTo(img, CV_32F);
+  const LinearPsf dom = psf.dominant();
+  scale = dom.length_px >= params_.half_res_blur_px ? 0.5 : 1.0;
+  if (scale < 1.0) cv::resize(img, img, cv::Size(), scale, scale, cv::INTER_AREA);
+  if (params_.compensation == BlurCompensation::kNone) return img;
+
+  // Weight of each cluster per pixel: its tile indicator, bilinearly upsampled so tile seams are soft.
+  cv::Mat out = cv::Mat::zeros(img.size(), CV_32F);
+  cv::Mat residual = cv::Mat::ones(img.size(), CV_32F);
+  for (std::size_t k = 0; k < psf.clusters.size(); ++k) {
+    const LinearPsf& c = psf.clusters[k];
+    if (c.length_px < params_.min_compensated_blur_px) continue;
+    cv::Mat ind = cv::Mat::zeros(psf.rows, psf.cols, CV_32F);
+    for (int i = 0; i < psf.rows * psf.cols; ++i)
+      if (psf.patches[static_cast<std::size_t>(i)].cluster == static_cast<int>(k)) ind.at<float>(i / psf.cols, i % psf.cols) = 1;
+    if (cv::countNonZero(ind) == 0) continue;
+    cv::Mat wmap;
+    cv::resize(ind, wmap, img.size(), 0, 0, cv::INTER_LINEAR);
+    const double len = c.length_px * scale;
+    cv::Mat filtered;
+    if (params_.compensation == BlurCompensation::kIsotropise) {
+      cv::filter2D(img, filtered, CV_32F, line_kernel(c.angle_rad + std::numbers::pi / 2, len), cv::Point(-1, -1), 0,
+                   cv::BORDER_REFLECT);
+    } else {
+      filtered = wiener_deconvolve(img, line_kernel(c.angle_rad, len), params_.wiener_nsr);
+    }
+    out += filtered.mul(wmap);
+    residual -= wmap;
+  }
+  out += img.mul(residual);
+  return out;
+}
+
+FeatureSet MobifExtractor::describe(const cv::Mat& img, const cv::Mat& mask, double scale) const {
+  cv::Mat img8;
+  img.convertTo(img8, CV_8U);
+  cv::Mat m;
+  if (!mask.empty()) {
+    if (mask.size() != img8.size()) cv::resize(mask, m, img8.size(), 0, 0, cv::INTER_NEAREST);
+    else m = mask;
+  }
+  FeatureSet fs;
+  fs.method = Method::kMobif;
+  cv::Mat desc;
+  cv::SIFT::create(params_.max_features, 3, params_.contrast_threshold)->detectAndCompute(img8, m, fs.keypoints, desc);
+  fs.descriptors = sift_descriptors_to_u8(desc);
+  if (scale < 1.0) {
+    for (auto& kp : fs.keypoints) {
+      kp.pt *= 1.0 / scale;
+      kp.size /= static_cast<float>(scale);
+    }
+  }
+  return fs;
+}
+
+FeatureSet MobifExtractor::extract(const cv::Mat& image, const cv::Mat& mask, const BlurPrior* prior) const {
+  const cv::Mat gray = to_gray(image);
+  const PsfMap psf = estimate_psf_map(gray, params_.psf, prior);
+  double scale = 1.0;
+  const cv::Mat img = compensated(gray, psf, scale);
+  return describe(img, mask, scale);
+}
+
+std::vector<FeatureSet> MobifExtractor::extract_reference(const cv::Mat& image, const cv::Mat& mask) const {
+  BlurPrior sharp;
+  sharp.exact = true;
+  std::vector<FeatureSet> out{extract(image, mask, &sharp)};
+  const cv::Mat gray = to_gray(image);
+  cv::Mat base;
+  gray.convertTo(base, CV_32F);
+  for (double level : params_.reference_blur_levels_px) {
+    // What the compensation makes of a frame blurred by `level` px in any direction: an L x L box.
+    const double scale = level >= params_.half_res_blur_px ? 0.5 : 1.0;
+    cv::Mat img;
+    cv::resize(base, img, cv::Size(), scale, scale, cv::INTER_AREA);
+    const double len = level * scale;
+    cv::filter2D(img, img, CV_32F, line_kernel(0.0, len), cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+    cv::filter2D(img, img, CV_32F, line_kernel(std::numbers::pi / 2, len), cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+    out.push_back(describe(img, mask, scale));
+  }
+  return out;
+}
+
+}  // namespace smartobj::core::vision

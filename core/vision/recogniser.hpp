@@ -1,0 +1,49 @@
+#pragma once
+// Frame + descriptor cloud -> is the object there, where, how far. Works on any subset of the cloud
+// (blocks lost on the radio simply are not in it): only a handful of correspondences is needed.
+#include <opencv2/core.hpp>
+
+#include "core/ports/camera.hpp"
+#include "core/vision/geometric_check.hpp"
+#include "core/vision/matcher.hpp"
+
+namespace smartobj::core::vision {
+
+struct RecogniserParams {
+  MatchParams match;                // ratio 0.49, brute force
+  GeometryParams geometry;          // min 5 agreeing correspondences
+  bool geometric_check = true;      // off: the paper's plain count of correspondences
+  int min_correspondences = 8;      // presence threshold without the geometric check
+  int early_stop = 30;              // correspondences gathered before trying to conclude
+};
+
+struct Recognition {
+  bool present = false;
+  cv::Point2f centre;          // object centre in the image (px)
+  cv::Rect2f box;              // predicted object extent (px)
+  double bearing_rad = 0;      // from the optical axis, positive to the LEFT (counter-clockwise seen
+                               // from above, as robot yaw); NaN without intrinsics
+  double distance_m = 0;       // coarse: reference distance x reference size / frame size
+  double confidence = 0;       // inliers / (inliers + min_inliers), in [0, 1)
+  int correspondences = 0;     // ratio-test matches examined
+  int inliers = 0;             // geometrically consistent among them
+};
+
+// Bearing of image point (u, v) from the optical axis, positive to the left, with radial distortion
+// (k1, k2) removed.
+double bearing_from_pixel(const ports::CameraIntrinsics& k, double u, double v);
+
+class Recogniser {
+ public:
+  Recogniser(const DescriptorCloud& cloud, RecogniserParams params = {});
+  Recognition recognise(const FeatureSet& frame, const ports::CameraIntrinsics& intrinsics) const;
+  Recognition recognise(const ports::CameraFrame& frame, const FeatureExtractor& extractor,
+                        const BlurPrior* prior = nullptr) const;
+  const RecogniserParams& params() const { return params_; }
+
+ private:
+  RecogniserParams params_;
+  CloudMatcher matcher_;
+};
+
+}  // namespace smartobj::core::vision
