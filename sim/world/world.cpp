@@ -261,6 +261,26 @@ std::vector<RayHit> World::ray_cast(Point2D a, Point2D b) const {
   std::sort(hits.begin(), hits.end(), [](const RayHit& x, const RayHit& y) {
     return x.fraction < y.fraction || (x.fraction == y.fraction && x.obstacle < y.obstacle);
   });
+  // Entering the overlap of two boxes of one wall (or of the four bounds) is one crossing: drop a hit
+  // that enters the same wall as the hit kept before it, within that wall's thickness.
+  const std::vector<Obstacle>& obs = impl_->obstacles;
+  const auto same_wall = [&](const Obstacle& p, const Obstacle& q) {
+    if (p.kind != q.kind) return false;
+    if (p.kind == ObstacleKind::kBoundary) return true;
+    return p.kind == ObstacleKind::kWall && p.source_index == q.source_index;
+  };
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    if (kept > 0) {
+      const Obstacle& prev = obs[hits[kept - 1].obstacle];
+      const Obstacle& cur = obs[hits[i].obstacle];
+      if (same_wall(prev, cur) && core::common::distance(hits[kept - 1].point, hits[i].point) <= 2.0 * prev.half_y_m * 1.5) {
+        continue;
+      }
+    }
+    hits[kept++] = hits[i];
+  }
+  hits.resize(kept);
   return hits;
 }
 

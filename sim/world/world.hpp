@@ -88,7 +88,8 @@ class World final : public core::ports::Drive {
   // Static obstacles, for drawing and queries.
   const std::vector<Obstacle>& obstacles() const;
   // Static obstacles the segment a -> b enters, nearest first (the robot is ignored). A ray starting
-  // inside an obstacle does not report that one.
+  // inside an obstacle does not report that one. Where consecutive segments of one wall overlap (at a
+  // corner) a crossing is reported once, so a radio model can add one loss per hit.
   std::vector<RayHit> ray_cast(Point2D a, Point2D b) const;
 
  private:

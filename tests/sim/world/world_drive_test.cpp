@@ -223,5 +223,22 @@ TEST(WorldDrive, RayCastReportsWallCrossingsNearestFirst) {
   EXPECT_TRUE(w.ray_cast({6.0, 5.0}, {6.0, 5.0}).empty());
 }
 
+TEST(WorldDrive, RayThroughAWallCornerIsOneCrossing) {
+  scenario::Scenario s = open_floor();
+  scenario::Wall corner;
+  corner.points = {{10.0, 10.0}, {14.0, 10.0}, {14.0, 14.0}};
+  corner.thickness_m = 0.2;
+  s.walls.push_back(corner);
+  World w(s, core::common::Rng(1));
+  // Diagonally through the corner box where the two segments overlap.
+  const auto hits = w.ray_cast({13.0, 9.0}, {15.0, 11.0});
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_EQ(w.obstacles()[hits[0].obstacle].kind, ObstacleKind::kWall);
+  // A ray crossing both legs away from the corner crosses twice.
+  EXPECT_EQ(w.ray_cast({12.0, 9.0}, {15.0, 12.0}).size(), 2u);
+  // Out of a corner of the bounds: one boundary crossing.
+  EXPECT_EQ(w.ray_cast({19.5, 19.5}, {20.5, 20.5}).size(), 1u);
+}
+
 }  // namespace
 }  // namespace smartobj::sim::world
