@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "sim/world/odometry_port.hpp"
 #include "sim/world/world.hpp"
 #include "tests/sim/world/test_scenarios.hpp"
 
@@ -163,6 +164,21 @@ TEST(Odometry, IncrementsCarryTheirTimeAndSumToTheTotal) {
   }
   EXPECT_NEAR(sum, w.pose().x - 5.0, 0.002);
   EXPECT_DOUBLE_EQ(w.take_odometry(w.now()).delta_distance_m, 0.0);
+}
+
+TEST(Odometry, PortHandsIncrementsToTheHandler) {
+  World w(open_floor(), core::common::Rng(1));
+  OdometryPort port(w);
+  w.set_wheel_speeds(0.3, 0.3);
+  for (int i = 0; i < 100; ++i) w.step(0.01);
+  port.publish(w.now());  // no handler yet: taken and dropped
+  std::vector<core::ports::OdometryIncrement> seen;
+  port.set_handler([&](const core::ports::OdometryIncrement& inc) { seen.push_back(inc); });
+  for (int i = 0; i < 100; ++i) w.step(0.01);
+  port.publish(w.now());
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].time, Time::s(2));
+  EXPECT_NEAR(seen[0].delta_distance_m, 0.3, 0.002);
 }
 
 }  // namespace
