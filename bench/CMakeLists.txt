@@ -2,3 +2,4 @@
 add_subdirectory(world)
 add_subdirectory(kernel)
 add_subdirectory(slam)
+add_subdirectory(radio)
