@@ -38,7 +38,7 @@ objects:
   - {name: vase, mote_id: 7, pose: {x: 7.5, y: 6.3}, base_z_m: 0.75, shape: cylinder, diameter_m: 0.16, height_m: 0.36, texture: vase}
   - {name: plant_pot, mote_id: 8, pose: {x: 9.5, y: 7.5}, shape: cylinder, diameter_m: 0.3, height_m: 0.32, texture: plant_pot}
   # Dummy objects: no mote. The first two are look-alikes of smart objects.
-  - {name: cereal_box_lookalike, pose: {x: 5.6, y: 2.4}, shape: box, size_m: [0.3, 0.1], height_m: 0.4, texture: cereal_box_lookalike}
+  - {name: cereal_box_lookalike, pose: {x: 5.0, y: 1.5}, shape: box, size_m: [0.3, 0.1], height_m: 0.4, texture: cereal_box_lookalike}
   - {name: mug_lookalike, pose: {x: 8.2, y: 0.7}, base_z_m: 0.75, shape: cylinder, diameter_m: 0.22, height_m: 0.26, texture: mug_lookalike}
   - {name: carton_1, pose: {x: 3.5, y: 0.5}, shape: box, size_m: [0.4, 0.3], height_m: 0.3, texture: cardboard}
   - {name: carton_2, pose: {x: 0.5, y: 7.5}, shape: box, size_m: [0.45, 0.35], height_m: 0.35, texture: cardboard}

@@ -21,6 +21,7 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   parse_robot(top.required_child("robot"), ctx, s.robot);
   if (const YAML::Node route = top.child("route")) parse_route(route, ctx, s.route);
   if (const YAML::Node run = top.child("run")) parse_run(run, ctx, s.run);
+  if (const YAML::Node radio = top.child("radio")) parse_radio(radio, ctx, s.radio);
   top.finish();
   check_consistency(s, ctx);
   return s;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/common/pose2d.hpp"
+#include "sim/radio/radio_config.hpp"
 #include "sim/scenario/source_location.hpp"
 
 namespace smartobj::sim::scenario {
@@ -128,6 +129,7 @@ struct Scenario {
   Robot robot;
   Route route;
   Run run;
+  radio::RadioConfig radio;
 };
 
 }  // namespace smartobj::sim::scenario

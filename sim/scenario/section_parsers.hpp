@@ -9,6 +9,10 @@
 #include "sim/scenario/map_reader.hpp"
 #include "sim/scenario/scenario.hpp"
 
+namespace smartobj::sim::radio {
+struct RadioConfig;
+}
+
 namespace smartobj::sim::scenario {
 
 struct ParseContext {
@@ -22,6 +26,7 @@ void parse_objects(const YAML::Node& node, const ParseContext& ctx, Scenario& ou
 void parse_robot(const YAML::Node& node, const ParseContext& ctx, Robot& out);
 void parse_route(const YAML::Node& node, const ParseContext& ctx, Route& out);
 void parse_run(const YAML::Node& node, const ParseContext& ctx, Run& out);
+void parse_radio(const YAML::Node& node, const ParseContext& ctx, radio::RadioConfig& out);
 // Checks that need the whole scenario: ids, names, things inside the bounds, known materials.
 void check_consistency(const Scenario& scenario, const ParseContext& ctx);
 
