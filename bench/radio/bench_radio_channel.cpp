@@ -70,8 +70,10 @@ void BM_MediumBroadcastTo50Motes(benchmark::State& state) {
         .set_receive_handler([&](const core::ports::ReceivedFrame&) { ++delivered; });
   }
   const core::ports::RadioFrame hello{0, 0xFFFF, 0x50, std::vector<std::uint8_t>(4, 0)};
+  double t = 0;
   for (auto _ : state) {
-    robot.x += 0.01;
+    t += 0.01;  // the robot moves 1 cm per broadcast, back and forth across the floor
+    robot.x = 15 + 10 * std::sin(t / 10);
     r.send(hello);
     sim.run();
   }
