@@ -1,4 +1,5 @@
 # Benchmarks: programs that print their figures; see bench/README.md for the commands and results.
+add_subdirectory(camera)
 add_subdirectory(world)
 add_subdirectory(kernel)
 add_subdirectory(slam)

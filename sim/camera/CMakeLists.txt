@@ -5,3 +5,6 @@ smartobj_module(sim_camera
           simulated_camera.cpp
   PUBLIC_LIBS smartobj::core_common smartobj::core_ports opencv_core
   PRIVATE_LIBS smartobj::sim_textures opencv_imgproc PkgConfig::OSMesa)
+# The sensor's per-pixel loop vectorises only if float compares may not trap and sqrt sets no errno;
+# IEEE results are unchanged (this is not -ffast-math).
+set_source_files_properties(sensor_model.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")

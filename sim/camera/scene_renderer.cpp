@@ -72,7 +72,9 @@ struct SceneRenderer::Impl {
       const double s = static_cast<double>(kMaxTextureSide) / side;
       cv::resize(img, img, {}, s, s, cv::INTER_AREA);
     }
-    if (!img.isContinuous()) img = img.clone();
+    // Four bytes per texel: llvmpipe samples 8-bit RGBA/BGRA formats on its fast path, 3-byte RGB not.
+    cv::Mat bgra;
+    cv::cvtColor(img, bgra, cv::COLOR_BGR2BGRA);
     GLuint id = 0;
     glGenTextures(1, &id);
     glBindTexture(GL_TEXTURE_2D, id);
@@ -80,10 +82,11 @@ struct SceneRenderer::Impl {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    // Mipmaps keep distant, minified textures from aliasing into false features (and are cheaper).
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    // Mipmaps keep distant, minified textures from aliasing into false features. Bilinear within the
+    // nearest level: llvmpipe's trilinear path costs 3-4x more per frame (bench/camera/README.md).
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, img.cols, img.rows, 0, GL_BGR, GL_UNSIGNED_BYTE, img.data);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, bgra.cols, bgra.rows, 0, GL_BGRA, GL_UNSIGNED_BYTE, bgra.data);
     textures.emplace(key, id);
     return id;
   }
@@ -218,8 +221,9 @@ const cv::Mat& SceneRenderer::render(const CameraPose3D& p) {
     glCallList(d.list);
     glPopMatrix();
   };
-  for (const Drawable& d : m.statics) draw(d);
+  // Objects and furniture first: the early depth test then skips the wall and floor fragments they hide.
   for (const Drawable& d : m.objects) draw(d);
+  for (auto it = m.statics.rbegin(); it != m.statics.rend(); ++it) draw(*it);
   glFinish();
   return m.colour;
 }

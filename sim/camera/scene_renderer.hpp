@@ -4,6 +4,7 @@
 // reused frame after frame. Not thread-safe; one instance per simulation (per thread).
 #include <cstddef>
 #include <memory>
+#include <string>
 
 #include <opencv2/core/mat.hpp>
 
