@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <tuple>
 
 #include "sim/radio/phy.hpp"
 
@@ -220,6 +222,51 @@ TEST(Medium, EnergyIntegratesCurrentsPerState) {
   const NodeEnergy e2 = a.energy(rig.sim.now());
   EXPECT_EQ(e2.time_in_state[static_cast<std::size_t>(RadioState::kTx)], airtime(28));
   EXPECT_NEAR(e2.joules[static_cast<std::size_t>(RadioState::kTx)], 17.4e-3 * 3.0 * airtime(28).seconds(), 1e-12);
+}
+
+// Unicast: only the addressee gets the frame, but a bystander's receiver is still busy with it.
+TEST(Medium, UnicastIsDeliveredToTheAddresseeOnly) {
+  Rig rig(quiet_config());
+  auto& a = rig.medium.add_node(1, [] { return Point2D{0, 0}; });
+  auto& b = rig.medium.add_node(2, [] { return Point2D{3, 0}; });
+  auto& c = rig.medium.add_node(3, [] { return Point2D{0, 3}; });
+  int at_b = 0, at_c = 0;
+  b.set_receive_handler([&](const ReceivedFrame&) { ++at_b; });
+  c.set_receive_handler([&](const ReceivedFrame&) { ++at_c; });
+  a.send(frame_to(2));
+  rig.sim.run();
+  EXPECT_EQ(at_b, 1);
+  EXPECT_EQ(at_c, 0);
+  EXPECT_EQ(rig.medium.stats().receptions, 1U);
+  EXPECT_EQ(rig.medium.stats().lost_total(), 0U);
+}
+
+// Same seed, same run: every event identical (time, ids, powers, reasons).
+TEST(Medium, RunsAreAPureFunctionOfTheSeed) {
+  auto run = [](std::uint64_t seed) {
+    Rig rig(RadioConfig{}, seed);  // shadowing and fading on
+    Point2D moving{0, 0};
+    auto& a = rig.medium.add_node(1, [&] { return moving; });
+    rig.medium.add_node(2, [] { return Point2D{20, 0}; });
+    auto& c = rig.medium.add_node(3, [] { return Point2D{40, 0}; });
+    std::vector<std::tuple<std::int64_t, std::uint64_t, int, double, std::size_t>> log;
+    rig.medium.set_event_callback([&](const RadioEvent& e) {
+      log.emplace_back(e.time.count_ns(), e.frame_id, static_cast<int>(e.kind), e.power_dbm,
+                       static_cast<std::size_t>(e.reason));
+      moving.x += 0.01;
+    });
+    auto left = std::make_shared<int>(200);
+    c.set_send_done_handler([&c, left](SendStatus) {
+      if (--*left > 0) c.send(frame_to(core::ports::kBroadcastAddress));
+    });
+    c.send(frame_to(core::ports::kBroadcastAddress));
+    send_back_to_back(rig, a, 2, 200);
+    return log;
+  };
+  const auto first = run(9);
+  EXPECT_GT(first.size(), 400U);
+  EXPECT_EQ(first, run(9));
+  EXPECT_NE(first, run(10));
 }
 
 TEST(Medium, RejectsBadConfigurationAndAddresses) {
