@@ -1,0 +1,64 @@
+#include "sim/camera/reference_views.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace smartobj::sim::camera {
+namespace {
+
+Scene single_object_scene(Solid object, const ReferenceViewOptions& o) {
+  Scene s;
+  s.has_floor = o.with_floor;
+  s.floor = o.floor;
+  s.lighting = o.lighting;
+  s.background_bgr = o.background_bgr;
+  object.pose = {};
+  s.objects.push_back(std::move(object));
+  return s;
+}
+
+}  // namespace
+
+ReferenceViewRenderer::ReferenceViewRenderer(const Solid& object, const CameraConfig& config,
+                                             const ReferenceViewOptions& options)
+    : object_(object),
+      config_((validate(config), config)),
+      options_(options),
+      k_(camera::intrinsics(config)),
+      renderer_(single_object_scene(object, options), [&] {
+        auto k = camera::intrinsics(config);
+        k.k1 = k.k2 = 0.0;  // reference views are ideal pinhole images
+        return k;
+      }(), config.near_m, config.far_m) {
+  k_.k1 = k_.k2 = 0.0;
+}
+
+ReferenceView ReferenceViewRenderer::render(double distance_m, double bearing_rad) {
+  if (!(distance_m > 0.5 * std::max(object_.size_x, object_.size_y) + config_.near_m))
+    throw std::invalid_argument("reference view: distance must put the camera outside the object");
+  ReferenceView v;
+  v.distance_m = distance_m;
+  v.bearing_rad = bearing_rad;
+  v.camera.x = distance_m * std::cos(bearing_rad);
+  v.camera.y = distance_m * std::sin(bearing_rad);
+  v.camera.z = config_.mount.height;
+  v.camera.yaw = core::common::wrap_angle(bearing_rad + std::numbers::pi);
+  const double centre_z = object_.base_z + 0.5 * object_.size_z;
+  v.camera.pitch = options_.aim_pitch ? std::atan2(centre_z - v.camera.z, distance_m) : config_.mount.pitch;
+  cv::cvtColor(renderer_.render(v.camera), v.image, cv::COLOR_BGRA2BGR);
+  return v;
+}
+
+std::vector<ReferenceView> ReferenceViewRenderer::render_ring(const std::vector<double>& distances_m, double step_deg) {
+  if (!(step_deg > 0.0 && step_deg <= 360.0)) throw std::invalid_argument("reference view: step_deg must be in (0, 360]");
+  std::vector<ReferenceView> views;
+  const int steps = static_cast<int>(std::floor(360.0 / step_deg + 1e-9));
+  for (double d : distances_m)
+    for (int i = 0; i < steps; ++i) views.push_back(render(d, core::common::deg_to_rad(step_deg * i)));
+  return views;
+}
+
+}  // namespace smartobj::sim::camera

@@ -1,0 +1,53 @@
+#pragma once
+// Reference views of one object on a neutral background, from given distances and bearings: what the
+// recognition module builds an object's descriptor cloud from (e.g. every 20-30 degrees at 1, 3, 5 m).
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "sim/camera/camera_config.hpp"
+#include "sim/camera/camera_pose.hpp"
+#include "sim/camera/scene.hpp"
+#include "sim/camera/scene_renderer.hpp"
+
+namespace smartobj::sim::camera {
+
+struct ReferenceViewOptions {
+  cv::Scalar background_bgr{128, 128, 128};
+  bool with_floor = false;  // true: the object stands on `floor` instead of floating on the background
+  Floor floor;
+  // Soft light from above and the camera side; override for dim or harsh views.
+  Lighting lighting{0.55, {{Light::Type::kDirectional, 0.3, 0.2, 1.0, 0.45, 0.0}}, 1.0};
+  // false: the camera keeps the mount's pitch (what the robot would see); true: it tilts to the centre.
+  bool aim_pitch = false;
+};
+
+struct ReferenceView {
+  double distance_m = 0.0;
+  double bearing_rad = 0.0;  // direction from the object to the camera, in the object's frame
+  CameraPose3D camera;
+  cv::Mat image;             // BGR CV_8UC3, sharp and noise-free, at the camera config's resolution
+};
+
+class ReferenceViewRenderer {
+ public:
+  // The object is placed at the origin with yaw 0 (its pose is ignored). One GL context for all views.
+  ReferenceViewRenderer(const Solid& object, const CameraConfig& config, const ReferenceViewOptions& options = {});
+
+  // The camera stands at `distance_m` from the object's axis at `bearing_rad`, at the mount height,
+  // facing the object.
+  ReferenceView render(double distance_m, double bearing_rad);
+  // Every step_deg degrees around, at each distance.
+  std::vector<ReferenceView> render_ring(const std::vector<double>& distances_m, double step_deg);
+
+  const core::ports::CameraIntrinsics& intrinsics() const { return k_; }
+
+ private:
+  Solid object_;
+  CameraConfig config_;
+  ReferenceViewOptions options_;
+  core::ports::CameraIntrinsics k_;
+  SceneRenderer renderer_;
+};
+
+}  // namespace smartobj::sim::camera

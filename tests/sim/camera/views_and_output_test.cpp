@@ -1,0 +1,111 @@
+// Reference views for descriptor clouds, frame/video output, and the Camera port's event timing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "sim/camera/camera_port.hpp"
+#include "sim/camera/frame_output.hpp"
+#include "sim/camera/reference_views.hpp"
+#include "tests/sim/camera/test_scenes.hpp"
+
+namespace smartobj::sim::camera {
+namespace {
+
+using namespace core::common::time_literals;
+
+Solid mug() {
+  Solid m;
+  m.shape = Shape::kCylinder;
+  m.size_x = 0.25;
+  m.size_z = 0.3;
+  m.texture = TextureSpec::named("mug");
+  return m;
+}
+
+// Pixels that differ from the flat background.
+cv::Rect object_box(const cv::Mat& bgr, cv::Scalar background) {
+  cv::Mat diff, mask;
+  cv::absdiff(bgr, background, diff);
+  cv::cvtColor(diff, mask, cv::COLOR_BGR2GRAY);
+  cv::threshold(mask, mask, 3, 255, cv::THRESH_BINARY);
+  return cv::boundingRect(mask);
+}
+
+TEST(ReferenceViews, RingIsCentredAndShrinksWithDistance) {
+  CameraConfig c;
+  c.width = 320;
+  c.height = 240;
+  ReferenceViewOptions o;
+  o.aim_pitch = true;
+  ReferenceViewRenderer views(mug(), c, o);
+  const auto ring = views.render_ring({1.0, 3.0, 5.0}, 30.0);
+  ASSERT_EQ(ring.size(), 36u);
+  double area_prev = 1e9;
+  for (int d = 0; d < 3; ++d) {
+    const cv::Rect box = object_box(ring[d * 12].image, o.background_bgr);
+    EXPECT_NEAR(box.x + 0.5 * box.width, 0.5 * c.width, 2.0);
+    EXPECT_NEAR(box.y + 0.5 * box.height, 0.5 * c.height, 6.0);  // the top cap shows when looking down
+    EXPECT_LT(box.area(), area_prev);
+    area_prev = box.area();
+    // Projected width ~ f * diameter / distance.
+    EXPECT_NEAR(box.width, views.intrinsics().fx * 0.25 / ring[d * 12].distance_m, 3.0);
+  }
+  // Different bearings see different sides of the label.
+  EXPECT_GT(cv::norm(ring[0].image, ring[3].image, cv::NORM_L1), 0.0);
+  EXPECT_NEAR(ring[3].bearing_rad, std::acos(0.0), 1e-12);
+}
+
+TEST(FrameOutput, PngErrorsNameThePathAndVideoIsWritten) {
+  const cv::Mat img(48, 64, CV_8UC3, cv::Scalar(10, 200, 30));
+  try {
+    save_png("/no/such/dir/frame.png", img);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/no/such/dir/frame.png"), std::string::npos);
+  }
+  const auto path = (std::filesystem::temp_directory_path() / "smartobj_camera_test.mp4").string();
+  std::string written;
+  {
+    VideoRecorder video(path, 10.0, img.size());
+    for (int i = 0; i < 5; ++i) video.write(img);
+    EXPECT_EQ(video.frames_written(), 5);
+    EXPECT_THROW(video.write(cv::Mat(10, 10, CV_8UC3)), std::invalid_argument);
+    written = video.path();
+  }
+  EXPECT_GT(std::filesystem::file_size(written), 0u);
+  std::filesystem::remove(written);
+}
+
+TEST(CameraPort, FramesEndOnThePeriodAndCarryTheirTruth) {
+  kernel::Simulator sim;
+  Scene scene = testing::void_scene();
+  scene.objects.push_back(mug());
+  scene.objects.back().pose = {2.0, 0.0, 0.0};
+  CameraConfig c;
+  c.width = 160;
+  c.height = 120;
+  c.frame_rate_hz = 10.0;
+  SimulatedCamera camera(scene, c, 3);
+  CameraPort port(sim, camera, constant_twist_history({}, core::common::Time::zero(), 0.5, 0.0));
+  std::vector<core::common::Time> stamps;
+  std::vector<double> truth_x;
+  port.set_frame_handler([&](const core::ports::CameraFrame& f) {
+    stamps.push_back(f.exposure_end);
+    EXPECT_EQ(f.image.size(), cv::Size(160, 120));
+  });
+  port.set_truth_sink([&](const CapturedFrame& f) { truth_x.push_back(f.camera_pose_end.x); });
+  port.set_streaming(true);
+  sim.run_until(350_ms);
+  port.set_streaming(false);
+  sim.run_until(1_s);
+  ASSERT_EQ(stamps, (std::vector<core::common::Time>{100_ms, 200_ms, 300_ms}));
+  ASSERT_EQ(truth_x.size(), 3u);
+  EXPECT_NEAR(truth_x[2], 0.5 * 0.3 + c.mount.x, 1e-9);  // robot at 0.5 m/s, camera ahead of its centre
+}
+
+}  // namespace
+}  // namespace smartobj::sim::camera
