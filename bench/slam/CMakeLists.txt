@@ -5,3 +5,6 @@ target_link_libraries(bench_slam_sources PUBLIC smartobj::core_slam PRIVATE smar
 
 add_executable(bench_slam_accuracy bench_slam_accuracy.cpp)
 target_link_libraries(bench_slam_accuracy PRIVATE bench_slam_sources smartobj::sim_scoring smartobj_warnings)
+
+add_executable(bench_slam_cost bench_slam_cost.cpp)
+target_link_libraries(bench_slam_cost PRIVATE smartobj::core_slam benchmark::benchmark smartobj_warnings)

@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   std::vector<double> sigmas = {2.0, 4.0, 6.0, 8.0};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
-      runs = 12;
+      runs = 8;
     } else if (std::strcmp(argv[i], "--extended") == 0) {
       extended = true;
     } else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {

@@ -21,6 +21,14 @@ RangeOnlySlam::RangeOnlySlam(RangeOnlySlamConfig config, common::Rng rng)
 
 void RangeOnlySlam::predict(const ports::OdometryIncrement& u) { ekf_.predict(u); }
 
+bool RangeOnlySlam::add_known_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
+                                   common::Time time) {
+  if (ekf_.has_mote(id) || pending_.count(id) != 0) return false;
+  ekf_.add_mote(id, mean, offset_cov);
+  book_[id].init_time = time;
+  return true;
+}
+
 double RangeOnlySlam::range_sigma(double distance_m) const { return table_.sigma_at(distance_m); }
 
 void RangeOnlySlam::observe(const RangeObservation& obs) {

@@ -75,6 +75,10 @@ class RangeOnlySlam {
 
   void predict(const ports::OdometryIncrement& u);
   void observe(const RangeObservation& obs);
+  // A mote whose position is known beforehand (a previous map, a surveyed anchor): joins the EKF at once
+  // as robot + offset with covariance `offset_cov` (EkfSlam::add_mote). False if already known.
+  bool add_known_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
+                      common::Time time);
 
   common::Pose2D pose() const { return ekf_.pose(); }
   Eigen::Matrix3d pose_cov() const { return ekf_.pose_cov(); }

@@ -55,7 +55,15 @@ double RingParticleFilter::log_likelihood(const Sigma& s, const RingMeasurement&
   const double ux = dx / rho, uy = dy / rho;
   const double proj = ux * ux * m.robot_xy_cov(0, 0) + 2.0 * ux * uy * m.robot_xy_cov(0, 1) + uy * uy * m.robot_xy_cov(1, 1);
   const double slope = dz_drho(rho);
-  const double var = s.var_z + slope * slope * std::max(0.0, proj);
+  // Range domain: the noise of eq. (1)'s range grows with the true distance, so the likelihood takes the
+  // table's sigma at the particle's distance (sigma at the measured range would let every loud packet
+  // pull the cloud in with a falsely small sigma).
+  double var_z = s.var_z;
+  if (domain_ == MeasurementDomain::kRange) {
+    const double sr = table_.sigma_at(rho);
+    var_z = sr * sr;
+  }
+  const double var = var_z + slope * slope * std::max(0.0, proj);
   const double e = s.z - expected_z(rho);
   const double gauss = std::exp(-0.5 * e * e / var) / std::sqrt(2.0 * std::numbers::pi * var);
   return std::log((1.0 - config_.outlier_probability) * gauss + std::exp(log_floor_density_));

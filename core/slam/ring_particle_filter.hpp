@@ -9,8 +9,9 @@
 // collapses the cloud onto a few distinct points).
 //
 // Decisions:
-//  - The likelihood works in the configured domain: range (z = eq. (1), sigma from the calibration table
-//    at the measured range: the paper's annulus) or dB (z = P, sigma_dB: the exact log-normal model).
+//  - The likelihood works in the configured domain: range (z = eq. (1), sigma from the calibration table;
+//    the first annulus uses sigma at the measured range as in the paper, the weights use sigma at each
+//    particle's distance) or dB (z = P, sigma_dB: the exact log-normal model).
 //  - The robot's position uncertainty widens the likelihood: var = var_z + (dz/drho)^2 u^T P_xy u, with u the
 //    unit vector robot -> particle (first-order projection of the pose covariance on the range direction).
 //  - A small outlier floor, L = (1 - eps) N + eps / span, keeps one gross error from wiping out the

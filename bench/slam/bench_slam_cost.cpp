@@ -1,0 +1,80 @@
+// Cost of the range-only SLAM filters (issue 4): one EKF scalar update for 8..1024 motes (expected O(n^2):
+// the Joseph update touches the live n x n covariance once), one EKF prediction (O(n)), and one particle
+// filter update against the particle count (expected O(N)). Google Benchmark's Complexity() fits and
+// prints the growth rate.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
+
+#include "core/common/rng.hpp"
+#include "core/ranging/calibration_table.hpp"
+#include "core/slam/ekf_slam.hpp"
+#include "core/slam/measurement_model.hpp"
+#include "core/slam/ring_particle_filter.hpp"
+
+namespace {
+
+using namespace smartobj::core;
+
+slam::EkfSlam make_map(int motes) {
+  slam::EkfSlam ekf({0, 0, 0}, Eigen::Matrix3d::Identity() * 1e-4, slam::MotionNoise{});
+  common::Rng rng(1);
+  for (int i = 0; i < motes; ++i) {
+    ekf.add_mote(static_cast<std::uint16_t>(i), {rng.uniform(-50, 50), rng.uniform(-50, 50)},
+                 Eigen::Matrix2d::Identity() * 0.5);
+    ekf.predict({common::Time::ms(i), 0.01, 0.001});  // correlate the map through the robot
+  }
+  return ekf;
+}
+
+void BM_EkfUpdate(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  slam::EkfSlam ekf = make_map(n);
+  const ranging::PathLossModel model;
+  std::uint16_t id = 0;
+  for (auto _ : state) {
+    const auto pred = slam::predict_db(ekf.robot_xy(), ekf.mote_mean(id), model);
+    // Zero innovation keeps the state where it is, so every iteration does the same work.
+    benchmark::DoNotOptimize(ekf.update(id, {0.0, 16.0, pred.d_robot, pred.d_mote}, 0.0));
+    id = static_cast<std::uint16_t>((id + 1) % n);
+  }
+  state.SetComplexityN(n);
+}
+BENCHMARK(BM_EkfUpdate)->Arg(8)->Arg(64)->Arg(256)->Arg(1024)->Complexity();
+
+void BM_EkfPredict(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  slam::EkfSlam ekf = make_map(n);
+  for (auto _ : state) {
+    ekf.predict({common::Time::ms(1), 0.0, 0.0});
+    benchmark::ClobberMemory();
+  }
+  state.SetComplexityN(n);
+}
+BENCHMARK(BM_EkfPredict)->Arg(8)->Arg(64)->Arg(256)->Arg(1024)->Complexity();
+
+void BM_ParticleFilterUpdate(benchmark::State& state) {
+  const ranging::PathLossModel model;
+  slam::RingParticleFilterConfig cfg;
+  cfg.num_particles = static_cast<int>(state.range(0));
+  cfg.max_spread_m = 0.0;  // never converge: keep updating
+  const auto table = ranging::CalibrationTable::analytic(model, 4.0);
+  slam::RingParticleFilter pf(cfg, {0, 0, 20, 20}, slam::MeasurementDomain::kDb, model, table, 4.0);
+  common::Rng rng(3), noise(4);
+  const Eigen::Vector2d mote(12, 7);
+  int k = 0;
+  // Fill the re-injection history first so the steady-state cost is measured.
+  auto step = [&] {
+    const Eigen::Vector2d r(2.0 + 0.1 * (k % 160), 3.0 + 0.05 * (k % 200));
+    pf.update({r, Eigen::Matrix2d::Identity() * 0.01, model.expected_dbm((mote - r).norm()) + noise.normal(0, 4)}, rng);
+    ++k;
+  };
+  for (int i = 0; i < cfg.history_window + 1; ++i) step();
+  for (auto _ : state) step();
+  state.SetComplexityN(cfg.num_particles);
+}
+BENCHMARK(BM_ParticleFilterUpdate)->RangeMultiplier(4)->Range(256, 16384)->Complexity();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,105 @@
+#include "core/slam/ekf_slam.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "core/common/rng.hpp"
+#include "core/slam/measurement_model.hpp"
+
+namespace smartobj::core::slam {
+namespace {
+
+using common::Time;
+
+EkfSlam make_filter_with_motes(int motes) {
+  EkfSlam ekf({0, 0, 0}, Eigen::Matrix3d::Identity() * 1e-4, MotionNoise{});
+  for (int i = 0; i < 5; ++i) ekf.predict({Time::ms(100 * (i + 1)), 0.1, 0.05});
+  for (int i = 0; i < motes; ++i) {
+    Eigen::Matrix2d c;
+    c << 0.5 + 0.1 * i, 0.1, 0.1, 0.3;
+    ekf.add_mote(static_cast<std::uint16_t>(10 + i), Eigen::Vector2d(2.0 + i, 3.0 - 0.5 * i), c);
+    ekf.predict({Time::ms(600 + 100 * i), 0.2, -0.1});
+  }
+  return ekf;
+}
+
+TEST(EkfSlam, PredictMatchesDenseLinearisation) {
+  EkfSlam ekf = make_filter_with_motes(3);
+  const Eigen::MatrixXd p0 = ekf.covariance();
+  const common::Pose2D pose = ekf.pose();
+  const ports::OdometryIncrement u{Time::s(5), 0.3, 0.2};
+  ekf.predict(u);
+  const auto n = p0.rows();
+  Eigen::MatrixXd f = Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n, 2);
+  const MotionJacobians j = motion_jacobians(pose, 0.3, 0.2);
+  f.topLeftCorner<3, 3>() = j.f_x;
+  g.topRows<3>() = j.f_u;
+  const Eigen::MatrixXd expected = f * p0 * f.transpose() + g * odometry_noise(MotionNoise{}, 0.3, 0.2) * g.transpose();
+  EXPECT_LT((ekf.covariance() - expected).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(EkfSlam, SparseUpdateMatchesDenseJosephForm) {
+  EkfSlam ekf = make_filter_with_motes(4);
+  const Eigen::MatrixXd p0 = ekf.covariance();
+  const Eigen::VectorXd x0 = ekf.mean();
+  const auto pred = predict_db(ekf.robot_xy(), ekf.mote_mean(12), ranging::PathLossModel{});
+  ScalarMeasurement m{1.5, 16.0, pred.d_robot, pred.d_mote};
+  ASSERT_TRUE(ekf.update(12, m, 0.0).applied);
+  const auto n = p0.rows();
+  Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(n);
+  h(0) = m.d_robot(0);
+  h(1) = m.d_robot(1);
+  h(3 + 2 * 2) = m.d_mote(0);
+  h(3 + 2 * 2 + 1) = m.d_mote(1);
+  const double s = (h * p0 * h.transpose())(0, 0) + 16.0;
+  const Eigen::VectorXd k = p0 * h.transpose() / s;
+  const Eigen::MatrixXd ikh = Eigen::MatrixXd::Identity(n, n) - k * h;
+  const Eigen::MatrixXd joseph = ikh * p0 * ikh.transpose() + 16.0 * k * k.transpose();
+  EXPECT_LT((ekf.covariance() - joseph).cwiseAbs().maxCoeff(), 1e-12);
+  Eigen::VectorXd x1 = x0 + k * 1.5;
+  x1(2) = common::wrap_angle(x1(2));
+  EXPECT_LT((ekf.mean() - x1).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(EkfSlam, CovarianceStaysExactlySymmetricAndPositiveDefinite) {
+  EkfSlam ekf = make_filter_with_motes(6);
+  common::Rng rng(5);
+  for (int step = 0; step < 2000; ++step) {
+    ekf.predict({Time::ms(2000 + step * 100), 0.04, 0.01});
+    const auto id = static_cast<std::uint16_t>(10 + step % 6);
+    const auto pred = predict_range(ekf.robot_xy(), ekf.mote_mean(id));
+    // Very precise ranges stress the covariance update the most.
+    ekf.update(id, {rng.normal(0.0, 0.01), 1e-4, pred.d_robot, pred.d_mote}, 0.0);
+  }
+  const Eigen::MatrixXd p = ekf.covariance();
+  EXPECT_EQ((p - p.transpose()).cwiseAbs().maxCoeff(), 0.0);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(p);
+  EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
+}
+
+TEST(EkfSlam, GateRejectsOutlierAndLeavesStateUntouched) {
+  EkfSlam ekf = make_filter_with_motes(2);
+  const Eigen::VectorXd x0 = ekf.mean();
+  const auto pred = predict_range(ekf.robot_xy(), ekf.mote_mean(10));
+  const UpdateOutcome out = ekf.update(10, {50.0, 0.25, pred.d_robot, pred.d_mote}, 9.0);
+  EXPECT_FALSE(out.applied);
+  EXPECT_GT(out.nis, 9.0);
+  EXPECT_EQ(ekf.mean(), x0);
+}
+
+TEST(EkfSlam, JoiningCopiesRobotCrossCovariance) {
+  EkfSlam ekf = make_filter_with_motes(1);
+  Eigen::Matrix2d off = Eigen::Matrix2d::Identity() * 0.3;
+  ASSERT_TRUE(ekf.add_mote(99, {5, 5}, off));
+  EXPECT_FALSE(ekf.add_mote(99, {5, 5}, off));
+  const Eigen::MatrixXd p = ekf.covariance();
+  const auto j = static_cast<Eigen::Index>(ekf.dimension()) - 2;
+  EXPECT_TRUE(p.block(j, 0, 2, 3).isApprox(p.block(0, 0, 2, 3)));
+  EXPECT_TRUE(ekf.mote_cov(99).isApprox(p.topLeftCorner<2, 2>() + off));
+  EXPECT_TRUE(p.block(j, 3, 2, 2).isApprox(p.block(0, 3, 2, 2)));  // correlation with the earlier mote
+}
+
+}  // namespace
+}  // namespace smartobj::core::slam

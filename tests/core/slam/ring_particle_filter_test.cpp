@@ -1,0 +1,114 @@
+#include "core/slam/ring_particle_filter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace smartobj::core::slam {
+namespace {
+
+// The robot drives a 8 m x 8 m square inside a 12 m x 12 m room, packets every 0.25 m.
+Eigen::Vector2d robot_at(int k) {
+  const double s = std::fmod(0.25 * k, 32.0);
+  const int side = static_cast<int>(s / 8.0);
+  const double t = s - 8.0 * side;
+  switch (side) {
+    case 0: return {2 + t, 2};
+    case 1: return {10, 2 + t};
+    case 2: return {10 - t, 10};
+    default: return {2, 10 - t};
+  }
+}
+
+struct Fixture {
+  explicit Fixture(MeasurementDomain d) : domain(d) {}
+  MeasurementDomain domain;
+  double sigma_db = 4.0;
+  ranging::PathLossModel model;
+  EnvironmentBounds bounds{0, 0, 12, 12};
+  RingParticleFilter make() const {
+    return RingParticleFilter(RingParticleFilterConfig{}, bounds, domain, model,
+                              ranging::CalibrationTable::analytic(model, sigma_db), sigma_db);
+  }
+};
+
+class RingPf : public ::testing::TestWithParam<MeasurementDomain> {};
+
+TEST_P(RingPf, ConvergesOnTrueMoteFromRing) {
+  const Fixture fx(GetParam());
+  RingParticleFilter pf = fx.make();
+  common::Rng rng(11), noise(12);
+  const Eigen::Vector2d mote(7.0, 4.5);
+  int k = 0;
+  for (; k < 400 && !pf.converged(); ++k) {
+    const Eigen::Vector2d r = robot_at(k);
+    pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)}, rng);
+    if (k == 0) {
+      // After the first range the cloud is a ring around the robot, not yet a cluster.
+      EXPECT_FALSE(pf.converged());
+    }
+  }
+  ASSERT_TRUE(pf.converged()) << "after " << k << " ranges";
+  EXPECT_LT((pf.estimate().mean - mote).norm(), 1.0);
+  EXPECT_LE(pf.estimate().spread_m, RingParticleFilterConfig{}.max_spread_m);
+  EXPECT_GT(pf.estimate().mass, RingParticleFilterConfig{}.min_cluster_mass);
+}
+
+TEST_P(RingPf, RecoversWhenFirstRangeIsGrossOutlier) {
+  const Fixture fx(GetParam());
+  RingParticleFilter pf = fx.make();
+  common::Rng rng(21), noise(22);
+  const Eigen::Vector2d mote(3.0, 8.0);
+  // First packet 25 dB too weak: the ring is ~18 times too far, mostly outside the room.
+  const Eigen::Vector2d r0 = robot_at(0);
+  pf.update({r0, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r0).norm()) - 25.0}, rng);
+  EXPECT_GT((pf.estimate().mean - mote).norm(), 2.0);
+  int k = 1;
+  for (; k < 400 && !pf.converged(); ++k) {
+    const Eigen::Vector2d r = robot_at(k);
+    pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)}, rng);
+  }
+  ASSERT_TRUE(pf.converged()) << "after " << k << " ranges";
+  EXPECT_LT((pf.estimate().mean - mote).norm(), 1.0);
+}
+
+TEST_P(RingPf, PoseUncertaintyWidensTheCloud) {
+  const Fixture fx(GetParam());
+  RingParticleFilter sure = fx.make(), unsure = fx.make();
+  common::Rng r1(3), r2(3);
+  const Eigen::Vector2d robot(6, 6), mote(9, 6);
+  const double p = fx.model.expected_dbm(3.0);
+  sure.update({robot, Eigen::Matrix2d::Zero(), p}, r1);
+  unsure.update({robot, Eigen::Matrix2d::Identity() * 1.0, p}, r2);
+  // Spread of the radius around the ring.
+  auto radial_sd = [&](const RingParticleFilter& pf) {
+    double m = 0, m2 = 0;
+    for (const auto& q : pf.particles()) {
+      const double rho = std::hypot(q.x - robot.x(), q.y - robot.y());
+      m += q.weight * rho;
+      m2 += q.weight * rho * rho;
+    }
+    return std::sqrt(m2 - m * m);
+  };
+  EXPECT_GT(radial_sd(unsure), radial_sd(sure));
+  (void)mote;
+}
+
+INSTANTIATE_TEST_SUITE_P(BothDomains, RingPf, ::testing::Values(MeasurementDomain::kRange, MeasurementDomain::kDb),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+TEST(RingPf, IsDeterministicGivenTheStream) {
+  const Fixture fx(MeasurementDomain::kDb);
+  RingParticleFilter a = fx.make(), b = fx.make();
+  common::Rng ra(5), rb(5);
+  for (int k = 0; k < 30; ++k) {
+    const RingMeasurement m{robot_at(k), Eigen::Matrix2d::Zero(), -60.0 - 0.1 * k};
+    a.update(m, ra);
+    b.update(m, rb);
+  }
+  EXPECT_EQ(a.estimate().mean, b.estimate().mean);
+}
+
+}  // namespace
+}  // namespace smartobj::core::slam
