@@ -188,24 +188,22 @@ void Medium::finish_reception(std::uint32_t index, const Transmission& tx) {
   ph.rx.reset();
   if (!rec.addressed) return;  // address recognition drops it silently; it only kept the receiver busy
 
-  const double frame_ns = static_cast<double>((rec.end - rec.start).count_ns());
   const double bits = static_cast<double>(error_sensitive_bits(tx.frame.payload.size()));
   const Time rssi_from = rec.start + kByteTime * static_cast<std::int64_t>(kShrBytes);
   const Time rssi_to = rssi_from + kCcaDuration;
-  double log_success = 0.0, min_sinr = 1e300, rssi_interference_mw_ns = 0.0;
+  const FrameOutcome outcome = frame_success(rec.signal_mw, noise_mw_, rec.interference, rec.start, rec.end,
+                                             error_sensitive_bits(tx.frame.payload.size()));
+  const double log_success = outcome.log_success;
+  // RSSI: interference averaged over the 8 symbols after the SFD.
+  double rssi_interference_mw_ns = 0.0;
   for (std::size_t i = 0; i < rec.interference.size(); ++i) {
     const Time from = rec.interference[i].first;
     const Time to = i + 1 < rec.interference.size() ? rec.interference[i + 1].first : rec.end;
-    if (to <= from) continue;
-    const double sinr = rec.signal_mw / (noise_mw_ + rec.interference[i].second);
-    min_sinr = std::min(min_sinr, sinr);
-    log_success += bits * static_cast<double>((to - from).count_ns()) / frame_ns * std::log1p(-oqpsk_ber(sinr));
     const Time a = std::max(from, rssi_from), b = std::min(to, rssi_to);
     if (b > a) rssi_interference_mw_ns += rec.interference[i].second * static_cast<double>((b - a).count_ns());
   }
-  if (min_sinr > 1e299) min_sinr = rec.signal_mw / noise_mw_;
   const double log_success_noise = bits * std::log1p(-oqpsk_ber(rec.signal_mw / noise_mw_));
-  const double min_sinr_db = 10.0 * std::log10(min_sinr);
+  const double min_sinr_db = 10.0 * std::log10(outcome.min_sinr);
 
   const double u = reception_rng_.uniform();
   if (u >= std::exp(log_success)) {

@@ -25,6 +25,24 @@ double packet_error_rate(double sinr, std::size_t bits) {
   return 1.0 - std::exp(static_cast<double>(bits) * std::log1p(-ber));
 }
 
+FrameOutcome frame_success(double signal_mw, double noise_mw, const std::vector<std::pair<Time, double>>& steps,
+                           Time start, Time end, std::size_t bits) {
+  FrameOutcome out{0.0, signal_mw / noise_mw};
+  const double frame_ns = static_cast<double>((end - start).count_ns());
+  bool any = false;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const Time from = std::max(steps[i].first, start);
+    const Time to = std::min(i + 1 < steps.size() ? steps[i + 1].first : end, end);
+    if (to <= from) continue;
+    const double sinr = signal_mw / (noise_mw + steps[i].second);
+    out.min_sinr = any ? std::min(out.min_sinr, sinr) : sinr;
+    any = true;
+    out.log_success += static_cast<double>(bits) * static_cast<double>((to - from).count_ns()) / frame_ns *
+                       std::log1p(-oqpsk_ber(sinr));
+  }
+  return out;
+}
+
 std::int8_t rssi_register(double power_dbm, double rssi_offset_dbm, int reg_min, int reg_max) {
   const double v = std::round(power_dbm - rssi_offset_dbm);
   const double lo = std::max(reg_min, -128), hi = std::min(reg_max, 127);

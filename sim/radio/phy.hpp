@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cmath>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "core/common/time.hpp"
 
@@ -37,6 +39,16 @@ double packet_error_rate(double sinr_linear, std::size_t bits);
 
 inline double dbm_to_mw(double dbm) { return std::pow(10.0, dbm / 10.0); }
 inline double mw_to_dbm(double mw) { return 10.0 * std::log10(mw); }
+
+// Success probability of a frame of `bits` error-sensitive bits spread uniformly over [start, end), under
+// a piecewise-constant interference: steps[i] = (from, mW) holds until the next step (or end). The first step
+// must be at `start`. Returns log P(success) and the minimum SINR (linear) over the frame.
+struct FrameOutcome {
+  double log_success = 0.0;
+  double min_sinr = 0.0;
+};
+FrameOutcome frame_success(double signal_mw, double noise_mw, const std::vector<std::pair<Time, double>>& steps,
+                           Time start, Time end, std::size_t bits);
 
 // CC2420 RSSI register for an input power averaged over 8 symbols: round(P - RSSI_OFFSET), clipped.
 std::int8_t rssi_register(double power_dbm, double rssi_offset_dbm, int reg_min, int reg_max);

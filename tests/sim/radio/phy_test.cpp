@@ -51,3 +51,24 @@ TEST(Phy, Cc2420TxPowerTable) {
 
 }  // namespace
 }  // namespace smartobj::sim::radio
+
+namespace smartobj::sim::radio {
+namespace {
+
+// Half the frame clean (SINR 3 dB), half under an interferer as strong as the noise (SINR 0 dB):
+// P(success) = (1 - BER(3 dB))^(b/2) (1 - BER(0 dB))^(b/2).
+TEST(Phy, FrameSuccessIntegratesBerOverInterferenceSegments) {
+  const double noise = 1e-10, signal = 2e-10;
+  const Time start = Time::us(1000), end = start + Time::us(1000);
+  const std::vector<std::pair<Time, double>> steps{{start, 0.0}, {start + Time::us(500), 1e-10}};
+  const FrameOutcome o = frame_success(signal, noise, steps, start, end, 336);
+  const double expected = 168 * std::log1p(-oqpsk_ber(2.0)) + 168 * std::log1p(-oqpsk_ber(1.0));
+  EXPECT_NEAR(o.log_success, expected, 1e-12);
+  EXPECT_DOUBLE_EQ(o.min_sinr, 1.0);
+  // No interference at all: the noise-only PER.
+  const FrameOutcome clean = frame_success(signal, noise, {{start, 0.0}}, start, end, 336);
+  EXPECT_NEAR(1.0 - std::exp(clean.log_success), packet_error_rate(2.0, 336), 1e-12);
+}
+
+}  // namespace
+}  // namespace smartobj::sim::radio
