@@ -181,6 +181,44 @@ void write_run(YAML::Emitter& out, const Run& r, std::uint64_t seed) {
   out << YAML::EndMap;
 }
 
+void write_radio(YAML::Emitter& out, const radio::RadioConfig& r) {
+  out << YAML::Key << "radio" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "channel" << YAML::Value << YAML::BeginMap;
+  kv(out, "reference_power_dbm", r.channel.reference_power_dbm);
+  kv(out, "reference_distance_m", r.channel.reference_distance_m);
+  kv(out, "path_loss_exponent", r.channel.path_loss_exponent);
+  kv(out, "min_distance_m", r.channel.min_distance_m);
+  kv(out, "shadowing_sigma_db", r.channel.shadowing_sigma_db);
+  kv(out, "decorrelation_distance_m", r.channel.decorrelation_distance_m);
+  kv(out, "fading_enabled", r.channel.fading_enabled);
+  kv(out, "fading_rayleigh", r.channel.fading_rayleigh);
+  kv(out, "fading_k_db", r.channel.fading_k_db);
+  out << YAML::EndMap;
+  out << YAML::Key << "phy" << YAML::Value << YAML::BeginMap;
+  kv(out, "noise_floor_dbm", r.phy.noise_floor_dbm);
+  kv(out, "sensitivity_dbm", r.phy.sensitivity_dbm);
+  kv(out, "cca_threshold_dbm", r.phy.cca_threshold_dbm);
+  kv(out, "tx_power_dbm", r.phy.tx_power_dbm);
+  kv(out, "rssi_offset_dbm", r.phy.rssi_offset_dbm);
+  kv(out, "rssi_register_min", static_cast<std::int64_t>(r.phy.rssi_register_min));
+  kv(out, "rssi_register_max", static_cast<std::int64_t>(r.phy.rssi_register_max));
+  kv(out, "payload_bytes", static_cast<std::int64_t>(r.phy.payload_bytes));
+  out << YAML::EndMap;
+  out << YAML::Key << "mac" << YAML::Value << YAML::BeginMap;
+  kv(out, "min_be", static_cast<std::int64_t>(r.mac.min_be));
+  kv(out, "max_be", static_cast<std::int64_t>(r.mac.max_be));
+  kv(out, "max_csma_backoffs", static_cast<std::int64_t>(r.mac.max_csma_backoffs));
+  kv(out, "tx_queue_capacity", static_cast<std::int64_t>(r.mac.tx_queue_capacity));
+  out << YAML::EndMap;
+  out << YAML::Key << "energy" << YAML::Value << YAML::BeginMap;
+  kv(out, "supply_v", r.energy.supply_v);
+  kv(out, "rx_ma", r.energy.rx_ma);
+  kv(out, "idle_ma", r.energy.idle_ma);
+  kv(out, "sleep_ma", r.energy.sleep_ma);
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
@@ -199,6 +237,7 @@ std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
   write_robot(out, s.robot);
   write_route(out, s.route);
   write_run(out, s.run, info.seed);
+  write_radio(out, s.radio);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -106,6 +106,32 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.run.outputs.events, b.run.outputs.events);
   EXPECT_EQ(a.run.outputs.frames, b.run.outputs.frames);
   EXPECT_EQ(a.run.outputs.video, b.run.outputs.video);
+  const radio::RadioConfig &x = a.radio, &y = b.radio;
+  EXPECT_EQ(x.channel.reference_power_dbm, y.channel.reference_power_dbm);
+  EXPECT_EQ(x.channel.reference_distance_m, y.channel.reference_distance_m);
+  EXPECT_EQ(x.channel.path_loss_exponent, y.channel.path_loss_exponent);
+  EXPECT_EQ(x.channel.min_distance_m, y.channel.min_distance_m);
+  EXPECT_EQ(x.channel.shadowing_sigma_db, y.channel.shadowing_sigma_db);
+  EXPECT_EQ(x.channel.decorrelation_distance_m, y.channel.decorrelation_distance_m);
+  EXPECT_EQ(x.channel.fading_enabled, y.channel.fading_enabled);
+  EXPECT_EQ(x.channel.fading_rayleigh, y.channel.fading_rayleigh);
+  EXPECT_EQ(x.channel.fading_k_db, y.channel.fading_k_db);
+  EXPECT_EQ(x.phy.noise_floor_dbm, y.phy.noise_floor_dbm);
+  EXPECT_EQ(x.phy.sensitivity_dbm, y.phy.sensitivity_dbm);
+  EXPECT_EQ(x.phy.cca_threshold_dbm, y.phy.cca_threshold_dbm);
+  EXPECT_EQ(x.phy.tx_power_dbm, y.phy.tx_power_dbm);
+  EXPECT_EQ(x.phy.rssi_offset_dbm, y.phy.rssi_offset_dbm);
+  EXPECT_EQ(x.phy.rssi_register_min, y.phy.rssi_register_min);
+  EXPECT_EQ(x.phy.rssi_register_max, y.phy.rssi_register_max);
+  EXPECT_EQ(x.phy.payload_bytes, y.phy.payload_bytes);
+  EXPECT_EQ(x.mac.min_be, y.mac.min_be);
+  EXPECT_EQ(x.mac.max_be, y.mac.max_be);
+  EXPECT_EQ(x.mac.max_csma_backoffs, y.mac.max_csma_backoffs);
+  EXPECT_EQ(x.mac.tx_queue_capacity, y.mac.tx_queue_capacity);
+  EXPECT_EQ(x.energy.supply_v, y.energy.supply_v);
+  EXPECT_EQ(x.energy.rx_ma, y.energy.rx_ma);
+  EXPECT_EQ(x.energy.idle_ma, y.energy.idle_ma);
+  EXPECT_EQ(x.energy.sleep_ma, y.energy.sleep_ma);
 }
 
 // load -> write -> load -> write: the two texts are identical and the structs match.

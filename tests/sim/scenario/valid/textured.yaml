@@ -28,3 +28,7 @@ run:
   physics_step_s: 0.005
   seed: 424242
   outputs: {frames: true, map_png: false}
+radio:
+  channel: {path_loss_exponent: 2.7, fading_rayleigh: true}
+  mac: {max_be: 6}
+  energy: {rx_ma: 19.7}
