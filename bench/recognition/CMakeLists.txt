@@ -1,0 +1,3 @@
+# bench_recognition: MoBIF vs OpenCV baselines on synthetic frames (see README.md for commands/figures).
+add_executable(bench_recognition bench_recognition.cpp synthetic_source.cpp)
+target_link_libraries(bench_recognition PRIVATE smartobj::core_vision CLI11::CLI11 smartobj_warnings)
