@@ -3,7 +3,10 @@
 
 add_library(smartobj_warnings INTERFACE)
 target_compile_options(smartobj_warnings INTERFACE -Wall -Wextra -Wpedantic
-                       $<$<BOOL:${SMARTOBJ_WERROR}>:-Werror>)
+                       $<$<BOOL:${SMARTOBJ_WERROR}>:-Werror>
+                       # gcc 12 reports false -Wrestrict errors inside std::string's operator+ at -O2/-O3
+                       # (GCC bug 105651); the warning is noise there, so it is off for gcc 12 only.
+                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 # smartobj_module(<name> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
 # Creates library target <name> with alias smartobj::<name>; sources are listed explicitly.

@@ -4,10 +4,10 @@
 #include <cmath>
 
 #include "core/robot/route_driver.hpp"
-#include "sim/cosim/sim_odometry.hpp"
 #include "sim/cosim/sim_timer.hpp"
 #include "sim/kernel/random_streams.hpp"
 #include "sim/kernel/simulator.hpp"
+#include "sim/world/odometry_port.hpp"
 #include "sim/world/world.hpp"
 
 namespace smartobj::sim::cosim {
@@ -47,7 +47,7 @@ struct CoSimulation::Impl {
   kernel::RandomStreams streams;
   world::World world;
   SimTimer timer;
-  SimOdometry odometry;
+  world::OdometryPort odometry;
   core::robot::RouteDriver driver;
   output::RunRecord record;
   std::uint64_t contacts_seen = 0;
@@ -60,7 +60,7 @@ struct CoSimulation::Impl {
         streams(scenario.run.seed),
         world(scenario, streams.stream("world.encoders")),
         timer(sim),
-        odometry(sim, world, period_of_rate(scenario.run.odometry_rate_hz), Time::zero()),
+        odometry(world),
         driver(world, odometry, timer, follower_config(scenario), scenario.robot.start,
                period_of_rate(scenario.run.controller_rate_hz)) {
     record.scenario = &scenario;
@@ -112,6 +112,8 @@ struct CoSimulation::Impl {
     const Time step = Time::from_seconds(scenario.run.physics_step_s);
     record.events.add(sim.now(), "run_start", {{"scenario", scenario.name}, {"seed", scenario.run.seed}});
     sim.schedule_periodic(step, step, [this] { on_physics_step(); });
+    // Odometry is published after the physics step of the same instant (FIFO at equal times).
+    sim.schedule_periodic(step, period_of_rate(scenario.run.odometry_rate_hz), [this] { odometry.publish(sim.now()); });
     sim.schedule_periodic(Time::zero(), kTrajectorySamplePeriod, [this] { on_sample(); });
     driver.start();
     sim.run_until(end, [this] { return driver.follower().finished(); });

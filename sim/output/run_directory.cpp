@@ -11,10 +11,7 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path sibling(const fs::path& p, const std::string& tag) {
-  // Built by appending: gcc 12 at -O3 warns falsely (-Wrestrict) on chained operator+ here.
-  std::string name(".");
-  name.append(p.filename().string()).append(".").append(tag).append("-").append(std::to_string(::getpid()));
-  return p.parent_path() / name;
+  return p.parent_path() / ("." + p.filename().string() + "." + tag + "-" + std::to_string(::getpid()));
 }
 }  // namespace
 
