@@ -40,6 +40,9 @@ struct MotionBlurConfig {
   int max_subframes = 16;
   double max_px_per_subframe = 1.0;  // target image motion between consecutive sub-frames
   double parallax_depth_m = 1.0;     // nearest depth assumed when turning translation into pixel motion
+  // From this many sub-frames on, textures are point-sampled when minified: the mean of the sub-frames
+  // hides the pattern, and each sub-frame is ~9 % cheaper. 0 disables.
+  int fast_sampling_from = 4;
 };
 
 struct CameraConfig {

@@ -55,6 +55,7 @@ struct SceneRenderer::Impl {
   std::map<std::string, GLuint> textures;
   std::vector<Drawable> statics;  // floor, ceiling, walls, furniture
   std::vector<Drawable> objects;
+  bool fast_sampling = false;
 
   void make_current() {
     if (OSMesaGetCurrentContext() == ctx) return;
@@ -226,6 +227,17 @@ const cv::Mat& SceneRenderer::render(const CameraPose3D& p) {
   for (auto it = m.statics.rbegin(); it != m.statics.rend(); ++it) draw(*it);
   glFinish();
   return m.colour;
+}
+
+void SceneRenderer::set_fast_sampling(bool on) {
+  Impl& m = *impl_;
+  if (on == m.fast_sampling) return;
+  m.make_current();
+  for (const auto& [key, id] : m.textures) {
+    glBindTexture(GL_TEXTURE_2D, id);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, on ? GL_NEAREST_MIPMAP_NEAREST : GL_LINEAR_MIPMAP_NEAREST);
+  }
+  m.fast_sampling = on;
 }
 
 void SceneRenderer::set_object_pose(std::size_t index, const core::common::Pose2D& pose) {

@@ -29,6 +29,10 @@ class SceneRenderer {
   // next call (it is the context's own colour buffer: no copy, no allocation).
   const cv::Mat& render(const CameraPose3D& pose);
 
+  // Point-sampled minification (nearest texel of the nearest mip level, ~9 % cheaper): for the
+  // sub-frames of a blurred frame, whose mean hides the sampling pattern. Magnification stays bilinear.
+  void set_fast_sampling(bool on);
+
   // Objects may be moved between frames (e.g. pushed by the robot); index into Scene::objects.
   void set_object_pose(std::size_t index, const core::common::Pose2D& pose);
   std::size_t object_count() const;

@@ -48,6 +48,8 @@ CapturedFrame SimulatedCamera::capture(const PoseHistory& history, Time exposure
   out.subframes = subframes_for(out.expected_motion_px);
   // Sub-frames at the midpoints of N equal slices of the exposure: each stands for T/N of light.
   sensor_.begin({k_.width, k_.height}, out.subframes);
+  const int fast_from = config_.blur.fast_sampling_from;
+  renderer_.set_fast_sampling(fast_from > 0 && out.subframes >= fast_from);
   const std::int64_t duration_ns = exposure.duration.count_ns();
   for (int i = 0; i < out.subframes; ++i) {
     const Time t = start + Time::ns((duration_ns * (2 * i + 1)) / (2 * out.subframes));
