@@ -103,3 +103,44 @@ TEST(Projection, DistortionMovesAnOffAxisPointAsTheModelSays) {
 
 }  // namespace
 }  // namespace smartobj::sim::camera
+
+namespace smartobj::sim::camera {
+namespace {
+
+// A label must read left to right and upright: red left half, blue right half, green top band.
+TEST(Projection, TexturesAreNotMirroredOnBoxesOrCylinders) {
+  cv::Mat label(64, 64, CV_8UC3, cv::Scalar(0, 0, 255));
+  label(cv::Rect(32, 0, 32, 64)).setTo(cv::Scalar(255, 0, 0));
+  label(cv::Rect(0, 0, 64, 16)).setTo(cv::Scalar(0, 255, 0));
+  struct Case {
+    Shape shape;
+    double yaw;
+  };
+  // A box shows the whole label on every side; a cylinder's side facing the camera at yaw 0 is the
+  // middle of the label (s = 0.5), where red meets blue.
+  for (const Case c : {Case{Shape::kBox, 0.0}, Case{Shape::kBox, 1.5707963267948966},
+                       Case{Shape::kBox, 3.141592653589793}, Case{Shape::kCylinder, 0.0}}) {
+    Scene scene = testing::void_scene();
+    Solid s;
+    s.shape = c.shape;
+    s.pose = {1.5, 0.0, c.yaw};
+    s.size_x = s.size_y = s.size_z = 0.6;
+    s.texture = TextureSpec::from_image(label);
+    scene.objects.push_back(s);
+    CameraConfig config = testing::clean_camera();
+    config.mount = {0, 0, 0.3, 0, 0};
+    const cv::Mat img = render_one_shot(scene, config, {}).frame.image;
+    const cv::Vec3b left = img.at<cv::Vec3b>(250, 300), right = img.at<cv::Vec3b>(250, 340);
+    EXPECT_GT(left[2], 200) << "left half red, shape " << static_cast<int>(c.shape) << " yaw " << c.yaw;
+    EXPECT_GT(right[0], 200) << "right half blue, shape " << static_cast<int>(c.shape) << " yaw " << c.yaw;
+    if (c.shape != Shape::kBox) continue;
+    int top_row = 0;  // first non-background row in the middle column: the top edge of the facing side
+    while (top_row < img.rows && img.at<cv::Vec3b>(top_row, 300) == cv::Vec3b(0, 0, 0)) ++top_row;
+    // Skip the box's top face (seen edge-on from 0.3 m height under a 0.6 m top: it is above the eye,
+    // so not visible) and read the band just below the edge.
+    EXPECT_GT(img.at<cv::Vec3b>(top_row + 4, 300)[1], 200) << "green band on top, yaw " << c.yaw;
+  }
+}
+
+}  // namespace
+}  // namespace smartobj::sim::camera
