@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -218,7 +219,7 @@ const cv::Mat& SceneRenderer::render(const CameraPose3D& p) {
   auto draw = [](const Drawable& d) {
     glPushMatrix();
     glTranslated(d.pose.x, d.pose.y, d.base_z);
-    glRotated(d.pose.theta * 180.0 / 3.14159265358979323846, 0, 0, 1);
+    glRotated(d.pose.theta * 180.0 / std::numbers::pi, 0, 0, 1);
     glCallList(d.list);
     glPopMatrix();
   };

@@ -13,7 +13,7 @@ using core::common::Pose2D;
 using core::common::Time;
 
 SimulatedCamera::SimulatedCamera(const Scene& scene, const CameraConfig& config, std::uint64_t noise_seed)
-    : config_((validate(config), config)),
+    : config_((validate(config), config)),  // validated before anything is built from it
       k_(camera::intrinsics(config)),
       distortion_(k_),
       renderer_(scene, distortion_.render_intrinsics(), config.near_m, config.far_m),

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <thread>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -105,6 +106,43 @@ TEST(CameraPort, FramesEndOnThePeriodAndCarryTheirTruth) {
   ASSERT_EQ(stamps, (std::vector<core::common::Time>{100_ms, 200_ms, 300_ms}));
   ASSERT_EQ(truth_x.size(), 3u);
   EXPECT_NEAR(truth_x[2], 0.5 * 0.3 + c.mount.x, 1e-9);  // robot at 0.5 m/s, camera ahead of its centre
+}
+
+}  // namespace
+}  // namespace smartobj::sim::camera
+
+namespace smartobj::sim::camera {
+namespace {
+
+// Several renderers in one thread (a run's camera beside a reference-view renderer) and renderers in
+// other threads (Monte Carlo workers) must not disturb each other.
+TEST(SceneRendererContexts, InterleavedAndThreadedRenderersAgree) {
+  Scene a = testing::void_scene(), b = testing::void_scene();
+  a.objects.push_back(mug());
+  a.objects.back().pose = {1.5, 0.0, 0.0};
+  b.objects.push_back(mug());
+  b.objects.back().pose = {2.5, 0.3, 1.0};
+  b.objects.back().texture = TextureSpec::named("book");
+  CameraConfig c;
+  c.width = 160;
+  c.height = 120;
+  const CameraPose3D pose{0, 0, 0.3, 0, 0};
+  auto solo = [&](const Scene& s) {
+    SceneRenderer r(s, intrinsics(c), c.near_m, c.far_m);
+    return r.render(pose).clone();
+  };
+  const cv::Mat ref_a = solo(a), ref_b = solo(b);
+  ASSERT_GT(cv::norm(ref_a, ref_b, cv::NORM_INF), 0.0);
+  SceneRenderer ra(a, intrinsics(c), c.near_m, c.far_m), rb(b, intrinsics(c), c.near_m, c.far_m);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(cv::norm(ra.render(pose), ref_a, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(rb.render(pose), ref_b, cv::NORM_INF), 0.0);
+  }
+  cv::Mat from_thread;
+  std::thread worker([&] { from_thread = solo(b); });
+  worker.join();
+  EXPECT_EQ(cv::norm(from_thread, ref_b, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(ra.render(pose), ref_a, cv::NORM_INF), 0.0);
 }
 
 }  // namespace
