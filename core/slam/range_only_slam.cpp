@@ -92,7 +92,10 @@ void RangeOnlySlam::feed_initializer(std::uint16_t id, double rssi_dbm, common::
     pend.tri->add(robot, r, range_sigma(r));
     if (!pend.tri->ready()) return;
     const auto fix = pend.tri->solve();
-    if (!fix) return;  // degenerate geometry: keep collecting
+    // Degenerate geometry, or a fix outside the environment (near-collinear positions put the least-squares
+    // solution anywhere along the line of ambiguity): keep collecting and retry on the next range. Without
+    // this the baseline would be a straw man that places motes kilometres away.
+    if (!fix || !config_.bounds.contains(fix->mean.x(), fix->mean.y())) return;
     ekf_.add_mote(id, fix->mean, fix->cov);
   }
   book_[id].init_time = time;

@@ -6,6 +6,9 @@
 #include <limits>
 #include <numbers>
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
 namespace smartobj::core::slam {
 namespace {
 
@@ -145,6 +148,8 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
                                                   : -std::numeric_limits<double>::infinity();
     }
   }
+  pos_sum_ += m.robot_xy;
+  pos_sq_sum_ += m.robot_xy * m.robot_xy.transpose();
   history_.push_back({m, measurement(m)});
   while (static_cast<int>(history_.size()) > config_.history_window) history_.pop_front();
   ++updates_;
@@ -201,21 +206,31 @@ void RingParticleFilter::normalise_and_estimate() {
   estimate_.cov = cov;
   estimate_.mass = in_mass;
   estimate_.spread_m = std::sqrt(largest_eigenvalue(cov));
-  converged_ = updates_ >= config_.min_updates && in_mass >= config_.min_cluster_mass &&
+  converged_ = updates_ >= config_.min_updates && lateral_spread_m() >= config_.min_lateral_spread_m &&
+               in_mass >= config_.min_cluster_mass &&
                estimate_.spread_m <= config_.max_spread_m &&
                last_ess_ >= config_.min_ess_fraction * static_cast<double>(n);
 }
 
+double RingParticleFilter::lateral_spread_m() const {
+  if (updates_ < 2) return 0.0;
+  const double k = static_cast<double>(updates_);
+  const Eigen::Vector2d mean = pos_sum_ / k;
+  const Eigen::Matrix2d c = pos_sq_sum_ / k - mean * mean.transpose();
+  const double tr = c.trace(), det = c.determinant();
+  return std::sqrt(std::max(0.0, 0.5 * tr - std::sqrt(std::max(0.0, 0.25 * tr * tr - det))));
+}
+
 void RingParticleFilter::resample_and_roughen(common::Rng& rng) {
   const auto n = shown_.size();
-  // Jitter scale from the global weighted spread (Gordon et al.'s roughening, K * E * N^(-1/d), d = 2).
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : shown_) mean += p.weight * Eigen::Vector2d(p.x, p.y);
-  Eigen::Vector2d var = Eigen::Vector2d::Zero();
-  for (const auto& p : shown_) var += p.weight * (Eigen::Vector2d(p.x, p.y) - mean).cwiseAbs2();
-  const double scale = config_.roughening * 4.0 / std::sqrt(static_cast<double>(n));
-  const double jx = std::max(config_.min_roughening_m, scale * std::sqrt(var.x()));
-  const double jy = std::max(config_.min_roughening_m, scale * std::sqrt(var.y()));
+  // Regularised PF (Musso, Oudjane & Le Gland 2001): jitter with a Gaussian kernel shaped like the
+  // dominant cluster, bandwidth h = roughening * (4 / (N (d + 2)))^(1 / (d + 4)) (d = 2). Measured: a
+  // kernel ~10x narrower let sharp likelihoods (sigma_dB = 2 near the mote) collapse the cloud onto a few
+  // points, whose tiny covariance then froze a 1.4 m error into the EKF.
+  const double h = config_.roughening * std::pow(4.0 / (static_cast<double>(n) * 4.0), 1.0 / 6.0);
+  Eigen::Matrix2d kernel = h * h * estimate_.cov;
+  kernel += Eigen::Matrix2d::Identity() * config_.min_roughening_m * config_.min_roughening_m;
+  const Eigen::Matrix2d l = kernel.llt().matrixL();
 
   const double step = 1.0 / static_cast<double>(n);
   double u = rng.uniform() * step;
@@ -223,8 +238,10 @@ void RingParticleFilter::resample_and_roughen(common::Rng& rng) {
   std::size_t src = 0;
   for (std::size_t i = 0; i < n; ++i) {
     while (u > cum && src + 1 < n) cum += shown_[++src].weight;
-    xs_[i] = shown_[src].x + rng.normal(0.0, jx);
-    ys_[i] = shown_[src].y + rng.normal(0.0, jy);
+    const Eigen::Vector2d e(rng.normal(), rng.normal());
+    const Eigen::Vector2d j = l * e;
+    xs_[i] = shown_[src].x + j.x();
+    ys_[i] = shown_[src].y + j.y();
     logw_[i] = -std::log(static_cast<double>(n));
     u += step;
   }

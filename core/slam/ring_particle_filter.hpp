@@ -5,7 +5,7 @@
 // fraction drawn uniformly over the environment. Every further range: re-inject that fraction uniformly
 // (so a wrong start is recoverable, as in the kidnapped-robot problem), weight every particle by the
 // Gaussian likelihood of the range, compute the effective sample size, test convergence, then SIR
-// (systematic resampling) and a small roughening jitter (motes are static, so without it resampling
+// (systematic resampling) with regularisation jitter (motes are static, so without it resampling
 // collapses the cloud onto a few distinct points).
 //
 // Decisions:
@@ -47,14 +47,18 @@ struct RingParticleFilterConfig {
   int num_particles = 1000;
   double uniform_fraction = 0.05;       // PAPER.md 3.2: "about 5 %"
   double outlier_probability = 0.05;    // eps of the likelihood floor
-  double roughening = 0.2;              // jitter sigma = roughening * cloud sigma * N^(-1/2) per axis
+  double roughening = 0.5;              // fraction of the regularised-PF optimal kernel bandwidth (.cpp)
   double min_roughening_m = 0.01;
   // The EKF refines after the join; the PF only has to be unambiguous (one cluster) and roughly right.
   double cluster_radius_m = 3.0;
   double min_cluster_mass = 0.85;       // below 1 - uniform_fraction: the recovery particles are not cluster
   double max_spread_m = 1.0;
-  double min_ess_fraction = 0.02;
+  double min_ess_fraction = 0.1;       // a cloud carried by a few particles is not an estimate
   int min_updates = 10;
+  // The robot positions of all ranges so far must not be collinear: sqrt(smallest eigenvalue of their
+  // scatter) >= this. From a straight stretch the likelihood is mirror-symmetric about the robot's line,
+  // so a single cluster there is a coin flip (measured: motes joined 5 m off on the first lawnmower lane).
+  double min_lateral_spread_m = 0.3;
   int history_window = 30;              // ranges used to weigh re-injected particles
   // Resample when ESS < this fraction of N. Not on every range: along a straight stretch of the route the
   // likelihood is mirror-symmetric about the robot's line, and resampling every time lets random drift
@@ -94,6 +98,8 @@ class RingParticleFilter {
 
   bool converged() const { return converged_; }
   int updates() const { return updates_; }
+  // sqrt of the smallest eigenvalue of the scatter of the robot positions used so far.
+  double lateral_spread_m() const;
   double last_ess() const { return last_ess_; }
   const ClusterEstimate& estimate() const { return estimate_; }
   // The weighted cloud of the last update (before resampling), for drawing.
@@ -127,6 +133,8 @@ class RingParticleFilter {
   };
   std::vector<double> xs_, ys_, logw_;
   std::deque<Stored> history_;
+  Eigen::Vector2d pos_sum_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d pos_sq_sum_ = Eigen::Matrix2d::Zero();
   std::vector<Particle> shown_;
   ClusterEstimate estimate_;
   double last_ess_ = 0.0;

@@ -3,6 +3,7 @@
 // from eq. (1) until the robot has measured from three non-aligned positions, then solve for the mote by
 // least squares over every range collected so far (linear solve, refined by Gauss-Newton with weights
 // 1/sigma^2 from the calibration table). Its covariance is the Gauss-Newton (J^T W J)^-1.
+// The facade accepts a fix only inside the environment bounds and otherwise retries with the next range.
 // Why all ranges and not just three: three single RSSI ranges are hopeless at any realistic sigma_dB;
 // using everything collected is the strongest honest version of the baseline.
 #include <optional>
