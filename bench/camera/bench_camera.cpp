@@ -31,8 +31,17 @@ double cpu_ms() {
 // A robot turning in place in the middle of the office at omega (rad/s), looking around the room.
 PoseHistory turning(double omega) { return constant_twist_history({0.5, 0.0, 0.0}, Time::zero(), 0.0, omega); }
 
-void run_case(const char* label, int max_subframes, double omega, int frames) {
-  const Scene scene = smartobj::bench::camera::office_scene();
+// The office with its painted walls and ceiling as flat colours (TextureSpec::colour): no sampling there.
+Scene flat_paint_office() {
+  Scene s = smartobj::bench::camera::office_scene();
+  s.ceiling.texture = TextureSpec::colour({215, 222, 225});
+  for (auto& w : s.walls)
+    if (w.texture.builtin == "wall_paint") w.texture = TextureSpec::colour({210, 222, 225});
+  return s;
+}
+
+void run_case(const char* label, int max_subframes, double omega, int frames, bool flat_paint = false) {
+  const Scene scene = flat_paint ? flat_paint_office() : smartobj::bench::camera::office_scene();
   CameraConfig config;
   config.blur.max_subframes = max_subframes;
   config.exposure.mode = ExposurePolicy::Mode::kFixed;
@@ -96,5 +105,7 @@ int main(int argc, char** argv) {
   run_case("sharp (still robot)", 16, 0.0, frames);
   run_case("8 sub-frames (turning)", 8, 3.0, frames);
   run_case("16 sub-frames (turning)", 16, 3.0, frames);
+  run_case("sharp, flat paint", 16, 0.0, frames, true);
+  run_case("8 sub-frames, flat paint", 8, 3.0, frames, true);
   return 0;
 }

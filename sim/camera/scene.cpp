@@ -8,7 +8,7 @@ namespace smartobj::sim::camera {
 namespace {
 
 void check_texture(const TextureSpec& t, const std::string& where) {
-  if (t.image.empty() && t.file.empty() && t.builtin.empty())
+  if (!t.flat && t.image.empty() && t.file.empty() && t.builtin.empty())
     throw std::invalid_argument("scene: " + where + " has no texture (builtin name, file or image)");
 }
 

@@ -11,17 +11,21 @@
 
 namespace smartobj::sim::camera {
 
-// A texture is a built-in name (sim/textures), a user image file, or an image given directly; the
-// first non-empty of image, file, builtin wins.
+// A texture is a built-in name (sim/textures), a user image file, an image given directly, or a flat
+// colour; the first of flat, image, file, builtin that is set wins.
 struct TextureSpec {
   std::string builtin;     // e.g. "mug", "cardboard", "floor_tiles"
   std::uint64_t seed = 0;  // variant of a built-in texture
   std::string file;        // path to a PNG/JPEG
   cv::Mat image;           // BGR CV_8UC3
+  // Untextured, lit surface of one colour (plain paint): no texture sampling, the cheapest to render.
+  bool flat = false;
+  cv::Scalar flat_bgr{200, 200, 200};
 
   static TextureSpec named(std::string name, std::uint64_t seed = 0) { return {std::move(name), seed, {}, {}}; }
   static TextureSpec from_file(std::string path) { return {{}, 0, std::move(path), {}}; }
   static TextureSpec from_image(cv::Mat img) { return {{}, 0, {}, std::move(img)}; }
+  static TextureSpec colour(cv::Scalar bgr) { return {{}, 0, {}, {}, true, bgr}; }
 };
 
 struct Floor {

@@ -94,19 +94,30 @@ struct SceneRenderer::Impl {
   }
 
   template <typename Emit>
-  GLuint compile(GLuint tex, Emit emit) {
+  GLuint compile(const TextureSpec& spec, Emit emit) {
+    const GLuint tex = spec.flat ? 0 : texture(spec);
     const GLuint list = glGenLists(1);
     glNewList(list, GL_COMPILE);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    emit();
+    if (spec.flat) {
+      const GLfloat c[4] = {static_cast<GLfloat>(spec.flat_bgr[2] / 255.0), static_cast<GLfloat>(spec.flat_bgr[1] / 255.0),
+                            static_cast<GLfloat>(spec.flat_bgr[0] / 255.0), 1.0f};
+      const GLfloat white[4] = {1, 1, 1, 1};
+      glDisable(GL_TEXTURE_2D);
+      glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, c);
+      emit();
+      glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, white);
+      glEnable(GL_TEXTURE_2D);
+    } else {
+      glBindTexture(GL_TEXTURE_2D, tex);
+      emit();
+    }
     glEndList();
     return list;
   }
 
   Drawable solid(const Solid& s) {
-    const GLuint tex = texture(s.texture);
-    const GLuint list = s.shape == Shape::kBox ? compile(tex, [&] { gl::emit_box(s.size_x, s.size_y, s.size_z, 0.0); })
-                                               : compile(tex, [&] { gl::emit_cylinder(s.size_x, s.size_z); });
+    const GLuint list = s.shape == Shape::kBox ? compile(s.texture, [&] { gl::emit_box(s.size_x, s.size_y, s.size_z, 0.0); })
+                                               : compile(s.texture, [&] { gl::emit_cylinder(s.size_x, s.size_z); });
     return {list, s.pose, s.base_z};
   }
 
@@ -165,11 +176,9 @@ SceneRenderer::SceneRenderer(const Scene& scene, const core::ports::CameraIntrin
   m.setup_state();
   if (scene.has_floor) {
     const Floor& f = scene.floor;
-    const GLuint tex = m.texture(f.texture);
-    m.statics.push_back({m.compile(tex, [&] { gl::emit_plane(f.min_x, f.min_y, f.max_x, f.max_y, 0.0, true, f.tile_m); }), {}, 0.0});
+    m.statics.push_back({m.compile(f.texture, [&] { gl::emit_plane(f.min_x, f.min_y, f.max_x, f.max_y, 0.0, true, f.tile_m); }), {}, 0.0});
     if (scene.ceiling.enabled) {
-      const GLuint ctex = m.texture(scene.ceiling.texture);
-      m.statics.push_back({m.compile(ctex, [&] {
+      m.statics.push_back({m.compile(scene.ceiling.texture, [&] {
                              gl::emit_plane(f.min_x, f.min_y, f.max_x, f.max_y, scene.ceiling.height, false, f.tile_m);
                            }), {}, 0.0});
     }
@@ -177,9 +186,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, const core::ports::CameraIntrin
   for (const Wall& w : scene.walls) {
     const double dx = w.b.x - w.a.x, dy = w.b.y - w.a.y;
     const double len = std::hypot(dx, dy);
-    const GLuint tex = m.texture(w.texture);
     // A wall is a box along its segment, extended by half its thickness so corners close.
-    m.statics.push_back({m.compile(tex, [&] { gl::emit_box(len + w.thickness, w.thickness, w.height, w.tile_m); }),
+    m.statics.push_back({m.compile(w.texture, [&] { gl::emit_box(len + w.thickness, w.thickness, w.height, w.tile_m); }),
                          {0.5 * (w.a.x + w.b.x), 0.5 * (w.a.y + w.b.y), std::atan2(dy, dx)}, 0.0});
   }
   for (const Solid& s : scene.furniture) m.statics.push_back(m.solid(s));

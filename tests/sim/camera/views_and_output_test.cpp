@@ -147,3 +147,27 @@ TEST(SceneRendererContexts, InterleavedAndThreadedRenderersAgree) {
 
 }  // namespace
 }  // namespace smartobj::sim::camera
+
+namespace smartobj::sim::camera {
+namespace {
+
+TEST(SceneRendererContexts, FlatColourRendersUntexturedAtItsColour) {
+  Scene s = testing::void_scene();
+  Solid wall;
+  wall.pose = {1.0, 0.0, 0.0};
+  wall.size_x = 0.05;
+  wall.size_y = wall.size_z = 3.0;
+  wall.texture = TextureSpec::colour({30, 120, 210});
+  s.objects.push_back(wall);
+  CameraConfig c;
+  c.width = 160;
+  c.height = 120;
+  SceneRenderer r(s, intrinsics(c), c.near_m, c.far_m);
+  const cv::Vec4b px = r.render({0, 0, 0.3, 0, 0}).at<cv::Vec4b>(60, 80);
+  EXPECT_NEAR(px[0], 30, 1);
+  EXPECT_NEAR(px[1], 120, 1);
+  EXPECT_NEAR(px[2], 210, 1);
+}
+
+}  // namespace
+}  // namespace smartobj::sim::camera
