@@ -57,6 +57,18 @@ std::vector<MethodSpec> method_specs_all(bool variants) {
   s = {"mobif-nolevels", Method::kMobif, {}, false, {}};
   s.mobif.reference_blur_levels_px.clear();
   out.push_back(s);
+  s = {"mobif-full", Method::kMobif, {}, false, {}};
+  s.mobif.always_half_res = false;
+  out.push_back(s);
+  s = {"mobif-quarter", Method::kMobif, {}, false, {}};
+  s.mobif.quarter_res_blur_px = 22;
+  out.push_back(s);
+  s = {"mobif-nsr005", Method::kMobif, {}, false, {}};
+  s.mobif.wiener_nsr = 0.005;
+  out.push_back(s);
+  s = {"mobif-nsr05", Method::kMobif, {}, false, {}};
+  s.mobif.wiener_nsr = 0.05;
+  out.push_back(s);
   s = {"mobif-nogeom", Method::kMobif, {}, false, {}};
   s.rec.geometric_check = false;
   out.push_back(s);
@@ -65,6 +77,12 @@ std::vector<MethodSpec> method_specs_all(bool variants) {
   out.push_back(s);
   s = {"mobif-2nn", Method::kMobif, {}, false, {}};
   s.rec.match.distinct_second = false;
+  out.push_back(s);
+  s = {"mobif-plainratio", Method::kMobif, {}, false, {}};
+  s.rec.match.squared_ratio = false;
+  out.push_back(s);
+  s = {"sift-plainratio", Method::kSift, {}, false, {}};
+  s.rec.match.squared_ratio = false;
   out.push_back(s);
   s = {"mobif-flann", Method::kMobif, {}, false, {}};
   s.rec.match.backend = MatcherBackend::kFlann;
@@ -142,6 +160,7 @@ int run_main(const FrameSource& src, const std::vector<MethodSpec>& specs, const
     std::string key(method_name(s.method));
     if (s.method == Method::kMobif)
       for (double l : s.mobif.reference_blur_levels_px) key += "," + std::to_string(l);
+    if (!s.mobif.always_half_res) key += ",full";
     if (auto it = built.find(key); it != built.end()) {
       clouds.push_back(clouds[it->second]);
       continue;

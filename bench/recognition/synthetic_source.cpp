@@ -36,30 +36,30 @@ cv::Mat poster_texture(Rng& rng, const Palette& pal) {
     return cv::Scalar(c[0] + j, c[1] + j, c[2] + j);
   };
   static const char* kGlyphs = "ABCDEFGHKLMNPRSTUVWXYZ0123456789";
-  for (int i = 0; i < 130; ++i) {
+  for (int i = 0; i < 70; ++i) {
     switch (rng.uniform_int(5)) {
       case 0:
-        cv::circle(img, pt(), static_cast<int>(rng.uniform(4, 30)), colour(), cv::FILLED, cv::LINE_AA);
+        cv::circle(img, pt(), static_cast<int>(rng.uniform(8, 60)), colour(), cv::FILLED, cv::LINE_AA);
         break;
       case 1:
-        cv::rectangle(img, cv::Rect(pt(), cv::Size(static_cast<int>(rng.uniform(6, 90)), static_cast<int>(rng.uniform(6, 90)))),
+        cv::rectangle(img, cv::Rect(pt(), cv::Size(static_cast<int>(rng.uniform(15, 130)), static_cast<int>(rng.uniform(15, 130)))),
                       colour(), cv::FILLED, cv::LINE_AA);
         break;
       case 2: {
         const cv::Point c = pt();
-        auto near = [&] { return c + cv::Point(static_cast<int>(rng.uniform(-60, 60)), static_cast<int>(rng.uniform(-60, 60))); };
+        auto near = [&] { return c + cv::Point(static_cast<int>(rng.uniform(-110, 110)), static_cast<int>(rng.uniform(-110, 110))); };
         std::vector<cv::Point> poly{c, near(), near()};
         cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, colour(), cv::LINE_AA);
         break;
       }
       case 3:
-        cv::line(img, pt(), pt(), colour(), static_cast<int>(rng.uniform(2, 9)), cv::LINE_AA);
+        cv::line(img, pt(), pt(), colour(), static_cast<int>(rng.uniform(6, 20)), cv::LINE_AA);
         break;
       default: {
         std::string s;
         for (int k = 0; k < 3; ++k) s += kGlyphs[rng.uniform_int(32)];
-        cv::putText(img, s, pt(), cv::FONT_HERSHEY_SIMPLEX, rng.uniform(0.6, 1.6), colour(),
-                    static_cast<int>(rng.uniform(1, 4)), cv::LINE_AA);
+        cv::putText(img, s, pt(), cv::FONT_HERSHEY_SIMPLEX, rng.uniform(1.2, 3.0), colour(),
+                    static_cast<int>(rng.uniform(3, 8)), cv::LINE_AA);
       }
     }
   }

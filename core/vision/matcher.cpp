@@ -71,7 +71,9 @@ std::vector<Correspondence> CloudMatcher::match(const FeatureSet& frame, const M
           b = &knn[i][j];
           break;
         }
-      if (a.distance < params.ratio * b->distance) out.push_back({order[visited + i], a.trainIdx, a.distance});
+      const double d1 = a.distance, d2 = b->distance;
+      const bool accept = params.squared_ratio ? d1 * d1 < params.ratio * d2 * d2 : d1 < params.ratio * d2;
+      if (accept) out.push_back({order[visited + i], a.trainIdx, a.distance});
     }
     visited = end;
     if (params.early_stop > 0 && static_cast<int>(out.size()) >= params.early_stop) break;

@@ -18,6 +18,11 @@ enum class MatcherBackend {
 
 struct MatchParams {
   double ratio = 0.49;  // the paper's value
+  // The paper's 0.49 is 0.7 squared: implementations of the SIFT ratio test commonly compare squared
+  // distances (Lowe's own demo does), and 0.49 on plain distances is far stricter than any published
+  // use. Default: the ratio applies to squared distances (d1/d2 < 0.7); false = plain distances
+  // (d1/d2 < 0.49). Both measured in bench/recognition/README.md.
+  bool squared_ratio = true;
   int early_stop = 0;   // stop once this many correspondences are found (0 = match the whole frame)
   MatcherBackend backend = MatcherBackend::kBruteForce;
   // The ratio test asks "is y1 unambiguous?". A cloud holds the same place of the object several

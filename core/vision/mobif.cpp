@@ -82,7 +82,8 @@ cv::Mat MobifExtractor::compensated(const cv::Mat& gray, const PsfMap& psf, doub
                                            : cv::Mat();
   if (img.empty()) gray.convertTo(img, CV_32F);
   const LinearPsf dom = psf.dominant();
-  scale = dom.length_px >= params_.half_res_blur_px ? 0.5 : 1.0;
+  scale = (params_.always_half_res || dom.length_px >= params_.half_res_blur_px) ? 0.5 : 1.0;
+  if (dom.length_px >= params_.quarter_res_blur_px) scale = 0.25;
   if (scale < 1.0) cv::resize(img, img, cv::Size(), scale, scale, cv::INTER_AREA);
   if (params_.compensation == BlurCompensation::kNone) return img;
 
@@ -152,7 +153,7 @@ std::vector<FeatureSet> MobifExtractor::extract_reference(const cv::Mat& image, 
   gray.convertTo(base, CV_32F);
   for (double level : params_.reference_blur_levels_px) {
     // What the compensation makes of a frame blurred by `level` px in any direction: an L x L box.
-    const double scale = level >= params_.half_res_blur_px ? 0.5 : 1.0;
+    const double scale = (params_.always_half_res || level >= params_.half_res_blur_px) ? 0.5 : 1.0;
     cv::Mat img;
     cv::resize(base, img, cv::Size(), scale, scale, cv::INTER_AREA);
     const double len = level * scale;

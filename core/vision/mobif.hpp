@@ -23,6 +23,11 @@ struct MobifParams {
   BlurCompensation compensation = BlurCompensation::kDeconvolve;
   double min_compensated_blur_px = 6.0;  // shorter blur barely moves SIFT-like descriptors
   double half_res_blur_px = 12.0;        // dominant blur above this: no detail left at full resolution
+  // Detect from half resolution even without blur: same recognition rate on the benchmark at 0 px,
+  // 3-4x faster than full-resolution SIFT (OpenCV's SIFT doubles its input first, so the finest
+  // octave still sees the original pixel pitch); false = full resolution below half_res_blur_px.
+  bool always_half_res = true;
+  double quarter_res_blur_px = 1e9;      // dominant blur above this: quarter resolution (off by default)
   bool normalise_contrast = true;        // dim frames: stretch to a fixed grey-level spread
   double target_stddev = 50.0;           // grey levels after normalisation
   int max_features = 1000;               // strongest DoG responses kept
