@@ -174,6 +174,25 @@ double fit(const std::vector<float>& sig, const LinearPsf& psf, int directions, 
 
 }  // namespace
 
+BlurPrior blur_prior_from_motion(const ports::CameraIntrinsics& k, double exposure_s, double yaw_rate_rad_s,
+                                 double forward_speed_m_s, double depth_m) {
+  CV_Assert(k.fx > 0 && k.fy > 0 && k.width > 0 && k.height > 0 && depth_m > 0);
+  BlurPrior p;
+  p.field = cv::Mat(k.height, k.width, CV_32FC2);
+  const double w = yaw_rate_rad_s * exposure_s, t = forward_speed_m_s * exposure_s / depth_m;
+  for (int y = 0; y < k.height; ++y)
+    for (int x = 0; x < k.width; ++x) {
+      const double u = x - k.cx, v = y - k.cy;
+      // Rotation about the vertical axis: du = (f + u^2/f) w, dv = u v / f w; forward motion: radial.
+      const double du = (k.fx + u * u / k.fx) * w + u * t, dv = (u * v / k.fx) * w + v * t;
+      p.field.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(du), static_cast<float>(dv));
+    }
+  const cv::Vec2f c = p.at(static_cast<int>(k.cx), static_cast<int>(k.cy));
+  p.length_px = std::hypot(c[0], c[1]);
+  p.angle_rad = std::atan2(c[1], c[0]);
+  return p;
+}
+
 PsfMap estimate_psf_map(const cv::Mat& gray, const PsfParams& params, const BlurPrior* prior) {
   CV_Assert(gray.type() == CV_8UC1);
   PsfMap map;

@@ -5,6 +5,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/ports/camera.hpp"
 #include "core/vision/features.hpp"
 
 namespace smartobj::core::vision {
@@ -54,6 +55,12 @@ std::vector<float> patch_signature(const cv::Mat& region, int directions, int ma
 // The PSF whose signature dip is deepest in a (mean) signature; zero length if no dip reaches min_dip.
 // Lengths are in the signature's pixels.
 LinearPsf psf_from_signature(const std::vector<float>& sig, int directions, int max_lag, double min_dip);
+
+// Odometry's prediction of the blur of a frame: first-order image motion of a pinhole camera over the
+// exposure for a yaw rate (rotation about the camera's vertical axis, rad/s) and a forward speed (m/s)
+// at an assumed scene depth (radial flow from the principal point). Per-pixel field (CV_32FC2).
+BlurPrior blur_prior_from_motion(const ports::CameraIntrinsics& k, double exposure_s, double yaw_rate_rad_s,
+                                 double forward_speed_m_s = 0.0, double depth_m = 2.0);
 
 PsfMap estimate_psf_map(const cv::Mat& gray, const PsfParams& params = {}, const BlurPrior* prior = nullptr);
 

@@ -128,6 +128,14 @@ TEST(BlurPsf, EstimatesDirectionAndLengthOfALinearBlur) {
   EXPECT_NEAR(psf.angle_rad, 0.5, 0.15);
 }
 
+TEST(BlurPsf, OdometryPriorOfAYawRotationIsHorizontal) {
+  const BlurPrior p = blur_prior_from_motion(intrinsics(), 0.03, 1.0);  // 1 rad/s over 30 ms
+  EXPECT_NEAR(p.length_px, 525 * 0.03, 0.1);
+  EXPECT_NEAR(p.angle_rad, 0.0, 1e-6);
+  const cv::Vec2f corner = p.at(0, 0);
+  EXPECT_GT(corner[0], p.length_px);  // longer towards the image border
+}
+
 TEST(Mobif, BlurredCopyStillMatches) {
   MobifExtractor ex;
   const DescriptorCloud cloud = cloud_of(12, ex);
