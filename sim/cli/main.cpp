@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   CommandResult result;
   add_run_command(app, result);
   add_validate_command(app, result);
+  add_mc_command(app, result);
+  add_merge_command(app, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,22 @@
+#pragma once
+// Merges batch folders (shards run separately, e.g. by a Slurm job array) into one: every finished run
+// directory is copied atomically; a run present in several inputs must be byte-identical in its
+// metrics.json, otherwise nothing is copied and a MergeConflict names both copies.
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+namespace smartobj::sim::batch {
+
+class MergeConflict : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct MergeReport {
+  std::size_t copied = 0, identical = 0;
+};
+
+MergeReport merge_dirs(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out);
+
+}  // namespace smartobj::sim::batch

@@ -1,0 +1,149 @@
+#include "sim/batch/plots.hpp"
+
+#include <unistd.h>
+
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "sim/batch/layout.hpp"
+#include "sim/batch/plot_script.hpp"
+#include "sim/batch/process_pool.hpp"
+
+namespace smartobj::sim::batch {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json number_or_null(double v) { return std::isnan(v) ? json(nullptr) : json(v); }
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string last_segment(const std::string& key) {
+  const std::size_t dot = key.rfind('.');
+  return dot == std::string::npos ? key : key.substr(dot + 1);
+}
+
+const MetricRow* find_metric(const Summary& s, const std::string& variant, const std::string& metric) {
+  for (const MetricRow& m : s.metrics)
+    if (m.variant == variant && m.metric == metric && m.stats.n > 0) return &m;
+  return nullptr;
+}
+
+// The first metric of `candidates` that some variant has.
+std::string pick_metric(const Summary& s, const std::vector<std::string>& candidates) {
+  for (const std::string& c : candidates)
+    for (const VariantInfo& v : s.variants)
+      if (find_metric(s, v.variant.name, c)) return c;
+  return "";
+}
+
+// Mean of `metric` against the numeric value of a varied key matched by `matches`; series by the other settings.
+json curve(const Summary& s, bool (*matches)(const std::string&), const std::string& metric) {
+  if (metric.empty()) return nullptr;
+  json series = json::object();
+  std::string key;
+  std::size_t points = 0;
+  for (const VariantInfo& v : s.variants) {
+    const MetricRow* m = find_metric(s, v.variant.name, metric);
+    if (!m) continue;
+    std::optional<double> x;
+    std::string label;
+    for (const Setting& st : v.variant.settings) {
+      char* end = nullptr;
+      const double value = std::strtod(st.value.c_str(), &end);
+      if (!x && matches(lower(last_segment(st.key))) && end && *end == '\0' && end != st.value.c_str()) {
+        x = value;
+        key = st.key;
+      } else {
+        label += (label.empty() ? "" : ", ") + st.key + "=" + st.value;
+      }
+    }
+    if (!x) continue;
+    series[label].push_back(
+        {{"x", *x}, {"mean", m->stats.mean}, {"ci_low", number_or_null(m->stats.ci_low)}, {"ci_high", number_or_null(m->stats.ci_high)}});
+    ++points;
+  }
+  if (points < 2) return nullptr;
+  return {{"key", key}, {"metric", metric}, {"series", series}};
+}
+
+bool is_sigma(const std::string& k) { return k.find("sigma") != std::string::npos; }
+bool is_blur(const std::string& k) { return k.find("blur") != std::string::npos || k.find("exposure") != std::string::npos; }
+
+}  // namespace
+
+std::string plot_data_json(const std::vector<VariantData>& data, const Summary& summary) {
+  json j = json::object();
+  bool any_motes = false;
+  for (const VariantData& d : data)
+    for (const RunData& r : d.runs) any_motes = any_motes || !r.motes.empty();
+  const std::string odo = pick_metric(summary, {"odometry_final_error_m"});
+  if (any_motes || !odo.empty()) {
+    json series = json::object();
+    for (const VariantData& d : data) {
+      json values = json::array();
+      for (const RunData& r : d.runs) {
+        if (any_motes) {
+          for (const MotePosition& m : r.motes)
+            if (m.est_x) values.push_back(std::hypot(*m.est_x - m.true_x, *m.est_y - m.true_y));
+        } else {
+          for (const auto& [k, v] : r.scalars)
+            if (k == odo && v) values.push_back(*v);
+        }
+      }
+      series[d.variant.name] = values;
+    }
+    j["cdf"] = {{"metric", any_motes ? "mote localization error (m)" : odo + " (m)"}, {"series", series}};
+  }
+  json motes = json::object();
+  for (const MoteRow& m : summary.motes)
+    if (m.id != "all" && m.error.n > 0)
+      motes[m.variant].push_back({{"id", m.id},
+                                  {"mean", m.error.mean},
+                                  {"ci_low", number_or_null(m.error.ci_low)},
+                                  {"ci_high", number_or_null(m.error.ci_high)}});
+  if (!motes.empty()) j["motes"] = motes;
+  const json sigma = curve(summary, is_sigma, pick_metric(summary, {"motes[*].error_m", "odometry_final_error_m"}));
+  if (!sigma.is_null()) j["sigma"] = sigma;
+  const json blur = curve(summary, is_blur, pick_metric(summary, {"objects[*].recognized", "recognition_rate"}));
+  if (!blur.is_null()) j["blur"] = blur;
+  return j.dump(1) + "\n";
+}
+
+int make_plots(const fs::path& dir, const std::vector<VariantData>& data, const Summary& summary, std::ostream& warn,
+               const std::string& python) {
+  const fs::path plots = dir / "plots";
+  try {
+    if (::access(python.c_str(), X_OK) != 0) {
+      warn << "warning: " << python << " not found; no plots (install python3-matplotlib)\n";
+      return 0;
+    }
+    fs::create_directories(plots);
+    for (const auto& e : fs::directory_iterator(plots))
+      if (e.path().extension() == ".png") fs::remove(e.path());
+    write_file_atomic(plots / "plot_data.json", plot_data_json(data, summary));
+    write_file_atomic(plots / "make_plots.py", kPlotScript);
+    const fs::path log = plots / "make_plots.log";
+    int code = -1;
+    run_tasks({{{python, (plots / "make_plots.py").string()}, log.string()}}, 1,
+              [&](const TaskResult& r) { code = r.exit_code; });
+    if (code != 0) {
+      warn << "warning: plotting failed (python3-matplotlib missing?); see " << log.string() << "; no plots\n";
+      return 0;
+    }
+    int pngs = 0;
+    for (const auto& e : fs::directory_iterator(plots)) pngs += e.path().extension() == ".png";
+    return pngs;
+  } catch (const std::exception& e) {
+    warn << "warning: no plots: " << e.what() << "\n";
+    return 0;
+  }
+}
+
+}  // namespace smartobj::sim::batch

@@ -1,0 +1,152 @@
+// Drives `smartobj mc` and `smartobj merge` as a user would: results independent of the number of
+// workers, resume after an interruption (stale temporary folder, kill -9), shards merged = unsharded.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string output;
+};
+
+std::string exe() {
+  const char* build = std::getenv("SMARTOBJ_BUILD_DIR");
+  return std::string(build ? build : "build/release") + "/sim/cli/smartobj";
+}
+
+Result smartobj(const std::string& args) {
+  FILE* pipe = ::popen((exe() + " " + args + " 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("smartobj-mc-test-" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+const std::string kBatch =
+    "mc scenarios/office.yaml --duration 4 --vary robot.odometry_error.wheel_sigma_per_sqrt_m=0.002,0.02 ";
+
+// The reference: an uninterrupted batch with one worker, made once for the whole suite.
+const fs::path& reference() {
+  static const fs::path ref = [] {
+    const fs::path p = fresh("ref");
+    const Result r = smartobj(kBatch + "--runs 3 --jobs 1 --out " + p.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return p;
+  }();
+  return ref;
+}
+
+void expect_same_summary(const fs::path& a, const fs::path& b) {
+  ASSERT_TRUE(fs::exists(a / "summary.md"));
+  ASSERT_TRUE(fs::exists(b / "summary.md"));
+  EXPECT_EQ(slurp(a / "summary.md"), slurp(b / "summary.md"));
+  EXPECT_EQ(slurp(a / "summary.csv"), slurp(b / "summary.csv"));
+}
+
+TEST(Mc, TwoWorkersGiveTheSameSummaryAsOne) {
+  const fs::path two = fresh("j2");
+  const Result r = smartobj(kBatch + "--runs 3 --jobs 2 --out " + two.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_summary(reference(), two);
+  const std::string v = "robot.odometry_error.wheel_sigma_per_sqrt_m=0.02";
+  EXPECT_EQ(slurp(reference() / "runs" / v / "seed-2" / "metrics.json"), slurp(two / "runs" / v / "seed-2" / "metrics.json"));
+  EXPECT_NE(slurp(two / "summary.md").find("## Paired differences"), std::string::npos);
+}
+
+TEST(Mc, ResumeAfterAnInterruptionGivesTheUninterruptedSummary) {
+  const fs::path dir = fresh("resume");
+  ASSERT_EQ(smartobj(kBatch + "--runs 2 --jobs 2 --out " + dir.string()).exit_code, 0);  // a partial set
+  const fs::path variant = dir / "runs" / "robot.odometry_error.wheel_sigma_per_sqrt_m=0.002";
+  const fs::path stale = variant / ".seed-3.partial-99999";  // what a kill -9 during a write leaves
+  fs::create_directories(stale);
+  std::ofstream(stale / "metrics.json") << "{\"distance_m\": 1e9}";
+  const Result r = smartobj(kBatch + "--runs 3 --jobs 2 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("4 already done, 2 to run"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(stale));
+  expect_same_summary(reference(), dir);
+  // Nothing left to do: a third call runs nothing and writes the same summary.
+  EXPECT_NE(smartobj(kBatch + "--runs 3 --out " + dir.string()).output.find("6 already done, 0 to run"), std::string::npos);
+  expect_same_summary(reference(), dir);
+}
+
+TEST(Mc, KillNineInTheMiddleThenRerunGivesTheUninterruptedSummary) {
+  const fs::path dir = fresh("kill");
+  // Whenever the kill lands (before, during or after a run's write), the rerun must complete the batch.
+  const std::string cmd = exe() + " " + kBatch + "--runs 3 --jobs 2 --out " + dir.string() +
+                          " >/dev/null 2>&1 & pid=$!; sleep 0.4; kill -9 $pid; wait $pid; exit 0";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const Result r = smartobj(kBatch + "--runs 3 --jobs 2 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_summary(reference(), dir);
+}
+
+TEST(Mc, ShardsRunOneAfterAnotherAndMergedGiveTheUnshardedSummary) {
+  const fs::path s0 = fresh("shard0"), s1 = fresh("shard1"), s2 = fresh("shard2"), merged = fresh("merged");
+  for (const auto& [i, dir] : {std::pair{0, s0}, std::pair{1, s1}, std::pair{2, s2}})
+    ASSERT_EQ(smartobj(kBatch + "--runs 3 --shard " + std::to_string(i) + "/3 --out " + dir.string()).exit_code, 0);
+  const Result m = smartobj("merge " + s0.string() + " " + s1.string() + " " + s2.string() + " --out " + merged.string());
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  expect_same_summary(reference(), merged);
+  // Merging again (identical duplicates) is harmless; a conflicting duplicate is an error naming both copies.
+  EXPECT_EQ(smartobj("merge " + s0.string() + " --out " + merged.string()).exit_code, 0);
+  std::ofstream(s1 / "runs" / "robot.odometry_error.wheel_sigma_per_sqrt_m=0.02" / "seed-1" / "metrics.json") << "{}\n";
+  const Result bad = smartobj("merge " + s1.string() + " --out " + merged.string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("conflicting duplicates"), std::string::npos) << bad.output;
+}
+
+TEST(Mc, BadFlagsAreUsageErrorsAndABadValueIsAScenarioErrorWithItsLocation) {
+  const fs::path dir = fresh("errors");
+  const std::string base = "mc scenarios/office.yaml --runs 1 --duration 1 --out " + dir.string() + " ";
+  Result r = smartobj(base + "--vary robot.mass_kg");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("expected KEY=V1,V2"), std::string::npos) << r.output;
+  r = smartobj(base + "--vary robot.wheel_bse_m=0.3");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("robot.wheel_bse_m"), std::string::npos) << r.output;
+  r = smartobj(base + "--vary robot.mass_kg.x=1");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("robot.mass_kg.x"), std::string::npos) << r.output;
+  r = smartobj(base + "--vary robot.wheel_base_m=0.3,-1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("office.yaml:"), std::string::npos) << r.output;
+  EXPECT_EQ(smartobj(base + "--shard 2/2").exit_code, 1);
+  EXPECT_EQ(smartobj(base + "--shard x").exit_code, 1);
+  EXPECT_EQ(smartobj("mc scenarios/office.yaml --runs 0").exit_code, 1);
+  EXPECT_FALSE(fs::exists(dir / "runs"));  // nothing ran
+}
+
+TEST(Mc, AnotherDurationIntoTheSameFolderIsRefused) {
+  const fs::path dir = fresh("manifest");
+  ASSERT_EQ(smartobj("mc scenarios/office.yaml --runs 1 --duration 1 --out " + dir.string()).exit_code, 0);
+  const Result r = smartobj("mc scenarios/office.yaml --runs 1 --duration 2 --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("--duration"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,115 @@
+#include "sim/batch/summary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/batch/collect.hpp"
+#include "sim/batch/plots.hpp"
+
+namespace smartobj::sim::batch {
+namespace {
+
+using json = nlohmann::json;
+
+json metrics_of(double distance, double est1_x, bool localized2) {
+  return json::parse(R"({"scenario": "t", "seed": 3, "sim_time_s": 5.0, "distance_m": )" + std::to_string(distance) +
+                     R"(, "route_finished": true, "radio": {"sent": 10, "lost": null},
+      "motes": [
+        {"id": 1, "true_xy": [1.0, 2.0], "est_xy": [)" + std::to_string(est1_x) + R"(, 2.5], "error_m": 0.5, "init_time_s": 3.0},
+        {"id": 2, "true_xy": [4.0, 0.0], "est_xy": )" + (localized2 ? "[4.0, 1.0]" : "null") +
+                     R"(, "error_m": )" + (localized2 ? "1.0" : "null") + R"(, "init_time_s": null}]})");
+}
+
+TEST(Flatten, NumericLeavesDottedNullsMissingListsPerItemWithMeans) {
+  const RunData r = flatten_metrics(metrics_of(7.5, 1.0, false), 3);
+  std::map<std::string, Value> m(r.scalars.begin(), r.scalars.end());
+  EXPECT_FALSE(m.count("seed"));
+  EXPECT_FALSE(m.count("scenario"));
+  EXPECT_DOUBLE_EQ(*m.at("distance_m"), 7.5);
+  EXPECT_DOUBLE_EQ(*m.at("route_finished"), 1.0);
+  EXPECT_DOUBLE_EQ(*m.at("radio.sent"), 10.0);
+  EXPECT_FALSE(m.at("radio.lost").has_value());
+  EXPECT_DOUBLE_EQ(*m.at("motes[*].error_m"), 0.5);  // the null of mote 2 is not averaged
+  EXPECT_FALSE(m.count("motes.1.error_m"));           // per-item values are in items
+  ASSERT_EQ(r.motes.size(), 2u);
+  EXPECT_EQ(r.motes[1].id, "2");
+  EXPECT_FALSE(r.motes[1].est_x.has_value());
+  bool found = false;
+  for (const ItemValue& iv : r.items)
+    if (iv.list == "motes" && iv.item == "1" && iv.field == "true_xy.0") found = *iv.value == 1.0;
+  EXPECT_TRUE(found);
+}
+
+std::vector<VariantData> two_variants() {
+  std::vector<VariantData> d(2);
+  d[0].variant = {"base", {}, 0};
+  d[1].variant = {"k=2", {{"k", "2"}}, 1};
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    d[0].runs.push_back(flatten_metrics(metrics_of(10.0 + seed, 1.0 + 0.1 * seed, seed != 2), seed));
+    d[1].runs.push_back(flatten_metrics(metrics_of(12.0 + seed, 1.0, true), seed));
+  }
+  return d;
+}
+
+TEST(Summary, StatisticsMissingCountsMoteTableAndPairedDifferences) {
+  const Summary s = summarize(two_variants());
+  const MetricRow* dist = nullptr;
+  const MetricRow* lost = nullptr;
+  for (const MetricRow& m : s.metrics) {
+    if (m.variant == "base" && m.metric == "distance_m") dist = &m;
+    if (m.variant == "base" && m.metric == "radio.lost") lost = &m;
+  }
+  ASSERT_TRUE(dist && lost);
+  EXPECT_DOUBLE_EQ(dist->stats.mean, 12.0);
+  EXPECT_DOUBLE_EQ(dist->stats.median, 12.0);
+  EXPECT_EQ(lost->missing, 3u);
+  EXPECT_EQ(lost->stats.n, 0u);
+  // Table 1: mote 1 of base has |dx| = 0.1, 0.2, 0.3 and |dy| = 0.5; mote 2 is localized in 2 of 3 runs.
+  const MoteRow* m1 = nullptr;
+  const MoteRow* m2 = nullptr;
+  for (const MoteRow& m : s.motes) {
+    if (m.variant == "base" && m.id == "1") m1 = &m;
+    if (m.variant == "base" && m.id == "2") m2 = &m;
+  }
+  ASSERT_TRUE(m1 && m2);
+  EXPECT_NEAR(m1->abs_x.mean, 0.2, 1e-12);
+  EXPECT_NEAR(m1->abs_y.mean, 0.5, 1e-12);
+  EXPECT_EQ(m2->localized, 2u);
+  EXPECT_EQ(m2->runs, 3u);
+  // distance_m of k=2 minus base is exactly 2 on every seed: zero-width interval.
+  bool diff_found = false;
+  for (const DiffRow& d : s.diffs)
+    if (d.metric == "distance_m") {
+      diff_found = true;
+      EXPECT_EQ(d.diff.n, 3u);
+      EXPECT_NEAR(d.diff.mean, 2.0, 1e-12);
+      EXPECT_NEAR(d.diff.ci_high - d.diff.ci_low, 0.0, 1e-9);
+    }
+  EXPECT_TRUE(diff_found);
+}
+
+TEST(Summary, TextIsDeterministicAndHasTheTables) {
+  const std::string md = to_markdown(summarize(two_variants()));
+  EXPECT_EQ(md, to_markdown(summarize(two_variants())));
+  EXPECT_NE(md.find("### Mote localization (Table 1)"), std::string::npos);
+  EXPECT_NE(md.find("## Paired differences"), std::string::npos);
+  EXPECT_NE(md.find("| 2 | 2 / 3 |"), std::string::npos) << md;
+  const std::string csv = to_csv(summarize(two_variants()));
+  EXPECT_EQ(csv.rfind("kind,variant,list,item,metric,missing,n,mean,sd,median,ci95_low,ci95_high\n", 0), 0u);
+  EXPECT_NE(csv.find("metric,base,,,distance_m,0,3,12,1,12,"), std::string::npos) << csv;
+  EXPECT_EQ(format_number(-0.0, false), "0");
+  EXPECT_EQ(format_number(std::nan(""), true), "");
+}
+
+TEST(Plots, DataHasOnlyThePlotsWhoseDataExist) {
+  const auto data = two_variants();
+  const json j = json::parse(plot_data_json(data, summarize(data)));
+  EXPECT_TRUE(j.contains("cdf"));
+  EXPECT_TRUE(j.contains("motes"));
+  EXPECT_FALSE(j.contains("sigma"));  // no varied key named like a sigma
+  EXPECT_FALSE(j.contains("blur"));
+}
+
+}  // namespace
+}  // namespace smartobj::sim::batch
