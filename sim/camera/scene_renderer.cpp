@@ -57,6 +57,8 @@ struct SceneRenderer::Impl {
   std::vector<Drawable> statics;  // floor, ceiling, walls, furniture
   std::vector<Drawable> objects;
   bool fast_sampling = false;
+  double jitter_x = 0.0, jitter_y = 0.0;
+  bool projection_set = false;
 
   void make_current() {
     if (OSMesaGetCurrentContext() == ctx) return;
@@ -121,6 +123,21 @@ struct SceneRenderer::Impl {
     return {list, s.pose, s.base_z};
   }
 
+  // Frustum edges are the outer edges of the border pixels (pixel centres at integer coordinates); a
+  // jitter of (dx, dy) pixels moves the image content by that much, for anti-aliasing sub-frames.
+  void set_projection(double dx, double dy) {
+    if (dx == jitter_x && dy == jitter_y && projection_set) return;
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    const double n = near_m, cx = k.cx + dx, cy = k.cy + dy;
+    glFrustum(n * (-0.5 - cx) / k.fx, n * (k.width - 0.5 - cx) / k.fx, -n * (k.height - 0.5 - cy) / k.fy,
+              n * (cy + 0.5) / k.fy, n, far_m);
+    glMatrixMode(GL_MODELVIEW);
+    jitter_x = dx;
+    jitter_y = dy;
+    projection_set = true;
+  }
+
   void setup_state() {
     glViewport(0, 0, k.width, k.height);
     glEnable(GL_DEPTH_TEST);
@@ -150,12 +167,7 @@ struct SceneRenderer::Impl {
       glLightf(id, GL_QUADRATIC_ATTENUATION,
                l.type == Light::Type::kPoint ? static_cast<GLfloat>(l.quadratic_attenuation) : 0.0f);
     }
-    // Frustum edges are the outer edges of the border pixels (pixel centres at integer coordinates).
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    const double n = near_m;
-    glFrustum(n * (-0.5 - k.cx) / k.fx, n * (k.width - 0.5 - k.cx) / k.fx, -n * (k.height - 0.5 - k.cy) / k.fy,
-              n * (k.cy + 0.5) / k.fy, n, far_m);
+    set_projection(0.0, 0.0);
     glMatrixMode(GL_MODELVIEW);
   }
 };
@@ -202,9 +214,10 @@ SceneRenderer::~SceneRenderer() {
   }
 }
 
-const cv::Mat& SceneRenderer::render(const CameraPose3D& p) {
+const cv::Mat& SceneRenderer::render(const CameraPose3D& p, double jitter_x_px, double jitter_y_px) {
   Impl& m = *impl_;
   m.make_current();
+  m.set_projection(jitter_x_px, jitter_y_px);
   glClearColor(static_cast<GLfloat>(m.background[2] / 255.0), static_cast<GLfloat>(m.background[1] / 255.0),
                static_cast<GLfloat>(m.background[0] / 255.0), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

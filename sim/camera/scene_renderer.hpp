@@ -26,8 +26,9 @@ class SceneRenderer {
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   // Renders the view from `pose`; the result is BGRA CV_8UC4, top row first, and stays valid until the
-  // next call (it is the context's own colour buffer: no copy, no allocation).
-  const cv::Mat& render(const CameraPose3D& pose);
+  // next call (it is the context's own colour buffer: no copy, no allocation). A jitter shifts the image
+  // by a fraction of a pixel (the sub-frames of a blurred frame use it to anti-alias their mean).
+  const cv::Mat& render(const CameraPose3D& pose, double jitter_x_px = 0.0, double jitter_y_px = 0.0);
 
   // Point-sampled minification (nearest texel of the nearest mip level, ~9 % cheaper): for the
   // sub-frames of a blurred frame, whose mean hides the sampling pattern. Magnification stays bilinear.

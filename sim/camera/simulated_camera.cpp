@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -11,6 +12,30 @@ namespace smartobj::sim::camera {
 
 using core::common::Pose2D;
 using core::common::Time;
+
+namespace {
+
+// Sub-pixel offsets for the sub-frames of one blurred frame: a Halton (2, 3) pattern over the pixel,
+// shifted so that its mean is exactly zero (the frame's geometry does not move). The mean of the
+// sub-frames then approximates a pixel's area integral instead of point samples: edges are anti-aliased
+// and a smear's length is not snapped to whole pixels. A sharp frame (N = 1) is not jittered.
+double halton(int index, int base) {
+  double f = 1.0, r = 0.0;
+  for (int i = index + 1; i > 0; i /= base) {
+    f /= base;
+    r += f * (i % base);
+  }
+  return r;
+}
+
+std::pair<double, double> subpixel_jitter(int i, int n) {
+  if (n <= 1) return {0.0, 0.0};
+  double mx = 0.0, my = 0.0;
+  for (int k = 0; k < n; ++k) mx += halton(k, 2), my += halton(k, 3);
+  return {halton(i, 2) - mx / n, halton(i, 3) - my / n};
+}
+
+}  // namespace
 
 SimulatedCamera::SimulatedCamera(const Scene& scene, const CameraConfig& config, std::uint64_t noise_seed)
     : config_((validate(config), config)),  // validated before anything is built from it
@@ -53,7 +78,8 @@ CapturedFrame SimulatedCamera::capture(const PoseHistory& history, Time exposure
   const std::int64_t duration_ns = exposure.duration.count_ns();
   for (int i = 0; i < out.subframes; ++i) {
     const Time t = start + Time::ns((duration_ns * (2 * i + 1)) / (2 * out.subframes));
-    sensor_.add(renderer_.render(camera_pose(history(t), config_.mount)));
+    const auto [jx, jy] = subpixel_jitter(i, out.subframes);
+    sensor_.add(renderer_.render(camera_pose(history(t), config_.mount), jx, jy));
   }
   if (distortion_.enabled()) {
     distortion_.apply(sensor_.accumulator(), distorted_acc_);

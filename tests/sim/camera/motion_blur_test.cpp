@@ -61,11 +61,11 @@ TEST(MotionBlur, SharpWhenStill) {
   EXPECT_LT(transition_width(f.frame.image), 2.0);
 }
 
-// Sub-frames are rendered without anti-aliasing, so each one's edge snaps to a pixel boundary: the smear
-// is right to about +-1 px (a 9.6 px smear measures 8.5). Blurs of 19-40 px keep that well inside 10 %.
+// Sub-frames are jittered by sub-pixel offsets so their mean is anti-aliased; without that, each edge
+// snaps to a pixel boundary and a 9.6 px smear measured 8.5 px (-11 %); with it 9.2 px.
 TEST(MotionBlur, TurnSmearsEdgeOverFocalTimesAngle) {
   for (const auto& [omega, t_ms] :
-       std::vector<std::pair<double, double>>{{1.0, 60.0}, {2.0, 40.0}, {-1.5, 50.0}, {4.0, 30.0}}) {
+       std::vector<std::pair<double, double>>{{1.0, 30.0}, {2.0, 40.0}, {-1.5, 20.0}, {-1.5, 50.0}, {4.0, 30.0}}) {
     const CapturedFrame f = render_one_shot(edge_scene(), edge_camera(t_ms), {}, 0.0, omega, t_ms);
     const double expected = f.frame.intrinsics.fx * std::abs(omega) * t_ms * 1e-3;
     EXPECT_GT(f.subframes, 1);
