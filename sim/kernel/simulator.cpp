@@ -7,90 +7,64 @@
 namespace smartobj::sim::kernel {
 
 namespace {
-constexpr std::size_t kArity = 4;
-}
+// How many dispatches ahead step() prefetches a slot: the slot was last touched when its event was
+// scheduled, typically long ago, so with many pending events it is a cache miss unless fetched early.
+constexpr std::size_t kPrefetchAhead = 4;
+}  // namespace
 
-void Simulator::heap_push(Entry e) {
-  std::size_t i = heap_.size();
-  heap_.push_back(e);
-  while (i > 0) {
-    const std::size_t parent = (i - 1) / kArity;
-    if (!before(e, heap_[parent])) break;
-    heap_[i] = heap_[parent];
-    i = parent;
+std::uint32_t Simulator::allocate_slot() {
+  if (!free_slots_.empty()) {
+    const std::uint32_t slot = free_slots_.back();
+    free_slots_.pop_back();
+    return slot;
   }
-  heap_[i] = e;
-}
-
-Simulator::Entry Simulator::heap_pop() {
-  const Entry top = heap_.front();
-  const Entry last = heap_.back();
-  heap_.pop_back();
-  const std::size_t n = heap_.size();
-  if (n == 0) return top;
-  std::size_t i = 0;
-  for (;;) {
-    const std::size_t first_child = i * kArity + 1;
-    if (first_child >= n) break;
-    std::size_t best = first_child;
-    const std::size_t end = first_child + kArity < n ? first_child + kArity : n;
-    for (std::size_t c = first_child + 1; c < end; ++c)
-      if (before(heap_[c], heap_[best])) best = c;
-    if (!before(heap_[best], last)) break;
-    heap_[i] = heap_[best];
-    i = best;
-  }
-  heap_[i] = last;
-  return top;
+  states_.emplace_back();
+  callbacks_.emplace_back();
+  return static_cast<std::uint32_t>(states_.size() - 1);
 }
 
 EventId Simulator::schedule_at(Time when, Callback fn) {
   if (when < now_)
     throw std::invalid_argument("Simulator::schedule_at: time " + std::to_string(when.count_ns()) +
                                 " ns is before now (" + std::to_string(now_.count_ns()) + " ns)");
-  std::uint32_t slot;
-  if (!free_slots_.empty()) {
-    slot = free_slots_.back();
-    free_slots_.pop_back();
-  } else {
-    slot = static_cast<std::uint32_t>(slots_.size());
-    slots_.emplace_back();
-  }
-  Slot& s = slots_[slot];
-  s.fn = std::move(fn);
+  const std::uint32_t slot = allocate_slot();
+  callbacks_[slot] = std::move(fn);
+  SlotState& s = states_[slot];
   s.armed = true;
   ++live_events_;
-  heap_push({when.count_ns(), next_sequence_++, slot});
+  queue_.push({when.count_ns(), next_sequence_++, slot});
   return {slot, s.generation};
 }
 
 bool Simulator::cancel(EventId id) {
   if (!is_pending(id)) return false;
-  Slot& s = slots_[id.slot];
-  s.armed = false;
-  s.fn = nullptr;
+  states_[id.slot].armed = false;
+  callbacks_[id.slot] = nullptr;  // release captures now; the queue entry is dropped when it surfaces
   --live_events_;
   return true;
 }
 
 bool Simulator::is_pending(EventId id) const {
-  return !id.is_null() && id.slot < slots_.size() && slots_[id.slot].generation == id.generation &&
-         slots_[id.slot].armed;
+  return !id.is_null() && id.slot < states_.size() && states_[id.slot].generation == id.generation &&
+         states_[id.slot].armed;
 }
 
 bool Simulator::step(Time end) {
-  while (!heap_.empty()) {
-    if (heap_.front().time_ns > end.count_ns()) return false;
-    const Entry e = heap_pop();
-    Slot& s = slots_[e.slot];
+  QueueEntry e;
+  while (queue_.pop_at_most(end.count_ns(), e)) {
+    if (const QueueEntry* next = queue_.upcoming(kPrefetchAhead)) {
+      __builtin_prefetch(&states_[next->slot]);
+      __builtin_prefetch(&callbacks_[next->slot]);
+    }
+    SlotState& s = states_[e.slot];
     const bool live = s.armed;
-    Callback fn = std::move(s.fn);
-    s.fn = nullptr;
     s.armed = false;
     // Retire the slot before running: the callback may schedule (reusing it) or cancel its own stale id.
     if (++s.generation == 0) s.generation = 1;
     free_slots_.push_back(e.slot);
     if (!live) continue;
+    Callback fn = std::move(callbacks_[e.slot]);
+    callbacks_[e.slot] = nullptr;
     --live_events_;
     now_ = Time::ns(e.time_ns);
     ++dispatched_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/kernel/event_id.hpp"
+#include "sim/kernel/ladder_queue.hpp"
 #include "sim/kernel/time.hpp"
 
 namespace smartobj::sim::kernel {
@@ -40,13 +41,8 @@ class Simulator {
   std::uint64_t dispatched_count() const { return dispatched_; }
 
  private:
-  struct Entry {
-    std::int64_t time_ns;
-    std::uint64_t sequence;
-    std::uint32_t slot;
-  };
-  struct Slot {
-    Callback fn;
+  // A slot's bookkeeping, apart from its callback: cancel and is_pending touch only this compact array.
+  struct SlotState {
     std::uint32_t generation = 1;
     bool armed = false;
   };
@@ -60,17 +56,15 @@ class Simulator {
     bool active = false;
   };
 
-  static bool before(const Entry& a, const Entry& b) {
-    return a.time_ns < b.time_ns || (a.time_ns == b.time_ns && a.sequence < b.sequence);
-  }
-  void heap_push(Entry e);
-  Entry heap_pop();
+  std::uint32_t allocate_slot();
   // Pops and runs the next live event if its time is <= end; false when there is none.
   bool step(Time end);
   void arm_periodic(std::uint32_t index);
 
-  std::vector<Entry> heap_;  // 4-ary min-heap: shallower than binary, friendlier to the cache
-  std::vector<Slot> slots_;
+  LadderQueue queue_;
+  // Indexed by slot; split so that the per-dispatch check reads 8 bytes, not a 40-byte record.
+  std::vector<SlotState> states_;
+  std::vector<Callback> callbacks_;
   std::vector<std::uint32_t> free_slots_;
   std::vector<Periodic> periodics_;
   std::vector<std::uint32_t> free_periodics_;
