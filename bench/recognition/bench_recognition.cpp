@@ -12,8 +12,10 @@
 
 #include <CLI/CLI.hpp>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "bench/recognition/rendered_source.hpp"
 #include "bench/recognition/synthetic_source.hpp"
 #include "core/common/rng.hpp"
 #include "core/vision/cloud_block.hpp"
@@ -297,6 +299,11 @@ int main(int argc, char** argv) {
   std::size_t budget = 0;
   std::vector<double> blurs;
   std::vector<std::string> only;
+  std::string source_name = "synthetic";
+  std::string dump_dir;
+  app.add_option("--dump-frames", dump_dir, "write --frames frames (first --blur) with their true outline as PNGs here");
+  app.add_option("--source", source_name, "frame source: synthetic (default) or rendered (sim/camera, OSMesa)")
+      ->check(CLI::IsMember({"synthetic", "rendered"}));
   app.add_option("--methods", only, "method labels to run (default: mobif sift orb akaze)");
   app.add_flag("--quick", quick, "small run, under a minute");
   app.add_flag("--variants", variants, "also run MoBIF/SIFT ablations (prior, compensation, geometry, FLANN)");
@@ -309,10 +316,40 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   // One thread: timings comparable between methods and independent of the other jobs on the machine.
   cv::setNumThreads(1);
-  bench::recognition::SyntheticParams sp;
-  sp.seed = seed;
-  if (quick) sp.objects = 4;
-  const bench::recognition::SyntheticFrameSource src(sp);
+  std::unique_ptr<FrameSource> source;
+  try {
+    if (source_name == "rendered") {
+      bench::recognition::RenderedParams rp;
+      rp.seed = seed;
+      if (quick) rp.objects = 3;
+      source = std::make_unique<bench::recognition::RenderedFrameSource>(rp);
+    } else {
+      bench::recognition::SyntheticParams sp;
+      sp.seed = seed;
+      if (quick) sp.objects = 4;
+      source = std::make_unique<bench::recognition::SyntheticFrameSource>(sp);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_recognition: cannot create the %s frame source: %s\n", source_name.c_str(), e.what());
+    return 1;
+  }
+  const FrameSource& src = *source;
+  if (!dump_dir.empty()) {
+    // Frames with the true outline drawn, for checking a frame source by eye.
+    for (int f = 0; f < std::max(frames, 1); ++f) {
+      const TestFrame tf = src.frame(f, blurs.empty() ? 0.0 : blurs.front());
+      cv::Mat img = tf.frame.image.clone();
+      std::vector<cv::Point> poly;
+      for (const auto& p : tf.outline) poly.emplace_back(cvRound(p.x), cvRound(p.y));
+      if (!poly.empty()) cv::polylines(img, std::vector<std::vector<cv::Point>>{poly}, true, cv::Scalar(0, 0, 255), 2);
+      const std::string path = dump_dir + "/frame" + std::to_string(f) + ".png";
+      if (!cv::imwrite(path, img)) {
+        std::fprintf(stderr, "bench_recognition: cannot write %s\n", path.c_str());
+        return 1;
+      }
+    }
+    return 0;
+  }
   if (merge_stats) return run_merge_stats(src);
   CloudParams cp;
   cp.byte_budget = budget;
