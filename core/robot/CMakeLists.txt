@@ -1,4 +1,5 @@
-# The robot's software: dead reckoning, route following, discovery and (later) the mission.
+# The robot's software: dead reckoning, route following, stall recovery, discovery, exploration with
+# range-only SLAM, and (later) the mission.
 smartobj_module(core_robot
-  SOURCES waypoint_follower.cpp route_driver.cpp stall_recovery.cpp discovery.cpp
-  PUBLIC_LIBS smartobj::core_ports smartobj::core_protocol)
+  SOURCES waypoint_follower.cpp route_driver.cpp stall_recovery.cpp discovery.cpp explorer.cpp
+  PUBLIC_LIBS smartobj::core_ports smartobj::core_protocol smartobj::core_slam)

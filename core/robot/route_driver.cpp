@@ -2,11 +2,9 @@
 
 namespace smartobj::core::robot {
 
-RouteDriver::RouteDriver(ports::Drive& drive, ports::Odometry& odometry, ports::Timer& timer,
-                         WaypointFollowerConfig config, common::Pose2D start, common::Time control_period)
-    : drive_(drive), timer_(timer), dead_reckoning_(start), follower_(std::move(config)), period_(control_period) {
-  odometry.set_handler([this](const ports::OdometryIncrement& inc) { dead_reckoning_.apply(inc); });
-}
+RouteDriver::RouteDriver(ports::Drive& drive, ports::Timer& timer, WaypointFollowerConfig config,
+                         common::Pose2D start, common::Time control_period)
+    : drive_(drive), timer_(timer), dead_reckoning_(start), follower_(std::move(config)), period_(control_period) {}
 
 void RouteDriver::start() { tick(); }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The robot application of the Foundation: dead-reckons from the Odometry port and drives a route with
-// the waypoint follower at a fixed controller rate. The mission state machine replaces it later.
+// Drives a route: dead-reckons from the odometry increments it is given and steers the waypoint follower
+// at a fixed controller rate, backing off when the base stalls. It does not subscribe to the Odometry
+// port itself, so the robot application can feed the same increments to SLAM as well.
 #include "core/ports/drive.hpp"
 #include "core/ports/odometry.hpp"
 #include "core/ports/timer.hpp"
@@ -12,10 +13,11 @@ namespace smartobj::core::robot {
 
 class RouteDriver {
  public:
-  RouteDriver(ports::Drive& drive, ports::Odometry& odometry, ports::Timer& timer, WaypointFollowerConfig config,
-              common::Pose2D start, common::Time control_period);
+  RouteDriver(ports::Drive& drive, ports::Timer& timer, WaypointFollowerConfig config, common::Pose2D start,
+              common::Time control_period);
 
   void start();
+  void on_odometry(const ports::OdometryIncrement& inc) { dead_reckoning_.apply(inc); }
   const DeadReckoning& odometry_estimate() const { return dead_reckoning_; }
   const WaypointFollower& follower() const { return follower_; }
   const StallRecovery& stall_recovery() const { return stall_recovery_; }

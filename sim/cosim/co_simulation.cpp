@@ -3,10 +3,15 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/robot/route_driver.hpp"
+#include "core/robot/explorer.hpp"
+#include "sim/cosim/mote_scoring.hpp"
+#include "sim/cosim/radio_report.hpp"
+#include "sim/cosim/radio_setup.hpp"
+#include "sim/cosim/robot_setup.hpp"
 #include "sim/cosim/sim_timer.hpp"
 #include "sim/kernel/random_streams.hpp"
 #include "sim/kernel/simulator.hpp"
+#include "sim/radio/medium.hpp"
 #include "sim/world/odometry_port.hpp"
 #include "sim/world/world.hpp"
 
@@ -22,18 +27,6 @@ scenario::Scenario resolve(scenario::Scenario s, const RunOptions& options) {
 
 namespace {
 
-core::robot::WaypointFollowerConfig follower_config(const scenario::Scenario& s) {
-  core::robot::WaypointFollowerConfig c;
-  c.waypoints = s.route.waypoints;
-  c.loop = s.route.loop;
-  c.cruise_speed_mps = s.route.cruise_speed_mps;
-  c.goal_tolerance_m = s.route.goal_tolerance_m;
-  // The robot's software knows only the nominal geometry, never the true (scaled) one.
-  c.wheel_base_m = s.robot.wheel_base_m;
-  c.max_wheel_speed_mps = s.robot.max_wheel_speed_mps;
-  return c;
-}
-
 Time period_of_rate(double hz) { return Time::from_seconds(1.0 / hz); }
 
 constexpr Time kTrajectorySamplePeriod = Time::ms(100);
@@ -48,8 +41,13 @@ struct CoSimulation::Impl {
   world::World world;
   SimTimer timer;
   world::OdometryPort odometry;
-  core::robot::RouteDriver driver;
+  radio::Medium medium;
+  radio::RadioNode& robot_mote;
+  std::vector<SmartObjectMote> object_motes;
+  core::robot::Explorer explorer;
+  MoteScoring scoring;
   output::RunRecord record;
+  output::Trajectory slam_path;
   std::uint64_t contacts_seen = 0;
   std::size_t last_target = 0;
   std::size_t waypoints_reached = 0;
@@ -61,11 +59,23 @@ struct CoSimulation::Impl {
         world(scenario, streams.stream("world.encoders")),
         timer(sim),
         odometry(world),
-        driver(world, odometry, timer, follower_config(scenario), scenario.robot.start,
-               period_of_rate(scenario.run.controller_rate_hz)) {
+        medium(sim, scenario.radio, streams, radio_walls(scenario)),
+        robot_mote(medium.add_node(kRobotMoteAddress, robot_mote_position(world, scenario.robot.mote_mount))),
+        object_motes(add_object_motes(scenario, medium, timer, streams,
+                                      [](const scenario::SceneObject&) { return std::vector<core::mote::DescriptorBlock>{}; })),
+        explorer(explorer_config(scenario), world, odometry, robot_mote, timer, streams.stream("robot.slam")),
+        scoring(scenario) {
     record.scenario = &scenario;
     record.program_version = options.program_version;
     record.events = output::EventLog(scenario.run.outputs.events);
+    medium.set_event_callback([this](const radio::RadioEvent& e) { log_radio_event(record.events, e); });
+    explorer.discovery().set_discovered_handler([this](const core::robot::DiscoveredMote& m) {
+      record.events.add(sim.now(), "mote_discovered", {{"mote", m.id}, {"name", m.name}, {"blocks", m.block_count}});
+    });
+    explorer.set_observation_listener([this](const core::slam::RangeObservation& obs) {
+      scoring.record_measurement(obs.mote_id, robot_mote.position());
+      record.events.add(sim.now(), "range_observation", {{"mote", obs.mote_id}, {"rssi_dbm", obs.rssi_dbm}});
+    });
   }
 
   void on_physics_step() {
@@ -79,8 +89,9 @@ struct CoSimulation::Impl {
 
   void on_sample() {
     record.truth.push_back({sim.now(), world.pose()});
-    record.odometry.push_back({sim.now(), driver.odometry_estimate().pose()});
-    const auto& f = driver.follower();
+    record.odometry.push_back({sim.now(), explorer.driver().odometry_estimate().pose()});
+    slam_path.push_back({sim.now(), explorer.slam().pose()});
+    const auto& f = explorer.driver().follower();
     if (f.target_index() != last_target || (f.finished() && last_target != scenario.route.waypoints.size())) {
       ++waypoints_reached;
       record.events.add(sim.now(), "waypoint_reached", {{"index", last_target}, {"lap", f.laps()}});
@@ -90,6 +101,7 @@ struct CoSimulation::Impl {
 
   void finish_metrics() {
     const auto truth = world.pose();
+    const auto& driver = explorer.driver();
     const auto odom = driver.odometry_estimate().pose();
     auto& m = record.metrics;
     m["scenario"] = scenario.name;
@@ -104,6 +116,28 @@ struct CoSimulation::Impl {
     m["collisions"] = world.contact_count();
     m["stall_recoveries"] = driver.stall_recovery().recoveries();
     m["events_dispatched"] = sim.dispatched_count();
+    m["slam"] = scoring.summary_json(explorer.slam(), truth);
+    m["motes"] = scoring.motes_json(explorer.slam());
+    m["radio"] = radio_metrics(medium);
+    const auto& ds = explorer.discovery().stats();
+    m["discovery"] = {{"hellos_sent", ds.hellos_sent}, {"motes_discovered", explorer.discovery().motes().size()},
+                      {"observations", ds.observations}, {"malformed", ds.malformed}};
+  }
+
+  void finish_map() {
+    record.map.title = scenario.name + "  seed " + std::to_string(scenario.run.seed) + "  t = " +
+                       std::to_string(static_cast<long long>(std::llround(sim.now().seconds()))) + " s";
+    record.map.paths.push_back({"odometry", record.odometry, cv::Scalar(40, 40, 220)});
+    record.map.paths.push_back({"SLAM", slam_path, cv::Scalar(200, 120, 0)});
+    record.map.paths.push_back({"true path", record.truth, cv::Scalar(60, 170, 60)});
+    record.map.motes = scoring.map_marks(explorer.slam());
+    for (const auto& cloud : explorer.slam().particle_clouds()) {
+      std::vector<core::common::Point2D> pts;
+      pts.reserve(cloud.particles.size());
+      for (const auto& p : cloud.particles) pts.push_back({p.x, p.y});
+      record.map.particle_clouds.push_back(std::move(pts));
+    }
+    record.extra_files["slam.tum"] = output::to_tum(slam_path);
   }
 
   output::RunRecord run() {
@@ -115,17 +149,13 @@ struct CoSimulation::Impl {
     // Odometry is published after the physics step of the same instant (FIFO at equal times).
     sim.schedule_periodic(step, period_of_rate(scenario.run.odometry_rate_hz), [this] { odometry.publish(sim.now()); });
     sim.schedule_periodic(Time::zero(), kTrajectorySamplePeriod, [this] { on_sample(); });
-    driver.start();
-    sim.run_until(end, [this] { return driver.follower().finished(); });
+    explorer.start();
+    sim.run_until(end, [this] { return explorer.driver().follower().finished(); });
     on_sample();
-    record.events.add(sim.now(), "run_end", {{"route_finished", driver.follower().finished()}});
+    record.events.add(sim.now(), "run_end", {{"route_finished", explorer.driver().follower().finished()}});
     finish_metrics();
-    record.map.title = scenario.name + "  seed " + std::to_string(scenario.run.seed) + "  t = " +
-                       std::to_string(static_cast<long long>(std::llround(sim.now().seconds()))) + " s";
-    record.map.paths.push_back({"odometry", record.odometry, cv::Scalar(40, 40, 220)});
-    record.map.paths.push_back({"true path", record.truth, cv::Scalar(60, 170, 60)});
-    record.wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    finish_map();
+    record.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return std::move(record);
   }
 };

@@ -22,6 +22,7 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   if (const YAML::Node route = top.child("route")) parse_route(route, ctx, s.route);
   if (const YAML::Node run = top.child("run")) parse_run(run, ctx, s.run);
   if (const YAML::Node radio = top.child("radio")) parse_radio(radio, ctx, s.radio);
+  if (const YAML::Node slam = top.child("slam")) parse_slam(slam, ctx, s.slam);
   top.finish();
   check_consistency(s, ctx);
   return s;

@@ -149,8 +149,17 @@ SourceLocation MapReader::location_of(const std::string& key) const {
 }
 
 void MapReader::missing(const std::string& key) const {
-  throw ScenarioError(location(), (path_.empty() ? std::string("scenario") : path_) +
-                                      ": missing required key '" + key + "'");
+  const std::string where = path_.empty() ? std::string("scenario") : path_;
+  // A required key is most often "missing" because it was misspelled: point at the typo instead.
+  std::vector<std::string> unread;
+  for (const auto& kv : node_)
+    if (kv.first.IsScalar() && std::find(known_.begin(), known_.end(), kv.first.Scalar()) == known_.end())
+      unread.push_back(kv.first.Scalar());
+  for (const auto& candidate : unread)
+    if (closest_match(candidate, {key}))
+      throw ScenarioError(location_of(candidate), where + ": unknown key '" + candidate + "' (did you mean '" + key +
+                                                      "'?); '" + key + "' is required");
+  throw ScenarioError(location(), where + ": missing required key '" + key + "'");
 }
 
 void MapReader::finish() const {

@@ -44,9 +44,8 @@ Furniture parse_furniture(const YAML::Node& node, const std::string& what, const
   f.size_x_m = s.x;
   f.size_y_m = s.y;
   f.height_m = map.number("height_m", f.height_m, Range{0.01, 5.0});
-  std::string unused_file;
-  parse_texture(map, ctx, f.texture, unused_file, false);
-  if (f.texture.empty()) f.texture = unused_file.empty() ? "wood" : "";
+  parse_texture(map, ctx, f.texture, f.texture_file, false);
+  if (!f.texture_file.empty()) f.texture.clear();
   map.finish();
   return f;
 }

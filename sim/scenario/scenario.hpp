@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "core/common/pose2d.hpp"
+#include "core/slam/measurement_model.hpp"
+#include "core/slam/range_only_slam.hpp"
 #include "sim/radio/radio_config.hpp"
 #include "sim/scenario/source_location.hpp"
 
@@ -43,7 +45,8 @@ struct Furniture {
   double size_x_m = 1.0;    // along the furniture's own x axis
   double size_y_m = 0.6;
   double height_m = 0.75;
-  std::string texture = "wood";
+  std::string texture = "wood";  // a built-in texture name, or empty when texture_file is set
+  std::string texture_file;      // absolute path, resolved against the scenario's folder
   SourceLocation where;
 };
 
@@ -118,6 +121,20 @@ struct Run {
   Outputs outputs;
 };
 
+// The robot's discovery and range-only SLAM settings (core/robot/discovery.hpp, core/slam): what the
+// robot's software is configured with, not properties of the world.
+struct Slam {
+  core::slam::InitMethod init = core::slam::InitMethod::kParticleFilter;
+  core::slam::MeasurementDomain domain = core::slam::MeasurementDomain::kDb;
+  double sigma_db = 4.0;            // the shadowing sigma the filter assumes
+  int median_window = 1;            // RSSI median pre-filter length (1 = none)
+  double gate_nis = 9.0;            // Mahalanobis gate on the innovation (<= 0 disables)
+  int particles = 1000;             // per initialising mote
+  std::string calibration_file;     // distance_m,sigma_m CSV (absolute); empty = analytic from sigma_db
+  double hello_period_s = 1.0;      // HELLO broadcast period while exploring
+  SourceLocation where;
+};
+
 struct Scenario {
   std::string name;
   std::string source_file;  // as given on the command line
@@ -130,6 +147,7 @@ struct Scenario {
   Route route;
   Run run;
   radio::RadioConfig radio;
+  Slam slam;
 };
 
 }  // namespace smartobj::sim::scenario

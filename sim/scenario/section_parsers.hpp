@@ -27,6 +27,7 @@ void parse_robot(const YAML::Node& node, const ParseContext& ctx, Robot& out);
 void parse_route(const YAML::Node& node, const ParseContext& ctx, Route& out);
 void parse_run(const YAML::Node& node, const ParseContext& ctx, Run& out);
 void parse_radio(const YAML::Node& node, const ParseContext& ctx, radio::RadioConfig& out);
+void parse_slam(const YAML::Node& node, const ParseContext& ctx, Slam& out);
 // Checks that need the whole scenario: ids, names, things inside the bounds, known materials.
 void check_consistency(const Scenario& scenario, const ParseContext& ctx);
 

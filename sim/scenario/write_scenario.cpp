@@ -85,9 +85,8 @@ void write_world(YAML::Emitter& out, const Scenario& s) {
     out << YAML::Key << "size_m" << YAML::Value;
     point(out, {f.size_x_m, f.size_y_m});
     kv(out, "height_m", f.height_m);
-    // Furniture keeps no texture file (the loader drops it and leaves the name empty); an empty name
-    // is omitted so the file still loads.
-    if (!f.texture.empty()) kv(out, "texture", f.texture);
+    if (!f.texture_file.empty()) kv(out, "texture_file", f.texture_file);
+    else kv(out, "texture", f.texture);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -219,6 +218,19 @@ void write_radio(YAML::Emitter& out, const radio::RadioConfig& r) {
   out << YAML::EndMap;
 }
 
+void write_slam(YAML::Emitter& out, const Slam& sl) {
+  out << YAML::Key << "slam" << YAML::Value << YAML::BeginMap;
+  kv(out, "init", std::string(sl.init == core::slam::InitMethod::kParticleFilter ? "particle_filter" : "trilateration"));
+  kv(out, "domain", std::string(sl.domain == core::slam::MeasurementDomain::kDb ? "db" : "range"));
+  kv(out, "sigma_db", sl.sigma_db);
+  kv(out, "median_window", static_cast<std::int64_t>(sl.median_window));
+  kv(out, "gate_nis", sl.gate_nis);
+  kv(out, "particles", static_cast<std::int64_t>(sl.particles));
+  if (!sl.calibration_file.empty()) kv(out, "calibration_file", sl.calibration_file);
+  kv(out, "hello_period_s", sl.hello_period_s);
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
@@ -238,6 +250,7 @@ std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
   write_route(out, s.route);
   write_run(out, s.run, info.seed);
   write_radio(out, s.radio);
+  write_slam(out, s.slam);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -1,0 +1,29 @@
+#include "core/robot/explorer.hpp"
+
+namespace smartobj::core::robot {
+
+Explorer::Explorer(ExplorerConfig config, ports::Drive& drive, ports::Odometry& odometry, ports::Radio& radio,
+                   ports::Timer& timer, common::Rng slam_rng)
+    : driver_(drive, timer, std::move(config.route), config.start, config.control_period),
+      discovery_(config.discovery, radio, timer),
+      slam_([&] {
+        config.slam.initial_pose = config.start;
+        return std::move(config.slam);
+      }(), std::move(slam_rng)) {
+  odometry.set_handler([this](const ports::OdometryIncrement& inc) {
+    driver_.on_odometry(inc);
+    slam_.predict(inc);
+  });
+  discovery_.set_observation_handler([this](const RssiObservation& o) {
+    const slam::RangeObservation obs{o.time, o.mote_id, o.rssi_dbm};
+    slam_.observe(obs);
+    if (on_observation_) on_observation_(obs);
+  });
+}
+
+void Explorer::start() {
+  discovery_.start();
+  driver_.start();
+}
+
+}  // namespace smartobj::core::robot

@@ -1,0 +1,47 @@
+#pragma once
+// The robot application before the mission exists: it drives the scenario's route while discovering motes
+// by HELLO and mapping them with range-only SLAM (PAPER.md steps 1-2). Every odometry increment goes to
+// both dead reckoning (for steering) and the SLAM prediction; every packet's RSSI becomes a SLAM update.
+#include <functional>
+
+#include "core/common/rng.hpp"
+#include "core/ports/drive.hpp"
+#include "core/ports/odometry.hpp"
+#include "core/ports/radio.hpp"
+#include "core/ports/timer.hpp"
+#include "core/robot/discovery.hpp"
+#include "core/robot/route_driver.hpp"
+#include "core/slam/range_only_slam.hpp"
+
+namespace smartobj::core::robot {
+
+struct ExplorerConfig {
+  WaypointFollowerConfig route;
+  common::Pose2D start;  // the map frame's origin pose (the robot knows where it starts)
+  common::Time control_period = common::Time::ms(50);
+  DiscoveryConfig discovery;
+  slam::RangeOnlySlamConfig slam;
+};
+
+class Explorer {
+ public:
+  Explorer(ExplorerConfig config, ports::Drive& drive, ports::Odometry& odometry, ports::Radio& radio,
+           ports::Timer& timer, common::Rng slam_rng);
+
+  void start();
+  // Called after every SLAM update (for logging and scoring on the host side).
+  void set_observation_listener(std::function<void(const slam::RangeObservation&)> fn) { on_observation_ = std::move(fn); }
+
+  const RouteDriver& driver() const { return driver_; }
+  const Discovery& discovery() const { return discovery_; }
+  Discovery& discovery() { return discovery_; }
+  const slam::RangeOnlySlam& slam() const { return slam_; }
+
+ private:
+  RouteDriver driver_;
+  Discovery discovery_;
+  slam::RangeOnlySlam slam_;
+  std::function<void(const slam::RangeObservation&)> on_observation_;
+};
+
+}  // namespace smartobj::core::robot

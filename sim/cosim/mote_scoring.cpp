@@ -1,0 +1,82 @@
+#include "sim/cosim/mote_scoring.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "sim/scoring/consistency.hpp"
+#include "sim/scoring/crlb.hpp"
+
+namespace smartobj::sim::cosim {
+
+MoteScoring::MoteScoring(const scenario::Scenario& s)
+    : sigma_db_(s.radio.channel.shadowing_sigma_db), n_p_(s.radio.channel.path_loss_exponent) {
+  for (const auto& o : s.objects)
+    if (o.is_smart()) truth_[*o.mote_id] = {o.name, {o.pose.x, o.pose.y}, {}};
+}
+
+void MoteScoring::record_measurement(std::uint16_t mote_id, const core::common::Point2D& robot_mote_truth) {
+  if (auto it = truth_.find(mote_id); it != truth_.end()) it->second.measured_from.push_back(robot_mote_truth);
+}
+
+namespace {
+nlohmann::ordered_json xy(double x, double y) { return nlohmann::ordered_json::array({x, y}); }
+nlohmann::ordered_json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
+}  // namespace
+
+nlohmann::ordered_json MoteScoring::motes_json(const core::slam::RangeOnlySlam& slam) const {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const auto& [id, t] : truth_) {
+    nlohmann::ordered_json m;
+    m["id"] = id;
+    m["name"] = t.name;
+    m["true_xy"] = xy(t.xy.x, t.xy.y);
+    const auto est = slam.mote(id);
+    const bool in_map = est && est->initialized;
+    m["est_xy"] = in_map ? xy(est->mean.x(), est->mean.y()) : nlohmann::ordered_json(nullptr);
+    m["error_m"] = in_map ? nlohmann::ordered_json(scoring::position_error(est->mean, t.xy)) : nullptr;
+    m["init_time_s"] = in_map && est->init_time ? nlohmann::ordered_json(est->init_time->seconds()) : nullptr;
+    // The bound for the positions the robot actually heard this mote from; the shadowing sigma is the
+    // channel's true one, so the bound does not depend on what the filter assumes.
+    m["crlb_m"] = sigma_db_ > 0 ? finite_or_null(scoring::rss_crlb_rms(t.measured_from, t.xy, sigma_db_, n_p_))
+                                : nlohmann::ordered_json(nullptr);
+    m["observations"] = est ? est->observations : 0;
+    m["nees"] = in_map ? finite_or_null(scoring::position_nees(est->mean, t.xy, est->cov)) : nullptr;
+    list.push_back(std::move(m));
+  }
+  return list;
+}
+
+nlohmann::ordered_json MoteScoring::summary_json(const core::slam::RangeOnlySlam& slam,
+                                                 const core::common::Pose2D& robot_truth) const {
+  std::vector<double> errors, nees;
+  std::size_t initialised = 0, heard = 0;
+  for (const auto& [id, t] : truth_) {
+    const auto est = slam.mote(id);
+    heard += est.has_value();
+    if (!est || !est->initialized) continue;
+    ++initialised;
+    errors.push_back(scoring::position_error(est->mean, t.xy));
+    nees.push_back(scoring::position_nees(est->mean, t.xy, est->cov));
+  }
+  nlohmann::ordered_json s;
+  s["motes_heard"] = heard;
+  s["motes_initialized"] = initialised;
+  s["mote_mean_error_m"] = errors.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(scoring::mean(errors));
+  s["mote_rms_error_m"] = errors.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(scoring::rms(errors));
+  s["mote_mean_nees"] = nees.empty() ? nlohmann::ordered_json(nullptr) : finite_or_null(scoring::mean(nees));
+  const auto pose = slam.pose();
+  s["robot_final_error_m"] = std::hypot(pose.x - robot_truth.x, pose.y - robot_truth.y);
+  s["robot_final_nees"] = finite_or_null(scoring::pose_nees(pose, robot_truth, slam.pose_cov()));
+  return s;
+}
+
+std::vector<output::MoteEstimateMark> MoteScoring::map_marks(const core::slam::RangeOnlySlam& slam) const {
+  std::vector<output::MoteEstimateMark> marks;
+  for (const auto& e : slam.motes()) {
+    if (!e.initialized) continue;
+    marks.push_back({std::to_string(e.id), {e.mean.x(), e.mean.y()}, e.cov(0, 0), e.cov(0, 1), e.cov(1, 1)});
+  }
+  return marks;
+}
+
+}  // namespace smartobj::sim::cosim

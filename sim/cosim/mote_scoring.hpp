@@ -1,0 +1,40 @@
+#pragma once
+// Scores the robot's mote map against the truth only the simulator knows: per mote error, the
+// Cramer-Rao bound of the robot's actual measurement positions, initialisation time, and NEES.
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/slam/range_only_slam.hpp"
+#include "sim/output/map_picture.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace smartobj::sim::cosim {
+
+class MoteScoring {
+ public:
+  explicit MoteScoring(const scenario::Scenario& s);
+
+  // The true position of the robot's mote when a packet of `mote_id` was received.
+  void record_measurement(std::uint16_t mote_id, const core::common::Point2D& robot_mote_truth);
+
+  // `motes`: [{id, name, true_xy, est_xy, error_m, init_time_s, crlb_m, observations, nees}] for every smart
+  // object (est_xy and error_m null if never initialised), plus summary figures.
+  nlohmann::ordered_json motes_json(const core::slam::RangeOnlySlam& slam) const;
+  nlohmann::ordered_json summary_json(const core::slam::RangeOnlySlam& slam, const core::common::Pose2D& robot_truth) const;
+  std::vector<output::MoteEstimateMark> map_marks(const core::slam::RangeOnlySlam& slam) const;
+
+ private:
+  struct Truth {
+    std::string name;
+    core::common::Point2D xy;
+    std::vector<core::common::Point2D> measured_from;
+  };
+  std::map<std::uint16_t, Truth> truth_;
+  double sigma_db_;
+  double n_p_;
+};
+
+}  // namespace smartobj::sim::cosim

@@ -1,0 +1,38 @@
+#include "sim/cosim/robot_setup.hpp"
+
+#include "core/ranging/calibration_table.hpp"
+
+namespace smartobj::sim::cosim {
+
+core::robot::ExplorerConfig explorer_config(const scenario::Scenario& s) {
+  core::robot::ExplorerConfig c;
+  c.route.waypoints = s.route.waypoints;
+  c.route.loop = s.route.loop;
+  c.route.cruise_speed_mps = s.route.cruise_speed_mps;
+  c.route.goal_tolerance_m = s.route.goal_tolerance_m;
+  // The robot's software knows only the nominal geometry, never the true (scaled) one.
+  c.route.wheel_base_m = s.robot.wheel_base_m;
+  c.route.max_wheel_speed_mps = s.robot.max_wheel_speed_mps;
+  c.start = s.robot.start;
+  c.control_period = core::common::Time::from_seconds(1.0 / s.run.controller_rate_hz);
+
+  c.discovery.hello_period = core::common::Time::from_seconds(s.slam.hello_period_s);
+  c.discovery.rssi_offset_dbm = s.radio.phy.rssi_offset_dbm;
+  c.discovery.payload_bytes = s.radio.phy.payload_bytes;
+
+  auto& slam = c.slam;
+  // The robot believes the paper's calibration (eq. 1 constants), whatever the world's channel really is.
+  slam.path_loss.rssi_offset_dbm = s.radio.phy.rssi_offset_dbm;
+  slam.sigma_db = s.slam.sigma_db;
+  slam.domain = s.slam.domain;
+  slam.init = s.slam.init;
+  slam.median_window = s.slam.median_window;
+  slam.gate_nis = s.slam.gate_nis;
+  slam.particle_filter.num_particles = s.slam.particles;
+  if (!s.slam.calibration_file.empty())
+    slam.calibration = core::ranging::CalibrationTable::from_csv_file(s.slam.calibration_file);
+  slam.bounds = {s.bounds.min.x, s.bounds.min.y, s.bounds.max.x, s.bounds.max.y};
+  return c;
+}
+
+}  // namespace smartobj::sim::cosim
