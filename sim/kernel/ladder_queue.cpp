@@ -1,6 +1,7 @@
 #include "sim/kernel/ladder_queue.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
 
 namespace smartobj::sim::kernel {
@@ -63,27 +64,31 @@ void LadderQueue::insert_into_bottom(const QueueEntry& e) {
   if (tail <= kBottomTailLimit) return;
   // The bottom holds exactly the times below the finest rung's unconsumed range (or below the top).
   const std::uint64_t bound =
-      depth_ > 0 ? rungs_[depth_ - 1].bucket_start(rungs_[depth_ - 1].current) : static_cast<std::uint64_t>(top_start_);
+      depth_ > 0 ? rungs_[depth_ - 1].unconsumed_start() : static_cast<std::uint64_t>(top_start_);
   const auto keep = static_cast<std::size_t>(lead_end - bottom_.begin());
-  spawn_rung(bottom_, keep, lead_end->time_ns, bound);
+  spawn_rung(bottom_, keep, lead_end->time_ns, bottom_.back().time_ns, bound);
   bottom_.resize(keep);
 }
 
-std::uint64_t LadderQueue::spawn_rung(const std::vector<QueueEntry>& entries, std::size_t first,
-                                      std::int64_t min_ns, std::uint64_t end_ns) {
+void LadderQueue::spawn_rung(const std::vector<QueueEntry>& entries, std::size_t first, std::int64_t lo,
+                             std::int64_t hi, std::uint64_t end) {
   const std::size_t n = entries.size() - first;
   if (rungs_.size() == depth_) rungs_.emplace_back();
   Rung& r = rungs_[depth_++];
-  const std::uint64_t span = end_ns - static_cast<std::uint64_t>(min_ns);  // > 0
+  const std::uint64_t span = static_cast<std::uint64_t>(hi) - static_cast<std::uint64_t>(lo) + 1;  // <= 2^63
   const std::uint64_t wanted = std::max<std::uint64_t>(1, n / kBucketTarget);
-  r.width = span / wanted + (span % wanted != 0 ? 1 : 0);
-  r.bucket_count = static_cast<std::size_t>(span / r.width + (span % r.width != 0 ? 1 : 0));
-  r.start = min_ns;
+  // The narrowest power-of-two width that needs at most `wanted` buckets for [lo, hi].
+  const std::uint64_t min_width = span / wanted + (span % wanted != 0 ? 1 : 0);
+  r.width_log2 = static_cast<unsigned>(std::bit_width(min_width - 1));
+  r.start = lo;
+  // No time exceeds INT64_MAX, so a range ending past 2^63 is cut there (no overflow further down).
+  r.end = std::min(end, kMaxTime + 1);
+  const std::size_t exact = static_cast<std::size_t>(((span - 1) >> r.width_log2) + 1);
+  r.bucket_count = exact + (r.bucket_start(exact) < r.end ? 1 : 0);
   r.current = 0;
   if (r.buckets.size() < r.bucket_count) r.buckets.resize(r.bucket_count);
   for (std::size_t k = first; k < entries.size(); ++k) r.buckets[r.index_of(entries[k].time_ns)].push_back(entries[k]);
   moves_ += n;
-  return r.bucket_start(r.bucket_count);
 }
 
 bool LadderQueue::refill(std::int64_t end_ns) {
@@ -93,11 +98,11 @@ bool LadderQueue::refill(std::int64_t end_ns) {
     bottom_head_ = 0;
     if (depth_ == 0) {
       if (top_.empty() || top_min_ > end_ns) return false;
-      const std::uint64_t span = static_cast<std::uint64_t>(top_max_) - static_cast<std::uint64_t>(top_min_) + 1;
-      const std::uint64_t rung_end = spawn_rung(top_, 0, top_min_, static_cast<std::uint64_t>(top_min_) + span);
-      // Saturating: an event at INT64_MAX may then go to the top although the rung covers it; it was
+      const std::uint64_t top_end = static_cast<std::uint64_t>(top_max_) + 1;
+      spawn_rung(top_, 0, top_min_, top_max_, top_end);
+      // Saturating: an event at INT64_MAX may then go to the top although the rung accepts it; it was
       // inserted after every event in the rung, so the order still holds.
-      top_start_ = static_cast<std::int64_t>(std::min(rung_end, kMaxTime));
+      top_start_ = static_cast<std::int64_t>(std::min(top_end, kMaxTime));
       top_.clear();
       continue;
     }
@@ -117,16 +122,17 @@ bool LadderQueue::refill(std::int64_t end_ns) {
     }
     // Leave the bucket in place if nothing in it is due: a later insertion before it stays O(1).
     if (lo > end_ns) return false;
-    const std::uint64_t bucket_end = r.bucket_start(r.current + 1);
+    const std::uint64_t bucket_end = r.bucket_end(r.current);
     ++r.current;
     if (bucket.size() > kSplitThreshold && lo != hi) {
       scratch_.swap(bucket);  // spawn_rung may grow rungs_, which would move `bucket`
-      spawn_rung(scratch_, 0, lo, bucket_end);
+      spawn_rung(scratch_, 0, lo, hi, bucket_end);
       scratch_.clear();
       continue;
     }
-    // The bucket's storage becomes the bottom (and the bottom's, empty, the bucket's): no copy.
-    bottom_.swap(bucket);
+    // Copied, not swapped: both vectors keep their capacity, so steady state allocates nothing.
+    bottom_.assign(bucket.begin(), bucket.end());
+    bucket.clear();
     std::sort(bottom_.begin(), bottom_.end(), before);
     moves_ += bottom_.size();
   }

@@ -51,25 +51,34 @@ class LadderQueue {
   std::uint64_t entry_moves() const { return moves_; }
 
  private:
+  // Buckets 0 .. bucket_count-2 are 2^width_log2 ns wide (indexing is a shift, not a division) and
+  // span the rung's entries when it was built; the last bucket is open up to `end`, for later arrivals
+  // after them. So the width follows the entries, not the range the rung must accept.
   struct Rung {
     std::int64_t start = 0;        // time of bucket 0's first nanosecond
-    std::uint64_t width = 1;       // ns per bucket, >= 1
+    std::uint64_t end = 0;         // first time the rung does not accept (unsigned: may be 2^63)
+    unsigned width_log2 = 0;
     std::size_t bucket_count = 0;  // buckets in use (buckets may hold more, kept for their capacity)
     std::size_t current = 0;       // buckets before this one have been emptied for good
     std::vector<std::vector<QueueEntry>> buckets;
     std::size_t index_of(std::int64_t t) const {
-      return static_cast<std::size_t>((static_cast<std::uint64_t>(t) - static_cast<std::uint64_t>(start)) / width);
+      const auto i = static_cast<std::size_t>(
+          (static_cast<std::uint64_t>(t) - static_cast<std::uint64_t>(start)) >> width_log2);
+      return i < bucket_count ? i : bucket_count - 1;
     }
-    // First time of bucket i as an unsigned value: it may pass INT64_MAX for the last buckets.
-    std::uint64_t bucket_start(std::size_t i) const { return static_cast<std::uint64_t>(start) + i * width; }
+    std::uint64_t bucket_start(std::size_t i) const {
+      return static_cast<std::uint64_t>(start) + (static_cast<std::uint64_t>(i) << width_log2);
+    }
+    std::uint64_t bucket_end(std::size_t i) const { return i + 1 >= bucket_count ? end : bucket_start(i + 1); }
+    // The earliest time the rung still accepts.
+    std::uint64_t unconsumed_start() const { return current < bucket_count ? bucket_start(current) : end; }
   };
 
   // Makes the bottom non-empty if the earliest entry's time is <= end_ns; false otherwise.
   bool refill(std::int64_t end_ns);
-  // Builds rungs_[depth_] over [min_ns, end_ns) (end_ns exclusive, unsigned) from entries[first..]
-  // and returns the end of the range its buckets cover (>= end_ns).
-  std::uint64_t spawn_rung(const std::vector<QueueEntry>& entries, std::size_t first, std::int64_t min_ns,
-                  std::uint64_t end_ns);
+  // Builds rungs_[depth_] from entries[first..], whose times lie in [lo, hi], accepting [lo, end).
+  void spawn_rung(const std::vector<QueueEntry>& entries, std::size_t first, std::int64_t lo, std::int64_t hi,
+                  std::uint64_t end);
   void insert_into_bottom(const QueueEntry& e);
 
   std::vector<QueueEntry> top_;
