@@ -7,7 +7,8 @@
 // positions of the packets actually received. Seeds are paired: every variant sees the same data and the
 // same filter random stream (common random numbers), so differences between rows are the method's.
 //
-//   bench_slam_accuracy [--quick] [--runs N] [--extended]
+//   bench_slam_accuracy [--quick] [--runs N] [--extended] [--odometry-variance-scale K] [--sigma S]
+//                       [--scenario hall|office|office_open]
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -27,10 +28,25 @@ namespace {
 using namespace smartobj;
 using bench::slam::SlamDataSource;
 
-std::vector<std::unique_ptr<SlamDataSource>> make_sources() {
+core::slam::MotionNoise scaled(core::slam::MotionNoise n, double k) {
+  n.d_var_per_m *= k;
+  n.d_var_per_rad *= k;
+  n.theta_var_per_rad *= k;
+  n.theta_var_per_m *= k;
+  return n;
+}
+
+// `odometry_variance_scale` scales the odometry noise variances of the synthetic sources (and so of the
+// filter): 0.01 shows how close the estimator gets to the CRLB when the robot path is almost known.
+std::vector<std::unique_ptr<SlamDataSource>> make_sources(double odometry_variance_scale) {
   std::vector<std::unique_ptr<SlamDataSource>> s;
-  s.push_back(std::make_unique<bench::slam::SyntheticSource>(bench::slam::hall_config()));
-  s.push_back(std::make_unique<bench::slam::SyntheticSource>(bench::slam::office_config()));
+  auto office_open = bench::slam::office_config();
+  office_open.name = "office_open";  // same rooms and route, walls transparent: isolates the wall-loss mismatch
+  office_open.wall_loss_db = 0.0;
+  for (auto cfg : {bench::slam::hall_config(), bench::slam::office_config(), office_open}) {
+    cfg.odometry_noise = scaled(cfg.odometry_noise, odometry_variance_scale);
+    s.push_back(std::make_unique<bench::slam::SyntheticSource>(cfg));
+  }
   return s;
 }
 
@@ -58,7 +74,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--odometry-variance-scale K] [--sigma S] [--scenario hall|office|office_open]\n", argv0);
   return 2;
 }
 
@@ -67,10 +83,12 @@ int usage(const char* argv0) {
 int main(int argc, char** argv) {
   int runs = 100;
   bool extended = false;
+  double odo_scale = 1.0;
+  std::string only;
   std::vector<double> sigmas = {2.0, 4.0, 6.0, 8.0};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
-      runs = 8;
+      runs = 4;
     } else if (std::strcmp(argv[i], "--extended") == 0) {
       extended = true;
     } else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
@@ -81,6 +99,19 @@ int main(int argc, char** argv) {
         return 2;
       }
       runs = static_cast<int>(v);
+    } else if (std::strcmp(argv[i], "--scenario") == 0 && i + 1 < argc) {
+      only = argv[++i];
+    } else if ((std::strcmp(argv[i], "--odometry-variance-scale") == 0 || std::strcmp(argv[i], "--sigma") == 0) &&
+               i + 1 < argc) {
+      const bool is_sigma = argv[i][2] == 's';
+      char* end = nullptr;
+      const double v = std::strtod(argv[++i], &end);
+      if (*end != '\0' || !(v >= 0.0) || (is_sigma && !(v > 0.0))) {
+        std::fprintf(stderr, "%s: expected a number %s, got '%s'\n", argv[i - 1], is_sigma ? "> 0" : ">= 0", argv[i]);
+        return 2;
+      }
+      if (is_sigma) sigmas = {v};
+      else odo_scale = v;
     } else {
       return usage(argv[0]);
     }
@@ -90,7 +121,8 @@ int main(int argc, char** argv) {
 
   std::printf("scenario,sigma_db,init,domain,runs,mean_error_m,rms_error_m,crlb_rms_m,diverged%s\n",
               extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees" : "");
-  for (const auto& source : make_sources()) {
+  for (const auto& source : make_sources(odo_scale)) {
+    if (!only.empty() && source->name() != only) continue;
     for (double sigma : sigmas) {
       std::map<std::pair<int, int>, Accum> acc;
       for (int run = 0; run < runs; ++run) {
@@ -102,6 +134,7 @@ int main(int argc, char** argv) {
             core::slam::RangeOnlySlamConfig cfg;
             cfg.sigma_db = sigma;
             cfg.bounds = source->bounds();
+            cfg.motion = source->odometry_noise();
             cfg.init = inits[ii];
             cfg.domain = domains[di];
             cfg.initial_pose = log.truth_poses.front().pose;

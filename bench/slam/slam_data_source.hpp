@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/slam/environment_bounds.hpp"
+#include "core/slam/motion_model.hpp"
 #include "core/slam/replay_log.hpp"
 
 namespace smartobj::bench::slam {
@@ -19,6 +20,8 @@ class SlamDataSource {
   virtual ~SlamDataSource() = default;
   virtual std::string name() const = 0;
   virtual core::slam::EnvironmentBounds bounds() const = 0;
+  // The odometry noise model the filter should assume for this source's robot.
+  virtual core::slam::MotionNoise odometry_noise() const = 0;
   // Must fill truth_motes and a truth_pose at (or before) every observation's time. Deterministic in seed.
   virtual core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const = 0;
 };

@@ -53,6 +53,7 @@ class SyntheticSource final : public SlamDataSource {
   explicit SyntheticSource(SyntheticConfig config) : config_(std::move(config)) {}
   std::string name() const override { return config_.name; }
   core::slam::EnvironmentBounds bounds() const override { return config_.bounds; }
+  core::slam::MotionNoise odometry_noise() const override { return config_.odometry_noise; }
   core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const override;
   const SyntheticConfig& config() const { return config_; }
 

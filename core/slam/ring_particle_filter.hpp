@@ -4,8 +4,9 @@
 // First range: particles on the annulus of radius r around the robot (Gaussian across the ring), plus a
 // fraction drawn uniformly over the environment. Every further range: re-inject that fraction uniformly
 // (so a wrong start is recoverable, as in the kidnapped-robot problem), weight every particle by the
-// Gaussian likelihood of the range, compute the effective sample size, test convergence, then SIR
-// (systematic resampling) with regularisation jitter (motes are static, so without it resampling
+// Gaussian likelihood of the range (SIR: the importance weights are updated on every range), compute the
+// effective sample size, test convergence, and resample (systematic) when the ESS has dropped below
+// resample_ess_fraction * N, with regularisation jitter (motes are static, so without it resampling
 // collapses the cloud onto a few distinct points).
 //
 // Decisions:
@@ -26,7 +27,8 @@
 //    uniform over the environment (particles outside the bounds get zero weight).
 //  - Convergence: a mean-shift step finds the dominant cluster (weight within cluster_radius_m of its mean);
 //    converged when it holds >= min_cluster_mass of the weight (a single cluster), its spread
-//    sqrt(lambda_max(cov)) <= max_spread_m, ESS is not degenerate and at least min_updates ranges were used.
+//    sqrt(lambda_max(cov)) <= max_spread_m, ESS >= min_ess_fraction * N, at least min_updates ranges were
+//    used and the robot positions were not collinear (min_lateral_spread_m).
 //    Statistics are taken over the cluster so the always-present recovery particles do not inflate them.
 #include <cstdint>
 #include <deque>
