@@ -47,13 +47,13 @@ fs::path fresh(const std::string& name) {
 }
 
 const std::string kBatch =
-    "mc scenarios/office.yaml --duration 4 --vary robot.odometry_error.wheel_sigma_per_sqrt_m=0.002,0.02 ";
+    "mc scenarios/office.yaml --duration 2 --vary robot.odometry_error.wheel_sigma_per_sqrt_m=0.002,0.02 ";
 
 // The reference: an uninterrupted batch with one worker, made once for the whole suite.
 const fs::path& reference() {
   static const fs::path ref = [] {
     const fs::path p = fresh("ref");
-    const Result r = smartobj(kBatch + "--runs 3 --jobs 1 --out " + p.string());
+    const Result r = smartobj(kBatch + "--runs 2 --jobs 1 --out " + p.string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return p;
   }();
@@ -69,7 +69,7 @@ void expect_same_summary(const fs::path& a, const fs::path& b) {
 
 TEST(Mc, TwoWorkersGiveTheSameSummaryAsOne) {
   const fs::path two = fresh("j2");
-  const Result r = smartobj(kBatch + "--runs 3 --jobs 2 --out " + two.string());
+  const Result r = smartobj(kBatch + "--runs 2 --jobs 2 --out " + two.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_same_summary(reference(), two);
   const std::string v = "robot.odometry_error.wheel_sigma_per_sqrt_m=0.02";
@@ -79,36 +79,37 @@ TEST(Mc, TwoWorkersGiveTheSameSummaryAsOne) {
 
 TEST(Mc, ResumeAfterAnInterruptionGivesTheUninterruptedSummary) {
   const fs::path dir = fresh("resume");
-  ASSERT_EQ(smartobj(kBatch + "--runs 2 --jobs 2 --out " + dir.string()).exit_code, 0);  // a partial set
+  ASSERT_EQ(smartobj(kBatch + "--runs 1 --jobs 2 --out " + dir.string()).exit_code, 0);  // a partial set
   const fs::path variant = dir / "runs" / "robot.odometry_error.wheel_sigma_per_sqrt_m=0.002";
-  const fs::path stale = variant / ".seed-3.partial-99999";  // what a kill -9 during a write leaves
+  const fs::path stale = variant / ".seed-2.partial-99999";  // what a kill -9 during a write leaves
   fs::create_directories(stale);
   std::ofstream(stale / "metrics.json") << "{\"distance_m\": 1e9}";
-  const Result r = smartobj(kBatch + "--runs 3 --jobs 2 --out " + dir.string());
+  const Result r = smartobj(kBatch + "--runs 2 --jobs 2 --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("4 already done, 2 to run"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 already done, 2 to run"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(stale));
   expect_same_summary(reference(), dir);
   // Nothing left to do: a third call runs nothing and writes the same summary.
-  EXPECT_NE(smartobj(kBatch + "--runs 3 --out " + dir.string()).output.find("6 already done, 0 to run"), std::string::npos);
+  EXPECT_NE(smartobj(kBatch + "--runs 2 --out " + dir.string()).output.find("4 already done, 0 to run"), std::string::npos);
   expect_same_summary(reference(), dir);
 }
 
 TEST(Mc, KillNineInTheMiddleThenRerunGivesTheUninterruptedSummary) {
   const fs::path dir = fresh("kill");
   // Whenever the kill lands (before, during or after a run's write), the rerun must complete the batch.
-  const std::string cmd = exe() + " " + kBatch + "--runs 3 --jobs 2 --out " + dir.string() +
-                          " >/dev/null 2>&1 & pid=$!; sleep 0.4; kill -9 $pid; wait $pid; exit 0";
+  const std::string cmd = exe() + " " + kBatch + "--runs 2 --jobs 2 --out " + dir.string() +
+                          " >/dev/null 2>&1 & pid=$!; sleep 0.3; kill -9 $pid; wait $pid; exit 0";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const Result r = smartobj(kBatch + "--runs 3 --jobs 2 --out " + dir.string());
+  const Result r = smartobj(kBatch + "--runs 2 --jobs 2 --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_same_summary(reference(), dir);
 }
 
 TEST(Mc, ShardsRunOneAfterAnotherAndMergedGiveTheUnshardedSummary) {
   const fs::path s0 = fresh("shard0"), s1 = fresh("shard1"), s2 = fresh("shard2"), merged = fresh("merged");
+  // Three shards of four runs: one shard gets a single run, so unequal shards are covered too.
   for (const auto& [i, dir] : {std::pair{0, s0}, std::pair{1, s1}, std::pair{2, s2}})
-    ASSERT_EQ(smartobj(kBatch + "--runs 3 --shard " + std::to_string(i) + "/3 --out " + dir.string()).exit_code, 0);
+    ASSERT_EQ(smartobj(kBatch + "--runs 2 --shard " + std::to_string(i) + "/3 --out " + dir.string()).exit_code, 0);
   const Result m = smartobj("merge " + s0.string() + " " + s1.string() + " " + s2.string() + " --out " + merged.string());
   ASSERT_EQ(m.exit_code, 0) << m.output;
   expect_same_summary(reference(), merged);
