@@ -59,8 +59,8 @@ std::vector<MethodSpec> method_specs_all(bool variants) {
   s = {"mobif-nolevels", Method::kMobif, {}, false, {}};
   s.mobif.reference_blur_levels_px.clear();
   out.push_back(s);
-  s = {"mobif-full", Method::kMobif, {}, false, {}};
-  s.mobif.always_half_res = false;
+  s = {"mobif-half", Method::kMobif, {}, false, {}};
+  s.mobif.always_half_res = true;
   out.push_back(s);
   s = {"mobif-quarter", Method::kMobif, {}, false, {}};
   s.mobif.quarter_res_blur_px = 22;
@@ -162,7 +162,7 @@ int run_main(const FrameSource& src, const std::vector<MethodSpec>& specs, const
     std::string key(method_name(s.method));
     if (s.method == Method::kMobif)
       for (double l : s.mobif.reference_blur_levels_px) key += "," + std::to_string(l);
-    if (!s.mobif.always_half_res) key += ",full";
+    if (s.mobif.always_half_res) key += ",half";
     if (auto it = built.find(key); it != built.end()) {
       clouds.push_back(clouds[it->second]);
       continue;
@@ -342,6 +342,10 @@ int main(int argc, char** argv) {
       std::vector<cv::Point> poly;
       for (const auto& p : tf.outline) poly.emplace_back(cvRound(p.x), cvRound(p.y));
       if (!poly.empty()) cv::polylines(img, std::vector<std::vector<cv::Point>>{poly}, true, cv::Scalar(0, 0, 255), 2);
+      const PsfMap psf = estimate_psf_map(to_gray(tf.frame.image));
+      for (const auto& c : psf.clusters)
+        std::fprintf(stderr, "frame %d psf cluster: angle %.2f rad, length %.1f px, patches %.0f\n", f, c.angle_rad,
+                     c.length_px, c.confidence);
       const std::string path = dump_dir + "/frame" + std::to_string(f) + ".png";
       if (!cv::imwrite(path, img)) {
         std::fprintf(stderr, "bench_recognition: cannot write %s\n", path.c_str());

@@ -21,17 +21,19 @@ enum class BlurCompensation {
 struct MobifParams {
   PsfParams psf;
   BlurCompensation compensation = BlurCompensation::kDeconvolve;
-  double min_compensated_blur_px = 6.0;  // shorter blur barely moves SIFT-like descriptors
+  // Shorter blur barely moves SIFT-like descriptors, and on smooth rendered frames the estimator
+  // reports spurious 6-8 px blurs (floor texture under perspective): below this nothing is compensated.
+  double min_compensated_blur_px = 10.0;
   double half_res_blur_px = 12.0;        // dominant blur above this: no detail left at full resolution
-  // Detect from half resolution even without blur: same recognition rate on the benchmark at 0 px,
-  // 3-4x faster than full-resolution SIFT (OpenCV's SIFT doubles its input first, so the finest
-  // octave still sees the original pixel pitch); false = full resolution below half_res_blur_px.
-  bool always_half_res = true;
+  // Detect from half resolution even without blur: same recognition rate on the synthetic posters at
+  // 0 px and 3-4x faster than SIFT, but it halves the rate on the rendered frames (small objects), so
+  // off: full resolution below half_res_blur_px.
+  bool always_half_res = false;
   double quarter_res_blur_px = 1e9;      // dominant blur above this: quarter resolution (off by default)
   bool normalise_contrast = true;        // dim frames: stretch to a fixed grey-level spread
   double target_stddev = 50.0;           // grey levels after normalisation
-  int max_features = 1000;               // strongest DoG responses kept
-  double contrast_threshold = 0.03;      // DoG threshold on the normalised image (SIFT's default 0.04)
+  int max_features = 500;                // strongest DoG responses kept
+  double contrast_threshold = 0.04;      // DoG threshold on the normalised image (SIFT default)
   double wiener_nsr = 0.02;              // noise-to-signal ratio of the Wiener filter
   // Reference views are also described after an isotropic L x L box blur for each L here (px), so the
   // cloud holds what an isotropised blurred frame looks like. Geometric steps of ~1.45.
