@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   add_validate_command(app, result);
   add_mc_command(app, result);
   add_merge_command(app, result);
+  add_render_command(app, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

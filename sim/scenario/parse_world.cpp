@@ -84,6 +84,7 @@ void parse_world(const YAML::Node& node, const ParseContext& ctx, Scenario& out)
     for (std::size_t i = 0; i < furniture.size(); ++i)
       out.furniture.push_back(parse_furniture(furniture[i], "world.furniture[" + std::to_string(i) + "]", ctx));
   }
+  if (const YAML::Node lighting = map.child("lighting")) parse_lighting(lighting, ctx, out.lighting);
   map.finish();
 }
 

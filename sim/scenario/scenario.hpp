@@ -10,6 +10,8 @@
 #include "core/common/pose2d.hpp"
 #include "core/slam/measurement_model.hpp"
 #include "core/slam/range_only_slam.hpp"
+#include "sim/camera/camera_config.hpp"
+#include "sim/camera/scene.hpp"
 #include "sim/radio/radio_config.hpp"
 #include "sim/scenario/source_location.hpp"
 
@@ -143,11 +145,13 @@ struct Scenario {
   std::vector<Wall> walls;
   std::vector<Furniture> furniture;
   std::vector<SceneObject> objects;
+  camera::Lighting lighting;  // world.lighting; empty lights = ceiling lights placed over the bounds
   Robot robot;
   Route route;
   Run run;
   radio::RadioConfig radio;
   Slam slam;
+  camera::CameraConfig camera;  // the mount is robot.camera_mount
 };
 
 }  // namespace smartobj::sim::scenario

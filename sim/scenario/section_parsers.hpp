@@ -12,6 +12,10 @@
 namespace smartobj::sim::radio {
 struct RadioConfig;
 }
+namespace smartobj::sim::camera {
+struct CameraConfig;
+struct Lighting;
+}
 
 namespace smartobj::sim::scenario {
 
@@ -28,6 +32,8 @@ void parse_route(const YAML::Node& node, const ParseContext& ctx, Route& out);
 void parse_run(const YAML::Node& node, const ParseContext& ctx, Run& out);
 void parse_radio(const YAML::Node& node, const ParseContext& ctx, radio::RadioConfig& out);
 void parse_slam(const YAML::Node& node, const ParseContext& ctx, Slam& out);
+void parse_camera(const YAML::Node& node, const ParseContext& ctx, camera::CameraConfig& out);
+void parse_lighting(const YAML::Node& node, const ParseContext& ctx, camera::Lighting& out);
 // Checks that need the whole scenario: ids, names, things inside the bounds, known materials.
 void check_consistency(const Scenario& scenario, const ParseContext& ctx);
 

@@ -65,6 +65,23 @@ void write_world(YAML::Emitter& out, const Scenario& s) {
   }
   out << YAML::EndMap;
 
+  out << YAML::Key << "lighting" << YAML::Value << YAML::BeginMap;
+  kv(out, "ambient", s.lighting.ambient);
+  kv(out, "brightness", s.lighting.brightness);
+  if (!s.lighting.lights.empty()) {
+    out << YAML::Key << "lights" << YAML::Value << YAML::BeginSeq;
+    for (const auto& l : s.lighting.lights) {
+      out << YAML::Flow << YAML::BeginMap;
+      kv(out, "type", std::string(l.type == camera::Light::Type::kPoint ? "point" : "directional"));
+      out << YAML::Key << "position" << YAML::Value << YAML::Flow << YAML::BeginSeq << number(l.x) << number(l.y)
+          << number(l.z) << YAML::EndSeq;
+      kv(out, "intensity", l.intensity);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
+
   out << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;
   for (const Wall& w : s.walls) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << (w.closed ? "polygon" : "points") << YAML::Value;
@@ -231,6 +248,34 @@ void write_slam(YAML::Emitter& out, const Slam& sl) {
   out << YAML::EndMap;
 }
 
+void write_camera(YAML::Emitter& out, const camera::CameraConfig& c) {
+  out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
+  kv(out, "width", static_cast<std::int64_t>(c.width));
+  kv(out, "height", static_cast<std::int64_t>(c.height));
+  kv(out, "hfov_deg", c.hfov_deg);
+  kv(out, "k1", c.k1);
+  kv(out, "k2", c.k2);
+  kv(out, "frame_rate_hz", c.frame_rate_hz);
+  out << YAML::Key << "exposure" << YAML::Value << YAML::BeginMap;
+  kv(out, "mode", std::string(c.exposure.mode == camera::ExposurePolicy::Mode::kAuto ? "auto" : "fixed"));
+  kv(out, "exposure_ms", c.exposure.fixed_exposure_ms);
+  kv(out, "gain", c.exposure.fixed_gain);
+  kv(out, "max_exposure_ms", c.exposure.max_exposure_ms);
+  kv(out, "max_gain", c.exposure.max_gain);
+  out << YAML::EndMap;
+  out << YAML::Key << "sensor" << YAML::Value << YAML::BeginMap;
+  kv(out, "full_well_e", c.sensor.full_well_e);
+  kv(out, "read_noise_e", c.sensor.read_noise_e);
+  kv(out, "gamma", c.sensor.gamma);
+  kv(out, "noise", c.sensor.noise);
+  out << YAML::EndMap;
+  out << YAML::Key << "blur" << YAML::Value << YAML::BeginMap;
+  kv(out, "max_subframes", static_cast<std::int64_t>(c.blur.max_subframes));
+  kv(out, "max_px_per_subframe", c.blur.max_px_per_subframe);
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
@@ -251,6 +296,7 @@ std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
   write_run(out, s.run, info.seed);
   write_radio(out, s.radio);
   write_slam(out, s.slam);
+  write_camera(out, s.camera);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
