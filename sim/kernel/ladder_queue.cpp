@@ -8,10 +8,12 @@ namespace smartobj::sim::kernel {
 
 namespace {
 // A new rung gets one bucket per kBucketTarget entries: few enough buckets that their headers and
-// tails stay in cache at 10^6 pending, small enough that sorting one bucket is cheap.
-constexpr std::size_t kBucketTarget = 16;
+// tails stay in cache at 10^6 pending, small enough that sorting one bucket is cheap. Cachegrind, hold
+// model at 10^6 (bench/kernel/README.md): 16 -> 7.4 last-level misses per event, 32 -> 6.5, 64 -> 5.8;
+// at 10^3 pending the smaller buckets are faster (shorter sorts and bottom insertions), so 32.
+constexpr std::size_t kBucketTarget = 32;
 // A bucket with more entries than this is split into a finer rung instead of being sorted.
-constexpr std::size_t kSplitThreshold = 64;
+constexpr std::size_t kSplitThreshold = 128;
 // The sorted bottom's tail (entries after its leading equal-time block) is moved into a new rung when it
 // grows past this, so an insertion into the bottom shifts at most this many entries. Twice the split
 // threshold, so at least half of what a spill moves was inserted since the bottom was filled.

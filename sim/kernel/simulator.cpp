@@ -7,9 +7,10 @@
 namespace smartobj::sim::kernel {
 
 namespace {
-// How many dispatches ahead step() prefetches a slot: the slot was last touched when its event was
-// scheduled, typically long ago, so with many pending events it is a cache miss unless fetched early.
-constexpr std::size_t kPrefetchAhead = 4;
+// step() prefetches the slot of the event after the one it dispatches (0 = the next one): that slot was
+// last touched when its event was scheduled, usually long ago, so with many pending events it would be a
+// cache miss; one callback's run is enough lead time, and a larger distance misses more batch starts.
+constexpr std::size_t kPrefetchAhead = 0;
 }  // namespace
 
 std::uint32_t Simulator::allocate_slot() {
