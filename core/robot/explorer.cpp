@@ -13,6 +13,7 @@ Explorer::Explorer(ExplorerConfig config, ports::Drive& drive, ports::Odometry& 
   odometry.set_handler([this](const ports::OdometryIncrement& inc) {
     driver_.on_odometry(inc);
     slam_.predict(inc);
+    if (on_odometry_) on_odometry_(inc);
   });
   discovery_.set_observation_handler([this](const RssiObservation& o) {
     const slam::RangeObservation obs{o.time, o.mote_id, o.rssi_dbm};

@@ -31,6 +31,8 @@ class Explorer {
   void start();
   // Called after every SLAM update (for logging and scoring on the host side).
   void set_observation_listener(std::function<void(const slam::RangeObservation&)> fn) { on_observation_ = std::move(fn); }
+  // Called after every SLAM prediction: with the observation listener, the exact input sequence of SLAM.
+  void set_odometry_listener(std::function<void(const ports::OdometryIncrement&)> fn) { on_odometry_ = std::move(fn); }
 
   const RouteDriver& driver() const { return driver_; }
   const Discovery& discovery() const { return discovery_; }
@@ -42,6 +44,7 @@ class Explorer {
   Discovery discovery_;
   slam::RangeOnlySlam slam_;
   std::function<void(const slam::RangeObservation&)> on_observation_;
+  std::function<void(const ports::OdometryIncrement&)> on_odometry_;
 };
 
 }  // namespace smartobj::core::robot

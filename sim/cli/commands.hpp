@@ -14,5 +14,6 @@ void add_validate_command(CLI::App& app, CommandResult& result);
 void add_mc_command(CLI::App& app, CommandResult& result);     // also the hidden mc-worker
 void add_merge_command(CLI::App& app, CommandResult& result);
 void add_render_command(CLI::App& app, CommandResult& result);
+void add_replay_command(CLI::App& app, CommandResult& result);
 
 }  // namespace smartobj::sim::cli

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "core/robot/explorer.hpp"
 #include "sim/cosim/mote_scoring.hpp"
@@ -9,6 +10,7 @@
 #include "sim/cosim/radio_setup.hpp"
 #include "sim/cosim/robot_setup.hpp"
 #include "sim/cosim/sim_timer.hpp"
+#include "sim/cosim/slam_records.hpp"
 #include "sim/kernel/random_streams.hpp"
 #include "sim/kernel/simulator.hpp"
 #include "sim/radio/medium.hpp"
@@ -48,6 +50,7 @@ struct CoSimulation::Impl {
   MoteScoring scoring;
   output::RunRecord record;
   output::Trajectory slam_path;
+  core::slam::ReplayLog replay;  // SLAM's exact input sequence, for `smartobj replay`
   std::uint64_t contacts_seen = 0;
   std::size_t last_target = 0;
   std::size_t waypoints_reached = 0;
@@ -63,7 +66,7 @@ struct CoSimulation::Impl {
         robot_mote(medium.add_node(kRobotMoteAddress, robot_mote_position(world, scenario.robot.mote_mount))),
         object_motes(add_object_motes(scenario, medium, timer, streams,
                                       [](const scenario::SceneObject&) { return std::vector<core::mote::DescriptorBlock>{}; })),
-        explorer(explorer_config(scenario), world, odometry, robot_mote, timer, streams.stream("robot.slam")),
+        explorer(explorer_config(scenario), world, odometry, robot_mote, timer, streams.stream("slam")),
         scoring(scenario) {
     record.scenario = &scenario;
     record.program_version = options.program_version;
@@ -72,7 +75,9 @@ struct CoSimulation::Impl {
     explorer.discovery().set_discovered_handler([this](const core::robot::DiscoveredMote& m) {
       record.events.add(sim.now(), "mote_discovered", {{"mote", m.id}, {"name", m.name}, {"blocks", m.block_count}});
     });
+    explorer.set_odometry_listener([this](const core::ports::OdometryIncrement& inc) { replay.events.push_back(inc); });
     explorer.set_observation_listener([this](const core::slam::RangeObservation& obs) {
+      replay.events.push_back(obs);
       scoring.record_measurement(obs.mote_id, robot_mote.position());
       record.events.add(sim.now(), "range_observation", {{"mote", obs.mote_id}, {"rssi_dbm", obs.rssi_dbm}});
     });
@@ -89,6 +94,7 @@ struct CoSimulation::Impl {
 
   void on_sample() {
     record.truth.push_back({sim.now(), world.pose()});
+    replay.truth_poses.push_back({sim.now(), world.pose()});
     record.odometry.push_back({sim.now(), explorer.driver().odometry_estimate().pose()});
     slam_path.push_back({sim.now(), explorer.slam().pose()});
     const auto& f = explorer.driver().follower();
@@ -138,6 +144,14 @@ struct CoSimulation::Impl {
       record.map.particle_clouds.push_back(std::move(pts));
     }
     record.extra_files["slam.tum"] = output::to_tum(slam_path);
+    record.extra_files["motes.csv"] = motes_csv(explorer.slam().motes());
+    replay.meta.insert(replay.meta.begin(), {"source", "smartobj run " + scenario.name});
+    add_slam_meta(replay, explorer.slam().config(), scenario.run.seed);
+    for (const auto& o : scenario.objects)
+      if (o.is_smart()) replay.truth_motes[*o.mote_id] = {o.pose.x, o.pose.y};
+    std::ostringstream text;
+    core::slam::write_replay_log(text, replay);
+    record.extra_files["replay.csv"] = text.str();
   }
 
   output::RunRecord run() {

@@ -1,10 +1,13 @@
 // Drives the real smartobj binary: exit codes, messages and the run directory, as a user sees them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -66,6 +69,58 @@ TEST(Cli, RunWritesTheRunDirectoryAndABadScenarioWritesNothing) {
   const Result bad = smartobj("run tests/sim/scenario/malformed/unknown_key_nested.yaml --out " + out.string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Cli, ReplayOfAnExportedRunReproducesItsMoteEstimatesExactly) {
+  const fs::path run = fs::temp_directory_path() / "smartobj-cli-replay-run";
+  const fs::path replay = fs::temp_directory_path() / "smartobj-cli-replay-out";
+  fs::remove_all(run);
+  fs::remove_all(replay);
+  ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 5 --duration 40 --out " + run.string()).exit_code, 0);
+  const Result r = smartobj("replay " + (run / "replay.csv").string() + " --out " + replay.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string live = slurp(run / "motes.csv"), replayed = slurp(replay / "motes.csv");
+  EXPECT_GT(std::count(live.begin(), live.end(), '\n'), 1) << "the run mapped no mote: the test proves nothing";
+  EXPECT_EQ(live, replayed);
+  fs::remove_all(run);
+  fs::remove_all(replay);
+}
+
+TEST(Cli, ReplayRejectsAMalformedLogWithItsLine) {
+  const fs::path log = fs::temp_directory_path() / "smartobj-bad-replay.csv";
+  std::ofstream(log) << "smartobj-replay,1\nodom,100,0.1\n";
+  const Result r = smartobj("replay " + log.string() + " --out " + (fs::temp_directory_path() / "smartobj-bad-replay-out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(":2:"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "smartobj-bad-replay-out"));
+}
+
+TEST(Cli, RenderWritesAFrameAndBlurNeedsMoreSubframes) {
+  const fs::path sharp = fs::temp_directory_path() / "smartobj-render-sharp.png";
+  const fs::path blurred = fs::temp_directory_path() / "smartobj-render-blur.png";
+  const Result a = smartobj("render scenarios/office.yaml --pose 1.0,1.5,0.9 --out " + sharp.string());
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  EXPECT_NE(a.output.find("640x480"), std::string::npos) << a.output;
+  EXPECT_NE(a.output.find(" 1 sub-frame"), std::string::npos) << a.output;
+  const Result b = smartobj("render scenarios/office.yaml --pose 1.0,1.5,0.9 --velocity 0,1.5 --exposure-ms 20 --out " +
+                            blurred.string());
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_EQ(b.output.find(" 1 sub-frame"), std::string::npos) << b.output;
+  EXPECT_GT(fs::file_size(sharp), 1000u);
+  EXPECT_EQ(smartobj("render scenarios/office.yaml --pose 1,2 --out x.png").exit_code, 1);
+  fs::remove(sharp);
+  fs::remove(blurred);
 }
 
 }  // namespace
