@@ -2,6 +2,7 @@
 # One-command set-up for smartobj on Debian 12 (run as root, or with sudo available).
 #   bash .ci/setup.sh run    install missing packages, build (Release), run scenarios/office.yaml
 #   bash .ci/setup.sh test   install missing packages, build (Release), run the whole test suite (ctest)
+#   bash .ci/setup.sh fuzz   build the libFuzzer targets with clang and run them for a short, fixed count
 # Idempotent: packages already present are not reinstalled, and an unchanged tree rebuilds nothing.
 # Environment: SMARTOBJ_WERROR=ON turns warnings into errors (CI); SMARTOBJ_BUILD_DIR (default build/release);
 #              SMARTOBJ_JOBS (default: number of cores).
@@ -9,8 +10,8 @@ set -euo pipefail
 
 mode=${1:-}
 case "$mode" in
-  run|test|build) ;;
-  *) echo "usage: bash .ci/setup.sh run|test|build" >&2; exit 1 ;;
+  run|test|build|fuzz) ;;
+  *) echo "usage: bash .ci/setup.sh run|test|build|fuzz" >&2; exit 1 ;;
 esac
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -22,6 +23,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
 )
+# libFuzzer is clang's; only the fuzz mode needs it.
+[[ "$mode" == fuzz ]] && packages+=(clang-14 libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -36,9 +39,18 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-build_dir=${SMARTOBJ_BUILD_DIR:-build/release}
 jobs=${SMARTOBJ_JOBS:-$(nproc)}
 werror=${SMARTOBJ_WERROR:-OFF}
+
+if [[ "$mode" == fuzz ]]; then
+  # A separate clang build holding only the fuzzers (tests/fuzz); each runs a seeded, fixed number of inputs.
+  CC=clang-14 CXX=clang++-14 cmake -S . -B build/fuzz -G Ninja -DSMARTOBJ_BUILD_BENCH=OFF >/dev/null
+  cmake --build build/fuzz -j "$jobs" --target protocol_fuzz
+  ctest --test-dir build/fuzz -L fuzz --output-on-failure
+  exit 0
+fi
+
+build_dir=${SMARTOBJ_BUILD_DIR:-build/release}
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSMARTOBJ_WERROR="$werror" >/dev/null
 cmake --build "$build_dir" -j "$jobs"
 
