@@ -70,10 +70,13 @@ void run_tasks(const std::vector<Task>& tasks, int jobs, const std::function<voi
 }
 
 std::string self_executable() {
+  // Exec "/proc/self/exe" itself rather than the path it points to: a forked child's /proc/self/exe is the
+  // parent's binary even if that file has since been rebuilt or deleted, so every run of a batch uses the
+  // same program as the batch that started it.
   char buf[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw std::runtime_error("cannot find the running executable (/proc/self/exe)");
-  return std::string(buf, static_cast<std::size_t>(n));
+  if (::readlink("/proc/self/exe", buf, sizeof buf - 1) <= 0)
+    throw std::runtime_error("cannot find the running executable (/proc/self/exe)");
+  return "/proc/self/exe";
 }
 
 }  // namespace smartobj::sim::batch

@@ -24,7 +24,7 @@ struct TaskResult {
 // that order reach any output). Children get SIGKILL if this process dies, so a killed batch leaves no workers.
 void run_tasks(const std::vector<Task>& tasks, int jobs, const std::function<void(const TaskResult&)>& on_done);
 
-// Path of the running executable (/proc/self/exe), to re-launch ourselves as a worker.
+// "/proc/self/exe", to re-launch this very binary as a worker (checked to exist).
 std::string self_executable();
 
 }  // namespace smartobj::sim::batch
