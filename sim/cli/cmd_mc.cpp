@@ -202,6 +202,7 @@ void add_mc_command(CLI::App& app, CommandResult& result) {
                   "KEY=V1,V2,...: variants setting a scenario key by its dotted path; several --vary give the "
                   "cartesian product")
       ->expected(1)
+      ->allow_extra_args(false)  // one value per --vary, so a SCENARIO after it is not taken as a value
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--shard", a->shard, "I/N: only the runs k with k mod N == I (for job arrays; merge afterwards)");
   cmd->add_option("--seed-base", a->seed_base, "Seed of run index 0 (default 1)");
@@ -215,7 +216,7 @@ void add_mc_command(CLI::App& app, CommandResult& result) {
   worker->add_option("--seed", w->seed)->required();
   worker->add_option("--out", w->out)->required();
   worker->add_option("--duration", w->duration_s);
-  worker->add_option("--set", w->set)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  worker->add_option("--set", w->set)->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   worker->callback([w, &result] { result.exit_code = guarded("mc-worker", [&] { return run_worker(*w); }); });
 }
 

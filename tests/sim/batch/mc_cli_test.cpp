@@ -139,6 +139,11 @@ TEST(Mc, BadFlagsAreUsageErrorsAndABadValueIsAScenarioErrorWithItsLocation) {
   EXPECT_EQ(smartobj(base + "--shard 2/2").exit_code, 1);
   EXPECT_EQ(smartobj(base + "--shard x").exit_code, 1);
   EXPECT_EQ(smartobj("mc scenarios/office.yaml --runs 0").exit_code, 1);
+  // --vary takes one value per flag: a SCENARIO after it is still the scenario (here: nothing else is wrong
+  // but the bad shard, so the usage error is the shard's, not "SCENARIO is required").
+  r = smartobj("mc --vary robot.mass_kg=8,10 scenarios/office.yaml --shard 3/2");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("--shard"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "runs"));  // nothing ran
 }
 
