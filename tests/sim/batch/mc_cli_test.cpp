@@ -49,15 +49,13 @@ fs::path fresh(const std::string& name) {
 const std::string kBatch =
     "mc scenarios/office.yaml --duration 2 --vary robot.odometry_error.wheel_sigma_per_sqrt_m=0.002,0.02 ";
 
-// The reference: an uninterrupted batch with one worker, made once for the whole suite.
-const fs::path& reference() {
-  static const fs::path ref = [] {
-    const fs::path p = fresh("ref");
-    const Result r = smartobj(kBatch + "--runs 2 --jobs 1 --out " + p.string());
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return p;
-  }();
-  return ref;
+// The reference: an uninterrupted batch with one worker. Made by each test that needs it, in a folder of
+// its own, because ctest -j runs the tests as parallel processes.
+fs::path reference(const std::string& test) {
+  const fs::path p = fresh(test + "-ref");
+  const Result r = smartobj(kBatch + "--runs 2 --jobs 1 --out " + p.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return p;
 }
 
 void expect_same_summary(const fs::path& a, const fs::path& b) {
@@ -68,16 +66,18 @@ void expect_same_summary(const fs::path& a, const fs::path& b) {
 }
 
 TEST(Mc, TwoWorkersGiveTheSameSummaryAsOne) {
+  const fs::path ref = reference("j2");
   const fs::path two = fresh("j2");
   const Result r = smartobj(kBatch + "--runs 2 --jobs 2 --out " + two.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_same_summary(reference(), two);
+  expect_same_summary(ref, two);
   const std::string v = "robot.odometry_error.wheel_sigma_per_sqrt_m=0.02";
-  EXPECT_EQ(slurp(reference() / "runs" / v / "seed-2" / "metrics.json"), slurp(two / "runs" / v / "seed-2" / "metrics.json"));
+  EXPECT_EQ(slurp(ref / "runs" / v / "seed-2" / "metrics.json"), slurp(two / "runs" / v / "seed-2" / "metrics.json"));
   EXPECT_NE(slurp(two / "summary.md").find("## Paired differences"), std::string::npos);
 }
 
 TEST(Mc, ResumeAfterAnInterruptionGivesTheUninterruptedSummary) {
+  const fs::path ref = reference("resume");
   const fs::path dir = fresh("resume");
   ASSERT_EQ(smartobj(kBatch + "--runs 1 --jobs 2 --out " + dir.string()).exit_code, 0);  // a partial set
   const fs::path variant = dir / "runs" / "robot.odometry_error.wheel_sigma_per_sqrt_m=0.002";
@@ -88,13 +88,14 @@ TEST(Mc, ResumeAfterAnInterruptionGivesTheUninterruptedSummary) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("2 already done, 2 to run"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(stale));
-  expect_same_summary(reference(), dir);
+  expect_same_summary(ref, dir);
   // Nothing left to do: a third call runs nothing and writes the same summary.
   EXPECT_NE(smartobj(kBatch + "--runs 2 --out " + dir.string()).output.find("4 already done, 0 to run"), std::string::npos);
-  expect_same_summary(reference(), dir);
+  expect_same_summary(ref, dir);
 }
 
 TEST(Mc, KillNineInTheMiddleThenRerunGivesTheUninterruptedSummary) {
+  const fs::path ref = reference("kill");
   const fs::path dir = fresh("kill");
   // Whenever the kill lands (before, during or after a run's write), the rerun must complete the batch.
   const std::string cmd = exe() + " " + kBatch + "--runs 2 --jobs 2 --out " + dir.string() +
@@ -102,17 +103,18 @@ TEST(Mc, KillNineInTheMiddleThenRerunGivesTheUninterruptedSummary) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const Result r = smartobj(kBatch + "--runs 2 --jobs 2 --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_same_summary(reference(), dir);
+  expect_same_summary(ref, dir);
 }
 
 TEST(Mc, ShardsRunOneAfterAnotherAndMergedGiveTheUnshardedSummary) {
+  const fs::path ref = reference("shards");
   const fs::path s0 = fresh("shard0"), s1 = fresh("shard1"), s2 = fresh("shard2"), merged = fresh("merged");
   // Three shards of four runs: one shard gets a single run, so unequal shards are covered too.
   for (const auto& [i, dir] : {std::pair{0, s0}, std::pair{1, s1}, std::pair{2, s2}})
     ASSERT_EQ(smartobj(kBatch + "--runs 2 --shard " + std::to_string(i) + "/3 --out " + dir.string()).exit_code, 0);
   const Result m = smartobj("merge " + s0.string() + " " + s1.string() + " " + s2.string() + " --out " + merged.string());
   ASSERT_EQ(m.exit_code, 0) << m.output;
-  expect_same_summary(reference(), merged);
+  expect_same_summary(ref, merged);
   // Merging again (identical duplicates) is harmless; a conflicting duplicate is an error naming both copies.
   EXPECT_EQ(smartobj("merge " + s0.string() + " --out " + merged.string()).exit_code, 0);
   std::ofstream(s1 / "runs" / "robot.odometry_error.wheel_sigma_per_sqrt_m=0.02" / "seed-1" / "metrics.json") << "{}\n";
