@@ -174,12 +174,20 @@ TEST(WriteScenario, WritesDefaultsAndRadians) {
   // No route was given, so none is written (the loader wants at least one waypoint in a route).
   EXPECT_EQ(text.find("route:"), std::string::npos) << text;
 
+  // Poses and mounts are written in radians, whatever the input used; the camera's field of view is
+  // the one key whose unit is degrees by name (hfov_deg), so it is the only "_deg" allowed.
+  const auto degree_keys = [](const std::string& text) {
+    std::size_t count = 0;
+    for (auto at = text.find("_deg"); at != std::string::npos; at = text.find("_deg", at + 1))
+      count += text.compare(at - 4, 8, "hfov_deg") != 0;
+    return count;
+  };
   const std::string office =
       write_scenario_yaml(load_scenario("scenarios/office.yaml"), {"smartobj test", 1});
-  EXPECT_EQ(office.find("_deg"), std::string::npos);
+  EXPECT_EQ(degree_keys(office), 0u);
   const std::string textured =
       write_scenario_yaml(load_scenario("tests/sim/scenario/valid/textured.yaml"), {"smartobj test", 1});
-  EXPECT_EQ(textured.find("_deg"), std::string::npos);
+  EXPECT_EQ(degree_keys(textured), 0u);
   EXPECT_NE(textured.find("start: {x: -3, y: -3, theta: -0.7853981633974483}"), std::string::npos) << textured;
 }
 
