@@ -10,7 +10,7 @@
 
 #include "core/mote/mote_firmware.hpp"
 #include "core/robot/discovery.hpp"
-#include "sim/radio/kernel_timer.hpp"
+#include "sim/kernel/kernel_timer.hpp"
 #include "sim/radio/medium.hpp"
 
 using namespace smartobj;
@@ -30,7 +30,7 @@ Result run(int interferers, std::size_t blocks, std::size_t block_bytes, int max
   sim::kernel::Simulator sim;
   sim::kernel::RandomStreams streams(seed);
   sim::radio::Medium medium(sim, sim::radio::RadioConfig{}, streams);
-  sim::radio::KernelTimer timer(sim);
+  sim::kernel::KernelTimer timer(sim);
   auto& robot = medium.add_node(1, [] { return Point2D{0, 0}; });
   core::robot::DiscoveryConfig dc;
   dc.max_request_rounds = max_rounds;  // the bench measures time to the complete cloud

@@ -9,8 +9,8 @@
 #include "sim/cosim/radio_report.hpp"
 #include "sim/cosim/radio_setup.hpp"
 #include "sim/cosim/robot_setup.hpp"
-#include "sim/cosim/sim_timer.hpp"
 #include "sim/cosim/slam_records.hpp"
+#include "sim/kernel/kernel_timer.hpp"
 #include "sim/kernel/random_streams.hpp"
 #include "sim/kernel/simulator.hpp"
 #include "sim/radio/medium.hpp"
@@ -41,7 +41,7 @@ struct CoSimulation::Impl {
   kernel::Simulator sim;
   kernel::RandomStreams streams;
   world::World world;
-  SimTimer timer;
+  kernel::KernelTimer timer;
   world::OdometryPort odometry;
   radio::Medium medium;
   radio::RadioNode& robot_mote;

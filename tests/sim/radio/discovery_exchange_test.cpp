@@ -6,7 +6,7 @@
 
 #include "core/mote/mote_firmware.hpp"
 #include "core/robot/discovery.hpp"
-#include "sim/radio/kernel_timer.hpp"
+#include "sim/kernel/kernel_timer.hpp"
 #include "sim/radio/medium.hpp"
 
 namespace smartobj::sim::radio {
@@ -31,7 +31,7 @@ TEST(DiscoveryExchange, RobotDiscoversMotesSleepsTheOthersAndCollectsEveryBlock)
   kernel::Simulator sim;
   kernel::RandomStreams streams(2024);
   Medium medium(sim, RadioConfig{}, streams);
-  KernelTimer timer(sim);
+  kernel::KernelTimer timer(sim);
   Point2D robot_at{0, 0};
   auto& robot_radio = medium.add_node(1, [&] { return robot_at; });
   core::robot::Discovery discovery({}, robot_radio, timer);

@@ -1,16 +1,18 @@
 #pragma once
-// The Timer port on the event kernel: the core's clock is the simulator's, and its callbacks are events.
+// The core's Timer port on the event kernel: the core's clock is the simulator's, its callbacks are
+// events. A TimerHandle packs the EventId (slot, generation); the generation is never 0, so a live
+// handle is never null, and a stale handle cancels nothing.
 #include "core/ports/timer.hpp"
 #include "sim/kernel/simulator.hpp"
 
-namespace smartobj::sim::cosim {
+namespace smartobj::sim::kernel {
 
-class SimTimer final : public core::ports::Timer {
+class KernelTimer final : public core::ports::Timer {
  public:
-  explicit SimTimer(kernel::Simulator& sim) : sim_(sim) {}
+  explicit KernelTimer(Simulator& sim) : sim_(sim) {}
   core::common::Time now() const override { return sim_.now(); }
   core::ports::TimerHandle call_in(core::common::Time delay, std::function<void()> fn) override {
-    const kernel::EventId id = sim_.schedule_in(delay, std::move(fn));
+    const EventId id = sim_.schedule_in(delay, std::move(fn));
     return {(static_cast<std::uint64_t>(id.slot) << 32) | id.generation};
   }
   void cancel(core::ports::TimerHandle handle) override {
@@ -19,7 +21,7 @@ class SimTimer final : public core::ports::Timer {
   }
 
  private:
-  kernel::Simulator& sim_;
+  Simulator& sim_;
 };
 
-}  // namespace smartobj::sim::cosim
+}  // namespace smartobj::sim::kernel
