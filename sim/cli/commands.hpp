@@ -15,5 +15,6 @@ void add_mc_command(CLI::App& app, CommandResult& result);     // also the hidde
 void add_merge_command(CLI::App& app, CommandResult& result);
 void add_render_command(CLI::App& app, CommandResult& result);
 void add_replay_command(CLI::App& app, CommandResult& result);
+void add_cloud_command(CLI::App& app, CommandResult& result);
 
 }  // namespace smartobj::sim::cli

@@ -124,3 +124,24 @@ TEST(Cli, RenderWritesAFrameAndBlurNeedsMoreSubframes) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, CloudBuildsMoteBlocksFromRenderedReferenceViews) {
+  const fs::path out = fs::temp_directory_path() / "smartobj-cloud-mug.csv";
+  fs::remove(out);
+  const Result r = smartobj("cloud scenarios/office.yaml --object mug --distances 1 --step-deg 90 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("from 4 reference views"), std::string::npos) << r.output;
+  std::ifstream in(out);
+  std::string line;
+  int blocks = 0;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] >= '0' && line[0] <= '9') ++blocks;
+  EXPECT_GT(blocks, 10) << "a textured mug seen from four sides must give more than a handful of descriptors";
+  fs::remove(out);
+  EXPECT_EQ(smartobj("cloud scenarios/office.yaml --object unicorn --out " + out.string()).exit_code, 1);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
