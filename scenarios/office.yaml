@@ -98,3 +98,10 @@ run:
   duration_s: 600
   physics_step_s: 0.01
   seed: 1
+
+# The robot's filter assumes 8 dB of shadowing, twice the channel's 4 dB: the walls' losses and the
+# fading are not in its model, and a filter told 4 dB is overconfident. Measured over 10 paired seeds
+# (smartobj mc scenarios/office.yaml --runs 10 --vary slam.sigma_db=4,6,8): mean mote error 1.95 ->
+# 1.41 m (paired difference -0.54 m, 95 % CI [-0.80, -0.29]), mote NEES 59 -> 9.8.
+slam:
+  sigma_db: 8
