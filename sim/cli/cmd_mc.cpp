@@ -8,14 +8,12 @@
 #include <memory>
 #include <sstream>
 
-#include "sim/batch/collect.hpp"
 #include "sim/batch/layout.hpp"
 #include "sim/batch/plan.hpp"
-#include "sim/batch/plots.hpp"
+#include "sim/batch/report.hpp"
 #include "sim/batch/process_pool.hpp"
 #include "sim/batch/progress.hpp"
 #include "sim/batch/run_single.hpp"
-#include "sim/batch/summary.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
 #include "sim/cli/version.hpp"
@@ -142,14 +140,7 @@ int run_mc(const McArgs& a) {
   for (const std::string& f : failures) std::cerr << "mc: FAILED " << f << "\n";
   remove_empty_log_folders(out / "logs");
 
-  const std::vector<VariantData> data = collect(out);
-  const Summary summary = summarize(data);
-  write_summary(out, summary);
-  const int pngs = make_plots(out, data, summary, std::cerr);
-  std::cout << console_text(summary) << "\nSummary: " << (out / "summary.md").string() << ", "
-            << (out / "summary.csv").string();
-  if (pngs > 0) std::cout << "; " << pngs << " plot(s) in " << (out / "plots").string();
-  std::cout << "\n";
+  summarize_folder(out, std::cout, std::cerr);
   return failed ? kExitRun : kExitOk;
 }
 

@@ -3,11 +3,9 @@
 #include <iostream>
 #include <memory>
 
-#include "sim/batch/collect.hpp"
 #include "sim/batch/layout.hpp"
 #include "sim/batch/merge.hpp"
-#include "sim/batch/plots.hpp"
-#include "sim/batch/summary.hpp"
+#include "sim/batch/report.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
 
@@ -31,14 +29,7 @@ int run_merge(const MergeArgs& a) {
     const MergeReport report = merge_dirs(inputs, out);
     std::cerr << "merge: " << report.copied << " run(s) copied, " << report.identical
               << " identical duplicate(s) skipped into " << out.string() << "\n";
-    const std::vector<VariantData> data = collect(out);
-    const Summary summary = summarize(data);
-    write_summary(out, summary);
-    const int pngs = make_plots(out, data, summary, std::cerr);
-    std::cout << console_text(summary) << "\nSummary: " << (out / "summary.md").string() << ", "
-              << (out / "summary.csv").string();
-    if (pngs > 0) std::cout << "; " << pngs << " plot(s) in " << (out / "plots").string();
-    std::cout << "\n";
+    summarize_folder(out, std::cout, std::cerr);
     return kExitOk;
   } catch (const UsageError& e) {
     std::cerr << "merge: error: " << e.what() << "\n";

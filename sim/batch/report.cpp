@@ -1,0 +1,20 @@
+#include "sim/batch/report.hpp"
+
+#include "sim/batch/collect.hpp"
+#include "sim/batch/plots.hpp"
+#include "sim/batch/summary.hpp"
+
+namespace smartobj::sim::batch {
+
+void summarize_folder(const std::filesystem::path& dir, std::ostream& out, std::ostream& warnings) {
+  const std::vector<VariantData> data = collect(dir);
+  const Summary summary = summarize(data);
+  write_summary(dir, summary);
+  const int pngs = make_plots(dir, data, summary, warnings);
+  out << console_text(summary) << "\nSummary: " << (dir / "summary.md").string() << ", "
+      << (dir / "summary.csv").string();
+  if (pngs > 0) out << "; " << pngs << " plot(s) in " << (dir / "plots").string();
+  out << "\n";
+}
+
+}  // namespace smartobj::sim::batch
