@@ -63,3 +63,34 @@ TEST(CoSimulation, OptionsOverrideSeedAndDuration) {
 
 }  // namespace
 }  // namespace smartobj::sim::cosim
+
+namespace smartobj::sim::cosim {
+namespace {
+
+// Issue 3's acceptance, on the office: every mote answers HELLO, its packets become range observations,
+// and losses are logged with their reason.
+TEST(CoSimulation, OfficeRunDiscoversEveryMoteAndLogsRangesAndLossesWithReasons) {
+  const scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
+  CoSimulation cosim(s, {1, 60.0, "smartobj test"});
+  const output::RunRecord r = cosim.run();
+  EXPECT_EQ(r.metrics.at("discovery").at("motes_discovered").get<int>(), 8);
+  const std::string& log = r.events.text();
+  std::size_t discovered = 0, ranges = 0, losses_with_reason = 0;
+  for (std::size_t at = 0; (at = log.find("\"type\":\"mote_discovered\"", at)) != std::string::npos; ++at) ++discovered;
+  for (std::size_t at = 0; (at = log.find("\"type\":\"range_observation\"", at)) != std::string::npos; ++at) ++ranges;
+  for (std::size_t at = 0; (at = log.find("\"type\":\"radio_loss\"", at)) != std::string::npos; ++at)
+    losses_with_reason += log.compare(log.find("\"reason\":\"", at), 10, "\"reason\":\"") == 0;
+  EXPECT_EQ(discovered, 8u);
+  EXPECT_GT(ranges, 8u * 30u);  // a HELLO per second for 60 s, answered by every mote in range
+  EXPECT_GT(losses_with_reason, 0u) << "eight motes replying to one HELLO must collide now and then";
+  const auto& radio = r.metrics.at("radio");
+  EXPECT_EQ(radio.at("lost_total").get<std::uint64_t>(), [&] {
+    std::uint64_t sum = 0;
+    for (const auto& [reason, n] : radio.at("lost").items()) sum += n.get<std::uint64_t>();
+    return sum;
+  }());
+  EXPECT_EQ(r.metrics.at("motes").size(), 8u);
+}
+
+}  // namespace
+}  // namespace smartobj::sim::cosim
