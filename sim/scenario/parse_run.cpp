@@ -29,6 +29,12 @@ void parse_run(const YAML::Node& node, const ParseContext& ctx, Run& r) {
     r.outputs.events = out.boolean("events", r.outputs.events);
     r.outputs.frames = out.boolean("frames", r.outputs.frames);
     r.outputs.video = out.boolean("video", r.outputs.video);
+    // The camera does not take part in runs until the mission does (it renders on demand through
+    // `smartobj render`); a key that would be silently ignored is refused instead.
+    for (const char* key : {"frames", "video"})
+      if (out.boolean(key, false))
+        throw ScenarioError(out.location_of(key), std::string("run.outputs.") + key +
+                                                      ": not supported yet: runs do not use the camera (use smartobj render)");
     out.finish();
   }
   map.finish();

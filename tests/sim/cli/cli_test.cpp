@@ -145,3 +145,25 @@ TEST(Cli, CloudBuildsMoteBlocksFromRenderedReferenceViews) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, RunTakesAGlobOfScenariosAndWritesOneDirectoryEach) {
+  const fs::path dir = fs::temp_directory_path() / "smartobj-cli-batch-in";
+  const fs::path out = fs::temp_directory_path() / "smartobj-cli-batch-out";
+  fs::remove_all(dir);
+  fs::remove_all(out);
+  fs::create_directories(dir);
+  fs::copy_file("scenarios/office.yaml", dir / "a.yaml");
+  fs::copy_file("tests/regression/scenarios/corridor.yaml", dir / "b.yaml");
+  const Result r = smartobj("run '" + (dir / "*.yaml").string() + "' --duration 2 --seed 3 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "office-seed3" / "metrics.json")) << r.output;
+  std::size_t runs = 0;
+  for (const auto& e : fs::directory_iterator(out)) runs += fs::exists(e.path() / "metrics.json");
+  EXPECT_EQ(runs, 2u) << r.output;
+  fs::remove_all(dir);
+  fs::remove_all(out);
+}
+
+}  // namespace

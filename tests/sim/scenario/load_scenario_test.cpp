@@ -129,8 +129,8 @@ TEST(LoadScenario, ExplicitValuesOverrideDefaults) {
   EXPECT_EQ(s.run.seed, 424242u);
   EXPECT_EQ(s.run.physics_step_s, 0.005);
   EXPECT_FALSE(s.run.outputs.map_png);
-  EXPECT_TRUE(s.run.outputs.frames);
-  EXPECT_TRUE(s.run.outputs.events);
+  EXPECT_FALSE(s.run.outputs.frames);
+  EXPECT_FALSE(s.run.outputs.events);
 }
 
 TEST(LoadScenario, KnownTexturesRestrictNamesWithASuggestion) {

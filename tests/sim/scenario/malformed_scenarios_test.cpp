@@ -74,6 +74,7 @@ const Expected kCases[] = {
     {"cylinder_with_size.yaml", 8, 5, "objects[0].size_m: a cylinder takes 'diameter_m', not 'size_m'"},
     {"box_with_diameter.yaml", 8, 5, "objects[0].diameter_m: only a cylinder has a diameter"},
     {"unknown_shape.yaml", 4, 38, "objects[0].shape: expected 'box' or 'cylinder', got 'sphere'"},
+    {"frames_output_unsupported.yaml", 7, 13, "run.outputs.frames: not supported yet"},
     {"polygon_two_points.yaml", 4, 16, "world.walls[0].polygon: expected at least 3 points, got 2"},
     {"theta_and_theta_deg.yaml", 4, 35, "robot.start.theta: give either 'theta' (radians) or 'theta_deg', not both"},
 };
