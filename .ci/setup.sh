@@ -40,7 +40,10 @@ if ((${#missing[@]})); then
 fi
 
 jobs=${SMARTOBJ_JOBS:-$(nproc)}
-werror=${SMARTOBJ_WERROR:-OFF}
+# Only an explicit SMARTOBJ_WERROR changes the cached setting: otherwise (b) after (a), or (a) after CI,
+# would flip a compile flag and rebuild everything.
+werror_flag=()
+[[ -n "${SMARTOBJ_WERROR:-}" ]] && werror_flag=(-DSMARTOBJ_WERROR="$SMARTOBJ_WERROR")
 
 if [[ "$mode" == fuzz ]]; then
   # A separate clang build holding only the fuzzers (tests/fuzz); each runs a seeded, fixed number of inputs.
@@ -51,7 +54,7 @@ if [[ "$mode" == fuzz ]]; then
 fi
 
 build_dir=${SMARTOBJ_BUILD_DIR:-build/release}
-cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSMARTOBJ_WERROR="$werror" >/dev/null
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "${werror_flag[@]}" >/dev/null
 cmake --build "$build_dir" -j "$jobs"
 
 case "$mode" in
