@@ -1,0 +1,303 @@
+#include "core/robot/grid_planner.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <queue>
+
+namespace smartobj::core::robot {
+namespace {
+
+using common::Point2D;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSnapRadius_m = 1.5;
+
+double cross(Point2D o, Point2D a, Point2D b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+// q lies on segment a-b, given that it is collinear with it.
+bool within_box(Point2D a, Point2D b, Point2D q) {
+  return std::min(a.x, b.x) <= q.x && q.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= q.y &&
+         q.y <= std::max(a.y, b.y);
+}
+
+// Closed segments: touching and collinear overlap count as crossing (a camera ray grazing a wall end is blocked).
+bool segments_intersect(Point2D p1, Point2D p2, Point2D q1, Point2D q2) {
+  const double d1 = cross(q1, q2, p1), d2 = cross(q1, q2, p2);
+  const double d3 = cross(p1, p2, q1), d4 = cross(p1, p2, q2);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  return (d1 == 0 && within_box(q1, q2, p1)) || (d2 == 0 && within_box(q1, q2, p2)) ||
+         (d3 == 0 && within_box(p1, p2, q1)) || (d4 == 0 && within_box(p1, p2, q2));
+}
+
+double point_segment_distance(Point2D p, Point2D a, Point2D b) {
+  const double vx = b.x - a.x, vy = b.y - a.y;
+  const double len2 = vx * vx + vy * vy;
+  double t = len2 > 0 ? ((p.x - a.x) * vx + (p.y - a.y) * vy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - (a.x + t * vx), p.y - (a.y + t * vy));
+}
+
+double segment_segment_distance(Point2D p1, Point2D p2, Point2D q1, Point2D q2) {
+  if (segments_intersect(p1, p2, q1, q2)) return 0.0;
+  return std::min({point_segment_distance(p1, q1, q2), point_segment_distance(p2, q1, q2),
+                   point_segment_distance(q1, p1, p2), point_segment_distance(q2, p1, p2)});
+}
+
+// Signed distance from p (in the box's own frame) to an axis-aligned box of half sizes hx, hy.
+double box_local_distance(Point2D q, double hx, double hy) {
+  const double dx = std::abs(q.x) - hx, dy = std::abs(q.y) - hy;
+  if (dx <= 0 && dy <= 0) return std::max(dx, dy);
+  return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+}
+
+double box_distance(const FloorPlan::Box& box, Point2D p) {
+  return box_local_distance(box.centre.inverse().transform(p), 0.5 * box.size_x_m, 0.5 * box.size_y_m);
+}
+
+double box_segment_distance(const FloorPlan::Box& box, Point2D a, Point2D b) {
+  const common::Pose2D to_local = box.centre.inverse();
+  const Point2D la = to_local.transform(a), lb = to_local.transform(b);
+  const double hx = 0.5 * box.size_x_m, hy = 0.5 * box.size_y_m;
+  // An end inside gives a negative distance; otherwise the segment is outside and its distance is to an edge.
+  double d = std::min(box_local_distance(la, hx, hy), box_local_distance(lb, hx, hy));
+  const Point2D c[4] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+  for (int k = 0; k < 4; ++k) d = std::min(d, segment_segment_distance(la, lb, c[k], c[(k + 1) % 4]));
+  return d;
+}
+
+// Neighbour offsets: the four straight moves first, then the diagonals.
+constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+
+}  // namespace
+
+GridPlanner::GridPlanner(const FloorPlan& plan, GridPlannerConfig config) : plan_(plan), config_(config) {
+  assert(config_.resolution_m > 0 && plan_.max.x > plan_.min.x && plan_.max.y > plan_.min.y);
+  const double res = config_.resolution_m;
+  nx_ = std::max(1, static_cast<int>(std::ceil((plan_.max.x - plan_.min.x) / res - 1e-9)));
+  ny_ = std::max(1, static_cast<int>(std::ceil((plan_.max.y - plan_.min.y) / res - 1e-9)));
+  const int n = nx_ * ny_;
+  distance_.resize(static_cast<std::size_t>(n));
+  free_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const Point2D c = centre(i);
+    distance_[static_cast<std::size_t>(i)] = obstacle_distance(c);
+    free_[static_cast<std::size_t>(i)] = free(c) ? 1 : 0;
+  }
+  // Which moves are open from each cell, decided once: both cells free, no corner cutting, and the segment
+  // itself clear. Distance is 1-Lipschitz, so a segment whose ends have half its length to spare is clear
+  // without the exact test; only the thin band next to obstacles pays for it.
+  moves_.assign(static_cast<std::size_t>(n), 0);
+  for (int iy = 0; iy < ny_; ++iy) {
+    for (int ix = 0; ix < nx_; ++ix) {
+      const int i = index(ix, iy);
+      if (!free_[static_cast<std::size_t>(i)]) continue;
+      std::uint8_t mask = 0;
+      for (int k = 0; k < 8; ++k) {
+        const int jx = ix + kDx[k], jy = iy + kDy[k];
+        if (jx < 0 || jy < 0 || jx >= nx_ || jy >= ny_) continue;
+        const int j = index(jx, jy);
+        if (!free_[static_cast<std::size_t>(j)]) continue;
+        const bool diagonal = k >= 4;
+        if (diagonal && (!free_[static_cast<std::size_t>(index(jx, iy))] || !free_[static_cast<std::size_t>(index(ix, jy))]))
+          continue;
+        const double half = 0.5 * res * (diagonal ? std::numbers::sqrt2 : 1.0);
+        const double spare =
+            std::min(distance_[static_cast<std::size_t>(i)], distance_[static_cast<std::size_t>(j)]) - half;
+        if (spare >= config_.clearance_m || segment_free(centre(i), centre(j))) mask |= static_cast<std::uint8_t>(1u << k);
+      }
+      moves_[static_cast<std::size_t>(i)] = mask;
+    }
+  }
+}
+
+Point2D GridPlanner::centre(int idx) const {
+  const int ix = idx % nx_, iy = idx / nx_;
+  return {plan_.min.x + (ix + 0.5) * config_.resolution_m, plan_.min.y + (iy + 0.5) * config_.resolution_m};
+}
+
+int GridPlanner::cell_of(Point2D p) const {
+  const double fx = std::floor((p.x - plan_.min.x) / config_.resolution_m);
+  const double fy = std::floor((p.y - plan_.min.y) / config_.resolution_m);
+  if (!(fx >= 0 && fy >= 0 && fx < nx_ && fy < ny_)) return -1;
+  return index(static_cast<int>(fx), static_cast<int>(fy));
+}
+
+bool GridPlanner::inside(Point2D p) const {
+  return p.x >= plan_.min.x && p.x <= plan_.max.x && p.y >= plan_.min.y && p.y <= plan_.max.y;
+}
+
+double GridPlanner::obstacle_distance(Point2D p) const {
+  double d = kInf;
+  for (const auto& w : plan_.walls) d = std::min(d, point_segment_distance(p, w.a, w.b) - 0.5 * w.thickness_m);
+  for (const auto& b : plan_.boxes) d = std::min(d, box_distance(b, p));
+  return d;
+}
+
+double GridPlanner::segment_clearance(Point2D a, Point2D b) const {
+  double d = kInf;
+  for (const auto& w : plan_.walls) d = std::min(d, segment_segment_distance(a, b, w.a, w.b) - 0.5 * w.thickness_m);
+  for (const auto& box : plan_.boxes) d = std::min(d, box_segment_distance(box, a, b));
+  return d;
+}
+
+bool GridPlanner::free(Point2D p) const { return inside(p) && obstacle_distance(p) >= config_.clearance_m; }
+
+bool GridPlanner::segment_free(Point2D a, Point2D b) const {
+  // The bounds are convex, so a segment with both ends inside stays inside.
+  return inside(a) && inside(b) && segment_clearance(a, b) >= config_.clearance_m;
+}
+
+bool GridPlanner::walls_clear(Point2D a, Point2D b) const {
+  return std::none_of(plan_.walls.begin(), plan_.walls.end(),
+                      [&](const FloorPlan::Wall& w) { return segments_intersect(a, b, w.a, w.b); });
+}
+
+std::optional<int> GridPlanner::nearest_free_cell(Point2D p, double max_radius_m, bool visible_only) const {
+  const double res = config_.resolution_m;
+  const int x0 = std::max(0, static_cast<int>(std::floor((p.x - max_radius_m - plan_.min.x) / res)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((p.y - max_radius_m - plan_.min.y) / res)));
+  const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((p.x + max_radius_m - plan_.min.x) / res)));
+  const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((p.y + max_radius_m - plan_.min.y) / res)));
+  std::optional<int> best;
+  double best_d2 = max_radius_m * max_radius_m;
+  // Scanned in index order with a strict comparison, so equal distances go to the lower index.
+  for (int iy = y0; iy <= y1; ++iy) {
+    for (int ix = x0; ix <= x1; ++ix) {
+      const int i = index(ix, iy);
+      if (!free_[static_cast<std::size_t>(i)]) continue;
+      const Point2D c = centre(i);
+      const double d2 = (c.x - p.x) * (c.x - p.x) + (c.y - p.y) * (c.y - p.y);
+      if (d2 > best_d2 || (best && d2 == best_d2)) continue;
+      if (visible_only && !walls_clear(p, c)) continue;
+      best = i;
+      best_d2 = d2;
+    }
+  }
+  return best;
+}
+
+std::optional<Point2D> GridPlanner::nearest_free(Point2D p, double max_radius_m) const {
+  const auto cell = nearest_free_cell(p, max_radius_m, false);
+  if (!cell) return std::nullopt;
+  return centre(*cell);
+}
+
+std::optional<int> GridPlanner::snap_cell(Point2D p) const {
+  const int own = cell_of(p);
+  if (own >= 0 && free_[static_cast<std::size_t>(own)]) return own;
+  // Not through a wall: the nearest cell on the far side of thin drywall would strand the robot.
+  return nearest_free_cell(p, kSnapRadius_m, true);
+}
+
+double GridPlanner::penalty(int cell) const {
+  const double span = config_.preferred_clearance_m - config_.clearance_m;
+  if (span <= 0) return 0.0;
+  return std::clamp((config_.preferred_clearance_m - distance_[static_cast<std::size_t>(cell)]) / span, 0.0, 1.0);
+}
+
+std::optional<std::vector<int>> GridPlanner::astar(int start, int goal) const {
+  const auto n = static_cast<std::size_t>(nx_ * ny_);
+  const double res = config_.resolution_m;
+  std::vector<double> g(n, kInf);
+  std::vector<int> parent(n, -1);
+  std::vector<std::uint8_t> closed(n, 0);
+  const int gx = goal % nx_, gy = goal / nx_;
+  const auto heuristic = [&](int i) {
+    const int dx = std::abs(i % nx_ - gx), dy = std::abs(i / nx_ - gy);
+    return res * (dx + dy + (std::numbers::sqrt2 - 2.0) * std::min(dx, dy));
+  };
+  // (f, cell) pairs: ties in f go to the lower cell index, so the search order never depends on memory.
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  g[static_cast<std::size_t>(start)] = 0.0;
+  open.emplace(heuristic(start), start);
+  while (!open.empty()) {
+    const int i = open.top().second;
+    open.pop();
+    if (closed[static_cast<std::size_t>(i)]) continue;
+    closed[static_cast<std::size_t>(i)] = 1;
+    if (i == goal) break;
+    const std::uint8_t mask = moves_[static_cast<std::size_t>(i)];
+    const int ix = i % nx_, iy = i / nx_;
+    for (int k = 0; k < 8; ++k) {
+      if (!(mask & (1u << k))) continue;
+      const int j = index(ix + kDx[k], iy + kDy[k]);
+      if (closed[static_cast<std::size_t>(j)]) continue;
+      const double length = res * (k >= 4 ? std::numbers::sqrt2 : 1.0);
+      const double cost = length * (1.0 + config_.clearance_cost_weight * 0.5 * (penalty(i) + penalty(j)));
+      const double gj = g[static_cast<std::size_t>(i)] + cost;
+      if (gj < g[static_cast<std::size_t>(j)]) {
+        g[static_cast<std::size_t>(j)] = gj;
+        parent[static_cast<std::size_t>(j)] = i;
+        open.emplace(gj + heuristic(j), j);
+      }
+    }
+  }
+  if (!closed[static_cast<std::size_t>(goal)]) return std::nullopt;
+  std::vector<int> cells;
+  for (int i = goal; i != -1; i = parent[static_cast<std::size_t>(i)]) cells.push_back(i);
+  std::reverse(cells.begin(), cells.end());
+  return cells;
+}
+
+std::optional<std::vector<Point2D>> GridPlanner::plan(Point2D from, Point2D to) const {
+  const auto start = snap_cell(from);
+  const auto goal = snap_cell(to);
+  if (!start || !goal) return std::nullopt;
+  const auto cells = astar(*start, *goal);
+  if (!cells) return std::nullopt;
+
+  // The chain to simplify: from, the cell centres, and the goal itself when it is free (else its snapped cell).
+  std::vector<Point2D> chain;
+  std::vector<double> clearance;
+  chain.reserve(cells->size() + 2);
+  chain.push_back(from);
+  clearance.push_back(obstacle_distance(from));
+  for (int c : *cells) {
+    chain.push_back(centre(c));
+    clearance.push_back(distance_[static_cast<std::size_t>(c)]);
+  }
+  if (free(to)) {
+    chain.push_back(to);
+    clearance.push_back(obstacle_distance(to));
+  }
+
+  // Greedy line-of-sight shortcutting. A shortcut must be free and must not come closer to obstacles than the
+  // stretch it replaces did (up to preferred_clearance_m), or it would undo the keep-off-walls cost; half a
+  // cell of slack allows for the grid path's own corners. A step the shortcut cannot improve on is kept as is.
+  std::vector<Point2D> out;
+  std::size_t i = 0;
+  while (i + 1 < chain.size()) {
+    std::size_t j = i + 1;
+    double replaced = std::min(clearance[i], clearance[j]);
+    while (j + 1 < chain.size()) {
+      const double with_next = std::min(replaced, clearance[j + 1]);
+      const double required =
+          std::max(config_.clearance_m,
+                   std::min(config_.preferred_clearance_m, with_next) - 0.5 * config_.resolution_m);
+      if (!inside(chain[i]) || !inside(chain[j + 1]) || segment_clearance(chain[i], chain[j + 1]) < required) break;
+      replaced = with_next;
+      ++j;
+    }
+    out.push_back(chain[j]);
+    i = j;
+  }
+  if (out.empty()) out.push_back(chain.back());  // from and goal share one point
+  return out;
+}
+
+double GridPlanner::path_length(Point2D from, const std::vector<Point2D>& path) {
+  double length = 0.0;
+  for (const Point2D& p : path) {
+    length += common::distance(from, p);
+    from = p;
+  }
+  return length;
+}
+
+}  // namespace smartobj::core::robot

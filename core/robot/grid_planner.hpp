@@ -1,0 +1,74 @@
+#pragma once
+// A* path planning on an occupancy grid built from a FloorPlan. The grid holds, for every cell centre, the
+// exact distance to the nearest wall or box, so blocking (clearance) and the keep-off-walls cost are lookups.
+// Segments that the path keeps after shortcutting are checked exactly against the geometry, not sampled.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/common/pose2d.hpp"
+#include "core/robot/floor_plan.hpp"
+
+namespace smartobj::core::robot {
+
+struct GridPlannerConfig {
+  double resolution_m = 0.1;
+  double clearance_m = 0.32;           // robot radius + margin: cells closer than this to an obstacle are blocked
+  double preferred_clearance_m = 0.6;  // cells closer than this cost extra (paths keep off walls when they can)
+  // Extra cost per metre travelled at clearance_m, falling linearly to 0 at preferred_clearance_m.
+  double clearance_cost_weight = 2.0;
+};
+
+class GridPlanner {
+ public:
+  GridPlanner(const FloorPlan& plan, GridPlannerConfig config = {});
+
+  // Inside the bounds and at least clearance_m away from every wall and box.
+  bool free(common::Point2D p) const;
+  // Nearest free point (cell centre) within max_radius_m of p, nearest first (ties: lower cell index), or nullopt.
+  std::optional<common::Point2D> nearest_free(common::Point2D p, double max_radius_m = 1.5) const;
+  // 8-connected A* with octile heuristic and a cost term for cells inside preferred_clearance_m; start and goal
+  // snap to their nearest free cell when blocked (within 1.5 m). Result: waypoints after `from`, simplified by
+  // line-of-sight shortcutting over free space (few waypoints, corners only), the last one the (snapped) goal.
+  // When `from` is blocked the first waypoint is its snapped cell. nullopt when no path exists.
+  std::optional<std::vector<common::Point2D>> plan(common::Point2D from, common::Point2D to) const;
+  // Length of the straight segments from `from` through `path`.
+  static double path_length(common::Point2D from, const std::vector<common::Point2D>& path);
+  // True when the straight segment a-b crosses no wall (thickness ignored; furniture ignored because objects
+  // stand on it): used to decide whether the camera can see a point.
+  bool walls_clear(common::Point2D a, common::Point2D b) const;
+
+  // Distance from p to the nearest wall surface or box (negative inside one); large when there is none.
+  double obstacle_distance(common::Point2D p) const;
+  // True when every point of segment a-b is inside the bounds and at least clearance_m from every obstacle.
+  bool segment_free(common::Point2D a, common::Point2D b) const;
+
+  const GridPlannerConfig& config() const { return config_; }
+  int cols() const { return nx_; }
+  int rows() const { return ny_; }
+
+ private:
+  int index(int ix, int iy) const { return iy * nx_ + ix; }
+  common::Point2D centre(int idx) const;
+  // The cell holding p, or -1 outside the grid.
+  int cell_of(common::Point2D p) const;
+  bool inside(common::Point2D p) const;
+  // Cell to start from / end at for p: its own cell when free, else the nearest free one within 1.5 m.
+  std::optional<int> snap_cell(common::Point2D p) const;
+  // Nearest free cell within max_radius_m (ties: lower index); with visible_only, only cells seen past walls.
+  std::optional<int> nearest_free_cell(common::Point2D p, double max_radius_m, bool visible_only) const;
+  // Smallest distance from any point of segment a-b to an obstacle (exact, negative when it enters one).
+  double segment_clearance(common::Point2D a, common::Point2D b) const;
+  // 0 at preferred_clearance_m and beyond, 1 at clearance_m.
+  double penalty(int cell) const;
+  std::optional<std::vector<int>> astar(int start, int goal) const;
+
+  FloorPlan plan_;
+  GridPlannerConfig config_;
+  int nx_ = 0, ny_ = 0;
+  std::vector<double> distance_;  // obstacle_distance at each cell centre
+  std::vector<std::uint8_t> free_;
+  std::vector<std::uint8_t> moves_;  // bit k: the move (kDx[k], kDy[k]) from this cell is open
+};
+
+}  // namespace smartobj::core::robot
