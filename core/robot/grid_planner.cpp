@@ -33,40 +33,30 @@ bool segments_intersect(Point2D p1, Point2D p2, Point2D q1, Point2D q2) {
          (d3 == 0 && within_box(p1, p2, q1)) || (d4 == 0 && within_box(p1, p2, q2));
 }
 
-double point_segment_distance(Point2D p, Point2D a, Point2D b) {
+// Squared, so the hot loops take one square root per answer (std::hypot's care costs too much here).
+double point_segment_distance2(Point2D p, Point2D a, Point2D b) {
   const double vx = b.x - a.x, vy = b.y - a.y;
   const double len2 = vx * vx + vy * vy;
   double t = len2 > 0 ? ((p.x - a.x) * vx + (p.y - a.y) * vy) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (a.x + t * vx), p.y - (a.y + t * vy));
+  const double ex = p.x - (a.x + t * vx), ey = p.y - (a.y + t * vy);
+  return ex * ex + ey * ey;
 }
+
+double point_segment_distance(Point2D p, Point2D a, Point2D b) { return std::sqrt(point_segment_distance2(p, a, b)); }
 
 double segment_segment_distance(Point2D p1, Point2D p2, Point2D q1, Point2D q2) {
   if (segments_intersect(p1, p2, q1, q2)) return 0.0;
-  return std::min({point_segment_distance(p1, q1, q2), point_segment_distance(p2, q1, q2),
-                   point_segment_distance(q1, p1, p2), point_segment_distance(q2, p1, p2)});
+  return std::sqrt(std::min({point_segment_distance2(p1, q1, q2), point_segment_distance2(p2, q1, q2),
+                             point_segment_distance2(q1, p1, p2), point_segment_distance2(q2, p1, p2)}));
 }
 
 // Signed distance from p (in the box's own frame) to an axis-aligned box of half sizes hx, hy.
 double box_local_distance(Point2D q, double hx, double hy) {
   const double dx = std::abs(q.x) - hx, dy = std::abs(q.y) - hy;
   if (dx <= 0 && dy <= 0) return std::max(dx, dy);
-  return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
-}
-
-double box_distance(const FloorPlan::Box& box, Point2D p) {
-  return box_local_distance(box.centre.inverse().transform(p), 0.5 * box.size_x_m, 0.5 * box.size_y_m);
-}
-
-double box_segment_distance(const FloorPlan::Box& box, Point2D a, Point2D b) {
-  const common::Pose2D to_local = box.centre.inverse();
-  const Point2D la = to_local.transform(a), lb = to_local.transform(b);
-  const double hx = 0.5 * box.size_x_m, hy = 0.5 * box.size_y_m;
-  // An end inside gives a negative distance; otherwise the segment is outside and its distance is to an edge.
-  double d = std::min(box_local_distance(la, hx, hy), box_local_distance(lb, hx, hy));
-  const Point2D c[4] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
-  for (int k = 0; k < 4; ++k) d = std::min(d, segment_segment_distance(la, lb, c[k], c[(k + 1) % 4]));
-  return d;
+  const double ox = std::max(dx, 0.0), oy = std::max(dy, 0.0);
+  return std::sqrt(ox * ox + oy * oy);
 }
 
 // Neighbour offsets: the four straight moves first, then the diagonals.
@@ -75,7 +65,39 @@ constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
 
 }  // namespace
 
+GridPlanner::BoxFrame::BoxFrame(const FloorPlan::Box& box)
+    : cx(box.centre.x), cy(box.centre.y), c(std::cos(box.centre.theta)), s(std::sin(box.centre.theta)),
+      hx(0.5 * box.size_x_m), hy(0.5 * box.size_y_m) {}
+
+Point2D GridPlanner::BoxFrame::to_local(Point2D p) const {
+  const double dx = p.x - cx, dy = p.y - cy;
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
+
+double GridPlanner::BoxFrame::distance(Point2D p) const { return box_local_distance(to_local(p), hx, hy); }
+
+double GridPlanner::BoxFrame::segment_distance(Point2D a, Point2D b) const {
+  const Point2D la = to_local(a), lb = to_local(b);
+  // An end inside gives a negative distance; otherwise the segment is outside and its distance is to an edge.
+  double d = std::min(box_local_distance(la, hx, hy), box_local_distance(lb, hx, hy));
+  const Point2D corner[4] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+  for (int k = 0; k < 4; ++k) d = std::min(d, segment_segment_distance(la, lb, corner[k], corner[(k + 1) % 4]));
+  return d;
+}
+
 GridPlanner::GridPlanner(const FloorPlan& plan, GridPlannerConfig config) : plan_(plan), config_(config) {
+  for (const auto& w : plan_.walls) {
+    const double h = 0.5 * w.thickness_m;
+    wall_boxes_.push_back({std::min(w.a.x, w.b.x) - h, std::min(w.a.y, w.b.y) - h, std::max(w.a.x, w.b.x) + h,
+                           std::max(w.a.y, w.b.y) + h});
+  }
+  for (const auto& box : plan_.boxes) {
+    boxes_.emplace_back(box);
+    // Half extents of the turned rectangle along the world axes.
+    const BoxFrame& f = boxes_.back();
+    const double ex = std::abs(f.c) * f.hx + std::abs(f.s) * f.hy, ey = std::abs(f.s) * f.hx + std::abs(f.c) * f.hy;
+    box_boxes_.push_back({f.cx - ex, f.cy - ey, f.cx + ex, f.cy + ey});
+  }
   assert(config_.resolution_m > 0 && plan_.max.x > plan_.min.x && plan_.max.y > plan_.min.y);
   const double res = config_.resolution_m;
   nx_ = std::max(1, static_cast<int>(std::ceil((plan_.max.x - plan_.min.x) / res - 1e-9)));
@@ -83,10 +105,12 @@ GridPlanner::GridPlanner(const FloorPlan& plan, GridPlannerConfig config) : plan
   const int n = nx_ * ny_;
   distance_.resize(static_cast<std::size_t>(n));
   free_.resize(static_cast<std::size_t>(n));
+  penalty_.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const Point2D c = centre(i);
     distance_[static_cast<std::size_t>(i)] = obstacle_distance(c);
     free_[static_cast<std::size_t>(i)] = free(c) ? 1 : 0;
+    penalty_[static_cast<std::size_t>(i)] = config_.clearance_cost_weight * penalty(distance_[static_cast<std::size_t>(i)]);
   }
   // Which moves are open from each cell, decided once: both cells free, no corner cutting, and the segment
   // itself clear. Distance is 1-Lipschitz, so a segment whose ends have half its length to spare is clear
@@ -134,14 +158,23 @@ bool GridPlanner::inside(Point2D p) const {
 double GridPlanner::obstacle_distance(Point2D p) const {
   double d = kInf;
   for (const auto& w : plan_.walls) d = std::min(d, point_segment_distance(p, w.a, w.b) - 0.5 * w.thickness_m);
-  for (const auto& b : plan_.boxes) d = std::min(d, box_distance(b, p));
+  for (const auto& b : boxes_) d = std::min(d, b.distance(p));
   return d;
 }
 
-double GridPlanner::segment_clearance(Point2D a, Point2D b) const {
+double GridPlanner::segment_clearance(Point2D a, Point2D b, double cap) const {
+  // Obstacles whose bounding box is farther than cap from the segment's cannot bring the answer below cap.
+  const Aabb seg{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
   double d = kInf;
-  for (const auto& w : plan_.walls) d = std::min(d, segment_segment_distance(a, b, w.a, w.b) - 0.5 * w.thickness_m);
-  for (const auto& box : plan_.boxes) d = std::min(d, box_segment_distance(box, a, b));
+  for (std::size_t k = 0; k < plan_.walls.size(); ++k) {
+    if (seg.gap(wall_boxes_[k]) > cap) continue;
+    const auto& w = plan_.walls[k];
+    d = std::min(d, segment_segment_distance(a, b, w.a, w.b) - 0.5 * w.thickness_m);
+  }
+  for (std::size_t k = 0; k < boxes_.size(); ++k) {
+    if (seg.gap(box_boxes_[k]) > cap) continue;
+    d = std::min(d, boxes_[k].segment_distance(a, b));
+  }
   return d;
 }
 
@@ -149,7 +182,7 @@ bool GridPlanner::free(Point2D p) const { return inside(p) && obstacle_distance(
 
 bool GridPlanner::segment_free(Point2D a, Point2D b) const {
   // The bounds are convex, so a segment with both ends inside stays inside.
-  return inside(a) && inside(b) && segment_clearance(a, b) >= config_.clearance_m;
+  return inside(a) && inside(b) && segment_clearance(a, b, config_.clearance_m) >= config_.clearance_m;
 }
 
 bool GridPlanner::walls_clear(Point2D a, Point2D b) const {
@@ -194,10 +227,10 @@ std::optional<int> GridPlanner::snap_cell(Point2D p) const {
   return nearest_free_cell(p, kSnapRadius_m, true);
 }
 
-double GridPlanner::penalty(int cell) const {
+double GridPlanner::penalty(double distance) const {
   const double span = config_.preferred_clearance_m - config_.clearance_m;
   if (span <= 0) return 0.0;
-  return std::clamp((config_.preferred_clearance_m - distance_[static_cast<std::size_t>(cell)]) / span, 0.0, 1.0);
+  return std::clamp((config_.preferred_clearance_m - distance) / span, 0.0, 1.0);
 }
 
 std::optional<std::vector<int>> GridPlanner::astar(int start, int goal) const {
@@ -229,7 +262,7 @@ std::optional<std::vector<int>> GridPlanner::astar(int start, int goal) const {
       const int j = index(ix + kDx[k], iy + kDy[k]);
       if (closed[static_cast<std::size_t>(j)]) continue;
       const double length = res * (k >= 4 ? std::numbers::sqrt2 : 1.0);
-      const double cost = length * (1.0 + config_.clearance_cost_weight * 0.5 * (penalty(i) + penalty(j)));
+      const double cost = length * (1.0 + 0.5 * (penalty_[static_cast<std::size_t>(i)] + penalty_[static_cast<std::size_t>(j)]));
       const double gj = g[static_cast<std::size_t>(i)] + cost;
       if (gj < g[static_cast<std::size_t>(j)]) {
         g[static_cast<std::size_t>(j)] = gj;
@@ -280,7 +313,7 @@ std::optional<std::vector<Point2D>> GridPlanner::plan(Point2D from, Point2D to) 
       const double required =
           std::max(config_.clearance_m,
                    std::min(config_.preferred_clearance_m, with_next) - 0.5 * config_.resolution_m);
-      if (!inside(chain[i]) || !inside(chain[j + 1]) || segment_clearance(chain[i], chain[j + 1]) < required) break;
+      if (!inside(chain[i]) || !inside(chain[j + 1]) || segment_clearance(chain[i], chain[j + 1], required) < required) break;
       replaced = with_next;
       ++j;
     }

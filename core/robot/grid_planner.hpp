@@ -2,6 +2,8 @@
 // A* path planning on an occupancy grid built from a FloorPlan. The grid holds, for every cell centre, the
 // exact distance to the nearest wall or box, so blocking (clearance) and the keep-off-walls cost are lookups.
 // Segments that the path keeps after shortcutting are checked exactly against the geometry, not sampled.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -48,6 +50,23 @@ class GridPlanner {
   int rows() const { return ny_; }
 
  private:
+  struct Aabb {
+    double x0, y0, x1, y1;
+    // Distance between the two boxes (0 when they overlap).
+    double gap(const Aabb& o) const {
+      const double gx = std::max({0.0, o.x0 - x1, x0 - o.x1}), gy = std::max({0.0, o.y0 - y1, y0 - o.y1});
+      return std::sqrt(gx * gx + gy * gy);
+    }
+  };
+  // A box with its rotation precomputed: every grid cell is tested against every box.
+  struct BoxFrame {
+    double cx, cy, c, s, hx, hy;
+    explicit BoxFrame(const FloorPlan::Box& box);
+    common::Point2D to_local(common::Point2D p) const;
+    double distance(common::Point2D p) const;  // negative inside
+    double segment_distance(common::Point2D a, common::Point2D b) const;
+  };
+
   int index(int ix, int iy) const { return iy * nx_ + ix; }
   common::Point2D centre(int idx) const;
   // The cell holding p, or -1 outside the grid.
@@ -57,17 +76,21 @@ class GridPlanner {
   std::optional<int> snap_cell(common::Point2D p) const;
   // Nearest free cell within max_radius_m (ties: lower index); with visible_only, only cells seen past walls.
   std::optional<int> nearest_free_cell(common::Point2D p, double max_radius_m, bool visible_only) const;
-  // Smallest distance from any point of segment a-b to an obstacle (exact, negative when it enters one).
-  double segment_clearance(common::Point2D a, common::Point2D b) const;
+  // Smallest distance from any point of segment a-b to an obstacle (negative when it enters one); exact when
+  // below cap, otherwise only known to be at least cap (far obstacles are skipped).
+  double segment_clearance(common::Point2D a, common::Point2D b, double cap) const;
   // 0 at preferred_clearance_m and beyond, 1 at clearance_m.
-  double penalty(int cell) const;
+  double penalty(double distance) const;
   std::optional<std::vector<int>> astar(int start, int goal) const;
 
   FloorPlan plan_;
   GridPlannerConfig config_;
+  std::vector<BoxFrame> boxes_;
+  std::vector<Aabb> wall_boxes_, box_boxes_;  // bounds of each wall (with thickness) and each box
   int nx_ = 0, ny_ = 0;
   std::vector<double> distance_;  // obstacle_distance at each cell centre
   std::vector<std::uint8_t> free_;
+  std::vector<double> penalty_;  // clearance_cost_weight * penalty(distance_) at each cell
   std::vector<std::uint8_t> moves_;  // bit k: the move (kDx[k], kDy[k]) from this cell is open
 };
 
