@@ -46,6 +46,7 @@ class GridPlanner {
   bool segment_free(common::Point2D a, common::Point2D b) const;
 
   const GridPlannerConfig& config() const { return config_; }
+  const FloorPlan& floor_plan() const { return plan_; }
   int cols() const { return nx_; }
   int rows() const { return ny_; }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/common/rng.hpp"
 #include "core/robot/coverage_route.hpp"
 
 namespace smartobj::core::robot {
@@ -223,6 +224,29 @@ TEST(GridPlanner, OfficeFromCornerToFarRoomPassesADoor) {
   const bool west_door = y > 2.9 && y < 4.1, north_door = y > 5.9 && y < 7.1;
   EXPECT_TRUE(west_door || north_door) << "crosses x = 4 at y = " << y;
   EXPECT_LE(path->size(), 8u);
+}
+
+TEST(GridPlanner, RandomOfficePlansAreFreeAndEndAtTheGoal) {
+  // Many start/goal pairs, so exact segment checks and snapping meet corners, jambs and the desk.
+  const GridPlanner planner(office());
+  auto rng = common::Rng::stream(7, "grid_planner_test");
+  int planned = 0;
+  for (int k = 0; k < 40; ++k) {
+    const Point2D from{rng.uniform(0.3, 9.7), rng.uniform(0.3, 7.7)}, to{rng.uniform(0.3, 9.7), rng.uniform(0.3, 7.7)};
+    const auto path = planner.plan(from, to);
+    if (!path) continue;
+    ++planned;
+    ASSERT_FALSE(path->empty());
+    if (planner.free(to)) {
+      EXPECT_EQ(path->back().x, to.x);
+      EXPECT_EQ(path->back().y, to.y);
+    }
+    // From a blocked start, the first leg leaves the blocked zone; everything after it is free.
+    const bool start_free = planner.free(from);
+    expect_path_free(planner, start_free ? from : path->front(),
+                     std::vector<Point2D>(path->begin() + (start_free ? 0 : 1), path->end()));
+  }
+  EXPECT_GE(planned, 36);  // only points deep in a wall or the desk fail to snap
 }
 
 TEST(CoverageRoute, WithoutPlannerIsALawnMowerOverTheInsetBounds) {
