@@ -103,38 +103,37 @@ GridPlanner::GridPlanner(const FloorPlan& plan, GridPlannerConfig config) : plan
   nx_ = std::max(1, static_cast<int>(std::ceil((plan_.max.x - plan_.min.x) / res - 1e-9)));
   ny_ = std::max(1, static_cast<int>(std::ceil((plan_.max.y - plan_.min.y) / res - 1e-9)));
   const int n = nx_ * ny_;
-  distance_.resize(static_cast<std::size_t>(n));
-  free_.resize(static_cast<std::size_t>(n));
-  penalty_.resize(static_cast<std::size_t>(n));
+  distance_.resize(n);
+  free_.resize(n);
+  penalty_.resize(n);
   for (int i = 0; i < n; ++i) {
     const Point2D c = centre(i);
-    distance_[static_cast<std::size_t>(i)] = obstacle_distance(c);
-    free_[static_cast<std::size_t>(i)] = free(c) ? 1 : 0;
-    penalty_[static_cast<std::size_t>(i)] = config_.clearance_cost_weight * penalty(distance_[static_cast<std::size_t>(i)]);
+    distance_[i] = obstacle_distance(c);
+    free_[i] = free(c) ? 1 : 0;
+    penalty_[i] = config_.clearance_cost_weight * penalty(distance_[i]);
   }
   // Which moves are open from each cell, decided once: both cells free, no corner cutting, and the segment
   // itself clear. Distance is 1-Lipschitz, so a segment whose ends have half its length to spare is clear
   // without the exact test; only the thin band next to obstacles pays for it.
-  moves_.assign(static_cast<std::size_t>(n), 0);
+  moves_.assign(n, 0);
   for (int iy = 0; iy < ny_; ++iy) {
     for (int ix = 0; ix < nx_; ++ix) {
       const int i = index(ix, iy);
-      if (!free_[static_cast<std::size_t>(i)]) continue;
+      if (!free_[i]) continue;
       std::uint8_t mask = 0;
       for (int k = 0; k < 8; ++k) {
         const int jx = ix + kDx[k], jy = iy + kDy[k];
         if (jx < 0 || jy < 0 || jx >= nx_ || jy >= ny_) continue;
         const int j = index(jx, jy);
-        if (!free_[static_cast<std::size_t>(j)]) continue;
+        if (!free_[j]) continue;
         const bool diagonal = k >= 4;
-        if (diagonal && (!free_[static_cast<std::size_t>(index(jx, iy))] || !free_[static_cast<std::size_t>(index(ix, jy))]))
-          continue;
+        if (diagonal && (!free_[index(jx, iy)] || !free_[index(ix, jy)])) continue;
         const double half = 0.5 * res * (diagonal ? std::numbers::sqrt2 : 1.0);
-        const double spare =
-            std::min(distance_[static_cast<std::size_t>(i)], distance_[static_cast<std::size_t>(j)]) - half;
-        if (spare >= config_.clearance_m || segment_free(centre(i), centre(j))) mask |= static_cast<std::uint8_t>(1u << k);
+        const double spare = std::min(distance_[i], distance_[j]) - half;
+        if (spare >= config_.clearance_m || segment_free(centre(i), centre(j)))
+          mask |= static_cast<std::uint8_t>(1u << k);
       }
-      moves_[static_cast<std::size_t>(i)] = mask;
+      moves_[i] = mask;
     }
   }
 }
@@ -202,7 +201,7 @@ std::optional<int> GridPlanner::nearest_free_cell(Point2D p, double max_radius_m
   for (int iy = y0; iy <= y1; ++iy) {
     for (int ix = x0; ix <= x1; ++ix) {
       const int i = index(ix, iy);
-      if (!free_[static_cast<std::size_t>(i)]) continue;
+      if (!free_[i]) continue;
       const Point2D c = centre(i);
       const double d2 = (c.x - p.x) * (c.x - p.x) + (c.y - p.y) * (c.y - p.y);
       if (d2 > best_d2 || (best && d2 == best_d2)) continue;
@@ -222,7 +221,7 @@ std::optional<Point2D> GridPlanner::nearest_free(Point2D p, double max_radius_m)
 
 std::optional<int> GridPlanner::snap_cell(Point2D p) const {
   const int own = cell_of(p);
-  if (own >= 0 && free_[static_cast<std::size_t>(own)]) return own;
+  if (own >= 0 && free_[own]) return own;
   // Not through a wall: the nearest cell on the far side of thin drywall would strand the robot.
   return nearest_free_cell(p, kSnapRadius_m, true);
 }
@@ -234,7 +233,7 @@ double GridPlanner::penalty(double distance) const {
 }
 
 std::optional<std::vector<int>> GridPlanner::astar(int start, int goal) const {
-  const auto n = static_cast<std::size_t>(nx_ * ny_);
+  const auto n = nx_ * ny_;
   const double res = config_.resolution_m;
   std::vector<double> g(n, kInf);
   std::vector<int> parent(n, -1);
@@ -247,33 +246,33 @@ std::optional<std::vector<int>> GridPlanner::astar(int start, int goal) const {
   // (f, cell) pairs: ties in f go to the lower cell index, so the search order never depends on memory.
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  g[static_cast<std::size_t>(start)] = 0.0;
+  g[start] = 0.0;
   open.emplace(heuristic(start), start);
   while (!open.empty()) {
     const int i = open.top().second;
     open.pop();
-    if (closed[static_cast<std::size_t>(i)]) continue;
-    closed[static_cast<std::size_t>(i)] = 1;
+    if (closed[i]) continue;
+    closed[i] = 1;
     if (i == goal) break;
-    const std::uint8_t mask = moves_[static_cast<std::size_t>(i)];
+    const std::uint8_t mask = moves_[i];
     const int ix = i % nx_, iy = i / nx_;
     for (int k = 0; k < 8; ++k) {
       if (!(mask & (1u << k))) continue;
       const int j = index(ix + kDx[k], iy + kDy[k]);
-      if (closed[static_cast<std::size_t>(j)]) continue;
+      if (closed[j]) continue;
       const double length = res * (k >= 4 ? std::numbers::sqrt2 : 1.0);
-      const double cost = length * (1.0 + 0.5 * (penalty_[static_cast<std::size_t>(i)] + penalty_[static_cast<std::size_t>(j)]));
-      const double gj = g[static_cast<std::size_t>(i)] + cost;
-      if (gj < g[static_cast<std::size_t>(j)]) {
-        g[static_cast<std::size_t>(j)] = gj;
-        parent[static_cast<std::size_t>(j)] = i;
+      const double cost = length * (1.0 + 0.5 * (penalty_[i] + penalty_[j]));
+      const double gj = g[i] + cost;
+      if (gj < g[j]) {
+        g[j] = gj;
+        parent[j] = i;
         open.emplace(gj + heuristic(j), j);
       }
     }
   }
-  if (!closed[static_cast<std::size_t>(goal)]) return std::nullopt;
+  if (!closed[goal]) return std::nullopt;
   std::vector<int> cells;
-  for (int i = goal; i != -1; i = parent[static_cast<std::size_t>(i)]) cells.push_back(i);
+  for (int i = goal; i != -1; i = parent[i]) cells.push_back(i);
   std::reverse(cells.begin(), cells.end());
   return cells;
 }
@@ -293,7 +292,7 @@ std::optional<std::vector<Point2D>> GridPlanner::plan(Point2D from, Point2D to) 
   clearance.push_back(obstacle_distance(from));
   for (int c : *cells) {
     chain.push_back(centre(c));
-    clearance.push_back(distance_[static_cast<std::size_t>(c)]);
+    clearance.push_back(distance_[c]);
   }
   if (free(to)) {
     chain.push_back(to);
@@ -313,7 +312,8 @@ std::optional<std::vector<Point2D>> GridPlanner::plan(Point2D from, Point2D to) 
       const double required =
           std::max(config_.clearance_m,
                    std::min(config_.preferred_clearance_m, with_next) - 0.5 * config_.resolution_m);
-      if (!inside(chain[i]) || !inside(chain[j + 1]) || segment_clearance(chain[i], chain[j + 1], required) < required) break;
+      if (!inside(chain[i]) || !inside(chain[j + 1])) break;
+      if (segment_clearance(chain[i], chain[j + 1], required) < required) break;
       replaced = with_next;
       ++j;
     }
