@@ -299,28 +299,32 @@ std::optional<std::vector<Point2D>> GridPlanner::plan(Point2D from, Point2D to) 
     clearance.push_back(obstacle_distance(to));
   }
 
-  // Greedy line-of-sight shortcutting. A shortcut must be free and must not come closer to obstacles than the
+  // Line-of-sight shortcutting. A shortcut must be free and must not come closer to obstacles than the
   // stretch it replaces did (up to preferred_clearance_m), or it would undo the keep-off-walls cost; half a
-  // cell of slack allows for the grid path's own corners. A step the shortcut cannot improve on is kept as is.
-  std::vector<Point2D> out;
-  std::size_t i = 0;
-  while (i + 1 < chain.size()) {
-    std::size_t j = i + 1;
-    double replaced = std::min(clearance[i], clearance[j]);
-    while (j + 1 < chain.size()) {
-      const double with_next = std::min(replaced, clearance[j + 1]);
-      const double required =
-          std::max(config_.clearance_m,
-                   std::min(config_.preferred_clearance_m, with_next) - 0.5 * config_.resolution_m);
-      if (!inside(chain[i]) || !inside(chain[j + 1])) break;
-      if (segment_clearance(chain[i], chain[j + 1], required) < required) break;
-      replaced = with_next;
-      ++j;
-    }
-    out.push_back(chain[j]);
-    i = j;
+  // cell of slack allows for the grid path's own corners. A step no shortcut can replace is kept as is.
+  const auto can_join = [&](std::size_t i, std::size_t j) {
+    const double replaced = *std::min_element(clearance.begin() + static_cast<std::ptrdiff_t>(i),
+                                              clearance.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+    const double required = std::max(config_.clearance_m, std::min(config_.preferred_clearance_m, replaced) -
+                                                              0.5 * config_.resolution_m);
+    return inside(chain[i]) && inside(chain[j]) && segment_clearance(chain[i], chain[j], required) >= required;
+  };
+  // Greedy forward pass: from each kept point, go as far along the chain as sight allows.
+  std::vector<std::size_t> kept{0};
+  while (kept.back() + 1 < chain.size()) {
+    std::size_t j = kept.back() + 1;
+    while (j + 1 < chain.size() && can_join(kept.back(), j + 1)) ++j;
+    kept.push_back(j);
   }
-  if (out.empty()) out.push_back(chain.back());  // from and goal share one point
+  // The forward pass stops at the first blocked sight line; a second pass drops corners it left needlessly.
+  for (std::size_t k = 1; k + 1 < kept.size();) {
+    if (can_join(kept[k - 1], kept[k + 1]))
+      kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(k));
+    else
+      ++k;
+  }
+  std::vector<Point2D> out;
+  for (std::size_t k = 1; k < kept.size(); ++k) out.push_back(chain[kept[k]]);
   return out;
 }
 
