@@ -65,7 +65,11 @@ std::vector<Point2D> coverage_route(const FloorPlan& plan, double lane_spacing_m
     }
     if (same(route.back(), p)) continue;
     const auto path = planner->plan(route.back(), p);
-    if (!path) continue;
+    if (!path) {
+      // A first point that reaches nothing (a closed room in the corner) would strand the whole route.
+      if (route.size() == 1) route.back() = p;
+      continue;
+    }
     for (const Point2D& q : *path)
       if (!same(route.back(), q)) route.push_back(q);
   }

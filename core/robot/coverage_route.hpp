@@ -13,7 +13,8 @@ namespace smartobj::core::robot {
 // free are dropped or moved to their nearest free point and consecutive points are joined by planned paths.
 // Lanes are centred in the inset bounds and carry points at most lane_spacing_m apart, so a lane cut by a wall is
 // still visited on both sides. With a planner, a point that cannot be reached from the previous kept one is
-// dropped.
+// dropped (while only one point is kept, that one is replaced instead, so a closed-off first point does not
+// strand the route).
 std::vector<common::Point2D> coverage_route(const FloorPlan& plan, double lane_spacing_m = 2.0, double margin_m = 0.8,
                                             const GridPlanner* planner = nullptr);
 

@@ -292,5 +292,18 @@ TEST(CoverageRoute, WithPlannerStaysFreeAndVisitsEveryRoom) {
   EXPECT_TRUE(west && south_east && north_east);
 }
 
+TEST(CoverageRoute, ClosedRoomAtTheFirstLanePointDoesNotStrandTheRoute) {
+  FloorPlan plan = office();
+  // A closed 1.6 x 1.6 m store room around the first lane point (0.8, 1.0).
+  plan.walls.push_back({{0.1, 1.8}, {1.8, 1.8}, 0.1});
+  plan.walls.push_back({{1.8, 1.8}, {1.8, 0.1}, 0.1});
+  const GridPlanner planner(plan);
+  ASSERT_TRUE(planner.free({0.8, 1.0}));
+  const auto route = coverage_route(plan, 2.0, 0.8, &planner);
+  ASSERT_GE(route.size(), 10u);
+  for (const Point2D& p : route) EXPECT_FALSE(p.x < 1.8 && p.y < 1.8) << p.x << ", " << p.y;
+  expect_path_free(planner, route.front(), std::vector<Point2D>(route.begin() + 1, route.end()));
+}
+
 }  // namespace
 }  // namespace smartobj::core::robot
