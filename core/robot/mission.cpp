@@ -1,0 +1,442 @@
+#include "core/robot/mission.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "core/robot/coverage_route.hpp"
+#include "core/robot/object_sighting.hpp"
+#include "core/vision/blur_psf.hpp"
+#include "core/vision/cloud_block.hpp"
+
+namespace smartobj::core::robot {
+
+using common::Point2D;
+using common::Pose2D;
+using common::Time;
+
+const char* to_string(MissionPhase p) {
+  switch (p) {
+    case MissionPhase::kExplore: return "explore";
+    case MissionPhase::kTravel: return "travel";
+    case MissionPhase::kTransfer: return "transfer";
+    case MissionPhase::kScan: return "scan";
+    case MissionPhase::kApproach: return "approach";
+    case MissionPhase::kRefine: return "refine";
+    case MissionPhase::kDone: return "done";
+  }
+  return "?";
+}
+
+// What the mission knows about the object it is after.
+struct Mission::Target {
+  std::uint16_t id = 0;
+  std::string name;
+  Point2D coarse;                      // radio-only estimate when chosen
+  std::vector<double> tried_bearings;  // viewpoints used, as directions from the estimate
+  std::unique_ptr<vision::Recogniser> recogniser;
+  std::size_t cloud_size = 0;
+  double scan_turned = 0.0;            // rad turned in the current scan
+  double scan_last_heading = 0.0;
+  double scan_direction = 1.0;
+  std::optional<Point2D> sighting;     // where the scan saw it
+  std::optional<Point2D> facing;       // what the robot turns to face before refining
+  std::vector<Point2D> refined;        // stand-off detections
+  int refine_frames_seen = 0;
+};
+
+namespace {
+
+std::string fixed(double v, int digits = 2) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+// A blurred frame shows the scene around the middle of its exposure.
+Time mid_exposure(const ports::CameraFrame& f) {
+  return f.exposure_start + Time::ns((f.exposure_end - f.exposure_start) / Time::ns(2));
+}
+
+std::string xy(Point2D p) { return "(" + fixed(p.x) + ", " + fixed(p.y) + ")"; }
+
+// The route to explore: the scenario's, or a coverage pattern over the environment.
+MissionConfig with_route(MissionConfig c) {
+  if (!c.explore.route.waypoints.empty()) return c;
+  FloorPlan plan;
+  if (c.floor_plan) {
+    plan = *c.floor_plan;
+  } else {
+    plan.min = {c.explore.slam.bounds.min_x, c.explore.slam.bounds.min_y};
+    plan.max = {c.explore.slam.bounds.max_x, c.explore.slam.bounds.max_y};
+  }
+  std::optional<GridPlanner> planner;
+  if (c.floor_plan) planner.emplace(plan, c.planner);
+  c.explore.route.waypoints = coverage_route(plan, 2.0, 0.8, planner ? &*planner : nullptr);
+  return c;
+}
+
+}  // namespace
+
+Mission::Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odometry, ports::Radio& radio,
+                 ports::Timer& timer, ports::Camera& camera, common::Rng slam_rng)
+    : config_(with_route(std::move(config))),
+      drive_(drive),
+      timer_(timer),
+      camera_(camera),
+      explorer_(config_.explore, drive, odometry, radio, timer, std::move(slam_rng)),
+      extractor_(vision::make_extractor(config_.method)) {
+  if (config_.floor_plan) planner_.emplace(*config_.floor_plan, config_.planner);
+  track_.push(Time::zero(), config_.explore.start);
+  explorer_.set_odometry_listener([this](const ports::OdometryIncrement& inc) {
+    track_.push(inc.time, pose());
+    if (on_odometry_) on_odometry_(inc);
+  });
+  explorer_.discovery().set_transfer_handler([this](const TransferStatus& s) { on_transfer(s); });
+  camera_.set_frame_handler([this](const ports::CameraFrame& f) { on_frame(f); });
+}
+
+Mission::~Mission() = default;
+
+void Mission::start() {
+  phase_start_ = timer_.now();
+  emit("explore", 0, std::to_string(config_.explore.route.waypoints.size()) + " waypoints");
+  explorer_.start();
+  tick_timer_ = timer_.call_in(config_.explore.control_period, [this] { tick(); });
+}
+
+void Mission::emit(const std::string& type, std::uint16_t mote, const std::string& detail) {
+  if (on_event_) on_event_({timer_.now(), type, mote, detail});
+}
+
+void Mission::set_phase(MissionPhase p) {
+  phase_ = p;
+  phase_start_ = timer_.now();
+  camera_.set_streaming(p == MissionPhase::kScan || p == MissionPhase::kRefine);
+}
+
+void Mission::command(double v, double omega) {
+  const double b = config_.explore.route.wheel_base_m;
+  drive_.set_wheel_speeds(v - omega * b / 2, v + omega * b / 2);
+}
+
+void Mission::tick() {
+  const Time now = timer_.now();
+  const bool timed_out = now - phase_start_ > config_.phase_timeout;
+  switch (phase_) {
+    case MissionPhase::kExplore:
+      if (explorer_.driver().follower().finished()) finish_exploration("route done");
+      else if (now - phase_start_ > config_.explore_timeout) finish_exploration("explore timeout");
+      break;
+    case MissionPhase::kTravel:
+      if (timed_out) {
+        emit("travel_timeout", target_->id);
+        if (!go_to_next_viewpoint()) give_up("could not reach a viewpoint in time");
+      } else if (leg_->finished()) {
+        enter_discovery_mode();
+      } else {
+        drive_leg();
+      }
+      break;
+    case MissionPhase::kTransfer:
+      command(0, 0);
+      if (timed_out) give_up("descriptor transfer timed out");
+      break;
+    case MissionPhase::kScan: {
+      const double heading = pose().theta;
+      target_->scan_turned += std::abs(common::wrap_angle(heading - target_->scan_last_heading));
+      target_->scan_last_heading = heading;
+      if (target_->scan_turned > 2 * std::numbers::pi + 0.2 || timed_out) {
+        emit("not_seen", target_->id, "scan of " + fixed(target_->scan_turned, 1) + " rad without the object");
+        if (!go_to_next_viewpoint()) give_up("not visible from any viewpoint");
+      } else {
+        command(0, target_->scan_direction * config_.scan_turn_rate_rad_s);
+      }
+      break;
+    }
+    case MissionPhase::kApproach:
+      if (timed_out) {
+        emit("approach_timeout", target_->id);
+        label(false);
+      } else if (!leg_->finished()) {
+        drive_leg();
+      } else {
+        // Face the object, then stop and look.
+        const Pose2D cam = camera_pose(pose(), config_.camera_mount);
+        const Point2D f = *target_->facing;
+        const double error = common::wrap_angle(std::atan2(f.y - cam.y, f.x - cam.x) - cam.theta);
+        if (std::abs(error) < 0.04) {
+          command(0, 0);
+          start_refine();
+        } else {
+          command(0, std::clamp(2.0 * error, -0.6, 0.6));
+        }
+      }
+      break;
+    case MissionPhase::kRefine:
+      command(0, 0);
+      if (timed_out) label(!target_->refined.empty());
+      break;
+    case MissionPhase::kDone:
+      return;
+  }
+  if (phase_ != MissionPhase::kDone) tick_timer_ = timer_.call_in(config_.explore.control_period, [this] { tick(); });
+}
+
+void Mission::finish_exploration(const std::string& why) {
+  explorer_.driver().stop();
+  const auto& motes = explorer_.discovery().motes();
+  emit("explored", 0, why + ", " + std::to_string(motes.size()) + " motes discovered");
+  choose_target();
+}
+
+void Mission::choose_target() {
+  target_.reset();
+  leg_.reset();
+  const Pose2D here = pose();
+  std::optional<std::uint16_t> best;
+  double best_d = 0;
+  Point2D best_estimate;
+  for (const auto& [id, m] : explorer_.discovery().motes()) {
+    if (finished_.count(id) || !m.replied) continue;
+    if (!config_.targets.empty() &&
+        std::find(config_.targets.begin(), config_.targets.end(), m.name) == config_.targets.end())
+      continue;
+    const auto est = explorer_.slam().mote(id);
+    if (!est) continue;
+    const Point2D e{est->mean.x(), est->mean.y()};
+    const double d = std::hypot(e.x - here.x, e.y - here.y);
+    if (!best || d < best_d) {
+      best = id;
+      best_d = d;
+      best_estimate = e;
+    }
+  }
+  if (!best) {
+    for (const auto& name : config_.targets) {
+      const bool labelled = std::any_of(labels_.begin(), labels_.end(), [&](const ObjectLabel& l) { return l.name == name; });
+      if (!labelled) emit("not_found", 0, name);
+    }
+    command(0, 0);
+    set_phase(MissionPhase::kDone);
+    emit("mission_complete", 0, std::to_string(labels_.size()) + " objects labelled");
+    return;
+  }
+  target_ = std::make_unique<Target>();
+  target_->id = *best;
+  target_->name = explorer_.discovery().motes().at(*best).name;
+  target_->coarse = best_estimate;
+  emit("target_chosen", target_->id, target_->name + " near " + xy(best_estimate));
+  if (explorer_.discovery().motes().at(*best).block_count == 0) {
+    give_up("its mote holds no descriptors");
+    return;
+  }
+  if (!go_to_next_viewpoint()) give_up("no reachable viewpoint");
+}
+
+// Viewpoints ring the radio estimate at the search radius; each new one is the nearest reachable point
+// that sees the estimate past no wall and lies at least 60 degrees around from those already tried.
+bool Mission::go_to_next_viewpoint() {
+  Target& t = *target_;
+  if (static_cast<int>(t.tried_bearings.size()) >= config_.viewpoints) return false;
+  const Pose2D here = pose();
+  const Point2D e = t.coarse;
+  struct Candidate {
+    double cost;
+    double bearing;
+    Point2D p;
+    std::vector<Point2D> path;
+  };
+  std::optional<Candidate> best;
+  const double toward_robot = std::atan2(here.y - e.y, here.x - e.x);
+  for (double radius : {config_.search_radius_m, config_.search_radius_m * 0.7, config_.search_radius_m * 1.4}) {
+    for (int k = 0; k < 16; ++k) {
+      // Start from the robot's side, alternate left and right: ties go to the nearest direction.
+      const int step = (k + 1) / 2 * ((k % 2) ? 1 : -1);
+      const double bearing = common::wrap_angle(toward_robot + step * std::numbers::pi / 8);
+      bool used = false;
+      for (double b : t.tried_bearings) used |= std::abs(common::wrap_angle(b - bearing)) < std::numbers::pi / 3;
+      if (used) continue;
+      const Point2D p{e.x + radius * std::cos(bearing), e.y + radius * std::sin(bearing)};
+      Candidate c{0, bearing, p, {p}};
+      if (planner_) {
+        if (!planner_->free(p) || !planner_->walls_clear(p, e)) continue;
+        auto path = planner_->plan({here.x, here.y}, p);
+        if (!path) continue;
+        c.cost = GridPlanner::path_length({here.x, here.y}, *path);
+        c.path = std::move(*path);
+      } else {
+        c.cost = std::hypot(p.x - here.x, p.y - here.y);
+      }
+      if (!best || c.cost < best->cost) best = std::move(c);
+    }
+    if (best) break;
+  }
+  if (!best) return false;
+  t.tried_bearings.push_back(best->bearing);
+  emit("travel", t.id, "viewpoint " + std::to_string(t.tried_bearings.size()) + " at " + xy(best->p));
+  WaypointFollowerConfig leg = config_.explore.route;
+  leg.waypoints = best->path;
+  leg.loop = false;
+  leg_.emplace(leg);
+  set_phase(MissionPhase::kTravel);
+  return true;
+}
+
+bool Mission::drive_to(Point2D goal) {
+  std::vector<Point2D> path{goal};
+  if (planner_) {
+    const Pose2D here = pose();
+    auto planned = planner_->plan({here.x, here.y}, goal);
+    if (!planned) return false;
+    path = std::move(*planned);
+  }
+  WaypointFollowerConfig leg = config_.explore.route;
+  leg.waypoints = std::move(path);
+  leg.loop = false;
+  leg_.emplace(leg);
+  return true;
+}
+
+void Mission::drive_leg() {
+  WheelSpeeds w = leg_->update(pose());
+  if (const auto r = recovery_.override_command(timer_.now(), pose(), w)) w = *r;
+  drive_.set_wheel_speeds(w.left_mps, w.right_mps);
+}
+
+// Discovery Mode (PAPER.md step 3): quiet the other motes, ask the target for its appearance.
+void Mission::enter_discovery_mode() {
+  command(0, 0);
+  Target& t = *target_;
+  if (t.recogniser) {  // the cloud came with an earlier viewpoint
+    start_scan();
+    return;
+  }
+  int slept = 0;
+  for (const auto& [id, m] : explorer_.discovery().motes())
+    if (id != t.id) {
+      explorer_.discovery().send_sleep(id, config_.sleep_duration);
+      ++slept;
+    }
+  set_phase(MissionPhase::kTransfer);
+  emit("discovery_mode", t.id, "SLEEP to " + std::to_string(slept) + " motes, DESCRIPTOR_REQUEST");
+  if (!explorer_.discovery().request_descriptors(t.id)) give_up("descriptor request refused (unknown block count)");
+}
+
+void Mission::on_transfer(const TransferStatus& s) {
+  if (phase_ != MissionPhase::kTransfer || !target_ || s.mote_id != target_->id || !s.finished) return;
+  std::vector<vision::Block> blocks;
+  if (const auto* got = explorer_.discovery().blocks(s.mote_id))
+    for (const auto& [sid, bytes] : *got) blocks.push_back({sid, bytes});
+  vision::CloudDecode decoded = vision::cloud_from_blocks(blocks);
+  emit("descriptors", s.mote_id,
+       std::to_string(s.blocks_received) + "/" + std::to_string(s.block_count) + " blocks in " +
+           std::to_string(s.rounds) + " requests, " + std::to_string(decoded.rejected.size()) + " rejected");
+  if (decoded.cloud.size() < config_.min_blocks) {
+    give_up(blocks.empty() ? "mote silent: no descriptor arrived" : "too few valid descriptors");
+    return;
+  }
+  target_->cloud_size = decoded.cloud.size();
+  target_->recogniser = std::make_unique<vision::Recogniser>(decoded.cloud, config_.recogniser);
+  start_scan();
+}
+
+void Mission::start_scan() {
+  Target& t = *target_;
+  t.scan_turned = 0;
+  t.scan_last_heading = pose().theta;
+  // Turn towards the radio estimate first: the object is most likely there.
+  const Pose2D cam = camera_pose(pose(), config_.camera_mount);
+  const double to_estimate = common::wrap_angle(std::atan2(t.coarse.y - cam.y, t.coarse.x - cam.x) - cam.theta);
+  t.scan_direction = to_estimate >= 0 ? 1.0 : -1.0;
+  set_phase(MissionPhase::kScan);
+  emit("scan", t.id, std::to_string(t.cloud_size) + " descriptors");
+}
+
+void Mission::on_frame(const ports::CameraFrame& frame) {
+  if (!target_ || !target_->recogniser) return;
+  if (phase_ != MissionPhase::kScan && phase_ != MissionPhase::kRefine) return;
+  if (frame.exposure_start < phase_start_) return;  // exposed before this phase began
+  if (phase_ == MissionPhase::kRefine && frame.exposure_start < phase_start_ + config_.settle_time) return;
+  const double exposure_s = (frame.exposure_end - frame.exposure_start).seconds();
+  const double yaw_rate = track_.yaw_rate(frame.exposure_start, frame.exposure_end);
+  const vision::BlurPrior prior = vision::blur_prior_from_motion(frame.intrinsics, exposure_s, yaw_rate);
+  const vision::Recognition r = target_->recogniser->recognise(frame, *extractor_, &prior);
+  if (on_recognition_) on_recognition_(frame, r, target_->id);
+  if (phase_ == MissionPhase::kScan) {
+    if (r.present) on_sighting(frame, r);
+    return;
+  }
+  ++target_->refine_frames_seen;
+  const Pose2D at = track_.at(mid_exposure(frame));
+  if (r.present) target_->refined.push_back(sighted_position(at, config_.camera_mount, r));
+  if (static_cast<int>(target_->refined.size()) >= config_.refine_frames) label(true);
+  else if (target_->refine_frames_seen >= config_.refine_attempts) label(!target_->refined.empty());
+}
+
+void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recognition& r) {
+  Target& t = *target_;
+  const Pose2D at = track_.at(mid_exposure(frame));
+  const Point2D seen = sighted_position(at, config_.camera_mount, r);
+  t.sighting = seen;
+  t.facing = seen;
+  emit("sighted", t.id, "at " + xy(seen) + ", " + std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
+  // Stand off on the line from the object to the robot.
+  const Pose2D here = pose();
+  const double d = std::hypot(here.x - seen.x, here.y - seen.y);
+  Point2D goal{here.x, here.y};
+  if (d > 1e-6) {
+    goal = {seen.x + (here.x - seen.x) / d * config_.standoff_m, seen.y + (here.y - seen.y) / d * config_.standoff_m};
+  }
+  if (planner_ && !planner_->free(goal)) {
+    if (const auto free = planner_->nearest_free(goal, 1.0)) goal = *free;
+    else goal = {here.x, here.y};
+  }
+  if (!drive_to(goal)) drive_to({here.x, here.y});
+  set_phase(MissionPhase::kApproach);
+  emit("approach", t.id, "to " + xy(goal));
+}
+
+void Mission::start_refine() {
+  target_->refined.clear();
+  target_->refine_frames_seen = 0;
+  set_phase(MissionPhase::kRefine);
+}
+
+void Mission::label(bool refined) {
+  Target& t = *target_;
+  ObjectLabel l;
+  l.mote_id = t.id;
+  l.name = t.name;
+  l.coarse = t.coarse;
+  l.time = timer_.now();
+  l.refined = refined && !t.refined.empty();
+  if (l.refined) {
+    for (const auto& p : t.refined) {
+      l.position.x += p.x / static_cast<double>(t.refined.size());
+      l.position.y += p.y / static_cast<double>(t.refined.size());
+    }
+    l.detections = static_cast<int>(t.refined.size());
+  } else {
+    l.position = *t.sighting;
+    l.detections = 1;
+  }
+  labels_.push_back(l);
+  finished_.insert(t.id);
+  emit("labelled", t.id, t.name + " at " + xy(l.position) + (l.refined ? "" : " (scan sighting only)"));
+  command(0, 0);
+  choose_target();
+}
+
+void Mission::give_up(const std::string& reason) {
+  const std::uint16_t id = target_ ? target_->id : 0;
+  if (target_) finished_.insert(id);
+  emit("gave_up", id, reason);
+  command(0, 0);
+  choose_target();
+}
+
+}  // namespace smartobj::core::robot

@@ -1,0 +1,129 @@
+#pragma once
+// The robot's whole mission (PAPER.md steps 1-4, section 5), on the ports only:
+//
+//   explore ──► choose target ──► travel ──► Discovery Mode ──► scan ──► approach ──► refine ──► label ─┐
+//      (route or coverage,        (A* on the     (SLEEP others,     (turn in place,   (to the       (still frames
+//       HELLO + range-only SLAM)   floor plan)    DESCRIPTOR_REQUEST) camera on)        stand-off)    averaged)
+//        ▲                                                                                             │
+//        └───────────────────────────────── next target (nearest unvisited / wanted) ◄────────────────┘
+//
+// Every phase has a timeout and a way out: a target whose mote sends no usable descriptors, whose object
+// never shows up from any viewpoint, or that cannot be reached is given up with the reason in an event,
+// and the mission goes on with the next one. The mission is done when no target is left.
+// Steering and labelling use dead reckoning (the SLAM pose is pulled around by biased ranges, see
+// bench/slam); the targets come from the SLAM map, which shares dead reckoning's frame (the start).
+#include <functional>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/common/rng.hpp"
+#include "core/ports/camera.hpp"
+#include "core/robot/explorer.hpp"
+#include "core/robot/mission_config.hpp"
+#include "core/robot/pose_track.hpp"
+#include "core/robot/stall_recovery.hpp"
+#include "core/robot/waypoint_follower.hpp"
+#include "core/vision/descriptor_cloud.hpp"
+#include "core/vision/recogniser.hpp"
+
+namespace smartobj::core::robot {
+
+enum class MissionPhase { kExplore, kTravel, kTransfer, kScan, kApproach, kRefine, kDone };
+const char* to_string(MissionPhase p);
+
+// A mote labelled with the object the camera found for it.
+struct ObjectLabel {
+  std::uint16_t mote_id = 0;
+  std::string name;               // the mote's HELLO name
+  common::Point2D position;       // camera-refined, map frame
+  common::Point2D coarse;         // the radio-only estimate the robot set out with
+  common::Time time;
+  int detections = 0;             // frames behind `position`
+  bool refined = false;           // false: only the scan sighting (the stand-off frames failed)
+};
+
+struct MissionEvent {
+  common::Time time;
+  std::string type;  // target_chosen, discovery_mode, descriptors, scan, sighted, labelled, gave_up, ...
+  std::uint16_t mote_id = 0;
+  std::string detail;
+};
+
+class Mission {
+ public:
+  // All ports must outlive the mission.
+  Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odometry, ports::Radio& radio,
+          ports::Timer& timer, ports::Camera& camera, common::Rng slam_rng);
+  ~Mission();
+  Mission(const Mission&) = delete;
+  Mission& operator=(const Mission&) = delete;
+
+  void start();
+  bool done() const { return phase_ == MissionPhase::kDone; }
+  MissionPhase phase() const { return phase_; }
+  common::Pose2D pose() const { return explorer_.driver().odometry_estimate().pose(); }
+
+  const Explorer& explorer() const { return explorer_; }
+  Explorer& explorer() { return explorer_; }
+  const std::vector<ObjectLabel>& labels() const { return labels_; }
+  const MissionConfig& config() const { return config_; }
+  // The route explored (the scenario's, or the coverage pattern made for it).
+  const std::vector<common::Point2D>& exploration_route() const { return config_.explore.route.waypoints; }
+
+  void set_event_listener(std::function<void(const MissionEvent&)> fn) { on_event_ = std::move(fn); }
+  // Every frame the recogniser examined, with its result and the target it looked for.
+  void set_recognition_listener(
+      std::function<void(const ports::CameraFrame&, const vision::Recognition&, std::uint16_t)> fn) {
+    on_recognition_ = std::move(fn);
+  }
+  // After odometry reaches dead reckoning and SLAM (the host's SLAM log needs the raw increments too).
+  void set_odometry_listener(std::function<void(const ports::OdometryIncrement&)> fn) { on_odometry_ = std::move(fn); }
+
+ private:
+  struct Target;
+
+  void tick();
+  void emit(const std::string& type, std::uint16_t mote, const std::string& detail = {});
+  void finish_exploration(const std::string& why);
+  void choose_target();
+  bool go_to_next_viewpoint();
+  bool drive_to(common::Point2D goal);
+  void enter_discovery_mode();
+  void on_transfer(const TransferStatus& s);
+  void start_scan();
+  void on_frame(const ports::CameraFrame& frame);
+  void on_sighting(const ports::CameraFrame& frame, const vision::Recognition& r);
+  void start_refine();
+  void label(bool refined);
+  void give_up(const std::string& reason);
+  void set_phase(MissionPhase p);
+  void drive_leg();
+  void command(double v, double omega);
+
+  MissionConfig config_;
+  ports::Drive& drive_;
+  ports::Timer& timer_;
+  ports::Camera& camera_;
+  Explorer explorer_;
+  std::optional<GridPlanner> planner_;
+  std::unique_ptr<vision::FeatureExtractor> extractor_;
+  PoseTrack track_;
+  StallRecovery recovery_;
+  std::optional<WaypointFollower> leg_;
+
+  MissionPhase phase_ = MissionPhase::kExplore;
+  common::Time phase_start_;
+  std::unique_ptr<Target> target_;
+  std::set<std::uint16_t> finished_;  // labelled or given up
+  std::vector<ObjectLabel> labels_;
+  ports::TimerHandle tick_timer_;
+
+  std::function<void(const MissionEvent&)> on_event_;
+  std::function<void(const ports::CameraFrame&, const vision::Recognition&, std::uint16_t)> on_recognition_;
+  std::function<void(const ports::OdometryIncrement&)> on_odometry_;
+};
+
+}  // namespace smartobj::core::robot

@@ -1,0 +1,43 @@
+#pragma once
+// What the mission is told at boot: how to explore, what to look for, where its camera sits and how
+// patient to be in each phase. Everything here is the robot's own knowledge, never the world's truth.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/time.hpp"
+#include "core/robot/explorer.hpp"
+#include "core/robot/floor_plan.hpp"
+#include "core/robot/grid_planner.hpp"
+#include "core/vision/features.hpp"
+#include "core/vision/recogniser.hpp"
+
+namespace smartobj::core::robot {
+
+// The camera's place on the robot, as far as the floor plane goes.
+struct CameraMount2D {
+  double x_m = 0.15, y_m = 0.0, yaw_rad = 0.0;
+};
+
+struct MissionConfig {
+  ExplorerConfig explore;  // an empty route means: explore by a coverage pattern over slam.bounds
+  std::vector<std::string> targets;  // wanted mote names ("find the mug"); empty = every mote discovered
+  std::optional<FloorPlan> floor_plan;  // walls and furniture: grid A*; absent = straight legs, bump-and-recover
+  GridPlannerConfig planner;
+  CameraMount2D camera_mount;
+  common::Time explore_timeout = common::Time::s(400);
+  common::Time phase_timeout = common::Time::s(90);  // travel, transfer, scan and approach each
+  common::Time sleep_duration = common::Time::s(60);  // SLEEP to the other motes in Discovery Mode
+  double search_radius_m = 1.8;     // scan from this far from the mote's radio estimate
+  double standoff_m = 1.3;          // look at the recognised object from this far
+  double scan_turn_rate_rad_s = 0.52;
+  int viewpoints = 3;               // scan positions per target before giving up
+  int refine_frames = 3;            // detections averaged at the stand-off
+  int refine_attempts = 10;         // frames tried there before settling for what was seen
+  common::Time settle_time = common::Time::ms(600);  // after stopping, before trusting still frames
+  std::size_t min_blocks = 8;       // fewer descriptors than this cannot be recognised reliably
+  vision::Method method = vision::Method::kMobif;
+  vision::RecogniserParams recogniser;
+};
+
+}  // namespace smartobj::core::robot
