@@ -26,6 +26,9 @@ function(smartobj_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock smartobj_warnings)
+  # Every test shares one descriptor cache in the build folder, filled once by descriptor_cache_warmup
+  # (tests/CMakeLists.txt) before anything that may run a mission: a cold cache costs minutes per scenario.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "SMARTOBJ_BUILD_DIR=${PROJECT_BINARY_DIR}")
+                       PROPERTIES ENVIRONMENT "SMARTOBJ_BUILD_DIR=${PROJECT_BINARY_DIR};SMARTOBJ_CACHE_DIR=${PROJECT_BINARY_DIR}/descriptor-cache"
+                                  FIXTURES_REQUIRED descriptor_cache)
 endfunction()

@@ -70,7 +70,8 @@ robot:
     right_radius_scale: 0.999
     wheel_base_scale: 1.005
     wheel_sigma_per_sqrt_m: 0.004
-  camera_mount: {x_m: 0.15, y_m: 0.0, z_m: 0.45, pitch_deg: 0}
+  # On a mast: from 0.45 m the 0.75 m desks hid most of the objects standing on them.
+  camera_mount: {x_m: 0.15, y_m: 0.0, z_m: 1.0, pitch_deg: -10}
   mote_mount: {x_m: 0.0, y_m: 0.0, z_m: 0.40}
 
 # One pass: through the west room, into the north-east room, the south-east room and back west.
@@ -95,7 +96,7 @@ route:
   goal_tolerance_m: 0.2
 
 run:
-  duration_s: 600
+  duration_s: 900
   physics_step_s: 0.01
   seed: 1
 
@@ -105,3 +106,14 @@ run:
 # 1.41 m (paired difference -0.54 m, 95 % CI [-0.80, -0.29]), mote NEES 59 -> 9.8.
 slam:
   sigma_db: 8
+
+# The camera delivers what the robot can process: a MoBIF extraction takes about 70 ms.
+camera:
+  frame_rate_hz: 4
+
+# The paper's experiment (section 5): after exploring the route, visit every mote the robot discovered,
+# ask it for its descriptors, find its object with the camera and label it in the map.
+mission:
+  floor_plan: true
+  search_radius_m: 1.5
+  standoff_m: 1.1

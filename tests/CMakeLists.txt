@@ -1,4 +1,13 @@
 # Tests mirror the source tree.
+
+# Builds the descriptor clouds of every smart object of the scenarios the tests run (office: 8 objects
+# x 36 reference views, about 2.5 min on one core when the cache is cold, about 1 s when warm).
+add_test(NAME descriptor_cache_warmup
+         COMMAND smartobj run scenarios/office.yaml scenarios/mission_small.yaml --duration 0.01
+                 --out ${PROJECT_BINARY_DIR}/descriptor-cache-warmup
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(descriptor_cache_warmup PROPERTIES FIXTURES_SETUP descriptor_cache
+                     ENVIRONMENT "SMARTOBJ_CACHE_DIR=${PROJECT_BINARY_DIR}/descriptor-cache" TIMEOUT 1200)
 add_subdirectory(core/common)
 add_subdirectory(core/vision)
 add_subdirectory(core/robot)

@@ -35,6 +35,7 @@ class Explorer {
   void set_odometry_listener(std::function<void(const ports::OdometryIncrement&)> fn) { on_odometry_ = std::move(fn); }
 
   const RouteDriver& driver() const { return driver_; }
+  RouteDriver& driver() { return driver_; }
   const Discovery& discovery() const { return discovery_; }
   Discovery& discovery() { return discovery_; }
   const slam::RangeOnlySlam& slam() const { return slam_; }

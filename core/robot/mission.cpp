@@ -9,6 +9,8 @@
 #include "core/robot/object_sighting.hpp"
 #include "core/vision/blur_psf.hpp"
 #include "core/vision/cloud_block.hpp"
+#include "core/vision/mobif.hpp"
+#include "core/vision/opencv_extractors.hpp"
 
 namespace smartobj::core::robot {
 
@@ -35,6 +37,7 @@ struct Mission::Target {
   std::string name;
   Point2D coarse;                      // radio-only estimate when chosen
   std::vector<double> tried_bearings;  // viewpoints used, as directions from the estimate
+  vision::DescriptorCloud cloud;  // the recogniser keeps a pointer to it
   std::unique_ptr<vision::Recogniser> recogniser;
   std::size_t cloud_size = 0;
   double scan_turned = 0.0;            // rad turned in the current scan
@@ -79,6 +82,20 @@ MissionConfig with_route(MissionConfig c) {
   return c;
 }
 
+std::unique_ptr<vision::FeatureExtractor> frame_extractor(vision::Method m, int max_features) {
+  switch (m) {
+    case vision::Method::kMobif: {
+      vision::MobifParams p;
+      p.max_features = max_features;
+      return std::make_unique<vision::MobifExtractor>(p);
+    }
+    case vision::Method::kSift: return std::make_unique<vision::SiftExtractor>(max_features);
+    case vision::Method::kOrb: return std::make_unique<vision::OrbExtractor>(max_features);
+    case vision::Method::kAkaze: break;
+  }
+  return vision::make_extractor(m);
+}
+
 }  // namespace
 
 Mission::Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odometry, ports::Radio& radio,
@@ -88,7 +105,7 @@ Mission::Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odo
       timer_(timer),
       camera_(camera),
       explorer_(config_.explore, drive, odometry, radio, timer, std::move(slam_rng)),
-      extractor_(vision::make_extractor(config_.method)) {
+      extractor_(frame_extractor(config_.method, config_.frame_max_features)) {
   if (config_.floor_plan) planner_.emplace(*config_.floor_plan, config_.planner);
   track_.push(Time::zero(), config_.explore.start);
   explorer_.set_odometry_listener([this](const ports::OdometryIncrement& inc) {
@@ -138,6 +155,7 @@ void Mission::tick() {
       } else if (leg_->finished()) {
         enter_discovery_mode();
       } else {
+        replan_if_recovered();
         drive_leg();
       }
       break;
@@ -162,6 +180,7 @@ void Mission::tick() {
         emit("approach_timeout", target_->id);
         label(false);
       } else if (!leg_->finished()) {
+        replan_if_recovered();
         drive_leg();
       } else {
         // Face the object, then stop and look.
@@ -207,7 +226,10 @@ void Mission::choose_target() {
       continue;
     const auto est = explorer_.slam().mote(id);
     if (!est) continue;
-    const Point2D e{est->mean.x(), est->mean.y()};
+    // The robot knows the building's extent: an estimate pushed outside it by biased ranges is pulled back in.
+    const auto& b = config_.explore.slam.bounds;
+    const Point2D e{std::clamp(est->mean.x(), b.min_x + 0.3, b.max_x - 0.3),
+                    std::clamp(est->mean.y(), b.min_y + 0.3, b.max_y - 0.3)};
     const double d = std::hypot(e.x - here.x, e.y - here.y);
     if (!best || d < best_d) {
       best = id;
@@ -277,6 +299,7 @@ bool Mission::go_to_next_viewpoint() {
   }
   if (!best) return false;
   t.tried_bearings.push_back(best->bearing);
+  leg_goal_ = best->p;
   emit("travel", t.id, "viewpoint " + std::to_string(t.tried_bearings.size()) + " at " + xy(best->p));
   WaypointFollowerConfig leg = config_.explore.route;
   leg.waypoints = best->path;
@@ -286,7 +309,14 @@ bool Mission::go_to_next_viewpoint() {
   return true;
 }
 
+void Mission::replan_if_recovered() {
+  if (!replan_pending_ || recovery_.recovering()) return;
+  replan_pending_ = false;
+  if (leg_goal_) drive_to(*leg_goal_);
+}
+
 bool Mission::drive_to(Point2D goal) {
+  leg_goal_ = goal;
   std::vector<Point2D> path{goal};
   if (planner_) {
     const Pose2D here = pose();
@@ -303,8 +333,24 @@ bool Mission::drive_to(Point2D goal) {
 
 void Mission::drive_leg() {
   WheelSpeeds w = leg_->update(pose());
+  const int before = recovery_.recoveries();
   if (const auto r = recovery_.override_command(timer_.now(), pose(), w)) w = *r;
   drive_.set_wheel_speeds(w.left_mps, w.right_mps);
+  if (recovery_.recoveries() != before) learn_obstacle();
+}
+
+// Bump-and-recover with memory: what stopped the robot (clutter the floor plan does not show, or a wall
+// where drift put it) becomes a small obstacle just ahead of where it stalled, and the leg is replanned
+// around it once the recovery manoeuvre is over. Without a floor plan the leg is simply kept.
+void Mission::learn_obstacle() {
+  if (!planner_ || !leg_goal_) return;
+  const Pose2D p = pose();
+  const double ahead = config_.planner.clearance_m + 0.1;
+  FloorPlan plan = planner_->floor_plan();
+  plan.boxes.push_back({{p.x + ahead * std::cos(p.theta), p.y + ahead * std::sin(p.theta), p.theta}, 0.3, 0.3});
+  planner_.emplace(plan, config_.planner);
+  emit("bump", target_ ? target_->id : 0, "obstacle learned at " + xy({p.x, p.y}));
+  replan_pending_ = true;
 }
 
 // Discovery Mode (PAPER.md step 3): quiet the other motes, ask the target for its appearance.
@@ -340,7 +386,8 @@ void Mission::on_transfer(const TransferStatus& s) {
     return;
   }
   target_->cloud_size = decoded.cloud.size();
-  target_->recogniser = std::make_unique<vision::Recogniser>(decoded.cloud, config_.recogniser);
+  target_->cloud = std::move(decoded.cloud);
+  target_->recogniser = std::make_unique<vision::Recogniser>(target_->cloud, config_.recogniser);
   start_scan();
 }
 

@@ -101,6 +101,8 @@ class Mission {
   void give_up(const std::string& reason);
   void set_phase(MissionPhase p);
   void drive_leg();
+  void learn_obstacle();
+  void replan_if_recovered();
   void command(double v, double omega);
 
   MissionConfig config_;
@@ -113,6 +115,8 @@ class Mission {
   PoseTrack track_;
   StallRecovery recovery_;
   std::optional<WaypointFollower> leg_;
+  std::optional<common::Point2D> leg_goal_;
+  bool replan_pending_ = false;
 
   MissionPhase phase_ = MissionPhase::kExplore;
   common::Time phase_start_;

@@ -27,7 +27,7 @@ struct MissionConfig {
   CameraMount2D camera_mount;
   common::Time explore_timeout = common::Time::s(400);
   common::Time phase_timeout = common::Time::s(90);  // travel, transfer, scan and approach each
-  common::Time sleep_duration = common::Time::s(60);  // SLEEP to the other motes in Discovery Mode
+  common::Time sleep_duration = common::Time::s(15);  // SLEEP to the other motes in Discovery Mode
   double search_radius_m = 1.8;     // scan from this far from the mote's radio estimate
   double standoff_m = 1.3;          // look at the recognised object from this far
   double scan_turn_rate_rad_s = 0.52;
@@ -37,6 +37,9 @@ struct MissionConfig {
   common::Time settle_time = common::Time::ms(600);  // after stopping, before trusting still frames
   std::size_t min_blocks = 8;       // fewer descriptors than this cannot be recognised reliably
   vision::Method method = vision::Method::kMobif;
+  // Features kept per camera frame. A whole office frame is mostly floor, walls and furniture: with the
+  // reference-view default (500) the strongest responses are clutter and a small object loses its few.
+  int frame_max_features = 1500;
   vision::RecogniserParams recogniser;
 };
 

@@ -13,7 +13,13 @@ void RouteDriver::tick() {
   if (const auto recovery = stall_recovery_.override_command(timer_.now(), dead_reckoning_.pose(), speeds))
     speeds = *recovery;
   drive_.set_wheel_speeds(speeds.left_mps, speeds.right_mps);
-  if (!follower_.finished()) timer_.call_in(period_, [this] { tick(); });
+  tick_timer_ = follower_.finished() ? ports::TimerHandle{} : timer_.call_in(period_, [this] { tick(); });
+}
+
+void RouteDriver::stop() {
+  timer_.cancel(tick_timer_);
+  tick_timer_ = {};
+  drive_.set_wheel_speeds(0.0, 0.0);
 }
 
 }  // namespace smartobj::core::robot

@@ -17,6 +17,9 @@ class RouteDriver {
               common::Time control_period);
 
   void start();
+  // Stops steering (the wheels are set to zero); dead reckoning goes on.
+  void stop();
+  bool running() const { return !tick_timer_.is_null(); }
   void on_odometry(const ports::OdometryIncrement& inc) { dead_reckoning_.apply(inc); }
   const DeadReckoning& odometry_estimate() const { return dead_reckoning_; }
   const WaypointFollower& follower() const { return follower_; }
@@ -31,6 +34,7 @@ class RouteDriver {
   WaypointFollower follower_;
   StallRecovery stall_recovery_;
   common::Time period_;
+  ports::TimerHandle tick_timer_;
 };
 
 }  // namespace smartobj::core::robot

@@ -56,6 +56,8 @@ Recognition Recogniser::recognise(const FeatureSet& frame, const ports::CameraIn
                        2 * g.half_extent.height);
     r.distance_m = g.distance_m;
     r.bearing_rad = bearing_from_pixel(intrinsics, g.centre.x, g.centre.y);
+    r.inlier_points.reserve(g.inliers.size());
+    for (int i : g.inliers) r.inlier_points.push_back(frame.keypoints[static_cast<std::size_t>(matches[static_cast<std::size_t>(i)].query)].pt);
   }
   return r;
 }

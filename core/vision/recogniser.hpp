@@ -27,6 +27,7 @@ struct Recognition {
   double confidence = 0;       // inliers / (inliers + min_inliers), in [0, 1)
   int correspondences = 0;     // ratio-test matches examined
   int inliers = 0;             // geometrically consistent among them
+  std::vector<cv::Point2f> inlier_points;  // their frame keypoints (px), for drawing (paper Fig. 3)
 };
 
 // Bearing of image point (u, v) from the optical axis, positive to the left, with radial distortion
@@ -35,6 +36,7 @@ double bearing_from_pixel(const ports::CameraIntrinsics& k, double u, double v);
 
 class Recogniser {
  public:
+  // Keeps a pointer to `cloud`: it must outlive the recogniser.
   Recogniser(const DescriptorCloud& cloud, RecogniserParams params = {});
   Recognition recognise(const FeatureSet& frame, const ports::CameraIntrinsics& intrinsics) const;
   Recognition recognise(const ports::CameraFrame& frame, const FeatureExtractor& extractor,

@@ -2,10 +2,21 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "core/robot/explorer.hpp"
+#include "core/robot/mission.hpp"
+#include "sim/camera/camera_port.hpp"
+#include "sim/camera/simulated_camera.hpp"
+#include "sim/cosim/descriptor_store.hpp"
+#include "sim/cosim/mission_frames.hpp"
+#include "sim/cosim/mission_setup.hpp"
 #include "sim/cosim/mote_scoring.hpp"
+#include "sim/cosim/object_scoring.hpp"
+#include "sim/cosim/scene_setup.hpp"
 #include "sim/cosim/radio_report.hpp"
 #include "sim/cosim/radio_setup.hpp"
 #include "sim/cosim/robot_setup.hpp"
@@ -32,6 +43,22 @@ namespace {
 Time period_of_rate(double hz) { return Time::from_seconds(1.0 / hz); }
 
 constexpr Time kTrajectorySamplePeriod = Time::ms(100);
+// While particle clouds live during exploration, a map snapshot this often (the clouds are gone by the end).
+constexpr Time kCloudSnapshotPeriod = Time::s(20);
+
+// The blocks every smart object's mote holds: none when no mission will ask for them.
+std::function<std::vector<core::mote::DescriptorBlock>(const scenario::SceneObject&)> blocks_source(
+    const scenario::Scenario& s, const camera::Scene* scene) {
+  if (!s.mission || !scene) return [](const scenario::SceneObject&) { return std::vector<core::mote::DescriptorBlock>{}; };
+  const camera::CameraConfig config = camera_config(s);
+  const auto settings = s.mission->descriptors;
+  const auto cache = default_cache_dir();
+  return [scene, config, settings, cache](const scenario::SceneObject& o) {
+    for (const auto& solid : scene->objects)
+      if (solid.name == o.name) return descriptor_blocks(solid, config, settings, cache).blocks;
+    throw std::logic_error("no scene solid for object " + o.name);
+  };
+}
 
 }  // namespace
 
@@ -45,9 +72,18 @@ struct CoSimulation::Impl {
   world::OdometryPort odometry;
   radio::Medium medium;
   radio::RadioNode& robot_mote;
+  std::optional<camera::Scene> scene;  // what the camera sees (missions only)
   std::vector<SmartObjectMote> object_motes;
-  core::robot::Explorer explorer;
+  std::optional<camera::SimulatedCamera> cam;
+  std::optional<camera::CameraPort> camera_port;
+  std::unique_ptr<core::robot::Mission> mission;
+  std::unique_ptr<core::robot::Explorer> explorer_only;
+  core::robot::Explorer* explorer_ptr = nullptr;
   MoteScoring scoring;
+  std::optional<MissionFrames> frames;
+  int snapshots = 0;
+  Time last_snapshot;
+  std::optional<Time> mission_end;
   output::RunRecord record;
   output::Trajectory slam_path;
   core::slam::ReplayLog replay;  // SLAM's exact input sequence, for `smartobj replay`
@@ -64,23 +100,86 @@ struct CoSimulation::Impl {
         odometry(world),
         medium(sim, scenario.radio, streams, radio_walls(scenario)),
         robot_mote(medium.add_node(kRobotMoteAddress, robot_mote_position(world, scenario.robot.mote_mount))),
-        object_motes(add_object_motes(scenario, medium, timer, streams,
-                                      [](const scenario::SceneObject&) { return std::vector<core::mote::DescriptorBlock>{}; })),
-        explorer(explorer_config(scenario), world, odometry, robot_mote, timer, streams.stream("slam")),
+        scene(scenario.mission ? std::optional<camera::Scene>(scene_from_scenario(scenario)) : std::nullopt),
+        object_motes(add_object_motes(scenario, medium, timer, streams, blocks_source(scenario, scene ? &*scene : nullptr))),
         scoring(scenario) {
+    if (scenario.mission) {
+      cam.emplace(*scene, camera_config(scenario), streams.stream("camera").next_u64());
+      camera_port.emplace(sim, *cam, [this](Time t) { return world.history().pose_at(t); });
+      mission = std::make_unique<core::robot::Mission>(mission_config(scenario), world, odometry, robot_mote, timer,
+                                                       *camera_port, streams.stream("slam"));
+      explorer_ptr = &mission->explorer();
+      frames.emplace(scenario.run.outputs.frames, scenario.run.outputs.video, scenario.camera.frame_rate_hz);
+      camera_port->set_truth_sink([this](const camera::CapturedFrame& f) { frames->on_captured(f); });
+      mission->set_event_listener([this](const core::robot::MissionEvent& e) { on_mission_event(e); });
+      mission->set_recognition_listener(
+          [this](const core::ports::CameraFrame& f, const core::vision::Recognition& r, std::uint16_t mote) {
+            const auto& motes = explorer().discovery().motes();
+            const std::string name = motes.count(mote) ? motes.at(mote).name : std::string();
+            frames->on_recognition(f, r, mote, name, core::robot::to_string(mission->phase()), record);
+          });
+    } else {
+      explorer_only = std::make_unique<core::robot::Explorer>(explorer_config(scenario), world, odometry, robot_mote,
+                                                              timer, streams.stream("slam"));
+      explorer_ptr = explorer_only.get();
+    }
     record.scenario = &scenario;
     record.program_version = options.program_version;
     record.events = output::EventLog(scenario.run.outputs.events);
     medium.set_event_callback([this](const radio::RadioEvent& e) { log_radio_event(record.events, e); });
-    explorer.discovery().set_discovered_handler([this](const core::robot::DiscoveredMote& m) {
+    explorer().discovery().set_discovered_handler([this](const core::robot::DiscoveredMote& m) {
       record.events.add(sim.now(), "mote_discovered", {{"mote", m.id}, {"name", m.name}, {"blocks", m.block_count}});
     });
-    explorer.set_odometry_listener([this](const core::ports::OdometryIncrement& inc) { replay.events.push_back(inc); });
-    explorer.set_observation_listener([this](const core::slam::RangeObservation& obs) {
+    const auto log_odometry = [this](const core::ports::OdometryIncrement& inc) { replay.events.push_back(inc); };
+    if (mission) mission->set_odometry_listener(log_odometry);
+    else explorer().set_odometry_listener(log_odometry);
+    explorer().set_observation_listener([this](const core::slam::RangeObservation& obs) {
       replay.events.push_back(obs);
       scoring.record_measurement(obs.mote_id, robot_mote.position());
       record.events.add(sim.now(), "range_observation", {{"mote", obs.mote_id}, {"rssi_dbm", obs.rssi_dbm}});
     });
+  }
+
+  core::robot::Explorer& explorer() { return *explorer_ptr; }
+  std::size_t route_size() const { return mission ? mission->exploration_route().size() : scenario.route.waypoints.size(); }
+  bool finished() const { return mission ? mission->done() : explorer_ptr->driver().follower().finished(); }
+
+  void on_mission_event(const core::robot::MissionEvent& e) {
+    record.events.add(sim.now(), "mission_" + e.type, {{"mote", e.mote_id}, {"detail", e.detail}});
+    if (e.type == "explored" || e.type == "labelled") snapshot_map(e.type + (e.mote_id ? "_mote" + std::to_string(e.mote_id) : ""));
+    if (e.type == "mission_complete") mission_end = sim.now();
+  }
+
+  // The map as the robot has it now, as a PNG among the run's files (maps/NN_tSSS_tag.png).
+  void snapshot_map(const std::string& tag) {
+    if (!scenario.run.outputs.map_png) return;
+    output::MapContent map = current_map();
+    map.scenario = &scenario;
+    std::vector<std::uint8_t> png;
+    cv::imencode(".png", output::draw_map(map), png);
+    char name[96];
+    std::snprintf(name, sizeof name, "maps/%02d_t%04lld_%s.png", snapshots++,
+                  static_cast<long long>(std::llround(sim.now().seconds())), tag.c_str());
+    record.extra_files[name] = std::string(png.begin(), png.end());
+    last_snapshot = sim.now();
+  }
+
+  output::MapContent current_map() {
+    output::MapContent map;
+    map.title = scenario.name + "  seed " + std::to_string(scenario.run.seed) + "  t = " +
+                std::to_string(static_cast<long long>(std::llround(sim.now().seconds()))) + " s";
+    map.paths.push_back({"odometry", record.odometry, cv::Scalar(40, 40, 220)});
+    map.paths.push_back({"SLAM", slam_path, cv::Scalar(200, 120, 0)});
+    map.paths.push_back({"true path", record.truth, cv::Scalar(60, 170, 60)});
+    map.motes = scoring.map_marks(explorer().slam());
+    for (const auto& cloud : explorer().slam().particle_clouds()) {
+      std::vector<core::common::Point2D> pts;
+      pts.reserve(cloud.particles.size());
+      for (const auto& p : cloud.particles) pts.push_back({p.x, p.y});
+      map.particle_clouds.push_back(std::move(pts));
+    }
+    if (mission) map.labels = label_marks(scenario, mission->labels());
+    return map;
   }
 
   void on_physics_step() {
@@ -95,19 +194,22 @@ struct CoSimulation::Impl {
   void on_sample() {
     record.truth.push_back({sim.now(), world.pose()});
     replay.truth_poses.push_back({sim.now(), world.pose()});
-    record.odometry.push_back({sim.now(), explorer.driver().odometry_estimate().pose()});
-    slam_path.push_back({sim.now(), explorer.slam().pose()});
-    const auto& f = explorer.driver().follower();
-    if (f.target_index() != last_target || (f.finished() && last_target != scenario.route.waypoints.size())) {
+    record.odometry.push_back({sim.now(), explorer().driver().odometry_estimate().pose()});
+    slam_path.push_back({sim.now(), explorer().slam().pose()});
+    const auto& f = explorer().driver().follower();
+    if (f.target_index() != last_target || (f.finished() && last_target != route_size())) {
       ++waypoints_reached;
       record.events.add(sim.now(), "waypoint_reached", {{"index", last_target}, {"lap", f.laps()}});
-      last_target = f.finished() ? scenario.route.waypoints.size() : f.target_index();
+      last_target = f.finished() ? route_size() : f.target_index();
     }
+    if (mission && mission->phase() == core::robot::MissionPhase::kExplore && snapshots < 12 &&
+        sim.now() - last_snapshot >= kCloudSnapshotPeriod && !explorer().slam().particle_clouds().empty())
+      snapshot_map("particles");
   }
 
   void finish_metrics() {
     const auto truth = world.pose();
-    const auto& driver = explorer.driver();
+    const auto& driver = explorer().driver();
     const auto odom = driver.odometry_estimate().pose();
     auto& m = record.metrics;
     m["scenario"] = scenario.name;
@@ -122,31 +224,27 @@ struct CoSimulation::Impl {
     m["collisions"] = world.contact_count();
     m["stall_recoveries"] = driver.stall_recovery().recoveries();
     m["events_dispatched"] = sim.dispatched_count();
-    m["slam"] = scoring.summary_json(explorer.slam(), truth);
-    m["motes"] = scoring.motes_json(explorer.slam());
+    m["slam"] = scoring.summary_json(explorer().slam(), truth);
+    m["motes"] = scoring.motes_json(explorer().slam());
     m["radio"] = radio_metrics(medium);
-    const auto& ds = explorer.discovery().stats();
-    m["discovery"] = {{"hellos_sent", ds.hellos_sent}, {"motes_discovered", explorer.discovery().motes().size()},
-                      {"observations", ds.observations}, {"malformed", ds.malformed}};
+    const auto& ds = explorer().discovery().stats();
+    m["discovery"] = {{"hellos_sent", ds.hellos_sent}, {"motes_discovered", explorer().discovery().motes().size()},
+                      {"observations", ds.observations}, {"malformed", ds.malformed},
+                      {"descriptor_requests", ds.requests_sent}, {"sleeps_sent", ds.sleeps_sent}, {"blocks", ds.blocks}};
+    if (mission) {
+      m["objects"] = objects_json(scenario, mission->labels(), explorer().slam());
+      m["false_labels"] = false_labels(scenario, mission->labels());
+      m["mission"] = mission_summary_json(m["objects"], m["false_labels"].get<int>(), mission->done(),
+                                          (mission_end ? *mission_end : sim.now()).seconds());
+    }
   }
 
   void finish_map() {
-    record.map.title = scenario.name + "  seed " + std::to_string(scenario.run.seed) + "  t = " +
-                       std::to_string(static_cast<long long>(std::llround(sim.now().seconds()))) + " s";
-    record.map.paths.push_back({"odometry", record.odometry, cv::Scalar(40, 40, 220)});
-    record.map.paths.push_back({"SLAM", slam_path, cv::Scalar(200, 120, 0)});
-    record.map.paths.push_back({"true path", record.truth, cv::Scalar(60, 170, 60)});
-    record.map.motes = scoring.map_marks(explorer.slam());
-    for (const auto& cloud : explorer.slam().particle_clouds()) {
-      std::vector<core::common::Point2D> pts;
-      pts.reserve(cloud.particles.size());
-      for (const auto& p : cloud.particles) pts.push_back({p.x, p.y});
-      record.map.particle_clouds.push_back(std::move(pts));
-    }
+    record.map = current_map();
     record.extra_files["slam.tum"] = output::to_tum(slam_path);
-    record.extra_files["motes.csv"] = motes_csv(explorer.slam().motes());
+    record.extra_files["motes.csv"] = motes_csv(explorer().slam().motes());
     replay.meta.insert(replay.meta.begin(), {"source", "smartobj run " + scenario.name});
-    add_slam_meta(replay, explorer.slam().config(), scenario.run.seed);
+    add_slam_meta(replay, explorer().slam().config(), scenario.run.seed);
     for (const auto& o : scenario.objects)
       if (o.is_smart()) replay.truth_motes[*o.mote_id] = {o.pose.x, o.pose.y};
     std::ostringstream text;
@@ -163,12 +261,16 @@ struct CoSimulation::Impl {
     // Odometry is published after the physics step of the same instant (FIFO at equal times).
     sim.schedule_periodic(step, period_of_rate(scenario.run.odometry_rate_hz), [this] { odometry.publish(sim.now()); });
     sim.schedule_periodic(Time::zero(), kTrajectorySamplePeriod, [this] { on_sample(); });
-    explorer.start();
-    sim.run_until(end, [this] { return explorer.driver().follower().finished(); });
+    if (mission) mission->start();
+    else explorer().start();
+    sim.run_until(end, [this] { return finished(); });
     on_sample();
-    record.events.add(sim.now(), "run_end", {{"route_finished", explorer.driver().follower().finished()}});
+    nlohmann::ordered_json end_fields{{"route_finished", explorer().driver().follower().finished()}};
+    if (mission) end_fields["mission_done"] = mission->done();
+    record.events.add(sim.now(), "run_end", std::move(end_fields));
     finish_metrics();
     finish_map();
+    if (frames) frames->finish(record);
     record.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return std::move(record);
   }

@@ -96,6 +96,11 @@ cv::Mat draw_map(const MapContent& content, double pixels_per_m) {
     cv::drawMarker(img, canvas.px(m.mean), cv::Scalar(200, 0, 200), cv::MARKER_CROSS, 10, 2);
     draw_text(img, m.label, canvas.px(m.mean) + cv::Point(6, 14), 0.4, cv::Scalar(150, 0, 150));
   }
+  for (const auto& l : content.labels) {
+    const cv::Scalar colour = l.correct ? cv::Scalar(40, 160, 40) : cv::Scalar(30, 30, 220);
+    cv::drawMarker(img, canvas.px(l.position), colour, cv::MARKER_DIAMOND, 12, 2, cv::LINE_AA);
+    draw_text(img, l.label, canvas.px(l.position) + cv::Point(8, -8), 0.42, colour);
+  }
 
   int y = canvas.legend_top();
   draw_text(img, content.title, {kMargin, y}, 0.5, cv::Scalar(0, 0, 0));

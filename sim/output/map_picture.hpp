@@ -23,11 +23,19 @@ struct MoteEstimateMark {
   double cov_xx = 0, cov_xy = 0, cov_yy = 0;  // drawn as a 3-sigma ellipse
 };
 
+// A mote the robot labelled with the object its camera found (the mission's result).
+struct ObjectLabelMark {
+  std::string label;
+  core::common::Point2D position;
+  bool correct = true;  // drawn green when it sits on the mote's own object, red otherwise
+};
+
 struct MapContent {
   const scenario::Scenario* scenario = nullptr;
   std::vector<PathLayer> paths;
   std::vector<MoteEstimateMark> motes;
   std::vector<std::vector<core::common::Point2D>> particle_clouds;
+  std::vector<ObjectLabelMark> labels;
   std::string title;
 };
 

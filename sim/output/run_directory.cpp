@@ -31,10 +31,21 @@ RunDirectory::~RunDirectory() {
 }
 
 void RunDirectory::write_text(const std::string& name, const std::string& content) const {
+  fs::create_directories(file(name).parent_path());
   std::ofstream out(file(name), std::ios::binary);
   out << content;
   out.close();
   if (!out) throw std::runtime_error("cannot write " + file(name).string());
+}
+
+void RunDirectory::move_in(const std::string& name, const fs::path& source) const {
+  fs::create_directories(file(name).parent_path());
+  std::error_code ec;
+  fs::rename(source, file(name), ec);
+  if (ec) {  // another file system: copy instead
+    fs::copy_file(source, file(name), fs::copy_options::overwrite_existing);
+    fs::remove(source, ec);
+  }
 }
 
 void RunDirectory::commit() {

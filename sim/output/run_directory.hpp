@@ -15,7 +15,10 @@ class RunDirectory {
 
   // Path of a file inside the (temporary) folder.
   std::filesystem::path file(const std::string& name) const { return temp_ / name; }
+  // `name` may hold sub-folders ("recognitions/mote1.png"); they are created.
   void write_text(const std::string& name, const std::string& content) const;
+  // Moves a file written elsewhere (a video recorded during the run) into the folder as `name`.
+  void move_in(const std::string& name, const std::filesystem::path& source) const;
   // Moves the folder into place, replacing an earlier run directory of the same name.
   void commit();
   const std::filesystem::path& final_path() const { return final_; }

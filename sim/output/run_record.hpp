@@ -2,6 +2,7 @@
 // Everything a finished run leaves behind, gathered by the co-simulator and written by write_run().
 // Keeping the record apart from the writer lets a batch runner or a test inspect a run without files.
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <string>
 
@@ -22,7 +23,9 @@ struct RunRecord {
   EventLog events;
   nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
   MapContent map;                               // paths, motes, particle clouds (scenario filled in by the writer)
-  std::map<std::string, std::string> extra_files;  // name -> content (CSV tables, logs), deterministic
+  std::map<std::string, std::string> extra_files;  // name -> content (CSV tables, logs, PNGs), deterministic
+  // name -> a file already written during the run (camera frames, video): moved into the run directory.
+  std::map<std::string, std::filesystem::path> staged_files;
   // Wall-clock figures: the only part of a run allowed to differ between identical runs.
   double wall_time_s = 0.0;
 };

@@ -21,6 +21,7 @@ void write_run(const RunRecord& record, const std::string& out_dir) {
   else timing["real_time_factor"] = nullptr;
   dir.write_text("timing.json", timing.dump(2) + "\n");
   for (const auto& [name, content] : record.extra_files) dir.write_text(name, content);
+  for (const auto& [name, source] : record.staged_files) dir.move_in(name, source);
   if (s.run.outputs.map_png) {
     MapContent map = record.map;
     map.scenario = &s;

@@ -96,6 +96,23 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
     throw ScenarioError(s.route.where, "route.cruise_speed_mps: " + std::to_string(s.route.cruise_speed_mps) +
                                            " exceeds robot.max_wheel_speed_mps (" +
                                            std::to_string(r.max_wheel_speed_mps) + ")");
+
+  // The camera runs only in the mission: a frame or video request without one would silently give nothing.
+  for (const auto& [key, on] : {std::pair{"frames", s.run.outputs.frames}, std::pair{"video", s.run.outputs.video}})
+    if (on && !s.mission)
+      throw ScenarioError(s.run.outputs.where, std::string("run.outputs.") + key +
+                                                   ": the camera runs only during a mission; add a mission: section");
+  if (s.mission) {
+    std::vector<std::string> smart_names;
+    for (const auto& o : s.objects)
+      if (o.is_smart()) smart_names.push_back(o.name);
+    for (const std::string& t : s.mission->targets)
+      if (std::find(smart_names.begin(), smart_names.end(), t) == smart_names.end()) {
+        std::string message = "mission.targets: '" + t + "' is not the name of a smart object";
+        if (const auto m = closest_match(t, smart_names)) message += " (did you mean '" + *m + "'?)";
+        throw ScenarioError(s.mission->where, message);
+      }
+  }
 }
 
 }  // namespace smartobj::sim::scenario

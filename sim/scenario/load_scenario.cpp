@@ -24,6 +24,7 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   if (const YAML::Node radio = top.child("radio")) parse_radio(radio, ctx, s.radio);
   if (const YAML::Node slam = top.child("slam")) parse_slam(slam, ctx, s.slam);
   if (const YAML::Node camera = top.child("camera")) parse_camera(camera, ctx, s.camera);
+  if (top.has("mission")) parse_mission(top.child("mission"), ctx, s.mission.emplace());
   top.finish();
   check_consistency(s, ctx);
   return s;

@@ -25,16 +25,11 @@ void parse_run(const YAML::Node& node, const ParseContext& ctx, Run& r) {
   r.seed = static_cast<std::uint64_t>(map.integer("seed", static_cast<std::int64_t>(r.seed), Range{0, 9.0e15}));
   if (const YAML::Node o = map.child("outputs")) {
     MapReader out(o, "run.outputs", ctx.file);
+    r.outputs.where = out.location();
     r.outputs.map_png = out.boolean("map_png", r.outputs.map_png);
     r.outputs.events = out.boolean("events", r.outputs.events);
     r.outputs.frames = out.boolean("frames", r.outputs.frames);
     r.outputs.video = out.boolean("video", r.outputs.video);
-    // The camera does not take part in runs until the mission does (it renders on demand through
-    // `smartobj render`); a key that would be silently ignored is refused instead.
-    for (const char* key : {"frames", "video"})
-      if (out.boolean(key, false))
-        throw ScenarioError(out.location_of(key), std::string("run.outputs.") + key +
-                                                      ": not supported yet: runs do not use the camera (use smartobj render)");
     out.finish();
   }
   map.finish();

@@ -10,6 +10,7 @@
 #include "core/common/pose2d.hpp"
 #include "core/slam/measurement_model.hpp"
 #include "core/slam/range_only_slam.hpp"
+#include "core/vision/features.hpp"
 #include "sim/camera/camera_config.hpp"
 #include "sim/camera/scene.hpp"
 #include "sim/radio/radio_config.hpp"
@@ -111,7 +112,8 @@ struct Outputs {
   bool map_png = true;
   bool events = true;
   bool frames = false;  // PNG dump of camera frames
-  bool video = false;
+  bool video = false;   // camera.mp4 (or .avi) of every frame the mission's camera took
+  SourceLocation where;  // of run.outputs, for errors found later
 };
 
 struct Run {
@@ -137,6 +139,30 @@ struct Slam {
   SourceLocation where;
 };
 
+// How each smart object's manufacturer built the descriptor cloud stored in its mote (PAPER.md 4.2).
+struct DescriptorSettings {
+  core::vision::Method method = core::vision::Method::kMobif;
+  std::vector<double> distances_m{1.0, 3.0, 5.0};
+  double step_rad = 0.5235987755982988;  // 30 degrees between reference views
+  std::size_t budget_bytes = 32 * 1024;  // of a 1 MB flash: the transfer time, not the flash, is the limit
+};
+
+// The end-to-end mission (PAPER.md section 5): present = the robot runs it after exploring.
+struct Mission {
+  std::vector<std::string> targets;  // wanted object names; empty = every smart object discovered
+  bool floor_plan = true;            // the robot is given the walls and furniture (grid A*); else bump-and-recover
+  double explore_timeout_s = 400.0;
+  double search_radius_m = 1.8;      // where to stand, from the mote's radio estimate, to scan
+  double standoff_m = 1.3;           // final distance to the recognised object
+  double scan_turn_rate_rad_s = 0.6981317007977318;  // 40 deg/s
+  int viewpoints = 3;                // scan positions tried per target before giving up
+  double phase_timeout_s = 90.0;     // travel, transfer, scan and approach each
+  double sleep_s = 15.0;             // SLEEP sent to the other motes in Discovery Mode (covers the transfer)
+  int refine_frames = 3;             // still frames averaged for the refined position
+  DescriptorSettings descriptors;
+  SourceLocation where;
+};
+
 struct Scenario {
   std::string name;
   std::string source_file;  // as given on the command line
@@ -152,6 +178,7 @@ struct Scenario {
   radio::RadioConfig radio;
   Slam slam;
   camera::CameraConfig camera;  // the mount is robot.camera_mount
+  std::optional<Mission> mission;  // absent: the robot only explores (drives the route and maps the motes)
 };
 
 }  // namespace smartobj::sim::scenario

@@ -276,6 +276,31 @@ void write_camera(YAML::Emitter& out, const camera::CameraConfig& c) {
   out << YAML::EndMap;
 }
 
+void write_mission(YAML::Emitter& out, const Mission& m) {
+  out << YAML::Key << "mission" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "targets" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const auto& t : m.targets) out << t;
+  out << YAML::EndSeq;
+  kv(out, "floor_plan", m.floor_plan);
+  kv(out, "explore_timeout_s", m.explore_timeout_s);
+  kv(out, "search_radius_m", m.search_radius_m);
+  kv(out, "standoff_m", m.standoff_m);
+  kv(out, "scan_turn_rate", m.scan_turn_rate_rad_s);
+  kv(out, "viewpoints", static_cast<std::int64_t>(m.viewpoints));
+  kv(out, "phase_timeout_s", m.phase_timeout_s);
+  kv(out, "sleep_s", m.sleep_s);
+  kv(out, "refine_frames", static_cast<std::int64_t>(m.refine_frames));
+  out << YAML::Key << "descriptors" << YAML::Value << YAML::BeginMap;
+  kv(out, "method", std::string(core::vision::method_name(m.descriptors.method)));
+  out << YAML::Key << "distances_m" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (double d : m.descriptors.distances_m) out << number(d);
+  out << YAML::EndSeq;
+  kv(out, "step", m.descriptors.step_rad);
+  kv(out, "budget_bytes", static_cast<std::int64_t>(m.descriptors.budget_bytes));
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
@@ -297,6 +322,7 @@ std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
   write_radio(out, s.radio);
   write_slam(out, s.slam);
   write_camera(out, s.camera);
+  if (s.mission) write_mission(out, *s.mission);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -74,7 +74,9 @@ const Expected kCases[] = {
     {"cylinder_with_size.yaml", 8, 5, "objects[0].size_m: a cylinder takes 'diameter_m', not 'size_m'"},
     {"box_with_diameter.yaml", 8, 5, "objects[0].diameter_m: only a cylinder has a diameter"},
     {"unknown_shape.yaml", 4, 38, "objects[0].shape: expected 'box' or 'cylinder', got 'sphere'"},
-    {"frames_output_unsupported.yaml", 7, 13, "run.outputs.frames: not supported yet"},
+    {"frames_without_mission.yaml", 7, 12, "run.outputs.frames: the camera runs only during a mission"},
+    {"mission_target_typo.yaml", 8, 3, "mission.targets: 'mugg' is not the name of a smart object (did you mean 'mug'?)"},
+    {"mission_bad_method.yaml", 10, 5, "mission.descriptors.method: expected mobif, sift, orb or akaze, got 'surf'"},
     {"polygon_two_points.yaml", 4, 16, "world.walls[0].polygon: expected at least 3 points, got 2"},
     {"theta_and_theta_deg.yaml", 4, 35, "robot.start.theta: give either 'theta' (radians) or 'theta_deg', not both"},
 };

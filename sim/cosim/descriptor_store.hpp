@@ -1,0 +1,55 @@
+#pragma once
+// The manufacturer's side of PAPER.md 4.2, once per smart object: reference views rendered by the
+// simulator all around the object, their descriptors merged into one cloud within the mote's byte budget,
+// and the cloud cut into the blocks the mote stores. Building takes seconds per object, so the blocks are
+// cached on disk under a key made of everything they depend on (object shape and texture, camera optics and
+// mount, extractor, views, budget, block format, and kAlgorithmVersion for the code itself): runs with the
+// same inputs share them, and a changed input can never pick up a stale cloud.
+//
+// Cache folder: $SMARTOBJ_CACHE_DIR, else $XDG_CACHE_HOME/smartobj, else $HOME/.cache/smartobj; when none can
+// be created the blocks are built in memory every time. Files are written to a temporary name and renamed,
+// so concurrent runs (smartobj mc workers) never read a half-written cloud; a damaged file is rebuilt.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/mote/mote_config.hpp"
+#include "sim/camera/camera_config.hpp"
+#include "sim/camera/scene.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace smartobj::sim::cosim {
+
+// Bump when the reference views, the extractors or the cloud builder change what they produce.
+inline constexpr int kAlgorithmVersion = 1;
+
+struct StoredBlocks {
+  std::vector<core::mote::DescriptorBlock> blocks;
+  std::size_t views = 0;     // reference views the cloud was built from (0 when read from the cache)
+  bool from_cache = false;
+  std::string cache_file;    // empty when not cached
+};
+
+// The cache folder from the environment, or nullopt.
+std::optional<std::filesystem::path> default_cache_dir();
+
+// The key of an object's cloud (hex), from everything the blocks depend on.
+std::string descriptor_key(const camera::Solid& object, const camera::CameraConfig& camera,
+                           const scenario::DescriptorSettings& settings);
+
+// Renders and builds the blocks (no cache).
+StoredBlocks build_descriptor_blocks(const camera::Solid& object, const camera::CameraConfig& camera,
+                                     const scenario::DescriptorSettings& settings);
+
+// From the cache when present and intact, else built (and stored when cache_dir is given).
+StoredBlocks descriptor_blocks(const camera::Solid& object, const camera::CameraConfig& camera,
+                               const scenario::DescriptorSettings& settings,
+                               const std::optional<std::filesystem::path>& cache_dir);
+
+// The block file format shared with `smartobj cloud`: "# comments", a "sid,data" header, then one
+// "sid,hex bytes" line per block. read_block_file returns nullopt on any malformed line.
+std::string format_block_file(const std::vector<core::mote::DescriptorBlock>& blocks, const std::string& comment);
+std::optional<std::vector<core::mote::DescriptorBlock>> parse_block_file(const std::string& text);
+
+}  // namespace smartobj::sim::cosim

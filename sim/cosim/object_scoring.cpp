@@ -1,0 +1,90 @@
+#include "sim/cosim/object_scoring.hpp"
+
+#include <cmath>
+
+namespace smartobj::sim::cosim {
+
+namespace {
+
+double distance(const scenario::SceneObject& o, core::common::Point2D p) { return std::hypot(o.pose.x - p.x, o.pose.y - p.y); }
+
+}  // namespace
+
+LabelVerdict judge_label(const scenario::Scenario& s, const core::robot::ObjectLabel& label) {
+  LabelVerdict v;
+  double best = kAssociationRadiusM;
+  for (const auto& o : s.objects) {
+    const double d = distance(o, label.position);
+    if (d <= best) {
+      best = d;
+      v.seen = &o;
+    }
+  }
+  v.correct = v.seen && v.seen->mote_id == label.mote_id;
+  return v;
+}
+
+nlohmann::ordered_json objects_json(const scenario::Scenario& s, const std::vector<core::robot::ObjectLabel>& labels,
+                                    const core::slam::RangeOnlySlam& slam) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const auto& o : s.objects) {
+    if (!o.is_smart()) continue;
+    nlohmann::ordered_json j;
+    j["name"] = o.name;
+    j["mote_id"] = *o.mote_id;
+    const core::robot::ObjectLabel* label = nullptr;
+    for (const auto& l : labels)
+      if (l.mote_id == *o.mote_id) label = &l;
+    j["recognized"] = label != nullptr;
+    j["correct"] = label != nullptr && judge_label(s, *label).correct;
+    j["time_s"] = label ? nlohmann::ordered_json(label->time.seconds()) : nlohmann::ordered_json(nullptr);
+    if (label) {
+      j["coarse_error_m"] = distance(o, label->coarse);
+    } else if (const auto est = slam.mote(*o.mote_id)) {
+      j["coarse_error_m"] = distance(o, {est->mean.x(), est->mean.y()});
+    } else {
+      j["coarse_error_m"] = nullptr;
+    }
+    j["refined_error_m"] = label ? nlohmann::ordered_json(distance(o, label->position)) : nlohmann::ordered_json(nullptr);
+    j["refined"] = label != nullptr && label->refined;
+    list.push_back(std::move(j));
+  }
+  return list;
+}
+
+int false_labels(const scenario::Scenario& s, const std::vector<core::robot::ObjectLabel>& labels) {
+  int n = 0;
+  for (const auto& l : labels) n += judge_label(s, l).correct ? 0 : 1;
+  return n;
+}
+
+nlohmann::ordered_json mission_summary_json(const nlohmann::ordered_json& objects, int false_count, bool complete,
+                                            double time_s) {
+  int recognised = 0, correct = 0, coarse_n = 0, refined_n = 0;
+  double coarse = 0, refined = 0;
+  for (const auto& o : objects) {
+    recognised += o["recognized"].get<bool>();
+    correct += o["correct"].get<bool>();
+    if (!o["coarse_error_m"].is_null()) coarse += o["coarse_error_m"].get<double>(), ++coarse_n;
+    if (!o["refined_error_m"].is_null()) refined += o["refined_error_m"].get<double>(), ++refined_n;
+  }
+  nlohmann::ordered_json j;
+  j["complete"] = complete;
+  j["time_s"] = time_s;
+  j["objects"] = objects.size();
+  j["recognized"] = recognised;
+  j["correct"] = correct;
+  j["false_labels"] = false_count;
+  j["mean_coarse_error_m"] = coarse_n ? nlohmann::ordered_json(coarse / coarse_n) : nlohmann::ordered_json(nullptr);
+  j["mean_refined_error_m"] = refined_n ? nlohmann::ordered_json(refined / refined_n) : nlohmann::ordered_json(nullptr);
+  return j;
+}
+
+std::vector<output::ObjectLabelMark> label_marks(const scenario::Scenario& s,
+                                                 const std::vector<core::robot::ObjectLabel>& labels) {
+  std::vector<output::ObjectLabelMark> marks;
+  for (const auto& l : labels) marks.push_back({std::to_string(l.mote_id) + " " + l.name, l.position, judge_label(s, l).correct});
+  return marks;
+}
+
+}  // namespace smartobj::sim::cosim
