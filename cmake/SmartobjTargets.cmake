@@ -24,11 +24,12 @@ endfunction()
 # Tests run from the project root so they can read tests/data files by relative path.
 function(smartobj_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
+  add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/test_environment.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock smartobj_warnings)
-  # Every test shares one descriptor cache in the build folder, filled once by descriptor_cache_warmup
-  # (tests/CMakeLists.txt) before anything that may run a mission: a cold cache costs minutes per scenario.
+  # Every test shares one descriptor cache in the build folder (tests/support/test_environment.cpp), filled
+  # once by descriptor_cache_warmup (tests/CMakeLists.txt) before anything that may run a mission: a cold
+  # cache costs minutes per scenario.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "SMARTOBJ_BUILD_DIR=${PROJECT_BINARY_DIR};SMARTOBJ_CACHE_DIR=${PROJECT_BINARY_DIR}/descriptor-cache"
+                       PROPERTIES ENVIRONMENT "SMARTOBJ_BUILD_DIR=${PROJECT_BINARY_DIR}"
                                   FIXTURES_REQUIRED descriptor_cache)
 endfunction()

@@ -1,0 +1,16 @@
+// Linked into every test program: points the test, and the smartobj processes it starts, at the build
+// folder's shared descriptor cache (filled once by the descriptor_cache_warmup fixture), unless the caller
+// chose another. ctest's ENVIRONMENT property cannot carry a second variable through gtest_discover_tests
+// (the list separator splits it), hence this.
+#include <cstdlib>
+#include <string>
+
+namespace {
+
+const bool kCacheDirSet = [] {
+  if (const char* build = std::getenv("SMARTOBJ_BUILD_DIR"); build && *build)
+    ::setenv("SMARTOBJ_CACHE_DIR", (std::string(build) + "/descriptor-cache").c_str(), 0);
+  return true;
+}();
+
+}  // namespace
