@@ -117,3 +117,7 @@ mission:
   floor_plan: true
   search_radius_m: 1.5
   standoff_m: 1.1
+  viewpoints: 4
+  # 5 m views are useless in rooms of 4-6 m, and 219 descriptors (32 KB) left about 6 per view; at 96 KB
+  # (about 650 blocks, 14 s to transfer) seed 1 recognised 3 objects instead of 2.
+  descriptors: {distances_m: [1, 2, 3], step_deg: 30, budget_bytes: 98304}

@@ -46,6 +46,9 @@ struct Mission::Target {
   std::optional<Point2D> sighting;     // where the scan saw it
   std::optional<Point2D> facing;       // what the robot turns to face before refining
   std::vector<Point2D> refined;        // stand-off detections
+  std::vector<Point2D> refined_relative;  // the same in the robot frame
+  Point2D sighting_relative;
+  Time sighting_time, last_seen;
   int refine_frames_seen = 0;
 };
 
@@ -62,6 +65,13 @@ std::string fixed(double v, int digits = 2) {
 // A blurred frame shows the scene around the middle of its exposure.
 Time mid_exposure(const ports::CameraFrame& f) {
   return f.exposure_start + Time::ns((f.exposure_end - f.exposure_start) / Time::ns(2));
+}
+
+// p seen from a robot at `pose`: x forward, y left.
+Point2D in_robot_frame(const Pose2D& pose, Point2D p) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double dx = p.x - pose.x, dy = p.y - pose.y;
+  return {c * dx + s * dy, -s * dx + c * dy};
 }
 
 std::string xy(Point2D p) { return "(" + fixed(p.x) + ", " + fixed(p.y) + ")"; }
@@ -215,6 +225,12 @@ void Mission::finish_exploration(const std::string& why) {
 void Mission::choose_target() {
   target_.reset();
   leg_.reset();
+  leg_goal_.reset();
+  replan_pending_ = false;
+  // Learned obstacles are forgotten with the target: most are drift-displaced walls, and kept for good
+  // they pile up in door openings until a room cannot be reached any more.
+  if (config_.floor_plan && planner_ && planner_->floor_plan().boxes.size() != config_.floor_plan->boxes.size())
+    planner_.emplace(*config_.floor_plan, config_.planner);
   const Pose2D here = pose();
   std::optional<std::uint16_t> best;
   double best_d = 0;
@@ -419,7 +435,12 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   }
   ++target_->refine_frames_seen;
   const Pose2D at = track_.at(mid_exposure(frame));
-  if (r.present) target_->refined.push_back(sighted_position(at, config_.camera_mount, r));
+  if (r.present) {
+    const Point2D p = sighted_position(at, config_.camera_mount, r);
+    target_->refined.push_back(p);
+    target_->refined_relative.push_back(in_robot_frame(at, p));
+    target_->last_seen = mid_exposure(frame);
+  }
   if (static_cast<int>(target_->refined.size()) >= config_.refine_frames) label(true);
   else if (target_->refine_frames_seen >= config_.refine_attempts) label(!target_->refined.empty());
 }
@@ -429,6 +450,8 @@ void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recogni
   const Pose2D at = track_.at(mid_exposure(frame));
   const Point2D seen = sighted_position(at, config_.camera_mount, r);
   t.sighting = seen;
+  t.sighting_relative = in_robot_frame(at, seen);
+  t.sighting_time = mid_exposure(frame);
   t.facing = seen;
   emit("sighted", t.id, "at " + xy(seen) + ", " + std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
   // Stand off on the line from the object to the robot.
@@ -449,6 +472,7 @@ void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recogni
 
 void Mission::start_refine() {
   target_->refined.clear();
+  target_->refined_relative.clear();
   target_->refine_frames_seen = 0;
   set_phase(MissionPhase::kRefine);
 }
@@ -462,13 +486,19 @@ void Mission::label(bool refined) {
   l.time = timer_.now();
   l.refined = refined && !t.refined.empty();
   if (l.refined) {
-    for (const auto& p : t.refined) {
-      l.position.x += p.x / static_cast<double>(t.refined.size());
-      l.position.y += p.y / static_cast<double>(t.refined.size());
+    const double n = static_cast<double>(t.refined.size());
+    for (std::size_t i = 0; i < t.refined.size(); ++i) {
+      l.position.x += t.refined[i].x / n;
+      l.position.y += t.refined[i].y / n;
+      l.relative.x += t.refined_relative[i].x / n;
+      l.relative.y += t.refined_relative[i].y / n;
     }
     l.detections = static_cast<int>(t.refined.size());
+    l.seen_at = t.last_seen;
   } else {
     l.position = *t.sighting;
+    l.relative = t.sighting_relative;
+    l.seen_at = t.sighting_time;
     l.detections = 1;
   }
   labels_.push_back(l);

@@ -43,6 +43,10 @@ struct ObjectLabel {
   common::Time time;
   int detections = 0;             // frames behind `position`
   bool refined = false;           // false: only the scan sighting (the stand-off frames failed)
+  // What the camera alone measured: the object in the robot's frame (x forward, y left) at `seen_at`,
+  // averaged over the detections. With the true pose at that time it scores the camera apart from drift.
+  common::Point2D relative;
+  common::Time seen_at;
 };
 
 struct MissionEvent {

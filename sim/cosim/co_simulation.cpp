@@ -1,5 +1,6 @@
 #include "sim/cosim/co_simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -84,6 +85,7 @@ struct CoSimulation::Impl {
   int snapshots = 0;
   Time last_snapshot;
   std::optional<Time> mission_end;
+  std::map<std::uint16_t, double> camera_errors;  // by mote: see score_camera
   output::RunRecord record;
   output::Trajectory slam_path;
   core::slam::ReplayLog replay;  // SLAM's exact input sequence, for `smartobj replay`
@@ -148,6 +150,25 @@ struct CoSimulation::Impl {
     record.events.add(sim.now(), "mission_" + e.type, {{"mote", e.mote_id}, {"detail", e.detail}});
     if (e.type == "explored" || e.type == "labelled") snapshot_map(e.type + (e.mote_id ? "_mote" + std::to_string(e.mote_id) : ""));
     if (e.type == "mission_complete") mission_end = sim.now();
+    if (e.type == "labelled") score_camera(mission->labels().back());
+  }
+
+  // The camera's part of a label: its relative measurement placed at the robot's true pose.
+  void score_camera(const core::robot::ObjectLabel& l) {
+    // From the 10 Hz truth trajectory: the physics pose history spans only the last seconds, and a scan
+    // sighting can be older than that when the label is made.
+    const auto& truth = record.truth;
+    const auto after = std::lower_bound(truth.begin(), truth.end(), l.seen_at,
+                                        [](const auto& sample, Time t) { return sample.time < t; });
+    if (after == truth.begin() || after == truth.end()) return;
+    const auto& a = *(after - 1);
+    const auto& b = *after;
+    const double f = (l.seen_at - a.time).seconds() / std::max(1e-9, (b.time - a.time).seconds());
+    const core::common::Pose2D pose{a.pose.x + f * (b.pose.x - a.pose.x), a.pose.y + f * (b.pose.y - a.pose.y),
+                                    a.pose.theta + f * core::common::wrap_angle(b.pose.theta - a.pose.theta)};
+    const core::common::Point2D p = pose.transform(l.relative);
+    for (const auto& o : scenario.objects)
+      if (o.mote_id == l.mote_id) camera_errors[l.mote_id] = std::hypot(p.x - o.pose.x, p.y - o.pose.y);
   }
 
   // The map as the robot has it now, as a PNG among the run's files (maps/NN_tSSS_tag.png).
@@ -232,7 +253,7 @@ struct CoSimulation::Impl {
                       {"observations", ds.observations}, {"malformed", ds.malformed},
                       {"descriptor_requests", ds.requests_sent}, {"sleeps_sent", ds.sleeps_sent}, {"blocks", ds.blocks}};
     if (mission) {
-      m["objects"] = objects_json(scenario, mission->labels(), explorer().slam());
+      m["objects"] = objects_json(scenario, mission->labels(), explorer().slam(), camera_errors);
       m["false_labels"] = false_labels(scenario, mission->labels());
       m["mission"] = mission_summary_json(m["objects"], m["false_labels"].get<int>(), mission->done(),
                                           (mission_end ? *mission_end : sim.now()).seconds());

@@ -2,6 +2,8 @@
 // Scores the mission's labels against the truth only the simulator knows. A label names the true object
 // nearest to its position (within kAssociationRadiusM): it is correct when that object carries the
 // labelled mote; a label on a dummy, on another smart object or on nothing is a false label.
+#include <map>
+
 #include <nlohmann/json.hpp>
 
 #include "core/robot/mission.hpp"
@@ -21,9 +23,11 @@ LabelVerdict judge_label(const scenario::Scenario& s, const core::robot::ObjectL
 
 // One entry per smart object of the scenario, in scenario order: name, mote_id, recognized, correct,
 // time_s, coarse_error_m (radio only: the estimate the robot set out with, else SLAM's final one),
-// refined_error_m (after the camera; null when not recognised).
+// refined_error_m (after the camera; null when not recognised), camera_error_m (the camera's relative
+// measurement placed at the robot's true pose: the refined error without the dead-reckoning drift).
 nlohmann::ordered_json objects_json(const scenario::Scenario& s, const std::vector<core::robot::ObjectLabel>& labels,
-                                    const core::slam::RangeOnlySlam& slam);
+                                    const core::slam::RangeOnlySlam& slam,
+                                    const std::map<std::uint16_t, double>& camera_errors);
 int false_labels(const scenario::Scenario& s, const std::vector<core::robot::ObjectLabel>& labels);
 // Summary figures: counts, mean errors, mission time.
 nlohmann::ordered_json mission_summary_json(const nlohmann::ordered_json& objects, int false_labels,
