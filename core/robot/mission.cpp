@@ -40,9 +40,8 @@ struct Mission::Target {
   vision::DescriptorCloud cloud;  // the recogniser keeps a pointer to it
   std::unique_ptr<vision::Recogniser> recogniser;
   std::size_t cloud_size = 0;
-  double scan_turned = 0.0;            // rad turned in the current scan
-  double scan_last_heading = 0.0;
-  double scan_direction = 1.0;
+  std::vector<double> scan_headings;   // robot headings the sweep turns to, in order
+  std::size_t scan_step = 0;
   std::optional<Point2D> sighting;     // where the scan saw it
   std::optional<Point2D> facing;       // what the robot turns to face before refining
   std::vector<Point2D> refined;        // stand-off detections
@@ -159,9 +158,10 @@ void Mission::tick() {
       else if (now - phase_start_ > config_.explore_timeout) finish_exploration("explore timeout");
       break;
     case MissionPhase::kTravel:
-      if (timed_out) {
-        emit("travel_timeout", target_->id);
-        if (!go_to_next_viewpoint()) give_up("could not reach a viewpoint in time");
+      if (timed_out || leg_bumps_ > config_.max_bumps_per_leg) {
+        emit(timed_out ? "travel_timeout" : "travel_blocked", target_->id,
+             std::to_string(leg_bumps_) + " bumps on the way");
+        if (!go_to_next_viewpoint()) give_up("could not reach a viewpoint");
       } else if (leg_->finished()) {
         enter_discovery_mode();
       } else {
@@ -174,14 +174,20 @@ void Mission::tick() {
       if (timed_out) give_up("descriptor transfer timed out");
       break;
     case MissionPhase::kScan: {
-      const double heading = pose().theta;
-      target_->scan_turned += std::abs(common::wrap_angle(heading - target_->scan_last_heading));
-      target_->scan_last_heading = heading;
-      if (target_->scan_turned > 2 * std::numbers::pi + 0.2 || timed_out) {
-        emit("not_seen", target_->id, "scan of " + fixed(target_->scan_turned, 1) + " rad without the object");
+      Target& t = *target_;
+      double error = common::wrap_angle(t.scan_headings[t.scan_step] - pose().theta);
+      if (std::abs(error) < 0.05 && t.scan_step + 1 < t.scan_headings.size()) {
+        ++t.scan_step;
+        error = common::wrap_angle(t.scan_headings[t.scan_step] - pose().theta);
+      }
+      if ((std::abs(error) < 0.05 && t.scan_step + 1 == t.scan_headings.size()) || timed_out) {
+        emit("not_seen", t.id, "sweep of +-" + fixed(config_.scan_half_width_rad * 180 / std::numbers::pi, 0) +
+                                   " deg around the estimate without the object");
         if (!go_to_next_viewpoint()) give_up("not visible from any viewpoint");
       } else {
-        command(0, target_->scan_direction * config_.scan_turn_rate_rad_s);
+        // The scan rate while sweeping (a constant blur), slowing down only on the last few degrees.
+        const double rate = config_.scan_turn_rate_rad_s;
+        command(0, std::clamp(3.0 * error, -rate, rate));
       }
       break;
     }
@@ -321,6 +327,7 @@ bool Mission::go_to_next_viewpoint() {
   leg.waypoints = best->path;
   leg.loop = false;
   leg_.emplace(leg);
+  leg_bumps_ = 0;
   set_phase(MissionPhase::kTravel);
   return true;
 }
@@ -365,6 +372,7 @@ void Mission::learn_obstacle() {
   FloorPlan plan = planner_->floor_plan();
   plan.boxes.push_back({{p.x + ahead * std::cos(p.theta), p.y + ahead * std::sin(p.theta), p.theta}, 0.3, 0.3});
   planner_.emplace(plan, config_.planner);
+  ++leg_bumps_;
   emit("bump", target_ ? target_->id : 0, "obstacle learned at " + xy({p.x, p.y}));
   replan_pending_ = true;
 }
@@ -409,12 +417,15 @@ void Mission::on_transfer(const TransferStatus& s) {
 
 void Mission::start_scan() {
   Target& t = *target_;
-  t.scan_turned = 0;
-  t.scan_last_heading = pose().theta;
-  // Turn towards the radio estimate first: the object is most likely there.
-  const Pose2D cam = camera_pose(pose(), config_.camera_mount);
-  const double to_estimate = common::wrap_angle(std::atan2(t.coarse.y - cam.y, t.coarse.x - cam.x) - cam.theta);
-  t.scan_direction = to_estimate >= 0 ? 1.0 : -1.0;
+  // Face the radio estimate (the object is most likely there), sweep left, then right across it: about
+  // the estimate's uncertainty seen from the search radius. Sweeping both ways also cancels most of a
+  // wheel-base calibration error, which a full turn on the spot adds to the heading each time.
+  const Pose2D here = pose();
+  const double facing = common::wrap_angle(std::atan2(t.coarse.y - here.y, t.coarse.x - here.x) - config_.camera_mount.yaw_rad);
+  const double half = config_.scan_half_width_rad;
+  // Each step under 180 degrees, so turning the short way to it is turning the intended way.
+  t.scan_headings = {facing, common::wrap_angle(facing + half), facing, common::wrap_angle(facing - half)};
+  t.scan_step = 0;
   set_phase(MissionPhase::kScan);
   emit("scan", t.id, std::to_string(t.cloud_size) + " descriptors");
 }
@@ -429,13 +440,15 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   const vision::BlurPrior prior = vision::blur_prior_from_motion(frame.intrinsics, exposure_s, yaw_rate);
   const vision::Recognition r = target_->recogniser->recognise(frame, *extractor_, &prior);
   if (on_recognition_) on_recognition_(frame, r, target_->id);
+  const bool seen = plausible_sighting(r, frame.intrinsics);
+  if (r.present && !seen) emit("implausible", target_->id, std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
   if (phase_ == MissionPhase::kScan) {
-    if (r.present) on_sighting(frame, r);
+    if (seen) on_sighting(frame, r);
     return;
   }
   ++target_->refine_frames_seen;
   const Pose2D at = track_.at(mid_exposure(frame));
-  if (r.present) {
+  if (seen) {
     const Point2D p = sighted_position(at, config_.camera_mount, r);
     target_->refined.push_back(p);
     target_->refined_relative.push_back(in_robot_frame(at, p));

@@ -121,6 +121,7 @@ class Mission {
   std::optional<WaypointFollower> leg_;
   std::optional<common::Point2D> leg_goal_;
   bool replan_pending_ = false;
+  int leg_bumps_ = 0;  // stalls since the current viewpoint was chosen
 
   MissionPhase phase_ = MissionPhase::kExplore;
   common::Time phase_start_;

@@ -31,7 +31,11 @@ struct MissionConfig {
   double search_radius_m = 1.8;     // scan from this far from the mote's radio estimate
   double standoff_m = 1.3;          // look at the recognised object from this far
   double scan_turn_rate_rad_s = 0.52;
+  double scan_half_width_rad = 1.92;  // sweep +-110 degrees around the radio estimate's direction
   int viewpoints = 3;               // scan positions per target before giving up
+  // Stalls on the way to one viewpoint before trying the next: past a few, dead reckoning has drifted so
+  // far that the plan no longer matches the walls, and pushing on only adds drift.
+  int max_bumps_per_leg = 4;
   int refine_frames = 3;            // detections averaged at the stand-off
   int refine_attempts = 10;         // frames tried there before settling for what was seen
   common::Time settle_time = common::Time::ms(600);  // after stopping, before trusting still frames

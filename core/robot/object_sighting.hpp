@@ -23,4 +23,18 @@ inline common::Point2D sighted_position(const common::Pose2D& pose, const Camera
   return {cam.x + r.distance_m * std::cos(heading), cam.y + r.distance_m * std::sin(heading)};
 }
 
+// A recognition the mission may act on. The geometric check can pass on a handful of scattered matches
+// that agree by chance on a huge, close object (seen in the office: 5 inliers across the whole frame,
+// "0.24 m away"). A real sighting is of plausible size and distance, and its inliers lie on the object.
+inline bool plausible_sighting(const vision::Recognition& r, const ports::CameraIntrinsics& k) {
+  if (!r.present || !(r.distance_m >= 0.3 && r.distance_m <= 6.0)) return false;
+  if (k.width > 0 && r.box.width > 0.6 * k.width) return false;
+  if (k.height > 0 && r.box.height > 0.9 * k.height) return false;
+  const double mx = 0.25 * r.box.width, my = 0.25 * r.box.height;
+  for (const auto& p : r.inlier_points)
+    if (p.x < r.box.x - mx || p.x > r.box.x + r.box.width + mx || p.y < r.box.y - my || p.y > r.box.y + r.box.height + my)
+      return false;
+  return true;
+}
+
 }  // namespace smartobj::core::robot

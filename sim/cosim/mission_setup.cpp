@@ -36,6 +36,7 @@ core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   c.search_radius_m = m.search_radius_m;
   c.standoff_m = m.standoff_m;
   c.scan_turn_rate_rad_s = m.scan_turn_rate_rad_s;
+  c.scan_half_width_rad = m.scan_half_width_rad;
   c.viewpoints = m.viewpoints;
   c.refine_frames = m.refine_frames;
   c.method = m.descriptors.method;

@@ -48,6 +48,10 @@ void parse_mission(const YAML::Node& node, const ParseContext& ctx, Mission& m) 
   if (!(m.scan_turn_rate_rad_s >= 0.017 && m.scan_turn_rate_rad_s <= 3.1416))
     throw ScenarioError(map.location_of(map.has("scan_turn_rate") ? "scan_turn_rate" : "scan_turn_rate_deg"),
                         "mission.scan_turn_rate: expected 1 to 180 degrees per second");
+  m.scan_half_width_rad = read_angle(map, "scan_half_width", m.scan_half_width_rad);
+  if (!(m.scan_half_width_rad >= 0.17 && m.scan_half_width_rad <= 3.1416))
+    throw ScenarioError(map.location_of(map.has("scan_half_width") ? "scan_half_width" : "scan_half_width_deg"),
+                        "mission.scan_half_width: expected 10 to 180 degrees");
   m.viewpoints = static_cast<int>(map.integer("viewpoints", m.viewpoints, Range{1, 16}));
   m.phase_timeout_s = map.number("phase_timeout_s", m.phase_timeout_s, Range{1.0, 1e5});
   m.sleep_s = map.number("sleep_s", m.sleep_s, Range{0.0, 3600.0});

@@ -155,6 +155,7 @@ struct Mission {
   double search_radius_m = 1.8;      // where to stand, from the mote's radio estimate, to scan
   double standoff_m = 1.3;           // final distance to the recognised object
   double scan_turn_rate_rad_s = 0.6981317007977318;  // 40 deg/s
+  double scan_half_width_rad = 1.9198621771937625;   // sweep +-110 degrees around the radio estimate
   int viewpoints = 3;                // scan positions tried per target before giving up
   double phase_timeout_s = 90.0;     // travel, transfer, scan and approach each
   double sleep_s = 15.0;             // SLEEP sent to the other motes in Discovery Mode (covers the transfer)

@@ -286,6 +286,7 @@ void write_mission(YAML::Emitter& out, const Mission& m) {
   kv(out, "search_radius_m", m.search_radius_m);
   kv(out, "standoff_m", m.standoff_m);
   kv(out, "scan_turn_rate", m.scan_turn_rate_rad_s);
+  kv(out, "scan_half_width", m.scan_half_width_rad);
   kv(out, "viewpoints", static_cast<std::int64_t>(m.viewpoints));
   kv(out, "phase_timeout_s", m.phase_timeout_s);
   kv(out, "sleep_s", m.sleep_s);
