@@ -1,0 +1,79 @@
+// The mission's small parts: where a frame's robot pose is taken from, where a sighting puts the object,
+// and which recognitions the mission refuses to act on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/robot/object_sighting.hpp"
+#include "core/robot/pose_track.hpp"
+
+namespace smartobj::core::robot {
+namespace {
+
+using common::Pose2D;
+using common::Time;
+
+TEST(PoseTrack, InterpolatesBetweenSamplesTheShortWayRoundAndClamps) {
+  PoseTrack track;
+  track.push(Time::ms(0), {0, 0, 3.0});
+  track.push(Time::ms(100), {1, 2, -3.0});  // crossed +-pi: the short way is +0.28 rad
+  const Pose2D mid = track.at(Time::ms(50));
+  EXPECT_NEAR(mid.x, 0.5, 1e-12);
+  EXPECT_NEAR(mid.y, 1.0, 1e-12);
+  EXPECT_NEAR(std::abs(mid.theta), std::numbers::pi, 1e-9);
+  EXPECT_NEAR(track.at(Time::ms(-5)).x, 0.0, 1e-12);
+  EXPECT_NEAR(track.at(Time::ms(500)).y, 2.0, 1e-12);
+  EXPECT_NEAR(track.yaw_rate(Time::ms(0), Time::ms(100)), (2 * std::numbers::pi - 6.0) / 0.1, 1e-9);
+}
+
+TEST(PoseTrack, ForgetsWhatIsOlderThanItsSpan) {
+  PoseTrack track(Time::s(1));
+  for (int i = 0; i <= 30; ++i) track.push(Time::ms(100 * i), {static_cast<double>(i), 0, 0});
+  EXPECT_NEAR(track.at(Time::ms(0)).x, 20.0, 1e-12);  // clamped to the oldest kept sample (t = 2 s)
+}
+
+TEST(ObjectSighting, PutsTheObjectAlongTheBearingFromTheCamera) {
+  const CameraMount2D mount{0.15, 0.0, 0.0};
+  vision::Recognition r;
+  r.present = true;
+  r.bearing_rad = std::numbers::pi / 2;  // to the left
+  r.distance_m = 2.0;
+  const auto p = sighted_position({1.0, 1.0, 0.0}, mount, r);
+  EXPECT_NEAR(p.x, 1.15, 1e-12);
+  EXPECT_NEAR(p.y, 3.0, 1e-12);
+  const auto q = sighted_position({0.0, 0.0, std::numbers::pi}, mount, r);  // facing -x: left is -y
+  EXPECT_NEAR(q.x, -0.15, 1e-12);
+  EXPECT_NEAR(q.y, -2.0, 1e-12);
+}
+
+vision::Recognition good_recognition() {
+  vision::Recognition r;
+  r.present = true;
+  r.distance_m = 1.5;
+  r.box = cv::Rect2f(300, 200, 60, 80);
+  r.inlier_points = {{310, 210}, {330, 250}, {350, 270}};
+  return r;
+}
+
+TEST(ObjectSighting, RefusesHugeCloseOrScatteredRecognitions) {
+  ports::CameraIntrinsics k;
+  k.width = 640;
+  k.height = 480;
+  EXPECT_TRUE(plausible_sighting(good_recognition(), k));
+  auto r = good_recognition();
+  r.present = false;
+  EXPECT_FALSE(plausible_sighting(r, k));
+  r = good_recognition();
+  r.distance_m = 0.24;
+  EXPECT_FALSE(plausible_sighting(r, k));
+  r = good_recognition();
+  r.box = cv::Rect2f(60, 30, 520, 340);  // most of the frame
+  EXPECT_FALSE(plausible_sighting(r, k));
+  r = good_recognition();
+  r.inlier_points.push_back({600, 20});  // far outside the box
+  EXPECT_FALSE(plausible_sighting(r, k));
+}
+
+}  // namespace
+}  // namespace smartobj::core::robot
