@@ -5,9 +5,11 @@
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
 #include "sim/cli/version.hpp"
+#include "sim/kernel/allocator_tuning.hpp"
 
 int main(int argc, char** argv) {
   using namespace smartobj::sim::cli;
+  smartobj::sim::kernel::tune_allocator_for_frames();
   CLI::App app{"smartobj: discrete-event co-simulator for discovery, localization and recognition of smart objects"};
   app.set_version_flag("--version", program_version());
   app.require_subcommand(1);

@@ -5,9 +5,12 @@
 #include <cstdlib>
 #include <string>
 
+#include "sim/kernel/allocator_tuning.hpp"
+
 namespace {
 
 const bool kCacheDirSet = [] {
+  smartobj::sim::kernel::tune_allocator_for_frames();  // the tests render frames too
   if (const char* build = std::getenv("SMARTOBJ_BUILD_DIR"); build && *build)
     ::setenv("SMARTOBJ_CACHE_DIR", (std::string(build) + "/descriptor-cache").c_str(), 0);
   return true;
