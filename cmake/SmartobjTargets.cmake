@@ -26,6 +26,7 @@ function(smartobj_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/test_environment.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock smartobj_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})  # for tests/support, whatever the test links
   # Every test shares one descriptor cache in the build folder (tests/support/test_environment.cpp), filled
   # once by descriptor_cache_warmup (tests/CMakeLists.txt) before anything that may run a mission: a cold
   # cache costs minutes per scenario.
