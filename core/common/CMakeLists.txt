@@ -1,2 +1,2 @@
-# Shared vocabulary of the core: time, poses, random streams. No dependencies.
-smartobj_module(core_common SOURCES rng.cpp)
+# Shared vocabulary of the core: time, poses, random streams, the normal quantile. No dependencies.
+smartobj_module(core_common SOURCES rng.cpp normal_quantile.cpp)

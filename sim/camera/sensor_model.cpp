@@ -5,6 +5,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/common/normal_quantile.hpp"
 #include "core/common/rng.hpp"
 
 namespace smartobj::sim::camera {
@@ -12,27 +13,6 @@ namespace {
 
 constexpr int kNoiseBlocks = 32;  // fixed row blocks: the noise must not depend on the thread count
 constexpr int kGammaCodes = 65536;
-
-// Standard normal quantile (Acklam's rational approximation, |error| < 1.2e-9): builds the table below.
-double normal_quantile(double p) {
-  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
-                                 1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
-  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
-                                 6.680131188771972e+01, -1.328068155288572e+01};
-  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                                 -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
-  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
-                                 3.754408661907416e+00};
-  auto tail = [&](double q) {
-    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
-  };
-  if (p < 0.02425) return tail(std::sqrt(-2 * std::log(p)));
-  if (p > 1 - 0.02425) return -tail(std::sqrt(-2 * std::log(1 - p)));
-  const double q = p - 0.5, r = q * q;
-  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
-}
 
 // One row: electrons, noise, gain, clamp and round to a 16-bit linear code. A free function of plain
 // values and restrict pointers, with value selects instead of std::min/max (which return references),
@@ -58,7 +38,7 @@ SensorModel::SensorModel(const SensorConfig& config)
   // 64-bit draw of the stream gives five deviates. Per-pixel noise needs the variance right, not the
   // far tails, and the random stream was the bottleneck of a frame.
   for (int i = 0; i < kNormalTableSize; ++i)
-    normal_table_[i] = static_cast<float>(normal_quantile((i + 0.5) / kNormalTableSize));
+    normal_table_[i] = static_cast<float>(core::common::normal_quantile((i + 0.5) / kNormalTableSize));
   for (int v = 0; v < 256; ++v) to_linear_[v] = static_cast<float>(std::pow(v / 255.0, config.gamma));
   for (int c = 0; c < kGammaCodes; ++c)
     to_gamma_[c] = static_cast<std::uint8_t>(std::lround(255.0 * std::pow(c / (kGammaCodes - 1.0), 1.0 / config.gamma)));

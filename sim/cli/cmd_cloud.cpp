@@ -16,6 +16,7 @@
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
 #include "sim/cli/scenario_loading.hpp"
+#include "sim/cosim/descriptor_store.hpp"
 #include "sim/cosim/scene_setup.hpp"
 
 namespace smartobj::sim::cli {
@@ -31,27 +32,6 @@ struct CloudArgs {
   double step_deg = 30.0;
   std::size_t budget_bytes = 64 * 1024;
 };
-
-// The object covers the pixels that differ from the neutral background.
-cv::Mat object_mask(const cv::Mat& image, const cv::Scalar& background) {
-  cv::Mat diff;
-  cv::absdiff(image, background, diff);
-  std::vector<cv::Mat> ch;
-  cv::split(diff, ch);
-  cv::Mat mask = (ch[0] > 8) | (ch[1] > 8) | (ch[2] > 8);
-  return mask;
-}
-
-std::string hex(const std::vector<std::uint8_t>& bytes) {
-  static const char* digits = "0123456789abcdef";
-  std::string s;
-  s.reserve(bytes.size() * 2);
-  for (std::uint8_t b : bytes) {
-    s += digits[b >> 4];
-    s += digits[b & 15];
-  }
-  return s;
-}
 
 int run_cloud(const CloudArgs& args) {
   const auto s = load_or_report(args.scenario);
@@ -74,25 +54,19 @@ int run_cloud(const CloudArgs& args) {
     return kExitUsage;
   }
   try {
-    camera::ReferenceViewOptions options;
-    camera::ReferenceViewRenderer renderer(*solid, cosim::camera_config(*s), options);
-    std::vector<core::vision::ReferenceView> views;
-    for (const auto& v : renderer.render_ring(args.distances, args.step_deg))
-      views.push_back({v.image, object_mask(v.image, options.background_bgr), v.distance_m, v.bearing_rad});
-    core::vision::CloudParams params;
-    params.byte_budget = args.budget_bytes;
-    const auto extractor = core::vision::make_extractor(method);
-    const core::vision::DescriptorCloud cloud = core::vision::build_cloud(views, *extractor, params);
-    const std::vector<core::vision::Block> blocks = core::vision::cloud_to_blocks(cloud);
-
+    scenario::DescriptorSettings settings;
+    settings.method = method;
+    settings.distances_m = args.distances;
+    settings.step_rad = args.step_deg * 3.14159265358979323846 / 180.0;
+    settings.budget_bytes = args.budget_bytes;
+    // The same builder the co-simulator stores in each mote (sim/cosim/descriptor_store.hpp).
+    const cosim::StoredBlocks built = cosim::build_descriptor_blocks(*solid, cosim::camera_config(*s), settings);
     core::mote::MoteConfig mote;
     mote.id = 1;
     mote.name = args.object.substr(0, 16);
     std::size_t bytes = 0;
-    for (const auto& b : blocks) {
-      mote.blocks.push_back({b.sid, b.data});
-      bytes += b.data.size();
-    }
+    mote.blocks = built.blocks;
+    for (const auto& b : mote.blocks) bytes += b.bytes.size();
     if (const auto problem = core::mote::check(mote)) {
       std::cerr << "error: the cloud does not fit a TMote Sky: " << *problem << "\n";
       return kExitRun;
@@ -101,14 +75,12 @@ int run_cloud(const CloudArgs& args) {
     const std::string temp = args.out + ".partial";
     {
       std::ofstream out(temp, std::ios::binary);
-      out << "# smartobj descriptor blocks: sid,hex bytes (core/vision/cloud_block.hpp, format v"
-          << static_cast<int>(core::vision::kBlockVersion) << ")\n# object " << args.object << ", method " << args.method
-          << ", " << views.size() << " views\nsid,data\n";
-      for (const auto& b : blocks) out << b.sid << "," << hex(b.data) << "\n";
+      out << cosim::format_block_file(mote.blocks, "object " + args.object + ", method " + args.method + ", " +
+                                                       std::to_string(built.views) + " views");
       if (!out) throw std::runtime_error("cannot write " + temp);
     }
     std::filesystem::rename(temp, args.out);
-    std::cout << args.out << ": " << blocks.size() << " blocks, " << bytes << " bytes, from " << views.size()
+    std::cout << args.out << ": " << mote.blocks.size() << " blocks, " << bytes << " bytes, from " << built.views
               << " reference views of '" << args.object << "' (" << args.method << ")\n";
     return kExitOk;
   } catch (const std::exception& e) {
