@@ -8,7 +8,7 @@
 // same filter random stream (common random numbers), so differences between rows are the method's.
 //
 //   bench_slam_accuracy [--quick] [--runs N] [--extended] [--odometry-variance-scale K] [--sigma S]
-//                       [--scenario hall|office|office_open]
+//                       [--scenario hall|office|office_open|office_cosim]
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/slam/cosim_source.hpp"
 #include "bench/slam/synthetic_source.hpp"
 #include "core/slam/replay_run.hpp"
 #include "sim/scoring/consistency.hpp"
@@ -47,6 +48,9 @@ std::vector<std::unique_ptr<SlamDataSource>> make_sources(double odometry_varian
     cfg.odometry_noise = scaled(cfg.odometry_noise, odometry_variance_scale);
     s.push_back(std::make_unique<bench::slam::SyntheticSource>(cfg));
   }
+  // The co-simulated office: the real radio stack and walls, the Box2D robot and its encoders. Its
+  // odometry noise is the scenario's own (the variance scale does not apply).
+  s.push_back(std::make_unique<bench::slam::CoSimSource>("office_cosim", "scenarios/office.yaml"));
   return s;
 }
 
@@ -74,7 +78,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--odometry-variance-scale K] [--sigma S] [--scenario hall|office|office_open]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--odometry-variance-scale K] [--sigma S] [--scenario hall|office|office_open|office_cosim]\n", argv0);
   return 2;
 }
 
