@@ -323,10 +323,7 @@ bool Mission::go_to_next_viewpoint() {
   t.tried_bearings.push_back(best->bearing);
   leg_goal_ = best->p;
   emit("travel", t.id, "viewpoint " + std::to_string(t.tried_bearings.size()) + " at " + xy(best->p));
-  WaypointFollowerConfig leg = config_.explore.route;
-  leg.waypoints = best->path;
-  leg.loop = false;
-  leg_.emplace(leg);
+  start_leg(std::move(best->path));
   leg_bumps_ = 0;
   set_phase(MissionPhase::kTravel);
   return true;
@@ -347,11 +344,16 @@ bool Mission::drive_to(Point2D goal) {
     if (!planned) return false;
     path = std::move(*planned);
   }
+  start_leg(std::move(path));
+  return true;
+}
+
+// A leg is the exploration route's follower settings on a new, open path.
+void Mission::start_leg(std::vector<Point2D> path) {
   WaypointFollowerConfig leg = config_.explore.route;
   leg.waypoints = std::move(path);
   leg.loop = false;
-  leg_.emplace(leg);
-  return true;
+  leg_.emplace(std::move(leg));
 }
 
 void Mission::drive_leg() {

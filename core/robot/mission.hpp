@@ -95,6 +95,7 @@ class Mission {
   void choose_target();
   bool go_to_next_viewpoint();
   bool drive_to(common::Point2D goal);
+  void start_leg(std::vector<common::Point2D> path);
   void enter_discovery_mode();
   void on_transfer(const TransferStatus& s);
   void start_scan();

@@ -157,16 +157,9 @@ struct CoSimulation::Impl {
   void score_camera(const core::robot::ObjectLabel& l) {
     // From the 10 Hz truth trajectory: the physics pose history spans only the last seconds, and a scan
     // sighting can be older than that when the label is made.
-    const auto& truth = record.truth;
-    const auto after = std::lower_bound(truth.begin(), truth.end(), l.seen_at,
-                                        [](const auto& sample, Time t) { return sample.time < t; });
-    if (after == truth.begin() || after == truth.end()) return;
-    const auto& a = *(after - 1);
-    const auto& b = *after;
-    const double f = (l.seen_at - a.time).seconds() / std::max(1e-9, (b.time - a.time).seconds());
-    const core::common::Pose2D pose{a.pose.x + f * (b.pose.x - a.pose.x), a.pose.y + f * (b.pose.y - a.pose.y),
-                                    a.pose.theta + f * core::common::wrap_angle(b.pose.theta - a.pose.theta)};
-    const core::common::Point2D p = pose.transform(l.relative);
+    const auto pose = output::pose_at(record.truth, l.seen_at);
+    if (!pose) return;
+    const core::common::Point2D p = pose->transform(l.relative);
     for (const auto& o : scenario.objects)
       if (o.mote_id == l.mote_id) camera_errors[l.mote_id] = std::hypot(p.x - o.pose.x, p.y - o.pose.y);
   }

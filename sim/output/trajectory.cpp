@@ -1,9 +1,24 @@
 #include "sim/output/trajectory.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 
 namespace smartobj::sim::output {
+
+std::optional<core::common::Pose2D> pose_at(const Trajectory& trajectory, core::common::Time t) {
+  const auto after = std::lower_bound(trajectory.begin(), trajectory.end(), t,
+                                      [](const StampedPose& sample, core::common::Time at) { return sample.time < at; });
+  if (after == trajectory.end()) return std::nullopt;
+  if (after->time == t) return after->pose;
+  if (after == trajectory.begin()) return std::nullopt;
+  const StampedPose& a = *(after - 1);
+  const StampedPose& b = *after;
+  const double f = (t - a.time).seconds() / (b.time - a.time).seconds();
+  return core::common::Pose2D{a.pose.x + f * (b.pose.x - a.pose.x), a.pose.y + f * (b.pose.y - a.pose.y),
+                              a.pose.theta + f * core::common::wrap_angle(b.pose.theta - a.pose.theta)};
+}
 
 std::string to_tum(const Trajectory& trajectory) {
   std::string text = "# timestamp tx ty tz qx qy qz qw\n";

@@ -1,5 +1,6 @@
 #pragma once
 // A sampled trajectory and its TUM text form ("timestamp tx ty tz qx qy qz qw", readable by evo).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ struct StampedPose {
 };
 
 using Trajectory = std::vector<StampedPose>;
+
+// The pose at t by linear interpolation (heading the short way), or nullopt outside the samples.
+std::optional<core::common::Pose2D> pose_at(const Trajectory& trajectory, core::common::Time t);
 
 // Fixed-precision text, so equal trajectories give equal bytes.
 std::string to_tum(const Trajectory& trajectory);

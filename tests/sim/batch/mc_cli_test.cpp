@@ -2,6 +2,8 @@
 // workers, resume after an interruption (stale temporary folder, kill -9), shards merged = unsharded.
 #include <gtest/gtest.h>
 
+#include "tests/support/slurp.hpp"
+
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -33,12 +35,7 @@ Result smartobj(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using smartobj::test::slurp;
 
 fs::path fresh(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("smartobj-mc-test-" + name);

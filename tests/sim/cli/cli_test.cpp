@@ -1,6 +1,8 @@
 // Drives the real smartobj binary: exit codes, messages and the run directory, as a user sees them.
 #include <gtest/gtest.h>
 
+#include "tests/support/slurp.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -75,12 +77,7 @@ TEST(Cli, RunWritesTheRunDirectoryAndABadScenarioWritesNothing) {
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using smartobj::test::slurp;
 
 TEST(Cli, ReplayOfAnExportedRunReproducesItsMoteEstimatesExactly) {
   const fs::path run = fs::temp_directory_path() / "smartobj-cli-replay-run";

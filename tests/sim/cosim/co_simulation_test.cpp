@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/slurp.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,12 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using smartobj::test::slurp;
 
 fs::path run_office(std::uint64_t seed, const std::string& tag) {
   const scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");

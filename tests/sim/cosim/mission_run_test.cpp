@@ -3,6 +3,8 @@
 // appear when asked for.
 #include <gtest/gtest.h>
 
+#include "tests/support/slurp.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,12 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using smartobj::test::slurp;
 
 fs::path run_small(const scenario::Scenario& s, const std::string& tag) {
   CoSimulation cosim(s, {1, std::nullopt, "smartobj test"});
