@@ -145,12 +145,14 @@ FeatureSet MobifExtractor::extract(const cv::Mat& image, const cv::Mat& mask, co
 }
 
 std::vector<FeatureSet> MobifExtractor::extract_reference(const cv::Mat& image, const cv::Mat& mask) const {
-  BlurPrior sharp;
-  sharp.exact = true;
-  std::vector<FeatureSet> out{extract(image, mask, &sharp)};
+  // Reference views are sharp, noise-free and well lit: no PSF and no contrast stretch. The stretch
+  // is measured over the whole image, and a small object on a flat grey background has a tiny spread,
+  // so it was amplified 3-5x and clipped to 8 bits on describing: descriptors of a saturated object
+  // that no frame matched (bench_office_views: 0.22 -> see bench/recognition/README.md).
   const cv::Mat gray = to_gray(image);
   cv::Mat base;
   gray.convertTo(base, CV_32F);
+  std::vector<FeatureSet> out{describe(base, mask, 1.0)};
   for (double level : params_.reference_blur_levels_px) {
     // What the compensation makes of a frame blurred by `level` px in any direction: an L x L box.
     const double scale = (params_.always_half_res || level >= params_.half_res_blur_px) ? 0.5 : 1.0;

@@ -1,5 +1,6 @@
 #include "sim/camera/reference_views.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -31,6 +32,13 @@ ReferenceViewRenderer::ReferenceViewRenderer(const Solid& object, const CameraCo
       renderer_(single_object_scene(object, options), [&] {
         auto k = camera::intrinsics(config);
         k.k1 = k.k2 = 0.0;  // reference views are ideal pinhole images
+        const int s = std::max(1, options.supersample);
+        k.fx *= s;
+        k.fy *= s;
+        k.cx = (k.cx + 0.5) * s - 0.5;  // pixel centres at integer coordinates
+        k.cy = (k.cy + 0.5) * s - 0.5;
+        k.width *= s;
+        k.height *= s;
         return k;
       }(), config.near_m, config.far_m) {
   k_.k1 = k_.k2 = 0.0;
@@ -49,6 +57,7 @@ ReferenceView ReferenceViewRenderer::render(double distance_m, double bearing_ra
   const double centre_z = object_.base_z + 0.5 * object_.size_z;
   v.camera.pitch = options_.aim_pitch ? std::atan2(centre_z - v.camera.z, distance_m) : config_.mount.pitch;
   cv::cvtColor(renderer_.render(v.camera), v.image, cv::COLOR_BGRA2BGR);
+  if (v.image.cols != k_.width) cv::resize(v.image, v.image, cv::Size(k_.width, k_.height), 0, 0, cv::INTER_AREA);
   return v;
 }
 

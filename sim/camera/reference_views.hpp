@@ -20,6 +20,8 @@ struct ReferenceViewOptions {
   Lighting lighting{0.55, {{Light::Type::kDirectional, 0.3, 0.2, 1.0, 0.45, 0.0}}, 1.0};
   // false: the camera keeps the mount's pitch (what the robot would see); true: it tilts to the centre.
   bool aim_pitch = false;
+  // Rendered at this many times the resolution and area-averaged down: 1 = one sample per pixel.
+  int supersample = 1;
 };
 
 struct ReferenceView {

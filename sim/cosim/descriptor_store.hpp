@@ -22,7 +22,8 @@
 namespace smartobj::sim::cosim {
 
 // Bump when the reference views, the extractors or the cloud builder change what they produce.
-inline constexpr int kAlgorithmVersion = 1;
+// 2: MoBIF reference views are described without the whole-image contrast stretch (it clipped small objects).
+inline constexpr int kAlgorithmVersion = 2;
 
 struct StoredBlocks {
   std::vector<core::mote::DescriptorBlock> blocks;
