@@ -26,7 +26,7 @@ using smartobj::bench::recognition::OfficeViewsSource;
 namespace {
 
 struct Tally {
-  int views = 0, recognised = 0, wrong_place = 0, fp_tests = 0, fp = 0;
+  int views = 0, recognised = 0, wrong_place = 0, fp_tests = 0, fp = 0, others_seen = 0;
   double width = 0, features_on = 0, matches_on = 0, inliers = 0;
 };
 
@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   int max_features = 1500;
   double ratio = 0.49;
   int min_inliers = 5;
+  double contrast = 0;
   std::string dump;
   app.add_option("--scenario", vp.scenario, "scenario file");
   app.add_option("--seed", vp.seed, "viewpoint and noise seed");
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-features", max_features, "frame features (MissionConfig::frame_max_features)");
   app.add_option("--ratio", ratio, "ratio test (squared distances)");
   app.add_option("--min-inliers", min_inliers, "geometric check inliers");
+  app.add_option("--contrast", contrast, "frames: DoG contrast threshold (default MobifParams')");
   app.add_option("--distances", vp.distances_m, "reference view distances (default: the scenario's)");
   app.add_option("--step-deg", vp.step_deg, "reference view step (default: the scenario's)");
   app.add_option("--budget-bytes", vp.budget_bytes, "cloud budget (default: the scenario's)");
@@ -80,6 +82,7 @@ int main(int argc, char** argv) {
   }
   sv::MobifParams mp;
   mp.max_features = max_features;
+  if (contrast > 0) mp.contrast_threshold = contrast;
   const sv::MobifExtractor extractor(mp);
   sv::RecogniserParams rp;
   rp.match.ratio = ratio;
@@ -126,7 +129,7 @@ int main(int argc, char** argv) {
       std::vector<cv::Mat> ch;
       cv::split(diff, ch);
       mask = (ch[0] > 8) | (ch[1] > 8) | (ch[2] > 8);
-      const sv::FeatureSet rf = extractor.extract(refs[r], unmasked ? cv::Mat() : mask, &sharp);
+      const sv::FeatureSet rf = extractor.extract_reference(refs[r], unmasked ? cv::Mat() : mask).front();
       cv::Mat t;
       rf.descriptors.convertTo(t, CV_32F);
       std::vector<std::vector<cv::DMatch>> knn;
@@ -193,6 +196,8 @@ int main(int argc, char** argv) {
             ty.wrong_place += r.present && !correct;
             ty.inliers += r.inliers;
             ty.matches_on += matches_on;
+          } else if (r.present && inside(v.cloud_outlines[c], r.centre, 8.0)) {
+            ++ty.others_seen;  // that object is in view too, and found where it is
           } else {
             ++ty.fp_tests;
             if (r.present) {
@@ -221,15 +226,15 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("target,kind,motion,views,recognition_rate,wrong_place,false_positives,fp_tests,mean_width_px,"
-              "mean_features_on,mean_matches_on,mean_inliers\n");
+  std::printf("target,kind,motion,views,recognition_rate,wrong_place,false_positives,fp_tests,others_seen,"
+              "mean_width_px,mean_features_on,mean_matches_on,mean_inliers\n");
   Tally smart_still, smart_turn, all;
   for (const auto& [key, ty] : tally) {
     const auto& tg = targets[static_cast<std::size_t>(key.first)];
     const double n = std::max(ty.views, 1);
-    std::printf("%s,%s,%s,%d,%s,%d,%d,%d,%.0f,%.1f,%.1f,%.1f\n", tg.name.c_str(), tg.smart ? "smart" : "lookalike",
+    std::printf("%s,%s,%s,%d,%s,%d,%d,%d,%d,%.0f,%.1f,%.1f,%.1f\n", tg.name.c_str(), tg.smart ? "smart" : "lookalike",
                 key.second ? "turn" : "still", ty.views,
-                tg.smart ? cv::format("%.3f", ty.recognised / n).c_str() : "", ty.wrong_place, ty.fp, ty.fp_tests,
+                tg.smart ? cv::format("%.3f", ty.recognised / n).c_str() : "", ty.wrong_place, ty.fp, ty.fp_tests, ty.others_seen,
                 ty.width / n, ty.features_on / n, ty.matches_on / n, ty.inliers / n);
     Tally& agg = key.second ? smart_turn : smart_still;
     if (tg.smart) {
@@ -239,10 +244,11 @@ int main(int argc, char** argv) {
     all.fp += ty.fp;
     all.fp_tests += ty.fp_tests;
     all.wrong_place += ty.wrong_place;
+    all.others_seen += ty.others_seen;
   }
-  std::printf("ALL,smart,still,%d,%.3f,,,,,,,\n", smart_still.views, smart_still.recognised / std::max(1.0, 1.0 * smart_still.views));
+  std::printf("ALL,smart,still,%d,%.3f,,,,,,,,\n", smart_still.views, smart_still.recognised / std::max(1.0, 1.0 * smart_still.views));
   if (smart_turn.views > 0)
-    std::printf("ALL,smart,turn,%d,%.3f,,,,,,,\n", smart_turn.views, smart_turn.recognised / std::max(1.0, 1.0 * smart_turn.views));
-  std::printf("ALL,all,all,,,%d,%d,%d,,,,\n", all.wrong_place, all.fp, all.fp_tests);
+    std::printf("ALL,smart,turn,%d,%.3f,,,,,,,,\n", smart_turn.views, smart_turn.recognised / std::max(1.0, 1.0 * smart_turn.views));
+  std::printf("ALL,all,all,,,%d,%d,%d,%d,,,,\n", all.wrong_place, all.fp, all.fp_tests, all.others_seen);
   return 0;
 }

@@ -131,6 +131,7 @@ OfficeViewsSource::OfficeViewsSource(OfficeViewParams params) : params_(std::mov
       t.cloud = static_cast<int>(clouds_.size());
       clouds_.push_back(core::vision::cloud_from_blocks(blocks).cloud);
       cloud_names_.push_back(o.name);
+      cloud_object_.push_back(static_cast<int>(i));
     }
     targets_.push_back(t);
     target_object_.push_back(static_cast<int>(i));
@@ -242,20 +243,27 @@ OfficeView OfficeViewsSource::view(int target, int k, bool turning) {
   v.exposure_s = (v.frame.exposure_end - v.frame.exposure_start).seconds();
   const cam::CameraPose3D& pose = cf.camera_pose_mid;
   project(pose, K, o.x, o.y, obj.base_z_m + 0.5 * obj.height_m, v.centre);
+  v.outline = outline_of(target_object_[static_cast<std::size_t>(target)], &pose);
+  if (!v.outline.empty()) v.width_px = cv::boundingRect(v.outline).width;
+  for (int o : cloud_object_) v.cloud_outlines.push_back(outline_of(o, &pose));
+  return v;
+}
+
+std::vector<cv::Point2f> OfficeViewsSource::outline_of(int object, const void* camera_pose) const {
+  const auto& pose = *static_cast<const cam::CameraPose3D*>(camera_pose);
+  const auto& obj = scenario_.objects[static_cast<std::size_t>(object)];
   const Footprint f = footprint_of(obj);
-  std::vector<cv::Point2f> corners;
+  std::vector<cv::Point2f> corners, hull;
   const double ct = std::cos(f.pose.theta), st = std::sin(f.pose.theta);
   for (int i = 0; i < 8; ++i) {
     const double lx = (i & 1 ? 1 : -1) * f.half_x, ly = (i & 2 ? 1 : -1) * f.half_y;
     const double z = obj.base_z_m + (i & 4 ? obj.height_m : 0.0);
     cv::Point2f q;
-    if (project(pose, K, o.x + ct * lx - st * ly, o.y + st * lx + ct * ly, z, q)) corners.push_back(q);
+    if (!project(pose, camera_->intrinsics(), obj.pose.x + ct * lx - st * ly, obj.pose.y + st * lx + ct * ly, z, q)) return {};
+    corners.push_back(q);
   }
-  if (corners.size() == 8) {
-    cv::convexHull(corners, v.outline);
-    v.width_px = cv::boundingRect(v.outline).width;
-  }
-  return v;
+  cv::convexHull(corners, hull);
+  return hull;
 }
 
 }  // namespace smartobj::bench::recognition

@@ -59,6 +59,9 @@ struct OfficeView {
   std::vector<cv::Point2f> outline;  // convex hull of its projected bounding box (px)
   double width_px = 0;               // outline width
   bool valid = false;                // false: no free viewpoint found
+  // Outline of each cloud's object in this frame (empty when behind the camera): another smart object
+  // may be in view, and its cloud saying present there is a true detection, not a false positive.
+  std::vector<std::vector<cv::Point2f>> cloud_outlines;
 };
 
 class OfficeViewsSource {
@@ -80,7 +83,9 @@ class OfficeViewsSource {
   bool free_at(const core::common::Point2D& p) const;
   bool line_of_sight(const core::common::Point2D& from, int target) const;
 
+  std::vector<cv::Point2f> outline_of(int object, const void* camera_pose) const;
   OfficeViewParams params_;
+  std::vector<int> cloud_object_;  // cloud index -> index into scenario_.objects
   sim::scenario::Scenario scenario_;
   sim::scenario::DescriptorSettings settings_;
   std::vector<OfficeTarget> targets_;
