@@ -66,7 +66,10 @@ int main(int argc, char** argv) {
   app.add_flag("--exact-prior", exact_prior, "frames: the blur is known exactly (no PSF estimation)");
   std::vector<int> pair;
   app.add_option("--pair", pair, "diagnose: target index and view; match its object features against each sharp reference view")->expected(2);
+  double max_offset_deg = 25.0;
+  app.add_option("--max-offset-deg", max_offset_deg, "largest yaw offset between heading and target");
   CLI11_PARSE(app, argc, argv);
+  vp.max_yaw_offset_rad = max_offset_deg * 3.14159265358979 / 180.0;
   if (quick) {
     views = 4;
     no_blur = true;

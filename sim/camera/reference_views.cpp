@@ -32,6 +32,7 @@ ReferenceViewRenderer::ReferenceViewRenderer(const Solid& object, const CameraCo
       renderer_(single_object_scene(object, options), [&] {
         auto k = camera::intrinsics(config);
         k.k1 = k.k2 = 0.0;  // reference views are ideal pinhole images
+        k.height += std::max(0, options.extend_below_px);
         const int s = std::max(1, options.supersample);
         k.fx *= s;
         k.fy *= s;
@@ -42,6 +43,7 @@ ReferenceViewRenderer::ReferenceViewRenderer(const Solid& object, const CameraCo
         return k;
       }(), config.near_m, config.far_m) {
   k_.k1 = k_.k2 = 0.0;
+  k_.height += std::max(0, options.extend_below_px);
 }
 
 ReferenceView ReferenceViewRenderer::render(double distance_m, double bearing_rad) {

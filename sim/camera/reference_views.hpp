@@ -22,6 +22,11 @@ struct ReferenceViewOptions {
   bool aim_pitch = false;
   // Rendered at this many times the resolution and area-averaged down: 1 = one sample per pixel.
   int supersample = 1;
+  // Rows added below the image (the optical axis stays where the camera config puts it): with the
+  // mount's pitch an object on the floor 1 m away projects across the bottom edge of a 640 x 480 view,
+  // so its reference view was cut in half. A taller sensor keeps every pixel where the robot's camera
+  // would put it (same perspective, same off-axis stretch) and adds the part it would cut.
+  int extend_below_px = 0;
 };
 
 struct ReferenceView {
