@@ -7,8 +7,8 @@
 // positions of the packets actually received. Seeds are paired: every variant sees the same data and the
 // same filter random stream (common random numbers), so differences between rows are the method's.
 //
-//   bench_slam_accuracy [--quick] [--runs N] [--extended] [--odometry-variance-scale K] [--sigma S]
-//                       [--scenario hall|office|office_open|office_cosim]
+//   bench_slam_accuracy [--quick] [--runs N] [--extended] [--odometry-variance-scale K] [--sigma S] [--decorrelation D]
+//                       [--scenario hall|office|office_open|office_cosim|office_cosim_walls]
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -50,7 +50,9 @@ std::vector<std::unique_ptr<SlamDataSource>> make_sources(double odometry_varian
   }
   // The co-simulated office: the real radio stack and walls, the Box2D robot and its encoders. Its
   // odometry noise is the scenario's own (the variance scale does not apply).
-  s.push_back(std::make_unique<bench::slam::CoSimSource>("office_cosim", "scenarios/office.yaml"));
+  s.push_back(std::make_unique<bench::slam::CoSimSource>("office_cosim", "scenarios/office.yaml", false));
+  // The same runs with the walls and their losses known to the filter (slam.wall_losses).
+  s.push_back(std::make_unique<bench::slam::CoSimSource>("office_cosim_walls", "scenarios/office.yaml", true));
   return s;
 }
 
@@ -78,7 +80,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--odometry-variance-scale K] [--sigma S] [--scenario hall|office|office_open|office_cosim]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--scenario hall|office|office_open|office_cosim|office_cosim_walls]\n", argv0);
   return 2;
 }
 
@@ -88,6 +90,7 @@ int main(int argc, char** argv) {
   int runs = 100;
   bool extended = false;
   double odo_scale = 1.0;
+  double decorrelation_m = 0.0;
   std::string only;
   std::vector<double> sigmas = {2.0, 4.0, 6.0, 8.0};
   for (int i = 1; i < argc; ++i) {
@@ -105,9 +108,11 @@ int main(int argc, char** argv) {
       runs = static_cast<int>(v);
     } else if (std::strcmp(argv[i], "--scenario") == 0 && i + 1 < argc) {
       only = argv[++i];
-    } else if ((std::strcmp(argv[i], "--odometry-variance-scale") == 0 || std::strcmp(argv[i], "--sigma") == 0) &&
+    } else if ((std::strcmp(argv[i], "--odometry-variance-scale") == 0 || std::strcmp(argv[i], "--sigma") == 0 ||
+                std::strcmp(argv[i], "--decorrelation") == 0) &&
                i + 1 < argc) {
       const bool is_sigma = argv[i][2] == 's';
+      const bool is_decorrelation = argv[i][2] == 'd';
       char* end = nullptr;
       const double v = std::strtod(argv[++i], &end);
       if (*end != '\0' || !(v >= 0.0) || (is_sigma && !(v > 0.0))) {
@@ -115,6 +120,7 @@ int main(int argc, char** argv) {
         return 2;
       }
       if (is_sigma) sigmas = {v};
+      else if (is_decorrelation) decorrelation_m = v;
       else odo_scale = v;
     } else {
       return usage(argv[0]);
@@ -139,6 +145,8 @@ int main(int argc, char** argv) {
             cfg.sigma_db = sigma;
             cfg.bounds = source->bounds();
             cfg.motion = source->odometry_noise();
+            cfg.walls = source->filter_walls();
+            cfg.shadowing_decorrelation_m = decorrelation_m;
             cfg.init = inits[ii];
             cfg.domain = domains[di];
             cfg.initial_pose = log.truth_poses.front().pose;

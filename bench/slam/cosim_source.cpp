@@ -10,8 +10,8 @@ struct CoSimSource::Scenario {
   sim::scenario::Scenario s;
 };
 
-CoSimSource::CoSimSource(std::string name, const std::string& scenario_path)
-    : name_(std::move(name)), scenario_(std::make_unique<Scenario>()) {
+CoSimSource::CoSimSource(std::string name, const std::string& scenario_path, bool filter_knows_walls)
+    : name_(std::move(name)), scenario_(std::make_unique<Scenario>()), filter_knows_walls_(filter_knows_walls) {
   scenario_->s = sim::scenario::load_scenario(scenario_path);
   scenario_->s.mission.reset();  // explore only: the route, HELLO discovery and SLAM
   scenario_->s.run.outputs = {};
@@ -28,6 +28,10 @@ core::slam::EnvironmentBounds CoSimSource::bounds() const {
 
 core::slam::MotionNoise CoSimSource::odometry_noise() const {
   return sim::cosim::explorer_config(scenario_->s).slam.motion;  // what the run's own filter assumes
+}
+
+core::ranging::WallLossModel CoSimSource::filter_walls() const {
+  return filter_knows_walls_ ? sim::cosim::slam_walls(scenario_->s) : core::ranging::WallLossModel{};
 }
 
 core::slam::ReplayLog CoSimSource::generate(std::uint64_t seed, double sigma_db) const {

@@ -14,17 +14,20 @@ namespace smartobj::bench::slam {
 class CoSimSource final : public SlamDataSource {
  public:
   // Loads the scenario now (throws the loader's error if it is invalid); its mission, if any, is dropped.
-  CoSimSource(std::string name, const std::string& scenario_path);
+  // filter_knows_walls: the filter gets the scenario's walls and losses (slam.wall_losses) or free space.
+  CoSimSource(std::string name, const std::string& scenario_path, bool filter_knows_walls);
   ~CoSimSource() override;
   std::string name() const override { return name_; }
   core::slam::EnvironmentBounds bounds() const override;
   core::slam::MotionNoise odometry_noise() const override;
+  core::ranging::WallLossModel filter_walls() const override;
   core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const override;
 
  private:
   struct Scenario;
   std::string name_;
   std::unique_ptr<Scenario> scenario_;
+  bool filter_knows_walls_;
 };
 
 }  // namespace smartobj::bench::slam

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/ranging/wall_loss_model.hpp"
 #include "core/slam/environment_bounds.hpp"
 #include "core/slam/motion_model.hpp"
 #include "core/slam/replay_log.hpp"
@@ -22,6 +23,8 @@ class SlamDataSource {
   virtual core::slam::EnvironmentBounds bounds() const = 0;
   // The odometry noise model the filter should assume for this source's robot.
   virtual core::slam::MotionNoise odometry_noise() const = 0;
+  // The walls the filter is told of (empty: the paper's free-space model).
+  virtual core::ranging::WallLossModel filter_walls() const { return {}; }
   // Must fill truth_motes and a truth_pose at (or before) every observation's time. Deterministic in seed.
   virtual core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const = 0;
 };

@@ -39,6 +39,14 @@ class Explorer {
   const Discovery& discovery() const { return discovery_; }
   Discovery& discovery() { return discovery_; }
   const slam::RangeOnlySlam& slam() const { return slam_; }
+  // A camera fix into SLAM (RangeOnlySlam::observe_fix), then the camera-fix listener.
+  bool observe_camera_fix(const slam::CameraFix& fix) {
+    const bool used = slam_.observe_fix(fix);
+    if (on_camera_fix_) on_camera_fix_(fix);
+    return used;
+  }
+  // With the other two listeners: SLAM's whole input sequence, camera fixes included.
+  void set_camera_fix_listener(std::function<void(const slam::CameraFix&)> fn) { on_camera_fix_ = std::move(fn); }
 
  private:
   RouteDriver driver_;
@@ -46,6 +54,7 @@ class Explorer {
   slam::RangeOnlySlam slam_;
   std::function<void(const slam::RangeObservation&)> on_observation_;
   std::function<void(const ports::OdometryIncrement&)> on_odometry_;
+  std::function<void(const slam::CameraFix&)> on_camera_fix_;
 };
 
 }  // namespace smartobj::core::robot

@@ -18,6 +18,11 @@ using common::Point2D;
 using common::Pose2D;
 using common::Time;
 
+Point2D Mission::clamped_to_bounds(const slam::MoteEstimate& est) const {
+  const auto& b = config_.explore.slam.bounds;
+  return {std::clamp(est.mean.x(), b.min_x + 0.3, b.max_x - 0.3), std::clamp(est.mean.y(), b.min_y + 0.3, b.max_y - 0.3)};
+}
+
 const char* to_string(MissionPhase p) {
   switch (p) {
     case MissionPhase::kExplore: return "explore";
@@ -248,10 +253,7 @@ void Mission::choose_target() {
       continue;
     const auto est = explorer_.slam().mote(id);
     if (!est) continue;
-    // The robot knows the building's extent: an estimate pushed outside it by biased ranges is pulled back in.
-    const auto& b = config_.explore.slam.bounds;
-    const Point2D e{std::clamp(est->mean.x(), b.min_x + 0.3, b.max_x - 0.3),
-                    std::clamp(est->mean.y(), b.min_y + 0.3, b.max_y - 0.3)};
+    const Point2D e = clamped_to_bounds(*est);
     const double d = std::hypot(e.x - here.x, e.y - here.y);
     if (!best || d < best_d) {
       best = id;
@@ -422,6 +424,9 @@ void Mission::start_scan() {
   // Face the radio estimate (the object is most likely there), sweep left, then right across it: about
   // the estimate's uncertainty seen from the search radius. Sweeping both ways also cancels most of a
   // wheel-base calibration error, which a full turn on the spot adds to the heading each time.
+  // Aim at the radio estimate as it is now: travelling here brought the robot near the mote, whose
+  // packets from close by sharpened it. This is the coarse position the camera search works from.
+  if (const auto est = explorer_.slam().mote(t.id)) t.coarse = clamped_to_bounds(*est);
   const Pose2D here = pose();
   const double facing = common::wrap_angle(std::atan2(t.coarse.y - here.y, t.coarse.x - here.x) - config_.camera_mount.yaw_rad);
   const double half = config_.scan_half_width_rad;
@@ -515,6 +520,22 @@ void Mission::label(bool refined) {
     l.relative = t.sighting_relative;
     l.seen_at = t.sighting_time;
     l.detections = 1;
+  }
+  if (config_.localisation == Localisation::kSlam && l.refined) {
+    // Camera observations fused into the SLAM filter (the paper's future work): the fix ties the mote to
+    // the robot, corrects both, and the label is the fused estimate. The robot has stood still since the
+    // frames, so the fix holds for its current pose.
+    slam::CameraFix fix;
+    fix.time = timer_.now();
+    fix.mote_id = t.id;
+    fix.range_m = std::hypot(l.relative.x, l.relative.y);
+    fix.bearing_rad = std::atan2(l.relative.y, l.relative.x);
+    fix.sigma_range_m = std::max(0.05, config_.camera_range_sigma_fraction * fix.range_m);
+    fix.sigma_bearing_rad = config_.camera_bearing_sigma_rad;
+    if (explorer_.observe_camera_fix(fix)) {
+      const auto est = explorer_.slam().mote(t.id);
+      l.position = {est->mean.x(), est->mean.y()};
+    }
   }
   labels_.push_back(l);
   finished_.insert(t.id);

@@ -10,8 +10,8 @@
 // Every phase has a timeout and a way out: a target whose mote sends no usable descriptors, whose object
 // never shows up from any viewpoint, or that cannot be reached is given up with the reason in an event,
 // and the mission goes on with the next one. The mission is done when no target is left.
-// Steering and labelling use dead reckoning (the SLAM pose is pulled around by biased ranges, see
-// bench/slam); the targets come from the SLAM map, which shares dead reckoning's frame (the start).
+// Steering and labelling use dead reckoning or the SLAM pose (MissionConfig::localisation); the targets
+// come from the SLAM map, which shares dead reckoning's frame (the start).
 #include <functional>
 #include <memory>
 #include <optional>
@@ -39,7 +39,7 @@ struct ObjectLabel {
   std::uint16_t mote_id = 0;
   std::string name;               // the mote's HELLO name
   common::Point2D position;       // camera-refined, map frame
-  common::Point2D coarse;         // the radio-only estimate the robot set out with
+  common::Point2D coarse;         // the radio-only estimate when the camera search began
   common::Time time;
   int detections = 0;             // frames behind `position`
   bool refined = false;           // false: only the scan sighting (the stand-off frames failed)
@@ -68,7 +68,11 @@ class Mission {
   void start();
   bool done() const { return phase_ == MissionPhase::kDone; }
   MissionPhase phase() const { return phase_; }
-  common::Pose2D pose() const { return explorer_.driver().odometry_estimate().pose(); }
+  // The pose the mission steers by and labels from (config().localisation).
+  common::Pose2D pose() const {
+    return config_.localisation == Localisation::kSlam ? explorer_.slam().pose()
+                                                       : explorer_.driver().odometry_estimate().pose();
+  }
 
   const Explorer& explorer() const { return explorer_; }
   Explorer& explorer() { return explorer_; }
@@ -109,6 +113,8 @@ class Mission {
   void learn_obstacle();
   void replan_if_recovered();
   void command(double v, double omega);
+  // A mote estimate pulled back inside the building (biased ranges can push one outside it).
+  common::Point2D clamped_to_bounds(const slam::MoteEstimate& est) const;
 
   MissionConfig config_;
   ports::Drive& drive_;

@@ -9,6 +9,7 @@
 #include "core/robot/explorer.hpp"
 #include "core/robot/floor_plan.hpp"
 #include "core/robot/grid_planner.hpp"
+#include "core/robot/localisation.hpp"
 #include "core/vision/features.hpp"
 #include "core/vision/recogniser.hpp"
 
@@ -25,6 +26,12 @@ struct MissionConfig {
   std::optional<FloorPlan> floor_plan;  // walls and furniture: grid A*; absent = straight legs, bump-and-recover
   GridPlannerConfig planner;
   CameraMount2D camera_mount;
+  // kSlam also fuses each refined camera fix into the SLAM map and labels from the fused mote estimate.
+  Localisation localisation = Localisation::kDeadReckoning;
+  // The camera fix's noise for that fusion: the recogniser's distance comes from the apparent size (about
+  // 15 % at 1-2 m, bench/mission), its bearing from pixels plus the mount's calibration.
+  double camera_range_sigma_fraction = 0.15;
+  double camera_bearing_sigma_rad = 0.03;
   common::Time explore_timeout = common::Time::s(400);
   common::Time phase_timeout = common::Time::s(90);  // travel, transfer, scan and approach each
   common::Time sleep_duration = common::Time::s(15);  // SLEEP to the other motes in Discovery Mode

@@ -69,10 +69,12 @@ UpdateOutcome EkfSlam::update(std::uint16_t id, const ScalarMeasurement& meas, d
   const auto n = static_cast<Eigen::Index>(dim_);
   auto p = P_.topLeftCorner(n, n);
   const double hx = meas.d_robot(0), hy = meas.d_robot(1), hmx = meas.d_mote(0), hmy = meas.d_mote(1);
+  const double ht = meas.d_theta;
 
-  // v = P H^T from four columns of P; H P H^T from the 4 x 4 sub-block (read through v).
+  // v = P H^T from four (five) columns of P; H P H^T from the sub-block (read through v).
   Eigen::VectorXd v = p.col(0) * hx + p.col(1) * hy + p.col(j) * hmx + p.col(j + 1) * hmy;
-  const double hph = hx * v(0) + hy * v(1) + hmx * v(j) + hmy * v(j + 1);
+  if (ht != 0.0) v += p.col(2) * ht;
+  const double hph = hx * v(0) + hy * v(1) + ht * v(2) + hmx * v(j) + hmy * v(j + 1);
   const double s = hph + meas.variance;
   UpdateOutcome out;
   out.nis = meas.innovation * meas.innovation / s;

@@ -3,7 +3,8 @@
 //
 // Cost model (why the code looks the way it does):
 //  - predict touches the robot rows/columns only: O(n) (F is identity on the motes);
-//  - a scalar update has H with 4 non-zeros (robot x, y; mote x, y), so P H^T is 4 columns of P (O(n))
+//  - a scalar update has H with 4 non-zeros (robot x, y; mote x, y; a fifth, heading, for a camera
+//    bearing), so P H^T is 4-5 columns of P (O(n))
 //    and the covariance update is one symmetric rank-two correction over the live n x n block: O(n^2),
 //    with no n x n temporary;
 //  - joining reserves capacity by doubling, so a map of n motes costs O(n^2) amortised to build.
@@ -30,6 +31,7 @@ struct ScalarMeasurement {
   double variance = 0.0;        // R > 0
   Eigen::Vector2d d_robot;      // d h / d (robot x, y)
   Eigen::Vector2d d_mote;       // d h / d (mote x, y)
+  double d_theta = 0.0;         // d h / d (robot heading): 0 for a range, -1 for a bearing
 };
 
 struct UpdateOutcome {

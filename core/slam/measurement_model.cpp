@@ -1,7 +1,10 @@
 #include "core/slam/measurement_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
+
+#include "core/common/pose2d.hpp"
 
 namespace smartobj::core::slam {
 
@@ -24,6 +27,19 @@ MeasurementPrediction predict_db(const Eigen::Vector2d& robot_xy, const Eigen::V
   const double slope = model.dbm_slope_per_m(d);
   p.d_mote *= slope;
   p.d_robot *= slope;
+  return p;
+}
+
+MeasurementPrediction predict_bearing(const Eigen::Vector2d& robot_xy, double robot_theta,
+                                      const Eigen::Vector2d& mote_xy) {
+  MeasurementPrediction p;
+  const Eigen::Vector2d delta = mote_xy - robot_xy;
+  p.distance_m = delta.norm();
+  p.h = common::wrap_angle(std::atan2(delta.y(), delta.x()) - robot_theta);
+  const double d = std::max(p.distance_m, kMinLinearisableDistanceM);
+  p.d_mote = Eigen::Vector2d(-delta.y(), delta.x()) / (d * d);
+  p.d_robot = -p.d_mote;
+  p.d_theta = -1.0;
   return p;
 }
 

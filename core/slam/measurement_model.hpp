@@ -21,6 +21,7 @@ struct MeasurementPrediction {
   double distance_m = 0.0;     // |m - r|
   Eigen::Vector2d d_robot;     // d h / d (robot x, y)
   Eigen::Vector2d d_mote;      // d h / d (mote x, y)
+  double d_theta = 0.0;        // d h / d (robot heading)
 };
 
 // Distances below this are not linearisable (h and its slope blow up); updates there are skipped.
@@ -35,6 +36,11 @@ inline MeasurementPrediction predict_measurement(MeasurementDomain domain, const
   return domain == MeasurementDomain::kRange ? predict_range(robot_xy, mote_xy)
                                              : predict_db(robot_xy, mote_xy, model);
 }
+
+// A camera's bearing of the mote's object from the robot centre, relative to the heading (positive to the
+// left): h = atan2(m - r) - theta, wrapped. The only model here that depends on theta (d_theta = -1).
+MeasurementPrediction predict_bearing(const Eigen::Vector2d& robot_xy, double robot_theta,
+                                      const Eigen::Vector2d& mote_xy);
 
 // Second-order EKF terms (Gelb 1974): with Hs the Hessian of h w.r.t. delta = m - r and S = cov(delta),
 //   E[h] ~ h + tr(Hs S) / 2,   var[h] ~ J S J^T + tr(Hs S Hs S) / 2.

@@ -1,5 +1,6 @@
 #include "core/slam/range_only_slam.hpp"
 
+#include <cmath>
 #include <utility>
 
 namespace smartobj::core::slam {
@@ -19,7 +20,10 @@ RangeOnlySlam::RangeOnlySlam(RangeOnlySlamConfig config, common::Rng rng)
       ekf_(config_.initial_pose, config_.initial_pose_cov, config_.motion),
       median_(config_.median_window) {}
 
-void RangeOnlySlam::predict(const ports::OdometryIncrement& u) { ekf_.predict(u); }
+void RangeOnlySlam::predict(const ports::OdometryIncrement& u) {
+  ekf_.predict(u);
+  travelled_m_ += std::abs(u.delta_distance_m);
+}
 
 bool RangeOnlySlam::add_known_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
                                    common::Time time) {
@@ -31,17 +35,32 @@ bool RangeOnlySlam::add_known_mote(std::uint16_t id, const Eigen::Vector2d& mean
 
 double RangeOnlySlam::range_sigma(double distance_m) const { return table_.sigma_at(distance_m); }
 
+std::optional<double> RangeOnlySlam::decorrelation_inflation(Book& book) {
+  if (config_.shadowing_decorrelation_m <= 0.0) return 1.0;
+  double factor = 1.0;
+  if (book.travelled_at_last_use_m) {
+    const double rho = std::exp(-(travelled_m_ - *book.travelled_at_last_use_m) / config_.shadowing_decorrelation_m);
+    if (rho > kMaxShadowingCorrelation) return std::nullopt;
+    factor = (1.0 + rho) / (1.0 - rho);
+  }
+  book.travelled_at_last_use_m = travelled_m_;
+  return factor;
+}
+
 void RangeOnlySlam::observe(const RangeObservation& obs) {
   const double p = median_.push(obs.mote_id, obs.rssi_dbm);
-  ++book_[obs.mote_id].observations;
+  Book& book = book_[obs.mote_id];
+  ++book.observations;
+  const std::optional<double> inflation = decorrelation_inflation(book);
+  if (!inflation) return;
   if (ekf_.has_mote(obs.mote_id)) {
-    ekf_update(obs.mote_id, p);
+    ekf_update(obs.mote_id, p, *inflation);
   } else {
-    feed_initializer(obs.mote_id, p, obs.time);
+    feed_initializer(obs.mote_id, p, obs.time, *inflation);
   }
 }
 
-void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm) {
+void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, double inflation) {
   const MeasurementPrediction pred =
       predict_measurement(config_.domain, ekf_.robot_xy(), ekf_.mote_mean(id), config_.path_loss);
   // On top of the mote the range Jacobian is undefined and the dB model explodes: skip, as a real
@@ -54,31 +73,34 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm) {
   if (config_.second_order)
     so = second_order_terms(config_.domain, ekf_.mote_mean(id) - ekf_.robot_xy(), ekf_.relative_cov(id),
                             config_.path_loss);
+  // The walls between the estimates: an offset on h (dB) or power given back before eq. (1) (range).
+  const double wall_db = config_.walls.loss_db(ekf_.robot_xy(), ekf_.mote_mean(id));
   if (config_.domain == MeasurementDomain::kRange) {
     // Sigma at the predicted distance, not the measured one: a short (loud) reading would otherwise get
     // a small sigma and pull the estimate in, a systematic bias towards the robot.
     const double s = range_sigma(pred.distance_m);
-    m.innovation = config_.path_loss.range_from_dbm(rssi_dbm) - (pred.h + so.mean);
-    m.variance = s * s + so.variance;
+    m.innovation = config_.path_loss.range_from_dbm(rssi_dbm + wall_db) - (pred.h + so.mean);
+    m.variance = s * s * inflation + so.variance;
   } else {
-    m.innovation = rssi_dbm - (pred.h + so.mean);
-    m.variance = config_.sigma_db * config_.sigma_db + so.variance;
+    m.innovation = rssi_dbm - (pred.h - wall_db + so.mean);
+    m.variance = config_.sigma_db * config_.sigma_db * inflation + so.variance;
   }
   const UpdateOutcome out = ekf_.update(id, m, config_.gate_nis);
   if (!out.applied) ++book_[id].rejected;
 }
 
-void RangeOnlySlam::feed_initializer(std::uint16_t id, double rssi_dbm, common::Time time) {
+void RangeOnlySlam::feed_initializer(std::uint16_t id, double rssi_dbm, common::Time time, double inflation) {
   Pending& pend = pending_[id];
   const Eigen::Vector2d robot = ekf_.robot_xy();
   if (config_.init == InitMethod::kParticleFilter) {
     if (!pend.pf)
       pend.pf = std::make_unique<RingParticleFilter>(config_.particle_filter, config_.bounds, config_.domain,
-                                                     config_.path_loss, table_, config_.sigma_db);
+                                                     config_.path_loss, table_, config_.sigma_db, config_.walls);
     RingMeasurement m;
     m.robot_xy = robot;
     m.robot_xy_cov = ekf_.pose_cov().topLeftCorner<2, 2>();
     m.rssi_dbm = rssi_dbm;
+    m.noise_variance_scale = inflation;
     pend.pf->update(m, rng_);
     if (!pend.pf->converged()) return;
     // The cloud is in the world frame but was measured from the robot: join as robot + offset, with the
@@ -89,7 +111,7 @@ void RangeOnlySlam::feed_initializer(std::uint16_t id, double rssi_dbm, common::
   } else {
     if (!pend.tri) pend.tri = std::make_unique<TrilaterationInitializer>(config_.trilateration);
     const double r = config_.path_loss.range_from_dbm(rssi_dbm);
-    pend.tri->add(robot, r, range_sigma(r));
+    pend.tri->add(robot, r, range_sigma(r) * std::sqrt(inflation));
     if (!pend.tri->ready()) return;
     const auto fix = pend.tri->solve();
     // Degenerate geometry, or a fix outside the environment (near-collinear positions put the least-squares
@@ -100,6 +122,48 @@ void RangeOnlySlam::feed_initializer(std::uint16_t id, double rssi_dbm, common::
   }
   book_[id].init_time = time;
   pending_.erase(id);
+}
+
+bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
+  const std::uint16_t id = fix.mote_id;
+  const double range_m = fix.range_m, bearing_rad = fix.bearing_rad;
+  const double sigma_range_m = fix.sigma_range_m, sigma_bearing_rad = fix.sigma_bearing_rad;
+  if (book_.count(id) == 0) return false;
+  if (!std::isfinite(range_m) || !std::isfinite(bearing_rad) || range_m < kMinLinearisableDistanceM ||
+      !(sigma_range_m > 0.0) || !(sigma_bearing_rad > 0.0))
+    return false;
+  const common::Pose2D p = ekf_.pose();
+  if (!ekf_.has_mote(id)) {
+    // Join as robot + offset (EkfSlam::add_mote). The offset's direction depends on the heading, which
+    // add_mote treats as independent: its uncertainty is added across the line of sight instead.
+    const double a = p.theta + bearing_rad;
+    const Eigen::Vector2d u(std::cos(a), std::sin(a)), n(-u.y(), u.x());
+    const double across = range_m * range_m * (sigma_bearing_rad * sigma_bearing_rad + ekf_.pose_cov()(2, 2));
+    const Eigen::Matrix2d offset_cov = sigma_range_m * sigma_range_m * u * u.transpose() + across * n * n.transpose();
+    ekf_.add_mote(id, ekf_.robot_xy() + range_m * u, offset_cov);
+    pending_.erase(id);
+    book_[id].init_time = fix.time;
+    return true;
+  }
+  const MeasurementPrediction range = predict_range(ekf_.robot_xy(), ekf_.mote_mean(id));
+  if (range.distance_m < kMinLinearisableDistanceM) return false;
+  ScalarMeasurement r;
+  r.innovation = range_m - range.h;
+  r.variance = sigma_range_m * sigma_range_m;
+  r.d_robot = range.d_robot;
+  r.d_mote = range.d_mote;
+  ekf_.update(id, r, 0.0);
+  // Bearing, relinearised after the range update.
+  const MeasurementPrediction bearing = predict_bearing(ekf_.robot_xy(), ekf_.pose().theta, ekf_.mote_mean(id));
+  if (bearing.distance_m < kMinLinearisableDistanceM) return true;
+  ScalarMeasurement b;
+  b.innovation = common::wrap_angle(bearing_rad - bearing.h);
+  b.variance = sigma_bearing_rad * sigma_bearing_rad;
+  b.d_robot = bearing.d_robot;
+  b.d_mote = bearing.d_mote;
+  b.d_theta = bearing.d_theta;
+  ekf_.update(id, b, 0.0);
+  return true;
 }
 
 std::optional<MoteEstimate> RangeOnlySlam::mote(std::uint16_t id) const {

@@ -22,6 +22,8 @@
 #include "core/ports/odometry.hpp"
 #include "core/ranging/calibration_table.hpp"
 #include "core/ranging/path_loss.hpp"
+#include "core/ranging/wall_loss_model.hpp"
+#include "core/slam/camera_fix.hpp"
 #include "core/slam/ekf_slam.hpp"
 #include "core/slam/environment_bounds.hpp"
 #include "core/slam/measurement_model.hpp"
@@ -41,18 +43,34 @@ struct RangeOnlySlamConfig {
   // Range sigma vs distance; empty = analytic table from sigma_db (CalibrationTable::analytic).
   std::optional<ranging::CalibrationTable> calibration;
   MeasurementDomain domain = MeasurementDomain::kDb;
+  // Walls between robot and mote and their losses (empty: free space, the paper's model). Used by the
+  // particle filter and the EKF; the trilateration baseline cannot use them (it has no mote position to
+  // know which walls a range went through until it has solved).
+  ranging::WallLossModel walls;
   InitMethod init = InitMethod::kParticleFilter;
   common::Pose2D initial_pose;
   // The map frame is the robot's start, so the start is known exactly; a tiny prior keeps P PD.
   Eigen::Matrix3d initial_pose_cov = Eigen::Matrix3d::Identity() * 1e-9;
   MotionNoise motion;
   double gate_nis = 9.0;                 // chi^2(1) at 99.7 % (3 sigma); <= 0 disables gating
+  // Shadowing decorrelation distance (Gudmundson): consecutive packets of a mote share most of their
+  // shadowing unless the robot moved well over this between them. 0 treats every packet as independent
+  // (the paper). > 0 weighs each packet by the distance the robot travelled since that mote's previous
+  // packet: with rho = exp(-moved / d), its noise variance is multiplied by (1 + rho) / (1 - rho), the
+  // variance factor of the mean of an AR(1) sequence, and a packet heard while the robot stood still
+  // (rho > kMaxShadowingCorrelation) is not used at all. Why: 1 Hz HELLOs at 0.4 m/s are 0.4 m apart,
+  // rho = 0.82 at 2 m, so the independent-packet filter believed ~10x more information than it had; its
+  // particle filters converged on their first few metres of correlated error (measured in the office:
+  // joins within 20 s, mote errors of 1.5-3 m, robot NEES 25).
+  double shadowing_decorrelation_m = 0.0;
   int median_window = 1;                 // 1 = no pre-filter
   bool second_order = true;              // second-order EKF terms (measurement_model.hpp)
   EnvironmentBounds bounds;              // where motes can be (PF prior and recovery particles)
   RingParticleFilterConfig particle_filter;
   TrilaterationConfig trilateration;
 };
+
+inline constexpr double kMaxShadowingCorrelation = 0.98;
 
 struct MoteEstimate {
   std::uint16_t id = 0;
@@ -80,6 +98,14 @@ class RangeOnlySlam {
   bool add_known_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
                       common::Time time);
 
+  // A camera fix of a mote's object from the robot's current pose (PAPER.md's future work: camera
+  // observations fused into the SLAM filter; camera_fix.hpp). A mote in the EKF gets two scalar updates
+  // (range, then bearing, whose Jacobian includes the heading), ungated: the recogniser has already made the
+  // association, and a radio estimate metres off is exactly what the camera is there to correct. A mote
+  // still initialising joins the EKF from the fix at once (its particle filter is dropped). False when the
+  // mote was never heard or the fix is degenerate (range below 5 cm, non-finite, sigmas not positive).
+  bool observe_fix(const CameraFix& fix);
+
   common::Pose2D pose() const { return ekf_.pose(); }
   Eigen::Matrix3d pose_cov() const { return ekf_.pose_cov(); }
   // Every mote heard so far, by increasing id.
@@ -99,9 +125,13 @@ class RangeOnlySlam {
     int observations = 0;
     int rejected = 0;
     std::optional<common::Time> init_time;
+    std::optional<double> travelled_at_last_use_m;  // robot odometry path length at the last packet used
   };
-  void feed_initializer(std::uint16_t id, double rssi_dbm, common::Time time);
-  void ekf_update(std::uint16_t id, double rssi_dbm);
+  // Noise variance factor of this packet from the correlation of its shadowing with the last one used;
+  // nullopt: the robot has not moved enough for it to carry new information.
+  std::optional<double> decorrelation_inflation(Book& book);
+  void feed_initializer(std::uint16_t id, double rssi_dbm, common::Time time, double inflation);
+  void ekf_update(std::uint16_t id, double rssi_dbm, double inflation);
   double range_sigma(double distance_m) const;
 
   RangeOnlySlamConfig config_;
@@ -111,6 +141,7 @@ class RangeOnlySlam {
   RssiMedianFilter median_;
   std::map<std::uint16_t, Pending> pending_;
   std::map<std::uint16_t, Book> book_;
+  double travelled_m_ = 0.0;  // odometry path length so far
 };
 
 }  // namespace smartobj::core::slam

@@ -128,6 +128,14 @@ ReplayLog read_replay_log_text(const std::string& text, const std::string& sourc
       if (!(r.range_m > 0.0)) p.fail("expected range_m > 0, got '" + std::string(f[3]) + "'");
       check_order(r.time);
       log.events.emplace_back(r);
+    } else if (kind == "camera_fix") {
+      p.arity(f, 7, "camera_fix,time_ns,mote_id,range_m,bearing_rad,sigma_range_m,sigma_bearing_rad");
+      CameraFix c{p.time(f[1]), p.mote_id(f[2]), p.number(f[3], "range_m"), p.number(f[4], "bearing_rad"),
+                  p.number(f[5], "sigma_range_m"), p.number(f[6], "sigma_bearing_rad")};
+      if (!(c.range_m > 0.0)) p.fail("expected range_m > 0, got '" + std::string(f[3]) + "'");
+      if (!(c.sigma_range_m > 0.0) || !(c.sigma_bearing_rad > 0.0)) p.fail("expected sigmas > 0");
+      check_order(c.time);
+      log.events.emplace_back(c);
     } else if (kind == "truth_pose") {
       p.arity(f, 5, "truth_pose,time_ns,x_m,y_m,theta_rad");
       log.truth_poses.push_back({p.time(f[1]), {p.number(f[2], "x_m"), p.number(f[3], "y_m"), p.number(f[4], "theta_rad")}});
@@ -143,7 +151,7 @@ ReplayLog read_replay_log_text(const std::string& text, const std::string& sourc
       const auto second = line.find(',', first + 1);
       log.meta.emplace_back(std::string(f[1]), std::string(trim(line.substr(second + 1))));
     } else {
-      p.fail("expected a record kind (odom, rssi, range, truth_pose, truth_mote, meta), got '" + std::string(kind) + "'");
+      p.fail("expected a record kind (odom, rssi, range, camera_fix, truth_pose, truth_mote, meta), got '" + std::string(kind) + "'");
     }
   }
   if (!header) throw ReplayLogError(source_name + ":" + std::to_string(line_no) + ": expected header 'smartobj-replay,1', file is empty");
@@ -180,6 +188,9 @@ void write_replay_log(std::ostream& out, const ReplayLog& log) {
             out << "odom," << x.time.count_ns() << "," << fmt(x.delta_distance_m) << "," << fmt(x.delta_theta_rad) << "\n";
           else if constexpr (std::is_same_v<T, RangeObservation>)
             out << "rssi," << x.time.count_ns() << "," << x.mote_id << "," << fmt(x.rssi_dbm) << "\n";
+          else if constexpr (std::is_same_v<T, CameraFix>)
+            out << "camera_fix," << x.time.count_ns() << "," << x.mote_id << "," << fmt(x.range_m) << ","
+                << fmt(x.bearing_rad) << "," << fmt(x.sigma_range_m) << "," << fmt(x.sigma_bearing_rad) << "\n";
           else
             out << "range," << x.time.count_ns() << "," << x.mote_id << "," << fmt(x.range_m) << "\n";
         },

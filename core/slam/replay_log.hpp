@@ -15,6 +15,7 @@
 #include "core/common/pose2d.hpp"
 #include "core/common/time.hpp"
 #include "core/ports/odometry.hpp"
+#include "core/slam/camera_fix.hpp"
 #include "core/slam/range_observation.hpp"
 
 namespace smartobj::core::slam {
@@ -34,7 +35,7 @@ struct RangeRecord {
   double range_m = 0.0;
 };
 
-using ReplayEvent = std::variant<ports::OdometryIncrement, RangeObservation, RangeRecord>;
+using ReplayEvent = std::variant<ports::OdometryIncrement, RangeObservation, RangeRecord, CameraFix>;
 
 struct TruthPose {
   common::Time time;

@@ -51,6 +51,8 @@ ReplayResult run_replay(const ReplayLog& log, const RangeOnlySlamConfig& config,
       result.trajectory.push_back({u->time, slam.pose()});
     } else if (const auto* o = std::get_if<RangeObservation>(&e)) {
       slam.observe(*o);
+    } else if (const auto* f = std::get_if<CameraFix>(&e)) {
+      slam.observe_fix(*f);
     } else {
       const auto& r = std::get<RangeRecord>(e);
       slam.observe({r.time, r.mote_id, config.path_loss.expected_dbm(r.range_m)});

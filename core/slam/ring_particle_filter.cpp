@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -24,8 +25,15 @@ double largest_eigenvalue(const Eigen::Matrix2d& c) {
 
 RingParticleFilter::RingParticleFilter(const RingParticleFilterConfig& config, const EnvironmentBounds& bounds,
                                        MeasurementDomain domain, const ranging::PathLossModel& model,
-                                       const ranging::CalibrationTable& table, double sigma_db)
-    : config_(config), bounds_(bounds), domain_(domain), model_(model), table_(table), sigma_db_(sigma_db) {
+                                       const ranging::CalibrationTable& table, double sigma_db,
+                                       ranging::WallLossModel walls)
+    : config_(config),
+      bounds_(bounds),
+      domain_(domain),
+      model_(model),
+      table_(table),
+      sigma_db_(sigma_db),
+      walls_(std::move(walls)) {
   assert(config_.num_particles > 0 && bounds_.area() > 0.0);
   const double diag = std::hypot(bounds_.width(), bounds_.height());
   // Floor density: an outlier is uniform over the measurement's plausible span in the environment.
@@ -39,9 +47,9 @@ RingParticleFilter::Sigma RingParticleFilter::measurement(const RingMeasurement&
   if (domain_ == MeasurementDomain::kRange) {
     const double r = model_.range_from_dbm(m.rssi_dbm);
     const double s = table_.sigma_at(r);
-    return {r, s * s};
+    return {r, s * s * m.noise_variance_scale};
   }
-  return {m.rssi_dbm, sigma_db_ * sigma_db_};
+  return {m.rssi_dbm, sigma_db_ * sigma_db_ * m.noise_variance_scale};
 }
 
 double RingParticleFilter::dz_drho(double rho) const {
@@ -64,10 +72,16 @@ double RingParticleFilter::log_likelihood(const Sigma& s, const RingMeasurement&
   double var_z = s.var_z;
   if (domain_ == MeasurementDomain::kRange) {
     const double sr = table_.sigma_at(rho);
-    var_z = sr * sr;
+    var_z = sr * sr * m.noise_variance_scale;
   }
   const double var = var_z + slope * slope * std::max(0.0, proj);
-  const double e = s.z - expected_z(rho);
+  double e = s.z - expected_z(rho);
+  if (!walls_.empty()) {
+    const double loss = walls_.loss_db(m.robot_xy, Eigen::Vector2d(px, py));
+    if (loss > 0.0)
+      e = domain_ == MeasurementDomain::kRange ? model_.range_from_dbm(m.rssi_dbm + loss) - rho
+                                               : s.z - (expected_z(rho) - loss);
+  }
   const double gauss = std::exp(-0.5 * e * e / var) / std::sqrt(2.0 * std::numbers::pi * var);
   return std::log((1.0 - config_.outlier_probability) * gauss + std::exp(log_floor_density_));
 }
@@ -125,7 +139,13 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
     seed(m, rng);
   } else {
     const auto n = xs_.size();
-    const auto inject = static_cast<std::size_t>(std::llround(config_.uniform_fraction * static_cast<double>(n)));
+    // Per unit of information, not per packet: a packet whose variance is k times larger (correlated
+    // shadowing) re-injects k times fewer particles, else weak packets would replace the cloud faster than
+    // they can sharpen it. The fractional part is drawn, so the expected count is exact.
+    const double want = config_.uniform_fraction * static_cast<double>(n) / m.noise_variance_scale;
+    auto inject = static_cast<std::size_t>(want);
+    const double fraction = want - static_cast<double>(inject);
+    if (fraction > 0.0 && rng.uniform() < fraction) ++inject;  // no draw when exact: streams unchanged
     // Reference: how well the cloud's current estimate explains the recent ranges.
     double ref = 0.0;
     for (const auto& h : history_) ref += log_likelihood(h.s, h.m, estimate_.mean.x(), estimate_.mean.y());
@@ -151,8 +171,15 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
   pos_sum_ += m.robot_xy;
   pos_sq_sum_ += m.robot_xy * m.robot_xy.transpose();
   history_.push_back({m, measurement(m)});
-  while (static_cast<int>(history_.size()) > config_.history_window) history_.pop_front();
+  history_information_ += 1.0 / m.noise_variance_scale;
+  // The window holds history_window packets' worth of information (a down-weighted packet counts less).
+  while (history_.size() > 1 &&
+         history_information_ - 1.0 / history_.front().m.noise_variance_scale >= config_.history_window) {
+    history_information_ -= 1.0 / history_.front().m.noise_variance_scale;
+    history_.pop_front();
+  }
   ++updates_;
+  information_ += 1.0 / m.noise_variance_scale;
   normalise_and_estimate();
   if (last_ess_ < config_.resample_ess_fraction * static_cast<double>(xs_.size())) resample_and_roughen(rng);
 }
@@ -206,7 +233,7 @@ void RingParticleFilter::normalise_and_estimate() {
   estimate_.cov = cov;
   estimate_.mass = in_mass;
   estimate_.spread_m = std::sqrt(largest_eigenvalue(cov));
-  converged_ = updates_ >= config_.min_updates && lateral_spread_m() >= config_.min_lateral_spread_m &&
+  converged_ = information_ >= config_.min_updates - 1e-9 && lateral_spread_m() >= config_.min_lateral_spread_m &&
                in_mass >= config_.min_cluster_mass &&
                estimate_.spread_m <= config_.max_spread_m &&
                last_ess_ >= config_.min_ess_fraction * static_cast<double>(n);

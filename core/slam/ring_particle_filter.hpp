@@ -15,6 +15,11 @@
 //    particle's distance) or dB (z = P, sigma_dB: the exact log-normal model).
 //  - The robot's position uncertainty widens the likelihood: var = var_z + (dz/drho)^2 u^T P_xy u, with u the
 //    unit vector robot -> particle (first-order projection of the pose covariance on the range direction).
+//  - Walls (optional, ranging::WallLossModel): each particle's expected power is eq. (1) minus the losses of
+//    the walls between the robot and that particle, so a mote behind a wall is not pulled in by its quiet
+//    packets. In the range domain the wall loss is given back to the packet before eq. (1) is inverted. The
+//    first ring stays the free-space annulus: the importance weights then stay exact, and the annulus's
+//    sigma_dB-wide spread covers a drywall's few dB.
 //  - A small outlier floor, L = (1 - eps) N + eps / span, keeps one gross error from wiping out the
 //    particles that are right (RSSI indoors has heavy tails).
 //  - Re-injected particles are weighted against the cloud, not given a resampled particle's weight: a fresh
@@ -40,6 +45,7 @@
 #include "core/common/time.hpp"
 #include "core/ranging/calibration_table.hpp"
 #include "core/ranging/path_loss.hpp"
+#include "core/ranging/wall_loss_model.hpp"
 #include "core/slam/environment_bounds.hpp"
 #include "core/slam/measurement_model.hpp"
 
@@ -56,12 +62,12 @@ struct RingParticleFilterConfig {
   double min_cluster_mass = 0.85;       // below 1 - uniform_fraction: the recovery particles are not cluster
   double max_spread_m = 1.0;
   double min_ess_fraction = 0.1;       // a cloud carried by a few particles is not an estimate
-  int min_updates = 10;
+  int min_updates = 10;               // packets' worth of information (a down-weighted packet counts less)
   // The robot positions of all ranges so far must not be collinear: sqrt(smallest eigenvalue of their
   // scatter) >= this. From a straight stretch the likelihood is mirror-symmetric about the robot's line,
   // so a single cluster there is a coin flip (measured: motes joined 5 m off on the first lawnmower lane).
   double min_lateral_spread_m = 0.3;
-  int history_window = 30;              // ranges used to weigh re-injected particles
+  int history_window = 30;              // packets' worth of recent ranges used to weigh re-injected particles
   // Resample when ESS < this fraction of N. Not on every range: along a straight stretch of the route the
   // likelihood is mirror-symmetric about the robot's line, and resampling every time lets random drift
   // pick one mirror mode, which the cluster test then accepts as converged (measured at sigma_dB = 2:
@@ -74,6 +80,7 @@ struct RingMeasurement {
   Eigen::Vector2d robot_xy;
   Eigen::Matrix2d robot_xy_cov = Eigen::Matrix2d::Zero();
   double rssi_dbm = 0.0;
+  double noise_variance_scale = 1.0;  // > 1 for a packet whose shadowing is correlated with earlier ones
 };
 
 struct Particle {
@@ -93,7 +100,8 @@ class RingParticleFilter {
  public:
   RingParticleFilter(const RingParticleFilterConfig& config, const EnvironmentBounds& bounds,
                      MeasurementDomain domain, const ranging::PathLossModel& model,
-                     const ranging::CalibrationTable& table, double sigma_db);
+                     const ranging::CalibrationTable& table, double sigma_db,
+                     ranging::WallLossModel walls = {});
 
   // First packet: seed the annulus. Later packets: SIR step.
   void update(const RingMeasurement& m, common::Rng& rng);
@@ -127,6 +135,7 @@ class RingParticleFilter {
   ranging::PathLossModel model_;
   ranging::CalibrationTable table_;
   double sigma_db_;
+  ranging::WallLossModel walls_;
   double log_floor_density_;
 
   struct Stored {
@@ -141,6 +150,8 @@ class RingParticleFilter {
   ClusterEstimate estimate_;
   double last_ess_ = 0.0;
   int updates_ = 0;
+  double information_ = 0.0;          // sum of 1 / noise_variance_scale over the updates
+  double history_information_ = 0.0;  // the same over history_
   bool converged_ = false;
 };
 

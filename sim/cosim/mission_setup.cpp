@@ -39,6 +39,7 @@ core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   c.scan_half_width_rad = m.scan_half_width_rad;
   c.viewpoints = m.viewpoints;
   c.refine_frames = m.refine_frames;
+  c.localisation = m.localisation;
   c.method = m.descriptors.method;
   return c;
 }

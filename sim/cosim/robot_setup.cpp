@@ -1,8 +1,16 @@
 #include "sim/cosim/robot_setup.hpp"
 
 #include "core/ranging/calibration_table.hpp"
+#include "sim/cosim/radio_setup.hpp"
 
 namespace smartobj::sim::cosim {
+
+core::ranging::WallLossModel slam_walls(const scenario::Scenario& s) {
+  std::vector<core::ranging::AttenuatingWall> walls;
+  for (const auto& w : radio_walls(s))
+    walls.push_back({Eigen::Vector2d(w.a.x, w.a.y), Eigen::Vector2d(w.b.x, w.b.y), w.loss_db});
+  return core::ranging::WallLossModel(std::move(walls));
+}
 
 core::robot::ExplorerConfig explorer_config(const scenario::Scenario& s) {
   core::robot::ExplorerConfig c;
@@ -32,6 +40,8 @@ core::robot::ExplorerConfig explorer_config(const scenario::Scenario& s) {
   if (!s.slam.calibration_file.empty())
     slam.calibration = core::ranging::CalibrationTable::from_csv_file(s.slam.calibration_file);
   slam.bounds = {s.bounds.min.x, s.bounds.min.y, s.bounds.max.x, s.bounds.max.y};
+  if (s.slam.wall_losses) slam.walls = slam_walls(s);
+  slam.shadowing_decorrelation_m = s.slam.shadowing_decorrelation_m;
   return c;
 }
 

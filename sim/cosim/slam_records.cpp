@@ -50,12 +50,40 @@ void add_slam_meta(core::slam::ReplayLog& log, const core::slam::RangeOnlySlamCo
   meta("particles", std::to_string(c.particle_filter.num_particles));
   meta("rssi_offset_dbm", exact(c.path_loss.rssi_offset_dbm));
   meta("start_pose", exact(c.initial_pose.x) + "," + exact(c.initial_pose.y) + "," + exact(c.initial_pose.theta));
+  if (c.shadowing_decorrelation_m > 0.0) meta("shadowing_decorrelation_m", exact(c.shadowing_decorrelation_m));
+  if (!c.walls.empty()) {
+    std::string walls;
+    for (const auto& w : c.walls.walls())
+      walls += (walls.empty() ? "" : ";") + exact(w.a.x()) + ":" + exact(w.a.y()) + ":" + exact(w.b.x()) + ":" +
+               exact(w.b.y()) + ":" + exact(w.loss_db);
+    meta("walls", walls);
+  }
   if (c.calibration) {
     std::string rows;
     for (const auto& r : c.calibration->rows()) rows += (rows.empty() ? "" : ";") + exact(r.distance_m) + ":" + exact(r.sigma_m);
     meta("calibration", rows);
   }
 }
+
+namespace {
+// "ax:ay:bx:by:loss_db;..." (add_slam_meta's format).
+core::ranging::WallLossModel walls_from_meta(const std::string& v) {
+  std::vector<core::ranging::AttenuatingWall> walls;
+  std::stringstream ss(v);
+  for (std::string item; std::getline(ss, item, ';');) {
+    std::vector<double> f;
+    std::stringstream is(item);
+    for (std::string part; std::getline(is, part, ':');) f.push_back(number_meta("walls", part));
+    if (f.size() != 5) throw core::slam::ReplayLogError("meta walls: expected 'ax:ay:bx:by:loss_db;...', got '" + item + "'");
+    walls.push_back({Eigen::Vector2d(f[0], f[1]), Eigen::Vector2d(f[2], f[3]), f[4]});
+  }
+  try {
+    return core::ranging::WallLossModel(std::move(walls));
+  } catch (const std::invalid_argument& e) {
+    throw core::slam::ReplayLogError(std::string("meta walls: ") + e.what());
+  }
+}
+}  // namespace
 
 core::slam::RangeOnlySlamConfig slam_config_from_meta(const core::slam::ReplayLog& log, std::uint64_t& seed) {
   core::slam::RangeOnlySlamConfig c;
@@ -83,6 +111,12 @@ core::slam::RangeOnlySlamConfig slam_config_from_meta(const core::slam::ReplayLo
     c.initial_pose = {p[0], p[1], p[2]};
   } else if (!log.truth_poses.empty()) {
     c.initial_pose = log.truth_poses.front().pose;  // a recorded dataset: the map frame is the first true pose
+  }
+  if (const auto* v = log.find_meta("walls")) c.walls = walls_from_meta(*v);
+  if (const auto* v = log.find_meta("shadowing_decorrelation_m")) {
+    c.shadowing_decorrelation_m = number_meta("shadowing_decorrelation_m", *v);
+    if (!(c.shadowing_decorrelation_m >= 0.0))
+      throw core::slam::ReplayLogError("meta shadowing_decorrelation_m: expected a distance >= 0, got '" + *v + "'");
   }
   if (const auto* v = log.find_meta("calibration")) {
     std::vector<core::ranging::CalibrationRow> rows;

@@ -23,6 +23,9 @@ void parse_slam(const YAML::Node& node, const ParseContext& ctx, Slam& out) {
   out.gate_nis = map.number("gate_nis", out.gate_nis, Range{0.0, 1e6});
   out.particles = static_cast<int>(map.integer("particles", out.particles, Range{50, 1'000'000}));
   out.hello_period_s = map.number("hello_period_s", out.hello_period_s, Range{0.05, 600.0});
+  out.wall_losses = map.boolean("wall_losses", out.wall_losses);
+  out.shadowing_decorrelation_m =
+      map.number("shadowing_decorrelation_m", out.shadowing_decorrelation_m, Range{0.0, 1000.0});
   if (map.has("calibration_file")) {
     const std::string given = map.string("calibration_file", "");
     const std::filesystem::path p = std::filesystem::path(given).is_absolute() ? std::filesystem::path(given)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/common/pose2d.hpp"
+#include "core/robot/localisation.hpp"
 #include "core/slam/measurement_model.hpp"
 #include "core/slam/range_only_slam.hpp"
 #include "core/vision/features.hpp"
@@ -136,6 +137,12 @@ struct Slam {
   int particles = 1000;             // per initialising mote
   std::string calibration_file;     // distance_m,sigma_m CSV (absolute); empty = analytic from sigma_db
   double hello_period_s = 1.0;      // HELLO broadcast period while exploring
+  // The filter knows the walls and their materials' losses (core/ranging/wall_loss_model.hpp): the
+  // building's plan, as a floor plan is given to the mission's planner. False: the paper's free-space model.
+  bool wall_losses = false;
+  // Shadowing decorrelation distance the filter assumes (RangeOnlySlamConfig::shadowing_decorrelation_m);
+  // 0: packets independent (the paper).
+  double shadowing_decorrelation_m = 0.0;
   SourceLocation where;
 };
 
@@ -160,6 +167,8 @@ struct Mission {
   double phase_timeout_s = 90.0;     // travel, transfer, scan and approach each
   double sleep_s = 15.0;             // SLEEP sent to the other motes in Discovery Mode (covers the transfer)
   int refine_frames = 3;             // still frames averaged for the refined position
+  // The pose the mission steers by and labels from: dead reckoning (default) or the SLAM estimate.
+  core::robot::Localisation localisation = core::robot::Localisation::kDeadReckoning;
   DescriptorSettings descriptors;
   SourceLocation where;
 };

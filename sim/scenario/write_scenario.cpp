@@ -245,6 +245,8 @@ void write_slam(YAML::Emitter& out, const Slam& sl) {
   kv(out, "particles", static_cast<std::int64_t>(sl.particles));
   if (!sl.calibration_file.empty()) kv(out, "calibration_file", sl.calibration_file);
   kv(out, "hello_period_s", sl.hello_period_s);
+  kv(out, "wall_losses", sl.wall_losses);
+  kv(out, "shadowing_decorrelation_m", sl.shadowing_decorrelation_m);
   out << YAML::EndMap;
 }
 
@@ -291,6 +293,7 @@ void write_mission(YAML::Emitter& out, const Mission& m) {
   kv(out, "phase_timeout_s", m.phase_timeout_s);
   kv(out, "sleep_s", m.sleep_s);
   kv(out, "refine_frames", static_cast<std::int64_t>(m.refine_frames));
+  kv(out, "localisation", std::string(core::robot::to_string(m.localisation)));
   out << YAML::Key << "descriptors" << YAML::Value << YAML::BeginMap;
   kv(out, "method", std::string(core::vision::method_name(m.descriptors.method)));
   out << YAML::Key << "distances_m" << YAML::Value << YAML::Flow << YAML::BeginSeq;

@@ -1,6 +1,8 @@
 // Every analytic Jacobian of the filter against central differences (STYLE.md: as GTSAM does).
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <Eigen/Core>
 
 #include "core/common/pose2d.hpp"
@@ -78,6 +80,32 @@ TEST_P(MeasurementJacobians, MatchNumericalDerivatives) {
 INSTANTIATE_TEST_SUITE_P(BothDomains, MeasurementJacobians,
                          ::testing::Values(MeasurementDomain::kRange, MeasurementDomain::kDb),
                          [](const auto& info) { return std::string(to_string(info.param)); });
+
+}  // namespace
+}  // namespace smartobj::core::slam
+
+namespace smartobj::core::slam {
+namespace {
+
+TEST(BearingJacobian, MatchesNumericalDerivatives) {
+  const double h = 1e-6;
+  for (const auto& [r, th, m] : {std::tuple{Eigen::Vector2d(0, 0), 0.3, Eigen::Vector2d(3, 4)},
+                                 std::tuple{Eigen::Vector2d(1.5, -2), 3.0, Eigen::Vector2d(1.2, -1.1)},
+                                 std::tuple{Eigen::Vector2d(10, 10), -2.5, Eigen::Vector2d(2, 17)}}) {
+    const MeasurementPrediction p = predict_bearing(r, th, m);
+    auto diff = [](double a, double b) { return common::wrap_angle(a - b); };
+    for (int k = 0; k < 2; ++k) {
+      Eigen::Vector2d e = Eigen::Vector2d::Zero();
+      e(k) = h;
+      const double dr = diff(predict_bearing(r + e, th, m).h, predict_bearing(r - e, th, m).h) / (2 * h);
+      const double dm = diff(predict_bearing(r, th, m + e).h, predict_bearing(r, th, m - e).h) / (2 * h);
+      EXPECT_NEAR(p.d_robot(k), dr, 1e-6);
+      EXPECT_NEAR(p.d_mote(k), dm, 1e-6);
+    }
+    const double dt = diff(predict_bearing(r, th + h, m).h, predict_bearing(r, th - h, m).h) / (2 * h);
+    EXPECT_NEAR(p.d_theta, dt, 1e-6);
+  }
+}
 
 }  // namespace
 }  // namespace smartobj::core::slam

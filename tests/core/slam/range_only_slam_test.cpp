@@ -55,6 +55,75 @@ TEST(RangeOnlySlam, CloudIsVisibleWhileInitialising) {
   EXPECT_FALSE(slam.mote(4)->initialized);
 }
 
+// Packets heard while the robot stands still share one shadowing draw: with a decorrelation distance the
+// filter uses the first and ignores the rest, instead of shrinking the mote's covariance a hundredfold.
+TEST(RangeOnlySlam, PacketsFromOneSpotAreOneMeasurementWhenShadowingIsCorrelated) {
+  auto final_mote_variance = [](double decorrelation_m) {
+    RangeOnlySlamConfig cfg;
+    cfg.bounds = {0, 0, 12, 12};
+    cfg.initial_pose = {2, 2, 0};
+    cfg.shadowing_decorrelation_m = decorrelation_m;
+    RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
+    EXPECT_TRUE(slam.add_known_mote(1, {6, 2}, Eigen::Matrix2d::Identity(), Time::zero()));
+    const ranging::PathLossModel model;
+    for (int k = 1; k <= 100; ++k) slam.observe({Time::ms(100 * k), 1, model.expected_dbm(4.0)});
+    EXPECT_EQ(slam.mote(1)->observations, 100);
+    return slam.mote(1)->cov(0, 0);
+  };
+  const double independent = final_mote_variance(0.0), correlated = final_mote_variance(2.0);
+  EXPECT_LT(independent, 0.2);  // 100 "independent" packets: the range direction collapses
+  EXPECT_GT(correlated, 0.5);   // one packet's worth: still about the prior of 1 m^2
+}
+
+// Moving on decorrelates: packets 0.2 m apart are all used, each weighed by its correlation with the
+// previous one (variance x 20 at 2 m), so the mote converges as it would with 20x fewer packets.
+TEST(RangeOnlySlam, DecorrelationWeighsPacketsByTheDistanceTravelled) {
+  RangeOnlySlamConfig cfg;
+  cfg.bounds = {0, 0, 12, 12};
+  cfg.initial_pose = {2, 2, 0};
+  cfg.shadowing_decorrelation_m = 2.0;
+  RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
+  common::Rng noise(2);
+  drive(slam, 2000, noise, {6, 7}, 1);
+  ASSERT_TRUE(slam.mote(1)->initialized);
+  EXPECT_GT(slam.mote(1)->init_time->seconds(), 10.0);  // 100+ packets: about 10 packets of information
+  EXPECT_LT((slam.mote(1)->mean - Eigen::Vector2d(6, 7)).norm(), 1.0);
+}
+
+// A camera fix moves a mote the radio placed 2 m off to where the camera sees it, and with it the
+// mote's uncertainty shrinks to the camera's.
+TEST(RangeOnlySlam, CameraFixCorrectsAMoteInTheMap) {
+  RangeOnlySlamConfig cfg;
+  cfg.bounds = {0, 0, 12, 12};
+  cfg.initial_pose = {2, 2, 0};
+  RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
+  ASSERT_TRUE(slam.add_known_mote(3, {5, 4}, Eigen::Matrix2d::Identity() * 1.0, Time::zero()));
+  // The object is really at (4, 2): 2 m straight ahead.
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(slam.observe_fix({Time::s(1), 3, 2.0, 0.0, 0.1, 0.02}));
+  const MoteEstimate m = *slam.mote(3);
+  EXPECT_LT((m.mean - Eigen::Vector2d(4, 2)).norm(), 0.2) << m.mean.transpose();  // from 2.2 m off
+  EXPECT_LT(m.cov.trace(), 0.05);
+  EXPECT_FALSE(slam.observe_fix({Time::s(1), 9, 2.0, 0.0, 0.1, 0.02}));  // never heard
+  EXPECT_FALSE(slam.observe_fix({Time::s(1), 3, std::nan(""), 0.0, 0.1, 0.02}));
+}
+
+// A mote still in its particle filter joins the map from the camera at once.
+TEST(RangeOnlySlam, CameraFixInitialisesAPendingMote) {
+  RangeOnlySlamConfig cfg;
+  cfg.bounds = {0, 0, 12, 12};
+  cfg.initial_pose = {2, 2, 0};
+  RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
+  common::Rng noise(2);
+  drive(slam, 3, noise, {6, 7}, 4);
+  ASSERT_FALSE(slam.mote(4)->initialized);
+  const common::Pose2D p = slam.pose();
+  const double range = std::hypot(6 - p.x, 7 - p.y), bearing = std::atan2(7 - p.y, 6 - p.x) - p.theta;
+  ASSERT_TRUE(slam.observe_fix({Time::s(1), 4, range, bearing, 0.1, 0.02}));
+  EXPECT_TRUE(slam.mote(4)->initialized);
+  EXPECT_LT((slam.mote(4)->mean - Eigen::Vector2d(6, 7)).norm(), 0.05);
+  EXPECT_TRUE(slam.particle_clouds().empty());
+}
+
 TEST(RangeOnlySlam, TrilaterationBaselineInitialises) {
   RangeOnlySlamConfig cfg;
   cfg.bounds = {0, 0, 12, 12};

@@ -31,6 +31,8 @@ ReplayLog sample_log() {
     const double dist = std::hypot(pose.x - 6.1, pose.y - 7.25);
     if (k % 2 == 0) log.events.emplace_back(RangeObservation{t, 3, model.expected_dbm(dist) + r.normal(0, 4)});
     if (k % 7 == 0) log.events.emplace_back(RangeRecord{t, 9, 3.0 + r.uniform()});
+    const double bearing = std::atan2(7.25 - pose.y, 6.1 - pose.x) - pose.theta;
+    if (k % 50 == 49) log.events.emplace_back(CameraFix{t, 3, dist + r.normal(0, 0.1), bearing + r.normal(0, 0.02), 0.15, 0.03});
   }
   return log;
 }
@@ -57,6 +59,14 @@ TEST(ReplayLog, WriteThenReadGivesIdenticalRecords) {
       EXPECT_EQ(o->time, p.time);
       EXPECT_EQ(o->mote_id, p.mote_id);
       EXPECT_EQ(o->rssi_dbm, p.rssi_dbm);
+    } else if (const auto* c = std::get_if<CameraFix>(&a.events[i])) {
+      const auto& f = std::get<CameraFix>(b.events[i]);
+      EXPECT_EQ(c->time, f.time);
+      EXPECT_EQ(c->mote_id, f.mote_id);
+      EXPECT_EQ(c->range_m, f.range_m);
+      EXPECT_EQ(c->bearing_rad, f.bearing_rad);
+      EXPECT_EQ(c->sigma_range_m, f.sigma_range_m);
+      EXPECT_EQ(c->sigma_bearing_rad, f.sigma_bearing_rad);
     } else {
       const auto& x = std::get<RangeRecord>(a.events[i]);
       const auto& y = std::get<RangeRecord>(b.events[i]);
@@ -116,6 +126,8 @@ TEST(ReplayLog, ErrorsNameSourceLineAndExpectation) {
   EXPECT_NE(read_error("smartobj-replay,1\nrssi,5,1,loud\n").find("run.csv:2: expected rssi_dbm as a finite number"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\nodom,9,0,0\nodom,8,0,0\n").find("run.csv:3: expected time_ns >= previous"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\nrange,1,2,-1\n").find("run.csv:2: expected range_m > 0"), std::string::npos);
+  EXPECT_NE(read_error("smartobj-replay,1\ncamera_fix,1,2,1.5,0.1,0.2\n").find("run.csv:2: expected 7 fields 'camera_fix,"), std::string::npos);
+  EXPECT_NE(read_error("smartobj-replay,1\ncamera_fix,1,2,1.5,0.1,0,0.03\n").find("run.csv:2: expected sigmas > 0"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\nwheel,1,2\n").find("run.csv:2: expected a record kind"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\ntruth_mote,1,0,0\ntruth_mote,1,1,1\n").find("run.csv:3: duplicate truth_mote"), std::string::npos);
   EXPECT_THROW(read_replay_log_file("tests/core/slam/data/no_such_log.csv"), ReplayLogError);

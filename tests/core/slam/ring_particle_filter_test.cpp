@@ -73,6 +73,29 @@ TEST_P(RingPf, RecoversWhenFirstRangeIsGrossOutlier) {
   EXPECT_LT((pf.estimate().mean - mote).norm(), 1.0);
 }
 
+// A 10 dB wall splits the room at x = 6; the mote stands behind it for half of the square. Told of the
+// wall, the filter finds the mote; with the free-space model the quiet packets from behind the wall push
+// it away (the office's failure in bench/slam).
+TEST_P(RingPf, KnownWallLossesRemoveTheWallBias) {
+  const Fixture fx(GetParam());
+  const ranging::WallLossModel wall({{{6, 0}, {6, 12}, 10.0}});
+  const Eigen::Vector2d mote(8.0, 6.5);
+  auto run = [&](const ranging::WallLossModel& told) {
+    RingParticleFilter pf(RingParticleFilterConfig{}, fx.bounds, fx.domain, fx.model,
+                          ranging::CalibrationTable::analytic(fx.model, fx.sigma_db), fx.sigma_db, told);
+    common::Rng rng(31), noise(32);
+    for (int k = 0; k < 400; ++k) {
+      const Eigen::Vector2d r = robot_at(k);
+      const double p = fx.model.expected_dbm((mote - r).norm()) - wall.loss_db(r, mote) + noise.normal(0, fx.sigma_db);
+      pf.update({r, Eigen::Matrix2d::Zero(), p}, rng);
+    }
+    return (pf.estimate().mean - mote).norm();
+  };
+  const double known = run(wall), ignored = run({});
+  EXPECT_LT(known, 0.6);
+  EXPECT_GT(ignored, known + 0.3) << "known " << known << " m, ignored " << ignored << " m";
+}
+
 TEST_P(RingPf, PoseUncertaintyWidensTheCloud) {
   const Fixture fx(GetParam());
   RingParticleFilter sure = fx.make(), unsure = fx.make();
