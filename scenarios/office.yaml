@@ -100,12 +100,16 @@ run:
   physics_step_s: 0.01
   seed: 1
 
-# The robot's filter assumes 8 dB of shadowing, twice the channel's 4 dB: the walls' losses and the
-# fading are not in its model, and a filter told 4 dB is overconfident. Measured over 10 paired seeds
-# (smartobj mc scenarios/office.yaml --runs 10 --vary slam.sigma_db=4,6,8): mean mote error 1.95 ->
-# 1.41 m (paired difference -0.54 m, 95 % CI [-0.80, -0.29]), mote NEES 59 -> 9.8.
+# The robot's filter knows the building: the walls and their materials' losses (slam.wall_losses), and that
+# the shadowing of successive packets is correlated over about a metre of travel. Measured on the
+# exploration route, 20 paired seeds (bench/README.md, "Range-only SLAM"): mean mote error 1.58 m with the
+# free-space model at 8 dB, 0.87 m with walls, 5 dB and 1 m decorrelation; mote NEES 12.6 -> 3.2 (2 expected).
+# The channel's own decorrelation distance is 2 m; the filter told 2 m is consistent too but needs twice the
+# driving before its particle filters converge, more than the exploration route gives.
 slam:
-  sigma_db: 8
+  sigma_db: 5
+  wall_losses: true
+  shadowing_decorrelation_m: 1
 
 # The camera delivers what the robot can process: a MoBIF extraction takes about 70 ms.
 camera:
@@ -118,6 +122,10 @@ mission:
   search_radius_m: 1.5
   standoff_m: 1.1
   viewpoints: 4
+  # Steer and label by the SLAM pose: over 10 paired seeds it labelled 1.1 more objects correctly
+  # (CI [0.01, 2.19]) and 0.9 fewer wrongly than dead reckoning, which drifts 1.0 m over a mission.
+  localisation: slam
   # 5 m views are useless in rooms of 4-6 m, and 219 descriptors (32 KB) left about 6 per view; at 96 KB
-  # (about 650 blocks, 14 s to transfer) seed 1 recognised 3 objects instead of 2.
-  descriptors: {distances_m: [1, 2, 3], step_deg: 30, budget_bytes: 98304}
+  # about 650 blocks take 14 s to transfer. The robot looks from 0.85-1.65 m, so views at 1, 1.4 and 2 m
+  # (bench_office_views: 0.50 -> 0.55 of mission-like views recognised) rather than 1, 2 and 3 m.
+  descriptors: {distances_m: [1, 1.4, 2], step_deg: 30, budget_bytes: 98304}

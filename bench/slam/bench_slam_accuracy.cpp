@@ -59,6 +59,7 @@ std::vector<std::unique_ptr<SlamDataSource>> make_sources(double odometry_varian
 struct Accum {
   std::vector<double> errors;
   std::vector<double> crlb_sq;
+  std::vector<double> crlb_corr_sq;  // the bound with the data's shadowing correlation
   std::vector<double> mote_nees;
   std::vector<double> pose_nees;
   std::vector<double> init_times;
@@ -130,7 +131,7 @@ int main(int argc, char** argv) {
   const core::slam::MeasurementDomain domains[] = {core::slam::MeasurementDomain::kRange, core::slam::MeasurementDomain::kDb};
 
   std::printf("scenario,sigma_db,init,domain,runs,mean_error_m,rms_error_m,crlb_rms_m,diverged%s\n",
-              extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees" : "");
+              extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees,crlb_corr_rms_m" : "");
   for (const auto& source : make_sources(odo_scale)) {
     if (!only.empty() && source->name() != only) continue;
     for (double sigma : sigmas) {
@@ -158,6 +159,9 @@ int main(int argc, char** argv) {
               if (pos == positions.end()) continue;  // never heard: nothing to score
               const double crlb = sim::scoring::rss_crlb_rms(pos->second, truth, sigma, cfg.path_loss.n_p);
               a.crlb_sq.push_back(crlb * crlb);
+              const double crlb_corr = sim::scoring::rss_crlb_rms_correlated(pos->second, truth, sigma, cfg.path_loss.n_p,
+                                                                             source->shadowing_decorrelation_m());
+              a.crlb_corr_sq.push_back(crlb_corr * crlb_corr);
               const core::slam::MoteEstimate* est = nullptr;
               for (const auto& m : res.motes)
                 if (m.id == id) est = &m;
@@ -182,8 +186,9 @@ int main(int argc, char** argv) {
                       core::slam::to_string(domains[di]), runs, sim::scoring::mean(a.errors), sim::scoring::rms(a.errors),
                       std::sqrt(sim::scoring::mean(a.crlb_sq)), a.diverged);
           if (extended)
-            std::printf(",%d,%.2f,%.3f,%.3f", a.uninitialised, sim::scoring::mean(a.init_times),
-                        sim::scoring::mean(a.mote_nees), sim::scoring::mean(a.pose_nees));
+            std::printf(",%d,%.2f,%.3f,%.3f,%.4f", a.uninitialised, sim::scoring::mean(a.init_times),
+                        sim::scoring::mean(a.mote_nees), sim::scoring::mean(a.pose_nees),
+                        std::sqrt(sim::scoring::mean(a.crlb_corr_sq)));
           std::printf("\n");
           std::fflush(stdout);
         }

@@ -30,6 +30,8 @@ core::slam::MotionNoise CoSimSource::odometry_noise() const {
   return sim::cosim::explorer_config(scenario_->s).slam.motion;  // what the run's own filter assumes
 }
 
+double CoSimSource::shadowing_decorrelation_m() const { return scenario_->s.radio.channel.decorrelation_distance_m; }
+
 core::ranging::WallLossModel CoSimSource::filter_walls() const {
   return filter_knows_walls_ ? sim::cosim::slam_walls(scenario_->s) : core::ranging::WallLossModel{};
 }

@@ -21,6 +21,7 @@ class CoSimSource final : public SlamDataSource {
   core::slam::EnvironmentBounds bounds() const override;
   core::slam::MotionNoise odometry_noise() const override;
   core::ranging::WallLossModel filter_walls() const override;
+  double shadowing_decorrelation_m() const override;
   core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const override;
 
  private:

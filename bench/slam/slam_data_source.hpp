@@ -25,6 +25,8 @@ class SlamDataSource {
   virtual core::slam::MotionNoise odometry_noise() const = 0;
   // The walls the filter is told of (empty: the paper's free-space model).
   virtual core::ranging::WallLossModel filter_walls() const { return {}; }
+  // The data's own shadowing decorrelation distance (0: independent per packet), for the correlated CRLB.
+  virtual double shadowing_decorrelation_m() const { return 0.0; }
   // Must fill truth_motes and a truth_pose at (or before) every observation's time. Deterministic in seed.
   virtual core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const = 0;
 };

@@ -26,8 +26,10 @@ struct MissionConfig {
   std::optional<FloorPlan> floor_plan;  // walls and furniture: grid A*; absent = straight legs, bump-and-recover
   GridPlannerConfig planner;
   CameraMount2D camera_mount;
-  // kSlam also fuses each refined camera fix into the SLAM map and labels from the fused mote estimate.
   Localisation localisation = Localisation::kDeadReckoning;
+  // With kSlam: fuse each refined camera fix into the SLAM map and label from the fused mote estimate
+  // (else the label is the camera's fix placed at the robot's pose).
+  bool fuse_camera_fixes = false;
   // The camera fix's noise for that fusion: the recogniser's distance comes from the apparent size (about
   // 15 % at 1-2 m, bench/mission), its bearing from pixels plus the mount's calibration.
   double camera_range_sigma_fraction = 0.15;

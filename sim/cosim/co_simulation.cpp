@@ -156,9 +156,11 @@ struct CoSimulation::Impl {
 
   // The camera's part of a label: its relative measurement placed at the robot's true pose.
   void score_camera(const core::robot::ObjectLabel& l) {
-    // From the 10 Hz truth trajectory: the physics pose history spans only the last seconds, and a scan
-    // sighting can be older than that when the label is made.
-    const auto pose = output::pose_at(record.truth, l.seen_at);
+    // A recent fix (the refine frames) from the physics pose history, which spans the last seconds: the
+    // 10 Hz truth trajectory may not reach it yet. An older one (a scan sighting) from the trajectory.
+    const bool recent = sim.now() - l.seen_at < core::common::Time::s(3);
+    const auto pose = recent ? std::optional<core::common::Pose2D>(world.pose_at(l.seen_at))
+                             : output::pose_at(record.truth, l.seen_at);
     if (!pose) return;
     const core::common::Point2D p = pose->transform(l.relative);
     for (const auto& o : scenario.objects)

@@ -40,6 +40,7 @@ core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   c.viewpoints = m.viewpoints;
   c.refine_frames = m.refine_frames;
   c.localisation = m.localisation;
+  c.fuse_camera_fixes = m.fuse_camera;
   c.method = m.descriptors.method;
   return c;
 }

@@ -62,6 +62,9 @@ void parse_mission(const YAML::Node& node, const ParseContext& ctx, Mission& m) 
   else
     throw ScenarioError(map.location_of("localisation"),
                         "mission.localisation: expected 'dead_reckoning' or 'slam', got '" + localisation + "'");
+  m.fuse_camera = map.boolean("fuse_camera", m.fuse_camera);
+  if (m.fuse_camera && m.localisation != core::robot::Localisation::kSlam)
+    throw ScenarioError(map.location_of("fuse_camera"), "mission.fuse_camera: needs 'localisation: slam' (the fixes go into the SLAM map)");
   if (const YAML::Node d = map.child("descriptors")) parse_descriptors(d, ctx, m.descriptors);
   map.finish();
 }

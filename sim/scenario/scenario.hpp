@@ -169,6 +169,7 @@ struct Mission {
   int refine_frames = 3;             // still frames averaged for the refined position
   // The pose the mission steers by and labels from: dead reckoning (default) or the SLAM estimate.
   core::robot::Localisation localisation = core::robot::Localisation::kDeadReckoning;
+  bool fuse_camera = false;          // with localisation slam: camera fixes into the SLAM map, labels from it
   DescriptorSettings descriptors;
   SourceLocation where;
 };

@@ -294,6 +294,7 @@ void write_mission(YAML::Emitter& out, const Mission& m) {
   kv(out, "sleep_s", m.sleep_s);
   kv(out, "refine_frames", static_cast<std::int64_t>(m.refine_frames));
   kv(out, "localisation", std::string(core::robot::to_string(m.localisation)));
+  kv(out, "fuse_camera", m.fuse_camera);
   out << YAML::Key << "descriptors" << YAML::Value << YAML::BeginMap;
   kv(out, "method", std::string(core::vision::method_name(m.descriptors.method)));
   out << YAML::Key << "distances_m" << YAML::Value << YAML::Flow << YAML::BeginSeq;

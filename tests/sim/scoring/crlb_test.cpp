@@ -30,5 +30,35 @@ TEST(Crlb, CollinearDirectionsAreUnbounded) {
   EXPECT_TRUE(std::isinf(rss_crlb_rms(r, {0, 0}, 4.0, 2.0)));
 }
 
+// Correlated shadowing: far-apart positions are independent, repeats of one place are one measurement,
+// and a densely sampled path carries less information than its packet count says.
+TEST(CrlbCorrelated, ReducesToPatwariWhenIndependentAndCountsRepeatsOnce) {
+  const std::vector<core::common::Point2D> r = {{30, 20}, {-40, 10}, {-30, -50}, {45, -35}};
+  const core::common::Point2D node{0.5, 0.5};
+  EXPECT_NEAR(rss_crlb_rms_correlated(r, node, 4.0, 2.0, 0.0), rss_crlb_rms(r, node, 4.0, 2.0), 1e-12);
+  EXPECT_NEAR(rss_crlb_rms_correlated(r, node, 4.0, 2.0, 0.5), rss_crlb_rms(r, node, 4.0, 2.0), 1e-9);
+  std::vector<core::common::Point2D> repeated;
+  for (const auto& p : r)
+    for (int k = 0; k < 10; ++k) repeated.push_back(p);
+  EXPECT_NEAR(rss_crlb_rms_correlated(repeated, node, 4.0, 2.0, 2.0), rss_crlb_rms_correlated(r, node, 4.0, 2.0, 2.0),
+              1e-9);
+  EXPECT_NEAR(rss_crlb_rms(repeated, node, 4.0, 2.0), rss_crlb_rms(r, node, 4.0, 2.0) / std::sqrt(10.0), 1e-9);
+}
+
+TEST(CrlbCorrelated, DenseSamplingIsWorthLessThanItsCount) {
+  std::vector<core::common::Point2D> path;  // a 10 m square around the node, a packet every 0.4 m
+  for (int i = 0; i < 100; ++i) {
+    const double s = 0.4 * i, t = std::fmod(s, 10.0);
+    const int side = static_cast<int>(s / 10.0);
+    path.push_back(side == 0 ? core::common::Point2D{-5 + t, -5} : side == 1 ? core::common::Point2D{5, -5 + t}
+                   : side == 2 ? core::common::Point2D{5 - t, 5} : core::common::Point2D{-5, 5 - t});
+  }
+  const core::common::Point2D node{1, 0.5};
+  const double independent = rss_crlb_rms(path, node, 4.0, 2.0);
+  const double correlated = rss_crlb_rms_correlated(path, node, 4.0, 2.0, 2.0);
+  EXPECT_GT(correlated, 1.5 * independent);
+  EXPECT_LT(correlated, std::sqrt(100.0) * independent);  // still better than a single packet's worth
+}
+
 }  // namespace
 }  // namespace smartobj::sim::scoring
