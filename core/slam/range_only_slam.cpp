@@ -126,21 +126,21 @@ void RangeOnlySlam::feed_initializer(std::uint16_t id, double rssi_dbm, common::
 
 bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
   const std::uint16_t id = fix.mote_id;
-  const double range_m = fix.range_m, bearing_rad = fix.bearing_rad;
-  const double sigma_range_m = fix.sigma_range_m, sigma_bearing_rad = fix.sigma_bearing_rad;
   if (book_.count(id) == 0) return false;
-  if (!std::isfinite(range_m) || !std::isfinite(bearing_rad) || range_m < kMinLinearisableDistanceM ||
-      !(sigma_range_m > 0.0) || !(sigma_bearing_rad > 0.0))
+  if (!std::isfinite(fix.range_m) || !std::isfinite(fix.bearing_rad) || fix.range_m < kMinLinearisableDistanceM ||
+      !(fix.sigma_range_m > 0.0) || !(fix.sigma_bearing_rad > 0.0))
     return false;
   const common::Pose2D p = ekf_.pose();
   if (!ekf_.has_mote(id)) {
     // Join as robot + offset (EkfSlam::add_mote). The offset's direction depends on the heading, which
     // add_mote treats as independent: its uncertainty is added across the line of sight instead.
-    const double a = p.theta + bearing_rad;
+    const double a = p.theta + fix.bearing_rad;
     const Eigen::Vector2d u(std::cos(a), std::sin(a)), n(-u.y(), u.x());
-    const double across = range_m * range_m * (sigma_bearing_rad * sigma_bearing_rad + ekf_.pose_cov()(2, 2));
-    const Eigen::Matrix2d offset_cov = sigma_range_m * sigma_range_m * u * u.transpose() + across * n * n.transpose();
-    ekf_.add_mote(id, ekf_.robot_xy() + range_m * u, offset_cov);
+    const double across =
+        fix.range_m * fix.range_m * (fix.sigma_bearing_rad * fix.sigma_bearing_rad + ekf_.pose_cov()(2, 2));
+    const Eigen::Matrix2d offset_cov =
+        fix.sigma_range_m * fix.sigma_range_m * u * u.transpose() + across * n * n.transpose();
+    ekf_.add_mote(id, ekf_.robot_xy() + fix.range_m * u, offset_cov);
     pending_.erase(id);
     book_[id].init_time = fix.time;
     return true;
@@ -148,8 +148,8 @@ bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
   const MeasurementPrediction range = predict_range(ekf_.robot_xy(), ekf_.mote_mean(id));
   if (range.distance_m < kMinLinearisableDistanceM) return false;
   ScalarMeasurement r;
-  r.innovation = range_m - range.h;
-  r.variance = sigma_range_m * sigma_range_m;
+  r.innovation = fix.range_m - range.h;
+  r.variance = fix.sigma_range_m * fix.sigma_range_m;
   r.d_robot = range.d_robot;
   r.d_mote = range.d_mote;
   ekf_.update(id, r, 0.0);
@@ -157,8 +157,8 @@ bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
   const MeasurementPrediction bearing = predict_bearing(ekf_.robot_xy(), ekf_.pose().theta, ekf_.mote_mean(id));
   if (bearing.distance_m < kMinLinearisableDistanceM) return true;
   ScalarMeasurement b;
-  b.innovation = common::wrap_angle(bearing_rad - bearing.h);
-  b.variance = sigma_bearing_rad * sigma_bearing_rad;
+  b.innovation = common::wrap_angle(fix.bearing_rad - bearing.h);
+  b.variance = fix.sigma_bearing_rad * fix.sigma_bearing_rad;
   b.d_robot = bearing.d_robot;
   b.d_mote = bearing.d_mote;
   b.d_theta = bearing.d_theta;

@@ -23,10 +23,16 @@ void drive(RangeOnlySlam& slam, int steps, common::Rng& noise, const Eigen::Vect
   }
 }
 
-TEST(RangeOnlySlam, MoteNeverHeardNeverEntersTheState) {
+// The 12 m room of drive(), the robot starting at (2, 2) facing +x.
+RangeOnlySlamConfig room_config() {
   RangeOnlySlamConfig cfg;
   cfg.bounds = {0, 0, 12, 12};
   cfg.initial_pose = {2, 2, 0};
+  return cfg;
+}
+
+TEST(RangeOnlySlam, MoteNeverHeardNeverEntersTheState) {
+  RangeOnlySlamConfig cfg = room_config();
   RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
   common::Rng noise(2);
   drive(slam, 400, noise, {6, 7}, 1);
@@ -42,9 +48,7 @@ TEST(RangeOnlySlam, MoteNeverHeardNeverEntersTheState) {
 }
 
 TEST(RangeOnlySlam, CloudIsVisibleWhileInitialising) {
-  RangeOnlySlamConfig cfg;
-  cfg.bounds = {0, 0, 12, 12};
-  cfg.initial_pose = {2, 2, 0};
+  RangeOnlySlamConfig cfg = room_config();
   RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
   common::Rng noise(2);
   drive(slam, 3, noise, {6, 7}, 4);
@@ -59,9 +63,7 @@ TEST(RangeOnlySlam, CloudIsVisibleWhileInitialising) {
 // filter uses the first and ignores the rest, instead of shrinking the mote's covariance a hundredfold.
 TEST(RangeOnlySlam, PacketsFromOneSpotAreOneMeasurementWhenShadowingIsCorrelated) {
   auto final_mote_variance = [](double decorrelation_m) {
-    RangeOnlySlamConfig cfg;
-    cfg.bounds = {0, 0, 12, 12};
-    cfg.initial_pose = {2, 2, 0};
+    RangeOnlySlamConfig cfg = room_config();
     cfg.shadowing_decorrelation_m = decorrelation_m;
     RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
     EXPECT_TRUE(slam.add_known_mote(1, {6, 2}, Eigen::Matrix2d::Identity(), Time::zero()));
@@ -78,9 +80,7 @@ TEST(RangeOnlySlam, PacketsFromOneSpotAreOneMeasurementWhenShadowingIsCorrelated
 // Moving on decorrelates: packets 0.2 m apart are all used, each weighed by its correlation with the
 // previous one (variance x 20 at 2 m), so the mote converges as it would with 20x fewer packets.
 TEST(RangeOnlySlam, DecorrelationWeighsPacketsByTheDistanceTravelled) {
-  RangeOnlySlamConfig cfg;
-  cfg.bounds = {0, 0, 12, 12};
-  cfg.initial_pose = {2, 2, 0};
+  RangeOnlySlamConfig cfg = room_config();
   cfg.shadowing_decorrelation_m = 2.0;
   RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
   common::Rng noise(2);
@@ -93,9 +93,7 @@ TEST(RangeOnlySlam, DecorrelationWeighsPacketsByTheDistanceTravelled) {
 // A camera fix moves a mote the radio placed 2 m off to where the camera sees it, and with it the
 // mote's uncertainty shrinks to the camera's.
 TEST(RangeOnlySlam, CameraFixCorrectsAMoteInTheMap) {
-  RangeOnlySlamConfig cfg;
-  cfg.bounds = {0, 0, 12, 12};
-  cfg.initial_pose = {2, 2, 0};
+  RangeOnlySlamConfig cfg = room_config();
   RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
   ASSERT_TRUE(slam.add_known_mote(3, {5, 4}, Eigen::Matrix2d::Identity() * 1.0, Time::zero()));
   // The object is really at (4, 2): 2 m straight ahead.
@@ -109,9 +107,7 @@ TEST(RangeOnlySlam, CameraFixCorrectsAMoteInTheMap) {
 
 // A mote still in its particle filter joins the map from the camera at once.
 TEST(RangeOnlySlam, CameraFixInitialisesAPendingMote) {
-  RangeOnlySlamConfig cfg;
-  cfg.bounds = {0, 0, 12, 12};
-  cfg.initial_pose = {2, 2, 0};
+  RangeOnlySlamConfig cfg = room_config();
   RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
   common::Rng noise(2);
   drive(slam, 3, noise, {6, 7}, 4);
@@ -125,9 +121,7 @@ TEST(RangeOnlySlam, CameraFixInitialisesAPendingMote) {
 }
 
 TEST(RangeOnlySlam, TrilaterationBaselineInitialises) {
-  RangeOnlySlamConfig cfg;
-  cfg.bounds = {0, 0, 12, 12};
-  cfg.initial_pose = {2, 2, 0};
+  RangeOnlySlamConfig cfg = room_config();
   cfg.init = InitMethod::kTrilateration;
   RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
   common::Rng noise(3);
