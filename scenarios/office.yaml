@@ -125,6 +125,10 @@ mission:
   # Steer and label by the SLAM pose: over 10 paired seeds it labelled 1.1 more objects correctly
   # (CI [0.01, 2.19]) and 0.9 fewer wrongly than dead reckoning, which drifts 1.0 m over a mission.
   localisation: slam
+  # Each refined camera fix goes into the SLAM filter and the label is read from the fused map. Over 20
+  # paired seeds (bench/mission/README.md): +0.65 objects associated correctly [-0.14, 1.44], -0.5 false
+  # labels [-1.28, 0.28], refined error -0.10 m [-0.21, 0.01]; every figure moved the right way.
+  fuse_camera: true
   # 5 m views are useless in rooms of 4-6 m, and 219 descriptors (32 KB) left about 6 per view; at 96 KB
   # about 650 blocks take 14 s to transfer. The robot looks from 0.85-1.65 m, so views at 1, 1.4 and 2 m
   # (bench_office_views: 0.50 -> 0.55 of mission-like views recognised) rather than 1, 2 and 3 m.

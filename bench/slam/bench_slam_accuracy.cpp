@@ -7,7 +7,10 @@
 // positions of the packets actually received. Seeds are paired: every variant sees the same data and the
 // same filter random stream (common random numbers), so differences between rows are the method's.
 //
-//   bench_slam_accuracy [--quick] [--runs N] [--extended] [--odometry-variance-scale K] [--sigma S] [--decorrelation D]
+// --paper-checks turns off what this project added to the paper's initialisation test: the rival-mode
+// check of the particle filter (ambiguity_margin) and the re-initialisation of biased motes.
+//
+//   bench_slam_accuracy [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D]
 //                       [--scenario hall|office|office_open|office_cosim|office_cosim_walls]
 #include <cstdint>
 #include <cstdio>
@@ -65,6 +68,7 @@ struct Accum {
   std::vector<double> init_times;
   int diverged = 0;
   int uninitialised = 0;
+  int reinitialisations = 0;
 };
 
 // True robot position at each received packet, per mote (the truth pose at or before the packet).
@@ -81,7 +85,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--scenario hall|office|office_open|office_cosim|office_cosim_walls]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--scenario hall|office|office_open|office_cosim|office_cosim_walls]\n", argv0);
   return 2;
 }
 
@@ -90,6 +94,7 @@ int usage(const char* argv0) {
 int main(int argc, char** argv) {
   int runs = 100;
   bool extended = false;
+  bool paper_checks = false;
   double odo_scale = 1.0;
   double decorrelation_m = 0.0;
   std::string only;
@@ -97,6 +102,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       runs = 4;
+    } else if (std::strcmp(argv[i], "--paper-checks") == 0) {
+      paper_checks = true;
     } else if (std::strcmp(argv[i], "--extended") == 0) {
       extended = true;
     } else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
@@ -131,7 +138,7 @@ int main(int argc, char** argv) {
   const core::slam::MeasurementDomain domains[] = {core::slam::MeasurementDomain::kRange, core::slam::MeasurementDomain::kDb};
 
   std::printf("scenario,sigma_db,init,domain,runs,mean_error_m,rms_error_m,crlb_rms_m,diverged%s\n",
-              extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees,crlb_corr_rms_m" : "");
+              extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees,crlb_corr_rms_m,reinitialisations" : "");
   for (const auto& source : make_sources(odo_scale)) {
     if (!only.empty() && source->name() != only) continue;
     for (double sigma : sigmas) {
@@ -151,6 +158,10 @@ int main(int argc, char** argv) {
             cfg.init = inits[ii];
             cfg.domain = domains[di];
             cfg.initial_pose = log.truth_poses.front().pose;
+            if (paper_checks) {
+              cfg.particle_filter.ambiguity_margin = 0.0;
+              cfg.reinitialisation.enabled = false;
+            }
             const core::slam::ReplayResult res = core::slam::run_replay(log, cfg, seed);
             Accum& a = acc[{ii, di}];
             a.pose_nees.push_back(sim::scoring::pose_nees(res.final_pose, log.truth_poses.back().pose, res.final_pose_cov));
@@ -167,6 +178,7 @@ int main(int argc, char** argv) {
                 if (m.id == id) est = &m;
               if (!est) continue;
               const double err = sim::scoring::position_error(est->mean, truth);
+              a.reinitialisations += est->reinitialisations;
               a.errors.push_back(err);
               if (err > 5.0) ++a.diverged;
               if (!est->initialized) {
@@ -186,9 +198,9 @@ int main(int argc, char** argv) {
                       core::slam::to_string(domains[di]), runs, sim::scoring::mean(a.errors), sim::scoring::rms(a.errors),
                       std::sqrt(sim::scoring::mean(a.crlb_sq)), a.diverged);
           if (extended)
-            std::printf(",%d,%.2f,%.3f,%.3f,%.4f", a.uninitialised, sim::scoring::mean(a.init_times),
+            std::printf(",%d,%.2f,%.3f,%.3f,%.4f,%d", a.uninitialised, sim::scoring::mean(a.init_times),
                         sim::scoring::mean(a.mote_nees), sim::scoring::mean(a.pose_nees),
-                        std::sqrt(sim::scoring::mean(a.crlb_corr_sq)));
+                        std::sqrt(sim::scoring::mean(a.crlb_corr_sq)), a.reinitialisations);
           std::printf("\n");
           std::fflush(stdout);
         }

@@ -1,5 +1,6 @@
 #include "core/slam/ekf_slam.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -78,6 +79,7 @@ UpdateOutcome EkfSlam::update(std::uint16_t id, const ScalarMeasurement& meas, d
   const double s = hph + meas.variance;
   UpdateOutcome out;
   out.nis = meas.innovation * meas.innovation / s;
+  out.innovation_variance = s;
   if (!(s > 0.0) || (gate_nis > 0.0 && out.nis > gate_nis)) return out;
 
   const Eigen::VectorXd k = v / s;
@@ -92,6 +94,30 @@ UpdateOutcome EkfSlam::update(std::uint16_t id, const ScalarMeasurement& meas, d
   }
   out.applied = true;
   return out;
+}
+
+bool EkfSlam::remove_mote(std::uint16_t id) {
+  const auto it = index_.find(id);
+  if (it == index_.end()) return false;
+  const Eigen::Index j = it->second;
+  const auto n = static_cast<Eigen::Index>(dim_);
+  const Eigen::Index tail = n - j - 2;
+  if (tail > 0) {
+    // Overlapping blocks: evaluate the source first.
+    mu_.segment(j, tail) = mu_.segment(j + 2, tail).eval();
+    P_.block(j, 0, tail, n) = P_.block(j + 2, 0, tail, n).eval();
+    P_.block(0, j, n, tail) = P_.block(0, j + 2, n, tail).eval();
+  }
+  // The freed rows and columns are rewritten by the next add_mote; zero them so no stale value can leak.
+  mu_.segment<2>(n - 2).setZero();
+  P_.block(n - 2, 0, 2, n).setZero();
+  P_.block(0, n - 2, n, 2).setZero();
+  index_.erase(it);
+  for (auto& [other, offset] : index_)
+    if (offset > j) offset -= 2;
+  order_.erase(std::find(order_.begin(), order_.end(), id));
+  dim_ -= 2;
+  return true;
 }
 
 Eigen::Index EkfSlam::offset_of(std::uint16_t id) const {

@@ -37,6 +37,7 @@ struct ScalarMeasurement {
 struct UpdateOutcome {
   bool applied = false;
   double nis = 0.0;             // normalised innovation squared, y^2 / S
+  double innovation_variance = 0.0;  // S = H P H^T + R
 };
 
 class EkfSlam {
@@ -50,6 +51,11 @@ class EkfSlam {
   // with the robot pose (and through it with every mote) that the initialiser's estimate has because it
   // was measured from the robot. Returns false if `id` is already in the state.
   bool add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov);
+
+  // Drops a mote from the state (marginalisation: its rows and columns go, the rest of P is untouched;
+  // later motes move up by two). O(n^2). Returns false if `id` is not in the state. What the mote's
+  // updates did to the robot and the other motes stays: the EKF cannot take them back.
+  bool remove_mote(std::uint16_t id);
 
   // Kalman update; rejected (state untouched) if y^2/S > gate_nis (gate_nis <= 0 disables gating).
   UpdateOutcome update(std::uint16_t id, const ScalarMeasurement& m, double gate_nis);

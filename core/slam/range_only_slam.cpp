@@ -28,9 +28,26 @@ void RangeOnlySlam::predict(const ports::OdometryIncrement& u) {
 bool RangeOnlySlam::add_known_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
                                    common::Time time) {
   if (ekf_.has_mote(id) || pending_.count(id) != 0) return false;
-  ekf_.add_mote(id, mean, offset_cov);
-  book_[id].init_time = time;
+  join(id, mean, offset_cov, time);
   return true;
+}
+
+void RangeOnlySlam::join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
+                         common::Time time) {
+  ekf_.add_mote(id, mean, offset_cov);
+  Book& book = book_[id];
+  book.init_time = time;
+  // Watched only where the test is meaningful (measured in the hall, 100 seeds):
+  //  - the trilateration baseline stays the paper's older method as published: re-initialised from a
+  //    window of recent packets, which mostly lie along one stretch of the route, it thrashes (4 dB, range
+  //    domain: 966 re-initialisations, mean error 1.80 -> 3.26 m);
+  //  - range-domain innovations are biased by construction (inverting eq. (1) overestimates ranges by
+  //    ~27 % at 6 dB), so the monitor flags good motes (6 dB: 546 re-initialisations, 17 -> 89 diverged).
+  if (config_.init == InitMethod::kParticleFilter && config_.domain == MeasurementDomain::kDb)
+    book.monitor.emplace(config_.reinitialisation);
+  book.recent.clear();
+  book.recent_packets = 0.0;
+  pending_.erase(id);
 }
 
 double RangeOnlySlam::range_sigma(double distance_m) const { return table_.sigma_at(distance_m); }
@@ -54,13 +71,23 @@ void RangeOnlySlam::observe(const RangeObservation& obs) {
   const std::optional<double> inflation = decorrelation_inflation(book);
   if (!inflation) return;
   if (ekf_.has_mote(obs.mote_id)) {
-    ekf_update(obs.mote_id, p, *inflation);
+    ekf_update(obs.mote_id, p, *inflation, obs.time);
   } else {
-    feed_initializer(obs.mote_id, p, obs.time, *inflation);
+    feed_initializer(obs.mote_id, ring_measurement(p, *inflation), obs.time);
   }
 }
 
-void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, double inflation) {
+RingMeasurement RangeOnlySlam::ring_measurement(double rssi_dbm, double inflation) const {
+  RingMeasurement m;
+  m.robot_xy = ekf_.robot_xy();
+  m.robot_xy_cov = ekf_.pose_cov().topLeftCorner<2, 2>();
+  m.rssi_dbm = rssi_dbm;
+  m.noise_variance_scale = inflation;
+  return m;
+}
+
+void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, double inflation, common::Time time) {
+  const RingMeasurement before = ring_measurement(rssi_dbm, inflation);
   const MeasurementPrediction pred =
       predict_measurement(config_.domain, ekf_.robot_xy(), ekf_.mote_mean(id), config_.path_loss);
   // On top of the mote the range Jacobian is undefined and the dB model explodes: skip, as a real
@@ -75,53 +102,80 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, double inflati
                             config_.path_loss);
   // The walls between the estimates: an offset on h (dB) or power given back before eq. (1) (range).
   const double wall_db = config_.walls.loss_db(ekf_.robot_xy(), ekf_.mote_mean(id));
+  double independent_variance = 0.0;  // the packet's variance were it not correlated with the last one
   if (config_.domain == MeasurementDomain::kRange) {
     // Sigma at the predicted distance, not the measured one: a short (loud) reading would otherwise get
     // a small sigma and pull the estimate in, a systematic bias towards the robot.
     const double s = range_sigma(pred.distance_m);
     m.innovation = config_.path_loss.range_from_dbm(rssi_dbm + wall_db) - (pred.h + so.mean);
     m.variance = s * s * inflation + so.variance;
+    independent_variance = s * s + so.variance;
   } else {
     m.innovation = rssi_dbm - (pred.h - wall_db + so.mean);
     m.variance = config_.sigma_db * config_.sigma_db * inflation + so.variance;
+    independent_variance = config_.sigma_db * config_.sigma_db + so.variance;
   }
   const UpdateOutcome out = ekf_.update(id, m, config_.gate_nis);
-  if (!out.applied) ++book_[id].rejected;
+  Book& book = book_[id];
+  if (!out.applied) ++book.rejected;
+  if (!book.monitor) return;
+  book.monitor->add(m.innovation, m.variance, out.innovation_variance - m.variance, independent_variance);
+  remember(book, before);
+  if (book.monitor->inconsistent()) reinitialise(id, time);
 }
 
-void RangeOnlySlam::feed_initializer(std::uint16_t id, double rssi_dbm, common::Time time, double inflation) {
+void RangeOnlySlam::remember(Book& book, const RingMeasurement& m) {
+  book.recent.push_back(m);
+  book.recent_packets += 1.0 / m.noise_variance_scale;
+  const double window = config_.reinitialisation.window_packets;
+  while (book.recent.size() > 1 && book.recent_packets - 1.0 / book.recent.front().noise_variance_scale >= window) {
+    book.recent_packets -= 1.0 / book.recent.front().noise_variance_scale;
+    book.recent.pop_front();
+  }
+}
+
+void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
+  ekf_.remove_mote(id);
+  Book& book = book_[id];
+  book.init_time.reset();
+  book.monitor.reset();
+  ++book.reinitialisations;
+  const std::deque<RingMeasurement> recent = std::move(book.recent);
+  book.recent.clear();
+  book.recent_packets = 0.0;
+  // The window's packets are the evidence against the old estimate: the new initialiser starts from them
+  // (the robot positions they were heard from are the EKF's of the time).
+  for (const RingMeasurement& m : recent) {
+    feed_initializer(id, m, time);
+    if (ekf_.has_mote(id)) break;
+  }
+}
+
+void RangeOnlySlam::feed_initializer(std::uint16_t id, const RingMeasurement& m, common::Time time) {
   Pending& pend = pending_[id];
-  const Eigen::Vector2d robot = ekf_.robot_xy();
   if (config_.init == InitMethod::kParticleFilter) {
     if (!pend.pf)
       pend.pf = std::make_unique<RingParticleFilter>(config_.particle_filter, config_.bounds, config_.domain,
                                                      config_.path_loss, table_, config_.sigma_db, config_.walls);
-    RingMeasurement m;
-    m.robot_xy = robot;
-    m.robot_xy_cov = ekf_.pose_cov().topLeftCorner<2, 2>();
-    m.rssi_dbm = rssi_dbm;
-    m.noise_variance_scale = inflation;
     pend.pf->update(m, rng_);
     if (!pend.pf->converged()) return;
     // The cloud is in the world frame but was measured from the robot: join as robot + offset, with the
     // cloud's covariance as the offset's. P_mm = P_pp + cov_pf is conservative (the robot uncertainty
     // already widened the weights), which we prefer to an overconfident first estimate.
-    const ClusterEstimate& e = pend.pf->estimate();
-    ekf_.add_mote(id, e.mean, e.cov);
+    const ClusterEstimate e = pend.pf->estimate();
+    join(id, e.mean, e.cov, time);
   } else {
     if (!pend.tri) pend.tri = std::make_unique<TrilaterationInitializer>(config_.trilateration);
-    const double r = config_.path_loss.range_from_dbm(rssi_dbm);
-    pend.tri->add(robot, r, range_sigma(r) * std::sqrt(inflation));
+    const double r = config_.path_loss.range_from_dbm(m.rssi_dbm);
+    pend.tri->add(m.robot_xy, r, range_sigma(r) * std::sqrt(m.noise_variance_scale));
     if (!pend.tri->ready()) return;
     const auto fix = pend.tri->solve();
     // Degenerate geometry, or a fix outside the environment (near-collinear positions put the least-squares
     // solution anywhere along the line of ambiguity): keep collecting and retry on the next range. Without
     // this the baseline would be a straw man that places motes kilometres away.
     if (!fix || !config_.bounds.contains(fix->mean.x(), fix->mean.y())) return;
-    ekf_.add_mote(id, fix->mean, fix->cov);
+    join(id, fix->mean, fix->cov, time);
   }
-  book_[id].init_time = time;
-  pending_.erase(id);
 }
 
 bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
@@ -140,11 +194,14 @@ bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
         fix.range_m * fix.range_m * (fix.sigma_bearing_rad * fix.sigma_bearing_rad + ekf_.pose_cov()(2, 2));
     const Eigen::Matrix2d offset_cov =
         fix.sigma_range_m * fix.sigma_range_m * u * u.transpose() + across * n * n.transpose();
-    ekf_.add_mote(id, ekf_.robot_xy() + fix.range_m * u, offset_cov);
-    pending_.erase(id);
-    book_[id].init_time = fix.time;
+    join(id, ekf_.robot_xy() + fix.range_m * u, offset_cov, fix.time);
     return true;
   }
+  // The radio innovations so far were taken against the estimate the fix is about to move.
+  Book& book = book_[id];
+  if (book.monitor) book.monitor->clear();
+  book.recent.clear();
+  book.recent_packets = 0.0;
   const MeasurementPrediction range = predict_range(ekf_.robot_xy(), ekf_.mote_mean(id));
   if (range.distance_m < kMinLinearisableDistanceM) return false;
   ScalarMeasurement r;
@@ -173,6 +230,7 @@ std::optional<MoteEstimate> RangeOnlySlam::mote(std::uint16_t id) const {
   e.id = id;
   e.observations = b->second.observations;
   e.rejected = b->second.rejected;
+  e.reinitialisations = b->second.reinitialisations;
   e.init_time = b->second.init_time;
   if (ekf_.has_mote(id)) {
     e.initialized = true;

@@ -9,6 +9,7 @@
 // A mote is unknown until its first packet; it then lives in its initialiser (particle filter, or the
 // trilateration baseline) and joins the EKF when that has converged. A mote never heard never exists.
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -26,6 +27,7 @@
 #include "core/slam/camera_fix.hpp"
 #include "core/slam/ekf_slam.hpp"
 #include "core/slam/environment_bounds.hpp"
+#include "core/slam/innovation_monitor.hpp"
 #include "core/slam/measurement_model.hpp"
 #include "core/slam/range_observation.hpp"
 #include "core/slam/ring_particle_filter.hpp"
@@ -68,6 +70,13 @@ struct RangeOnlySlamConfig {
   EnvironmentBounds bounds;              // where motes can be (PF prior and recovery particles)
   RingParticleFilterConfig particle_filter;
   TrilaterationConfig trilateration;
+  // A mote in the EKF whose recent innovations are biased beyond chance (innovation_monitor.hpp) leaves
+  // the state and is initialised again, its initialiser fed with the packets of the biased window (the
+  // ones that show where it is not). Why: a particle filter that converged on the wrong mode, or a
+  // trilateration fix from a poor geometry, otherwise stays wrong for the rest of the run, the EKF
+  // dragging the robot to fit it. Particle-filter initialisation in the dB domain only
+  // (range_only_slam.cpp says why).
+  InnovationMonitorConfig reinitialisation;
 };
 
 inline constexpr double kMaxShadowingCorrelation = 0.98;
@@ -80,6 +89,7 @@ struct MoteEstimate {
   std::optional<common::Time> init_time;
   int observations = 0;                             // packets received from it
   int rejected = 0;                                 // EKF updates refused by the gate
+  int reinitialisations = 0;                        // times it left the EKF as inconsistent
 };
 
 struct ParticleCloud {
@@ -126,12 +136,20 @@ class RangeOnlySlam {
     int rejected = 0;
     std::optional<common::Time> init_time;
     std::optional<double> travelled_at_last_use_m;  // robot odometry path length at the last packet used
+    int reinitialisations = 0;
+    std::optional<InnovationMonitor> monitor;       // while in the EKF
+    std::deque<RingMeasurement> recent;             // the packets of the monitor's window, to re-seed from
+    double recent_packets = 0.0;                    // their worth (sum of 1 / inflation)
   };
   // Noise variance factor of this packet from the correlation of its shadowing with the last one used;
   // nullopt: the robot has not moved enough for it to carry new information.
   std::optional<double> decorrelation_inflation(Book& book);
-  void feed_initializer(std::uint16_t id, double rssi_dbm, common::Time time, double inflation);
-  void ekf_update(std::uint16_t id, double rssi_dbm, double inflation);
+  void feed_initializer(std::uint16_t id, const RingMeasurement& m, common::Time time);
+  void join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov, common::Time time);
+  void ekf_update(std::uint16_t id, double rssi_dbm, double inflation, common::Time time);
+  void remember(Book& book, const RingMeasurement& m);
+  void reinitialise(std::uint16_t id, common::Time time);
+  RingMeasurement ring_measurement(double rssi_dbm, double inflation) const;
   double range_sigma(double distance_m) const;
 
   RangeOnlySlamConfig config_;

@@ -33,7 +33,8 @@ RingParticleFilter::RingParticleFilter(const RingParticleFilterConfig& config, c
       model_(model),
       table_(table),
       sigma_db_(sigma_db),
-      walls_(std::move(walls)) {
+      walls_(std::move(walls)),
+      grid_(bounds, config.ambiguity_grid_cells) {
   assert(config_.num_particles > 0 && bounds_.area() > 0.0);
   const double diag = std::hypot(bounds_.width(), bounds_.height());
   // Floor density: an outlier is uniform over the measurement's plausible span in the environment.
@@ -168,6 +169,10 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
                                                   : -std::numeric_limits<double>::infinity();
     }
   }
+  if (config_.ambiguity_margin > 0.0) {
+    const Sigma s = measurement(m);
+    grid_.add([&](double x, double y) { return log_likelihood(s, m, x, y); });
+  }
   pos_sum_ += m.robot_xy;
   pos_sq_sum_ += m.robot_xy * m.robot_xy.transpose();
   history_.push_back({m, measurement(m)});
@@ -237,6 +242,13 @@ void RingParticleFilter::normalise_and_estimate() {
                in_mass >= config_.min_cluster_mass &&
                estimate_.spread_m <= config_.max_spread_m &&
                last_ess_ >= config_.min_ess_fraction * static_cast<double>(n);
+  // Last and only when the rest holds: the grid scan is the expensive part.
+  if (converged_ && config_.ambiguity_margin > 0.0) converged_ = rival_margin() <= -config_.ambiguity_margin;
+}
+
+double RingParticleFilter::rival_margin() const {
+  const LikelihoodGrid::Split s = grid_.best_split(estimate_.mean, config_.ambiguity_radius_m);
+  return s.outside - s.inside;
 }
 
 double RingParticleFilter::lateral_spread_m() const {

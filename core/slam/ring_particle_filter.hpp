@@ -47,6 +47,7 @@
 #include "core/ranging/path_loss.hpp"
 #include "core/ranging/wall_loss_model.hpp"
 #include "core/slam/environment_bounds.hpp"
+#include "core/slam/likelihood_grid.hpp"
 #include "core/slam/measurement_model.hpp"
 
 namespace smartobj::core::slam {
@@ -73,6 +74,12 @@ struct RingParticleFilterConfig {
   // pick one mirror mode, which the cluster test then accepts as converged (measured at sigma_dB = 2:
   // mote NEES ~100). Weighting still happens on every range (SIR); only the resampling is adaptive.
   double resample_ess_fraction = 0.5;
+  // Not converged while a place farther than ambiguity_radius_m from the cluster explains all the packets
+  // so far within ambiguity_margin (log-likelihood) of the best place near it (likelihood_grid.hpp):
+  // e^3 = 20 to 1. A margin <= 0 turns the check off.
+  double ambiguity_radius_m = 3.0;  // the cluster's own radius: a rival nearer than that is the same cluster
+  double ambiguity_margin = 3.0;
+  int ambiguity_grid_cells = 2048;
 };
 
 // What the filter is told by each packet: the robot position (and its uncertainty) and the measurement.
@@ -112,6 +119,9 @@ class RingParticleFilter {
   double lateral_spread_m() const;
   double last_ess() const { return last_ess_; }
   const ClusterEstimate& estimate() const { return estimate_; }
+  // Log-likelihood of the best place outside ambiguity_radius_m of the cluster minus the best inside (< 0:
+  // the cluster is the better explanation); -inf while nothing lies outside.
+  double rival_margin() const;
   // The weighted cloud of the last update (before resampling), for drawing.
   const std::vector<Particle>& particles() const { return shown_; }
 
@@ -137,6 +147,7 @@ class RingParticleFilter {
   double sigma_db_;
   ranging::WallLossModel walls_;
   double log_floor_density_;
+  LikelihoodGrid grid_;
 
   struct Stored {
     RingMeasurement m;

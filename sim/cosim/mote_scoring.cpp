@@ -40,6 +40,7 @@ nlohmann::ordered_json MoteScoring::motes_json(const core::slam::RangeOnlySlam& 
     m["crlb_m"] = sigma_db_ > 0 ? finite_or_null(scoring::rss_crlb_rms(t.measured_from, t.xy, sigma_db_, n_p_))
                                 : nlohmann::ordered_json(nullptr);
     m["observations"] = est ? est->observations : 0;
+    m["reinitialisations"] = est ? est->reinitialisations : 0;
     m["nees"] = in_map ? finite_or_null(scoring::position_nees(est->mean, t.xy, est->cov)) : nullptr;
     list.push_back(std::move(m));
   }

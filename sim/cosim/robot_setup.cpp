@@ -42,6 +42,8 @@ core::robot::ExplorerConfig explorer_config(const scenario::Scenario& s) {
   slam.bounds = {s.bounds.min.x, s.bounds.min.y, s.bounds.max.x, s.bounds.max.y};
   if (s.slam.wall_losses) slam.walls = slam_walls(s);
   slam.shadowing_decorrelation_m = s.slam.shadowing_decorrelation_m;
+  slam.particle_filter.ambiguity_margin = s.slam.ambiguity_margin;
+  slam.reinitialisation.enabled = s.slam.reinitialise;
   return c;
 }
 

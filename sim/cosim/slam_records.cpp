@@ -27,12 +27,13 @@ double number_meta(const std::string& key, const std::string& value) {
 }  // namespace
 
 std::string motes_csv(const std::vector<core::slam::MoteEstimate>& motes) {
-  std::string out = "id,initialized,init_time_s,x_m,y_m,cov_xx,cov_xy,cov_yy,observations,rejected\n";
+  std::string out = "id,initialized,init_time_s,x_m,y_m,cov_xx,cov_xy,cov_yy,observations,rejected,reinitialisations\n";
   for (const auto& m : motes) {
     out += std::to_string(m.id) + "," + (m.initialized ? "1" : "0") + "," +
            (m.init_time ? exact(m.init_time->seconds()) : "") + "," + exact(m.mean.x()) + "," + exact(m.mean.y()) + "," +
            exact(m.cov(0, 0)) + "," + exact(m.cov(0, 1)) + "," + exact(m.cov(1, 1)) + "," +
-           std::to_string(m.observations) + "," + std::to_string(m.rejected) + "\n";
+           std::to_string(m.observations) + "," + std::to_string(m.rejected) + "," +
+           std::to_string(m.reinitialisations) + "\n";
   }
   return out;
 }
@@ -51,6 +52,8 @@ void add_slam_meta(core::slam::ReplayLog& log, const core::slam::RangeOnlySlamCo
   meta("rssi_offset_dbm", exact(c.path_loss.rssi_offset_dbm));
   meta("start_pose", exact(c.initial_pose.x) + "," + exact(c.initial_pose.y) + "," + exact(c.initial_pose.theta));
   if (c.shadowing_decorrelation_m > 0.0) meta("shadowing_decorrelation_m", exact(c.shadowing_decorrelation_m));
+  meta("ambiguity_margin", exact(c.particle_filter.ambiguity_margin));
+  meta("reinitialise", c.reinitialisation.enabled ? "1" : "0");
   if (!c.walls.empty()) {
     std::string walls;
     for (const auto& w : c.walls.walls())
@@ -117,6 +120,15 @@ core::slam::RangeOnlySlamConfig slam_config_from_meta(const core::slam::ReplayLo
     c.shadowing_decorrelation_m = number_meta("shadowing_decorrelation_m", *v);
     if (!(c.shadowing_decorrelation_m >= 0.0))
       throw core::slam::ReplayLogError("meta shadowing_decorrelation_m: expected a distance >= 0, got '" + *v + "'");
+  }
+  if (const auto* v = log.find_meta("ambiguity_margin")) {
+    c.particle_filter.ambiguity_margin = number_meta("ambiguity_margin", *v);
+    if (!(c.particle_filter.ambiguity_margin >= 0.0))
+      throw core::slam::ReplayLogError("meta ambiguity_margin: expected a number >= 0, got '" + *v + "'");
+  }
+  if (const auto* v = log.find_meta("reinitialise")) {
+    if (*v != "0" && *v != "1") throw core::slam::ReplayLogError("meta reinitialise: expected 0 or 1, got '" + *v + "'");
+    c.reinitialisation.enabled = *v == "1";
   }
   if (const auto* v = log.find_meta("calibration")) {
     std::vector<core::ranging::CalibrationRow> rows;

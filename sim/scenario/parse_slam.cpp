@@ -26,6 +26,8 @@ void parse_slam(const YAML::Node& node, const ParseContext& ctx, Slam& out) {
   out.wall_losses = map.boolean("wall_losses", out.wall_losses);
   out.shadowing_decorrelation_m =
       map.number("shadowing_decorrelation_m", out.shadowing_decorrelation_m, Range{0.0, 1000.0});
+  out.ambiguity_margin = map.number("ambiguity_margin", out.ambiguity_margin, Range{0.0, 1000.0});
+  out.reinitialise = map.boolean("reinitialise", out.reinitialise);
   if (map.has("calibration_file")) {
     const std::string given = map.string("calibration_file", "");
     const std::filesystem::path p = std::filesystem::path(given).is_absolute() ? std::filesystem::path(given)

@@ -143,6 +143,12 @@ struct Slam {
   // Shadowing decorrelation distance the filter assumes (RangeOnlySlamConfig::shadowing_decorrelation_m);
   // 0: packets independent (the paper).
   double shadowing_decorrelation_m = 0.0;
+  // A particle filter does not converge while another place explains the packets within this
+  // log-likelihood margin (RingParticleFilterConfig::ambiguity_margin); 0: the paper's cluster test alone.
+  double ambiguity_margin = 3.0;
+  // A mote whose innovations stay biased leaves the EKF and is initialised again
+  // (RangeOnlySlamConfig::reinitialisation). False: once joined, a mote stays (the paper).
+  bool reinitialise = true;
   SourceLocation where;
 };
 

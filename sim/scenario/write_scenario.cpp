@@ -247,6 +247,8 @@ void write_slam(YAML::Emitter& out, const Slam& sl) {
   kv(out, "hello_period_s", sl.hello_period_s);
   kv(out, "wall_losses", sl.wall_losses);
   kv(out, "shadowing_decorrelation_m", sl.shadowing_decorrelation_m);
+  kv(out, "ambiguity_margin", sl.ambiguity_margin);
+  kv(out, "reinitialise", sl.reinitialise);
   out << YAML::EndMap;
 }
 

@@ -103,3 +103,35 @@ TEST(EkfSlam, JoiningCopiesRobotCrossCovariance) {
 
 }  // namespace
 }  // namespace smartobj::core::slam
+
+namespace smartobj::core::slam {
+namespace {
+
+TEST(EkfSlam, RemovingAMoteMarginalisesItOut) {
+  EkfSlam ekf = make_filter_with_motes(3);  // motes 10, 11, 12
+  const Eigen::VectorXd mu = ekf.mean();
+  const Eigen::MatrixXd p = ekf.covariance();
+  ASSERT_TRUE(ekf.remove_mote(11));
+  EXPECT_FALSE(ekf.remove_mote(11));
+  EXPECT_FALSE(ekf.has_mote(11));
+  EXPECT_EQ(ekf.dimension(), 7u);
+  EXPECT_EQ(ekf.mote_ids(), (std::vector<std::uint16_t>{10, 12}));
+  // Marginal of a Gaussian: delete the mote's rows and columns (state indices 5 and 6), nothing else.
+  const std::vector<int> keep = {0, 1, 2, 3, 4, 7, 8};
+  for (std::size_t r = 0; r < keep.size(); ++r) {
+    EXPECT_EQ(ekf.mean()(static_cast<Eigen::Index>(r)), mu(keep[r]));
+    for (std::size_t c = 0; c < keep.size(); ++c)
+      EXPECT_EQ(ekf.covariance()(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)), p(keep[r], keep[c]));
+  }
+  EXPECT_EQ(ekf.mote_mean(12), mu.segment<2>(7));
+  // The freed slot is reused cleanly: a mote joining now sees no stale covariance.
+  ASSERT_TRUE(ekf.add_mote(11, Eigen::Vector2d(1, 1), Eigen::Matrix2d::Identity()));
+  EXPECT_EQ(ekf.mote_ids(), (std::vector<std::uint16_t>{10, 12, 11}));
+  const Eigen::Matrix2d joined = ekf.pose_cov().topLeftCorner<2, 2>() + Eigen::Matrix2d::Identity();
+  EXPECT_EQ(ekf.mote_cov(11), joined);
+  const Eigen::Matrix<double, 2, 3> cross = p.block<2, 3>(7, 0);
+  EXPECT_EQ(ekf.mote_pose_cross_cov(12), cross);
+}
+
+}  // namespace
+}  // namespace smartobj::core::slam

@@ -134,3 +134,41 @@ TEST(RangeOnlySlam, TrilaterationBaselineInitialises) {
 
 }  // namespace
 }  // namespace smartobj::core::slam
+
+namespace smartobj::core::slam {
+namespace {
+
+// A mote put in the map 5 m from where it is (a wrong mode, or an object moved since): its innovations
+// are biased from the first packet; the monitor takes it out and the particle filter finds it.
+TEST(RangeOnlySlam, AMoteInTheWrongPlaceIsReinitialisedAndFound) {
+  const Eigen::Vector2d truth(6, 7);
+  for (const bool reinitialise : {true, false}) {
+    RangeOnlySlamConfig cfg = room_config();
+    cfg.reinitialisation.enabled = reinitialise;
+    RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
+    ASSERT_TRUE(slam.add_known_mote(1, Eigen::Vector2d(10, 11), Eigen::Matrix2d::Identity() * 0.09, Time::ms(0)));
+    common::Rng noise(2);
+    drive(slam, 600, noise, truth, 1);
+    const auto m = slam.mote(1);
+    ASSERT_TRUE(m.has_value());
+    if (reinitialise) {
+      EXPECT_GE(m->reinitialisations, 1);
+      EXPECT_TRUE(m->initialized);
+      EXPECT_LT((m->mean - truth).norm(), 1.0);
+    } else {
+      EXPECT_EQ(m->reinitialisations, 0);
+      EXPECT_GT((m->mean - truth).norm(), 1.5);  // what the monitor is for
+    }
+  }
+}
+
+TEST(RangeOnlySlam, ARightMoteIsNotReinitialised) {
+  RangeOnlySlam slam(room_config(), common::Rng::stream(1, "slam"));
+  common::Rng noise(2);
+  drive(slam, 1200, noise, {6, 7}, 1);
+  ASSERT_TRUE(slam.mote(1)->initialized);
+  EXPECT_EQ(slam.mote(1)->reinitialisations, 0);
+}
+
+}  // namespace
+}  // namespace smartobj::core::slam

@@ -135,3 +135,33 @@ TEST(RingPf, IsDeterministicGivenTheStream) {
 
 }  // namespace
 }  // namespace smartobj::core::slam
+
+namespace smartobj::core::slam {
+namespace {
+
+// From a straight line the packets cannot tell a mote from its mirror image across the line; the
+// likelihood grid sees the mirror, so the filter waits until the robot leaves the line.
+TEST_P(RingPf, WaitsWhileItsMirrorImageIsAsLikely) {
+  Fixture fx(GetParam());
+  RingParticleFilterConfig cfg;
+  cfg.min_lateral_spread_m = 0.0;  // the geometry guard would also wait; test the likelihood check alone
+  RingParticleFilter pf(cfg, fx.bounds, fx.domain, fx.model, ranging::CalibrationTable::analytic(fx.model, fx.sigma_db),
+                        fx.sigma_db);
+  common::Rng rng(21), noise(22);
+  const Eigen::Vector2d mote(6.0, 8.5);  // mirror image across y = 6: (6, 3.5)
+  auto packet = [&](const Eigen::Vector2d& r) {
+    pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)}, rng);
+  };
+  for (int k = 0; k <= 40; ++k) {  // along y = 6, x from 1 to 11
+    packet({1.0 + 0.25 * k, 6.0});
+    ASSERT_FALSE(pf.converged()) << "converged on the line at packet " << k << ", margin " << pf.rival_margin();
+  }
+  int k = 0;
+  for (; k < 40 && !pf.converged(); ++k) packet({11.0 - 0.25 * k, 6.0 + 0.1 * k});  // off the line, towards the mote
+  ASSERT_TRUE(pf.converged());
+  EXPECT_LT((pf.estimate().mean - mote).norm(), 1.0);
+  EXPECT_LE(pf.rival_margin(), -cfg.ambiguity_margin);
+}
+
+}  // namespace
+}  // namespace smartobj::core::slam

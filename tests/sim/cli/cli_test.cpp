@@ -79,19 +79,14 @@ namespace {
 
 using smartobj::test::slurp;
 
-// A mission that fuses camera fixes into SLAM logs them in replay.csv, so its map replays exactly too.
+// A mission that fuses camera fixes into SLAM (the office does) logs them in replay.csv, so its map
+// replays exactly too.
 TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
   const fs::path dir = fs::temp_directory_path() / "smartobj-cli-replay-fused";
   fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::string yaml = slurp("scenarios/office.yaml");
-  const std::string key = "  localisation: slam\n";
-  const auto at = yaml.find(key);
-  ASSERT_NE(at, std::string::npos) << "office.yaml no longer steers by SLAM: update this test";
-  yaml.insert(at + key.size(), "  fuse_camera: true\n");
-  std::ofstream(dir / "office_fused.yaml") << yaml;
-  ASSERT_EQ(smartobj("run " + (dir / "office_fused.yaml").string() + " --seed 3 --duration 130 --out " +
-                     (dir / "run").string()).exit_code, 0);
+  ASSERT_NE(slurp("scenarios/office.yaml").find("\n  fuse_camera: true\n"), std::string::npos)
+      << "office.yaml no longer fuses camera fixes: give this test a scenario that does";
+  ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 3 --duration 130 --out " + (dir / "run").string()).exit_code, 0);
   const std::string log = slurp(dir / "run" / "replay.csv");
   ASSERT_NE(log.find("\ncamera_fix,"), std::string::npos) << "no camera fix in 130 s: the test proves nothing";
   const Result r = smartobj("replay " + (dir / "run" / "replay.csv").string() + " --out " + (dir / "replay").string());

@@ -1,0 +1,44 @@
+#pragma once
+// The log-likelihood of all of a mote's packets so far, on a coarse grid over the whole environment: the
+// particle filter's check that its cluster is the only place the data allow.
+//
+// Why the particles cannot tell: a mode they never sampled, or lost in a resampling, is invisible to
+// them, and a cloud sitting on one of two equally likely modes looks exactly like a converged one
+// (measured in the co-simulated office at 4 dB, 100 seeds: of the 27 motes that joined the EKF and ended
+// more than 3 m off, 17 had joined on a mode whose log-likelihood, over the packets so far, was within 3
+// of the true position's). A grid of a couple of thousand cells costs about what the particles cost per
+// packet and misses nothing wider than a cell.
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/slam/environment_bounds.hpp"
+
+namespace smartobj::core::slam {
+
+class LikelihoodGrid {
+ public:
+  // Square cells of side max(min_cell_m, sqrt(area / max_cells)), covering the bounds.
+  LikelihoodGrid(const EnvironmentBounds& bounds, int max_cells, double min_cell_m = 0.2);
+
+  // Adds log_likelihood(x, y) at every cell centre.
+  void add(const std::function<double(double, double)>& log_likelihood);
+
+  struct Split {
+    double inside;   // best cell whose centre is within `radius` of the point (-inf if none)
+    double outside;  // best of the others (-inf if none)
+  };
+  Split best_split(const Eigen::Vector2d& point, double radius) const;
+
+  int cells() const { return nx_ * ny_; }
+  double cell_m() const { return cell_x_; }
+
+ private:
+  EnvironmentBounds bounds_;
+  int nx_ = 1, ny_ = 1;
+  double cell_x_ = 1.0, cell_y_ = 1.0;
+  std::vector<double> log_likelihood_;  // row-major, y outer
+};
+
+}  // namespace smartobj::core::slam
