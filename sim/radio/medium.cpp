@@ -69,20 +69,25 @@ void Medium::report_loss(const Transmission& tx, std::uint32_t receiver, double 
                          LossReason r) {
   ++stats_.losses[static_cast<std::size_t>(r)];
   if (!on_event_) return;
-  RadioEvent e;
-  e.kind = RadioEventKind::kLoss;
-  e.time = sim_.now();
-  e.frame_id = tx.id;
-  e.source = tx.frame.source;
-  e.destination = tx.frame.destination;
-  e.receiver = nodes_[receiver]->address();
-  e.am_type = tx.frame.am_type;
-  e.payload_bytes = tx.frame.payload.size();
-  e.tx_power_dbm = tx.tx_power_dbm;
+  RadioEvent e = event_about(RadioEventKind::kLoss, tx, nodes_[receiver]->address());
   e.power_dbm = power_dbm;
   e.sinr_db = sinr_db;
   e.reason = r;
   on_event_(e);
+}
+
+RadioEvent Medium::event_about(RadioEventKind kind, const Transmission& tx, std::uint16_t receiver) const {
+  RadioEvent e;
+  e.kind = kind;
+  e.time = sim_.now();
+  e.frame_id = tx.id;
+  e.source = tx.frame.source;
+  e.destination = tx.frame.destination;
+  e.receiver = receiver;
+  e.am_type = tx.frame.am_type;
+  e.payload_bytes = tx.frame.payload.size();
+  e.tx_power_dbm = tx.tx_power_dbm;
+  return e;
 }
 
 void Medium::report_channel_access_failure(const RadioNode& sender, const core::ports::RadioFrame& frame) {
@@ -105,16 +110,7 @@ void Medium::begin_transmission(RadioNode& sender, const core::ports::RadioFrame
   }
   ++stats_.transmissions;
   if (on_event_) {
-    RadioEvent e;
-    e.kind = RadioEventKind::kTransmission;
-    e.time = now;
-    e.frame_id = tx.id;
-    e.source = frame.source;
-    e.destination = frame.destination;
-    e.receiver = frame.destination;
-    e.am_type = frame.am_type;
-    e.payload_bytes = frame.payload.size();
-    e.tx_power_dbm = tx.tx_power_dbm;
+    RadioEvent e = event_about(RadioEventKind::kTransmission, tx, frame.destination);
     e.airtime = tx.end - tx.start;
     on_event_(e);
   }
@@ -221,16 +217,7 @@ void Medium::finish_reception(std::uint32_t index, const Transmission& tx) {
   rf.lqi = lqi_from_sinr_db(min_sinr_db);
   ++stats_.receptions;
   if (on_event_) {
-    RadioEvent e;
-    e.kind = RadioEventKind::kReception;
-    e.time = rf.time;
-    e.frame_id = tx.id;
-    e.source = tx.frame.source;
-    e.destination = tx.frame.destination;
-    e.receiver = nodes_[index]->address();
-    e.am_type = tx.frame.am_type;
-    e.payload_bytes = tx.frame.payload.size();
-    e.tx_power_dbm = tx.tx_power_dbm;
+    RadioEvent e = event_about(RadioEventKind::kReception, tx, nodes_[index]->address());
     e.power_dbm = rec.signal_dbm;
     e.sinr_db = min_sinr_db;
     e.rssi_register = rf.rssi_register;

@@ -86,6 +86,8 @@ class Medium {
     if (on_event_) on_event_(e);
   }
   void report_loss(const Transmission& tx, std::uint32_t receiver, double power_dbm, double sinr_db, LossReason r);
+  // The fields every event about `tx` shares; `receiver` is a node address.
+  RadioEvent event_about(RadioEventKind kind, const Transmission& tx, std::uint16_t receiver) const;
   bool addressed_to(const core::ports::RadioFrame& f, std::uint32_t index) const;
 
   kernel::Simulator& sim_;
