@@ -4,18 +4,11 @@ namespace smartobj::core::slam {
 
 void InnovationMonitor::add(double innovation, double r, double hph, double nominal_variance) {
   if (!(r > 0.0) || !(nominal_variance > 0.0)) return;
-  const Entry e{1.0 / r, innovation, hph > 0.0 ? hph : 0.0, nominal_variance / r};
-  window_.push_back(e);
-  packets_ += e.packets;
-  // Drop the oldest entries while the rest still fill the window.
-  while (window_.size() > 1 && packets_ - window_.front().packets >= config_.window_packets) {
-    packets_ -= window_.front().packets;
-    window_.pop_front();
-  }
+  window_.push({1.0 / r, innovation, hph > 0.0 ? hph : 0.0}, nominal_variance / r);
 }
 
 double InnovationMonitor::statistic() const {
-  if (packets_ < config_.min_packets - 1e-9) return 0.0;  // tolerance: a sum of fifths is not exact
+  if (window_.worth() < config_.min_packets - 1e-9) return 0.0;  // tolerance: a sum of fifths is not exact
   double w = 0.0, wnu = 0.0, whph = 0.0;
   for (const Entry& e : window_) {
     w += e.weight;
@@ -27,9 +20,6 @@ double InnovationMonitor::statistic() const {
   return mean * mean / variance;
 }
 
-void InnovationMonitor::clear() {
-  window_.clear();
-  packets_ = 0.0;
-}
+void InnovationMonitor::clear() { window_.clear(); }
 
 }  // namespace smartobj::core::slam

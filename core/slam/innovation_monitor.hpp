@@ -14,7 +14,7 @@
 // second the estimate's own uncertainty, which is common to every packet of the window and so does not
 // average out. T = m^2 / that variance is chi^2(1); the mote is inconsistent when T > threshold once the
 // window holds at least min_information. A rejected packet is evidence too and enters the window.
-#include <deque>
+#include "core/slam/information_window.hpp"
 
 namespace smartobj::core::slam {
 
@@ -30,7 +30,7 @@ struct InnovationMonitorConfig {
 
 class InnovationMonitor {
  public:
-  explicit InnovationMonitor(const InnovationMonitorConfig& config) : config_(config) {}
+  explicit InnovationMonitor(const InnovationMonitorConfig& config) : config_(config), window_(config.window_packets) {}
 
   // innovation nu = z - h, noise variance r (inflated for correlation), predicted variance hph = H P H^T,
   // nominal_variance: the same packet's variance were it independent of the others (r / nominal_variance
@@ -46,11 +46,9 @@ class InnovationMonitor {
     double weight;      // 1 / r
     double innovation;
     double hph;
-    double packets;     // nominal_variance / r: this packet's worth
   };
   InnovationMonitorConfig config_;
-  std::deque<Entry> window_;
-  double packets_ = 0.0;
+  InformationWindow<Entry> window_;  // each packet worth nominal_variance / r
 };
 
 }  // namespace smartobj::core::slam

@@ -45,8 +45,7 @@ void RangeOnlySlam::join(std::uint16_t id, const Eigen::Vector2d& mean, const Ei
   //    ~27 % at 6 dB), so the monitor flags good motes (6 dB: 546 re-initialisations, 17 -> 89 diverged).
   if (config_.init == InitMethod::kParticleFilter && config_.domain == MeasurementDomain::kDb)
     book.monitor.emplace(config_.reinitialisation);
-  book.recent.clear();
-  book.recent_packets = 0.0;
+  book.recent = InformationWindow<RingMeasurement>(config_.reinitialisation.window_packets);
   pending_.erase(id);
 }
 
@@ -120,18 +119,8 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, double inflati
   if (!out.applied) ++book.rejected;
   if (!book.monitor) return;
   book.monitor->add(m.innovation, m.variance, out.innovation_variance - m.variance, independent_variance);
-  remember(book, before);
+  book.recent.push(before, 1.0 / inflation);
   if (book.monitor->inconsistent()) reinitialise(id, time);
-}
-
-void RangeOnlySlam::remember(Book& book, const RingMeasurement& m) {
-  book.recent.push_back(m);
-  book.recent_packets += 1.0 / m.noise_variance_scale;
-  const double window = config_.reinitialisation.window_packets;
-  while (book.recent.size() > 1 && book.recent_packets - 1.0 / book.recent.front().noise_variance_scale >= window) {
-    book.recent_packets -= 1.0 / book.recent.front().noise_variance_scale;
-    book.recent.pop_front();
-  }
 }
 
 void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
@@ -140,9 +129,8 @@ void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
   book.init_time.reset();
   book.monitor.reset();
   ++book.reinitialisations;
-  const std::deque<RingMeasurement> recent = std::move(book.recent);
+  const InformationWindow<RingMeasurement> recent = std::move(book.recent);
   book.recent.clear();
-  book.recent_packets = 0.0;
   // The window's packets are the evidence against the old estimate: the new initialiser starts from them
   // (the robot positions they were heard from are the EKF's of the time).
   for (const RingMeasurement& m : recent) {
@@ -201,7 +189,6 @@ bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
   Book& book = book_[id];
   if (book.monitor) book.monitor->clear();
   book.recent.clear();
-  book.recent_packets = 0.0;
   const MeasurementPrediction range = predict_range(ekf_.robot_xy(), ekf_.mote_mean(id));
   if (range.distance_m < kMinLinearisableDistanceM) return false;
   ScalarMeasurement r;

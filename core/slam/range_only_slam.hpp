@@ -9,7 +9,6 @@
 // A mote is unknown until its first packet; it then lives in its initialiser (particle filter, or the
 // trilateration baseline) and joins the EKF when that has converged. A mote never heard never exists.
 #include <cstdint>
-#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -27,6 +26,7 @@
 #include "core/slam/camera_fix.hpp"
 #include "core/slam/ekf_slam.hpp"
 #include "core/slam/environment_bounds.hpp"
+#include "core/slam/information_window.hpp"
 #include "core/slam/innovation_monitor.hpp"
 #include "core/slam/measurement_model.hpp"
 #include "core/slam/range_observation.hpp"
@@ -138,8 +138,7 @@ class RangeOnlySlam {
     std::optional<double> travelled_at_last_use_m;  // robot odometry path length at the last packet used
     int reinitialisations = 0;
     std::optional<InnovationMonitor> monitor;       // while in the EKF
-    std::deque<RingMeasurement> recent;             // the packets of the monitor's window, to re-seed from
-    double recent_packets = 0.0;                    // their worth (sum of 1 / inflation)
+    InformationWindow<RingMeasurement> recent;      // the packets of the monitor's window, to re-seed from
   };
   // Noise variance factor of this packet from the correlation of its shadowing with the last one used;
   // nullopt: the robot has not moved enough for it to carry new information.
@@ -147,7 +146,6 @@ class RangeOnlySlam {
   void feed_initializer(std::uint16_t id, const RingMeasurement& m, common::Time time);
   void join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov, common::Time time);
   void ekf_update(std::uint16_t id, double rssi_dbm, double inflation, common::Time time);
-  void remember(Book& book, const RingMeasurement& m);
   void reinitialise(std::uint16_t id, common::Time time);
   RingMeasurement ring_measurement(double rssi_dbm, double inflation) const;
   double range_sigma(double distance_m) const;

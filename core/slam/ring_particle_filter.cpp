@@ -34,7 +34,8 @@ RingParticleFilter::RingParticleFilter(const RingParticleFilterConfig& config, c
       table_(table),
       sigma_db_(sigma_db),
       walls_(std::move(walls)),
-      grid_(bounds, config.ambiguity_grid_cells) {
+      grid_(bounds, config.ambiguity_grid_cells),
+      history_(config.history_window) {
   assert(config_.num_particles > 0 && bounds_.area() > 0.0);
   const double diag = std::hypot(bounds_.width(), bounds_.height());
   // Floor density: an outlier is uniform over the measurement's plausible span in the environment.
@@ -136,6 +137,7 @@ void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
 }
 
 void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
+  const Sigma s = measurement(m);
   if (xs_.empty()) {
     seed(m, rng);
   } else {
@@ -162,27 +164,16 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
       for (const auto& h : history_) lw += log_likelihood(h.s, h.m, p.x, p.y);
       logw_[i] = lw;
     }
-    const Sigma s = measurement(m);
     for (std::size_t i = 0; i < n; ++i) {
       // Roughening can push a particle out of the environment, where the prior is zero.
       logw_[i] = bounds_.contains(xs_[i], ys_[i]) ? logw_[i] + log_likelihood(s, m, xs_[i], ys_[i])
                                                   : -std::numeric_limits<double>::infinity();
     }
   }
-  if (config_.ambiguity_margin > 0.0) {
-    const Sigma s = measurement(m);
-    grid_.add([&](double x, double y) { return log_likelihood(s, m, x, y); });
-  }
+  if (config_.ambiguity_margin > 0.0) grid_.add([&](double x, double y) { return log_likelihood(s, m, x, y); });
   pos_sum_ += m.robot_xy;
   pos_sq_sum_ += m.robot_xy * m.robot_xy.transpose();
-  history_.push_back({m, measurement(m)});
-  history_information_ += 1.0 / m.noise_variance_scale;
-  // The window holds history_window packets' worth of information (a down-weighted packet counts less).
-  while (history_.size() > 1 &&
-         history_information_ - 1.0 / history_.front().m.noise_variance_scale >= config_.history_window) {
-    history_information_ -= 1.0 / history_.front().m.noise_variance_scale;
-    history_.pop_front();
-  }
+  history_.push({m, s}, 1.0 / m.noise_variance_scale);
   ++updates_;
   information_ += 1.0 / m.noise_variance_scale;
   normalise_and_estimate();

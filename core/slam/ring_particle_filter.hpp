@@ -36,7 +36,6 @@
 //    used and the robot positions were not collinear (min_lateral_spread_m).
 //    Statistics are taken over the cluster so the always-present recovery particles do not inflate them.
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 #include <Eigen/Core>
@@ -47,6 +46,7 @@
 #include "core/ranging/path_loss.hpp"
 #include "core/ranging/wall_loss_model.hpp"
 #include "core/slam/environment_bounds.hpp"
+#include "core/slam/information_window.hpp"
 #include "core/slam/likelihood_grid.hpp"
 #include "core/slam/measurement_model.hpp"
 
@@ -154,7 +154,7 @@ class RingParticleFilter {
     Sigma s;
   };
   std::vector<double> xs_, ys_, logw_;
-  std::deque<Stored> history_;
+  InformationWindow<Stored> history_;  // the last history_window packets' worth
   Eigen::Vector2d pos_sum_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2d pos_sq_sum_ = Eigen::Matrix2d::Zero();
   std::vector<Particle> shown_;
@@ -162,7 +162,6 @@ class RingParticleFilter {
   double last_ess_ = 0.0;
   int updates_ = 0;
   double information_ = 0.0;          // sum of 1 / noise_variance_scale over the updates
-  double history_information_ = 0.0;  // the same over history_
   bool converged_ = false;
 };
 
