@@ -21,6 +21,26 @@ Scene single_object_scene(Solid object, const ReferenceViewOptions& o) {
   return s;
 }
 
+// The reference views' camera: the robot's, as an ideal pinhole, with the rows added below.
+core::ports::CameraIntrinsics reference_intrinsics(const CameraConfig& config, const ReferenceViewOptions& options) {
+  auto k = camera::intrinsics(config);
+  k.k1 = k.k2 = 0.0;  // reference views are ideal pinhole images
+  k.height += std::max(0, options.extend_below_px);
+  return k;
+}
+
+// The same camera at `s` times the resolution, pixel centres kept at integer coordinates.
+core::ports::CameraIntrinsics supersampled(core::ports::CameraIntrinsics k, int s) {
+  s = std::max(1, s);
+  k.fx *= s;
+  k.fy *= s;
+  k.cx = (k.cx + 0.5) * s - 0.5;
+  k.cy = (k.cy + 0.5) * s - 0.5;
+  k.width *= s;
+  k.height *= s;
+  return k;
+}
+
 }  // namespace
 
 ReferenceViewRenderer::ReferenceViewRenderer(const Solid& object, const CameraConfig& config,
@@ -28,23 +48,9 @@ ReferenceViewRenderer::ReferenceViewRenderer(const Solid& object, const CameraCo
     : object_(object),
       config_((validate(config), config)),
       options_(options),
-      k_(camera::intrinsics(config)),
-      renderer_(single_object_scene(object, options), [&] {
-        auto k = camera::intrinsics(config);
-        k.k1 = k.k2 = 0.0;  // reference views are ideal pinhole images
-        k.height += std::max(0, options.extend_below_px);
-        const int s = std::max(1, options.supersample);
-        k.fx *= s;
-        k.fy *= s;
-        k.cx = (k.cx + 0.5) * s - 0.5;  // pixel centres at integer coordinates
-        k.cy = (k.cy + 0.5) * s - 0.5;
-        k.width *= s;
-        k.height *= s;
-        return k;
-      }(), config.near_m, config.far_m) {
-  k_.k1 = k_.k2 = 0.0;
-  k_.height += std::max(0, options.extend_below_px);
-}
+      k_(reference_intrinsics(config, options)),
+      renderer_(single_object_scene(object, options), supersampled(k_, options.supersample), config.near_m,
+                config.far_m) {}
 
 ReferenceView ReferenceViewRenderer::render(double distance_m, double bearing_rad) {
   if (!(distance_m > 0.5 * std::max(object_.size_x, object_.size_y) + config_.near_m))
