@@ -14,6 +14,7 @@
 #include "core/vision/cloud_block.hpp"
 #include "core/vision/descriptor_cloud.hpp"
 #include "sim/camera/reference_views.hpp"
+#include "sim/textures/texture_catalog.hpp"
 
 namespace smartobj::sim::cosim {
 
@@ -106,6 +107,11 @@ std::string descriptor_key(const camera::Solid& o, const camera::CameraConfig& c
   h.number(o.size_z);
   h.text(o.texture.builtin);
   h.number(static_cast<double>(o.texture.seed));
+  if (!o.texture.builtin.empty()) {
+    // The built-in texture's pixels, not only its name: a change to its recipe must not reuse old clouds.
+    const cv::Mat img = textures::make_texture(o.texture.builtin, o.texture.seed);
+    h.bytes(img.data, img.total() * img.elemSize());
+  }
   h.text(o.texture.file.empty() ? std::string() : read_file(o.texture.file));
   if (!o.texture.image.empty()) {
     const cv::Mat img = o.texture.image.isContinuous() ? o.texture.image : o.texture.image.clone();

@@ -111,15 +111,31 @@ void board_game(cv::Mat& m, Rng& rng, const Palette& p) {
   draw_title(m, rng, {130, 200, 250, 110}, p.ink, 4);
 }
 
+// A terracotta pot with a printed label band. The texture is wrapped once around a pot as wide as it is
+// tall, so the robot sees half its width squeezed into the pot's diameter at 1-2 m (about 100 x 50 px):
+// every shape is bold, with strong grey-level edges. The first design (thin-outlined leaves 22 grey levels
+// from the pot) blurred into the terracotta in every frame and was never recognised (bench/mission).
 void plant_pot(cv::Mat& m, Rng& rng, const Palette& p) {
-  for (int i = 0; i < 14; ++i) {  // leaves
-    const cv::Point c(static_cast<int>(rng.uniform_int(S)), 100 + static_cast<int>(rng.uniform_int(S - 200)));
-    cv::ellipse(m, c, {50, 18}, rng.uniform(0.0, 180.0), 0, 360, p.primary, cv::FILLED, cv::LINE_AA);
-    cv::ellipse(m, c, {50, 18}, rng.uniform(0.0, 180.0), 0, 360, p.ink, 2, cv::LINE_AA);
+  draw_stripes(m, {0, 0, S, 50}, S, 50, p.secondary, false);  // rims
+  draw_stripes(m, {0, S - 50, S, 50}, S, 50, p.secondary, false);
+  cv::rectangle(m, {0, 170, S, 180}, p.accent, cv::FILLED);  // label band, all the way round
+  for (int q = 0; q < 4; ++q) {  // a quarter of the band faces the camera at a time: each its own motif
+    const int x0 = q * S / 4;
+    if (q % 2 == 0) {
+      draw_title(m, rng, {x0 + 8, 185, S / 4 - 16, 80}, p.ink, 3);
+      draw_text_block(m, rng, {x0 + 8, 280, S / 4 - 16, 55}, p.secondary, 0.7, 2);
+    } else {
+      draw_logo(m, rng, {x0 + S / 8, 260}, 58, p);
+    }
   }
-  draw_stripes(m, {0, 0, S, 60}, S, 60, p.secondary, false);
-  draw_stripes(m, {0, S - 60, S, 60}, S, 60, p.secondary, false);
-  draw_text_block(m, rng, {0, 8, S, 50}, p.base, 0.6, 2);
+  for (int i = 0; i < 12; ++i) {  // upright leaves above and below the band
+    const bool above = i % 2 == 0;
+    const cv::Point c(static_cast<int>(rng.uniform_int(S)), (above ? 60 : 360) + static_cast<int>(rng.uniform_int(90)));
+    const double angle = 90.0 + rng.uniform(-30.0, 30.0);
+    cv::ellipse(m, c, {42, 16}, angle, 0, 360, p.primary, cv::FILLED, cv::LINE_AA);
+    cv::ellipse(m, c, {42, 16}, angle, 0, 360, p.ink, 5, cv::LINE_AA);
+    cv::line(m, c - cv::Point(0, 30), c + cv::Point(0, 30), p.ink, 3, cv::LINE_AA);
+  }
 }
 
 struct Type {

@@ -8,6 +8,7 @@
 
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace smartobj::sim::textures {
 namespace {
@@ -56,6 +57,25 @@ TEST(TextureCatalog, SmartTexturesAreFeatureRich) {
     std::vector<cv::KeyPoint> kps;
     detector->detect(make_texture(t.name), kps);
     EXPECT_GE(kps.size(), 150u) << t.name;
+  }
+}
+
+// ... and keep it at the size the robot sees them. A smart object 0.3 m across and tall, 2 m from the
+// 90-degree, 640-pixel camera, spans about 50 x 50 px, and a cylinder shows half its texture's width
+// there: the texture is sampled down to 96 x 50 px. Detail finer than that (thin outlines, shapes a few
+// grey levels from their background) is gone in every frame, and the object cannot be recognised from it
+// however rich the full-size texture is (plant_pot's first design: 23 here, the others 85-520).
+TEST(TextureCatalog, SmartTexturesKeepDetailAtMissionDistance) {
+  auto detector = cv::SIFT::create();
+  for (const auto& t : builtin_textures()) {
+    if (t.kind != TextureKind::kSmart) continue;
+    cv::Mat small, grey;
+    cv::resize(make_texture(t.name), small, cv::Size(96, 50), 0, 0, cv::INTER_AREA);
+    cv::cvtColor(small, grey, cv::COLOR_BGR2GRAY);
+    cv::resize(grey, grey, cv::Size(), 4.0, 4.0, cv::INTER_LINEAR);  // SIFT's smallest scale is ~1.6 px
+    std::vector<cv::KeyPoint> kps;
+    detector->detect(grey, kps);
+    EXPECT_GE(kps.size(), 60u) << t.name;
   }
 }
 
