@@ -4,8 +4,10 @@
 // Errors are Euclidean, per mote, at the end of the run, over all motes of all runs (a mote still
 // initialising is scored at its initialiser's current estimate). `diverged` counts mote estimates more
 // than 5 m off at the end. crlb_rms_m is sqrt(mean CRLB^2) over the same motes, from the true robot
-// positions of the packets actually received. Seeds are paired: every variant sees the same data and the
-// same filter random stream (common random numbers), so differences between rows are the method's.
+// positions of the packets actually received. --extended adds crlb_slam_rms_m, the bound with the robot
+// path unknown too (the data's true odometry noise and shadowing correlation). Seeds are paired: every
+// variant sees the same data and the same filter random stream (common random numbers), so differences
+// between rows are the method's.
 //
 // --paper-checks turns off what this project added to the paper's initialisation test: the rival-mode
 // check of the particle filter (ambiguity_margin) and the re-initialisation of biased motes.
@@ -26,6 +28,7 @@
 #include "core/slam/replay_run.hpp"
 #include "sim/scoring/consistency.hpp"
 #include "sim/scoring/crlb.hpp"
+#include "sim/scoring/slam_crlb.hpp"
 
 namespace {
 
@@ -63,6 +66,7 @@ struct Accum {
   std::vector<double> errors;
   std::vector<double> crlb_sq;
   std::vector<double> crlb_corr_sq;  // the bound with the data's shadowing correlation
+  std::vector<double> crlb_slam_sq;  // the bound with the robot path unknown too (slam_crlb.hpp)
   std::vector<double> mote_nees;
   std::vector<double> pose_nees;
   std::vector<double> init_times;
@@ -138,7 +142,7 @@ int main(int argc, char** argv) {
   const core::slam::MeasurementDomain domains[] = {core::slam::MeasurementDomain::kRange, core::slam::MeasurementDomain::kDb};
 
   std::printf("scenario,sigma_db,init,domain,runs,mean_error_m,rms_error_m,crlb_rms_m,diverged%s\n",
-              extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees,crlb_corr_rms_m,reinitialisations" : "");
+              extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees,crlb_corr_rms_m,reinitialisations,crlb_slam_rms_m" : "");
   for (const auto& source : make_sources(odo_scale)) {
     if (!only.empty() && source->name() != only) continue;
     for (double sigma : sigmas) {
@@ -147,6 +151,15 @@ int main(int argc, char** argv) {
         const auto seed = static_cast<std::uint64_t>(run);
         const core::slam::ReplayLog log = source->generate(seed, sigma);
         const auto positions = packet_positions(log);
+        std::map<std::uint16_t, double> slam_bound;
+        if (extended) {
+          sim::scoring::SlamBoundModel bound_model;
+          bound_model.odometry = source->odometry_noise();
+          bound_model.wheels = source->true_wheel_noise();
+          bound_model.sigma_db = sigma;
+          bound_model.decorrelation_m = source->shadowing_decorrelation_m();
+          slam_bound = sim::scoring::slam_crlb_rms(log, bound_model);
+        }
         for (int ii = 0; ii < 2; ++ii) {
           for (int di = 0; di < 2; ++di) {
             core::slam::RangeOnlySlamConfig cfg;
@@ -173,6 +186,7 @@ int main(int argc, char** argv) {
               const double crlb_corr = sim::scoring::rss_crlb_rms_correlated(pos->second, truth, sigma, cfg.path_loss.n_p,
                                                                              source->shadowing_decorrelation_m());
               a.crlb_corr_sq.push_back(crlb_corr * crlb_corr);
+              if (const auto b = slam_bound.find(id); b != slam_bound.end()) a.crlb_slam_sq.push_back(b->second * b->second);
               const core::slam::MoteEstimate* est = nullptr;
               for (const auto& m : res.motes)
                 if (m.id == id) est = &m;
@@ -198,9 +212,10 @@ int main(int argc, char** argv) {
                       core::slam::to_string(domains[di]), runs, sim::scoring::mean(a.errors), sim::scoring::rms(a.errors),
                       std::sqrt(sim::scoring::mean(a.crlb_sq)), a.diverged);
           if (extended)
-            std::printf(",%d,%.2f,%.3f,%.3f,%.4f,%d", a.uninitialised, sim::scoring::mean(a.init_times),
+            std::printf(",%d,%.2f,%.3f,%.3f,%.4f,%d,%.4f", a.uninitialised, sim::scoring::mean(a.init_times),
                         sim::scoring::mean(a.mote_nees), sim::scoring::mean(a.pose_nees),
-                        std::sqrt(sim::scoring::mean(a.crlb_corr_sq)), a.reinitialisations);
+                        std::sqrt(sim::scoring::mean(a.crlb_corr_sq)), a.reinitialisations,
+                        std::sqrt(sim::scoring::mean(a.crlb_slam_sq)));
           std::printf("\n");
           std::fflush(stdout);
         }

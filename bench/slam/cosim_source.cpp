@@ -32,6 +32,11 @@ core::slam::MotionNoise CoSimSource::odometry_noise() const {
 
 double CoSimSource::shadowing_decorrelation_m() const { return scenario_->s.radio.channel.decorrelation_distance_m; }
 
+std::optional<sim::scoring::WheelRandomWalk> CoSimSource::true_wheel_noise() const {
+  const auto& r = scenario_->s.robot;
+  return sim::scoring::WheelRandomWalk{r.odometry_error.wheel_sigma_per_sqrt_m, r.wheel_base_m * r.odometry_error.wheel_base_scale};
+}
+
 core::ranging::WallLossModel CoSimSource::filter_walls() const {
   return filter_knows_walls_ ? sim::cosim::slam_walls(scenario_->s) : core::ranging::WallLossModel{};
 }

@@ -22,6 +22,7 @@ class CoSimSource final : public SlamDataSource {
   core::slam::MotionNoise odometry_noise() const override;
   core::ranging::WallLossModel filter_walls() const override;
   double shadowing_decorrelation_m() const override;
+  std::optional<sim::scoring::WheelRandomWalk> true_wheel_noise() const override;
   core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const override;
 
  private:

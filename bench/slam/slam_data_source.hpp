@@ -7,12 +7,14 @@
 // To add a source (e.g. the office scenario with the real simulated radio): implement SlamDataSource and
 // add it to make_sources() in bench_slam_accuracy.cpp.
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/ranging/wall_loss_model.hpp"
 #include "core/slam/environment_bounds.hpp"
 #include "core/slam/motion_model.hpp"
 #include "core/slam/replay_log.hpp"
+#include "sim/scoring/slam_crlb.hpp"
 
 namespace smartobj::bench::slam {
 
@@ -27,6 +29,9 @@ class SlamDataSource {
   virtual core::ranging::WallLossModel filter_walls() const { return {}; }
   // The data's own shadowing decorrelation distance (0: independent per packet), for the correlated CRLB.
   virtual double shadowing_decorrelation_m() const { return 0.0; }
+  // The odometry's true random error when it is not odometry_noise()'s law (the co-simulator's encoders),
+  // for the bound with the path unknown (sim/scoring/slam_crlb.hpp).
+  virtual std::optional<sim::scoring::WheelRandomWalk> true_wheel_noise() const { return std::nullopt; }
   // Must fill truth_motes and a truth_pose at (or before) every observation's time. Deterministic in seed.
   virtual core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const = 0;
 };
