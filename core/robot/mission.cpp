@@ -42,6 +42,7 @@ struct Mission::Target {
   std::string name;
   Point2D coarse;                      // radio-only estimate when chosen
   std::vector<double> tried_bearings;  // viewpoints used, as directions from the estimate
+  std::vector<Point2D> tried_points;   // and as places
   vision::DescriptorCloud cloud;  // the recogniser keeps a pointer to it
   std::unique_ptr<vision::Recogniser> recogniser;
   std::size_t cloud_size = 0;
@@ -284,7 +285,9 @@ void Mission::choose_target() {
 }
 
 // Viewpoints ring the radio estimate at the search radius; each new one is the nearest reachable point
-// that sees the estimate past no wall and lies at least 60 degrees around from those already tried.
+// that sees the estimate past no wall and lies at least 60 degrees around from those already tried. In a
+// corner the walls leave less than that: then any point half a metre from those tried, which is still
+// another look (a desk that hid the object from the first viewpoint may not hide it from the second).
 bool Mission::go_to_next_viewpoint() {
   Target& t = *target_;
   if (static_cast<int>(t.tried_bearings.size()) >= config_.viewpoints) return false;
@@ -296,33 +299,46 @@ bool Mission::go_to_next_viewpoint() {
     Point2D p;
     std::vector<Point2D> path;
   };
-  std::optional<Candidate> best;
   const double toward_robot = std::atan2(here.y - e.y, here.x - e.x);
-  for (double radius : {config_.search_radius_m, config_.search_radius_m * 0.7, config_.search_radius_m * 1.4}) {
-    for (int k = 0; k < 16; ++k) {
-      // Start from the robot's side, alternate left and right: ties go to the nearest direction.
-      const int step = (k + 1) / 2 * ((k % 2) ? 1 : -1);
-      const double bearing = common::wrap_angle(toward_robot + step * std::numbers::pi / 8);
-      bool used = false;
-      for (double b : t.tried_bearings) used |= std::abs(common::wrap_angle(b - bearing)) < std::numbers::pi / 3;
-      if (used) continue;
-      const Point2D p{e.x + radius * std::cos(bearing), e.y + radius * std::sin(bearing)};
-      Candidate c{0, bearing, p, {p}};
-      if (planner_) {
-        if (!planner_->free(p) || !planner_->walls_clear(p, e)) continue;
-        auto path = planner_->plan({here.x, here.y}, p);
-        if (!path) continue;
-        c.cost = GridPlanner::path_length({here.x, here.y}, *path);
-        c.path = std::move(*path);
-      } else {
-        c.cost = std::hypot(p.x - here.x, p.y - here.y);
+  auto nearest = [&](const auto& is_new) {
+    std::optional<Candidate> best;
+    for (double radius : {config_.search_radius_m, config_.search_radius_m * 0.7, config_.search_radius_m * 1.4}) {
+      for (int k = 0; k < 16; ++k) {
+        // Start from the robot's side, alternate left and right: ties go to the nearest direction.
+        const int step = (k + 1) / 2 * ((k % 2) ? 1 : -1);
+        const double bearing = common::wrap_angle(toward_robot + step * std::numbers::pi / 8);
+        const Point2D p{e.x + radius * std::cos(bearing), e.y + radius * std::sin(bearing)};
+        if (!is_new(bearing, p)) continue;
+        Candidate c{0, bearing, p, {p}};
+        if (planner_) {
+          if (!planner_->free(p) || !planner_->walls_clear(p, e)) continue;
+          auto path = planner_->plan({here.x, here.y}, p);
+          if (!path) continue;
+          c.cost = GridPlanner::path_length({here.x, here.y}, *path);
+          c.path = std::move(*path);
+        } else {
+          c.cost = std::hypot(p.x - here.x, p.y - here.y);
+        }
+        if (!best || c.cost < best->cost) best = std::move(c);
       }
-      if (!best || c.cost < best->cost) best = std::move(c);
+      if (best) break;
     }
-    if (best) break;
+    return best;
+  };
+  std::optional<Candidate> best = nearest([&](double bearing, Point2D) {
+    return std::none_of(t.tried_bearings.begin(), t.tried_bearings.end(), [&](double b) {
+      return std::abs(common::wrap_angle(b - bearing)) < std::numbers::pi / 3;
+    });
+  });
+  if (!best) {
+    best = nearest([&](double, Point2D p) {
+      return std::none_of(t.tried_points.begin(), t.tried_points.end(),
+                          [&](Point2D q) { return std::hypot(p.x - q.x, p.y - q.y) < 0.5; });
+    });
   }
   if (!best) return false;
   t.tried_bearings.push_back(best->bearing);
+  t.tried_points.push_back(best->p);
   leg_goal_ = best->p;
   emit("travel", t.id, "viewpoint " + std::to_string(t.tried_bearings.size()) + " at " + xy(best->p));
   start_leg(std::move(best->path));
@@ -535,6 +551,7 @@ void Mission::label(bool refined) {
     if (explorer_.observe_camera_fix(fix)) {
       const auto est = explorer_.slam().mote(t.id);
       l.position = {est->mean.x(), est->mean.y()};
+      l.in_map = true;
     }
   }
   labels_.push_back(l);
@@ -542,6 +559,18 @@ void Mission::label(bool refined) {
   emit("labelled", t.id, t.name + " at " + xy(l.position) + (l.refined ? "" : " (scan sighting only)"));
   command(0, 0);
   choose_target();
+}
+
+// A fused label is the mote in the map: later packets, fixes of other objects and the robot's own
+// corrections go on improving it (over 20 office seeds the final map estimates of the labelled motes were
+// 0.45 m off where the labels at labelling time were 0.52 m off).
+std::vector<ObjectLabel> Mission::labels() const {
+  std::vector<ObjectLabel> out = labels_;
+  for (auto& l : out) {
+    if (!l.in_map) continue;
+    if (const auto est = explorer_.slam().mote(l.mote_id)) l.position = {est->mean.x(), est->mean.y()};
+  }
+  return out;
 }
 
 void Mission::give_up(const std::string& reason) {

@@ -38,7 +38,11 @@ const char* to_string(MissionPhase p);
 struct ObjectLabel {
   std::uint16_t mote_id = 0;
   std::string name;               // the mote's HELLO name
-  common::Point2D position;       // camera-refined, map frame
+  // Camera-refined, map frame. A label whose camera fix was fused into the SLAM map is that mote's map
+  // estimate, which moves on with the map (in_map, Mission::labels()); otherwise the camera's fix placed
+  // at the robot's pose.
+  common::Point2D position;
+  bool in_map = false;
   common::Point2D coarse;         // the radio-only estimate when the camera search began
   common::Time time;
   int detections = 0;             // frames behind `position`
@@ -76,7 +80,8 @@ class Mission {
 
   const Explorer& explorer() const { return explorer_; }
   Explorer& explorer() { return explorer_; }
-  const std::vector<ObjectLabel>& labels() const { return labels_; }
+  // The labels as the map has them now: a fused label's position is its mote's current estimate.
+  std::vector<ObjectLabel> labels() const;
   const MissionConfig& config() const { return config_; }
   // The route explored (the scenario's, or the coverage pattern made for it).
   const std::vector<common::Point2D>& exploration_route() const { return config_.explore.route.waypoints; }

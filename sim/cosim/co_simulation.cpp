@@ -242,14 +242,17 @@ struct CoSimulation::Impl {
     m["stall_recoveries"] = driver.stall_recovery().recoveries();
     m["events_dispatched"] = sim.dispatched_count();
     m["slam"] = scoring.summary_json(explorer().slam(), truth);
-    m["motes"] = scoring.motes_json(explorer().slam());
+    for (const auto& o : scenario.objects)
+      if (o.is_smart()) replay.truth_motes[*o.mote_id] = {o.pose.x, o.pose.y};
+    const auto bounds = scoring.slam_bounds(replay);
+    m["motes"] = scoring.motes_json(explorer().slam(), bounds);
     m["radio"] = radio_metrics(medium);
     const auto& ds = explorer().discovery().stats();
     m["discovery"] = {{"hellos_sent", ds.hellos_sent}, {"motes_discovered", explorer().discovery().motes().size()},
                       {"observations", ds.observations}, {"malformed", ds.malformed},
                       {"descriptor_requests", ds.requests_sent}, {"sleeps_sent", ds.sleeps_sent}, {"blocks", ds.blocks}};
     if (mission) {
-      m["objects"] = objects_json(scenario, mission->labels(), explorer().slam(), camera_errors);
+      m["objects"] = objects_json(scenario, mission->labels(), explorer().slam(), camera_errors, bounds);
       m["false_labels"] = false_labels(scenario, mission->labels());
       m["mission"] = mission_summary_json(m["objects"], m["false_labels"].get<int>(), mission->done(),
                                           (mission_end ? *mission_end : sim.now()).seconds());
@@ -261,9 +264,7 @@ struct CoSimulation::Impl {
     record.extra_files["slam.tum"] = output::to_tum(slam_path);
     record.extra_files["motes.csv"] = motes_csv(explorer().slam().motes());
     replay.meta.insert(replay.meta.begin(), {"source", "smartobj run " + scenario.name});
-    add_slam_meta(replay, explorer().slam().config(), scenario.run.seed);
-    for (const auto& o : scenario.objects)
-      if (o.is_smart()) replay.truth_motes[*o.mote_id] = {o.pose.x, o.pose.y};
+    add_slam_meta(replay, explorer().slam().config(), scenario.run.seed);  // truth_motes: finish_metrics
     std::ostringstream text;
     core::slam::write_replay_log(text, replay);
     record.extra_files["replay.csv"] = text.str();

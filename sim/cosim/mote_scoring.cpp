@@ -9,7 +9,10 @@
 namespace smartobj::sim::cosim {
 
 MoteScoring::MoteScoring(const scenario::Scenario& s)
-    : sigma_db_(s.radio.channel.shadowing_sigma_db), n_p_(s.radio.channel.path_loss_exponent) {
+    : sigma_db_(s.radio.channel.shadowing_sigma_db),
+      n_p_(s.radio.channel.path_loss_exponent),
+      decorrelation_m_(s.radio.channel.decorrelation_distance_m),
+      wheels_{s.robot.odometry_error.wheel_sigma_per_sqrt_m, s.robot.wheel_base_m * s.robot.odometry_error.wheel_base_scale} {
   for (const auto& o : s.objects)
     if (o.is_smart()) truth_[*o.mote_id] = {o.name, {o.pose.x, o.pose.y}, {}};
 }
@@ -23,7 +26,17 @@ nlohmann::ordered_json xy(double x, double y) { return nlohmann::ordered_json::a
 nlohmann::ordered_json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
 }  // namespace
 
-nlohmann::ordered_json MoteScoring::motes_json(const core::slam::RangeOnlySlam& slam) const {
+std::map<std::uint16_t, double> MoteScoring::slam_bounds(const core::slam::ReplayLog& log) const {
+  scoring::SlamBoundModel model;
+  model.wheels = wheels_;
+  model.sigma_db = sigma_db_;
+  model.n_p = n_p_;
+  model.decorrelation_m = decorrelation_m_;
+  return scoring::slam_crlb_rms(log, model);
+}
+
+nlohmann::ordered_json MoteScoring::motes_json(const core::slam::RangeOnlySlam& slam,
+                                               const std::map<std::uint16_t, double>& slam_bounds) const {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const auto& [id, t] : truth_) {
     nlohmann::ordered_json m;
@@ -39,6 +52,8 @@ nlohmann::ordered_json MoteScoring::motes_json(const core::slam::RangeOnlySlam& 
     // channel's true one, so the bound does not depend on what the filter assumes.
     m["crlb_m"] = sigma_db_ > 0 ? finite_or_null(scoring::rss_crlb_rms(t.measured_from, t.xy, sigma_db_, n_p_))
                                 : nlohmann::ordered_json(nullptr);
+    const auto bound = slam_bounds.find(id);
+    m["crlb_slam_m"] = bound != slam_bounds.end() ? finite_or_null(bound->second) : nlohmann::ordered_json(nullptr);
     m["observations"] = est ? est->observations : 0;
     m["reinitialisations"] = est ? est->reinitialisations : 0;
     m["nees"] = in_map ? finite_or_null(scoring::position_nees(est->mean, t.xy, est->cov)) : nullptr;

@@ -10,6 +10,7 @@
 #include "core/slam/range_only_slam.hpp"
 #include "sim/output/map_picture.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/scoring/slam_crlb.hpp"
 
 namespace smartobj::sim::cosim {
 
@@ -20,9 +21,17 @@ class MoteScoring {
   // The true position of the robot's mote when a packet of `mote_id` was received.
   void record_measurement(std::uint16_t mote_id, const core::common::Point2D& robot_mote_truth);
 
-  // `motes`: [{id, name, true_xy, est_xy, error_m, init_time_s, crlb_m, observations, nees}] for every smart
-  // object (est_xy and error_m null if never initialised), plus summary figures.
-  nlohmann::ordered_json motes_json(const core::slam::RangeOnlySlam& slam) const;
+  // The bound on each heard mote's map position with the robot path unknown too (scoring/slam_crlb.hpp),
+  // from the run's SLAM input with truth: the encoders' true random walk (their calibration scales taken
+  // as known), the channel's true shadowing and its correlation, and the camera fixes the run fused.
+  // Everything the bound leaves out (calibration errors, fading, the camera's real errors) only makes the
+  // problem harder, so no estimator with these sensors does better.
+  std::map<std::uint16_t, double> slam_bounds(const core::slam::ReplayLog& log) const;
+
+  // `motes`: [{id, name, true_xy, est_xy, error_m, init_time_s, crlb_m, crlb_slam_m, observations, nees}] for
+  // every smart object (est_xy and error_m null if never initialised), plus summary figures.
+  nlohmann::ordered_json motes_json(const core::slam::RangeOnlySlam& slam,
+                                    const std::map<std::uint16_t, double>& slam_bounds) const;
   nlohmann::ordered_json summary_json(const core::slam::RangeOnlySlam& slam, const core::common::Pose2D& robot_truth) const;
   std::vector<output::MoteEstimateMark> map_marks(const core::slam::RangeOnlySlam& slam) const;
 
@@ -35,6 +44,8 @@ class MoteScoring {
   std::map<std::uint16_t, Truth> truth_;
   double sigma_db_;
   double n_p_;
+  double decorrelation_m_;
+  scoring::WheelRandomWalk wheels_;
 };
 
 }  // namespace smartobj::sim::cosim

@@ -26,7 +26,8 @@ LabelVerdict judge_label(const scenario::Scenario& s, const core::robot::ObjectL
 
 nlohmann::ordered_json objects_json(const scenario::Scenario& s, const std::vector<core::robot::ObjectLabel>& labels,
                                     const core::slam::RangeOnlySlam& slam,
-                                    const std::map<std::uint16_t, double>& camera_errors) {
+                                    const std::map<std::uint16_t, double>& camera_errors,
+                                    const std::map<std::uint16_t, double>& slam_bounds) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const auto& o : s.objects) {
     if (!o.is_smart()) continue;
@@ -51,6 +52,11 @@ nlohmann::ordered_json objects_json(const scenario::Scenario& s, const std::vect
     j["camera_error_m"] = label && cam != camera_errors.end() ? nlohmann::ordered_json(cam->second)
                                                               : nlohmann::ordered_json(nullptr);
     j["refined"] = label != nullptr && label->refined;
+    j["in_map"] = label != nullptr && label->in_map;
+    const auto bound = slam_bounds.find(*o.mote_id);
+    j["refined_crlb_m"] = label && label->in_map && bound != slam_bounds.end() && std::isfinite(bound->second)
+                              ? nlohmann::ordered_json(bound->second)
+                              : nlohmann::ordered_json(nullptr);
     list.push_back(std::move(j));
   }
   return list;
@@ -64,14 +70,15 @@ int false_labels(const scenario::Scenario& s, const std::vector<core::robot::Obj
 
 nlohmann::ordered_json mission_summary_json(const nlohmann::ordered_json& objects, int false_count, bool complete,
                                             double time_s) {
-  int recognised = 0, correct = 0, coarse_n = 0, refined_n = 0, camera_n = 0;
-  double coarse = 0, refined = 0, camera = 0;
+  int recognised = 0, correct = 0, coarse_n = 0, refined_n = 0, camera_n = 0, bound_n = 0;
+  double coarse = 0, refined = 0, camera = 0, bound = 0;
   for (const auto& o : objects) {
     recognised += o["recognized"].get<bool>();
     correct += o["correct"].get<bool>();
     if (!o["coarse_error_m"].is_null()) coarse += o["coarse_error_m"].get<double>(), ++coarse_n;
     if (!o["refined_error_m"].is_null()) refined += o["refined_error_m"].get<double>(), ++refined_n;
     if (!o["camera_error_m"].is_null()) camera += o["camera_error_m"].get<double>(), ++camera_n;
+    if (!o["refined_crlb_m"].is_null()) bound += o["refined_crlb_m"].get<double>(), ++bound_n;
   }
   nlohmann::ordered_json j;
   j["complete"] = complete;
@@ -83,6 +90,8 @@ nlohmann::ordered_json mission_summary_json(const nlohmann::ordered_json& object
   j["mean_coarse_error_m"] = coarse_n ? nlohmann::ordered_json(coarse / coarse_n) : nlohmann::ordered_json(nullptr);
   j["mean_refined_error_m"] = refined_n ? nlohmann::ordered_json(refined / refined_n) : nlohmann::ordered_json(nullptr);
   j["mean_camera_error_m"] = camera_n ? nlohmann::ordered_json(camera / camera_n) : nlohmann::ordered_json(nullptr);
+  // The mean bound of the labels in the map: what the refined error could be at best with these sensors.
+  j["mean_refined_crlb_m"] = bound_n ? nlohmann::ordered_json(bound / bound_n) : nlohmann::ordered_json(nullptr);
   return j;
 }
 

@@ -24,10 +24,13 @@ LabelVerdict judge_label(const scenario::Scenario& s, const core::robot::ObjectL
 // One entry per smart object of the scenario, in scenario order: name, mote_id, recognized, correct,
 // time_s, coarse_error_m (radio only: the estimate the robot set out with, else SLAM's final one),
 // refined_error_m (after the camera; null when not recognised), camera_error_m (the camera's relative
-// measurement placed at the robot's true pose: the refined error without the dead-reckoning drift).
+// measurement placed at the robot's true pose: the refined error without the dead-reckoning drift),
+// refined, in_map (the label is the mote's fused map estimate) and refined_crlb_m (for a label in the map:
+// the bound on that estimate, `slam_bounds` from MoteScoring::slam_bounds; else null).
 nlohmann::ordered_json objects_json(const scenario::Scenario& s, const std::vector<core::robot::ObjectLabel>& labels,
                                     const core::slam::RangeOnlySlam& slam,
-                                    const std::map<std::uint16_t, double>& camera_errors);
+                                    const std::map<std::uint16_t, double>& camera_errors,
+                                    const std::map<std::uint16_t, double>& slam_bounds);
 int false_labels(const scenario::Scenario& s, const std::vector<core::robot::ObjectLabel>& labels);
 // Summary figures: counts, mean errors, mission time.
 nlohmann::ordered_json mission_summary_json(const nlohmann::ordered_json& objects, int false_labels,

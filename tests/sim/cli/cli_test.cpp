@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -92,6 +94,20 @@ TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
   const Result r = smartobj("replay " + (dir / "run" / "replay.csv").string() + " --out " + (dir / "replay").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(slurp(dir / "run" / "motes.csv"), slurp(dir / "replay" / "motes.csv"));
+  // A fused label is the mote in the map: its error is the mote's final error, not the one it had when
+  // it was labelled.
+  const auto metrics = nlohmann::json::parse(slurp(dir / "run" / "metrics.json"));
+  int in_map = 0;
+  for (const auto& o : metrics["objects"]) {
+    if (!o["in_map"].get<bool>()) continue;
+    ++in_map;
+    for (const auto& m : metrics["motes"])
+      if (m["id"] == o["mote_id"]) {
+        EXPECT_EQ(o["refined_error_m"], m["error_m"]) << o["name"];
+        EXPECT_EQ(o["refined_crlb_m"], m["crlb_slam_m"]) << o["name"];
+      }
+  }
+  EXPECT_GT(in_map, 0) << "no label in the map: the check proves nothing";
   fs::remove_all(dir);
 }
 
