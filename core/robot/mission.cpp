@@ -7,6 +7,7 @@
 
 #include "core/robot/coverage_route.hpp"
 #include "core/robot/object_sighting.hpp"
+#include "core/robot/viewpoints.hpp"
 #include "core/vision/blur_psf.hpp"
 #include "core/vision/cloud_block.hpp"
 #include "core/vision/mobif.hpp"
@@ -41,8 +42,7 @@ struct Mission::Target {
   std::uint16_t id = 0;
   std::string name;
   Point2D coarse;                      // radio-only estimate when chosen
-  std::vector<double> tried_bearings;  // viewpoints used, as directions from the estimate
-  std::vector<Point2D> tried_points;   // and as places
+  std::vector<Viewpoint> viewpoints;    // tried so far
   vision::DescriptorCloud cloud;  // the recogniser keeps a pointer to it
   std::unique_ptr<vision::Recogniser> recogniser;
   std::size_t cloud_size = 0;
@@ -284,64 +284,18 @@ void Mission::choose_target() {
   if (!go_to_next_viewpoint()) give_up("no reachable viewpoint");
 }
 
-// Viewpoints ring the radio estimate at the search radius; each new one is the nearest reachable point
-// that sees the estimate past no wall and lies at least 60 degrees around from those already tried. In a
-// corner the walls leave less than that: then any point half a metre from those tried, which is still
-// another look (a desk that hid the object from the first viewpoint may not hide it from the second).
+// The next viewpoint (core/robot/viewpoints.hpp) around the estimate the search started from.
 bool Mission::go_to_next_viewpoint() {
   Target& t = *target_;
-  if (static_cast<int>(t.tried_bearings.size()) >= config_.viewpoints) return false;
+  if (static_cast<int>(t.viewpoints.size()) >= config_.viewpoints) return false;
   const Pose2D here = pose();
-  const Point2D e = t.coarse;
-  struct Candidate {
-    double cost;
-    double bearing;
-    Point2D p;
-    std::vector<Point2D> path;
-  };
-  const double toward_robot = std::atan2(here.y - e.y, here.x - e.x);
-  auto nearest = [&](const auto& is_new) {
-    std::optional<Candidate> best;
-    for (double radius : {config_.search_radius_m, config_.search_radius_m * 0.7, config_.search_radius_m * 1.4}) {
-      for (int k = 0; k < 16; ++k) {
-        // Start from the robot's side, alternate left and right: ties go to the nearest direction.
-        const int step = (k + 1) / 2 * ((k % 2) ? 1 : -1);
-        const double bearing = common::wrap_angle(toward_robot + step * std::numbers::pi / 8);
-        const Point2D p{e.x + radius * std::cos(bearing), e.y + radius * std::sin(bearing)};
-        if (!is_new(bearing, p)) continue;
-        Candidate c{0, bearing, p, {p}};
-        if (planner_) {
-          if (!planner_->free(p) || !planner_->walls_clear(p, e)) continue;
-          auto path = planner_->plan({here.x, here.y}, p);
-          if (!path) continue;
-          c.cost = GridPlanner::path_length({here.x, here.y}, *path);
-          c.path = std::move(*path);
-        } else {
-          c.cost = std::hypot(p.x - here.x, p.y - here.y);
-        }
-        if (!best || c.cost < best->cost) best = std::move(c);
-      }
-      if (best) break;
-    }
-    return best;
-  };
-  std::optional<Candidate> best = nearest([&](double bearing, Point2D) {
-    return std::none_of(t.tried_bearings.begin(), t.tried_bearings.end(), [&](double b) {
-      return std::abs(common::wrap_angle(b - bearing)) < std::numbers::pi / 3;
-    });
-  });
-  if (!best) {
-    best = nearest([&](double, Point2D p) {
-      return std::none_of(t.tried_points.begin(), t.tried_points.end(),
-                          [&](Point2D q) { return std::hypot(p.x - q.x, p.y - q.y) < 0.5; });
-    });
-  }
-  if (!best) return false;
-  t.tried_bearings.push_back(best->bearing);
-  t.tried_points.push_back(best->p);
-  leg_goal_ = best->p;
-  emit("travel", t.id, "viewpoint " + std::to_string(t.tried_bearings.size()) + " at " + xy(best->p));
-  start_leg(std::move(best->path));
+  auto next = next_viewpoint(planner_ ? &*planner_ : nullptr, {here.x, here.y}, t.coarse, config_.search_radius_m,
+                             t.viewpoints);
+  if (!next) return false;
+  leg_goal_ = next->at;
+  emit("travel", t.id, "viewpoint " + std::to_string(t.viewpoints.size() + 1) + " at " + xy(next->at));
+  start_leg(next->path);
+  t.viewpoints.push_back(std::move(*next));
   leg_bumps_ = 0;
   set_phase(MissionPhase::kTravel);
   return true;
