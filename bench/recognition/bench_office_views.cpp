@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
     }
   if (detail)
     std::cerr << "target,view,motion,distance_m,offset_deg,width_px,features,features_on,matches_on,correspondences,"
-                 "inliers,present,correct,false_clouds\n";
+                 "inliers,present,correct,false_clouds,estimated_distance_m\n";
 
   std::map<std::pair<int, int>, Tally> tally;  // (target, turning)
   const auto& targets = src->targets();
@@ -178,6 +178,7 @@ int main(int argc, char** argv) {
         std::string false_clouds;
         bool present = false, correct = false;
         int inl = 0, corr = 0, matches_on = 0;
+        double estimated_distance = 0;
         cv::Mat canvas;
         if (!dump.empty()) {
           canvas = v.frame.image.clone();
@@ -193,6 +194,7 @@ int main(int argc, char** argv) {
             correct = r.present && inside(v.outline, r.centre, 8.0);
             inl = r.inliers;
             corr = r.correspondences;
+            estimated_distance = r.present ? r.distance_m : 0.0;
             for (const auto& m : matchers[c].match(fs, rp.match))
               matches_on += inside(v.outline, fs.keypoints[static_cast<std::size_t>(m.query)].pt, 2.0);
             ty.recognised += correct;
@@ -220,10 +222,10 @@ int main(int argc, char** argv) {
           cv::imwrite(name, canvas);
         }
         if (detail) {
-          std::fprintf(stderr, "%s,%d,%s,%.2f,%.1f,%.0f,%zu,%d,%d,%d,%d,%d,%d,%s\n",
+          std::fprintf(stderr, "%s,%d,%s,%.2f,%.1f,%.0f,%zu,%d,%d,%d,%d,%d,%d,%s,%.3f\n",
                        targets[static_cast<std::size_t>(t)].name.c_str(), k, turning ? "turn" : "still", v.distance_m,
                        v.yaw_offset_rad * 180.0 / 3.14159265358979, v.width_px, fs.size(), on, matches_on, corr, inl,
-                       present ? 1 : 0, correct ? 1 : 0, false_clouds.c_str());
+                       present ? 1 : 0, correct ? 1 : 0, false_clouds.c_str(), estimated_distance);
         }
       }
     }
