@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
     }
   if (detail)
     std::cerr << "target,view,motion,distance_m,offset_deg,width_px,features,features_on,matches_on,correspondences,"
-                 "inliers,present,correct,false_clouds,estimated_distance_m\n";
+                 "inliers,present,correct,false_clouds,estimated_distance_m\n";  // floor distance, camera to axis
 
   std::map<std::pair<int, int>, Tally> tally;  // (target, turning)
   const auto& targets = src->targets();
@@ -194,7 +194,11 @@ int main(int argc, char** argv) {
             correct = r.present && inside(v.outline, r.centre, 8.0);
             inl = r.inliers;
             corr = r.correspondences;
-            estimated_distance = r.present ? r.distance_m : 0.0;
+            if (r.present) {  // the floor distance the mission derives (core/robot/object_sighting.hpp)
+              const cv::Point2d n = sv::normalised_from_pixel(v.frame.intrinsics, r.centre.x, r.centre.y);
+              const double ahead = r.distance_m * (std::cos(v.camera_pitch_rad) + n.y * std::sin(v.camera_pitch_rad));
+              estimated_distance = std::hypot(ahead, r.distance_m * n.x);
+            }
             for (const auto& m : matchers[c].match(fs, rp.match))
               matches_on += inside(v.outline, fs.keypoints[static_cast<std::size_t>(m.query)].pt, 2.0);
             ty.recognised += correct;

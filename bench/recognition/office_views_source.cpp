@@ -226,6 +226,7 @@ OfficeView OfficeViewsSource::view(int target, int k, bool turning) {
     const Point2D c = robot.transform({mount.x, mount.y});
     if (!line_of_sight(c, target)) continue;
     v.distance_m = std::hypot(o.x - c.x, o.y - c.y);
+    v.camera_pitch_rad = mount.pitch;
     v.yaw_offset_rad = offset;
     v.valid = true;
   }

@@ -54,6 +54,7 @@ struct OfficeView {
   double omega_rad_s = 0;            // robot yaw rate during the exposure (0 = still)
   double exposure_s = 0;
   double distance_m = 0;             // camera to target axis
+  double camera_pitch_rad = 0;       // the mount's (negative down)
   double yaw_offset_rad = 0;         // heading minus bearing to the target
   cv::Point2f centre;                // projection of the target's centre (px)
   std::vector<cv::Point2f> outline;  // convex hull of its projected bounding box (px)

@@ -426,7 +426,7 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   ++target_->refine_frames_seen;
   const Pose2D at = track_.at(mid_exposure(frame));
   if (seen) {
-    const Point2D p = sighted_position(at, config_.camera_mount, r);
+    const Point2D p = sighted_position(at, config_.camera_mount, r, frame.intrinsics);
     target_->refined.push_back(p);
     target_->refined_relative.push_back(in_robot_frame(at, p));
     target_->last_seen = mid_exposure(frame);
@@ -438,7 +438,7 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
 void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recognition& r) {
   Target& t = *target_;
   const Pose2D at = track_.at(mid_exposure(frame));
-  const Point2D seen = sighted_position(at, config_.camera_mount, r);
+  const Point2D seen = sighted_position(at, config_.camera_mount, r, frame.intrinsics);
   t.sighting = seen;
   t.sighting_relative = in_robot_frame(at, seen);
   t.sighting_time = mid_exposure(frame);

@@ -15,9 +15,11 @@
 
 namespace smartobj::core::robot {
 
-// The camera's place on the robot, as far as the floor plane goes.
+// The camera's place on the robot: where it is over the floor, where it looks, and its tilt (negative
+// down), which turns an image point and its depth into a floor position.
 struct CameraMount2D {
   double x_m = 0.15, y_m = 0.0, yaw_rad = 0.0;
+  double pitch_rad = 0.0;
 };
 
 struct MissionConfig {

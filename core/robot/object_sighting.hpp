@@ -1,6 +1,8 @@
 #pragma once
 // A recognition in a camera frame turned into a position on the floor: the camera's place on the robot,
 // the bearing of the object's centre and its estimated distance put the object in the map frame.
+#include <cmath>
+
 #include "core/common/pose2d.hpp"
 #include "core/robot/mission_config.hpp"
 #include "core/vision/recogniser.hpp"
@@ -14,13 +16,24 @@ inline common::Pose2D camera_pose(const common::Pose2D& pose, const CameraMount2
           common::wrap_angle(pose.theta + mount.yaw_rad)};
 }
 
-// The object's floor position seen from a robot at `pose`: along the bearing (positive to the left)
-// at the recogniser's distance, which is measured to the object's axis.
+// The object's floor position seen from a robot at `pose`. The recogniser measures the depth z of the
+// object's centre along the optical axis; with the centre's undistorted pinhole coordinates (x, y) the
+// centre is z (forward + x right + y down) in the camera, and for a camera pitched by p (negative down)
+// its floor offset from the camera is z (cos p + y sin p) ahead and z x to the right. Reading the depth as
+// the range along the bearing, as before, put objects 10-20 % too near once they were 20-40 degrees
+// off-axis (bench_office_views --max-offset-deg 42). Without intrinsics: along the bearing at that distance.
 inline common::Point2D sighted_position(const common::Pose2D& pose, const CameraMount2D& mount,
-                                        const vision::Recognition& r) {
+                                        const vision::Recognition& r, const ports::CameraIntrinsics& k) {
   const common::Pose2D cam = camera_pose(pose, mount);
-  const double heading = cam.theta + r.bearing_rad;
-  return {cam.x + r.distance_m * std::cos(heading), cam.y + r.distance_m * std::sin(heading)};
+  const cv::Point2d n = vision::normalised_from_pixel(k, r.centre.x, r.centre.y);
+  if (!std::isfinite(n.x) || !std::isfinite(n.y)) {
+    const double heading = cam.theta + r.bearing_rad;
+    return {cam.x + r.distance_m * std::cos(heading), cam.y + r.distance_m * std::sin(heading)};
+  }
+  const double ahead = r.distance_m * (std::cos(mount.pitch_rad) + n.y * std::sin(mount.pitch_rad));
+  const double left = -r.distance_m * n.x;
+  const double c = std::cos(cam.theta), s = std::sin(cam.theta);
+  return {cam.x + c * ahead - s * left, cam.y + s * ahead + c * left};
 }
 
 // A recognition the mission may act on. The geometric check can pass on a handful of scattered matches

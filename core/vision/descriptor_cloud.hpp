@@ -19,7 +19,7 @@ struct CloudEntry {
   float angle_deg = 0;                   // keypoint orientation in the reference view
   float response = 0;
   std::uint8_t view_id = 0;
-  float view_distance_m = 0;             // camera-object distance of the reference view
+  float view_distance_m = 0;             // the reference view's depth of the object's centre (optical axis)
   float half_width = 0, half_height = 0; // object extent in the reference view (px)
   std::uint16_t support = 1;             // views in which this descriptor was seen (merge hits)
 };
@@ -27,7 +27,9 @@ struct CloudEntry {
 struct ReferenceView {
   cv::Mat image;            // CV_8UC1/CV_8UC3
   cv::Mat mask;             // optional CV_8UC1, non-zero on the object
-  double distance_m = 1.0;  // camera-object distance when taken (simulator: 1, 3, 5 m)
+  // Depth of the object's centre along the camera's optical axis when taken: what the view's image scale
+  // measures (sim/camera/reference_views.hpp computes it from the view's geometry).
+  double distance_m = 1.0;
   double yaw_rad = 0.0;     // viewpoint around the object (information only)
 };
 

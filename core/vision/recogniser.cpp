@@ -7,17 +7,19 @@
 
 namespace smartobj::core::vision {
 
+cv::Point2d normalised_from_pixel(const ports::CameraIntrinsics& k, double u, double v) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (k.fx <= 0 || k.fy <= 0) return {nan, nan};
+  if (k.k1 == 0 && k.k2 == 0) return {(u - k.cx) / k.fx, (v - k.cy) / k.fy};
+  cv::Mat cam = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  cv::Mat dist = (cv::Mat_<double>(1, 4) << k.k1, k.k2, 0, 0);
+  std::vector<cv::Point2d> in{{u, v}}, out;
+  cv::undistortPoints(in, out, cam, dist);
+  return out[0];
+}
+
 double bearing_from_pixel(const ports::CameraIntrinsics& k, double u, double v) {
-  if (k.fx <= 0 || k.fy <= 0) return std::numeric_limits<double>::quiet_NaN();
-  double xn = (u - k.cx) / k.fx;
-  if (k.k1 != 0 || k.k2 != 0) {
-    cv::Mat cam = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
-    cv::Mat dist = (cv::Mat_<double>(1, 4) << k.k1, k.k2, 0, 0);
-    std::vector<cv::Point2d> in{{u, v}}, out;
-    cv::undistortPoints(in, out, cam, dist);
-    xn = out[0].x;
-  }
-  return std::atan2(-xn, 1.0);
+  return std::atan2(-normalised_from_pixel(k, u, v).x, 1.0);
 }
 
 Recogniser::Recogniser(const DescriptorCloud& cloud, RecogniserParams params)

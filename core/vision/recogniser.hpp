@@ -23,15 +23,20 @@ struct Recognition {
   cv::Rect2f box;              // predicted object extent (px)
   double bearing_rad = 0;      // from the optical axis, positive to the LEFT (counter-clockwise seen
                                // from above, as robot yaw); NaN without intrinsics
-  double distance_m = 0;       // coarse: reference distance x reference size / frame size
+  // Depth of the object's centre along the optical axis: the reference view's depth x reference size /
+  // frame size (image scale measures depth, not range: an object 35 degrees off-axis at the same range
+  // looks 1.2x nearer). object_sighting.hpp turns it and `centre` into a floor position.
+  double distance_m = 0;
   double confidence = 0;       // inliers / (inliers + min_inliers), in [0, 1)
   int correspondences = 0;     // ratio-test matches examined
   int inliers = 0;             // geometrically consistent among them
   std::vector<cv::Point2f> inlier_points;  // their frame keypoints (px), for drawing (paper Fig. 3)
 };
 
-// Bearing of image point (u, v) from the optical axis, positive to the left, with radial distortion
-// (k1, k2) removed.
+// Image point (u, v) as normalised pinhole coordinates (x right, y down, at depth 1) with the radial
+// distortion (k1, k2) removed; NaN without intrinsics.
+cv::Point2d normalised_from_pixel(const ports::CameraIntrinsics& k, double u, double v);
+// Bearing of image point (u, v) from the optical axis, positive to the left, distortion removed.
 double bearing_from_pixel(const ports::CameraIntrinsics& k, double u, double v);
 
 class Recogniser {

@@ -64,6 +64,8 @@ ReferenceView ReferenceViewRenderer::render(double distance_m, double bearing_ra
   v.camera.yaw = core::common::wrap_angle(bearing_rad + std::numbers::pi);
   const double centre_z = object_.base_z + 0.5 * object_.size_z;
   v.camera.pitch = options_.aim_pitch ? std::atan2(centre_z - v.camera.z, distance_m) : config_.mount.pitch;
+  // Forward axis (cos yaw cos pitch, sin yaw cos pitch, sin pitch) dotted with camera -> centre.
+  v.depth_m = std::cos(v.camera.pitch) * distance_m + std::sin(v.camera.pitch) * (centre_z - v.camera.z);
   cv::cvtColor(renderer_.render(v.camera), v.image, cv::COLOR_BGRA2BGR);
   if (v.image.cols != k_.width) cv::resize(v.image, v.image, cv::Size(k_.width, k_.height), 0, 0, cv::INTER_AREA);
   return v;

@@ -30,7 +30,10 @@ struct ReferenceViewOptions {
 };
 
 struct ReferenceView {
-  double distance_m = 0.0;
+  double distance_m = 0.0;   // camera to the object's axis, horizontally
+  // Depth of the object's centre along the optical axis: what the image scale of the view measures, and
+  // what the cloud stores with each descriptor (the recogniser's distance is this, scaled).
+  double depth_m = 0.0;
   double bearing_rad = 0.0;  // direction from the object to the camera, in the object's frame
   CameraPose3D camera;
   cv::Mat image;             // BGR CV_8UC3, sharp and noise-free, at the camera config's resolution

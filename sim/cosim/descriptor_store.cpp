@@ -141,7 +141,7 @@ StoredBlocks build_descriptor_blocks(const camera::Solid& object, const camera::
   camera::ReferenceViewRenderer renderer(object, camera, options);
   std::vector<core::vision::ReferenceView> views;
   for (const auto& v : renderer.render_ring(settings.distances_m, settings.step_rad * 180.0 / 3.14159265358979323846))
-    views.push_back({v.image, object_mask(v.image, options.background_bgr), v.distance_m, v.bearing_rad});
+    views.push_back({v.image, object_mask(v.image, options.background_bgr), v.depth_m, v.bearing_rad});
   core::vision::CloudParams params;
   params.byte_budget = settings.budget_bytes;
   const auto extractor = core::vision::make_extractor(settings.method);

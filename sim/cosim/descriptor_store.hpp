@@ -23,7 +23,9 @@ namespace smartobj::sim::cosim {
 
 // Bump when the reference views, the extractors or the cloud builder change what they produce.
 // 2: MoBIF reference views are described without the whole-image contrast stretch (it clipped small objects).
-inline constexpr int kAlgorithmVersion = 2;
+// 3: each descriptor carries its view's depth of the object's centre along the optical axis, not the
+//    horizontal distance (they differ by 12 % for an object on the floor 1 m from a pitched camera).
+inline constexpr int kAlgorithmVersion = 3;
 
 struct StoredBlocks {
   std::vector<core::mote::DescriptorBlock> blocks;

@@ -29,7 +29,8 @@ core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   // The planner keeps the body's half diagonal plus a margin for dead-reckoning drift off the walls.
   c.planner.clearance_m = std::hypot(s.robot.body_length_m, s.robot.body_width_m) / 2 + 0.03;
   c.planner.preferred_clearance_m = c.planner.clearance_m + 0.35;
-  c.camera_mount = {s.robot.camera_mount.x_m, s.robot.camera_mount.y_m, s.robot.camera_mount.yaw};
+  c.camera_mount = {s.robot.camera_mount.x_m, s.robot.camera_mount.y_m, s.robot.camera_mount.yaw,
+                    s.robot.camera_mount.pitch};
   c.explore_timeout = core::common::Time::from_seconds(m.explore_timeout_s);
   c.phase_timeout = core::common::Time::from_seconds(m.phase_timeout_s);
   c.sleep_duration = core::common::Time::from_seconds(m.sleep_s);

@@ -33,18 +33,56 @@ TEST(PoseTrack, ForgetsWhatIsOlderThanItsSpan) {
   EXPECT_NEAR(track.at(Time::ms(0)).x, 20.0, 1e-12);  // clamped to the oldest kept sample (t = 2 s)
 }
 
-TEST(ObjectSighting, PutsTheObjectAlongTheBearingFromTheCamera) {
+TEST(ObjectSighting, WithoutIntrinsicsPutsTheObjectAlongTheBearingFromTheCamera) {
   const CameraMount2D mount{0.15, 0.0, 0.0};
   vision::Recognition r;
   r.present = true;
   r.bearing_rad = std::numbers::pi / 2;  // to the left
   r.distance_m = 2.0;
-  const auto p = sighted_position({1.0, 1.0, 0.0}, mount, r);
+  const auto p = sighted_position({1.0, 1.0, 0.0}, mount, r, {});
   EXPECT_NEAR(p.x, 1.15, 1e-12);
   EXPECT_NEAR(p.y, 3.0, 1e-12);
-  const auto q = sighted_position({0.0, 0.0, std::numbers::pi}, mount, r);  // facing -x: left is -y
+  const auto q = sighted_position({0.0, 0.0, std::numbers::pi}, mount, r, {});  // facing -x: left is -y
   EXPECT_NEAR(q.x, -0.15, 1e-12);
   EXPECT_NEAR(q.y, -2.0, 1e-12);
+}
+
+ports::CameraIntrinsics pinhole() {
+  ports::CameraIntrinsics k;
+  k.fx = k.fy = 320.0;  // 90 degrees across 640 px
+  k.cx = 320.0;
+  k.cy = 240.0;
+  k.width = 640;
+  k.height = 480;
+  return k;
+}
+
+TEST(ObjectSighting, TheDepthIsAlongTheOpticalAxisNotTheRay) {
+  // An object 2 m ahead and 2 m to the right of a level camera: 45 degrees off-axis, at depth 2 m.
+  const CameraMount2D mount{0.0, 0.0, 0.0};
+  vision::Recognition r;
+  r.present = true;
+  r.distance_m = 2.0;
+  r.centre = {320.0f + 320.0f, 240.0f};  // x = 1 at depth 1
+  const auto p = sighted_position({0.0, 0.0, 0.0}, mount, r, pinhole());
+  EXPECT_NEAR(p.x, 2.0, 1e-9);
+  EXPECT_NEAR(p.y, -2.0, 1e-9);
+}
+
+TEST(ObjectSighting, APitchedCameraPutsAFloorObjectAtItsFloorDistance) {
+  // The camera 1 m up, pitched 30 degrees down, an object centre on the floor 1.5 m ahead: depth and
+  // image row from the geometry, back to the floor distance.
+  const double pitch = -std::numbers::pi / 6, h = 1.0, ahead = 1.5;
+  const CameraMount2D mount{0.0, 0.0, 0.0, pitch};
+  const double depth = std::cos(pitch) * ahead + std::sin(pitch) * (0.0 - h);  // forward . (centre - camera)
+  const double down = std::sin(pitch) * ahead - std::cos(pitch) * (0.0 - h);   // image-down . (centre - camera)
+  vision::Recognition r;
+  r.present = true;
+  r.distance_m = depth;
+  r.centre = {320.0f, static_cast<float>(240.0 + 320.0 * down / depth)};
+  const auto p = sighted_position({0.0, 0.0, 0.0}, mount, r, pinhole());
+  EXPECT_NEAR(p.x, ahead, 1e-5);
+  EXPECT_NEAR(p.y, 0.0, 1e-9);
 }
 
 vision::Recognition good_recognition() {
