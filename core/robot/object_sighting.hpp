@@ -1,6 +1,6 @@
 #pragma once
-// A recognition in a camera frame turned into a position on the floor: the camera's place on the robot,
-// the bearing of the object's centre and its estimated distance put the object in the map frame.
+// A recognition in a camera frame turned into a position on the floor: the camera's place and tilt on the
+// robot, the pixel of the object's centre and its estimated depth put the object in the map frame.
 #include <cmath>
 
 #include "core/common/pose2d.hpp"

@@ -60,6 +60,28 @@ TEST(ReferenceViews, RingIsCentredAndShrinksWithDistance) {
   EXPECT_NEAR(ring[3].bearing_rad, std::acos(0.0), 1e-12);
 }
 
+// What a view's image scale measures is the depth of the object's centre along the optical axis, which
+// each cloud entry carries, not its range: a level camera 0.75 m up sees a mug on the floor 1.2 m away
+// (27 degrees below the axis) as wide as depth 1.2 m gives, not as the 1.34 m range would.
+TEST(ReferenceViews, DepthIsAlongTheOpticalAxisAndSetsTheImageScale) {
+  CameraConfig c;
+  c.width = 640;
+  c.height = 480;
+  c.mount.height = 0.75;
+  c.mount.pitch = 0.0;
+  ReferenceViewRenderer views(mug(), c, ReferenceViewOptions{});
+  const ReferenceView v = views.render(1.2, 0.0);
+  const double centre_z = 0.15, range = std::hypot(1.2, 0.75 - centre_z);
+  EXPECT_NEAR(v.depth_m, 1.2, 1e-12);
+  const cv::Rect box = object_box(v.image, ReferenceViewOptions{}.background_bgr);
+  const double fx = views.intrinsics().fx;
+  EXPECT_LT(std::abs(box.width - fx * 0.25 / v.depth_m), std::abs(box.width - fx * 0.25 / range));
+  EXPECT_NEAR(box.width, fx * 0.25 / v.depth_m, 3.0);
+  c.mount.pitch = -0.3;  // pitched down: depth = cos(p) d + sin(p) (centre_z - camera z)
+  ReferenceViewRenderer pitched(mug(), c, ReferenceViewOptions{});
+  EXPECT_NEAR(pitched.render(1.2, 0.0).depth_m, std::cos(-0.3) * 1.2 + std::sin(-0.3) * (centre_z - 0.75), 1e-12);
+}
+
 TEST(FrameOutput, PngErrorsNameThePathAndVideoIsWritten) {
   const cv::Mat img(48, 64, CV_8UC3, cv::Scalar(10, 200, 30));
   try {
