@@ -120,7 +120,11 @@ camera:
 mission:
   floor_plan: true
   search_radius_m: 1.5
-  standoff_m: 1.1
+  # Refine from 1.5 m. Until the recogniser's depth was read as depth (e98038a), sightings put objects too
+  # near and the robot stood about 1.5 m off anyway; at a true 1.1 m the fused fixes pull the map harder
+  # than they deserve (20 paired seeds, 1.5 against 1.1: mote map -0.076 m [-0.153, 0.002], recognised
+  # +0.45 [-0.06, 0.96], correct +0.25 [-0.32, 0.82]; bench/mission/README.md).
+  standoff_m: 1.5
   viewpoints: 4
   # Steer and label by the SLAM pose: over 10 paired seeds it labelled 1.1 more objects correctly
   # (CI [0.01, 2.19]) and 0.9 fewer wrongly than dead reckoning, which drifts 1.0 m over a mission.
