@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "bench/recognition/office_views_source.hpp"
+#include "core/robot/object_sighting.hpp"
 #include "core/vision/blur_psf.hpp"
 #include "core/vision/matcher.hpp"
 #include "core/vision/mobif.hpp"
@@ -194,10 +195,12 @@ int main(int argc, char** argv) {
             correct = r.present && inside(v.outline, r.centre, 8.0);
             inl = r.inliers;
             corr = r.correspondences;
-            if (r.present) {  // the floor distance the mission derives (core/robot/object_sighting.hpp)
-              const cv::Point2d n = sv::normalised_from_pixel(v.frame.intrinsics, r.centre.x, r.centre.y);
-              const double ahead = r.distance_m * (std::cos(v.camera_pitch_rad) + n.y * std::sin(v.camera_pitch_rad));
-              estimated_distance = std::hypot(ahead, r.distance_m * n.x);
+            if (r.present) {  // the floor distance from the camera that the mission derives
+              smartobj::core::robot::CameraMount2D at_camera;
+              at_camera.x_m = 0.0;
+              at_camera.pitch_rad = v.camera_pitch_rad;
+              const auto p = smartobj::core::robot::sighted_position({0.0, 0.0, 0.0}, at_camera, r, v.frame.intrinsics);
+              estimated_distance = std::hypot(p.x, p.y);
             }
             for (const auto& m : matchers[c].match(fs, rp.match))
               matches_on += inside(v.outline, fs.keypoints[static_cast<std::size_t>(m.query)].pt, 2.0);

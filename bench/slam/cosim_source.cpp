@@ -1,6 +1,7 @@
 #include "bench/slam/cosim_source.hpp"
 
 #include "sim/cosim/co_simulation.hpp"
+#include "sim/cosim/mote_scoring.hpp"
 #include "sim/cosim/robot_setup.hpp"
 #include "sim/scenario/load_scenario.hpp"
 
@@ -33,8 +34,7 @@ core::slam::MotionNoise CoSimSource::odometry_noise() const {
 double CoSimSource::shadowing_decorrelation_m() const { return scenario_->s.radio.channel.decorrelation_distance_m; }
 
 std::optional<sim::scoring::WheelRandomWalk> CoSimSource::true_wheel_noise() const {
-  const auto& r = scenario_->s.robot;
-  return sim::scoring::WheelRandomWalk{r.odometry_error.wheel_sigma_per_sqrt_m, r.wheel_base_m * r.odometry_error.wheel_base_scale};
+  return sim::cosim::true_wheel_noise(scenario_->s.robot);
 }
 
 core::ranging::WallLossModel CoSimSource::filter_walls() const {

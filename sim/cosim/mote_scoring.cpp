@@ -12,7 +12,7 @@ MoteScoring::MoteScoring(const scenario::Scenario& s)
     : sigma_db_(s.radio.channel.shadowing_sigma_db),
       n_p_(s.radio.channel.path_loss_exponent),
       decorrelation_m_(s.radio.channel.decorrelation_distance_m),
-      wheels_{s.robot.odometry_error.wheel_sigma_per_sqrt_m, s.robot.wheel_base_m * s.robot.odometry_error.wheel_base_scale} {
+      wheels_(true_wheel_noise(s.robot)) {
   for (const auto& o : s.objects)
     if (o.is_smart()) truth_[*o.mote_id] = {o.name, {o.pose.x, o.pose.y}, {}};
 }

@@ -14,6 +14,12 @@
 
 namespace smartobj::sim::cosim {
 
+// The encoders' true random error (scenario robot.odometry_error, with the true wheel base): what the
+// bounds take as the odometry's noise, its calibration scales counted as known.
+inline scoring::WheelRandomWalk true_wheel_noise(const scenario::Robot& r) {
+  return {r.odometry_error.wheel_sigma_per_sqrt_m, r.wheel_base_m * r.odometry_error.wheel_base_scale};
+}
+
 class MoteScoring {
  public:
   explicit MoteScoring(const scenario::Scenario& s);
