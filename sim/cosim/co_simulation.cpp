@@ -85,7 +85,7 @@ struct CoSimulation::Impl {
   int snapshots = 0;
   Time last_snapshot;
   std::optional<Time> mission_end;
-  std::map<std::uint16_t, double> camera_errors;  // by mote: see score_camera
+  SightingsInTruth sightings;  // by mote: see score_camera
   output::RunRecord record;
   output::Trajectory slam_path;
   core::slam::ReplayLog replay;  // SLAM's exact input sequence, for `smartobj replay`
@@ -154,7 +154,8 @@ struct CoSimulation::Impl {
     if (e.type == "labelled") score_camera(mission->labels().back());
   }
 
-  // The camera's part of a label: its relative measurement placed at the robot's true pose.
+  // The camera's part of a label: its relative measurement placed at the robot's true pose, which names the
+  // object the robot recognised (judge_label) and gives camera_error_m.
   void score_camera(const core::robot::ObjectLabel& l) {
     // A recent fix (the refine frames) from the physics pose history, which spans the last seconds: the
     // 10 Hz truth trajectory may not reach it yet. An older one (a scan sighting) from the trajectory.
@@ -163,8 +164,7 @@ struct CoSimulation::Impl {
                              : output::pose_at(record.truth, l.seen_at);
     if (!pose) return;
     const core::common::Point2D p = pose->transform(l.relative);
-    for (const auto& o : scenario.objects)
-      if (o.mote_id == l.mote_id) camera_errors[l.mote_id] = std::hypot(p.x - o.pose.x, p.y - o.pose.y);
+    sightings[l.mote_id] = p;
   }
 
   // The map as the robot has it now, as a PNG among the run's files (maps/NN_tSSS_tag.png).
@@ -252,9 +252,11 @@ struct CoSimulation::Impl {
                       {"observations", ds.observations}, {"malformed", ds.malformed},
                       {"descriptor_requests", ds.requests_sent}, {"sleeps_sent", ds.sleeps_sent}, {"blocks", ds.blocks}};
     if (mission) {
-      m["objects"] = objects_json(scenario, mission->labels(), explorer().slam(), camera_errors, bounds);
-      m["false_labels"] = false_labels(scenario, mission->labels());
-      m["mission"] = mission_summary_json(m["objects"], m["false_labels"].get<int>(), mission->done(),
+      m["objects"] = objects_json(scenario, mission->labels(), explorer().slam(), sightings, bounds);
+      const LabelCounts counts = count_labels(scenario, mission->labels(), sightings);
+      m["false_labels"] = counts.false_labels;
+      m["misplaced_labels"] = counts.misplaced_labels;
+      m["mission"] = mission_summary_json(m["objects"], counts, mission->done(),
                                           (mission_end ? *mission_end : sim.now()).seconds());
     }
   }

@@ -8,25 +8,36 @@ namespace {
 
 double distance(const scenario::SceneObject& o, core::common::Point2D p) { return std::hypot(o.pose.x - p.x, o.pose.y - p.y); }
 
-}  // namespace
-
-LabelVerdict judge_label(const scenario::Scenario& s, const core::robot::ObjectLabel& label) {
-  LabelVerdict v;
+const scenario::SceneObject* nearest_object(const scenario::Scenario& s, core::common::Point2D p) {
+  const scenario::SceneObject* found = nullptr;
   double best = kAssociationRadiusM;
   for (const auto& o : s.objects) {
-    const double d = distance(o, label.position);
+    const double d = distance(o, p);
     if (d <= best) {
       best = d;
-      v.seen = &o;
+      found = &o;
     }
   }
-  v.correct = v.seen && v.seen->mote_id == label.mote_id;
+  return found;
+}
+
+bool carries(const scenario::SceneObject* o, std::uint16_t mote_id) { return o && o->mote_id == mote_id; }
+
+}  // namespace
+
+LabelVerdict judge_label(const scenario::Scenario& s, const core::robot::ObjectLabel& label,
+                         const SightingsInTruth& sightings) {
+  LabelVerdict v;
+  if (const auto seen = sightings.find(label.mote_id); seen != sightings.end()) v.recognised = nearest_object(s, seen->second);
+  v.placed_on = nearest_object(s, label.position);
+  v.correct = carries(v.recognised, label.mote_id);
+  v.placed_right = carries(v.placed_on, label.mote_id);
   return v;
 }
 
 nlohmann::ordered_json objects_json(const scenario::Scenario& s, const std::vector<core::robot::ObjectLabel>& labels,
                                     const core::slam::RangeOnlySlam& slam,
-                                    const std::map<std::uint16_t, double>& camera_errors,
+                                    const SightingsInTruth& sightings,
                                     const std::map<std::uint16_t, double>& slam_bounds) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const auto& o : s.objects) {
@@ -37,8 +48,10 @@ nlohmann::ordered_json objects_json(const scenario::Scenario& s, const std::vect
     const core::robot::ObjectLabel* label = nullptr;
     for (const auto& l : labels)
       if (l.mote_id == *o.mote_id) label = &l;
+    const LabelVerdict verdict = label ? judge_label(s, *label, sightings) : LabelVerdict{};
     j["recognized"] = label != nullptr;
-    j["correct"] = label != nullptr && judge_label(s, *label).correct;
+    j["correct"] = verdict.correct;
+    j["placed_right"] = verdict.placed_right;
     j["time_s"] = label ? nlohmann::ordered_json(label->time.seconds()) : nlohmann::ordered_json(nullptr);
     if (label) {
       j["coarse_error_m"] = distance(o, label->coarse);
@@ -48,9 +61,9 @@ nlohmann::ordered_json objects_json(const scenario::Scenario& s, const std::vect
       j["coarse_error_m"] = nullptr;
     }
     j["refined_error_m"] = label ? nlohmann::ordered_json(distance(o, label->position)) : nlohmann::ordered_json(nullptr);
-    const auto cam = camera_errors.find(*o.mote_id);
-    j["camera_error_m"] = label && cam != camera_errors.end() ? nlohmann::ordered_json(cam->second)
-                                                              : nlohmann::ordered_json(nullptr);
+    const auto seen = sightings.find(*o.mote_id);
+    j["camera_error_m"] = label && seen != sightings.end() ? nlohmann::ordered_json(distance(o, seen->second))
+                                                           : nlohmann::ordered_json(nullptr);
     j["refined"] = label != nullptr && label->refined;
     j["in_map"] = label != nullptr && label->in_map;
     const auto bound = slam_bounds.find(*o.mote_id);
@@ -62,19 +75,25 @@ nlohmann::ordered_json objects_json(const scenario::Scenario& s, const std::vect
   return list;
 }
 
-int false_labels(const scenario::Scenario& s, const std::vector<core::robot::ObjectLabel>& labels) {
-  int n = 0;
-  for (const auto& l : labels) n += judge_label(s, l).correct ? 0 : 1;
+LabelCounts count_labels(const scenario::Scenario& s, const std::vector<core::robot::ObjectLabel>& labels,
+                         const SightingsInTruth& sightings) {
+  LabelCounts n;
+  for (const auto& l : labels) {
+    const LabelVerdict v = judge_label(s, l, sightings);
+    n.false_labels += v.correct ? 0 : 1;
+    n.misplaced_labels += v.placed_right ? 0 : 1;
+  }
   return n;
 }
 
-nlohmann::ordered_json mission_summary_json(const nlohmann::ordered_json& objects, int false_count, bool complete,
+nlohmann::ordered_json mission_summary_json(const nlohmann::ordered_json& objects, LabelCounts counts, bool complete,
                                             double time_s) {
-  int recognised = 0, correct = 0, coarse_n = 0, refined_n = 0, camera_n = 0, bound_n = 0;
+  int recognised = 0, correct = 0, placed_right = 0, coarse_n = 0, refined_n = 0, camera_n = 0, bound_n = 0;
   double coarse = 0, refined = 0, camera = 0, bound = 0;
   for (const auto& o : objects) {
     recognised += o["recognized"].get<bool>();
     correct += o["correct"].get<bool>();
+    placed_right += o["placed_right"].get<bool>();
     if (!o["coarse_error_m"].is_null()) coarse += o["coarse_error_m"].get<double>(), ++coarse_n;
     if (!o["refined_error_m"].is_null()) refined += o["refined_error_m"].get<double>(), ++refined_n;
     if (!o["camera_error_m"].is_null()) camera += o["camera_error_m"].get<double>(), ++camera_n;
@@ -86,7 +105,9 @@ nlohmann::ordered_json mission_summary_json(const nlohmann::ordered_json& object
   j["objects"] = objects.size();
   j["recognized"] = recognised;
   j["correct"] = correct;
-  j["false_labels"] = false_count;
+  j["placed_right"] = placed_right;
+  j["false_labels"] = counts.false_labels;
+  j["misplaced_labels"] = counts.misplaced_labels;
   j["mean_coarse_error_m"] = coarse_n ? nlohmann::ordered_json(coarse / coarse_n) : nlohmann::ordered_json(nullptr);
   j["mean_refined_error_m"] = refined_n ? nlohmann::ordered_json(refined / refined_n) : nlohmann::ordered_json(nullptr);
   j["mean_camera_error_m"] = camera_n ? nlohmann::ordered_json(camera / camera_n) : nlohmann::ordered_json(nullptr);
@@ -98,7 +119,8 @@ nlohmann::ordered_json mission_summary_json(const nlohmann::ordered_json& object
 std::vector<output::ObjectLabelMark> label_marks(const scenario::Scenario& s,
                                                  const std::vector<core::robot::ObjectLabel>& labels) {
   std::vector<output::ObjectLabelMark> marks;
-  for (const auto& l : labels) marks.push_back({std::to_string(l.mote_id) + " " + l.name, l.position, judge_label(s, l).correct});
+  for (const auto& l : labels)
+    marks.push_back({std::to_string(l.mote_id) + " " + l.name, l.position, judge_label(s, l, {}).placed_right});
   return marks;
 }
 
