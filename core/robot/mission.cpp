@@ -41,7 +41,8 @@ const char* to_string(MissionPhase p) {
 struct Mission::Target {
   std::uint16_t id = 0;
   std::string name;
-  Point2D coarse;                      // radio-only estimate when chosen
+  Point2D coarse;                      // radio-only estimate when chosen, then at each scan
+  Point2D ring_centre;                 // the estimate the last viewpoint was chosen around
   std::vector<Viewpoint> viewpoints;    // tried so far
   vision::DescriptorCloud cloud;  // the recogniser keeps a pointer to it
   std::unique_ptr<vision::Recogniser> recogniser;
@@ -122,6 +123,7 @@ Mission::Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odo
       explorer_(config_.explore, drive, odometry, radio, timer, std::move(slam_rng)),
       extractor_(frame_extractor(config_.method, config_.frame_max_features)) {
   if (config_.floor_plan) planner_.emplace(*config_.floor_plan, config_.planner);
+  queue_ = TargetQueue(config_.retry_moved_m);
   track_.push(Time::zero(), config_.explore.start);
   explorer_.set_odometry_listener([this](const ports::OdometryIncrement& inc) {
     track_.push(inc.time, pose());
@@ -167,7 +169,7 @@ void Mission::tick() {
       if (timed_out || leg_bumps_ > config_.max_bumps_per_leg) {
         emit(timed_out ? "travel_timeout" : "travel_blocked", target_->id,
              std::to_string(leg_bumps_) + " bumps on the way");
-        if (!go_to_next_viewpoint()) give_up("could not reach a viewpoint");
+        if (!go_to_next_viewpoint()) give_up("could not reach a viewpoint", true);
       } else if (leg_->finished()) {
         enter_discovery_mode();
       } else {
@@ -189,7 +191,7 @@ void Mission::tick() {
       if ((std::abs(error) < 0.05 && t.scan_step + 1 == t.scan_headings.size()) || timed_out) {
         emit("not_seen", t.id, "sweep of +-" + fixed(config_.scan_half_width_rad * 180 / std::numbers::pi, 0) +
                                    " deg around the estimate without the object");
-        if (!go_to_next_viewpoint()) give_up("not visible from any viewpoint");
+        if (!go_to_next_viewpoint()) give_up("not visible from any viewpoint", true);
       } else {
         // The scan rate while sweeping (a constant blur), slowing down only on the last few degrees.
         const double rate = config_.scan_turn_rate_rad_s;
@@ -244,25 +246,8 @@ void Mission::choose_target() {
   if (config_.floor_plan && planner_ && planner_->floor_plan().boxes.size() != config_.floor_plan->boxes.size())
     planner_.emplace(*config_.floor_plan, config_.planner);
   const Pose2D here = pose();
-  std::optional<std::uint16_t> best;
-  double best_d = 0;
-  Point2D best_estimate;
-  for (const auto& [id, m] : explorer_.discovery().motes()) {
-    if (finished_.count(id) || !m.replied) continue;
-    if (!config_.targets.empty() &&
-        std::find(config_.targets.begin(), config_.targets.end(), m.name) == config_.targets.end())
-      continue;
-    const auto est = explorer_.slam().mote(id);
-    if (!est) continue;
-    const Point2D e = clamped_to_bounds(*est);
-    const double d = std::hypot(e.x - here.x, e.y - here.y);
-    if (!best || d < best_d) {
-      best = id;
-      best_d = d;
-      best_estimate = e;
-    }
-  }
-  if (!best) {
+  const auto next = queue_.next({here.x, here.y}, candidates());
+  if (!next) {
     for (const auto& name : config_.targets) {
       const bool labelled = std::any_of(labels_.begin(), labels_.end(), [&](const ObjectLabel& l) { return l.name == name; });
       if (!labelled) emit("not_found", 0, name);
@@ -272,16 +257,34 @@ void Mission::choose_target() {
     emit("mission_complete", 0, std::to_string(labels_.size()) + " objects labelled");
     return;
   }
+  const std::uint16_t best = next->id;
+  const Point2D best_estimate = next->estimate;
   target_ = std::make_unique<Target>();
-  target_->id = *best;
-  target_->name = explorer_.discovery().motes().at(*best).name;
+  target_->id = best;
+  target_->name = explorer_.discovery().motes().at(best).name;
   target_->coarse = best_estimate;
+  target_->ring_centre = best_estimate;
+  if (const auto before = next->searched_before)
+    emit("retry", best, "its estimate moved " + fixed(std::hypot(best_estimate.x - before->x, best_estimate.y - before->y)) +
+                            " m since the search at " + xy(*before));
   emit("target_chosen", target_->id, target_->name + " near " + xy(best_estimate));
-  if (explorer_.discovery().motes().at(*best).block_count == 0) {
+  if (explorer_.discovery().motes().at(best).block_count == 0) {
     give_up("its mote holds no descriptors");
     return;
   }
-  if (!go_to_next_viewpoint()) give_up("no reachable viewpoint");
+  if (!go_to_next_viewpoint()) give_up("no reachable viewpoint", true);
+}
+
+std::vector<Candidate> Mission::candidates() const {
+  std::vector<Candidate> out;
+  for (const auto& [id, m] : explorer_.discovery().motes()) {
+    if (!m.replied) continue;
+    if (!config_.targets.empty() &&
+        std::find(config_.targets.begin(), config_.targets.end(), m.name) == config_.targets.end())
+      continue;
+    if (const auto est = explorer_.slam().mote(id)) out.push_back({id, clamped_to_bounds(*est)});
+  }
+  return out;
 }
 
 // The next viewpoint (core/robot/viewpoints.hpp) around the estimate the search started from.
@@ -292,6 +295,7 @@ bool Mission::go_to_next_viewpoint() {
   auto next = next_viewpoint(planner_ ? &*planner_ : nullptr, {here.x, here.y}, t.coarse, config_.search_radius_m,
                              t.viewpoints);
   if (!next) return false;
+  t.ring_centre = t.coarse;
   leg_goal_ = next->at;
   emit("travel", t.id, "viewpoint " + std::to_string(t.viewpoints.size() + 1) + " at " + xy(next->at));
   start_leg(next->path);
@@ -509,7 +513,7 @@ void Mission::label(bool refined) {
     }
   }
   labels_.push_back(l);
-  finished_.insert(t.id);
+  queue_.done(t.id);
   emit("labelled", t.id, t.name + " at " + xy(l.position) + (l.refined ? "" : " (scan sighting only)"));
   command(0, 0);
   choose_target();
@@ -527,9 +531,10 @@ std::vector<ObjectLabel> Mission::labels() const {
   return out;
 }
 
-void Mission::give_up(const std::string& reason) {
+void Mission::give_up(const std::string& reason, bool search_failed) {
   const std::uint16_t id = target_ ? target_->id : 0;
-  if (target_) finished_.insert(id);
+  if (target_ && search_failed) queue_.search_failed(id, target_->ring_centre);
+  else if (target_) queue_.done(id);
   emit("gave_up", id, reason);
   command(0, 0);
   choose_target();

@@ -25,6 +25,7 @@
 #include "core/robot/mission_config.hpp"
 #include "core/robot/pose_track.hpp"
 #include "core/robot/stall_recovery.hpp"
+#include "core/robot/target_queue.hpp"
 #include "core/robot/waypoint_follower.hpp"
 #include "core/vision/descriptor_cloud.hpp"
 #include "core/vision/recogniser.hpp"
@@ -112,7 +113,11 @@ class Mission {
   void on_sighting(const ports::CameraFrame& frame, const vision::Recognition& r);
   void start_refine();
   void label(bool refined);
-  void give_up(const std::string& reason);
+  // `search_failed`: the camera search around the estimate found nothing (no viewpoint saw the object or
+  // could be reached), which a later estimate may change; the other give-ups are final.
+  void give_up(const std::string& reason, bool search_failed = false);
+  // Every mote the mission may visit (replied, wanted), with its radio estimate now.
+  std::vector<Candidate> candidates() const;
   void set_phase(MissionPhase p);
   void drive_leg();
   void learn_obstacle();
@@ -138,7 +143,7 @@ class Mission {
   MissionPhase phase_ = MissionPhase::kExplore;
   common::Time phase_start_;
   std::unique_ptr<Target> target_;
-  std::set<std::uint16_t> finished_;  // labelled or given up
+  TargetQueue queue_;
   std::vector<ObjectLabel> labels_;
   ports::TimerHandle tick_timer_;
 

@@ -44,6 +44,11 @@ struct MissionConfig {
   double scan_turn_rate_rad_s = 0.52;
   double scan_half_width_rad = 1.92;  // sweep +-110 degrees around the radio estimate's direction
   int viewpoints = 3;               // scan positions per target before giving up
+  // A target whose camera search failed is searched once more when every other target is done, if its radio
+  // estimate has moved at least this far from where the failed search looked: a particle filter that
+  // converged on the wrong place keeps hearing the mote while the robot visits the others, and the estimate
+  // the robot first went to can be metres off. 0 = never retry.
+  double retry_moved_m = 0.0;
   // Stalls on the way to one viewpoint before trying the next: past a few, dead reckoning has drifted so
   // far that the plan no longer matches the walls, and pushing on only adds drift.
   int max_bumps_per_leg = 4;

@@ -1,0 +1,30 @@
+#include "core/robot/target_queue.hpp"
+
+namespace smartobj::core::robot {
+
+std::optional<Choice> TargetQueue::next(common::Point2D robot, const std::vector<Candidate>& candidates) {
+  std::optional<Choice> best;
+  auto consider = [&](const Candidate& c, std::optional<common::Point2D> before) {
+    if (!best || common::distance(c.estimate, robot) < common::distance(best->estimate, robot)) best = Choice{c.id, c.estimate, before};
+  };
+  for (const auto& c : candidates)
+    if (!done_.count(c.id) && !failed_.count(c.id)) consider(c, std::nullopt);
+  if (!best && retry_moved_m_ > 0.0) {
+    for (const auto& c : candidates) {
+      const auto f = failed_.find(c.id);
+      if (f != failed_.end() && common::distance(c.estimate, f->second) >= retry_moved_m_) consider(c, f->second);
+    }
+  }
+  if (best && best->searched_before) {
+    failed_.erase(best->id);
+    done_.insert(best->id);
+  }
+  return best;
+}
+
+void TargetQueue::search_failed(std::uint16_t id, common::Point2D searched_at) {
+  if (done_.count(id)) return;  // its retry
+  failed_[id] = searched_at;
+}
+
+}  // namespace smartobj::core::robot

@@ -1,0 +1,46 @@
+#pragma once
+// Which mote the mission visits next. The nearest one not yet done; once every mote is done, a mote whose
+// camera search failed gets one more search if its radio estimate has since moved retry_moved_m from where
+// the failed search looked. Why: a particle filter that converged on the wrong place keeps hearing its mote
+// while the robot visits the others, and in the office the estimate the robot first went to was 2-6 m off in 3
+// of 20 seeds (bench/mission/README.md); searching the same place again would find nothing new.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "core/common/pose2d.hpp"
+
+namespace smartobj::core::robot {
+
+struct Candidate {
+  std::uint16_t id = 0;
+  common::Point2D estimate;  // the mote's radio estimate now
+};
+
+struct Choice {
+  std::uint16_t id = 0;
+  common::Point2D estimate;
+  std::optional<common::Point2D> searched_before;  // set for a retry: where the failed search looked
+};
+
+class TargetQueue {
+ public:
+  explicit TargetQueue(double retry_moved_m = 0.0) : retry_moved_m_(retry_moved_m) {}
+
+  // The nearest candidate to `robot` that is not done; else, the nearest retry. A retry is final: whatever it
+  // gives, the mote is done. nullopt: nothing left to visit.
+  std::optional<Choice> next(common::Point2D robot, const std::vector<Candidate>& candidates);
+  // Labelled, or given up for a reason a new estimate cannot change (a silent mote, no descriptors).
+  void done(std::uint16_t id) { done_.insert(id); }
+  // The camera search around `searched_at` found nothing: a retry candidate, unless this was its retry.
+  void search_failed(std::uint16_t id, common::Point2D searched_at);
+
+ private:
+  double retry_moved_m_;
+  std::set<std::uint16_t> done_;
+  std::map<std::uint16_t, common::Point2D> failed_;  // first failed search: where it looked
+};
+
+}  // namespace smartobj::core::robot

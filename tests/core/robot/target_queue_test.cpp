@@ -1,0 +1,55 @@
+// The mission visits the nearest mote first, and searches a failed one again only when every other is done
+// and its estimate has moved; once.
+#include "core/robot/target_queue.hpp"
+
+#include <gtest/gtest.h>
+
+namespace smartobj::core::robot {
+namespace {
+
+TEST(TargetQueue, NearestFirstAndDoneMotesAreNotVisitedAgain) {
+  TargetQueue q;
+  const std::vector<Candidate> c = {{1, {5, 0}}, {2, {1, 0}}, {3, {3, 0}}};
+  auto n = q.next({0, 0}, c);
+  ASSERT_TRUE(n);
+  EXPECT_EQ(n->id, 2);
+  EXPECT_FALSE(n->searched_before);
+  q.done(2);
+  EXPECT_EQ(q.next({0, 0}, c)->id, 3);
+  q.done(3);
+  q.done(1);
+  EXPECT_FALSE(q.next({0, 0}, c));
+}
+
+TEST(TargetQueue, AFailedSearchIsRetriedLastOnceAndOnlyIfTheEstimateMoved) {
+  TargetQueue q(1.0);
+  q.search_failed(2, {1, 0});
+  // Mote 1 still to do: it comes first even though mote 2 is nearer.
+  std::vector<Candidate> c = {{1, {5, 0}}, {2, {1, 3}}};
+  EXPECT_EQ(q.next({0, 0}, c)->id, 1);
+  q.done(1);
+  // Moved 0.5 m: the same place, no retry.
+  c[1].estimate = {1, 0.5};
+  EXPECT_FALSE(q.next({0, 0}, c));
+  // Moved 3 m: searched once more, and told where the failed search looked.
+  c[1].estimate = {1, 3};
+  const auto n = q.next({0, 0}, c);
+  ASSERT_TRUE(n);
+  EXPECT_EQ(n->id, 2);
+  ASSERT_TRUE(n->searched_before);
+  EXPECT_DOUBLE_EQ(n->searched_before->x, 1.0);
+  EXPECT_DOUBLE_EQ(n->searched_before->y, 0.0);
+  // The retry fails too: final, whatever the estimate does next.
+  q.search_failed(2, {1, 3});
+  c[1].estimate = {4, 4};
+  EXPECT_FALSE(q.next({0, 0}, c));
+}
+
+TEST(TargetQueue, WithoutARetryDistanceAFailedSearchIsFinal) {
+  TargetQueue q;
+  q.search_failed(2, {1, 0});
+  EXPECT_FALSE(q.next({0, 0}, {{2, {4, 4}}}));
+}
+
+}  // namespace
+}  // namespace smartobj::core::robot
