@@ -127,8 +127,8 @@ mission:
   standoff_m: 1.5
   viewpoints: 4
   # A failed search is searched once more at the end if the mote's estimate has moved 1 m since: in 30 of 160
-  # targets the particle filter had not converged when the robot set out, and twice its mean was 4-6 m off
-  # (20 paired seeds: +0.1 objects recognised [-0.04, 0.24], mug in seed 5 and laptop in seed 6; nothing else
+  # targets the particle filter had not converged when the robot set out, and twice its mean was 4-5 m off
+  # (20 paired seeds: +0.1 objects recognised [-0.04, 0.24], mug in seed 5 and laptop in seed 6; nothing
   # changes before the retry; bench/mission/README.md).
   retry_moved_m: 1
   # Steer and label by the SLAM pose: over 10 paired seeds it labelled 1.1 more objects correctly
