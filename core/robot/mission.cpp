@@ -265,8 +265,9 @@ void Mission::choose_target() {
   target_->coarse = best_estimate;
   target_->ring_centre = best_estimate;
   if (const auto before = next->searched_before)
-    emit("retry", best, "its estimate moved " + fixed(std::hypot(best_estimate.x - before->x, best_estimate.y - before->y)) +
-                            " m since the search at " + xy(*before));
+    emit("retry", best,
+         "its estimate moved " + fixed(std::hypot(best_estimate.x - before->x, best_estimate.y - before->y)) +
+             " m since the search at " + xy(*before));
   emit("target_chosen", target_->id, target_->name + " near " + xy(best_estimate));
   if (explorer_.discovery().motes().at(best).block_count == 0) {
     give_up("its mote holds no descriptors");

@@ -5,7 +5,8 @@ namespace smartobj::core::robot {
 std::optional<Choice> TargetQueue::next(common::Point2D robot, const std::vector<Candidate>& candidates) {
   std::optional<Choice> best;
   auto consider = [&](const Candidate& c, std::optional<common::Point2D> before) {
-    if (!best || common::distance(c.estimate, robot) < common::distance(best->estimate, robot)) best = Choice{c.id, c.estimate, before};
+    if (!best || common::distance(c.estimate, robot) < common::distance(best->estimate, robot))
+      best = Choice{c.id, c.estimate, before};
   };
   for (const auto& c : candidates)
     if (!done_.count(c.id) && !failed_.count(c.id)) consider(c, std::nullopt);

@@ -2,7 +2,7 @@
 // Which mote the mission visits next. The nearest one not yet done; once every mote is done, a mote whose
 // camera search failed gets one more search if its radio estimate has since moved retry_moved_m from where
 // the failed search looked. Why: a particle filter that converged on the wrong place keeps hearing its mote
-// while the robot visits the others, and in the office the estimate the robot first went to was 2-6 m off in 3
+// while the robot visits the others, and in the office the estimate the robot first went to was 4-6 m off in 3
 // of 20 seeds (bench/mission/README.md); searching the same place again would find nothing new.
 #include <cstdint>
 #include <map>

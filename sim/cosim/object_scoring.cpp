@@ -28,7 +28,8 @@ bool carries(const scenario::SceneObject* o, std::uint16_t mote_id) { return o &
 LabelVerdict judge_label(const scenario::Scenario& s, const core::robot::ObjectLabel& label,
                          const SightingsInTruth& sightings) {
   LabelVerdict v;
-  if (const auto seen = sightings.find(label.mote_id); seen != sightings.end()) v.recognised = nearest_object(s, seen->second);
+  if (const auto seen = sightings.find(label.mote_id); seen != sightings.end())
+    v.recognised = nearest_object(s, seen->second);
   v.placed_on = nearest_object(s, label.position);
   v.correct = carries(v.recognised, label.mote_id);
   v.placed_right = carries(v.placed_on, label.mote_id);

@@ -37,11 +37,11 @@ LabelVerdict judge_label(const scenario::Scenario& s, const core::robot::ObjectL
                          const SightingsInTruth& sightings);
 
 // One entry per smart object of the scenario, in scenario order: name, mote_id, recognized, correct,
-// placed_right (see LabelVerdict), time_s, coarse_error_m (radio only: the estimate the robot set out with, else SLAM's final one),
-// refined_error_m (after the camera; null when not recognised), camera_error_m (the camera's relative
-// measurement placed at the robot's true pose: the refined error without the dead-reckoning drift),
-// refined, in_map (the label is the mote's fused map estimate) and refined_crlb_m (for a label in the map:
-// the bound on that estimate, `slam_bounds` from MoteScoring::slam_bounds; else null).
+// placed_right (see LabelVerdict), time_s, coarse_error_m (radio only: the estimate the robot set out with,
+// else SLAM's final one), refined_error_m (after the camera; null when not recognised), camera_error_m (the
+// camera's relative measurement placed at the robot's true pose: the refined error without the dead-reckoning
+// drift), refined, in_map (the label is the mote's fused map estimate) and refined_crlb_m (for a label in the
+// map: the bound on that estimate, `slam_bounds` from MoteScoring::slam_bounds; else null).
 nlohmann::ordered_json objects_json(const scenario::Scenario& s, const std::vector<core::robot::ObjectLabel>& labels,
                                     const core::slam::RangeOnlySlam& slam,
                                     const SightingsInTruth& sightings,
