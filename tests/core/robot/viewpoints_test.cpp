@@ -13,6 +13,15 @@ using common::distance;
 
 double angle_between(double a, double b) { return std::abs(common::wrap_angle(a - b)); }
 
+// A floor plan of `extent` with one closed square of walls from `lo` to `hi`.
+FloorPlan walled_square(Point2D extent, Point2D lo, Point2D hi) {
+  FloorPlan plan;
+  plan.min = {0, 0};
+  plan.max = extent;
+  plan.walls = {{lo, {hi.x, lo.y}}, {{hi.x, lo.y}, hi}, {hi, {lo.x, hi.y}}, {{lo.x, hi.y}, lo}};
+  return plan;
+}
+
 TEST(Viewpoints, TheFirstFacesTheRobotAndTheNextLieSixtyDegreesAround) {
   const Point2D robot{0.0, 0.0}, estimate{4.0, 0.0};
   std::vector<Viewpoint> tried;
@@ -33,11 +42,7 @@ TEST(Viewpoints, TheFirstFacesTheRobotAndTheNextLieSixtyDegreesAround) {
 TEST(Viewpoints, InACornerASecondLookComesFromHalfAMetreAway) {
   // A 3 m square room; the object's estimate 0.3 m from two walls. Every reachable point on the rings lies
   // within 45 degrees of the first viewpoint's direction, so the 60-degree rule alone gives up after one look.
-  FloorPlan plan;
-  plan.min = {0, 0};
-  plan.max = {3, 3};
-  plan.walls = {{{0, 0}, {3, 0}}, {{3, 0}, {3, 3}}, {{3, 3}, {0, 3}}, {{0, 3}, {0, 0}}};
-  const GridPlanner planner(plan);
+  const GridPlanner planner(walled_square({3, 3}, {0, 0}, {3, 3}));
   const Point2D robot{1.0, 1.0}, estimate{2.7, 2.7};
   std::vector<Viewpoint> tried;
   const auto first = next_viewpoint(&planner, robot, estimate, 1.5, tried);
@@ -57,11 +62,7 @@ TEST(Viewpoints, InACornerASecondLookComesFromHalfAMetreAway) {
 
 TEST(Viewpoints, NoneWhenNothingOnTheRingsIsReachable) {
   // The estimate in a closed 1 m cell: no ring point is free.
-  FloorPlan plan;
-  plan.min = {0, 0};
-  plan.max = {6, 6};
-  plan.walls = {{{2, 2}, {3, 2}}, {{3, 2}, {3, 3}}, {{3, 3}, {2, 3}}, {{2, 3}, {2, 2}}};
-  const GridPlanner planner(plan);
+  const GridPlanner planner(walled_square({6, 6}, {2, 2}, {3, 3}));
   EXPECT_FALSE(next_viewpoint(&planner, {5.0, 5.0}, {2.5, 2.5}, 1.5, {}));
 }
 
