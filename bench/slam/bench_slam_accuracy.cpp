@@ -11,8 +11,10 @@
 //
 // --paper-checks turns off what this project added to the paper's initialisation test: the rival-mode
 // check of the particle filter (ambiguity_margin) and the re-initialisation of biased motes.
+// --odometry-bias S gives the filter a curvature bias state with prior sigma S rad/m (odometry_bias.hpp):
+// the co-simulated sources' encoders have the scenario's unequal wheel radii.
 //
-//   bench_slam_accuracy [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D]
+//   bench_slam_accuracy [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S]
 //                       [--scenario hall|office|office_open|office_cosim|office_cosim_walls]
 #include <cstdint>
 #include <cstdio>
@@ -89,7 +91,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--scenario hall|office|office_open|office_cosim|office_cosim_walls]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--scenario hall|office|office_open|office_cosim|office_cosim_walls]\n", argv0);
   return 2;
 }
 
@@ -101,6 +103,7 @@ int main(int argc, char** argv) {
   bool paper_checks = false;
   double odo_scale = 1.0;
   double decorrelation_m = 0.0;
+  double curvature_bias_sigma = 0.0;
   std::string only;
   std::vector<double> sigmas = {2.0, 4.0, 6.0, 8.0};
   for (int i = 1; i < argc; ++i) {
@@ -121,10 +124,11 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[i], "--scenario") == 0 && i + 1 < argc) {
       only = argv[++i];
     } else if ((std::strcmp(argv[i], "--odometry-variance-scale") == 0 || std::strcmp(argv[i], "--sigma") == 0 ||
-                std::strcmp(argv[i], "--decorrelation") == 0) &&
+                std::strcmp(argv[i], "--decorrelation") == 0 || std::strcmp(argv[i], "--odometry-bias") == 0) &&
                i + 1 < argc) {
       const bool is_sigma = argv[i][2] == 's';
       const bool is_decorrelation = argv[i][2] == 'd';
+      const bool is_bias = std::strcmp(argv[i], "--odometry-bias") == 0;
       char* end = nullptr;
       const double v = std::strtod(argv[++i], &end);
       if (*end != '\0' || !(v >= 0.0) || (is_sigma && !(v > 0.0))) {
@@ -133,6 +137,7 @@ int main(int argc, char** argv) {
       }
       if (is_sigma) sigmas = {v};
       else if (is_decorrelation) decorrelation_m = v;
+      else if (is_bias) curvature_bias_sigma = v;
       else odo_scale = v;
     } else {
       return usage(argv[0]);
@@ -168,6 +173,7 @@ int main(int argc, char** argv) {
             cfg.motion = source->odometry_noise();
             cfg.walls = source->filter_walls();
             cfg.shadowing_decorrelation_m = decorrelation_m;
+            cfg.odometry_bias.curvature_sigma_rad_per_m = curvature_bias_sigma;
             cfg.init = inits[ii];
             cfg.domain = domains[di];
             cfg.initial_pose = log.truth_poses.front().pose;

@@ -10,6 +10,7 @@ Explorer::Explorer(ExplorerConfig config, ports::Drive& drive, ports::Odometry& 
         config.slam.initial_pose = config.start;
         return std::move(config.slam);
       }(), std::move(slam_rng)) {
+  if (config.steer_by_slam) driver_.steer_by([this] { return slam_.pose(); });
   odometry.set_handler([this](const ports::OdometryIncrement& inc) {
     driver_.on_odometry(inc);
     slam_.predict(inc);

@@ -1,7 +1,8 @@
 #pragma once
 // The robot application before the mission exists: it drives the scenario's route while discovering motes
 // by HELLO and mapping them with range-only SLAM (PAPER.md steps 1-2). Every odometry increment goes to
-// both dead reckoning (for steering) and the SLAM prediction; every packet's RSSI becomes a SLAM update.
+// both dead reckoning and the SLAM prediction; every packet's RSSI becomes a SLAM update. The route is
+// steered by dead reckoning, or by the SLAM pose (ExplorerConfig::steer_by_slam).
 #include <functional>
 
 #include "core/common/rng.hpp"
@@ -21,6 +22,9 @@ struct ExplorerConfig {
   common::Time control_period = common::Time::ms(50);
   DiscoveryConfig discovery;
   slam::RangeOnlySlamConfig slam;
+  // Follow the route by the SLAM pose rather than dead reckoning (which drifts lap after lap, and with it
+  // the path actually driven and the walls it runs into).
+  bool steer_by_slam = false;
 };
 
 class Explorer {

@@ -9,8 +9,9 @@ RouteDriver::RouteDriver(ports::Drive& drive, ports::Timer& timer, WaypointFollo
 void RouteDriver::start() { tick(); }
 
 void RouteDriver::tick() {
-  WheelSpeeds speeds = follower_.update(dead_reckoning_.pose());
-  if (const auto recovery = stall_recovery_.override_command(timer_.now(), dead_reckoning_.pose(), speeds))
+  const common::Pose2D pose = steering_pose();
+  WheelSpeeds speeds = follower_.update(pose);
+  if (const auto recovery = stall_recovery_.override_command(timer_.now(), pose, speeds))
     speeds = *recovery;
   drive_.set_wheel_speeds(speeds.left_mps, speeds.right_mps);
   tick_timer_ = follower_.finished() ? ports::TimerHandle{} : timer_.call_in(period_, [this] { tick(); });

@@ -1,7 +1,10 @@
 #pragma once
 // Drives a route: dead-reckons from the odometry increments it is given and steers the waypoint follower
 // at a fixed controller rate, backing off when the base stalls. It does not subscribe to the Odometry
-// port itself, so the robot application can feed the same increments to SLAM as well.
+// port itself, so the robot application can feed the same increments to SLAM as well. It steers by its
+// dead reckoning unless given another pose to steer by (the SLAM pose: Explorer, route.localisation).
+#include <functional>
+
 #include "core/ports/drive.hpp"
 #include "core/ports/odometry.hpp"
 #include "core/ports/timer.hpp"
@@ -21,12 +24,15 @@ class RouteDriver {
   void stop();
   bool running() const { return !tick_timer_.is_null(); }
   void on_odometry(const ports::OdometryIncrement& inc) { dead_reckoning_.apply(inc); }
+  // Steer (and recover from stalls) by this pose instead of dead reckoning; dead reckoning goes on.
+  void steer_by(std::function<common::Pose2D()> pose) { steer_pose_ = std::move(pose); }
   const DeadReckoning& odometry_estimate() const { return dead_reckoning_; }
   const WaypointFollower& follower() const { return follower_; }
   const StallRecovery& stall_recovery() const { return stall_recovery_; }
 
  private:
   void tick();
+  common::Pose2D steering_pose() const { return steer_pose_ ? steer_pose_() : dead_reckoning_.pose(); }
 
   ports::Drive& drive_;
   ports::Timer& timer_;
@@ -35,6 +41,7 @@ class RouteDriver {
   StallRecovery stall_recovery_;
   common::Time period_;
   ports::TimerHandle tick_timer_;
+  std::function<common::Pose2D()> steer_pose_;
 };
 
 }  // namespace smartobj::core::robot

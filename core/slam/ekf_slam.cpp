@@ -6,11 +6,20 @@
 
 namespace smartobj::core::slam {
 
-EkfSlam::EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& initial_cov, MotionNoise noise)
+EkfSlam::EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& initial_cov, MotionNoise noise,
+                 OdometryBiasPrior bias_prior)
     : noise_(noise) {
-  reserve(3 + 2 * 8);
+  if (bias_prior.curvature_sigma_rad_per_m > 0.0) curvature_index_ = robot_dim_++;
+  if (bias_prior.turn_scale_sigma > 0.0) turn_scale_index_ = robot_dim_++;
+  dim_ = static_cast<std::size_t>(robot_dim_);
+  reserve(dim_ + 2 * 8);
   mu_.head<3>() << initial_pose.x, initial_pose.y, common::wrap_angle(initial_pose.theta);
   P_.topLeftCorner<3, 3>() = 0.5 * (initial_cov + initial_cov.transpose());
+  // The bias starts at zero (the nominal geometry), independent of the pose.
+  if (curvature_index_ >= 0)
+    P_(curvature_index_, curvature_index_) = bias_prior.curvature_sigma_rad_per_m * bias_prior.curvature_sigma_rad_per_m;
+  if (turn_scale_index_ >= 0)
+    P_(turn_scale_index_, turn_scale_index_) = bias_prior.turn_scale_sigma * bias_prior.turn_scale_sigma;
 }
 
 void EkfSlam::reserve(std::size_t dim) {
@@ -31,6 +40,11 @@ void EkfSlam::reserve(std::size_t dim) {
 }
 
 void EkfSlam::predict(const ports::OdometryIncrement& u) {
+  if (robot_dim_ > 3) {
+    predict_with_bias(u);
+    return;
+  }
+  // Without bias states: fixed-size 3 x 3 algebra (and the outputs of every run made before they existed).
   const common::Pose2D before = pose();
   const MotionJacobians j = motion_jacobians(before, u.delta_distance_m, u.delta_theta_rad);
   const Eigen::Matrix2d q = odometry_noise(noise_, u.delta_distance_m, u.delta_theta_rad);
@@ -46,6 +60,46 @@ void EkfSlam::predict(const ports::OdometryIncrement& u) {
     P_.block(0, 3, 3, m) = j.f_x * P_.block(0, 3, 3, m);
     P_.block(3, 0, m, 3) = P_.block(0, 3, 3, m).transpose();
   }
+}
+
+void EkfSlam::predict_with_bias(const ports::OdometryIncrement& u) {
+  using RobotMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 5, 5>;
+  const BiasedMotion bm = biased_motion(pose(), u.delta_distance_m, u.delta_theta_rad, bias_mean());
+  const Eigen::Matrix2d q = odometry_noise(noise_, u.delta_distance_m, u.delta_theta_rad);
+  mu_.head<3>() << bm.after.x, bm.after.y, bm.after.theta;
+
+  // F = [f_pose f_bias; 0 I] on the robot block; the bias itself is constant.
+  const Eigen::Index r = robot_dim_;
+  RobotMatrix f = RobotMatrix::Identity(r, r);
+  f.topLeftCorner<3, 3>() = bm.f_pose;
+  if (curvature_index_ >= 0) f.block<3, 1>(0, curvature_index_) = bm.f_bias.col(0);
+  if (turn_scale_index_ >= 0) f.block<3, 1>(0, turn_scale_index_) = bm.f_bias.col(1);
+  RobotMatrix g_q_g = RobotMatrix::Zero(r, r);
+  g_q_g.topLeftCorner<3, 3>() = bm.f_noise * q * bm.f_noise.transpose();
+  const RobotMatrix prr = P_.topLeftCorner(r, r);
+  const RobotMatrix prr_new = f * prr * f.transpose() + g_q_g;
+  P_.topLeftCorner(r, r) = 0.5 * (prr_new + prr_new.transpose());
+  const auto m = static_cast<Eigen::Index>(dim_) - r;
+  if (m > 0) {
+    // Only the pose rows of P_rm change: P_pose,m <- [f_pose f_bias] P_robot,m.
+    P_.block(0, r, 3, m) = f.topRows(3) * P_.block(0, r, r, m);
+    P_.block(r, 0, m, 3) = P_.block(0, r, 3, m).transpose();
+  }
+}
+
+OdometryBias EkfSlam::bias_mean() const {
+  OdometryBias b;
+  if (curvature_index_ >= 0) b.curvature_rad_per_m = mu_(curvature_index_);
+  if (turn_scale_index_ >= 0) b.turn_scale = mu_(turn_scale_index_);
+  return b;
+}
+
+OdometryBiasEstimate EkfSlam::odometry_bias() const {
+  OdometryBiasEstimate e;
+  e.mean = bias_mean();
+  if (curvature_index_ >= 0) e.curvature_sigma_rad_per_m = std::sqrt(P_(curvature_index_, curvature_index_));
+  if (turn_scale_index_ >= 0) e.turn_scale_sigma = std::sqrt(P_(turn_scale_index_, turn_scale_index_));
+  return e;
 }
 
 bool EkfSlam::add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov) {

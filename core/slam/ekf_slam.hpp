@@ -1,5 +1,7 @@
 #pragma once
 // EKF for range-only SLAM (PAPER.md 3.1): state [x, y, theta, x_m1, y_m1, ...], growing as motes join.
+// With an OdometryBiasPrior the robot block also holds the odometry's bias (odometry_bias.hpp):
+// [x, y, theta, (b), (s), x_m1, y_m1, ...]; measurements never touch it, the prediction does.
 //
 // Cost model (why the code looks the way it does):
 //  - predict touches the robot rows/columns only: O(n) (F is identity on the motes);
@@ -22,6 +24,7 @@
 #include "core/common/pose2d.hpp"
 #include "core/ports/odometry.hpp"
 #include "core/slam/motion_model.hpp"
+#include "core/slam/odometry_bias.hpp"
 
 namespace smartobj::core::slam {
 
@@ -34,6 +37,13 @@ struct ScalarMeasurement {
   double d_theta = 0.0;         // d h / d (robot heading): 0 for a range, -1 for a bearing
 };
 
+// The bias states' estimate; a sigma of 0 means that state is not estimated (its value stays 0).
+struct OdometryBiasEstimate {
+  OdometryBias mean;
+  double curvature_sigma_rad_per_m = 0.0;
+  double turn_scale_sigma = 0.0;
+};
+
 struct UpdateOutcome {
   bool applied = false;
   double nis = 0.0;             // normalised innovation squared, y^2 / S
@@ -42,7 +52,8 @@ struct UpdateOutcome {
 
 class EkfSlam {
  public:
-  EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& initial_cov, MotionNoise noise);
+  EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& initial_cov, MotionNoise noise,
+          OdometryBiasPrior bias_prior = {});
 
   void predict(const ports::OdometryIncrement& u);
 
@@ -66,6 +77,9 @@ class EkfSlam {
   common::Pose2D pose() const { return {mu_(0), mu_(1), mu_(2)}; }
   Eigen::Vector2d robot_xy() const { return mu_.head<2>(); }
   Eigen::Matrix3d pose_cov() const { return P_.topLeftCorner<3, 3>(); }
+  OdometryBiasEstimate odometry_bias() const;
+  // Size of the robot block: 3, plus one per estimated bias state. Motes start at this index.
+  std::size_t robot_dimension() const { return static_cast<std::size_t>(robot_dim_); }
   Eigen::Vector2d mote_mean(std::uint16_t id) const;
   Eigen::Matrix2d mote_cov(std::uint16_t id) const;
   Eigen::Matrix<double, 2, 3> mote_pose_cross_cov(std::uint16_t id) const;
@@ -82,10 +96,15 @@ class EkfSlam {
  private:
   Eigen::Index offset_of(std::uint16_t id) const;
   void reserve(std::size_t dim);
+  OdometryBias bias_mean() const;
+  void predict_with_bias(const ports::OdometryIncrement& u);
 
   MotionNoise noise_;
   Eigen::VectorXd mu_;     // capacity-sized; entries >= dim_ are unused
   Eigen::MatrixXd P_;      // capacity x capacity; the live block is the top-left dim_ x dim_
+  Eigen::Index curvature_index_ = -1;  // where b lives in the state; -1: not estimated
+  Eigen::Index turn_scale_index_ = -1;  // where s lives; -1: not estimated
+  Eigen::Index robot_dim_ = 3;
   std::size_t dim_ = 3;
   std::map<std::uint16_t, Eigen::Index> index_;  // ordered: no hash order can leak into outputs
   std::vector<std::uint16_t> order_;

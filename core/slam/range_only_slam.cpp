@@ -17,7 +17,7 @@ RangeOnlySlam::RangeOnlySlam(RangeOnlySlamConfig config, common::Rng rng)
     : config_(std::move(config)),
       table_(table_for(config_)),
       rng_(rng),
-      ekf_(config_.initial_pose, config_.initial_pose_cov, config_.motion),
+      ekf_(config_.initial_pose, config_.initial_pose_cov, config_.motion, config_.odometry_bias),
       median_(config_.median_window) {}
 
 void RangeOnlySlam::predict(const ports::OdometryIncrement& u) {

@@ -54,6 +54,8 @@ struct RangeOnlySlamConfig {
   // The map frame is the robot's start, so the start is known exactly; a tiny prior keeps P PD.
   Eigen::Matrix3d initial_pose_cov = Eigen::Matrix3d::Identity() * 1e-9;
   MotionNoise motion;
+  // Odometry bias states (odometry_bias.hpp) and their prior sigmas; all 0 (the paper): not estimated.
+  OdometryBiasPrior odometry_bias;
   double gate_nis = 9.0;                 // chi^2(1) at 99.7 % (3 sigma); <= 0 disables gating
   // Shadowing decorrelation distance (Gudmundson): consecutive packets of a mote share most of their
   // shadowing unless the robot moved well over this between them. 0 treats every packet as independent
@@ -118,6 +120,7 @@ class RangeOnlySlam {
 
   common::Pose2D pose() const { return ekf_.pose(); }
   Eigen::Matrix3d pose_cov() const { return ekf_.pose_cov(); }
+  OdometryBiasEstimate odometry_bias() const { return ekf_.odometry_bias(); }
   // Every mote heard so far, by increasing id.
   std::vector<MoteEstimate> motes() const;
   std::optional<MoteEstimate> mote(std::uint16_t id) const;

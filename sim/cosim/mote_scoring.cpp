@@ -12,7 +12,10 @@ MoteScoring::MoteScoring(const scenario::Scenario& s)
     : sigma_db_(s.radio.channel.shadowing_sigma_db),
       n_p_(s.radio.channel.path_loss_exponent),
       decorrelation_m_(s.radio.channel.decorrelation_distance_m),
-      wheels_(true_wheel_noise(s.robot)) {
+      wheels_(true_wheel_noise(s.robot)),
+      true_bias_(core::slam::odometry_bias_of(s.robot.odometry_error.left_radius_scale,
+                                              s.robot.odometry_error.right_radius_scale,
+                                              s.robot.odometry_error.wheel_base_scale, s.robot.wheel_base_m)) {
   for (const auto& o : s.objects)
     if (o.is_smart()) truth_[*o.mote_id] = {o.name, {o.pose.x, o.pose.y}, {}};
 }
@@ -83,6 +86,21 @@ nlohmann::ordered_json MoteScoring::summary_json(const core::slam::RangeOnlySlam
   const auto pose = slam.pose();
   s["robot_final_error_m"] = std::hypot(pose.x - robot_truth.x, pose.y - robot_truth.y);
   s["robot_final_nees"] = finite_or_null(scoring::pose_nees(pose, robot_truth, slam.pose_cov()));
+  const core::slam::OdometryBiasEstimate bias = slam.odometry_bias();
+  if (bias.curvature_sigma_rad_per_m > 0.0 || bias.turn_scale_sigma > 0.0) {
+    nlohmann::ordered_json b;
+    if (bias.curvature_sigma_rad_per_m > 0.0) {
+      b["curvature_rad_per_m"] = bias.mean.curvature_rad_per_m;
+      b["curvature_sigma_rad_per_m"] = bias.curvature_sigma_rad_per_m;
+      b["true_curvature_rad_per_m"] = true_bias_.curvature_rad_per_m;
+    }
+    if (bias.turn_scale_sigma > 0.0) {
+      b["turn_scale"] = bias.mean.turn_scale;
+      b["turn_scale_sigma"] = bias.turn_scale_sigma;
+      b["true_turn_scale"] = true_bias_.turn_scale;
+    }
+    s["odometry_bias"] = std::move(b);
+  }
   return s;
 }
 

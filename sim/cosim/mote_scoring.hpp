@@ -38,6 +38,7 @@ class MoteScoring {
   // every smart object (est_xy and error_m null if never initialised), plus summary figures.
   nlohmann::ordered_json motes_json(const core::slam::RangeOnlySlam& slam,
                                     const std::map<std::uint16_t, double>& slam_bounds) const;
+  // Summary figures; with `odometry_bias` (estimate, sigma, truth) when the filter estimates a bias.
   nlohmann::ordered_json summary_json(const core::slam::RangeOnlySlam& slam, const core::common::Pose2D& robot_truth) const;
   std::vector<output::MoteEstimateMark> map_marks(const core::slam::RangeOnlySlam& slam) const;
 
@@ -52,6 +53,7 @@ class MoteScoring {
   double n_p_;
   double decorrelation_m_;
   scoring::WheelRandomWalk wheels_;
+  core::slam::OdometryBias true_bias_;  // what the encoders' calibration scales do (odometry_bias.hpp)
 };
 
 }  // namespace smartobj::sim::cosim

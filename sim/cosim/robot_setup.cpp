@@ -18,6 +18,7 @@ core::robot::ExplorerConfig explorer_config(const scenario::Scenario& s) {
   c.route.loop = s.route.loop;
   c.route.cruise_speed_mps = s.route.cruise_speed_mps;
   c.route.goal_tolerance_m = s.route.goal_tolerance_m;
+  c.steer_by_slam = s.route.localisation == core::robot::Localisation::kSlam;
   // The robot's software knows only the nominal geometry, never the true (scaled) one.
   c.route.wheel_base_m = s.robot.wheel_base_m;
   c.route.max_wheel_speed_mps = s.robot.max_wheel_speed_mps;
@@ -44,6 +45,7 @@ core::robot::ExplorerConfig explorer_config(const scenario::Scenario& s) {
   slam.shadowing_decorrelation_m = s.slam.shadowing_decorrelation_m;
   slam.particle_filter.ambiguity_margin = s.slam.ambiguity_margin;
   slam.reinitialisation.enabled = s.slam.reinitialise;
+  slam.odometry_bias = {s.slam.curvature_bias_sigma_rad_per_m, s.slam.turn_scale_bias_sigma};
   return c;
 }
 

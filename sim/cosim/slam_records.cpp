@@ -1,7 +1,10 @@
 #include "sim/cosim/slam_records.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "core/ranging/calibration_table.hpp"
 #include "core/slam/replay_run.hpp"
@@ -54,6 +57,9 @@ void add_slam_meta(core::slam::ReplayLog& log, const core::slam::RangeOnlySlamCo
   if (c.shadowing_decorrelation_m > 0.0) meta("shadowing_decorrelation_m", exact(c.shadowing_decorrelation_m));
   meta("ambiguity_margin", exact(c.particle_filter.ambiguity_margin));
   meta("reinitialise", c.reinitialisation.enabled ? "1" : "0");
+  if (c.odometry_bias.curvature_sigma_rad_per_m > 0.0)
+    meta("curvature_bias_sigma_rad_per_m", exact(c.odometry_bias.curvature_sigma_rad_per_m));
+  if (c.odometry_bias.turn_scale_sigma > 0.0) meta("turn_scale_bias_sigma", exact(c.odometry_bias.turn_scale_sigma));
   if (!c.walls.empty()) {
     std::string walls;
     for (const auto& w : c.walls.walls())
@@ -125,6 +131,14 @@ core::slam::RangeOnlySlamConfig slam_config_from_meta(const core::slam::ReplayLo
     c.particle_filter.ambiguity_margin = number_meta("ambiguity_margin", *v);
     if (!(c.particle_filter.ambiguity_margin >= 0.0))
       throw core::slam::ReplayLogError("meta ambiguity_margin: expected a number >= 0, got '" + *v + "'");
+  }
+  for (auto [key, sigma] : {std::pair{"curvature_bias_sigma_rad_per_m", &c.odometry_bias.curvature_sigma_rad_per_m},
+                            std::pair{"turn_scale_bias_sigma", &c.odometry_bias.turn_scale_sigma}}) {
+    if (const auto* v = log.find_meta(key)) {
+      *sigma = number_meta(key, *v);
+      if (!(*sigma > 0.0) || !std::isfinite(*sigma))
+        throw core::slam::ReplayLogError(std::string("meta ") + key + ": expected a sigma > 0, got '" + *v + "'");
+    }
   }
   if (const auto* v = log.find_meta("reinitialise")) {
     if (*v != "0" && *v != "1") throw core::slam::ReplayLogError("meta reinitialise: expected 0 or 1, got '" + *v + "'");

@@ -57,12 +57,7 @@ void parse_mission(const YAML::Node& node, const ParseContext& ctx, Mission& m) 
   m.phase_timeout_s = map.number("phase_timeout_s", m.phase_timeout_s, Range{1.0, 1e5});
   m.sleep_s = map.number("sleep_s", m.sleep_s, Range{0.0, 3600.0});
   m.refine_frames = static_cast<int>(map.integer("refine_frames", m.refine_frames, Range{1, 50}));
-  const std::string localisation = map.string("localisation", core::robot::to_string(m.localisation));
-  if (localisation == "slam") m.localisation = core::robot::Localisation::kSlam;
-  else if (localisation == "dead_reckoning") m.localisation = core::robot::Localisation::kDeadReckoning;
-  else
-    throw ScenarioError(map.location_of("localisation"),
-                        "mission.localisation: expected 'dead_reckoning' or 'slam', got '" + localisation + "'");
+  m.localisation = read_localisation(map, m.localisation);
   m.fuse_camera = map.boolean("fuse_camera", m.fuse_camera);
   if (m.fuse_camera && m.localisation != core::robot::Localisation::kSlam)
     throw ScenarioError(map.location_of("fuse_camera"), "mission.fuse_camera: needs 'localisation: slam' (the fixes go into the SLAM map)");

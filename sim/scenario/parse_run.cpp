@@ -12,6 +12,7 @@ void parse_route(const YAML::Node& node, const ParseContext& ctx, Route& r) {
   r.loop = map.boolean("loop", r.loop);
   r.cruise_speed_mps = map.number("cruise_speed_mps", r.cruise_speed_mps, Range{0.01, 5.0});
   r.goal_tolerance_m = map.number("goal_tolerance_m", r.goal_tolerance_m, Range{0.01, 5.0});
+  r.localisation = read_localisation(map, r.localisation);
   map.finish();
 }
 

@@ -28,6 +28,9 @@ void parse_slam(const YAML::Node& node, const ParseContext& ctx, Slam& out) {
       map.number("shadowing_decorrelation_m", out.shadowing_decorrelation_m, Range{0.0, 1000.0});
   out.ambiguity_margin = map.number("ambiguity_margin", out.ambiguity_margin, Range{0.0, 1000.0});
   out.reinitialise = map.boolean("reinitialise", out.reinitialise);
+  out.curvature_bias_sigma_rad_per_m =
+      map.number("curvature_bias_sigma_rad_per_m", out.curvature_bias_sigma_rad_per_m, Range{0.0, 1.0});
+  out.turn_scale_bias_sigma = map.number("turn_scale_bias_sigma", out.turn_scale_bias_sigma, Range{0.0, 0.5});
   if (map.has("calibration_file")) {
     const std::string given = map.string("calibration_file", "");
     const std::filesystem::path p = std::filesystem::path(given).is_absolute() ? std::filesystem::path(given)

@@ -106,6 +106,8 @@ struct Route {
   bool loop = false;
   double cruise_speed_mps = 0.4;
   double goal_tolerance_m = 0.15;
+  // The pose the robot follows the route by (core/robot/explorer.hpp).
+  core::robot::Localisation localisation = core::robot::Localisation::kDeadReckoning;
   SourceLocation where;
 };
 
@@ -149,6 +151,10 @@ struct Slam {
   // A mote whose innovations stay biased leaves the EKF and is initialised again
   // (RangeOnlySlamConfig::reinitialisation). False: once joined, a mote stays (the paper).
   bool reinitialise = true;
+  // Prior sigmas of the odometry bias states the filter estimates (core/slam/odometry_bias.hpp): the
+  // heading drift per metre driven (b, rad/m) and the turn scale error (s). 0: not estimated (the paper).
+  double curvature_bias_sigma_rad_per_m = 0.0;
+  double turn_scale_bias_sigma = 0.0;
   SourceLocation where;
 };
 

@@ -178,6 +178,7 @@ void write_route(YAML::Emitter& out, const Route& r) {
   kv(out, "loop", r.loop);
   kv(out, "cruise_speed_mps", r.cruise_speed_mps);
   kv(out, "goal_tolerance_m", r.goal_tolerance_m);
+  kv(out, "localisation", std::string(core::robot::to_string(r.localisation)));
   out << YAML::EndMap;
 }
 
@@ -249,6 +250,8 @@ void write_slam(YAML::Emitter& out, const Slam& sl) {
   kv(out, "shadowing_decorrelation_m", sl.shadowing_decorrelation_m);
   kv(out, "ambiguity_margin", sl.ambiguity_margin);
   kv(out, "reinitialise", sl.reinitialise);
+  kv(out, "curvature_bias_sigma_rad_per_m", sl.curvature_bias_sigma_rad_per_m);
+  kv(out, "turn_scale_bias_sigma", sl.turn_scale_bias_sigma);
   out << YAML::EndMap;
 }
 

@@ -39,6 +39,9 @@ const Expected kCases[] = {
     {"seed_negative.yaml", 6, 9, "run.seed: expected an integer in [0, 9e+15], got -7"},
     {"slam_negative_ambiguity_margin.yaml", 6, 21, "slam.ambiguity_margin: expected a number in [0, 1000], got -1"},
     {"slam_reinitialise_not_bool.yaml", 6, 17, "slam.reinitialise: expected true or false, got 'yes please'"},
+    {"route_localisation_unknown.yaml", 7, 3, "route.localisation: expected 'dead_reckoning' or 'slam', got 'gps'"},
+    {"slam_negative_curvature_bias_sigma.yaml", 6, 35,
+     "slam.curvature_bias_sigma_rad_per_m: expected a number in [0, 1], got -0.01"},
     {"mote_id_zero.yaml", 4, 26, "objects[0].mote_id: expected an integer in [1, 65534], got 0"},
     {"mote_id_too_big.yaml", 6, 14, "objects[0].mote_id: expected an integer in [1, 65534], got 70000"},
     // Missing required keys: the location is the mapping that lacks the key.

@@ -1,0 +1,50 @@
+// The replay log's meta rows carry the filter's configuration: what add_slam_meta writes,
+// slam_config_from_meta reads back, and a malformed value names its key.
+#include "sim/cosim/slam_records.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace smartobj::sim::cosim {
+namespace {
+
+TEST(SlamRecords, OdometryBiasPriorRoundTripsThroughTheMetaRows) {
+  core::slam::RangeOnlySlamConfig config;
+  config.odometry_bias = {0.006, 0.0125};
+  config.shadowing_decorrelation_m = 1.0;
+  core::slam::ReplayLog log;
+  add_slam_meta(log, config, 42);
+  std::uint64_t seed = 0;
+  const core::slam::RangeOnlySlamConfig back = slam_config_from_meta(log, seed);
+  EXPECT_EQ(seed, 42u);
+  EXPECT_EQ(back.odometry_bias.curvature_sigma_rad_per_m, 0.006);
+  EXPECT_EQ(back.odometry_bias.turn_scale_sigma, 0.0125);
+  EXPECT_EQ(back.shadowing_decorrelation_m, 1.0);
+}
+
+TEST(SlamRecords, NoBiasStatesWriteNoBiasRowsAndReadBackAsNone) {
+  core::slam::ReplayLog log;
+  add_slam_meta(log, core::slam::RangeOnlySlamConfig{}, 1);
+  EXPECT_EQ(log.find_meta("curvature_bias_sigma_rad_per_m"), nullptr);
+  EXPECT_EQ(log.find_meta("turn_scale_bias_sigma"), nullptr);
+  std::uint64_t seed = 0;
+  EXPECT_FALSE(slam_config_from_meta(log, seed).odometry_bias.any());
+}
+
+TEST(SlamRecords, AMalformedBiasSigmaNamesItsKey) {
+  for (const std::string bad : {"-0.01", "0", "nan", "lots"}) {
+    core::slam::ReplayLog log;
+    log.meta.emplace_back("turn_scale_bias_sigma", bad);
+    std::uint64_t seed = 0;
+    try {
+      (void)slam_config_from_meta(log, seed);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const core::slam::ReplayLogError& e) {
+      EXPECT_NE(std::string(e.what()).find("turn_scale_bias_sigma"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace smartobj::sim::cosim
