@@ -336,7 +336,9 @@ void Mission::start_leg(std::vector<Point2D> path) {
 void Mission::drive_leg() {
   WheelSpeeds w = leg_->update(pose());
   const int before = recovery_.recoveries();
-  if (const auto r = recovery_.override_command(timer_.now(), pose(), w)) w = *r;
+  // A stall shows in the odometry (StallRecovery), not necessarily in the SLAM pose the leg steers by.
+  const Pose2D odometry = explorer_.driver().odometry_estimate().pose();
+  if (const auto r = recovery_.override_command(timer_.now(), odometry, w)) w = *r;
   drive_.set_wheel_speeds(w.left_mps, w.right_mps);
   if (recovery_.recoveries() != before) learn_obstacle();
 }

@@ -9,9 +9,10 @@ RouteDriver::RouteDriver(ports::Drive& drive, ports::Timer& timer, WaypointFollo
 void RouteDriver::start() { tick(); }
 
 void RouteDriver::tick() {
-  const common::Pose2D pose = steering_pose();
-  WheelSpeeds speeds = follower_.update(pose);
-  if (const auto recovery = stall_recovery_.override_command(timer_.now(), pose, speeds))
+  WheelSpeeds speeds = follower_.update(steering_pose());
+  // Stalls are read from the odometry whatever the steering pose: a blocked base's wheels stop turning,
+  // while another estimate may still move (StallRecovery).
+  if (const auto recovery = stall_recovery_.override_command(timer_.now(), dead_reckoning_.pose(), speeds))
     speeds = *recovery;
   drive_.set_wheel_speeds(speeds.left_mps, speeds.right_mps);
   tick_timer_ = follower_.finished() ? ports::TimerHandle{} : timer_.call_in(period_, [this] { tick(); });

@@ -24,7 +24,8 @@ class RouteDriver {
   void stop();
   bool running() const { return !tick_timer_.is_null(); }
   void on_odometry(const ports::OdometryIncrement& inc) { dead_reckoning_.apply(inc); }
-  // Steer (and recover from stalls) by this pose instead of dead reckoning; dead reckoning goes on.
+  // Steer by this pose instead of dead reckoning. Dead reckoning goes on, and stalls are still detected
+  // from it.
   void steer_by(std::function<common::Pose2D()> pose) { steer_pose_ = std::move(pose); }
   const DeadReckoning& odometry_estimate() const { return dead_reckoning_; }
   const WaypointFollower& follower() const { return follower_; }

@@ -1,7 +1,8 @@
 #pragma once
 // EKF for range-only SLAM (PAPER.md 3.1): state [x, y, theta, x_m1, y_m1, ...], growing as motes join.
 // With an OdometryBiasPrior the robot block also holds the odometry's bias (odometry_bias.hpp):
-// [x, y, theta, (b), (s), x_m1, y_m1, ...]; measurements never touch it, the prediction does.
+// [x, y, theta, (b), (s), x_m1, y_m1, ...]. No measurement depends on it directly (H is zero there); the
+// prediction does, and updates move it through its correlation with the pose.
 //
 // Cost model (why the code looks the way it does):
 //  - predict touches the robot rows/columns only: O(n) (F is identity on the motes);

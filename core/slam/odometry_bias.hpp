@@ -10,10 +10,11 @@
 // office robot's 0.2 % radius mismatch is b = -0.006 rad/m, 0.4 rad over a 70 m mission, three times
 // what its random wheel noise gives. s scales every turn (the 0.5 % wheel-base error). The filter's
 // random-walk noise cannot describe either; as states they are observable from the ranges, which fix
-// the heading a little at a time while the robot drives.
+// the heading a little at a time, when the route both drives straight (b) and turns (s): on a circle only
+// b + s / radius shows.
 //
-// The distance scale ((e_l + e_r) / 2 on d) is left out: it is second order for a drive whose two
-// radii err in opposite directions, and ranges measure it poorly.
+// The distance's own error, d_true = (1 + (e_l + e_r) / 2) d + (e_r - e_l) B dtheta / 4, is left out: its
+// scale term is zero for radii that err in opposite directions, and ranges measure it poorly.
 #include <Eigen/Core>
 
 #include "core/common/pose2d.hpp"

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -107,46 +109,82 @@ TEST(OdometryBias, EkfPredictMatchesDenseLinearisationWithBiasStates) {
   const Eigen::MatrixXd expected = f * p0 * f.transpose() + g * odometry_noise(MotionNoise{}, 0.3, 0.2) * g.transpose();
   EXPECT_LT((ekf.covariance() - expected).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_NEAR(ekf.pose().x, m.after.x, 1e-15);
+  EXPECT_NEAR(ekf.pose().y, m.after.y, 1e-15);
   EXPECT_NEAR(ekf.pose().theta, m.after.theta, 1e-15);
   // Motes start after the robot block; their covariance did not change.
   EXPECT_EQ(ekf.covariance().bottomRightCorner(4, 4), p0.bottomRightCorner(4, 4));
 }
 
+TEST(OdometryBias, TurnScaleAloneSitsRightAfterThePoseAndMotesKeepTheirBlocks) {
+  EkfSlam ekf({1, 2, 0.3}, Eigen::Matrix3d::Identity() * 1e-4, MotionNoise{}, {0.0, 0.01});
+  ASSERT_EQ(ekf.robot_dimension(), 4u);
+  ekf.predict({Time::ms(100), 0.1, 0.5});
+  ekf.add_mote(7, {2.0, 1.0}, Eigen::Matrix2d::Identity() * 0.3);
+  ekf.add_mote(8, {-1.0, 3.0}, Eigen::Matrix2d::Identity() * 0.2);
+  ekf.predict({Time::ms(200), 0.2, 0.4});
+  const MeasurementPrediction r = predict_range(ekf.robot_xy(), ekf.mote_mean(8));
+  ekf.update(8, {0.3, 0.01, r.d_robot, r.d_mote, 0.0}, 0.0);
+  const OdometryBiasEstimate bias = ekf.odometry_bias();
+  EXPECT_EQ(bias.curvature_sigma_rad_per_m, 0.0);
+  EXPECT_EQ(bias.mean.curvature_rad_per_m, 0.0);
+  EXPECT_GT(bias.turn_scale_sigma, 0.0);
+  ASSERT_NE(bias.mean.turn_scale, 0.0);
+  EXPECT_EQ(ekf.mean()(3), bias.mean.turn_scale);
+  // add_mote copied the pose's rows into the joining mote's, bias column included: cov(m, s) = cov(p, s).
+  const Eigen::MatrixXd before = ekf.covariance();
+  ekf.add_mote(9, {0.0, 0.0}, Eigen::Matrix2d::Identity());
+  EXPECT_EQ(ekf.covariance()(8, 3), before(0, 3));
+  EXPECT_EQ(ekf.covariance()(9, 3), before(1, 3));
+  // Removing the first mote moves the next ones up by two and keeps the robot block, bias included.
+  const Eigen::MatrixXd full = ekf.covariance();
+  ASSERT_TRUE(ekf.remove_mote(7));
+  EXPECT_EQ(ekf.dimension(), 8u);
+  EXPECT_EQ(ekf.covariance().topLeftCorner(4, 4), full.topLeftCorner(4, 4));
+  EXPECT_EQ(ekf.covariance().block(4, 4, 4, 4), full.block(6, 6, 4, 4));
+  EXPECT_EQ(ekf.covariance().block(0, 4, 4, 4), full.block(0, 6, 4, 4));
+}
+
 struct DriftRun {
-  double rms_error_m = 0.0;             // over the second lap
-  double curvature_error_sigmas = 0.0;  // |estimate - truth| / sigma; 0 when not estimated
+  double rms_error_m = 0.0;  // over the second lap
+  OdometryBiasEstimate bias;
 };
 
-// A 4 m loop driven twice by a robot whose odometry bends 0.02 rad/m and turns 1 % short, among four
-// surveyed motes heard at 2 Hz with 4 dB shadowing.
-DriftRun drive_biased_loop(std::uint64_t seed, OdometryBiasPrior prior) {
-  const OdometryBias truth_bias{-0.02, 0.01};
+constexpr OdometryBias kTrueBias{-0.02, -0.01};
+
+// Two laps of an 8 m square by a robot whose odometry bends 0.02 rad/m and whose turns fall 1 % short,
+// among four surveyed motes heard at 2 Hz with 4 dB shadowing. Straight legs at 0.4 m/s show b; at each
+// corner a spin and a quarter on the spot, as the mission's scans turn, shows s (a circle would show only
+// b + s / radius).
+DriftRun drive_biased_square(std::uint64_t seed, OdometryBiasPrior prior) {
   common::Rng noise = common::Rng::stream(seed, "test.noise");
   RangeOnlySlamConfig cfg;
   cfg.sigma_db = 4.0;
   cfg.bounds = {0, 0, 20, 20};
   cfg.odometry_bias = prior;
-  common::Pose2D truth{14, 10, std::numbers::pi / 2};
+  common::Pose2D truth{14, 6, std::numbers::pi / 2};
   cfg.initial_pose = truth;
   RangeOnlySlam slam(cfg, common::Rng::stream(seed, "test.slam"));
   const std::vector<common::Point2D> motes = {{10, 10}, {10, 17}, {17.5, 11}, {3, 9}};
   for (std::size_t i = 0; i < motes.size(); ++i)
     slam.add_known_mote(static_cast<std::uint16_t>(i + 1), {motes[i].x, motes[i].y},
                         Eigen::Matrix2d::Identity() * 1e-4, Time::zero());
+  std::vector<std::pair<double, double>> moves;  // true (distance, turn) per 0.1 s
+  for (int side = 0; side < 8; ++side) {
+    for (int k = 0; k < 200; ++k) moves.emplace_back(0.04, 0.0);
+    for (int k = 0; k < 150; ++k) moves.emplace_back(0.0, std::numbers::pi / 60);  // a full spin, then 90 deg
+  }
   const ranging::PathLossModel model;
-  const double v = 0.4, dt = 0.1, omega = v / 4.0;
-  const int steps = static_cast<int>(2 * 2 * std::numbers::pi * 4.0 / (v * dt));
   double sum_sq = 0.0;
   int counted = 0;
-  for (int step = 1; step <= steps; ++step) {
-    const double d = v * dt, dth = omega * dt;
+  for (std::size_t step = 1; step <= moves.size(); ++step) {
+    const auto [d, dth] = moves[step - 1];
     truth = apply_odometry(truth, d, dth);
     const Eigen::Matrix2d q = odometry_noise(cfg.motion, d, dth);
     // The odometry the biased wheels report for this true motion (odometry_bias.hpp's model, inverted).
-    const double reported_turn = (dth - truth_bias.curvature_rad_per_m * d) / (1.0 + truth_bias.turn_scale);
-    const Time t = Time::ms(100 * step);
+    const double reported_turn = (dth - kTrueBias.curvature_rad_per_m * d) / (1.0 + kTrueBias.turn_scale);
+    const Time t = Time::ms(100 * static_cast<std::int64_t>(step));
     slam.predict({t, d + noise.normal(0, std::sqrt(q(0, 0))), reported_turn + noise.normal(0, std::sqrt(q(1, 1)))});
-    if (2 * step > steps) {
+    if (2 * step > moves.size()) {
       sum_sq += std::pow(slam.pose().x - truth.x, 2) + std::pow(slam.pose().y - truth.y, 2);
       ++counted;
     }
@@ -156,30 +194,39 @@ DriftRun drive_biased_loop(std::uint64_t seed, OdometryBiasPrior prior) {
       slam.observe({t, static_cast<std::uint16_t>(i + 1), model.expected_dbm(dist) + noise.normal(0, 4.0)});
     }
   }
-  DriftRun r;
-  r.rms_error_m = std::sqrt(sum_sq / counted);
-  const OdometryBiasEstimate est = slam.odometry_bias();
-  if (est.curvature_sigma_rad_per_m > 0.0)
-    r.curvature_error_sigmas =
-        std::abs(est.mean.curvature_rad_per_m - truth_bias.curvature_rad_per_m) / est.curvature_sigma_rad_per_m;
-  return r;
+  return {std::sqrt(sum_sq / counted), slam.odometry_bias()};
 }
 
-TEST(OdometryBias, FilterLearnsTheBiasAndDriftsLess) {
+TEST(OdometryBias, FilterLearnsBothBiasesAndDriftsLess) {
   const int runs = 12;
-  double with_bias = 0.0, without = 0.0;
+  double with_bias = 0.0, without = 0.0, b_error = 0.0, s_error = 0.0, b_sigma = 0.0, s_sigma = 0.0;
   int inside_3_sigma = 0;
-  for (int s = 0; s < runs; ++s) {
-    const DriftRun b = drive_biased_loop(static_cast<std::uint64_t>(s), {0.02, 0.02});
-    const DriftRun n = drive_biased_loop(static_cast<std::uint64_t>(s), {});
+  for (int r = 0; r < runs; ++r) {
+    const DriftRun b = drive_biased_square(static_cast<std::uint64_t>(r), {0.02, 0.02});
+    const DriftRun n = drive_biased_square(static_cast<std::uint64_t>(r), {});
     with_bias += b.rms_error_m / runs;
     without += n.rms_error_m / runs;
-    inside_3_sigma += b.curvature_error_sigmas < 3.0;
+    const double eb = std::abs(b.bias.mean.curvature_rad_per_m - kTrueBias.curvature_rad_per_m);
+    const double es = std::abs(b.bias.mean.turn_scale - kTrueBias.turn_scale);
+    b_error += eb / runs;
+    s_error += es / runs;
+    b_sigma += b.bias.curvature_sigma_rad_per_m / runs;
+    s_sigma += b.bias.turn_scale_sigma / runs;
+    inside_3_sigma += eb < 3.0 * b.bias.curvature_sigma_rad_per_m && es < 3.0 * b.bias.turn_scale_sigma;
   }
-  std::printf("mean RMS position error, second lap: %.3f m with bias states, %.3f m without; curvature within 3 sigma in %d/%d\n",
-              with_bias, without, inside_3_sigma, runs);
+  std::printf("RMS position error, second lap: %.3f m with bias states, %.3f m without\n", with_bias, without);
+  std::printf("b: mean error %.4f, sigma %.4f rad/m (truth %.3f); s: mean error %.4f, sigma %.4f (truth %.3f); "
+              "both within 3 sigma in %d/%d\n",
+              b_error, b_sigma, kTrueBias.curvature_rad_per_m, s_error, s_sigma, kTrueBias.turn_scale,
+              inside_3_sigma, runs);
   EXPECT_LT(with_bias, 0.6 * without);
   EXPECT_GE(inside_3_sigma, runs - 1);
+  // Learned, not just consistent: without learning the estimates stay at 0, 100 % of the bias off, with the
+  // 0.02 prior sigmas. Measured: b off by 25 % with sigma 0.0054, s off by 55 % with sigma 0.0061.
+  EXPECT_LT(b_sigma, 0.35 * 0.02);
+  EXPECT_LT(s_sigma, 0.45 * 0.02);
+  EXPECT_LT(b_error, 0.35 * std::abs(kTrueBias.curvature_rad_per_m));
+  EXPECT_LT(s_error, 0.8 * std::abs(kTrueBias.turn_scale));
 }
 
 }  // namespace

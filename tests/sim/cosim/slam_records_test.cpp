@@ -33,15 +33,17 @@ TEST(SlamRecords, NoBiasStatesWriteNoBiasRowsAndReadBackAsNone) {
 }
 
 TEST(SlamRecords, AMalformedBiasSigmaNamesItsKey) {
-  for (const std::string bad : {"-0.01", "0", "nan", "lots"}) {
-    core::slam::ReplayLog log;
-    log.meta.emplace_back("turn_scale_bias_sigma", bad);
-    std::uint64_t seed = 0;
-    try {
-      (void)slam_config_from_meta(log, seed);
-      ADD_FAILURE() << "accepted '" << bad << "'";
-    } catch (const core::slam::ReplayLogError& e) {
-      EXPECT_NE(std::string(e.what()).find("turn_scale_bias_sigma"), std::string::npos) << e.what();
+  for (const std::string key : {"curvature_bias_sigma_rad_per_m", "turn_scale_bias_sigma"}) {
+    for (const std::string bad : {"-0.01", "0", "nan", "inf", "lots"}) {
+      core::slam::ReplayLog log;
+      log.meta.emplace_back(key, bad);
+      std::uint64_t seed = 0;
+      try {
+        (void)slam_config_from_meta(log, seed);
+        ADD_FAILURE() << key << ": accepted '" << bad << "'";
+      } catch (const core::slam::ReplayLogError& e) {
+        EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      }
     }
   }
 }

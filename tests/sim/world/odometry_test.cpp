@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/slam/odometry_bias.hpp"
 #include "sim/world/odometry_port.hpp"
 #include "sim/world/world.hpp"
 #include "tests/sim/world/test_scenarios.hpp"
@@ -148,6 +149,25 @@ TEST(Odometry, WiderTrueBaseMakesOdometryOverestimateTurns) {
   const double true_turn = w.pose().theta;
   EXPECT_NEAR(true_turn, 0.8 / (1.1 * s.robot.wheel_base_m), 2e-3);
   EXPECT_NEAR(w.take_odometry(w.now()).delta_theta_rad, 1.1 * true_turn, 0.01);
+}
+
+// The filter's bias model (core/slam/odometry_bias.hpp) against the simulated wheels: from the odometry's
+// increments and the scenario's scales it must give the heading the base really turned.
+TEST(Odometry, TheFiltersBiasModelGivesTheTrueTurnFromTheOdometry) {
+  scenario::Scenario s = open_floor();
+  s.robot.odometry_error.left_radius_scale = 1.01;
+  s.robot.odometry_error.right_radius_scale = 0.99;
+  s.robot.odometry_error.wheel_base_scale = 1.05;
+  const core::slam::OdometryBias bias = core::slam::odometry_bias_of(1.01, 0.99, 1.05, s.robot.wheel_base_m);
+  World w(s, core::common::Rng(1));
+  testing::drive(w, 0.3, 0.4, 3.0);   // a left curve
+  testing::drive(w, -0.2, 0.2, 1.0);  // a turn on the spot
+  testing::drive(w, 0.0, 0.0, 0.5);
+  const auto inc = w.take_odometry(w.now());
+  const double predicted = (1.0 + bias.turn_scale) * inc.delta_theta_rad + bias.curvature_rad_per_m * inc.delta_distance_m;
+  // Without the bias the odometry is 0.145 rad off here; with it 0.002 rad, the ticks' resolution (3 mrad).
+  EXPECT_GT(std::abs(core::common::wrap_angle(w.pose().theta - inc.delta_theta_rad)), 0.1);
+  EXPECT_NEAR(core::common::wrap_angle(w.pose().theta - predicted), 0.0, 0.005);
 }
 
 TEST(Odometry, IncrementsCarryTheirTimeAndSumToTheTotal) {
