@@ -40,29 +40,6 @@ void EkfSlam::reserve(std::size_t dim) {
 }
 
 void EkfSlam::predict(const ports::OdometryIncrement& u) {
-  if (robot_dim_ > 3) {
-    predict_with_bias(u);
-    return;
-  }
-  // Without bias states: fixed-size 3 x 3 algebra (and the outputs of every run made before they existed).
-  const common::Pose2D before = pose();
-  const MotionJacobians j = motion_jacobians(before, u.delta_distance_m, u.delta_theta_rad);
-  const Eigen::Matrix2d q = odometry_noise(noise_, u.delta_distance_m, u.delta_theta_rad);
-  const common::Pose2D after = apply_odometry(before, u.delta_distance_m, u.delta_theta_rad);
-  mu_.head<3>() << after.x, after.y, after.theta;
-
-  const Eigen::Matrix3d prr = P_.topLeftCorner<3, 3>();
-  Eigen::Matrix3d prr_new = j.f_x * prr * j.f_x.transpose() + j.f_u * q * j.f_u.transpose();
-  P_.topLeftCorner<3, 3>() = 0.5 * (prr_new + prr_new.transpose());
-  const auto m = static_cast<Eigen::Index>(dim_) - 3;
-  if (m > 0) {
-    // Robot-mote cross terms: P_rm <- F P_rm, a 3 x m product (Eigen evaluates it into a 3 x m temporary).
-    P_.block(0, 3, 3, m) = j.f_x * P_.block(0, 3, 3, m);
-    P_.block(3, 0, m, 3) = P_.block(0, 3, 3, m).transpose();
-  }
-}
-
-void EkfSlam::predict_with_bias(const ports::OdometryIncrement& u) {
   using RobotMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 5, 5>;
   const BiasedMotion bm = biased_motion(pose(), u.delta_distance_m, u.delta_theta_rad, bias_mean());
   const Eigen::Matrix2d q = odometry_noise(noise_, u.delta_distance_m, u.delta_theta_rad);

@@ -98,7 +98,6 @@ class EkfSlam {
   Eigen::Index offset_of(std::uint16_t id) const;
   void reserve(std::size_t dim);
   OdometryBias bias_mean() const;
-  void predict_with_bias(const ports::OdometryIncrement& u);
 
   MotionNoise noise_;
   Eigen::VectorXd mu_;     // capacity-sized; entries >= dim_ are unused
