@@ -2,5 +2,5 @@
 # range-only SLAM, and (later) the mission.
 smartobj_module(core_robot
   SOURCES waypoint_follower.cpp route_driver.cpp stall_recovery.cpp discovery.cpp explorer.cpp
-    grid_planner.cpp coverage_route.cpp viewpoints.cpp target_queue.cpp mission.cpp
+    grid_planner.cpp coverage_route.cpp viewpoints.cpp target_queue.cpp passage_probe.cpp mission.cpp
   PUBLIC_LIBS smartobj::core_ports smartobj::core_protocol smartobj::core_slam smartobj::core_vision)

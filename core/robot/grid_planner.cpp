@@ -337,4 +337,12 @@ double GridPlanner::path_length(Point2D from, const std::vector<Point2D>& path) 
   return length;
 }
 
+double added_path_length(const GridPlanner& before, const GridPlanner& after, Point2D from, Point2D to) {
+  const auto was = before.plan(from, to);
+  if (!was) return 0.0;
+  const auto now = after.plan(from, to);
+  if (!now) return std::numeric_limits<double>::infinity();
+  return GridPlanner::path_length(from, *now) - GridPlanner::path_length(from, *was);
+}
+
 }  // namespace smartobj::core::robot

@@ -95,4 +95,9 @@ class GridPlanner {
   std::vector<std::uint8_t> moves_;  // bit k: the move (kDx[k], kDy[k]) from this cell is open
 };
 
+// How much longer the path from `from` to `to` is with `after` than with `before` (e.g. once an obstacle is
+// added): infinite when only `before` reaches `to`, 0 when neither does (nothing is lost).
+double added_path_length(const GridPlanner& before, const GridPlanner& after, common::Point2D from,
+                         common::Point2D to);
+
 }  // namespace smartobj::core::robot

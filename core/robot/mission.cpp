@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -14,6 +15,11 @@
 #include "core/vision/opencv_extractors.hpp"
 
 namespace smartobj::core::robot {
+
+namespace {
+// Stalls in a passage the plan shows open that are answered by a shifted try: one sweep (passage_probe.hpp).
+constexpr int kPassageProbesPerTarget = PassageProbe::kShifts;
+}  // namespace
 
 using common::Point2D;
 using common::Pose2D;
@@ -240,6 +246,8 @@ void Mission::choose_target() {
   target_.reset();
   leg_.reset();
   leg_goal_.reset();
+  probe_ = {};
+  target_probes_ = 0;
   replan_pending_ = false;
   // Learned obstacles are forgotten with the target: most are drift-displaced walls, and kept for good
   // they pile up in door openings until a room cannot be reached any more.
@@ -297,6 +305,7 @@ bool Mission::go_to_next_viewpoint() {
                              t.viewpoints);
   if (!next) return false;
   t.ring_centre = t.coarse;
+  probe_ = {};
   leg_goal_ = next->at;
   emit("travel", t.id, "viewpoint " + std::to_string(t.viewpoints.size() + 1) + " at " + xy(next->at));
   start_leg(next->path);
@@ -316,7 +325,7 @@ bool Mission::drive_to(Point2D goal) {
   leg_goal_ = goal;
   std::vector<Point2D> path{goal};
   if (planner_) {
-    const Pose2D here = pose();
+    const Pose2D here = steering_pose();
     auto planned = planner_->plan({here.x, here.y}, goal);
     if (!planned) return false;
     path = std::move(*planned);
@@ -334,7 +343,7 @@ void Mission::start_leg(std::vector<Point2D> path) {
 }
 
 void Mission::drive_leg() {
-  WheelSpeeds w = leg_->update(pose());
+  WheelSpeeds w = leg_->update(steering_pose());
   const int before = recovery_.recoveries();
   // A stall shows in the odometry (StallRecovery), not necessarily in the SLAM pose the leg steers by.
   const Pose2D odometry = explorer_.driver().odometry_estimate().pose();
@@ -345,18 +354,37 @@ void Mission::drive_leg() {
 
 // Bump-and-recover with memory: what stopped the robot (clutter the floor plan does not show, or a wall
 // where drift put it) becomes a small obstacle just ahead of where it stalled, and the leg is replanned
-// around it once the recovery manoeuvre is over. Without a floor plan the leg is simply kept.
+// around it once the recovery manoeuvre is over. Without a floor plan the leg is simply kept. With
+// max_learned_detour_m, an obstacle that would close a passage the plan shows open is not kept (mission_config.hpp).
 void Mission::learn_obstacle() {
   if (!planner_ || !leg_goal_) return;
-  const Pose2D p = pose();
+  const Pose2D p = steering_pose();
   const double ahead = config_.planner.clearance_m + 0.1;
   FloorPlan plan = planner_->floor_plan();
   plan.boxes.push_back({{p.x + ahead * std::cos(p.theta), p.y + ahead * std::sin(p.theta), p.theta}, 0.3, 0.3});
-  planner_.emplace(plan, config_.planner);
+  GridPlanner learned(plan, config_.planner);
   ++leg_bumps_;
-  emit("bump", target_ ? target_->id : 0, "obstacle learned at " + xy({p.x, p.y}));
   replan_pending_ = true;
+  const std::uint16_t id = target_ ? target_->id : 0;
+  // One sweep across a passage per target: a pose too far off for it to help (a metre, some seeds) would
+  // otherwise spend every viewpoint's stalls on the same opening; past it, stalls are learned as before.
+  if (config_.max_learned_detour_m > 0 && target_probes_ < kPassageProbesPerTarget) {
+    const double detour = added_path_length(*planner_, learned, {p.x, p.y}, *leg_goal_);
+    if (detour > config_.max_learned_detour_m) {
+      probe_.on_stall(p, *planner_);
+      ++target_probes_;
+      emit("bump", id, "at " + xy({p.x, p.y}) + ", not learned: it would close a passage (" +
+                           (std::isfinite(detour) ? fixed(detour) + " m detour" : std::string("no path")) +
+                           "); steering shifted by " + xy(probe_.offset()));
+      return;
+    }
+  }
+  planner_.emplace(std::move(learned));
+  emit("bump", id, "obstacle learned at " + xy({p.x, p.y}));
 }
+
+
+Pose2D Mission::steering_pose() const { return probe_.steering(pose()); }
 
 // Discovery Mode (PAPER.md step 3): quiet the other motes, ask the target for its appearance.
 void Mission::enter_discovery_mode() {
@@ -462,6 +490,7 @@ void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recogni
     if (const auto free = planner_->nearest_free(goal, 1.0)) goal = *free;
     else goal = {here.x, here.y};
   }
+  probe_ = {};
   if (!drive_to(goal)) drive_to({here.x, here.y});
   set_phase(MissionPhase::kApproach);
   emit("approach", t.id, "to " + xy(goal));

@@ -22,6 +22,7 @@
 #include "core/ports/camera.hpp"
 #include "core/robot/explorer.hpp"
 #include "core/robot/mission_config.hpp"
+#include "core/robot/passage_probe.hpp"
 #include "core/robot/pose_track.hpp"
 #include "core/robot/stall_recovery.hpp"
 #include "core/robot/target_queue.hpp"
@@ -120,6 +121,8 @@ class Mission {
   void set_phase(MissionPhase p);
   void drive_leg();
   void learn_obstacle();
+  // The pose legs steer by: pose() shifted by the passage probe's offset (none outside a probe).
+  common::Pose2D steering_pose() const;
   void replan_if_recovered();
   void command(double v, double omega);
   // A mote estimate pulled back inside the building (biased ranges can push one outside it).
@@ -138,6 +141,8 @@ class Mission {
   std::optional<common::Point2D> leg_goal_;
   bool replan_pending_ = false;
   int leg_bumps_ = 0;  // stalls since the current viewpoint was chosen
+  PassageProbe probe_;  // stalls in an open passage (max_learned_detour_m); reset with every new leg goal
+  int target_probes_ = 0;  // passage probes spent on the current target
 
   MissionPhase phase_ = MissionPhase::kExplore;
   common::Time phase_start_;

@@ -52,6 +52,11 @@ struct MissionConfig {
   // Stalls on the way to one viewpoint before trying the next: past a few, dead reckoning has drifted so
   // far that the plan no longer matches the walls, and pushing on only adds drift.
   int max_bumps_per_leg = 4;
+  // A stall's obstacle is not learned when it would lengthen the path to the leg's goal by more than this,
+  // or cut the goal off: it would close a passage the floor plan shows open (a door, the gap between two
+  // desks), and there a stall means the pose is off by a few decimetres, not that the passage is shut. The
+  // robot then tries the passage again (the stall still counts against max_bumps_per_leg). 0 = always learn.
+  double max_learned_detour_m = 0.0;
   int refine_frames = 3;            // detections averaged at the stand-off
   int refine_attempts = 10;         // frames tried there before settling for what was seen
   common::Time settle_time = common::Time::ms(600);  // after stopping, before trusting still frames

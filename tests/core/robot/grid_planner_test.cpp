@@ -249,6 +249,44 @@ TEST(GridPlanner, RandomOfficePlansAreFreeAndEndAtTheGoal) {
   EXPECT_GE(planned, 36);  // only points deep in a wall or the desk fail to snap
 }
 
+// What a stalled robot would add to its map: a 0.3 m box where it thinks its front is.
+FloorPlan with_box(FloorPlan plan, Point2D at) {
+  plan.boxes.push_back({{at.x, at.y, 0.0}, 0.3, 0.3});
+  return plan;
+}
+
+TEST(AddedPathLength, ABoxInTheOnlyDoorCutsTheGoalOff) {
+  const GridPlanner before(room_with_door());
+  const GridPlanner after(with_box(room_with_door(), {3.0, 2.0}));
+  EXPECT_TRUE(std::isinf(added_path_length(before, after, {1, 2}, {5, 2})));
+}
+
+TEST(AddedPathLength, ABoxInOneOfTwoDoorsIsALongDetour) {
+  // The south-east door (x = 4, y 2.9-4.1) closed: from the west room to the south-east room by the north-east one.
+  const GridPlanner before(office());
+  const GridPlanner after(with_box(office(), {4.0, 3.5}));
+  const double detour = added_path_length(before, after, {2.5, 3.5}, {5.5, 2.5});
+  EXPECT_GT(detour, 5.0);
+  EXPECT_TRUE(std::isfinite(detour));
+}
+
+TEST(AddedPathLength, ABoxInOpenFloorCostsLittleAndAnUnreachableGoalNothing) {
+  const GridPlanner before(office());
+  const GridPlanner after(with_box(office(), {2.0, 4.0}));
+  // Straight through the box's place before; around it (0.3 m plus the clearance on the way) after.
+  const double detour = added_path_length(before, after, {1.5, 4.0}, {3.0, 4.0});
+  EXPECT_GT(detour, 0.2);
+  EXPECT_LT(detour, 1.5);
+  // Neither planner reaches a goal inside a closed box of the plan: nothing is lost by learning.
+  FloorPlan closed = room_with_door();
+  closed.walls.push_back({{4.5, 0.5}, {5.5, 0.5}, 0.1});
+  closed.walls.push_back({{5.5, 0.5}, {5.5, 1.5}, 0.1});
+  closed.walls.push_back({{5.5, 1.5}, {4.5, 1.5}, 0.1});
+  closed.walls.push_back({{4.5, 1.5}, {4.5, 0.5}, 0.1});
+  const GridPlanner closed_before(closed), closed_after(with_box(closed, {4.0, 2.0}));
+  EXPECT_EQ(added_path_length(closed_before, closed_after, {1, 2}, {5.0, 1.0}), 0.0);
+}
+
 TEST(CoverageRoute, WithoutPlannerIsALawnMowerOverTheInsetBounds) {
   const FloorPlan plan = office();
   const auto route = coverage_route(plan, 2.0, 0.8);

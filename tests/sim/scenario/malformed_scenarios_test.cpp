@@ -82,6 +82,7 @@ const Expected kCases[] = {
     {"frames_without_mission.yaml", 7, 12, "run.outputs.frames: the camera runs only during a mission"},
     {"mission_target_typo.yaml", 8, 3, "mission.targets: 'mugg' is not the name of a smart object (did you mean 'mug'?)"},
     {"mission_bad_method.yaml", 10, 5, "mission.descriptors.method: expected mobif, sift, orb or akaze, got 'surf'"},
+    {"mission_negative_learned_detour.yaml", 6, 25, "mission.max_learned_detour_m: expected a number in [0, 1000], got -2"},
     {"polygon_two_points.yaml", 4, 16, "world.walls[0].polygon: expected at least 3 points, got 2"},
     {"theta_and_theta_deg.yaml", 4, 35, "robot.start.theta: give either 'theta' (radians) or 'theta_deg', not both"},
 };

@@ -1,0 +1,64 @@
+#include "core/robot/passage_probe.hpp"
+
+#include <gtest/gtest.h>
+
+namespace smartobj::core::robot {
+namespace {
+
+using common::Point2D;
+using common::Pose2D;
+
+// A 6 x 4 m room cut in two by a wall at x = 3 with a door between y = 1.5 and 2.5.
+GridPlanner room_with_door() {
+  FloorPlan plan;
+  plan.min = {0, 0};
+  plan.max = {6, 4};
+  plan.walls = {{{0, 0}, {6, 0}, 0.2}, {{6, 0}, {6, 4}, 0.2}, {{6, 4}, {0, 4}, 0.2}, {{0, 4}, {0, 0}, 0.2},
+                {{3, 0}, {3, 1.5}, 0.1}, {{3, 2.5}, {3, 4}, 0.1}};
+  return GridPlanner(plan);
+}
+
+TEST(PassageProbe, NoStallNoShift) {
+  const PassageProbe probe;
+  const Pose2D p{1.0, 2.0, 0.3};
+  const Pose2D s = probe.steering(p);
+  EXPECT_EQ(s.x, p.x);
+  EXPECT_EQ(s.y, p.y);
+  EXPECT_EQ(s.theta, p.theta);
+  EXPECT_EQ(probe.stalls(), 0);
+}
+
+TEST(PassageProbe, FirstMovesTheTruePathAwayFromTheNearerJambThenSweepsBothSidesFarther) {
+  const GridPlanner plan = room_with_door();
+  PassageProbe probe;
+  // Heading east into the door, by its pose 0.25 m above the lower jamb (y = 1.5) and 0.75 m below the upper.
+  const Pose2D at{2.7, 1.75, 0.0};
+  const double expected_y[] = {-0.25, 0.25, -0.45, 0.45, -0.25};
+  for (int k = 0; k < 5; ++k) {
+    // Later stalls happen elsewhere and facing elsewhere: the sweep's direction stays the first one.
+    probe.on_stall(k == 0 ? at : Pose2D{2.8, 2.3, 0.4}, plan);
+    EXPECT_NEAR(probe.offset().x, 0.0, 1e-12) << k;
+    EXPECT_NEAR(probe.offset().y, expected_y[k], 1e-12) << k;
+  }
+  EXPECT_EQ(probe.stalls(), 5);
+  // Steering by pose + offset: with the first shift the robot steers as if it were 0.25 m lower, so it
+  // drives 0.25 m higher, away from the lower jamb it touched.
+  PassageProbe first;
+  first.on_stall(at, plan);
+  const Pose2D s = first.steering(at);
+  EXPECT_NEAR(s.x, 2.7, 1e-12);
+  EXPECT_NEAR(s.y, 1.5, 1e-12);
+  EXPECT_EQ(s.theta, 0.0);
+}
+
+TEST(PassageProbe, TheNearerSideIsJudgedInTheRobotsFrame) {
+  const GridPlanner plan = room_with_door();
+  PassageProbe probe;
+  // Heading west out of the door, by its pose near the upper jamb: the upper jamb is on its right now.
+  probe.on_stall({3.3, 2.3, 3.141592653589793}, plan);
+  EXPECT_NEAR(probe.offset().y, 0.25, 1e-9);  // steer as if higher: the true path moves down, off the jamb
+  EXPECT_NEAR(probe.offset().x, 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace smartobj::core::robot
