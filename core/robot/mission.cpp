@@ -1,8 +1,8 @@
 #include "core/robot/mission.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -17,7 +17,7 @@
 namespace smartobj::core::robot {
 
 namespace {
-// Stalls in a passage the plan shows open that are answered by a shifted try: one sweep (passage_probe.hpp).
+// Stalls in a passage the plan shows open that are answered by a shifted try, per target (passage_probe.hpp).
 constexpr int kPassageProbesPerTarget = PassageProbe::kShifts;
 }  // namespace
 
@@ -128,6 +128,7 @@ Mission::Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odo
       camera_(camera),
       explorer_(config_.explore, drive, odometry, radio, timer, std::move(slam_rng)),
       extractor_(frame_extractor(config_.method, config_.frame_max_features)) {
+  assert(config_.max_learned_detour_m >= 0);
   if (config_.floor_plan) planner_.emplace(*config_.floor_plan, config_.planner);
   queue_ = TargetQueue(config_.retry_moved_m);
   track_.push(Time::zero(), config_.explore.start);
@@ -358,6 +359,9 @@ void Mission::drive_leg() {
 // max_learned_detour_m, an obstacle that would close a passage the plan shows open is not kept (mission_config.hpp).
 void Mission::learn_obstacle() {
   if (!planner_ || !leg_goal_) return;
+  // In the frame this leg is planned and steered in. A box learned while a passage probe is shifting the
+  // steering stays put when the next leg starts unshifted: up to 0.45 m from where the pose says the stall
+  // was, which is within the pose's own error here.
   const Pose2D p = steering_pose();
   const double ahead = config_.planner.clearance_m + 0.1;
   FloorPlan plan = planner_->floor_plan();
@@ -366,8 +370,9 @@ void Mission::learn_obstacle() {
   ++leg_bumps_;
   replan_pending_ = true;
   const std::uint16_t id = target_ ? target_->id : 0;
-  // One sweep across a passage per target: a pose too far off for it to help (a metre, some seeds) would
-  // otherwise spend every viewpoint's stalls on the same opening; past it, stalls are learned as before.
+  // At most kPassageProbesPerTarget such stalls per target (each new leg starts its shifts again from the
+  // first): a pose too far off for them to help (a metre, some seeds) would otherwise spend every viewpoint's
+  // stalls on the same opening. Past them, stalls are learned as before.
   if (config_.max_learned_detour_m > 0 && target_probes_ < kPassageProbesPerTarget) {
     const double detour = added_path_length(*planner_, learned, {p.x, p.y}, *leg_goal_);
     if (detour > config_.max_learned_detour_m) {
@@ -382,7 +387,6 @@ void Mission::learn_obstacle() {
   planner_.emplace(std::move(learned));
   emit("bump", id, "obstacle learned at " + xy({p.x, p.y}));
 }
-
 
 Pose2D Mission::steering_pose() const { return probe_.steering(pose()); }
 

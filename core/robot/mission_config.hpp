@@ -55,7 +55,7 @@ struct MissionConfig {
   // A stall's obstacle is not learned when it would lengthen the path to the leg's goal by more than this,
   // or cut the goal off: it would close a passage the floor plan shows open (a door, the gap between two
   // desks), and there a stall means the pose is off by a few decimetres, not that the passage is shut. The
-  // robot then tries the passage again (the stall still counts against max_bumps_per_leg). 0 = always learn.
+  // robot then tries the passage again (the stall still counts against max_bumps_per_leg). 0 = always learn; >= 0.
   double max_learned_detour_m = 0.0;
   int refine_frames = 3;            // detections averaged at the stand-off
   int refine_attempts = 10;         // frames tried there before settling for what was seen

@@ -13,7 +13,9 @@ void PassageProbe::on_stall(const common::Pose2D& at, const GridPlanner& plan) {
     const Point2D left{-std::sin(at.theta), std::cos(at.theta)};
     const double d_left = plan.obstacle_distance({at.x + kReachM * left.x, at.y + kReachM * left.y});
     const double d_right = plan.obstacle_distance({at.x - kReachM * left.x, at.y - kReachM * left.y});
-    across_ = d_left <= d_right ? left : Point2D{-left.x, -left.y};
+    // A centred stall in a symmetric opening is a tie: left, whatever the last bits of the two distances say.
+    constexpr double kTieM = 1e-9;
+    across_ = d_left <= d_right + kTieM ? left : Point2D{-left.x, -left.y};
   }
   // A door leaves a centred robot about 0.4 m each side; the office's pose errors reach 0.5-0.9 m.
   static constexpr double kShiftsM[kShifts] = {0.25, -0.25, 0.45, -0.45};

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace smartobj::core::robot {
 namespace {
 
@@ -58,6 +60,24 @@ TEST(PassageProbe, TheNearerSideIsJudgedInTheRobotsFrame) {
   probe.on_stall({3.3, 2.3, 3.141592653589793}, plan);
   EXPECT_NEAR(probe.offset().y, 0.25, 1e-9);  // steer as if higher: the true path moves down, off the jamb
   EXPECT_NEAR(probe.offset().x, 0.0, 1e-9);
+}
+
+TEST(PassageProbe, ShiftsAcrossTheHeadingNotAlongAWorldAxis) {
+  const GridPlanner plan = room_with_door();
+  PassageProbe probe;
+  // Into the door at 0.5 rad, 0.11 m from the lower jamb's end on its right: the shift is along the robot's
+  // right, (sin 0.5, -cos 0.5), not straight down.
+  probe.on_stall({2.75, 1.8, 0.5}, plan);
+  EXPECT_NEAR(probe.offset().x, 0.25 * std::sin(0.5), 1e-12);
+  EXPECT_NEAR(probe.offset().y, -0.25 * std::cos(0.5), 1e-12);
+}
+
+TEST(PassageProbe, ACentredStallInASymmetricDoorShiftsLeft) {
+  const GridPlanner plan = room_with_door();
+  PassageProbe probe;
+  probe.on_stall({2.7, 2.0, 0.0}, plan);  // both jambs 0.5 m off: a tie, which goes to the robot's left
+  EXPECT_NEAR(probe.offset().x, 0.0, 1e-12);
+  EXPECT_NEAR(probe.offset().y, 0.25, 1e-12);
 }
 
 }  // namespace

@@ -56,5 +56,36 @@ TEST(MissionRun, OnlyTheWantedObjectIsTargetedAndFramesAreWrittenWhenAsked) {
   fs::remove_all(out);
 }
 
+// office.yaml, seed 3: at 138.45 s the robot stalls in the door from the west room to the north-east one, its
+// pose 0.2-0.3 m off. With max_learned_detour_m (the office sets 5 m) the door stays open in its plan and the
+// leg is retried with the steering shifted across it; at 0 the stall becomes an obstacle in the door. Until
+// that stall the two runs are the same.
+TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
+  scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
+  ASSERT_TRUE(s.mission);
+  ASSERT_GT(s.mission->max_learned_detour_m, 0.0);
+  const auto run = [&](const std::string& tag) {
+    CoSimulation cosim(s, {3, 140.0, "smartobj test"});
+    const fs::path out = fs::temp_directory_path() / ("smartobj-mission-test-" + tag);
+    output::write_run(cosim.run(), out.string());
+    const std::string events = slurp(out / "events.jsonl");
+    fs::remove_all(out);
+    return events;
+  };
+  const std::string retried = run("door-retried");
+  s.mission->max_learned_detour_m = 0.0;
+  const std::string learned = run("door-learned");
+
+  const auto veto = retried.find("not learned: it would close a passage");
+  ASSERT_NE(veto, std::string::npos);
+  EXPECT_NE(retried.find("steering shifted by", veto), std::string::npos);
+  EXPECT_EQ(learned.find("not learned"), std::string::npos);
+  const auto stall_line = retried.rfind('\n', veto) + 1;
+  EXPECT_EQ(retried.substr(0, stall_line), learned.substr(0, stall_line));
+  const std::string same_stall =
+      R"json("t":138.45,"type":"mission_bump","mote":4,"detail":"obstacle learned at (3.96, 6.58)")json";
+  EXPECT_NE(learned.find(same_stall, stall_line), std::string::npos);
+}
+
 }  // namespace
 }  // namespace smartobj::sim::cosim
