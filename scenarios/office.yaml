@@ -133,9 +133,9 @@ mission:
   retry_moved_m: 1
   # A stall that would close a door or the gap between two desks in the plan (its learned box adding more than
   # 5 m to the path) is the pose's fault: the robot retries the passage shifted across it, 0.25-0.45 m either
-  # way, for at most 4 such stalls per target (core/robot/passage_probe.hpp). 40 paired seeds (bench/mission/README.md): all 8 found
-  # in 23 of 40 instead of 18, recognised +0.15 [-0.10, 0.40], placed right +0.25 [0.04, 0.46], refined +0.01 m,
-  # coarse +0.03 m [0.00, 0.06].
+  # way, for at most 4 such stalls per target (core/robot/passage_probe.hpp). 60 paired seeds
+  # (bench/mission/README.md): all 8 found in 32 of 60 instead of 26, recognised +0.20 [0.01, 0.39], placed
+  # right +0.25 [0.08, 0.42], refined -0.01 m, coarse +0.02 m [-0.00, 0.04].
   max_learned_detour_m: 5
   # Steer and label by the SLAM pose: over 10 paired seeds it labelled 1.1 more objects correctly
   # (CI [0.01, 2.19]) and 0.9 fewer wrongly than dead reckoning, which drifts 1.0 m over a mission.
