@@ -177,7 +177,7 @@ void Mission::tick() {
         emit(timed_out ? "travel_timeout" : "travel_blocked", target_->id,
              std::to_string(leg_bumps_) + " bumps on the way");
         if (!go_to_next_viewpoint()) give_up("could not reach a viewpoint", true);
-      } else if (leg_->finished()) {
+      } else if (leg_->finished() && !mid_recovery()) {
         enter_discovery_mode();
       } else {
         replan_if_recovered();
@@ -210,7 +210,7 @@ void Mission::tick() {
       if (timed_out) {
         emit("approach_timeout", target_->id);
         label(false);
-      } else if (!leg_->finished()) {
+      } else if (!leg_->finished() || mid_recovery()) {
         replan_if_recovered();
         drive_leg();
       } else {
@@ -389,6 +389,10 @@ void Mission::learn_obstacle() {
 }
 
 Pose2D Mission::steering_pose() const { return probe_.steering(pose()); }
+
+// A leg that "finished" while the robot was backing off a stall, or before the replan that follows one, ended
+// where the manoeuvre (or a new probe shift) put the steering pose, not at its goal.
+bool Mission::mid_recovery() const { return replan_pending_ || recovery_.recovering(); }
 
 // Discovery Mode (PAPER.md step 3): quiet the other motes, ask the target for its appearance.
 void Mission::enter_discovery_mode() {

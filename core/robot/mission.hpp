@@ -123,6 +123,7 @@ class Mission {
   void learn_obstacle();
   // The pose legs steer by: pose() shifted by the passage probe's offset (none outside a probe).
   common::Pose2D steering_pose() const;
+  bool mid_recovery() const;
   void replan_if_recovered();
   void command(double v, double omega);
   // A mote estimate pulled back inside the building (biased ranges can push one outside it).
