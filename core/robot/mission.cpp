@@ -16,11 +16,6 @@
 
 namespace smartobj::core::robot {
 
-namespace {
-// Stalls in a passage the plan shows open that are answered by a shifted try, per target (passage_probe.hpp).
-constexpr int kPassageProbesPerTarget = PassageProbe::kShifts;
-}  // namespace
-
 using common::Point2D;
 using common::Pose2D;
 using common::Time;
@@ -370,10 +365,10 @@ void Mission::learn_obstacle() {
   ++leg_bumps_;
   replan_pending_ = true;
   const std::uint16_t id = target_ ? target_->id : 0;
-  // At most kPassageProbesPerTarget such stalls per target (each new leg starts its shifts again from the
+  // At most PassageProbe::kShifts such stalls per target (each new leg starts its shifts again from the
   // first): a pose too far off for them to help (a metre, some seeds) would otherwise spend every viewpoint's
   // stalls on the same opening. Past them, stalls are learned as before.
-  if (config_.max_learned_detour_m > 0 && target_probes_ < kPassageProbesPerTarget) {
+  if (config_.max_learned_detour_m > 0 && target_probes_ < PassageProbe::kShifts) {
     const double detour = added_path_length(*planner_, learned, {p.x, p.y}, *leg_goal_);
     if (detour > config_.max_learned_detour_m) {
       probe_.on_stall(p, *planner_);

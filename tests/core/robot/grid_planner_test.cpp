@@ -6,11 +6,13 @@
 
 #include "core/common/rng.hpp"
 #include "core/robot/coverage_route.hpp"
+#include "tests/core/robot/floor_plans.hpp"
 
 namespace smartobj::core::robot {
 namespace {
 
 using common::Point2D;
+using test::room_with_door;
 
 // Every point of every segment from `from` through `path` is free (sampled every 1 cm).
 void expect_path_free(const GridPlanner& planner, Point2D from, const std::vector<Point2D>& path) {
@@ -27,15 +29,6 @@ void expect_path_free(const GridPlanner& planner, Point2D from, const std::vecto
   }
 }
 
-// A 6 x 4 m room cut in two by a wall at x = 3 with a door between y = 1.5 and 2.5.
-FloorPlan room_with_door() {
-  FloorPlan plan;
-  plan.min = {0, 0};
-  plan.max = {6, 4};
-  plan.walls = {{{0, 0}, {6, 0}, 0.2}, {{6, 0}, {6, 4}, 0.2}, {{6, 4}, {0, 4}, 0.2}, {{0, 4}, {0, 0}, 0.2},
-                {{3, 0}, {3, 1.5}, 0.1}, {{3, 2.5}, {3, 4}, 0.1}};
-  return plan;
-}
 
 // The office of the issue: outer walls 0.2 m, drywall 0.1 m with four doors, one desk.
 FloorPlan office() {

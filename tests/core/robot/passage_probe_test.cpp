@@ -4,21 +4,16 @@
 
 #include <cmath>
 
+#include "tests/core/robot/floor_plans.hpp"
+
 namespace smartobj::core::robot {
 namespace {
 
 using common::Point2D;
 using common::Pose2D;
 
-// A 6 x 4 m room cut in two by a wall at x = 3 with a door between y = 1.5 and 2.5.
-GridPlanner room_with_door() {
-  FloorPlan plan;
-  plan.min = {0, 0};
-  plan.max = {6, 4};
-  plan.walls = {{{0, 0}, {6, 0}, 0.2}, {{6, 0}, {6, 4}, 0.2}, {{6, 4}, {0, 4}, 0.2}, {{0, 4}, {0, 0}, 0.2},
-                {{3, 0}, {3, 1.5}, 0.1}, {{3, 2.5}, {3, 4}, 0.1}};
-  return GridPlanner(plan);
-}
+// The shared test room: a door between y = 1.5 and 2.5 in the wall at x = 3.
+GridPlanner room_with_door() { return GridPlanner(test::room_with_door()); }
 
 TEST(PassageProbe, NoStallNoShift) {
   const PassageProbe probe;
