@@ -8,6 +8,12 @@ namespace proto = core::protocol;
 using core::ports::kBroadcastAddress;
 using core::ports::SendStatus;
 
+namespace {
+// A SLEEP reaches its mote after the channel access delay and the airtime (a few ms), and the mote sleeps
+// from then on: asking it a little after the nominal wake-up is asking an awake mote.
+constexpr Time kSleepMargin = Time::ms(100);
+}  // namespace
+
 Discovery::Discovery(DiscoveryConfig config, core::ports::Radio& radio, core::ports::Timer& timer)
     : config_(std::move(config)), radio_(radio), timer_(timer), reassembler_([&] {
         auto r = config_.reassembly;
@@ -54,6 +60,22 @@ void Discovery::send_sleep(std::uint16_t mote_id, Time duration) {
     send(mote_id, proto::encode(proto::Sleep{ms}));
     ++stats_.sleeps_sent;
   }
+  // The mote's sleep starts when the SLEEP arrives, after the channel access delay: a margin on top.
+  const Time awake = timer_.now() + duration + kSleepMargin;
+  if (mote_id == kBroadcastAddress) {
+    for (const auto& [id, m] : motes_) awake_at_[id] = std::max(awake_at_[id], awake);
+  } else {
+    awake_at_[mote_id] = std::max(awake_at_[mote_id], awake);
+  }
+}
+
+bool Discovery::holds_all_blocks(std::uint16_t mote_id) const {
+  const auto m = motes_.find(mote_id);
+  const auto* got = blocks(mote_id);
+  if (m == motes_.end() || m->second.block_count == 0 || !got) return false;
+  std::size_t held = 0;
+  for (const auto& [sid, bytes] : *got) held += sid < m->second.block_count ? 1 : 0;
+  return held == m->second.block_count;
 }
 
 bool Discovery::request_descriptors(std::uint16_t mote_id) {
@@ -76,6 +98,19 @@ bool Discovery::request_descriptors(std::uint16_t mote_id) {
     finish(t);
     return true;
   }
+  const auto awake = awake_at_.find(mote_id);
+  if (awake != awake_at_.end() && awake->second > timer_.now()) {
+    t.check = timer_.call_in(awake->second - timer_.now(), [this, mote_id] { ask(mote_id); });
+    return true;
+  }
+  ask(mote_id);
+  return true;
+}
+
+// The transfer's first round: everything, or only what earlier transfers missed.
+void Discovery::ask(std::uint16_t mote_id) {
+  Transfer& t = transfers_.at(mote_id);
+  t.check = {};
   if (t.status.blocks_received == 0) {
     send(mote_id, proto::encode(proto::DescriptorRequest{}));
     ++stats_.requests_sent;
@@ -85,7 +120,6 @@ bool Discovery::request_descriptors(std::uint16_t mote_id) {
   } else {
     request_missing(t);
   }
-  return true;
 }
 
 void Discovery::arm_check(Transfer& t) {

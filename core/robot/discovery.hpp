@@ -100,8 +100,11 @@ class Discovery {
   // SLEEP for `duration` to one mote (or kBroadcastAddress for all).
   void send_sleep(std::uint16_t mote_id, Time duration);
   // Starts (or restarts) a transfer of all blocks of a mote whose HELLO reply gave its block count.
-  // False if the mote is unknown or holds no blocks.
+  // False if the mote is unknown or holds no blocks. A mote this robot told to SLEEP is asked when it
+  // wakes: asleep, it hears no request, and every round would be spent on it in a second.
   bool request_descriptors(std::uint16_t mote_id);
+  // Every block of the mote is in hand (a transfer would finish at once).
+  bool holds_all_blocks(std::uint16_t mote_id) const;
 
   const std::map<std::uint16_t, DiscoveredMote>& motes() const { return motes_; }
   std::optional<TransferStatus> transfer(std::uint16_t mote_id) const;
@@ -124,6 +127,7 @@ class Discovery {
   void arm_check(Transfer& t);
   void check_transfer(std::uint16_t mote_id);
   void request_missing(Transfer& t);
+  void ask(std::uint16_t mote_id);
   void finish(Transfer& t);
 
   DiscoveryConfig config_;
@@ -135,6 +139,7 @@ class Discovery {
   std::map<std::uint16_t, DiscoveredMote> motes_;
   std::map<std::uint16_t, Transfer> transfers_;
   std::map<std::uint16_t, std::map<std::uint16_t, std::vector<std::uint8_t>>> blocks_;
+  std::map<std::uint16_t, Time> awake_at_;  // when a mote told to SLEEP listens again
   DiscoveryStats stats_;
   std::function<void(const RssiObservation&)> on_observation_;
   std::function<void(const DiscoveredMote&)> on_discovered_;

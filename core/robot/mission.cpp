@@ -397,12 +397,15 @@ void Mission::enter_discovery_mode() {
     start_scan();
     return;
   }
+  // The other motes are quieted for the transfer only: with every block in hand from an earlier search there
+  // is none, and a SLEEP would only keep the next target deaf for sleep_duration.
   int slept = 0;
-  for (const auto& [id, m] : explorer_.discovery().motes())
-    if (id != t.id) {
-      explorer_.discovery().send_sleep(id, config_.sleep_duration);
-      ++slept;
-    }
+  if (!explorer_.discovery().holds_all_blocks(t.id))
+    for (const auto& [id, m] : explorer_.discovery().motes())
+      if (id != t.id) {
+        explorer_.discovery().send_sleep(id, config_.sleep_duration);
+        ++slept;
+      }
   set_phase(MissionPhase::kTransfer);
   emit("discovery_mode", t.id, "SLEEP to " + std::to_string(slept) + " motes, DESCRIPTOR_REQUEST");
   if (!explorer_.discovery().request_descriptors(t.id)) give_up("descriptor request refused (unknown block count)");

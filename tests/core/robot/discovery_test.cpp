@@ -123,5 +123,48 @@ TEST(Discovery, GivesUpAfterTheLastRound) {
   EXPECT_EQ(rig.radio.sent.size(), static_cast<std::size_t>(DiscoveryConfig{}.max_request_rounds));
 }
 
+// A mote the robot has just told to SLEEP hears nothing: the request waits until it wakes, instead of
+// spending every round on a deaf mote in a second (a search that found the last target's blocks in hand
+// moved on to the next mote while it still slept: "mote silent").
+TEST(Discovery, AsksAMoteItPutToSleepOnlyOnceItWakes) {
+  Rig rig;
+  rig.radio.deliver(from_mote(5, proto::encode(proto::HelloReply{5, 0, 20, "cup"})), rig.timer.now());
+  rig.discovery.send_sleep(5, Time::s(15));
+  const std::size_t sleeps = rig.radio.sent.size();
+  ASSERT_TRUE(rig.discovery.request_descriptors(5));
+  rig.timer.advance(Time::s(15));
+  EXPECT_EQ(rig.radio.sent.size(), sleeps);  // still asleep: nothing asked
+  rig.timer.advance(Time::ms(200));
+  ASSERT_EQ(rig.radio.sent.size(), sleeps + 1);
+  EXPECT_TRUE(std::get<proto::DescriptorRequest>(*proto::decode(rig.radio.sent.back().am_type, rig.radio.sent.back().payload).message).all);
+  EXPECT_EQ(rig.discovery.transfer(5)->rounds, 1);
+}
+
+TEST(Discovery, ABroadcastSleepDelaysTheRequestsToEveryKnownMote) {
+  Rig rig;
+  rig.radio.deliver(from_mote(5, proto::encode(proto::HelloReply{5, 0, 20, "cup"})), rig.timer.now());
+  rig.radio.deliver(from_mote(6, proto::encode(proto::HelloReply{6, 0, 20, "pot"})), rig.timer.now());
+  rig.discovery.send_sleep(core::ports::kBroadcastAddress, Time::s(2));
+  const std::size_t sleeps = rig.radio.sent.size();
+  ASSERT_TRUE(rig.discovery.request_descriptors(6));
+  rig.timer.advance(Time::s(2));
+  EXPECT_EQ(rig.radio.sent.size(), sleeps);
+  rig.timer.advance(Time::ms(200));
+  EXPECT_EQ(rig.radio.sent.size(), sleeps + 1);
+  EXPECT_EQ(rig.radio.sent.back().destination, 6);
+}
+
+TEST(Discovery, HoldsAllBlocksOnlyWhenEveryBlockArrived) {
+  Rig rig;
+  rig.radio.deliver(from_mote(5, proto::encode(proto::HelloReply{5, 0, 2, "cup"})), rig.timer.now());
+  EXPECT_FALSE(rig.discovery.holds_all_blocks(5));
+  EXPECT_FALSE(rig.discovery.holds_all_blocks(9));
+  for (std::uint16_t sid = 0; sid < 2; ++sid) {
+    for (const auto& f : proto::fragment_block(sid, std::vector<std::uint8_t>(5, 1)))
+      rig.radio.deliver(from_mote(5, proto::encode(f)), rig.timer.now());
+    EXPECT_EQ(rig.discovery.holds_all_blocks(5), sid == 1);
+  }
+}
+
 }  // namespace
 }  // namespace smartobj::core::robot
