@@ -213,11 +213,15 @@ struct CoSimulation::Impl {
     replay.truth_poses.push_back({sim.now(), world.pose()});
     record.odometry.push_back({sim.now(), explorer().driver().odometry_estimate().pose()});
     slam_path.push_back({sim.now(), explorer().slam().pose()});
+    // The follower's target moves on when a waypoint is reached; a finished route's target is past its end.
+    // (Comparing the follower's last index with that past-the-end value counted the final waypoint again at
+    // every sample for as long as a mission went on after its exploration.)
     const auto& f = explorer().driver().follower();
-    if (f.target_index() != last_target || (f.finished() && last_target != route_size())) {
+    const std::size_t target = f.finished() ? route_size() : f.target_index();
+    if (target != last_target) {
       ++waypoints_reached;
       record.events.add(sim.now(), "waypoint_reached", {{"index", last_target}, {"lap", f.laps()}});
-      last_target = f.finished() ? route_size() : f.target_index();
+      last_target = target;
     }
     if (mission && mission->phase() == core::robot::MissionPhase::kExplore && snapshots < 12 &&
         sim.now() - last_snapshot >= kCloudSnapshotPeriod && !explorer().slam().particle_clouds().empty())
