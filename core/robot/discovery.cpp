@@ -60,7 +60,6 @@ void Discovery::send_sleep(std::uint16_t mote_id, Time duration) {
     send(mote_id, proto::encode(proto::Sleep{ms}));
     ++stats_.sleeps_sent;
   }
-  // The mote's sleep starts when the SLEEP arrives, after the channel access delay: a margin on top.
   const Time awake = timer_.now() + duration + kSleepMargin;
   if (mote_id == kBroadcastAddress) {
     for (const auto& [id, m] : motes_) awake_at_[id] = std::max(awake_at_[id], awake);
