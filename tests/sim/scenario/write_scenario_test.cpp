@@ -146,6 +146,46 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(x.energy.rx_ma, y.energy.rx_ma);
   EXPECT_EQ(x.energy.idle_ma, y.energy.idle_ma);
   EXPECT_EQ(x.energy.sleep_ma, y.energy.sleep_ma);
+  const camera::CameraConfig &c = a.camera, &d = b.camera;
+  EXPECT_EQ(c.width, d.width);
+  EXPECT_EQ(c.height, d.height);
+  EXPECT_EQ(c.hfov_deg, d.hfov_deg);
+  EXPECT_EQ(c.k1, d.k1);
+  EXPECT_EQ(c.k2, d.k2);
+  EXPECT_EQ(c.frame_rate_hz, d.frame_rate_hz);
+  EXPECT_EQ(c.exposure.mode, d.exposure.mode);
+  EXPECT_EQ(c.exposure.fixed_exposure_ms, d.exposure.fixed_exposure_ms);
+  EXPECT_EQ(c.exposure.fixed_gain, d.exposure.fixed_gain);
+  EXPECT_EQ(c.exposure.max_exposure_ms, d.exposure.max_exposure_ms);
+  EXPECT_EQ(c.exposure.max_gain, d.exposure.max_gain);
+  EXPECT_EQ(c.sensor.full_well_e, d.sensor.full_well_e);
+  EXPECT_EQ(c.sensor.read_noise_e, d.sensor.read_noise_e);
+  EXPECT_EQ(c.sensor.gamma, d.sensor.gamma);
+  EXPECT_EQ(c.sensor.noise, d.sensor.noise);
+  EXPECT_EQ(c.blur.max_subframes, d.blur.max_subframes);
+  EXPECT_EQ(c.blur.max_px_per_subframe, d.blur.max_px_per_subframe);
+  ASSERT_EQ(a.mission.has_value(), b.mission.has_value());
+  if (!a.mission) return;
+  const Mission &m = *a.mission, &n = *b.mission;
+  EXPECT_EQ(m.targets, n.targets);
+  EXPECT_EQ(m.floor_plan, n.floor_plan);
+  EXPECT_EQ(m.explore_timeout_s, n.explore_timeout_s);
+  EXPECT_EQ(m.search_radius_m, n.search_radius_m);
+  EXPECT_EQ(m.standoff_m, n.standoff_m);
+  EXPECT_EQ(m.scan_turn_rate_rad_s, n.scan_turn_rate_rad_s);
+  EXPECT_EQ(m.scan_half_width_rad, n.scan_half_width_rad);
+  EXPECT_EQ(m.viewpoints, n.viewpoints);
+  EXPECT_EQ(m.retry_moved_m, n.retry_moved_m);
+  EXPECT_EQ(m.max_learned_detour_m, n.max_learned_detour_m);
+  EXPECT_EQ(m.phase_timeout_s, n.phase_timeout_s);
+  EXPECT_EQ(m.sleep_s, n.sleep_s);
+  EXPECT_EQ(m.refine_frames, n.refine_frames);
+  EXPECT_EQ(m.localisation, n.localisation);
+  EXPECT_EQ(m.fuse_camera, n.fuse_camera);
+  EXPECT_EQ(m.descriptors.method, n.descriptors.method);
+  EXPECT_EQ(m.descriptors.distances_m, n.descriptors.distances_m);
+  EXPECT_EQ(m.descriptors.step_rad, n.descriptors.step_rad);
+  EXPECT_EQ(m.descriptors.budget_bytes, n.descriptors.budget_bytes);
 }
 
 // load -> write -> load -> write: the two texts are identical and the structs match.
@@ -162,6 +202,7 @@ void check_round_trip(const std::string& path) {
 TEST(WriteScenario, OfficeRoundTripsExactly) { check_round_trip("scenarios/office.yaml"); }
 TEST(WriteScenario, MinimalRoundTripsExactly) { check_round_trip("tests/sim/scenario/valid/minimal.yaml"); }
 TEST(WriteScenario, TexturedRoundTripsExactly) { check_round_trip("tests/sim/scenario/valid/textured.yaml"); }
+TEST(WriteScenario, MissionAndCameraRoundTripExactly) { check_round_trip("tests/sim/scenario/valid/mission.yaml"); }
 
 TEST(WriteScenario, IsDeterministicAndCarriesProvenanceInAComment) {
   const Scenario s = load_scenario("scenarios/office.yaml");
