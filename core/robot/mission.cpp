@@ -47,6 +47,9 @@ struct Mission::Target {
   std::vector<Viewpoint> viewpoints;    // tried so far
   vision::DescriptorCloud cloud;  // the recogniser keeps a pointer to it
   std::unique_ptr<vision::Recogniser> recogniser;
+  // Features of the cloud's method when its manufacturer used another than the robot's own (the
+  // matcher compares like with like); null otherwise.
+  std::unique_ptr<vision::FeatureExtractor> extractor;
   std::size_t cloud_size = 0;
   std::vector<double> scan_headings;   // robot headings the sweep turns to, in order
   std::size_t scan_step = 0;
@@ -424,6 +427,12 @@ void Mission::on_transfer(const TransferStatus& s) {
     give_up(blocks.empty() ? "mote silent: no descriptor arrived" : "too few valid descriptors");
     return;
   }
+  if (decoded.cloud.method != config_.method) {
+    const std::string theirs(vision::method_name(decoded.cloud.method)), ours(vision::method_name(config_.method));
+    emit("descriptor_method", s.mote_id, "a " + theirs + " cloud: this target's frames are described with " + theirs +
+                                             " instead of " + ours);
+    target_->extractor = frame_extractor(decoded.cloud.method, config_.frame_max_features);
+  }
   target_->cloud_size = decoded.cloud.size();
   target_->cloud = std::move(decoded.cloud);
   target_->recogniser = std::make_unique<vision::Recogniser>(target_->cloud, config_.recogniser);
@@ -456,7 +465,8 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   const double exposure_s = (frame.exposure_end - frame.exposure_start).seconds();
   const double yaw_rate = track_.yaw_rate(frame.exposure_start, frame.exposure_end);
   const vision::BlurPrior prior = vision::blur_prior_from_motion(frame.intrinsics, exposure_s, yaw_rate);
-  const vision::Recognition r = target_->recogniser->recognise(frame, *extractor_, &prior);
+  const vision::FeatureExtractor& extractor = target_->extractor ? *target_->extractor : *extractor_;
+  const vision::Recognition r = target_->recogniser->recognise(frame, extractor, &prior);
   if (on_recognition_) on_recognition_(frame, r, target_->id);
   const bool seen = plausible_sighting(r, frame.intrinsics);
   if (r.present && !seen) emit("implausible", target_->id, std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");

@@ -73,6 +73,17 @@ SceneObject parse_object(const YAML::Node& node, const std::string& what, const 
   }
   o.height_m = map.required_number("height_m", Range{0.01, 3.0});
   parse_texture(map, ctx, o.texture, o.texture_file, true);
+  if (map.has("descriptor_method")) {
+    if (!o.mote_id)
+      throw ScenarioError(map.location_of("descriptor_method"),
+                          what + ".descriptor_method: only a smart object (with a mote_id) carries descriptors");
+    const std::string method = map.string("descriptor_method", "");
+    core::vision::Method m{};
+    if (!core::vision::parse_method(method, m))
+      throw ScenarioError(map.location_of("descriptor_method"),
+                          what + ".descriptor_method: expected mobif, sift, orb or akaze, got '" + method + "'");
+    o.descriptor_method = m;
+  }
   map.finish();
   return o;
 }

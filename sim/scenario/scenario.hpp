@@ -67,6 +67,9 @@ struct SceneObject {
   double height_m = 0.3;
   std::string texture;       // a built-in texture name, or empty when texture_file is set
   std::string texture_file;  // absolute path, resolved against the scenario's folder
+  // A smart object whose manufacturer described it with another method than mission.descriptors.method
+  // (the robot then extracts that method's features for this target only). Absent: the mission's method.
+  std::optional<core::vision::Method> descriptor_method;
   SourceLocation where;
   bool is_smart() const { return mote_id.has_value(); }
 };

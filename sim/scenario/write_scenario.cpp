@@ -130,6 +130,7 @@ void write_objects(YAML::Emitter& out, const Scenario& s) {
     kv(out, "height_m", o.height_m);
     if (!o.texture_file.empty()) kv(out, "texture_file", o.texture_file);
     else kv(out, "texture", o.texture);
+    if (o.descriptor_method) kv(out, "descriptor_method", std::string(core::vision::method_name(*o.descriptor_method)));
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;

@@ -56,6 +56,29 @@ TEST(MissionRun, OnlyTheWantedObjectIsTargetedAndFramesAreWrittenWhenAsked) {
   fs::remove_all(out);
 }
 
+// A manufacturer that described its object with SIFT or ORB while the robot's own method is MoBIF: the mote's
+// cloud is valid, only of another kind. The matcher compares like with like (it asserts the methods agree),
+// so the robot describes that target's frames with the cloud's method; before, the first scan frame threw
+// out of the frame handler and ended the run.
+TEST(MissionRun, AnObjectDescribedWithAnotherMethodIsSearchedWithThatMethod) {
+  for (const auto method : {core::vision::Method::kSift, core::vision::Method::kOrb}) {
+    const std::string name(core::vision::method_name(method));
+    SCOPED_TRACE(name);
+    scenario::Scenario s = scenario::load_scenario("scenarios/mission_small.yaml");
+    ASSERT_EQ(s.mission->descriptors.method, core::vision::Method::kMobif);
+    s.mission->targets = {"shoe_box"};
+    for (auto& o : s.objects)
+      if (o.name == "shoe_box") o.descriptor_method = method;
+    const fs::path out = run_small(s, "method-" + name);
+    const std::string events = slurp(out / "events.jsonl");
+    EXPECT_NE(events.find("\"type\":\"mission_descriptor_method\",\"mote\":2,\"detail\":\"a " + name + " cloud"),
+              std::string::npos);
+    EXPECT_NE(events.find("\"type\":\"mission_scan\",\"mote\":2"), std::string::npos);
+    EXPECT_NE(events.find("mission_mission_complete"), std::string::npos);
+    fs::remove_all(out);
+  }
+}
+
 // office.yaml, seed 3: at 138.45 s the robot stalls in the door from the west room to the north-east one, its
 // pose 0.2-0.3 m off. With max_learned_detour_m (the office sets 5 m) the door stays open in its plan and the
 // leg is retried with the steering shifted across it; at 0 the stall becomes an obstacle in the door. Until

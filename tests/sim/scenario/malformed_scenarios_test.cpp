@@ -83,6 +83,9 @@ const Expected kCases[] = {
     {"mission_target_typo.yaml", 8, 3, "mission.targets: 'mugg' is not the name of a smart object (did you mean 'mug'?)"},
     {"mission_bad_method.yaml", 10, 5, "mission.descriptors.method: expected mobif, sift, orb or akaze, got 'surf'"},
     {"mission_negative_learned_detour.yaml", 6, 25, "mission.max_learned_detour_m: expected a number in [0, 1000], got -2"},
+    {"object_descriptor_method_unknown.yaml", 6, 29, "objects[0].descriptor_method: expected mobif, sift, orb or akaze, got 'surf'"},
+    {"object_descriptor_method_on_dummy.yaml", 7, 5,
+     "objects[0].descriptor_method: only a smart object (with a mote_id) carries descriptors"},
     {"polygon_two_points.yaml", 4, 16, "world.walls[0].polygon: expected at least 3 points, got 2"},
     {"theta_and_theta_deg.yaml", 4, 35, "robot.start.theta: give either 'theta' (radians) or 'theta_deg', not both"},
 };

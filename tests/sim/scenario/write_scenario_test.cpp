@@ -74,6 +74,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(x.height_m, y.height_m) << what;
     EXPECT_EQ(x.texture, y.texture) << what;
     EXPECT_EQ(x.texture_file, y.texture_file) << what;
+    EXPECT_EQ(x.descriptor_method, y.descriptor_method) << what;
   }
   const Robot &r = a.robot, &q = b.robot;
   expect_same_pose(r.start, q.start, "robot.start");

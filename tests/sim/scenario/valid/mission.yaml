@@ -5,7 +5,7 @@ world:
 robot:
   start: {x: 1, y: 1}
 objects:
-  - {name: mug, pose: {x: 5, y: 4}, shape: cylinder, diameter_m: 0.08, height_m: 0.1, texture: mug, mote_id: 3}
+  - {name: mug, pose: {x: 5, y: 4}, shape: cylinder, diameter_m: 0.08, height_m: 0.1, texture: mug, mote_id: 3, descriptor_method: orb}
 slam:
   sigma_db: 5
 camera:
