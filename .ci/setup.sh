@@ -48,7 +48,7 @@ werror_flag=()
 if [[ "$mode" == fuzz ]]; then
   # A separate clang build holding only the fuzzers (tests/fuzz); each runs a seeded, fixed number of inputs.
   CC=clang-14 CXX=clang++-14 cmake -S . -B build/fuzz -G Ninja -DSMARTOBJ_BUILD_BENCH=OFF >/dev/null
-  cmake --build build/fuzz -j "$jobs" --target protocol_fuzz
+  cmake --build build/fuzz -j "$jobs" --target protocol_fuzz cloud_fuzz
   ctest --test-dir build/fuzz -L fuzz --output-on-failure
   exit 0
 fi
