@@ -49,8 +49,15 @@ class Explorer {
     if (on_camera_fix_) on_camera_fix_(fix);
     return used;
   }
-  // With the other two listeners: SLAM's whole input sequence, camera fixes included.
+  // A heading fix into SLAM (RangeOnlySlam::observe_heading), then the heading-fix listener.
+  bool observe_heading_fix(const slam::HeadingFix& fix) {
+    const bool used = slam_.observe_heading(fix);
+    if (on_heading_fix_) on_heading_fix_(fix);
+    return used;
+  }
+  // With the other two listeners: SLAM's whole input sequence, camera and heading fixes included.
   void set_camera_fix_listener(std::function<void(const slam::CameraFix&)> fn) { on_camera_fix_ = std::move(fn); }
+  void set_heading_fix_listener(std::function<void(const slam::HeadingFix&)> fn) { on_heading_fix_ = std::move(fn); }
 
  private:
   RouteDriver driver_;
@@ -59,6 +66,7 @@ class Explorer {
   std::function<void(const slam::RangeObservation&)> on_observation_;
   std::function<void(const ports::OdometryIncrement&)> on_odometry_;
   std::function<void(const slam::CameraFix&)> on_camera_fix_;
+  std::function<void(const slam::HeadingFix&)> on_heading_fix_;
 };
 
 }  // namespace smartobj::core::robot

@@ -157,6 +157,34 @@ void Mission::set_phase(MissionPhase p) {
   camera_.set_streaming(p == MissionPhase::kScan || p == MissionPhase::kRefine);
 }
 
+void Mission::schedule_compass_frame() {
+  if (!config_.floor_compass || phase_ == MissionPhase::kDone || phase_ == MissionPhase::kScan ||
+      phase_ == MissionPhase::kRefine)
+    return;
+  if (timer_.now() >= next_compass_frame_) camera_.set_streaming(true);
+}
+
+void Mission::read_compass(const ports::CameraFrame& frame) {
+  if (phase_ != MissionPhase::kScan && phase_ != MissionPhase::kRefine) {
+    camera_.set_streaming(false);  // one frame per compass_period outside the camera's own phases
+    next_compass_frame_ = timer_.now() + config_.compass_period;
+  }
+  if (std::abs(track_.yaw_rate(frame.exposure_start, frame.exposure_end)) > config_.compass_max_yaw_rate) return;
+  const CameraMount2D& m = config_.camera_mount;
+  const auto reading = vision::read_floor_compass(frame.image, frame.intrinsics, {m.x_m, m.y_m, m.z_m, m.yaw_rad, m.pitch_rad},
+                                                  config_.compass);
+  if (!reading) return;
+  // The grid gives the heading modulo 90 degrees: the value nearest the estimate at mid-exposure, carried to
+  // the latest pose by the turn the track has seen since.
+  const Pose2D at = track_.at(mid_exposure(frame));
+  const double seen = at.theta + vision::wrap_quarter_turn(config_.floor_grid_angle_rad - reading->grid_in_robot_rad - at.theta);
+  slam::HeadingFix fix;
+  fix.time = timer_.now();
+  fix.heading_rad = common::wrap_angle(seen + common::wrap_angle(track_.at(timer_.now()).theta - at.theta));
+  fix.sigma_rad = reading->sigma_rad;
+  explorer_.observe_heading_fix(fix);
+}
+
 void Mission::command(double v, double omega) {
   const double b = config_.explore.route.wheel_base_m;
   drive_.set_wheel_speeds(v - omega * b / 2, v + omega * b / 2);
@@ -231,7 +259,10 @@ void Mission::tick() {
     case MissionPhase::kDone:
       return;
   }
-  if (phase_ != MissionPhase::kDone) tick_timer_ = timer_.call_in(config_.explore.control_period, [this] { tick(); });
+  if (phase_ != MissionPhase::kDone) {
+    schedule_compass_frame();
+    tick_timer_ = timer_.call_in(config_.explore.control_period, [this] { tick(); });
+  }
 }
 
 void Mission::finish_exploration(const std::string& why) {
@@ -458,6 +489,7 @@ void Mission::start_scan() {
 }
 
 void Mission::on_frame(const ports::CameraFrame& frame) {
+  if (config_.floor_compass) read_compass(frame);
   if (!target_ || !target_->recogniser) return;
   if (phase_ != MissionPhase::kScan && phase_ != MissionPhase::kRefine) return;
   if (frame.exposure_start < phase_start_) return;  // exposed before this phase began

@@ -111,6 +111,10 @@ class Mission {
   void start_scan();
   void on_frame(const ports::CameraFrame& frame);
   void on_sighting(const ports::CameraFrame& frame, const vision::Recognition& r);
+  // The floor compass (MissionConfig::floor_compass): the frame's heading reading into SLAM.
+  void read_compass(const ports::CameraFrame& frame);
+  // Outside scanning and refining, the camera streams only for the compass's next frame.
+  void schedule_compass_frame();
   void start_refine();
   void label(bool refined);
   // `search_failed`: the camera search around the estimate found nothing (no viewpoint saw the object or
@@ -151,6 +155,7 @@ class Mission {
   TargetQueue queue_;
   std::vector<ObjectLabel> labels_;
   ports::TimerHandle tick_timer_;
+  common::Time next_compass_frame_;
 
   std::function<void(const MissionEvent&)> on_event_;
   std::function<void(const ports::CameraFrame&, const vision::Recognition&, std::uint16_t)> on_recognition_;

@@ -11,6 +11,7 @@
 #include "core/robot/grid_planner.hpp"
 #include "core/robot/localisation.hpp"
 #include "core/vision/features.hpp"
+#include "core/vision/floor_compass.hpp"
 #include "core/vision/recogniser.hpp"
 
 namespace smartobj::core::robot {
@@ -20,6 +21,7 @@ namespace smartobj::core::robot {
 struct CameraMount2D {
   double x_m = 0.15, y_m = 0.0, yaw_rad = 0.0;
   double pitch_rad = 0.0;
+  double z_m = 1.0;  // height above the floor (the floor compass projects through it)
 };
 
 struct MissionConfig {
@@ -36,6 +38,15 @@ struct MissionConfig {
   // 15 % at 1-2 m, bench/mission), its bearing from pixels plus the mount's calibration.
   double camera_range_sigma_fraction = 0.15;
   double camera_bearing_sigma_rad = 0.03;
+  // The floor compass (core/vision/floor_compass.hpp): a frame every compass_period in every phase (every frame
+  // while scanning and refining), whose floor grid gives the heading modulo 90 degrees; the grid's lines run at
+  // floor_grid_angle_rad in the map frame. Frames taken while turning faster than compass_max_yaw_rate are
+  // not read (their lines are smeared). Off: the heading comes from odometry and ranges only.
+  bool floor_compass = false;
+  double floor_grid_angle_rad = 0.0;
+  common::Time compass_period = common::Time::s(1);
+  double compass_max_yaw_rate = 0.3;
+  vision::FloorCompassParams compass;
   common::Time explore_timeout = common::Time::s(400);
   common::Time phase_timeout = common::Time::s(90);  // travel, transfer, scan and approach each
   common::Time sleep_duration = common::Time::s(15);  // SLEEP to the other motes in Discovery Mode

@@ -108,13 +108,26 @@ UpdateOutcome EkfSlam::update(std::uint16_t id, const ScalarMeasurement& meas, d
   if (ht != 0.0) v += p.col(2) * ht;
   const double hph = hx * v(0) + hy * v(1) + ht * v(2) + hmx * v(j) + hmy * v(j + 1);
   const double s = hph + meas.variance;
+  return apply_scalar(v, s, meas.innovation, gate_nis);
+}
+
+UpdateOutcome EkfSlam::update_heading(double innovation, double variance, double gate_nis) {
+  assert(variance > 0.0);
+  const auto n = static_cast<Eigen::Index>(dim_);
+  const Eigen::VectorXd v = P_.topLeftCorner(n, n).col(2);  // P H^T with H = e_theta
+  return apply_scalar(v, v(2) + variance, innovation, gate_nis);
+}
+
+UpdateOutcome EkfSlam::apply_scalar(const Eigen::VectorXd& v, double s, double innovation, double gate_nis) {
+  const auto n = static_cast<Eigen::Index>(dim_);
+  auto p = P_.topLeftCorner(n, n);
   UpdateOutcome out;
-  out.nis = meas.innovation * meas.innovation / s;
+  out.nis = innovation * innovation / s;
   out.innovation_variance = s;
   if (!(s > 0.0) || (gate_nis > 0.0 && out.nis > gate_nis)) return out;
 
   const Eigen::VectorXd k = v / s;
-  mu_.head(n) += k * meas.innovation;
+  mu_.head(n) += k * innovation;
   mu_(2) = common::wrap_angle(mu_(2));
   // Joseph form, scalar case: P <- P + w w^T - (k v^T + v k^T), w = sqrt(s) k. Entry (r, c) and (c, r)
   // are the same products summed in swapped order, so the result is bit-exactly symmetric.

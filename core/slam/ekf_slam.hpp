@@ -71,6 +71,9 @@ class EkfSlam {
 
   // Kalman update; rejected (state untouched) if y^2/S > gate_nis (gate_nis <= 0 disables gating).
   UpdateOutcome update(std::uint16_t id, const ScalarMeasurement& m, double gate_nis);
+  // A direct measurement of the robot's heading (a compass): innovation z - theta (wrapped by the caller),
+  // variance R. Same gating and covariance update as a range; H touches the heading only, so v = P e_theta.
+  UpdateOutcome update_heading(double innovation, double variance, double gate_nis);
 
   bool has_mote(std::uint16_t id) const { return index_.count(id) != 0; }
   std::size_t mote_count() const { return index_.size(); }
@@ -96,6 +99,8 @@ class EkfSlam {
 
  private:
   Eigen::Index offset_of(std::uint16_t id) const;
+  // The Kalman step shared by every scalar update: v = P H^T, s = H P H^T + R.
+  UpdateOutcome apply_scalar(const Eigen::VectorXd& v, double s, double innovation, double gate_nis);
   void reserve(std::size_t dim);
   OdometryBias bias_mean() const;
 

@@ -210,6 +210,12 @@ bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
   return true;
 }
 
+bool RangeOnlySlam::observe_heading(const HeadingFix& fix) {
+  if (!std::isfinite(fix.heading_rad) || !(fix.sigma_rad > 0.0) || !std::isfinite(fix.sigma_rad)) return false;
+  const double innovation = common::wrap_angle(fix.heading_rad - ekf_.pose().theta);
+  return ekf_.update_heading(innovation, fix.sigma_rad * fix.sigma_rad, config_.gate_nis).applied;
+}
+
 std::optional<MoteEstimate> RangeOnlySlam::mote(std::uint16_t id) const {
   const auto b = book_.find(id);
   if (b == book_.end()) return std::nullopt;

@@ -25,6 +25,7 @@
 #include "core/ranging/wall_loss_model.hpp"
 #include "core/slam/camera_fix.hpp"
 #include "core/slam/ekf_slam.hpp"
+#include "core/slam/heading_fix.hpp"
 #include "core/slam/environment_bounds.hpp"
 #include "core/slam/information_window.hpp"
 #include "core/slam/innovation_monitor.hpp"
@@ -117,6 +118,10 @@ class RangeOnlySlam {
   // still initialising joins the EKF from the fix at once (its particle filter is dropped). False when the
   // mote was never heard or the fix is degenerate (range below 5 cm, non-finite, sigmas not positive).
   bool observe_fix(const CameraFix& fix);
+  // A heading fix (heading_fix.hpp): one scalar update of the heading, gated like a range (gate_nis), and
+  // through the pose's cross-covariances it moves the robot's position and the motes too. False when gated
+  // out or degenerate (non-finite, sigma not positive).
+  bool observe_heading(const HeadingFix& fix);
 
   common::Pose2D pose() const { return ekf_.pose(); }
   Eigen::Matrix3d pose_cov() const { return ekf_.pose_cov(); }

@@ -16,6 +16,7 @@
 #include "core/common/time.hpp"
 #include "core/ports/odometry.hpp"
 #include "core/slam/camera_fix.hpp"
+#include "core/slam/heading_fix.hpp"
 #include "core/slam/range_observation.hpp"
 
 namespace smartobj::core::slam {
@@ -35,7 +36,7 @@ struct RangeRecord {
   double range_m = 0.0;
 };
 
-using ReplayEvent = std::variant<ports::OdometryIncrement, RangeObservation, RangeRecord, CameraFix>;
+using ReplayEvent = std::variant<ports::OdometryIncrement, RangeObservation, RangeRecord, CameraFix, HeadingFix>;
 
 struct TruthPose {
   common::Time time;

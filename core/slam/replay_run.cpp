@@ -53,6 +53,8 @@ ReplayResult run_replay(const ReplayLog& log, const RangeOnlySlamConfig& config,
       slam.observe(*o);
     } else if (const auto* f = std::get_if<CameraFix>(&e)) {
       slam.observe_fix(*f);
+    } else if (const auto* h = std::get_if<HeadingFix>(&e)) {
+      slam.observe_heading(*h);
     } else {
       const auto& r = std::get<RangeRecord>(e);
       slam.observe({r.time, r.mote_id, config.path_loss.expected_dbm(r.range_m)});

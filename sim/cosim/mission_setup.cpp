@@ -30,7 +30,7 @@ core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   c.planner.clearance_m = std::hypot(s.robot.body_length_m, s.robot.body_width_m) / 2 + 0.03;
   c.planner.preferred_clearance_m = c.planner.clearance_m + 0.35;
   c.camera_mount = {s.robot.camera_mount.x_m, s.robot.camera_mount.y_m, s.robot.camera_mount.yaw,
-                    s.robot.camera_mount.pitch};
+                    s.robot.camera_mount.pitch, s.robot.camera_mount.z_m};
   c.explore_timeout = core::common::Time::from_seconds(m.explore_timeout_s);
   c.phase_timeout = core::common::Time::from_seconds(m.phase_timeout_s);
   c.sleep_duration = core::common::Time::from_seconds(m.sleep_s);
@@ -44,6 +44,8 @@ core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   c.refine_frames = m.refine_frames;
   c.localisation = m.localisation;
   c.fuse_camera_fixes = m.fuse_camera;
+  c.floor_compass = m.floor_compass;
+  c.floor_grid_angle_rad = m.floor_grid_angle_rad;
   c.method = m.descriptors.method;
   return c;
 }

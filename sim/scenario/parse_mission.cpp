@@ -62,6 +62,11 @@ void parse_mission(const YAML::Node& node, const ParseContext& ctx, Mission& m) 
   m.fuse_camera = map.boolean("fuse_camera", m.fuse_camera);
   if (m.fuse_camera && m.localisation != core::robot::Localisation::kSlam)
     throw ScenarioError(map.location_of("fuse_camera"), "mission.fuse_camera: needs 'localisation: slam' (the fixes go into the SLAM map)");
+  m.floor_compass = map.boolean("floor_compass", m.floor_compass);
+  m.floor_grid_angle_rad = read_angle(map, "floor_grid_angle", m.floor_grid_angle_rad);
+  if (!(std::abs(m.floor_grid_angle_rad) <= 3.1416))
+    throw ScenarioError(map.location_of(map.has("floor_grid_angle") ? "floor_grid_angle" : "floor_grid_angle_deg"),
+                        "mission.floor_grid_angle: expected -180 to 180 degrees");
   if (const YAML::Node d = map.child("descriptors")) parse_descriptors(d, ctx, m.descriptors);
   map.finish();
 }

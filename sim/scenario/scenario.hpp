@@ -187,6 +187,10 @@ struct Mission {
   // The pose the mission steers by and labels from: dead reckoning (default) or the SLAM estimate.
   core::robot::Localisation localisation = core::robot::Localisation::kDeadReckoning;
   bool fuse_camera = false;          // with localisation slam: camera fixes into the SLAM map, labels from it
+  // The floor compass: the heading read from the floor's grid of lines (core/vision/floor_compass.hpp), which
+  // runs at floor_grid_angle_rad in the map frame (0: along the x axis, as the simulated tiles do).
+  bool floor_compass = false;
+  double floor_grid_angle_rad = 0.0;
   DescriptorSettings descriptors;
   SourceLocation where;
 };

@@ -303,6 +303,8 @@ void write_mission(YAML::Emitter& out, const Mission& m) {
   kv(out, "refine_frames", static_cast<std::int64_t>(m.refine_frames));
   kv(out, "localisation", std::string(core::robot::to_string(m.localisation)));
   kv(out, "fuse_camera", m.fuse_camera);
+  kv(out, "floor_compass", m.floor_compass);
+  kv(out, "floor_grid_angle", m.floor_grid_angle_rad);
   out << YAML::Key << "descriptors" << YAML::Value << YAML::BeginMap;
   kv(out, "method", std::string(core::vision::method_name(m.descriptors.method)));
   out << YAML::Key << "distances_m" << YAML::Value << YAML::Flow << YAML::BeginSeq;

@@ -126,6 +126,11 @@ std::map<std::uint16_t, double> slam_crlb_rms(const core::slam::ReplayLog& log, 
                        fix->sigma_bearing_rad * fix->sigma_bearing_rad);
       continue;
     }
+    if (const auto* h = std::get_if<core::slam::HeadingFix>(&e); h && model.heading_fixes) {
+      // A compass reading of the heading: H = e_theta, with its stated noise.
+      scalar_update<1>(p, ph, {{{2, 1.0}}}, h->sigma_rad * h->sigma_rad);
+      continue;
+    }
     const auto* obs = std::get_if<core::slam::RangeObservation>(&e);
     if (!obs) continue;  // a range record is not this model's measurement
     const auto it = slot.find(obs->mote_id);

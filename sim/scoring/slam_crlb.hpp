@@ -44,6 +44,7 @@ struct SlamBoundModel {
   // Camera fixes in the log (range and bearing of the object from the robot centre, with the noise each
   // fix states): what a map with fused camera fixes can reach.
   bool camera_fixes = true;
+  bool heading_fixes = true;  // floor-compass headings with their stated noise (heading_fix.hpp)
 };
 
 // sqrt(trace) of each heard mote's bound covariance (m). Needs log.truth_poses and log.truth_motes;

@@ -63,6 +63,35 @@ TEST(EkfSlam, SparseUpdateMatchesDenseJosephForm) {
   EXPECT_LT((ekf.mean() - x1).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+// A heading measurement is the dense Joseph update with H = e_theta; through the cross-covariances it moves
+// the position and the motes as well, and the gate refuses one too far from the estimate.
+TEST(EkfSlam, HeadingUpdateMatchesDenseJosephFormAndIsGated) {
+  EkfSlam ekf = make_filter_with_motes(3);
+  const Eigen::MatrixXd p0 = ekf.covariance();
+  const Eigen::VectorXd x0 = ekf.mean();
+  const auto n = p0.rows();
+  const double r = 0.01 * 0.01, innovation = 0.004;
+  ASSERT_TRUE(ekf.update_heading(innovation, r, 9.0).applied);
+  Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(n);
+  h(2) = 1.0;
+  const double s = p0(2, 2) + r;
+  const Eigen::VectorXd k = p0 * h.transpose() / s;
+  const Eigen::MatrixXd ikh = Eigen::MatrixXd::Identity(n, n) - k * h;
+  const Eigen::MatrixXd joseph = ikh * p0 * ikh.transpose() + r * k * k.transpose();
+  EXPECT_LT((ekf.covariance() - joseph).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((ekf.mean() - (x0 + k * innovation)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NE(ekf.mean()(0), x0(0));  // the position moved with the heading
+  EXPECT_LT(ekf.covariance()(2, 2), p0(2, 2));
+  EXPECT_EQ(ekf.covariance(), ekf.covariance().transpose());
+
+  const Eigen::VectorXd x1 = ekf.mean();
+  const double far = 4.0 * std::sqrt(ekf.covariance()(2, 2) + r);  // NIS 16 > 9
+  const UpdateOutcome refused = ekf.update_heading(far, r, 9.0);
+  EXPECT_FALSE(refused.applied);
+  EXPECT_NEAR(refused.nis, 16.0, 1e-9);
+  EXPECT_EQ(ekf.mean(), x1);
+}
+
 TEST(EkfSlam, CovarianceStaysExactlySymmetricAndPositiveDefinite) {
   EkfSlam ekf = make_filter_with_motes(6);
   common::Rng rng(5);

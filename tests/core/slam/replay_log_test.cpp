@@ -33,6 +33,7 @@ ReplayLog sample_log() {
     if (k % 7 == 0) log.events.emplace_back(RangeRecord{t, 9, 3.0 + r.uniform()});
     const double bearing = std::atan2(7.25 - pose.y, 6.1 - pose.x) - pose.theta;
     if (k % 50 == 49) log.events.emplace_back(CameraFix{t, 3, dist + r.normal(0, 0.1), bearing + r.normal(0, 0.02), 0.15, 0.03});
+    if (k % 30 == 11) log.events.emplace_back(HeadingFix{t, pose.theta + r.normal(0, 0.01), 0.01});
   }
   return log;
 }
@@ -67,6 +68,11 @@ TEST(ReplayLog, WriteThenReadGivesIdenticalRecords) {
       EXPECT_EQ(c->bearing_rad, f.bearing_rad);
       EXPECT_EQ(c->sigma_range_m, f.sigma_range_m);
       EXPECT_EQ(c->sigma_bearing_rad, f.sigma_bearing_rad);
+    } else if (const auto* h = std::get_if<HeadingFix>(&a.events[i])) {
+      const auto& g = std::get<HeadingFix>(b.events[i]);
+      EXPECT_EQ(h->time, g.time);
+      EXPECT_EQ(h->heading_rad, g.heading_rad);
+      EXPECT_EQ(h->sigma_rad, g.sigma_rad);
     } else {
       const auto& x = std::get<RangeRecord>(a.events[i]);
       const auto& y = std::get<RangeRecord>(b.events[i]);

@@ -34,4 +34,6 @@ mission:
   refine_frames: 4
   localisation: slam
   fuse_camera: true
+  floor_compass: true
+  floor_grid_angle_deg: 15
   descriptors: {method: sift, distances_m: [1, 2], step_deg: 45, budget_bytes: 65536}
