@@ -144,6 +144,11 @@ mission:
   # paired seeds (bench/mission/README.md): +0.65 objects associated correctly [-0.14, 1.44], -0.5 false
   # labels [-1.28, 0.28], refined error -0.10 m [-0.21, 0.01]; every figure moved the right way.
   fuse_camera: true
+  # The floor compass: the tiles' lines give the heading modulo 90 degrees, a frame a second (every frame
+  # while scanning), into SLAM. Without it the heading drifted by 6.5 degrees on average (up to 24) and took the
+  # pose 0.42 m off; with it 0.4 degrees and 0.1 m. 20 paired seeds (bench/mission/README.md, session 10): all 8
+  # in 17 instead of 13, placed right +1.55 [0.79, 2.31], refined error 0.46 -> 0.20 m [-0.37, -0.16].
+  floor_compass: true
   # 5 m views are useless in rooms of 4-6 m, and 219 descriptors (32 KB) left about 6 per view; at 96 KB
   # about 650 blocks take 14 s to transfer. The robot looks from 0.85-1.65 m, so views at 1, 1.4 and 2 m
   # (bench_office_views: 0.50 -> 0.55 of mission-like views recognised) rather than 1, 2 and 3 m.

@@ -81,8 +81,8 @@ namespace {
 
 using smartobj::test::slurp;
 
-// A mission that fuses camera fixes into SLAM (the office does) logs them in replay.csv, so its map
-// replays exactly too.
+// A mission that fuses camera fixes and floor-compass headings into SLAM (the office does) logs them in
+// replay.csv, so its map replays exactly too.
 TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
   const fs::path dir = fs::temp_directory_path() / "smartobj-cli-replay-fused";
   fs::remove_all(dir);
@@ -91,6 +91,7 @@ TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
   ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 3 --duration 130 --out " + (dir / "run").string()).exit_code, 0);
   const std::string log = slurp(dir / "run" / "replay.csv");
   ASSERT_NE(log.find("\ncamera_fix,"), std::string::npos) << "no camera fix in 130 s: the test proves nothing";
+  EXPECT_NE(log.find("\nheading_fix,"), std::string::npos) << "office.yaml's floor compass logged no heading fix";
   const Result r = smartobj("replay " + (dir / "run" / "replay.csv").string() + " --out " + (dir / "replay").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(slurp(dir / "run" / "motes.csv"), slurp(dir / "replay" / "motes.csv"));

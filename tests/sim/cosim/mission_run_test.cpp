@@ -87,6 +87,8 @@ TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
   scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
   ASSERT_TRUE(s.mission);
   ASSERT_GT(s.mission->max_learned_detour_m, 0.0);
+  // The stall needs the drift of a robot without the floor compass (with it the pose is right in the door).
+  s.mission->floor_compass = false;
   const auto run = [&](const std::string& tag) {
     CoSimulation cosim(s, {3, 140.0, "smartobj test"});
     const fs::path out = fs::temp_directory_path() / ("smartobj-mission-test-" + tag);
