@@ -11,7 +11,8 @@
 // never shows up from any viewpoint, or that cannot be reached is given up with the reason in an event,
 // and the mission goes on with the next one. The mission is done when no target is left.
 // Steering and labelling use dead reckoning or the SLAM pose (MissionConfig::localisation); the targets
-// come from the SLAM map, which shares dead reckoning's frame (the start).
+// come from the SLAM map, which shares dead reckoning's frame (the start). With MissionConfig::floor_compass
+// the camera also gives SLAM the heading, from a frame a second in every phase (core/vision/floor_compass.hpp).
 #include <functional>
 #include <memory>
 #include <optional>

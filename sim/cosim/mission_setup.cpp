@@ -46,6 +46,7 @@ core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   c.fuse_camera_fixes = m.fuse_camera;
   c.floor_compass = m.floor_compass;
   c.floor_grid_angle_rad = m.floor_grid_angle_rad;
+  c.compass_period = core::common::Time::from_seconds(m.compass_period_s);
   c.method = m.descriptors.method;
   return c;
 }

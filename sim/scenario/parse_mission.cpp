@@ -67,6 +67,7 @@ void parse_mission(const YAML::Node& node, const ParseContext& ctx, Mission& m) 
   if (!(std::abs(m.floor_grid_angle_rad) <= 3.1416))
     throw ScenarioError(map.location_of(map.has("floor_grid_angle") ? "floor_grid_angle" : "floor_grid_angle_deg"),
                         "mission.floor_grid_angle: expected -180 to 180 degrees");
+  m.compass_period_s = map.number("compass_period_s", m.compass_period_s, Range{0.05, 3600.0});
   if (const YAML::Node d = map.child("descriptors")) parse_descriptors(d, ctx, m.descriptors);
   map.finish();
 }

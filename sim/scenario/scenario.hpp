@@ -191,6 +191,7 @@ struct Mission {
   // runs at floor_grid_angle_rad in the map frame (0: along the x axis, as the simulated tiles do).
   bool floor_compass = false;
   double floor_grid_angle_rad = 0.0;
+  double compass_period_s = 1.0;     // a compass frame this often outside scanning and refining (each is rendered)
   DescriptorSettings descriptors;
   SourceLocation where;
 };

@@ -305,6 +305,7 @@ void write_mission(YAML::Emitter& out, const Mission& m) {
   kv(out, "fuse_camera", m.fuse_camera);
   kv(out, "floor_compass", m.floor_compass);
   kv(out, "floor_grid_angle", m.floor_grid_angle_rad);
+  kv(out, "compass_period_s", m.compass_period_s);
   out << YAML::Key << "descriptors" << YAML::Value << YAML::BeginMap;
   kv(out, "method", std::string(core::vision::method_name(m.descriptors.method)));
   out << YAML::Key << "distances_m" << YAML::Value << YAML::Flow << YAML::BeginSeq;

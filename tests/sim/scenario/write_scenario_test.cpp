@@ -185,6 +185,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(m.fuse_camera, n.fuse_camera);
   EXPECT_EQ(m.floor_compass, n.floor_compass);
   EXPECT_EQ(m.floor_grid_angle_rad, n.floor_grid_angle_rad);
+  EXPECT_EQ(m.compass_period_s, n.compass_period_s);
   EXPECT_EQ(m.descriptors.method, n.descriptors.method);
   EXPECT_EQ(m.descriptors.distances_m, n.descriptors.distances_m);
   EXPECT_EQ(m.descriptors.step_rad, n.descriptors.step_rad);

@@ -36,4 +36,5 @@ mission:
   fuse_camera: true
   floor_compass: true
   floor_grid_angle_deg: 15
+  compass_period_s: 2.5
   descriptors: {method: sift, distances_m: [1, 2], step_deg: 45, budget_bytes: 65536}
