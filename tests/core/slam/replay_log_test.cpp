@@ -134,6 +134,9 @@ TEST(ReplayLog, ErrorsNameSourceLineAndExpectation) {
   EXPECT_NE(read_error("smartobj-replay,1\nrange,1,2,-1\n").find("run.csv:2: expected range_m > 0"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\ncamera_fix,1,2,1.5,0.1,0.2\n").find("run.csv:2: expected 7 fields 'camera_fix,"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\ncamera_fix,1,2,1.5,0.1,0,0.03\n").find("run.csv:2: expected sigmas > 0"), std::string::npos);
+  EXPECT_NE(read_error("smartobj-replay,1\nheading_fix,1,0.3\n").find("run.csv:2: expected 4 fields 'heading_fix,time_ns,heading_rad,sigma_rad'"), std::string::npos);
+  EXPECT_NE(read_error("smartobj-replay,1\nheading_fix,1,0.3,0\n").find("run.csv:2: expected sigma_rad > 0"), std::string::npos);
+  EXPECT_NE(read_error("smartobj-replay,1\nheading_fix,1,north,0.01\n").find("run.csv:2: expected heading_rad as a finite number"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\nwheel,1,2\n").find("run.csv:2: expected a record kind"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\ntruth_mote,1,0,0\ntruth_mote,1,1,1\n").find("run.csv:3: duplicate truth_mote"), std::string::npos);
   EXPECT_THROW(read_replay_log_file("tests/core/slam/data/no_such_log.csv"), ReplayLogError);
