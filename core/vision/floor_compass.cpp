@@ -56,17 +56,24 @@ std::optional<CompassReading> read_floor_compass(const cv::Mat& image, const por
   const int top = first_row_within(k, camera, params.max_range_m);
   if (top >= image.rows - 8) return std::nullopt;
   const cv::Mat gray = to_gray(image)(cv::Range(top, image.rows), cv::Range::all());
-  cv::Mat smooth, edges;
-  cv::GaussianBlur(gray, smooth, cv::Size(5, 5), 1.2);
+  const int f = std::max(1, params.downsample);
+  cv::Mat small, smooth, edges;
+  if (f > 1) cv::resize(gray, small, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
+  else small = gray;
+  // The Hough lengths are in pixels of the image searched: scaled so a segment means the same on the floor.
+  cv::GaussianBlur(small, smooth, cv::Size(5, 5), 1.2 / f);
   cv::Canny(smooth, edges, 30, 90);
   std::vector<cv::Vec4i> lines;
-  cv::HoughLinesP(edges, lines, 1, std::numbers::pi / 360, 30, 25, 3);
+  cv::HoughLinesP(edges, lines, 1, params.hough_theta_rad, std::max(8, 30 / f), std::max(6.0, 25.0 / f), 3);
 
+  // Centre of a searched pixel in the full image (INTER_AREA averages f x f blocks).
+  const auto full = [&](int c, int r) { return cv::Point2d(f * c + 0.5 * (f - 1), f * r + 0.5 * (f - 1) + top); };
   std::vector<FloorSegment> segments;
   double total = 0;
   for (const auto& l : lines) {
-    const auto a = floor_point(camera, normalised_from_pixel(k, l[0], l[1] + top));
-    const auto b = floor_point(camera, normalised_from_pixel(k, l[2], l[3] + top));
+    const cv::Point2d p = full(l[0], l[1]), q = full(l[2], l[3]);
+    const auto a = floor_point(camera, normalised_from_pixel(k, p.x, p.y));
+    const auto b = floor_point(camera, normalised_from_pixel(k, q.x, q.y));
     if (!a || !b) continue;
     const cv::Point2d mid = 0.5 * (*a + *b), d = *b - *a;
     const double range = std::hypot(mid.x - camera.x_m, mid.y - camera.y_m);

@@ -39,6 +39,11 @@ struct FloorCompassParams {
   double min_support_m = 1.5;                   // total inlier length on the floor
   double min_sigma_rad = 0.009;                 // floor on the stated standard deviation: 0.5 deg, the rms error
                                                 // of the readings in an office run against the true heading
+  // Cost knobs (bench/compass): the Hough transform's angular step, and a factor the floor part of the
+  // image is shrunk by before edges are found (1 = full resolution). The segments' directions come from
+  // their end points, not from the Hough bin, so a coarser step mainly changes which segments are found.
+  double hough_theta_rad = 0.03490658503988659;  // 2 degrees
+  int downsample = 1;
 };
 
 struct CompassReading {
