@@ -131,6 +131,12 @@ mission:
   # (20 paired seeds: +0.1 objects recognised [-0.04, 0.24], mug in seed 5 and laptop in seed 6; nothing
   # changes before the retry; bench/mission/README.md).
   retry_moved_m: 1
+  # A search that found nothing from every viewpoint tells SLAM the mote is not within 1 m of where it looked
+  # (RangeOnlySlam::exclude): a particle filter that converged on the wrong place starts again elsewhere, and
+  # the retry above then goes where the radio now puts it. 20 paired seeds (bench/mission/README.md, session
+  # 11): all 8 in 20 of 20 instead of 18 (seed 5's teapot, seed 6's laptop, both 3.6-4.7 m off), refined and
+  # coarse unchanged, mission time +2.6 s [-0.6, 5.7].
+  not_seen_radius_m: 1
   # A stall that would close a door or the gap between two desks in the plan (its learned box adding more than
   # 5 m to the path) is the pose's fault: the robot retries the passage shifted across it, 0.25-0.45 m either
   # way, for at most 4 such stalls per target (core/robot/passage_probe.hpp). 60 paired seeds

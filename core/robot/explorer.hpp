@@ -55,9 +55,16 @@ class Explorer {
     if (on_heading_fix_) on_heading_fix_(fix);
     return used;
   }
-  // With the other two listeners: SLAM's whole input sequence, camera and heading fixes included.
+  // A mote exclusion into SLAM (RangeOnlySlam::exclude), then the exclusion listener.
+  bool observe_exclusion(const slam::MoteExclusion& e) {
+    const bool used = slam_.exclude(e);
+    if (on_exclusion_) on_exclusion_(e);
+    return used;
+  }
+  // With the other listeners: SLAM's whole input sequence, camera fixes, headings and exclusions included.
   void set_camera_fix_listener(std::function<void(const slam::CameraFix&)> fn) { on_camera_fix_ = std::move(fn); }
   void set_heading_fix_listener(std::function<void(const slam::HeadingFix&)> fn) { on_heading_fix_ = std::move(fn); }
+  void set_exclusion_listener(std::function<void(const slam::MoteExclusion&)> fn) { on_exclusion_ = std::move(fn); }
 
  private:
   RouteDriver driver_;
@@ -67,6 +74,7 @@ class Explorer {
   std::function<void(const ports::OdometryIncrement&)> on_odometry_;
   std::function<void(const slam::CameraFix&)> on_camera_fix_;
   std::function<void(const slam::HeadingFix&)> on_heading_fix_;
+  std::function<void(const slam::MoteExclusion&)> on_exclusion_;
 };
 
 }  // namespace smartobj::core::robot

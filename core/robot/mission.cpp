@@ -44,6 +44,7 @@ struct Mission::Target {
   std::string name;
   Point2D coarse;                      // radio-only estimate when chosen, then at each scan
   Point2D ring_centre;                 // the estimate the last viewpoint was chosen around
+  int failed_sweeps = 0;               // scans that ended without the object
   std::vector<Viewpoint> viewpoints;    // tried so far
   vision::DescriptorCloud cloud;  // the recogniser keeps a pointer to it
   std::unique_ptr<vision::Recogniser> recogniser;
@@ -224,7 +225,11 @@ void Mission::tick() {
       if ((std::abs(error) < 0.05 && t.scan_step + 1 == t.scan_headings.size()) || timed_out) {
         emit("not_seen", t.id, "sweep of +-" + fixed(config_.scan_half_width_rad * 180 / std::numbers::pi, 0) +
                                    " deg around the estimate without the object");
-        if (!go_to_next_viewpoint()) give_up("not visible from any viewpoint", true);
+        ++t.failed_sweeps;
+        if (!go_to_next_viewpoint()) {
+          exclude_searched_place(t);
+          give_up("not visible from any viewpoint", true);
+        }
       } else {
         // The scan rate while sweeping (a constant blur), slowing down only on the last few degrees.
         const double rate = config_.scan_turn_rate_rad_s;
@@ -609,6 +614,19 @@ std::vector<ObjectLabel> Mission::labels() const {
     if (const auto est = explorer_.slam().mote(l.mote_id)) l.position = {est->mean.x(), est->mean.y()};
   }
   return out;
+}
+
+void Mission::exclude_searched_place(const Target& t) {
+  if (!(config_.not_seen_radius_m > 0.0) || t.failed_sweeps < 2) return;
+  slam::MoteExclusion e;
+  e.time = timer_.now();
+  e.mote_id = t.id;
+  e.x_m = t.ring_centre.x;
+  e.y_m = t.ring_centre.y;
+  e.radius_m = config_.not_seen_radius_m;
+  explorer_.observe_exclusion(e);
+  emit("excluded", t.id, "not within " + fixed(e.radius_m) + " m of " + xy(t.ring_centre) + " after " +
+                             std::to_string(t.failed_sweeps) + " sweeps");
 }
 
 void Mission::give_up(const std::string& reason, bool search_failed) {

@@ -60,6 +60,11 @@ struct MissionConfig {
   // converged on the wrong place keeps hearing the mote while the robot visits the others, and the estimate
   // the robot first went to can be metres off. 0 = never retry.
   double retry_moved_m = 0.0;
+  // A search that ended on failed sweeps from at least two viewpoints tells SLAM the mote is not within this
+  // distance of the estimate the viewpoints were chosen around (RangeOnlySlam::exclude). A mote that converged
+  // on the wrong place is then initialised again elsewhere, and its estimate moves far enough for the retry
+  // above. 0 = never.
+  double not_seen_radius_m = 0.0;
   // Stalls on the way to one viewpoint before trying the next: past a few, dead reckoning has drifted so
   // far that the plan no longer matches the walls, and pushing on only adds drift.
   int max_bumps_per_leg = 4;

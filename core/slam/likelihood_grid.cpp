@@ -31,6 +31,8 @@ LikelihoodGrid::Split LikelihoodGrid::best_split(const Eigen::Vector2d& point, d
     const double dy = bounds_.min_y + (j + 0.5) * cell_y_ - point.y();
     for (int i = 0; i < nx_; ++i, ++k) {
       const double dx = bounds_.min_x + (i + 0.5) * cell_x_ - point.x();
+      // A place where the mote is known not to be is no rival (every cell centre is in the box).
+      if (!bounds_.excluded.empty() && !bounds_.contains(point.x() + dx, point.y() + dy)) continue;
       double& best = dx * dx + dy * dy <= r2 ? s.inside : s.outside;
       best = std::max(best, log_likelihood_[k]);
     }

@@ -29,7 +29,9 @@ class LikelihoodGrid {
     double inside;   // best cell whose centre is within `radius` of the point (-inf if none)
     double outside;  // best of the others (-inf if none)
   };
+  // Cells whose centre lies in an excluded disc of the bounds take part in neither.
   Split best_split(const Eigen::Vector2d& point, double radius) const;
+  void exclude(const ExcludedDisc& disc) { bounds_.excluded.push_back(disc); }
 
   int cells() const { return nx_ * ny_; }
   double cell_m() const { return cell_x_; }

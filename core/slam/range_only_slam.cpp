@@ -142,9 +142,13 @@ void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
 void RangeOnlySlam::feed_initializer(std::uint16_t id, const RingMeasurement& m, common::Time time) {
   Pending& pend = pending_[id];
   if (config_.init == InitMethod::kParticleFilter) {
-    if (!pend.pf)
-      pend.pf = std::make_unique<RingParticleFilter>(config_.particle_filter, config_.bounds, config_.domain,
+    if (!pend.pf) {
+      EnvironmentBounds bounds = config_.bounds;
+      const std::vector<ExcludedDisc>& known_absent = book_[id].excluded;
+      bounds.excluded.insert(bounds.excluded.end(), known_absent.begin(), known_absent.end());
+      pend.pf = std::make_unique<RingParticleFilter>(config_.particle_filter, bounds, config_.domain,
                                                      config_.path_loss, table_, config_.sigma_db, config_.walls);
+    }
     pend.pf->update(m, rng_);
     if (!pend.pf->converged()) return;
     // The cloud is in the world frame but was measured from the robot: join as robot + offset, with the
@@ -164,6 +168,29 @@ void RangeOnlySlam::feed_initializer(std::uint16_t id, const RingMeasurement& m,
     if (!fix || !config_.bounds.contains(fix->mean.x(), fix->mean.y())) return;
     join(id, fix->mean, fix->cov, time);
   }
+}
+
+bool RangeOnlySlam::exclude(const MoteExclusion& e) {
+  const auto it = book_.find(e.mote_id);
+  if (it == book_.end() || !std::isfinite(e.x_m) || !std::isfinite(e.y_m) || !std::isfinite(e.radius_m) ||
+      !(e.radius_m > 0.0))
+    return false;
+  const ExcludedDisc disc{e.x_m, e.y_m, e.radius_m};
+  it->second.excluded.push_back(disc);
+  if (ekf_.has_mote(e.mote_id)) {
+    const Eigen::Vector2d m = ekf_.mote_mean(e.mote_id);
+    if (disc.contains(m.x(), m.y())) reinitialise(e.mote_id, e.time);
+    return true;
+  }
+  const auto pend = pending_.find(e.mote_id);
+  if (pend != pending_.end() && pend->second.pf) {
+    pend->second.pf->exclude(disc, rng_);
+    if (pend->second.pf->converged()) {
+      const ClusterEstimate c = pend->second.pf->estimate();  // join() drops the filter
+      join(e.mote_id, c.mean, c.cov, e.time);
+    }
+  }
+  return true;
 }
 
 bool RangeOnlySlam::observe_fix(const CameraFix& fix) {

@@ -30,6 +30,7 @@
 #include "core/slam/information_window.hpp"
 #include "core/slam/innovation_monitor.hpp"
 #include "core/slam/measurement_model.hpp"
+#include "core/slam/mote_exclusion.hpp"
 #include "core/slam/range_observation.hpp"
 #include "core/slam/ring_particle_filter.hpp"
 #include "core/slam/rssi_median_filter.hpp"
@@ -92,7 +93,7 @@ struct MoteEstimate {
   std::optional<common::Time> init_time;
   int observations = 0;                             // packets received from it
   int rejected = 0;                                 // EKF updates refused by the gate
-  int reinitialisations = 0;                        // times it left the EKF as inconsistent
+  int reinitialisations = 0;                        // times it left the EKF as inconsistent or excluded
 };
 
 struct ParticleCloud {
@@ -122,6 +123,13 @@ class RangeOnlySlam {
   // through the pose's cross-covariances it moves the robot's position and the motes too. False when gated
   // out or degenerate (non-finite, sigma not positive).
   bool observe_heading(const HeadingFix& fix);
+  // The mote is not in the exclusion's disc (mote_exclusion.hpp). Its particle filter, the live one and every
+  // later one, gives that disc no weight and draws no recovery particle there. A mote in the EKF whose
+  // estimate lies in the disc leaves the EKF and is initialised again, as a biased one is (reinitialise).
+  // Why: a particle filter that converged on the wrong mode stays there while the packets along the route
+  // favour it, and a failed camera search is evidence the radio cannot give (bench/mission/README.md,
+  // session 11). False when the mote was never heard or the disc is degenerate (non-finite, radius <= 0).
+  bool exclude(const MoteExclusion& exclusion);
 
   common::Pose2D pose() const { return ekf_.pose(); }
   Eigen::Matrix3d pose_cov() const { return ekf_.pose_cov(); }
@@ -145,6 +153,7 @@ class RangeOnlySlam {
     std::optional<common::Time> init_time;
     std::optional<double> travelled_at_last_use_m;  // robot odometry path length at the last packet used
     int reinitialisations = 0;
+    std::vector<ExcludedDisc> excluded;             // where it is known not to be (exclude)
     std::optional<InnovationMonitor> monitor;       // while in the EKF
     InformationWindow<RingMeasurement> recent;      // the packets of the monitor's window, to re-seed from
   };

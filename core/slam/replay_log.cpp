@@ -142,6 +142,13 @@ ReplayLog read_replay_log_text(const std::string& text, const std::string& sourc
       if (!(h.sigma_rad > 0.0)) p.fail("expected sigma_rad > 0, got '" + std::string(f[3]) + "'");
       check_order(h.time);
       log.events.emplace_back(h);
+    } else if (kind == "exclusion") {
+      p.arity(f, 6, "exclusion,time_ns,mote_id,x_m,y_m,radius_m");
+      MoteExclusion x{p.time(f[1]), p.mote_id(f[2]), p.number(f[3], "x_m"), p.number(f[4], "y_m"),
+                      p.number(f[5], "radius_m")};
+      if (!(x.radius_m > 0.0)) p.fail("expected radius_m > 0, got '" + std::string(f[5]) + "'");
+      check_order(x.time);
+      log.events.emplace_back(x);
     } else if (kind == "truth_pose") {
       p.arity(f, 5, "truth_pose,time_ns,x_m,y_m,theta_rad");
       log.truth_poses.push_back({p.time(f[1]), {p.number(f[2], "x_m"), p.number(f[3], "y_m"), p.number(f[4], "theta_rad")}});
@@ -157,7 +164,7 @@ ReplayLog read_replay_log_text(const std::string& text, const std::string& sourc
       const auto second = line.find(',', first + 1);
       log.meta.emplace_back(std::string(f[1]), std::string(trim(line.substr(second + 1))));
     } else {
-      p.fail("expected a record kind (odom, rssi, range, camera_fix, heading_fix, truth_pose, truth_mote, meta), got '" + std::string(kind) + "'");
+      p.fail("expected a record kind (odom, rssi, range, camera_fix, heading_fix, exclusion, truth_pose, truth_mote, meta), got '" + std::string(kind) + "'");
     }
   }
   if (!header) throw ReplayLogError(source_name + ":" + std::to_string(line_no) + ": expected header 'smartobj-replay,1', file is empty");
@@ -199,6 +206,9 @@ void write_replay_log(std::ostream& out, const ReplayLog& log) {
                 << fmt(x.bearing_rad) << "," << fmt(x.sigma_range_m) << "," << fmt(x.sigma_bearing_rad) << "\n";
           else if constexpr (std::is_same_v<T, HeadingFix>)
             out << "heading_fix," << x.time.count_ns() << "," << fmt(x.heading_rad) << "," << fmt(x.sigma_rad) << "\n";
+          else if constexpr (std::is_same_v<T, MoteExclusion>)
+            out << "exclusion," << x.time.count_ns() << "," << x.mote_id << "," << fmt(x.x_m) << "," << fmt(x.y_m) << ","
+                << fmt(x.radius_m) << "\n";
           else
             out << "range," << x.time.count_ns() << "," << x.mote_id << "," << fmt(x.range_m) << "\n";
         },

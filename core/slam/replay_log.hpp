@@ -17,6 +17,7 @@
 #include "core/ports/odometry.hpp"
 #include "core/slam/camera_fix.hpp"
 #include "core/slam/heading_fix.hpp"
+#include "core/slam/mote_exclusion.hpp"
 #include "core/slam/range_observation.hpp"
 
 namespace smartobj::core::slam {
@@ -36,7 +37,8 @@ struct RangeRecord {
   double range_m = 0.0;
 };
 
-using ReplayEvent = std::variant<ports::OdometryIncrement, RangeObservation, RangeRecord, CameraFix, HeadingFix>;
+using ReplayEvent =
+    std::variant<ports::OdometryIncrement, RangeObservation, RangeRecord, CameraFix, HeadingFix, MoteExclusion>;
 
 struct TruthPose {
   common::Time time;

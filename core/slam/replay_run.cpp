@@ -55,6 +55,8 @@ ReplayResult run_replay(const ReplayLog& log, const RangeOnlySlamConfig& config,
       slam.observe_fix(*f);
     } else if (const auto* h = std::get_if<HeadingFix>(&e)) {
       slam.observe_heading(*h);
+    } else if (const auto* x = std::get_if<MoteExclusion>(&e)) {
+      slam.exclude(*x);
     } else {
       const auto& r = std::get<RangeRecord>(e);
       slam.observe({r.time, r.mote_id, config.path_loss.expected_dbm(r.range_m)});

@@ -29,6 +29,7 @@ RingParticleFilter::RingParticleFilter(const RingParticleFilterConfig& config, c
                                        ranging::WallLossModel walls)
     : config_(config),
       bounds_(bounds),
+      free_area_(std::max(bounds.free_area(), 1e-6 * bounds.area())),
       domain_(domain),
       model_(model),
       table_(table),
@@ -89,8 +90,14 @@ double RingParticleFilter::log_likelihood(const Sigma& s, const RingMeasurement&
 }
 
 void RingParticleFilter::draw_uniform(Particle& p, common::Rng& rng) const {
-  p.x = rng.uniform(bounds_.min_x, bounds_.max_x);
-  p.y = rng.uniform(bounds_.min_y, bounds_.max_y);
+  // Uniform over the box minus its excluded discs, by rejection; without discs the first draw is kept, so the
+  // random streams are those of a plain box. A draw that never leaves the discs gets zero weight (the callers
+  // test contains()).
+  for (int tries = 0; tries < 64; ++tries) {
+    p.x = rng.uniform(bounds_.min_x, bounds_.max_x);
+    p.y = rng.uniform(bounds_.min_y, bounds_.max_y);
+    if (bounds_.contains(p.x, p.y)) return;
+  }
 }
 
 void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
@@ -131,7 +138,7 @@ void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
     const double e = (s.z - expected_z(rho)) / sample_sigma;
     const double q_ring = std::exp(-0.5 * e * e) / (std::sqrt(2.0 * std::numbers::pi) * sample_sigma) *
                           std::abs(dz_drho(rho)) / (2.0 * std::numbers::pi * rho);
-    const double q = ring_share * q_ring + (1.0 - ring_share) / bounds_.area();
+    const double q = ring_share * q_ring + (1.0 - ring_share) / free_area_;
     logw_[i] = log_likelihood(s, m, p.x, p.y) - std::log(q);
   }
 }
@@ -162,7 +169,7 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
       // than the cloud's estimate it explains the recent ranges.
       double lw = -std::log(static_cast<double>(n)) - ref;
       for (const auto& h : history_) lw += log_likelihood(h.s, h.m, p.x, p.y);
-      logw_[i] = lw;
+      logw_[i] = bounds_.contains(p.x, p.y) ? lw : -std::numeric_limits<double>::infinity();
     }
     for (std::size_t i = 0; i < n; ++i) {
       // Roughening can push a particle out of the environment, where the prior is zero.
@@ -178,6 +185,28 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
   information_ += 1.0 / m.noise_variance_scale;
   normalise_and_estimate();
   if (last_ess_ < config_.resample_ess_fraction * static_cast<double>(xs_.size())) resample_and_roughen(rng);
+}
+
+void RingParticleFilter::exclude(const ExcludedDisc& disc, common::Rng& rng) {
+  bounds_.excluded.push_back(disc);
+  free_area_ = std::max(bounds_.free_area(), 1e-6 * bounds_.area());
+  grid_.exclude(disc);
+  if (xs_.empty()) return;  // not seeded yet: the first ring will respect the disc
+  double ref = 0.0;
+  for (const auto& h : history_) ref += log_likelihood(h.s, h.m, estimate_.mean.x(), estimate_.mean.y());
+  const double n = static_cast<double>(xs_.size());
+  for (std::size_t i = 0; i < xs_.size(); ++i) {
+    if (!disc.contains(xs_[i], ys_[i])) continue;
+    Particle p;
+    draw_uniform(p, rng);
+    xs_[i] = p.x;
+    ys_[i] = p.y;
+    double lw = -std::log(n) - ref;
+    for (const auto& h : history_) lw += log_likelihood(h.s, h.m, p.x, p.y);
+    logw_[i] = bounds_.contains(p.x, p.y) ? lw : -std::numeric_limits<double>::infinity();
+  }
+  normalise_and_estimate();
+  if (last_ess_ < config_.resample_ess_fraction * n) resample_and_roughen(rng);
 }
 
 void RingParticleFilter::normalise_and_estimate() {

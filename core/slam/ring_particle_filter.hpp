@@ -113,6 +113,11 @@ class RingParticleFilter {
   // First packet: seed the annulus. Later packets: SIR step.
   void update(const RingMeasurement& m, common::Rng& rng);
 
+  // The mote is not in `disc` (RangeOnlySlam::exclude): from now on the prior is zero there. Particles inside
+  // are drawn again uniformly outside every excluded disc and weighted against the recent packets, as
+  // recovery particles are; the convergence test runs again.
+  void exclude(const ExcludedDisc& disc, common::Rng& rng);
+
   bool converged() const { return converged_; }
   int updates() const { return updates_; }
   // sqrt of the smallest eigenvalue of the scatter of the robot positions used so far.
@@ -141,6 +146,7 @@ class RingParticleFilter {
 
   RingParticleFilterConfig config_;
   EnvironmentBounds bounds_;
+  double free_area_;  // of bounds_ without its excluded discs: the uniform prior's density is 1 / free_area_
   MeasurementDomain domain_;
   ranging::PathLossModel model_;
   ranging::CalibrationTable table_;

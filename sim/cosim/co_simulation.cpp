@@ -139,6 +139,7 @@ struct CoSimulation::Impl {
     else explorer().set_odometry_listener(log_odometry);
     explorer().set_camera_fix_listener([this](const core::slam::CameraFix& fix) { replay.events.push_back(fix); });
     explorer().set_heading_fix_listener([this](const core::slam::HeadingFix& fix) { replay.events.push_back(fix); });
+    explorer().set_exclusion_listener([this](const core::slam::MoteExclusion& x) { replay.events.push_back(x); });
     explorer().set_observation_listener([this](const core::slam::RangeObservation& obs) {
       replay.events.push_back(obs);
       scoring.record_measurement(obs.mote_id, robot_mote.position());

@@ -40,6 +40,7 @@ core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   c.scan_half_width_rad = m.scan_half_width_rad;
   c.viewpoints = m.viewpoints;
   c.retry_moved_m = m.retry_moved_m;
+  c.not_seen_radius_m = m.not_seen_radius_m;
   c.max_learned_detour_m = m.max_learned_detour_m;
   c.refine_frames = m.refine_frames;
   c.localisation = m.localisation;

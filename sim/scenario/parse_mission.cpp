@@ -54,6 +54,7 @@ void parse_mission(const YAML::Node& node, const ParseContext& ctx, Mission& m) 
                         "mission.scan_half_width: expected 10 to 180 degrees");
   m.viewpoints = static_cast<int>(map.integer("viewpoints", m.viewpoints, Range{1, 16}));
   m.retry_moved_m = map.number("retry_moved_m", m.retry_moved_m, Range{0.0, 100.0});
+  m.not_seen_radius_m = map.number("not_seen_radius_m", m.not_seen_radius_m, Range{0.0, 100.0});
   m.max_learned_detour_m = map.number("max_learned_detour_m", m.max_learned_detour_m, Range{0.0, 1000.0});
   m.phase_timeout_s = map.number("phase_timeout_s", m.phase_timeout_s, Range{1.0, 1e5});
   m.sleep_s = map.number("sleep_s", m.sleep_s, Range{0.0, 3600.0});

@@ -180,6 +180,7 @@ struct Mission {
   double scan_half_width_rad = 1.9198621771937625;   // sweep +-110 degrees around the radio estimate
   int viewpoints = 3;                // scan positions tried per target before giving up
   double retry_moved_m = 0.0;        // search a failed target once more if its estimate moved this far; 0 = never
+  double not_seen_radius_m = 0.0;    // after a failed search, the mote is not this near where it looked; 0 = off
   double max_learned_detour_m = 0.0; // a stall's obstacle that would lengthen the path more than this is not learned; 0 = always
   double phase_timeout_s = 90.0;     // travel, transfer, scan and approach each
   double sleep_s = 15.0;             // SLEEP sent to the other motes in Discovery Mode (covers the transfer)

@@ -297,6 +297,7 @@ void write_mission(YAML::Emitter& out, const Mission& m) {
   kv(out, "scan_half_width", m.scan_half_width_rad);
   kv(out, "viewpoints", static_cast<std::int64_t>(m.viewpoints));
   kv(out, "retry_moved_m", m.retry_moved_m);
+  kv(out, "not_seen_radius_m", m.not_seen_radius_m);
   kv(out, "max_learned_detour_m", m.max_learned_detour_m);
   kv(out, "phase_timeout_s", m.phase_timeout_s);
   kv(out, "sleep_s", m.sleep_s);

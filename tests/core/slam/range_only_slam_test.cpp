@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace smartobj::core::slam {
 namespace {
@@ -168,6 +169,58 @@ TEST(RangeOnlySlam, ARightMoteIsNotReinitialised) {
   drive(slam, 1200, noise, {6, 7}, 1);
   ASSERT_TRUE(slam.mote(1)->initialized);
   EXPECT_EQ(slam.mote(1)->reinitialisations, 0);
+}
+
+// The same wrong mote, excluded from where it is mapped (a camera searched there and did not see its
+// object) after 5 packets, before the monitor can have a verdict: it leaves the map at once and the
+// particle filter finds it. The monitor stays on, as in the office, to catch a wrong re-convergence.
+TEST(RangeOnlySlam, AnExcludedMoteLeavesTheMapAndIsFoundElsewhere) {
+  const Eigen::Vector2d truth(6, 7), wrong(10, 11);
+  RangeOnlySlam slam(room_config(), common::Rng::stream(1, "slam"));
+  ASSERT_TRUE(slam.add_known_mote(1, wrong, Eigen::Matrix2d::Identity() * 0.09, Time::ms(0)));
+  common::Rng noise(2);
+  drive(slam, 5, noise, truth, 1);
+  ASSERT_TRUE(slam.mote(1)->initialized);
+  ASSERT_EQ(slam.mote(1)->reinitialisations, 0);
+  const Eigen::Vector2d before = slam.mote(1)->mean;
+  ASSERT_GT((before - truth).norm(), 1.5);
+  EXPECT_TRUE(slam.exclude({Time::ms(600), 1, before.x(), before.y(), 1.0}));
+  EXPECT_FALSE(slam.mote(1)->initialized);
+  EXPECT_FALSE(slam.ekf().has_mote(1));
+  EXPECT_EQ(slam.mote(1)->reinitialisations, 1);
+  drive(slam, 600, noise, truth, 1);
+  ASSERT_TRUE(slam.mote(1)->initialized);
+  EXPECT_LT((slam.mote(1)->mean - truth).norm(), 1.0);
+}
+
+TEST(RangeOnlySlam, AnExclusionAwayFromTheEstimateOnlyNarrowsThePrior) {
+  RangeOnlySlam slam(room_config(), common::Rng::stream(1, "slam"));
+  common::Rng noise(2);
+  drive(slam, 400, noise, {6, 7}, 1);
+  ASSERT_TRUE(slam.mote(1)->initialized);
+  const Eigen::Vector2d before = slam.mote(1)->mean;
+  EXPECT_TRUE(slam.exclude({Time::ms(40000), 1, 2.0, 10.0, 1.0}));
+  EXPECT_TRUE(slam.mote(1)->initialized);
+  EXPECT_EQ(slam.mote(1)->reinitialisations, 0);
+  EXPECT_EQ(slam.mote(1)->mean, before);
+}
+
+TEST(RangeOnlySlam, ExclusionsOfUnheardMotesOrDegenerateDiscsAreRefused) {
+  RangeOnlySlam slam(room_config(), common::Rng::stream(1, "slam"));
+  common::Rng noise(2);
+  drive(slam, 5, noise, {6, 7}, 1);
+  EXPECT_FALSE(slam.exclude({Time::ms(600), 2, 6.0, 7.0, 1.0}));  // never heard
+  EXPECT_FALSE(slam.exclude({Time::ms(600), 1, 6.0, 7.0, 0.0}));
+  EXPECT_FALSE(slam.exclude({Time::ms(600), 1, std::nan(""), 7.0, 1.0}));
+  EXPECT_FALSE(slam.exclude({Time::ms(600), 1, 6.0, 7.0, std::numeric_limits<double>::infinity()}));
+  EXPECT_FALSE(slam.mote(2).has_value());
+  EXPECT_TRUE(slam.exclude({Time::ms(600), 1, 6.0, 7.0, 1.0}));  // a pending mote: its particle filter
+  const std::vector<ParticleCloud> clouds = slam.particle_clouds();
+  ASSERT_EQ(clouds.size(), 1u);
+  for (const Particle& p : clouds[0].particles)
+    if (std::hypot(p.x - 6.0, p.y - 7.0) < 1.0) {
+      EXPECT_EQ(p.weight, 0.0);
+    }
 }
 
 }  // namespace

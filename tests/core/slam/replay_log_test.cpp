@@ -34,6 +34,7 @@ ReplayLog sample_log() {
     const double bearing = std::atan2(7.25 - pose.y, 6.1 - pose.x) - pose.theta;
     if (k % 50 == 49) log.events.emplace_back(CameraFix{t, 3, dist + r.normal(0, 0.1), bearing + r.normal(0, 0.02), 0.15, 0.03});
     if (k % 30 == 11) log.events.emplace_back(HeadingFix{t, pose.theta + r.normal(0, 0.01), 0.01});
+    if (k == 150) log.events.emplace_back(MoteExclusion{t, 3, 2.0 + 1.0 / 3.0, 10.0, 0.5});  // far from the mote
   }
   return log;
 }
@@ -73,6 +74,13 @@ TEST(ReplayLog, WriteThenReadGivesIdenticalRecords) {
       EXPECT_EQ(h->time, g.time);
       EXPECT_EQ(h->heading_rad, g.heading_rad);
       EXPECT_EQ(h->sigma_rad, g.sigma_rad);
+    } else if (const auto* e = std::get_if<MoteExclusion>(&a.events[i])) {
+      const auto& g = std::get<MoteExclusion>(b.events[i]);
+      EXPECT_EQ(e->time, g.time);
+      EXPECT_EQ(e->mote_id, g.mote_id);
+      EXPECT_EQ(e->x_m, g.x_m);
+      EXPECT_EQ(e->y_m, g.y_m);
+      EXPECT_EQ(e->radius_m, g.radius_m);
     } else {
       const auto& x = std::get<RangeRecord>(a.events[i]);
       const auto& y = std::get<RangeRecord>(b.events[i]);
@@ -137,6 +145,9 @@ TEST(ReplayLog, ErrorsNameSourceLineAndExpectation) {
   EXPECT_NE(read_error("smartobj-replay,1\nheading_fix,1,0.3\n").find("run.csv:2: expected 4 fields 'heading_fix,time_ns,heading_rad,sigma_rad'"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\nheading_fix,1,0.3,0\n").find("run.csv:2: expected sigma_rad > 0"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\nheading_fix,1,north,0.01\n").find("run.csv:2: expected heading_rad as a finite number"), std::string::npos);
+  EXPECT_NE(read_error("smartobj-replay,1\nexclusion,1,2,3,4\n").find("run.csv:2: expected 6 fields 'exclusion,time_ns,mote_id,x_m,y_m,radius_m'"), std::string::npos);
+  EXPECT_NE(read_error("smartobj-replay,1\nexclusion,1,2,3,4,0\n").find("run.csv:2: expected radius_m > 0"), std::string::npos);
+  EXPECT_NE(read_error("smartobj-replay,1\nexclusion,1,2,3,nan,1\n").find("run.csv:2: expected y_m as a finite number"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\nwheel,1,2\n").find("run.csv:2: expected a record kind"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\ntruth_mote,1,0,0\ntruth_mote,1,1,1\n").find("run.csv:3: duplicate truth_mote"), std::string::npos);
   EXPECT_THROW(read_replay_log_file("tests/core/slam/data/no_such_log.csv"), ReplayLogError);

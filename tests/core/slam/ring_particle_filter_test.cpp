@@ -163,5 +163,50 @@ TEST_P(RingPf, WaitsWhileItsMirrorImageIsAsLikely) {
   EXPECT_LE(pf.rival_margin(), -cfg.ambiguity_margin);
 }
 
+// From the same line, a disc where the mote is known not to be (a camera searched there) settles the
+// mirror ambiguity: the disc loses its weight, and the filter converges on the other image without leaving
+// the line. Excluding the true place instead sends it to the mirror: the exclusion is trusted, right or wrong.
+TEST_P(RingPf, AnExcludedDiscLeavesTheOtherMirrorImage) {
+  const Eigen::Vector2d mote(6.0, 8.5), mirror(6.0, 3.5);
+  for (const bool exclude_mirror : {true, false}) {
+    SCOPED_TRACE(exclude_mirror ? "mirror excluded" : "true place excluded");
+    Fixture fx(GetParam());
+    RingParticleFilterConfig cfg;
+    cfg.min_lateral_spread_m = 0.0;
+    RingParticleFilter pf(cfg, fx.bounds, fx.domain, fx.model,
+                          ranging::CalibrationTable::analytic(fx.model, fx.sigma_db), fx.sigma_db);
+    common::Rng rng(21), noise(22);
+    for (int k = 0; k <= 40; ++k) {
+      const Eigen::Vector2d r(1.0 + 0.25 * k, 6.0);
+      pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)}, rng);
+    }
+    ASSERT_FALSE(pf.converged());
+    const ExcludedDisc disc{exclude_mirror ? mirror.x() : mote.x(), exclude_mirror ? mirror.y() : mote.y(), 1.5};
+    pf.exclude(disc, rng);
+    for (const Particle& p : pf.particles())
+      if (disc.contains(p.x, p.y)) {
+        EXPECT_EQ(p.weight, 0.0) << "particle at (" << p.x << ", " << p.y << ")";
+      }
+    for (int k = 0; k < 40 && !pf.converged(); ++k) {  // back along the line
+      const Eigen::Vector2d r(11.0 - 0.25 * k, 6.0);
+      pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)}, rng);
+    }
+    ASSERT_TRUE(pf.converged());
+    EXPECT_LT((pf.estimate().mean - (exclude_mirror ? mote : mirror)).norm(), 1.0);
+  }
+}
+
+TEST(EnvironmentBounds, ExcludedDiscsAreOutsideAndTakeTheirArea) {
+  EnvironmentBounds b{0, 0, 10, 10};
+  EXPECT_DOUBLE_EQ(b.free_area(), 100.0);
+  b.excluded.push_back({5, 5, 1});
+  b.excluded.push_back({0, 0, 2});  // a quarter of it inside the box
+  EXPECT_FALSE(b.contains(5.5, 5.5));
+  EXPECT_FALSE(b.contains(0.5, 0.5));
+  EXPECT_TRUE(b.contains(7, 7));
+  EXPECT_TRUE(b.in_box(5, 5));
+  EXPECT_NEAR(b.free_area(), 100.0 - std::numbers::pi - std::numbers::pi, 0.1);
+}
+
 }  // namespace
 }  // namespace smartobj::core::slam

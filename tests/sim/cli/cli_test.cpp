@@ -112,6 +112,29 @@ TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
   fs::remove_all(dir);
 }
 
+// office.yaml, seed 6: the laptop's mote converged 4-5 m from its desk, and the search around that estimate
+// finds nothing from 4 viewpoints (at 217.85 s). The mission tells SLAM the mote is not there: the mote leaves
+// the map to be initialised again, the replay log holds the exclusion, and the replay still reproduces the map.
+TEST(Cli, AFailedSearchExcludesThePlaceAndTheReplayStillReproducesTheMap) {
+  const fs::path dir = fs::temp_directory_path() / "smartobj-cli-replay-excluded";
+  fs::remove_all(dir);
+  ASSERT_NE(slurp("scenarios/office.yaml").find("\n  not_seen_radius_m: 1\n"), std::string::npos)
+      << "office.yaml no longer excludes failed searches: give this test a scenario that does";
+  ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 6 --duration 222 --out " + (dir / "run").string()).exit_code, 0);
+  EXPECT_NE(slurp(dir / "run" / "events.jsonl").find("\"type\":\"mission_excluded\",\"mote\":5,"), std::string::npos);
+  const std::string log = slurp(dir / "run" / "replay.csv");
+  ASSERT_NE(log.find("\nexclusion,"), std::string::npos) << "no exclusion in 222 s: the test proves nothing";
+  const auto metrics = nlohmann::json::parse(slurp(dir / "run" / "metrics.json"));
+  for (const auto& m : metrics["motes"])
+    if (m["id"] == 5) {
+      EXPECT_GE(m["reinitialisations"].get<int>(), 1);
+    }
+  const Result r = smartobj("replay " + (dir / "run" / "replay.csv").string() + " --out " + (dir / "replay").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(slurp(dir / "run" / "motes.csv"), slurp(dir / "replay" / "motes.csv"));
+  fs::remove_all(dir);
+}
+
 TEST(Cli, ReplayOfAnExportedRunReproducesItsMoteEstimatesExactly) {
   const fs::path run = fs::temp_directory_path() / "smartobj-cli-replay-run";
   const fs::path replay = fs::temp_directory_path() / "smartobj-cli-replay-out";

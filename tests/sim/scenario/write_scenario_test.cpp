@@ -177,6 +177,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(m.scan_half_width_rad, n.scan_half_width_rad);
   EXPECT_EQ(m.viewpoints, n.viewpoints);
   EXPECT_EQ(m.retry_moved_m, n.retry_moved_m);
+  EXPECT_EQ(m.not_seen_radius_m, n.not_seen_radius_m);
   EXPECT_EQ(m.max_learned_detour_m, n.max_learned_detour_m);
   EXPECT_EQ(m.phase_timeout_s, n.phase_timeout_s);
   EXPECT_EQ(m.sleep_s, n.sleep_s);

@@ -28,6 +28,7 @@ mission:
   scan_half_width_deg: 90
   viewpoints: 5
   retry_moved_m: 0.8
+  not_seen_radius_m: 0.7
   max_learned_detour_m: 4
   phase_timeout_s: 60
   sleep_s: 12
