@@ -126,6 +126,12 @@ mission:
   # +0.45 [-0.06, 0.96], correct +0.25 [-0.32, 0.82]; bench/mission/README.md).
   standoff_m: 1.5
   viewpoints: 4
+  # The sweep turns back across the estimate's direction to reach its other side; frames of headings already
+  # described from the same place are not described again (4 Hz at 30 deg/s puts frames 7.5 deg apart, so 5 deg
+  # drops only those). 20 paired seeds (bench/mission/README.md, session 11): wall time per run 41.0 -> 32.4 s
+  # in the 2-job batch, refined +0.000 m [-0.010, 0.010], recognised -0.05 [-0.15, 0.05] (seed 7 stalled in a
+  # door and missed the laptop after the cereal box was found a sweep earlier), mission time +2.7 s [-1.6, 7.1].
+  scan_frame_spacing_deg: 5
   # A failed search is searched once more at the end if the mote's estimate has moved 1 m since: in 30 of 160
   # targets the particle filter had not converged when the robot set out, and twice its mean was 4-5 m off
   # (20 paired seeds: +0.1 objects recognised [-0.04, 0.24], mug in seed 5 and laptop in seed 6; nothing

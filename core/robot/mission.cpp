@@ -45,6 +45,7 @@ struct Mission::Target {
   Point2D coarse;                      // radio-only estimate when chosen, then at each scan
   Point2D ring_centre;                 // the estimate the last viewpoint was chosen around
   int failed_sweeps = 0;               // scans that ended without the object
+  std::vector<double> described_headings;  // of the frames described in this sweep (scan_frame_spacing_rad)
   std::vector<Viewpoint> viewpoints;    // tried so far
   vision::DescriptorCloud cloud;  // the recogniser keeps a pointer to it
   std::unique_ptr<vision::Recogniser> recogniser;
@@ -489,8 +490,18 @@ void Mission::start_scan() {
   // Each step under 180 degrees, so turning the short way to it is turning the intended way.
   t.scan_headings = {facing, common::wrap_angle(facing + half), facing, common::wrap_angle(facing - half)};
   t.scan_step = 0;
+  t.described_headings.clear();
   set_phase(MissionPhase::kScan);
   emit("scan", t.id, std::to_string(t.cloud_size) + " descriptors");
+}
+
+bool Mission::new_scan_heading(double heading) {
+  std::vector<double>& seen = target_->described_headings;
+  if (config_.scan_frame_spacing_rad > 0.0)
+    for (const double h : seen)
+      if (std::abs(common::wrap_angle(heading - h)) < config_.scan_frame_spacing_rad) return false;
+  seen.push_back(heading);
+  return true;
 }
 
 void Mission::on_frame(const ports::CameraFrame& frame) {
@@ -499,11 +510,13 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   if (phase_ != MissionPhase::kScan && phase_ != MissionPhase::kRefine) return;
   if (frame.exposure_start < phase_start_) return;  // exposed before this phase began
   if (phase_ == MissionPhase::kRefine && frame.exposure_start < phase_start_ + config_.settle_time) return;
+  if (phase_ == MissionPhase::kScan && !new_scan_heading(track_.at(mid_exposure(frame)).theta)) return;
   const double exposure_s = (frame.exposure_end - frame.exposure_start).seconds();
   const double yaw_rate = track_.yaw_rate(frame.exposure_start, frame.exposure_end);
   const vision::BlurPrior prior = vision::blur_prior_from_motion(frame.intrinsics, exposure_s, yaw_rate);
   const vision::FeatureExtractor& extractor = target_->extractor ? *target_->extractor : *extractor_;
   const vision::Recognition r = target_->recogniser->recognise(frame, extractor, &prior);
+  ++frames_described_;
   if (on_recognition_) on_recognition_(frame, r, target_->id);
   const bool seen = plausible_sighting(r, frame.intrinsics);
   if (r.present && !seen) emit("implausible", target_->id, std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");

@@ -73,6 +73,8 @@ class Mission {
 
   void start();
   bool done() const { return phase_ == MissionPhase::kDone; }
+  // Camera frames given to the recogniser so far (scans and stand-offs): the camera's share of the run's cost.
+  int frames_described() const { return frames_described_; }
   MissionPhase phase() const { return phase_; }
   // The pose the mission steers by and labels from (config().localisation).
   common::Pose2D pose() const {
@@ -111,6 +113,9 @@ class Mission {
   void on_transfer(const TransferStatus& s);
   void start_scan();
   void on_frame(const ports::CameraFrame& frame);
+  // Whether a scan frame at this heading is to be described (MissionConfig::scan_frame_spacing_rad); if so it
+  // is recorded as described.
+  bool new_scan_heading(double heading);
   void on_sighting(const ports::CameraFrame& frame, const vision::Recognition& r);
   // The floor compass (MissionConfig::floor_compass): the frame's heading reading into SLAM.
   void read_compass(const ports::CameraFrame& frame);
@@ -153,6 +158,7 @@ class Mission {
   int target_probes_ = 0;  // passage probes spent on the current target
 
   MissionPhase phase_ = MissionPhase::kExplore;
+  int frames_described_ = 0;
   common::Time phase_start_;
   std::unique_ptr<Target> target_;
   TargetQueue queue_;

@@ -54,6 +54,11 @@ struct MissionConfig {
   double standoff_m = 1.3;          // look at the recognised object from this far
   double scan_turn_rate_rad_s = 0.52;
   double scan_half_width_rad = 1.92;  // sweep +-110 degrees around the radio estimate's direction
+  // A scan frame is described only if the robot's heading differs by at least this from that of every frame
+  // already described in the same sweep. The sweep turns back across the estimate's direction to reach its
+  // other side, and a frame of a heading already looked at, from the same place, repeats what was seen. 0 =
+  // every frame.
+  double scan_frame_spacing_rad = 0.0;
   int viewpoints = 3;               // scan positions per target before giving up
   // A target whose camera search failed is searched once more when every other target is done, if its radio
   // estimate has moved at least this far from where the failed search looked: a particle filter that

@@ -266,6 +266,7 @@ struct CoSimulation::Impl {
       m["misplaced_labels"] = counts.misplaced_labels;
       m["mission"] = mission_summary_json(m["objects"], counts, mission->done(),
                                           (mission_end ? *mission_end : sim.now()).seconds());
+      m["mission"]["frames_described"] = mission->frames_described();
     }
   }
 

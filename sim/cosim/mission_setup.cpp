@@ -38,6 +38,7 @@ core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   c.standoff_m = m.standoff_m;
   c.scan_turn_rate_rad_s = m.scan_turn_rate_rad_s;
   c.scan_half_width_rad = m.scan_half_width_rad;
+  c.scan_frame_spacing_rad = m.scan_frame_spacing_rad;
   c.viewpoints = m.viewpoints;
   c.retry_moved_m = m.retry_moved_m;
   c.not_seen_radius_m = m.not_seen_radius_m;

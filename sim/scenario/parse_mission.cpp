@@ -49,6 +49,10 @@ void parse_mission(const YAML::Node& node, const ParseContext& ctx, Mission& m) 
     throw ScenarioError(map.location_of(map.has("scan_turn_rate") ? "scan_turn_rate" : "scan_turn_rate_deg"),
                         "mission.scan_turn_rate: expected 1 to 180 degrees per second");
   m.scan_half_width_rad = read_angle(map, "scan_half_width", m.scan_half_width_rad);
+  m.scan_frame_spacing_rad = read_angle(map, "scan_frame_spacing", m.scan_frame_spacing_rad);
+  if (!(m.scan_frame_spacing_rad >= 0.0 && m.scan_frame_spacing_rad <= 0.5236))
+    throw ScenarioError(map.location_of(map.has("scan_frame_spacing") ? "scan_frame_spacing" : "scan_frame_spacing_deg"),
+                        "mission.scan_frame_spacing: expected 0 to 30 degrees");
   if (!(m.scan_half_width_rad >= 0.17 && m.scan_half_width_rad <= 3.1416))
     throw ScenarioError(map.location_of(map.has("scan_half_width") ? "scan_half_width" : "scan_half_width_deg"),
                         "mission.scan_half_width: expected 10 to 180 degrees");

@@ -178,6 +178,7 @@ struct Mission {
   double standoff_m = 1.3;           // final distance to the recognised object
   double scan_turn_rate_rad_s = 0.6981317007977318;  // 40 deg/s
   double scan_half_width_rad = 1.9198621771937625;   // sweep +-110 degrees around the radio estimate
+  double scan_frame_spacing_rad = 0.0;  // a scan frame within this of a heading already described is not; 0 = all
   int viewpoints = 3;                // scan positions tried per target before giving up
   double retry_moved_m = 0.0;        // search a failed target once more if its estimate moved this far; 0 = never
   double not_seen_radius_m = 0.0;    // after a failed search, the mote is not this near where it looked; 0 = off

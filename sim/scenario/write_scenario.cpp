@@ -295,6 +295,7 @@ void write_mission(YAML::Emitter& out, const Mission& m) {
   kv(out, "standoff_m", m.standoff_m);
   kv(out, "scan_turn_rate", m.scan_turn_rate_rad_s);
   kv(out, "scan_half_width", m.scan_half_width_rad);
+  kv(out, "scan_frame_spacing", m.scan_frame_spacing_rad);
   kv(out, "viewpoints", static_cast<std::int64_t>(m.viewpoints));
   kv(out, "retry_moved_m", m.retry_moved_m);
   kv(out, "not_seen_radius_m", m.not_seen_radius_m);

@@ -56,6 +56,24 @@ TEST(MissionRun, OnlyTheWantedObjectIsTargetedAndFramesAreWrittenWhenAsked) {
   fs::remove_all(out);
 }
 
+// A sweep turns back across the estimate's direction to reach its other side. With a frame spacing the frames
+// of headings already looked at are not described again: fewer frames reach the recogniser, and the mission
+// still completes.
+TEST(MissionRun, AScanFrameSpacingSkipsHeadingsAlreadyDescribed) {
+  scenario::Scenario s = scenario::load_scenario("scenarios/mission_small.yaml");
+  const auto described = [&](double spacing_deg, const std::string& tag) {
+    s.mission->scan_frame_spacing_rad = spacing_deg * 3.141592653589793 / 180.0;
+    const fs::path out = run_small(s, tag);
+    const auto metrics = nlohmann::json::parse(slurp(out / "metrics.json"));
+    fs::remove_all(out);
+    EXPECT_TRUE(metrics["mission"]["complete"].get<bool>()) << tag;
+    return metrics["mission"]["frames_described"].get<int>();
+  };
+  const int all = described(0.0, "spacing-0"), spaced = described(20.0, "spacing-20");
+  EXPECT_GT(all, 0);
+  EXPECT_LT(spaced, all);
+}
+
 // A manufacturer that described its object with SIFT or ORB while the robot's own method is MoBIF: the mote's
 // cloud is valid, only of another kind. The matcher compares like with like (it asserts the methods agree),
 // so the robot describes that target's frames with the cloud's method; before, the first scan frame threw

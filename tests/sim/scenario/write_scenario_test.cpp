@@ -175,6 +175,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(m.standoff_m, n.standoff_m);
   EXPECT_EQ(m.scan_turn_rate_rad_s, n.scan_turn_rate_rad_s);
   EXPECT_EQ(m.scan_half_width_rad, n.scan_half_width_rad);
+  EXPECT_EQ(m.scan_frame_spacing_rad, n.scan_frame_spacing_rad);
   EXPECT_EQ(m.viewpoints, n.viewpoints);
   EXPECT_EQ(m.retry_moved_m, n.retry_moved_m);
   EXPECT_EQ(m.not_seen_radius_m, n.not_seen_radius_m);

@@ -26,6 +26,7 @@ mission:
   standoff_m: 1.1
   scan_turn_rate_deg: 30
   scan_half_width_deg: 90
+  scan_frame_spacing_deg: 4
   viewpoints: 5
   retry_moved_m: 0.8
   not_seen_radius_m: 0.7
