@@ -312,6 +312,8 @@ void Mission::choose_target() {
     emit("retry", best,
          "its estimate moved " + fixed(std::hypot(best_estimate.x - before->x, best_estimate.y - before->y)) +
              " m since the search at " + xy(*before));
+  else if (next->retry)
+    emit("retry", best, "no viewpoint was reached before; from " + xy({here.x, here.y}) + " now");
   emit("target_chosen", target_->id, target_->name + " near " + xy(best_estimate));
   if (explorer_.discovery().motes().at(best).block_count == 0) {
     give_up("its mote holds no descriptors");
@@ -644,7 +646,8 @@ void Mission::exclude_searched_place(const Target& t) {
 
 void Mission::give_up(const std::string& reason, bool search_failed) {
   const std::uint16_t id = target_ ? target_->id : 0;
-  if (target_ && search_failed) queue_.search_failed(id, target_->ring_centre);
+  if (target_ && search_failed && target_->failed_sweeps == 0) queue_.unreached(id);
+  else if (target_ && search_failed) queue_.search_failed(id, target_->ring_centre);
   else if (target_) queue_.done(id);
   emit("gave_up", id, reason);
   command(0, 0);

@@ -124,7 +124,8 @@ class Mission {
   void start_refine();
   void label(bool refined);
   // `search_failed`: the camera search around the estimate found nothing (no viewpoint saw the object or
-  // could be reached), which a later estimate may change; the other give-ups are final.
+  // could be reached), which a later estimate may change, or, when no sweep was made at all, a later way
+  // there (TargetQueue::unreached); the other give-ups are final.
   void give_up(const std::string& reason, bool search_failed = false);
   // A search that ended on failed sweeps: SLAM learns where the mote is not (MissionConfig::not_seen_radius_m).
   void exclude_searched_place(const Target& t);

@@ -63,7 +63,8 @@ struct MissionConfig {
   // A target whose camera search failed is searched once more when every other target is done, if its radio
   // estimate has moved at least this far from where the failed search looked: a particle filter that
   // converged on the wrong place keeps hearing the mote while the robot visits the others, and the estimate
-  // the robot first went to can be metres off. 0 = never retry.
+  // the robot first went to can be metres off. A target none of whose viewpoints could be reached is tried
+  // once more then too, whatever its estimate does (TargetQueue::unreached). 0 = never retry.
   double retry_moved_m = 0.0;
   // A search that ended on failed sweeps from at least two viewpoints tells SLAM the mote is not within this
   // distance of the estimate the viewpoints were chosen around (RangeOnlySlam::exclude). A mote that converged

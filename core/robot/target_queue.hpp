@@ -4,6 +4,10 @@
 // the failed search looked. Why: a particle filter that converged on the wrong place keeps hearing its mote
 // while the robot visits the others, and in the office the estimate the robot first went to was 4-6 m off in 3
 // of 20 seeds (bench/mission/README.md); searching the same place again would find nothing new.
+// A mote the robot could not even reach a viewpoint of (stalls in a door, no path) gets one more try at the
+// end whatever its estimate does: that failure was the way there, not the search, and the way from wherever
+// the robot ends up is another one, planned without the obstacles learned on the first (they are forgotten with
+// the target). Office seed 7 lost its laptop so (session 12).
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -22,7 +26,8 @@ struct Candidate {
 struct Choice {
   std::uint16_t id = 0;
   common::Point2D estimate;
-  std::optional<common::Point2D> searched_before;  // set for a retry: where the failed search looked
+  std::optional<common::Point2D> searched_before;  // set for a retry of a failed search: where it looked
+  bool retry = false;                              // the mote's second and last visit
 };
 
 class TargetQueue {
@@ -36,11 +41,15 @@ class TargetQueue {
   void done(std::uint16_t id) { done_.insert(id); }
   // The camera search around `searched_at` found nothing: a retry candidate, unless this was its retry.
   void search_failed(std::uint16_t id, common::Point2D searched_at);
+  // No viewpoint of it was reached, so nothing was searched: a retry candidate (if retries are on, i.e.
+  // retry_moved_m > 0) whatever its estimate does, unless this was its retry.
+  void unreached(std::uint16_t id);
 
  private:
   double retry_moved_m_;
   std::set<std::uint16_t> done_;
   std::map<std::uint16_t, common::Point2D> failed_;  // first failed search: where it looked
+  std::set<std::uint16_t> unreached_;                // first visit got to no viewpoint
 };
 
 }  // namespace smartobj::core::robot

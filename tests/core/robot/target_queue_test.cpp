@@ -1,5 +1,5 @@
 // The mission visits the nearest mote first, and searches a failed one again only when every other is done
-// and its estimate has moved; once.
+// and its estimate has moved, or none of its viewpoints was reached; once.
 #include "core/robot/target_queue.hpp"
 
 #include <gtest/gtest.h>
@@ -43,6 +43,42 @@ TEST(TargetQueue, AFailedSearchIsRetriedLastOnceAndOnlyIfTheEstimateMoved) {
   q.search_failed(2, {1, 3});
   c[1].estimate = {4, 4};
   EXPECT_FALSE(q.next({0, 0}, c));
+}
+
+TEST(TargetQueue, AnUnreachedMoteIsRetriedLastOnceWhereverItsEstimateIs) {
+  TargetQueue q(1.0);
+  q.unreached(2);
+  std::vector<Candidate> c = {{1, {5, 0}}, {2, {1, 0}}};
+  const auto first = q.next({0, 0}, c);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->id, 1);
+  q.done(1);
+  // Its estimate has not moved: retried all the same, as a retry with no failed search to report.
+  const auto n = q.next({0, 0}, c);
+  ASSERT_TRUE(n);
+  EXPECT_EQ(n->id, 2);
+  EXPECT_TRUE(n->retry);
+  EXPECT_FALSE(n->searched_before);
+  // Unreached again: final.
+  q.unreached(2);
+  EXPECT_FALSE(q.next({0, 0}, c));
+  // A failed search's retry is marked as one too; a first visit is not.
+  TargetQueue r(1.0);
+  const auto visit = r.next({0, 0}, c);
+  ASSERT_TRUE(visit);
+  EXPECT_FALSE(visit->retry);
+  r.search_failed(2, {1, 0});
+  r.done(1);
+  c[1].estimate = {1, 2};
+  const auto again = r.next({0, 0}, c);
+  ASSERT_TRUE(again);
+  EXPECT_TRUE(again->retry);
+}
+
+TEST(TargetQueue, WithoutRetriesAnUnreachedMoteIsFinal) {
+  TargetQueue q;
+  q.unreached(2);
+  EXPECT_FALSE(q.next({0, 0}, {{2, {1, 0}}}));
 }
 
 TEST(TargetQueue, WithoutARetryDistanceAFailedSearchIsFinal) {
