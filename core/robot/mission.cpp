@@ -4,12 +4,10 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "core/robot/coverage_route.hpp"
+#include "core/robot/mission_target.hpp"
 #include "core/robot/object_sighting.hpp"
-#include "core/robot/viewpoints.hpp"
-#include "core/vision/blur_psf.hpp"
 #include "core/vision/cloud_block.hpp"
 #include "core/vision/mobif.hpp"
 #include "core/vision/opencv_extractors.hpp"
@@ -19,6 +17,8 @@ namespace smartobj::core::robot {
 using common::Point2D;
 using common::Pose2D;
 using common::Time;
+using mission_text::fixed;
+using mission_text::xy;
 
 Point2D Mission::clamped_to_bounds(const slam::MoteEstimate& est) const {
   const auto& b = config_.explore.slam.bounds;
@@ -38,55 +38,7 @@ const char* to_string(MissionPhase p) {
   return "?";
 }
 
-// What the mission knows about the object it is after.
-struct Mission::Target {
-  std::uint16_t id = 0;
-  std::string name;
-  Point2D coarse;                      // radio-only estimate when chosen, then at each scan
-  Point2D ring_centre;                 // the estimate the last viewpoint was chosen around
-  int failed_sweeps = 0;               // scans that ended without the object
-  std::vector<double> described_headings;  // of the frames described in this sweep (scan_frame_spacing_rad)
-  std::vector<Viewpoint> viewpoints;    // tried so far
-  vision::DescriptorCloud cloud;  // the recogniser keeps a pointer to it
-  std::unique_ptr<vision::Recogniser> recogniser;
-  // Features of the cloud's method when its manufacturer used another than the robot's own (the
-  // matcher compares like with like); null otherwise.
-  std::unique_ptr<vision::FeatureExtractor> extractor;
-  std::size_t cloud_size = 0;
-  std::vector<double> scan_headings;   // robot headings the sweep turns to, in order
-  std::size_t scan_step = 0;
-  std::optional<Point2D> sighting;     // where the scan saw it
-  std::optional<Point2D> facing;       // what the robot turns to face before refining
-  std::vector<Point2D> refined;        // stand-off detections
-  std::vector<Point2D> refined_relative;  // the same in the robot frame
-  Point2D sighting_relative;
-  Time sighting_time, last_seen;
-  int refine_frames_seen = 0;
-};
-
 namespace {
-
-std::string fixed(double v, int digits = 2) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
-
-// A blurred frame shows the scene around the middle of its exposure.
-Time mid_exposure(const ports::CameraFrame& f) {
-  return f.exposure_start + Time::ns((f.exposure_end - f.exposure_start) / Time::ns(2));
-}
-
-// p seen from a robot at `pose`: x forward, y left.
-Point2D in_robot_frame(const Pose2D& pose, Point2D p) {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  const double dx = p.x - pose.x, dy = p.y - pose.y;
-  return {c * dx + s * dy, -s * dx + c * dy};
-}
-
-std::string xy(Point2D p) { return "(" + fixed(p.x) + ", " + fixed(p.y) + ")"; }
 
 // The route to explore: the scenario's, or a coverage pattern over the environment.
 MissionConfig with_route(MissionConfig c) {
@@ -157,34 +109,6 @@ void Mission::set_phase(MissionPhase p) {
   phase_ = p;
   phase_start_ = timer_.now();
   camera_.set_streaming(p == MissionPhase::kScan || p == MissionPhase::kRefine);
-}
-
-void Mission::schedule_compass_frame() {
-  if (!config_.floor_compass || phase_ == MissionPhase::kDone || phase_ == MissionPhase::kScan ||
-      phase_ == MissionPhase::kRefine)
-    return;
-  if (timer_.now() >= next_compass_frame_) camera_.set_streaming(true);
-}
-
-void Mission::read_compass(const ports::CameraFrame& frame) {
-  if (phase_ != MissionPhase::kScan && phase_ != MissionPhase::kRefine) {
-    camera_.set_streaming(false);  // one frame per compass_period outside the camera's own phases
-    next_compass_frame_ = timer_.now() + config_.compass_period;
-  }
-  if (std::abs(track_.yaw_rate(frame.exposure_start, frame.exposure_end)) > config_.compass_max_yaw_rate) return;
-  const CameraMount2D& m = config_.camera_mount;
-  const auto reading = vision::read_floor_compass(frame.image, frame.intrinsics, {m.x_m, m.y_m, m.z_m, m.yaw_rad, m.pitch_rad},
-                                                  config_.compass);
-  if (!reading) return;
-  // The grid gives the heading modulo 90 degrees: the value nearest the estimate at mid-exposure, carried to
-  // the latest pose by the turn the track has seen since.
-  const Pose2D at = track_.at(mid_exposure(frame));
-  const double seen = at.theta + vision::wrap_quarter_turn(config_.floor_grid_angle_rad - reading->grid_in_robot_rad - at.theta);
-  slam::HeadingFix fix;
-  fix.time = timer_.now();
-  fix.heading_rad = common::wrap_angle(seen + common::wrap_angle(track_.at(timer_.now()).theta - at.theta));
-  fix.sigma_rad = reading->sigma_rad;
-  explorer_.observe_heading_fix(fix);
 }
 
 void Mission::command(double v, double omega) {
@@ -334,103 +258,6 @@ std::vector<Candidate> Mission::candidates() const {
   return out;
 }
 
-// The next viewpoint (core/robot/viewpoints.hpp) around the estimate the search started from.
-bool Mission::go_to_next_viewpoint() {
-  Target& t = *target_;
-  if (static_cast<int>(t.viewpoints.size()) >= config_.viewpoints) return false;
-  const Pose2D here = pose();
-  auto next = next_viewpoint(planner_ ? &*planner_ : nullptr, {here.x, here.y}, t.coarse, config_.search_radius_m,
-                             t.viewpoints);
-  if (!next) return false;
-  t.ring_centre = t.coarse;
-  probe_ = {};
-  leg_goal_ = next->at;
-  emit("travel", t.id, "viewpoint " + std::to_string(t.viewpoints.size() + 1) + " at " + xy(next->at));
-  start_leg(next->path);
-  t.viewpoints.push_back(std::move(*next));
-  leg_bumps_ = 0;
-  set_phase(MissionPhase::kTravel);
-  return true;
-}
-
-void Mission::replan_if_recovered() {
-  if (!replan_pending_ || recovery_.recovering()) return;
-  replan_pending_ = false;
-  if (leg_goal_) drive_to(*leg_goal_);
-}
-
-bool Mission::drive_to(Point2D goal) {
-  leg_goal_ = goal;
-  std::vector<Point2D> path{goal};
-  if (planner_) {
-    const Pose2D here = steering_pose();
-    auto planned = planner_->plan({here.x, here.y}, goal);
-    if (!planned) return false;
-    path = std::move(*planned);
-  }
-  start_leg(std::move(path));
-  return true;
-}
-
-// A leg is the exploration route's follower settings on a new, open path.
-void Mission::start_leg(std::vector<Point2D> path) {
-  WaypointFollowerConfig leg = config_.explore.route;
-  leg.waypoints = std::move(path);
-  leg.loop = false;
-  leg_.emplace(std::move(leg));
-}
-
-void Mission::drive_leg() {
-  WheelSpeeds w = leg_->update(steering_pose());
-  const int before = recovery_.recoveries();
-  // A stall shows in the odometry (StallRecovery), not necessarily in the SLAM pose the leg steers by.
-  const Pose2D odometry = explorer_.driver().odometry_estimate().pose();
-  if (const auto r = recovery_.override_command(timer_.now(), odometry, w)) w = *r;
-  drive_.set_wheel_speeds(w.left_mps, w.right_mps);
-  if (recovery_.recoveries() != before) learn_obstacle();
-}
-
-// Bump-and-recover with memory: what stopped the robot (clutter the floor plan does not show, or a wall
-// where drift put it) becomes a small obstacle just ahead of where it stalled, and the leg is replanned
-// around it once the recovery manoeuvre is over. Without a floor plan the leg is simply kept. With
-// max_learned_detour_m, an obstacle that would close a passage the plan shows open is not kept (mission_config.hpp).
-void Mission::learn_obstacle() {
-  if (!planner_ || !leg_goal_) return;
-  // In the frame this leg is planned and steered in. A box learned while a passage probe is shifting the
-  // steering stays put when the next leg starts unshifted: up to 0.45 m from where the pose says the stall
-  // was, which is within the pose's own error here.
-  const Pose2D p = steering_pose();
-  const double ahead = config_.planner.clearance_m + 0.1;
-  FloorPlan plan = planner_->floor_plan();
-  plan.boxes.push_back({{p.x + ahead * std::cos(p.theta), p.y + ahead * std::sin(p.theta), p.theta}, 0.3, 0.3});
-  GridPlanner learned(plan, config_.planner);
-  ++leg_bumps_;
-  replan_pending_ = true;
-  const std::uint16_t id = target_ ? target_->id : 0;
-  // At most PassageProbe::kShifts such stalls per target (each new leg starts its shifts again from the
-  // first): a pose too far off for them to help (a metre, some seeds) would otherwise spend every viewpoint's
-  // stalls on the same opening. Past them, stalls are learned as before.
-  if (config_.max_learned_detour_m > 0 && target_probes_ < PassageProbe::kShifts) {
-    const double detour = added_path_length(*planner_, learned, {p.x, p.y}, *leg_goal_);
-    if (detour > config_.max_learned_detour_m) {
-      probe_.on_stall(p, *planner_);
-      ++target_probes_;
-      emit("bump", id, "at " + xy({p.x, p.y}) + ", not learned: it would close a passage (" +
-                           (std::isfinite(detour) ? fixed(detour) + " m detour" : std::string("no path")) +
-                           "); steering shifted by " + xy(probe_.offset()));
-      return;
-    }
-  }
-  planner_.emplace(std::move(learned));
-  emit("bump", id, "obstacle learned at " + xy({p.x, p.y}));
-}
-
-Pose2D Mission::steering_pose() const { return probe_.steering(pose()); }
-
-// A leg that "finished" while the robot was backing off a stall, or before the replan that follows one, ended
-// where the manoeuvre (or a new probe shift) put the steering pose, not at its goal.
-bool Mission::mid_recovery() const { return replan_pending_ || recovery_.recovering(); }
-
 // Discovery Mode (PAPER.md step 3): quiet the other motes, ask the target for its appearance.
 void Mission::enter_discovery_mode() {
   command(0, 0);
@@ -476,147 +303,6 @@ void Mission::on_transfer(const TransferStatus& s) {
   target_->cloud = std::move(decoded.cloud);
   target_->recogniser = std::make_unique<vision::Recogniser>(target_->cloud, config_.recogniser);
   start_scan();
-}
-
-void Mission::start_scan() {
-  Target& t = *target_;
-  // Face the radio estimate (the object is most likely there), sweep left, then right across it: about
-  // the estimate's uncertainty seen from the search radius. Sweeping both ways also cancels most of a
-  // wheel-base calibration error, which a full turn on the spot adds to the heading each time.
-  // Aim at the radio estimate as it is now: travelling here brought the robot near the mote, whose
-  // packets from close by sharpened it. This is the coarse position the camera search works from.
-  if (const auto est = explorer_.slam().mote(t.id)) t.coarse = clamped_to_bounds(*est);
-  const Pose2D here = pose();
-  const double facing = common::wrap_angle(std::atan2(t.coarse.y - here.y, t.coarse.x - here.x) - config_.camera_mount.yaw_rad);
-  const double half = config_.scan_half_width_rad;
-  // Each step under 180 degrees, so turning the short way to it is turning the intended way.
-  t.scan_headings = {facing, common::wrap_angle(facing + half), facing, common::wrap_angle(facing - half)};
-  t.scan_step = 0;
-  t.described_headings.clear();
-  set_phase(MissionPhase::kScan);
-  emit("scan", t.id, std::to_string(t.cloud_size) + " descriptors");
-}
-
-bool Mission::new_scan_heading(double heading) {
-  std::vector<double>& seen = target_->described_headings;
-  if (config_.scan_frame_spacing_rad > 0.0)
-    for (const double h : seen)
-      if (std::abs(common::wrap_angle(heading - h)) < config_.scan_frame_spacing_rad) return false;
-  seen.push_back(heading);
-  return true;
-}
-
-void Mission::on_frame(const ports::CameraFrame& frame) {
-  if (config_.floor_compass) read_compass(frame);
-  if (!target_ || !target_->recogniser) return;
-  if (phase_ != MissionPhase::kScan && phase_ != MissionPhase::kRefine) return;
-  if (frame.exposure_start < phase_start_) return;  // exposed before this phase began
-  if (phase_ == MissionPhase::kRefine && frame.exposure_start < phase_start_ + config_.settle_time) return;
-  if (phase_ == MissionPhase::kScan && !new_scan_heading(track_.at(mid_exposure(frame)).theta)) return;
-  const double exposure_s = (frame.exposure_end - frame.exposure_start).seconds();
-  const double yaw_rate = track_.yaw_rate(frame.exposure_start, frame.exposure_end);
-  const vision::BlurPrior prior = vision::blur_prior_from_motion(frame.intrinsics, exposure_s, yaw_rate);
-  const vision::FeatureExtractor& extractor = target_->extractor ? *target_->extractor : *extractor_;
-  const vision::Recognition r = target_->recogniser->recognise(frame, extractor, &prior);
-  ++frames_described_;
-  if (on_recognition_) on_recognition_(frame, r, target_->id);
-  const bool seen = plausible_sighting(r, frame.intrinsics);
-  if (r.present && !seen) emit("implausible", target_->id, std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
-  if (phase_ == MissionPhase::kScan) {
-    if (seen) on_sighting(frame, r);
-    return;
-  }
-  ++target_->refine_frames_seen;
-  const Pose2D at = track_.at(mid_exposure(frame));
-  if (seen) {
-    const Point2D p = sighted_position(at, config_.camera_mount, r, frame.intrinsics);
-    target_->refined.push_back(p);
-    target_->refined_relative.push_back(in_robot_frame(at, p));
-    target_->last_seen = mid_exposure(frame);
-  }
-  if (static_cast<int>(target_->refined.size()) >= config_.refine_frames) label(true);
-  else if (target_->refine_frames_seen >= config_.refine_attempts) label(!target_->refined.empty());
-}
-
-void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recognition& r) {
-  Target& t = *target_;
-  const Pose2D at = track_.at(mid_exposure(frame));
-  const Point2D seen = sighted_position(at, config_.camera_mount, r, frame.intrinsics);
-  t.sighting = seen;
-  t.sighting_relative = in_robot_frame(at, seen);
-  t.sighting_time = mid_exposure(frame);
-  t.facing = seen;
-  emit("sighted", t.id, "at " + xy(seen) + ", " + std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
-  // Stand off on the line from the object to the robot.
-  const Pose2D here = pose();
-  const double d = std::hypot(here.x - seen.x, here.y - seen.y);
-  Point2D goal{here.x, here.y};
-  if (d > 1e-6) {
-    goal = {seen.x + (here.x - seen.x) / d * config_.standoff_m, seen.y + (here.y - seen.y) / d * config_.standoff_m};
-  }
-  if (planner_ && !planner_->free(goal)) {
-    if (const auto free = planner_->nearest_free(goal, 1.0)) goal = *free;
-    else goal = {here.x, here.y};
-  }
-  probe_ = {};
-  if (!drive_to(goal)) drive_to({here.x, here.y});
-  set_phase(MissionPhase::kApproach);
-  emit("approach", t.id, "to " + xy(goal));
-}
-
-void Mission::start_refine() {
-  target_->refined.clear();
-  target_->refined_relative.clear();
-  target_->refine_frames_seen = 0;
-  set_phase(MissionPhase::kRefine);
-}
-
-void Mission::label(bool refined) {
-  Target& t = *target_;
-  ObjectLabel l;
-  l.mote_id = t.id;
-  l.name = t.name;
-  l.coarse = t.coarse;
-  l.time = timer_.now();
-  l.refined = refined && !t.refined.empty();
-  if (l.refined) {
-    const double n = static_cast<double>(t.refined.size());
-    for (std::size_t i = 0; i < t.refined.size(); ++i) {
-      l.position.x += t.refined[i].x / n;
-      l.position.y += t.refined[i].y / n;
-      l.relative.x += t.refined_relative[i].x / n;
-      l.relative.y += t.refined_relative[i].y / n;
-    }
-    l.detections = static_cast<int>(t.refined.size());
-    l.seen_at = t.last_seen;
-  } else {
-    l.position = *t.sighting;
-    l.relative = t.sighting_relative;
-    l.seen_at = t.sighting_time;
-    l.detections = 1;
-  }
-  if (config_.localisation == Localisation::kSlam && config_.fuse_camera_fixes && l.refined) {
-    // Camera observations fused into the SLAM filter (the paper's future work): the fix ties the mote to
-    // the robot, corrects both, and the label is the fused estimate. The robot has stood still since the
-    // frames, so the fix holds for its current pose.
-    slam::CameraFix fix;
-    fix.time = timer_.now();
-    fix.mote_id = t.id;
-    fix.range_m = std::hypot(l.relative.x, l.relative.y);
-    fix.bearing_rad = std::atan2(l.relative.y, l.relative.x);
-    fix.sigma_range_m = std::max(0.05, config_.camera_range_sigma_fraction * fix.range_m);
-    fix.sigma_bearing_rad = config_.camera_bearing_sigma_rad;
-    if (explorer_.observe_camera_fix(fix)) {
-      const auto est = explorer_.slam().mote(t.id);
-      l.position = {est->mean.x(), est->mean.y()};
-      l.in_map = true;
-    }
-  }
-  labels_.push_back(l);
-  queue_.done(t.id);
-  emit("labelled", t.id, t.name + " at " + xy(l.position) + (l.refined ? "" : " (scan sighting only)"));
-  command(0, 0);
-  choose_target();
 }
 
 // A fused label is the mote in the map: later packets, fixes of other objects and the robot's own

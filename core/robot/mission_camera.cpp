@@ -1,0 +1,206 @@
+// The mission's camera: the scan sweep around the radio estimate, recognition of its frames, the approach
+// to a stand-off, the refining frames and the label; and the floor compass on every frame.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/robot/mission.hpp"
+#include "core/robot/mission_target.hpp"
+#include "core/robot/object_sighting.hpp"
+#include "core/vision/blur_psf.hpp"
+
+namespace smartobj::core::robot {
+
+using common::Point2D;
+using common::Pose2D;
+using common::Time;
+using mission_text::fixed;
+using mission_text::xy;
+
+namespace {
+
+// A blurred frame shows the scene around the middle of its exposure.
+Time mid_exposure(const ports::CameraFrame& f) {
+  return f.exposure_start + Time::ns((f.exposure_end - f.exposure_start) / Time::ns(2));
+}
+
+// p seen from a robot at `pose`: x forward, y left.
+Point2D in_robot_frame(const Pose2D& pose, Point2D p) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double dx = p.x - pose.x, dy = p.y - pose.y;
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
+
+}  // namespace
+
+void Mission::schedule_compass_frame() {
+  if (!config_.floor_compass || phase_ == MissionPhase::kDone || phase_ == MissionPhase::kScan ||
+      phase_ == MissionPhase::kRefine)
+    return;
+  if (timer_.now() >= next_compass_frame_) camera_.set_streaming(true);
+}
+
+void Mission::read_compass(const ports::CameraFrame& frame) {
+  if (phase_ != MissionPhase::kScan && phase_ != MissionPhase::kRefine) {
+    camera_.set_streaming(false);  // one frame per compass_period outside the camera's own phases
+    next_compass_frame_ = timer_.now() + config_.compass_period;
+  }
+  if (std::abs(track_.yaw_rate(frame.exposure_start, frame.exposure_end)) > config_.compass_max_yaw_rate) return;
+  const CameraMount2D& m = config_.camera_mount;
+  const auto reading = vision::read_floor_compass(frame.image, frame.intrinsics, {m.x_m, m.y_m, m.z_m, m.yaw_rad, m.pitch_rad},
+                                                  config_.compass);
+  if (!reading) return;
+  // The grid gives the heading modulo 90 degrees: the value nearest the estimate at mid-exposure, carried to
+  // the latest pose by the turn the track has seen since.
+  const Pose2D at = track_.at(mid_exposure(frame));
+  const double seen = at.theta + vision::wrap_quarter_turn(config_.floor_grid_angle_rad - reading->grid_in_robot_rad - at.theta);
+  slam::HeadingFix fix;
+  fix.time = timer_.now();
+  fix.heading_rad = common::wrap_angle(seen + common::wrap_angle(track_.at(timer_.now()).theta - at.theta));
+  fix.sigma_rad = reading->sigma_rad;
+  explorer_.observe_heading_fix(fix);
+}
+
+void Mission::start_scan() {
+  Target& t = *target_;
+  // Face the radio estimate (the object is most likely there), sweep left, then right across it: about
+  // the estimate's uncertainty seen from the search radius. Sweeping both ways also cancels most of a
+  // wheel-base calibration error, which a full turn on the spot adds to the heading each time.
+  // Aim at the radio estimate as it is now: travelling here brought the robot near the mote, whose
+  // packets from close by sharpened it. This is the coarse position the camera search works from.
+  if (const auto est = explorer_.slam().mote(t.id)) t.coarse = clamped_to_bounds(*est);
+  const Pose2D here = pose();
+  const double facing = common::wrap_angle(std::atan2(t.coarse.y - here.y, t.coarse.x - here.x) - config_.camera_mount.yaw_rad);
+  const double half = config_.scan_half_width_rad;
+  // Each step under 180 degrees, so turning the short way to it is turning the intended way.
+  t.scan_headings = {facing, common::wrap_angle(facing + half), facing, common::wrap_angle(facing - half)};
+  t.scan_step = 0;
+  t.described_headings.clear();
+  set_phase(MissionPhase::kScan);
+  emit("scan", t.id, std::to_string(t.cloud_size) + " descriptors");
+}
+
+bool Mission::new_scan_heading(double heading) {
+  std::vector<double>& seen = target_->described_headings;
+  if (config_.scan_frame_spacing_rad > 0.0)
+    for (const double h : seen)
+      if (std::abs(common::wrap_angle(heading - h)) < config_.scan_frame_spacing_rad) return false;
+  seen.push_back(heading);
+  return true;
+}
+
+void Mission::on_frame(const ports::CameraFrame& frame) {
+  if (config_.floor_compass) read_compass(frame);
+  if (!target_ || !target_->recogniser) return;
+  if (phase_ != MissionPhase::kScan && phase_ != MissionPhase::kRefine) return;
+  if (frame.exposure_start < phase_start_) return;  // exposed before this phase began
+  if (phase_ == MissionPhase::kRefine && frame.exposure_start < phase_start_ + config_.settle_time) return;
+  if (phase_ == MissionPhase::kScan && !new_scan_heading(track_.at(mid_exposure(frame)).theta)) return;
+  const double exposure_s = (frame.exposure_end - frame.exposure_start).seconds();
+  const double yaw_rate = track_.yaw_rate(frame.exposure_start, frame.exposure_end);
+  const vision::BlurPrior prior = vision::blur_prior_from_motion(frame.intrinsics, exposure_s, yaw_rate);
+  const vision::FeatureExtractor& extractor = target_->extractor ? *target_->extractor : *extractor_;
+  const vision::Recognition r = target_->recogniser->recognise(frame, extractor, &prior);
+  ++frames_described_;
+  if (on_recognition_) on_recognition_(frame, r, target_->id);
+  const bool seen = plausible_sighting(r, frame.intrinsics);
+  if (r.present && !seen) emit("implausible", target_->id, std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
+  if (phase_ == MissionPhase::kScan) {
+    if (seen) on_sighting(frame, r);
+    return;
+  }
+  ++target_->refine_frames_seen;
+  const Pose2D at = track_.at(mid_exposure(frame));
+  if (seen) {
+    const Point2D p = sighted_position(at, config_.camera_mount, r, frame.intrinsics);
+    target_->refined.push_back(p);
+    target_->refined_relative.push_back(in_robot_frame(at, p));
+    target_->last_seen = mid_exposure(frame);
+  }
+  if (static_cast<int>(target_->refined.size()) >= config_.refine_frames) label(true);
+  else if (target_->refine_frames_seen >= config_.refine_attempts) label(!target_->refined.empty());
+}
+
+void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recognition& r) {
+  Target& t = *target_;
+  const Pose2D at = track_.at(mid_exposure(frame));
+  const Point2D seen = sighted_position(at, config_.camera_mount, r, frame.intrinsics);
+  t.sighting = seen;
+  t.sighting_relative = in_robot_frame(at, seen);
+  t.sighting_time = mid_exposure(frame);
+  t.facing = seen;
+  emit("sighted", t.id, "at " + xy(seen) + ", " + std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
+  // Stand off on the line from the object to the robot.
+  const Pose2D here = pose();
+  const double d = std::hypot(here.x - seen.x, here.y - seen.y);
+  Point2D goal{here.x, here.y};
+  if (d > 1e-6) {
+    goal = {seen.x + (here.x - seen.x) / d * config_.standoff_m, seen.y + (here.y - seen.y) / d * config_.standoff_m};
+  }
+  if (planner_ && !planner_->free(goal)) {
+    if (const auto free = planner_->nearest_free(goal, 1.0)) goal = *free;
+    else goal = {here.x, here.y};
+  }
+  probe_ = {};
+  if (!drive_to(goal)) drive_to({here.x, here.y});
+  set_phase(MissionPhase::kApproach);
+  emit("approach", t.id, "to " + xy(goal));
+}
+
+void Mission::start_refine() {
+  target_->refined.clear();
+  target_->refined_relative.clear();
+  target_->refine_frames_seen = 0;
+  set_phase(MissionPhase::kRefine);
+}
+
+void Mission::label(bool refined) {
+  Target& t = *target_;
+  ObjectLabel l;
+  l.mote_id = t.id;
+  l.name = t.name;
+  l.coarse = t.coarse;
+  l.time = timer_.now();
+  l.refined = refined && !t.refined.empty();
+  if (l.refined) {
+    const double n = static_cast<double>(t.refined.size());
+    for (std::size_t i = 0; i < t.refined.size(); ++i) {
+      l.position.x += t.refined[i].x / n;
+      l.position.y += t.refined[i].y / n;
+      l.relative.x += t.refined_relative[i].x / n;
+      l.relative.y += t.refined_relative[i].y / n;
+    }
+    l.detections = static_cast<int>(t.refined.size());
+    l.seen_at = t.last_seen;
+  } else {
+    l.position = *t.sighting;
+    l.relative = t.sighting_relative;
+    l.seen_at = t.sighting_time;
+    l.detections = 1;
+  }
+  if (config_.localisation == Localisation::kSlam && config_.fuse_camera_fixes && l.refined) {
+    // Camera observations fused into the SLAM filter (the paper's future work): the fix ties the mote to
+    // the robot, corrects both, and the label is the fused estimate. The robot has stood still since the
+    // frames, so the fix holds for its current pose.
+    slam::CameraFix fix;
+    fix.time = timer_.now();
+    fix.mote_id = t.id;
+    fix.range_m = std::hypot(l.relative.x, l.relative.y);
+    fix.bearing_rad = std::atan2(l.relative.y, l.relative.x);
+    fix.sigma_range_m = std::max(0.05, config_.camera_range_sigma_fraction * fix.range_m);
+    fix.sigma_bearing_rad = config_.camera_bearing_sigma_rad;
+    if (explorer_.observe_camera_fix(fix)) {
+      const auto est = explorer_.slam().mote(t.id);
+      l.position = {est->mean.x(), est->mean.y()};
+      l.in_map = true;
+    }
+  }
+  labels_.push_back(l);
+  queue_.done(t.id);
+  emit("labelled", t.id, t.name + " at " + xy(l.position) + (l.refined ? "" : " (scan sighting only)"));
+  command(0, 0);
+  choose_target();
+}
+
+}  // namespace smartobj::core::robot

@@ -1,0 +1,59 @@
+#pragma once
+// Inside the mission only (core/robot/mission*.cpp): what it knows about the object it is after, and the
+// number formatting of its event details. The mission is one state machine in three files: the phases and
+// target choice (mission.cpp), travel to viewpoints (mission_travel.cpp), and the camera: scanning,
+// recognising, refining, labelling and the floor compass (mission_camera.cpp).
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/robot/mission.hpp"
+#include "core/robot/viewpoints.hpp"
+#include "core/vision/descriptor_cloud.hpp"
+#include "core/vision/recogniser.hpp"
+
+namespace smartobj::core::robot {
+
+// What the mission knows about the object it is after.
+struct Mission::Target {
+  std::uint16_t id = 0;
+  std::string name;
+  common::Point2D coarse;                         // radio-only estimate when chosen, then at each scan
+  common::Point2D ring_centre;                    // the estimate the last viewpoint was chosen around
+  int failed_sweeps = 0;                          // scans that ended without the object
+  std::vector<double> described_headings;         // of the frames described in this sweep (scan_frame_spacing_rad)
+  std::vector<Viewpoint> viewpoints;              // tried so far
+  vision::DescriptorCloud cloud;                  // the recogniser keeps a pointer to it
+  std::unique_ptr<vision::Recogniser> recogniser;
+  // Features of the cloud's method when its manufacturer used another than the robot's own (the
+  // matcher compares like with like); null otherwise.
+  std::unique_ptr<vision::FeatureExtractor> extractor;
+  std::size_t cloud_size = 0;
+  std::vector<double> scan_headings;              // robot headings the sweep turns to, in order
+  std::size_t scan_step = 0;
+  std::optional<common::Point2D> sighting;        // where the scan saw it
+  std::optional<common::Point2D> facing;          // what the robot turns to face before refining
+  std::vector<common::Point2D> refined;           // stand-off detections
+  std::vector<common::Point2D> refined_relative;  // the same in the robot frame
+  common::Point2D sighting_relative;
+  common::Time sighting_time, last_seen;
+  int refine_frames_seen = 0;
+};
+
+namespace mission_text {
+
+inline std::string fixed(double v, int digits = 2) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+inline std::string xy(common::Point2D p) { return "(" + fixed(p.x) + ", " + fixed(p.y) + ")"; }
+
+}  // namespace mission_text
+}  // namespace smartobj::core::robot
