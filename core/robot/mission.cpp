@@ -151,10 +151,7 @@ void Mission::tick() {
         emit("not_seen", t.id, "sweep of +-" + fixed(config_.scan_half_width_rad * 180 / std::numbers::pi, 0) +
                                    " deg around the estimate without the object");
         ++t.failed_sweeps;
-        if (!go_to_next_viewpoint()) {
-          exclude_searched_place(t);
-          give_up("not visible from any viewpoint", true);
-        }
+        if (!go_to_next_viewpoint()) give_up("not visible from any viewpoint", true);
       } else {
         // The scan rate while sweeping (a constant blur), slowing down only on the last few degrees.
         const double rate = config_.scan_turn_rate_rad_s;
@@ -332,6 +329,8 @@ void Mission::exclude_searched_place(const Target& t) {
 
 void Mission::give_up(const std::string& reason, bool search_failed) {
   const std::uint16_t id = target_ ? target_->id : 0;
+  // Also when the sweeps were followed by a viewpoint that could not be reached: they saw nothing all the same.
+  if (target_ && search_failed) exclude_searched_place(*target_);
   if (target_ && search_failed && target_->failed_sweeps == 0) queue_.unreached(id);
   else if (target_ && search_failed) queue_.search_failed(id, target_->ring_centre);
   else if (target_) queue_.done(id);

@@ -142,13 +142,9 @@ void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
 void RangeOnlySlam::feed_initializer(std::uint16_t id, const RingMeasurement& m, common::Time time) {
   Pending& pend = pending_[id];
   if (config_.init == InitMethod::kParticleFilter) {
-    if (!pend.pf) {
-      EnvironmentBounds bounds = config_.bounds;
-      const std::vector<ExcludedDisc>& known_absent = book_[id].excluded;
-      bounds.excluded.insert(bounds.excluded.end(), known_absent.begin(), known_absent.end());
-      pend.pf = std::make_unique<RingParticleFilter>(config_.particle_filter, bounds, config_.domain,
+    if (!pend.pf)
+      pend.pf = std::make_unique<RingParticleFilter>(config_.particle_filter, bounds_of(id), config_.domain,
                                                      config_.path_loss, table_, config_.sigma_db, config_.walls);
-    }
     pend.pf->update(m, rng_);
     if (!pend.pf->converged()) return;
     // The cloud is in the world frame but was measured from the robot: join as robot + offset, with the
@@ -165,9 +161,16 @@ void RangeOnlySlam::feed_initializer(std::uint16_t id, const RingMeasurement& m,
     // Degenerate geometry, or a fix outside the environment (near-collinear positions put the least-squares
     // solution anywhere along the line of ambiguity): keep collecting and retry on the next range. Without
     // this the baseline would be a straw man that places motes kilometres away.
-    if (!fix || !config_.bounds.contains(fix->mean.x(), fix->mean.y())) return;
+    if (!fix || !bounds_of(id).contains(fix->mean.x(), fix->mean.y())) return;
     join(id, fix->mean, fix->cov, time);
   }
+}
+
+EnvironmentBounds RangeOnlySlam::bounds_of(std::uint16_t id) const {
+  EnvironmentBounds bounds = config_.bounds;
+  if (const auto it = book_.find(id); it != book_.end())
+    bounds.excluded.insert(bounds.excluded.end(), it->second.excluded.begin(), it->second.excluded.end());
+  return bounds;
 }
 
 bool RangeOnlySlam::exclude(const MoteExclusion& e) {
@@ -176,6 +179,9 @@ bool RangeOnlySlam::exclude(const MoteExclusion& e) {
       !(e.radius_m > 0.0))
     return false;
   const ExcludedDisc disc{e.x_m, e.y_m, e.radius_m};
+  EnvironmentBounds after = bounds_of(e.mote_id);
+  after.excluded.push_back(disc);
+  if (after.free_area() < kMinFreeShare * after.area()) return false;
   it->second.excluded.push_back(disc);
   if (ekf_.has_mote(e.mote_id)) {
     const Eigen::Vector2d m = ekf_.mote_mean(e.mote_id);

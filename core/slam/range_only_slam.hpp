@@ -128,8 +128,12 @@ class RangeOnlySlam {
   // estimate lies in the disc leaves the EKF and is initialised again, as a biased one is (reinitialise).
   // Why: a particle filter that converged on the wrong mode stays there while the packets along the route
   // favour it, and a failed camera search is evidence the radio cannot give (bench/mission/README.md,
-  // session 11). False when the mote was never heard or the disc is degenerate (non-finite, radius <= 0).
+  // session 11). The trilateration baseline does not place a mote in a disc either. False, and nothing
+  // changes, when the mote was never heard, the disc is degenerate (non-finite, radius <= 0), or the discs
+  // would leave less than kMinFreeShare of the environment to the mote: a filter with nowhere to go would
+  // weigh every particle zero and never converge.
   bool exclude(const MoteExclusion& exclusion);
+  static constexpr double kMinFreeShare = 0.1;
 
   common::Pose2D pose() const { return ekf_.pose(); }
   Eigen::Matrix3d pose_cov() const { return ekf_.pose_cov(); }
@@ -161,6 +165,8 @@ class RangeOnlySlam {
   // nullopt: the robot has not moved enough for it to carry new information.
   std::optional<double> decorrelation_inflation(Book& book);
   void feed_initializer(std::uint16_t id, const RingMeasurement& m, common::Time time);
+  // The environment minus where the mote is known not to be.
+  EnvironmentBounds bounds_of(std::uint16_t id) const;
   void join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov, common::Time time);
   void ekf_update(std::uint16_t id, double rssi_dbm, double inflation, common::Time time);
   void reinitialise(std::uint16_t id, common::Time time);

@@ -205,6 +205,46 @@ TEST(RangeOnlySlam, AnExclusionAwayFromTheEstimateOnlyNarrowsThePrior) {
   EXPECT_EQ(slam.mote(1)->mean, before);
 }
 
+// A disc that would leave the mote less than a tenth of the room is refused and changes nothing: with
+// nowhere left, every particle would weigh zero and the filter would never converge.
+TEST(RangeOnlySlam, AnExclusionThatLeavesTheMoteNowhereIsRefused) {
+  RangeOnlySlam slam(room_config(), common::Rng::stream(1, "slam"));
+  common::Rng noise(2);
+  drive(slam, 5, noise, {6, 7}, 1);
+  EXPECT_FALSE(slam.exclude({Time::ms(600), 1, 6.0, 6.0, 100.0}));
+  EXPECT_FALSE(slam.exclude({Time::ms(600), 1, 6.0, 6.0, 1e200}));
+  EXPECT_FALSE(slam.exclude({Time::ms(600), 1, 6.0, 6.0, 7.5}));  // the room's corners are 8.5 m out: 4 % free
+  EXPECT_TRUE(slam.exclude({Time::ms(600), 1, 0.0, 0.0, 2.0}));   // a corner of the room
+  drive(slam, 600, noise, {6, 7}, 1);
+  ASSERT_TRUE(slam.mote(1)->initialized);
+  EXPECT_LT((slam.mote(1)->mean - Eigen::Vector2d(6, 7)).norm(), 1.0);
+}
+
+// The trilateration baseline keeps its published form, but a fix inside a disc is refused like one outside
+// the room: with the disc around the truth, no fix near the truth enters the map.
+TEST(RangeOnlySlam, TrilaterationDoesNotPlaceAMoteInAnExcludedDisc) {
+  const Eigen::Vector2d truth(6, 7);
+  for (const bool excluded : {false, true}) {
+    RangeOnlySlamConfig cfg = room_config();
+    cfg.init = InitMethod::kTrilateration;
+    RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
+    common::Rng noise(2);
+    drive(slam, 1, noise, truth, 1);
+    if (excluded) {
+      ASSERT_TRUE(slam.exclude({Time::ms(150), 1, truth.x(), truth.y(), 2.0}));
+    }
+    drive(slam, 400, noise, truth, 1);
+    const auto m = slam.mote(1);
+    ASSERT_TRUE(m.has_value());
+    if (!excluded) {
+      ASSERT_TRUE(m->initialized);
+      EXPECT_LT((m->mean - truth).norm(), 2.0);  // the control: without the disc it is placed there
+    } else if (m->initialized) {
+      EXPECT_GE((m->mean - truth).norm(), 2.0 - 1e-9);
+    }
+  }
+}
+
 TEST(RangeOnlySlam, ExclusionsOfUnheardMotesOrDegenerateDiscsAreRefused) {
   RangeOnlySlam slam(room_config(), common::Rng::stream(1, "slam"));
   common::Rng noise(2);

@@ -125,10 +125,13 @@ TEST(Cli, AFailedSearchExcludesThePlaceAndTheReplayStillReproducesTheMap) {
   const std::string log = slurp(dir / "run" / "replay.csv");
   ASSERT_NE(log.find("\nexclusion,"), std::string::npos) << "no exclusion in 222 s: the test proves nothing";
   const auto metrics = nlohmann::json::parse(slurp(dir / "run" / "metrics.json"));
+  bool laptop_mote_found = false;
   for (const auto& m : metrics["motes"])
     if (m["id"] == 5) {
+      laptop_mote_found = true;
       EXPECT_GE(m["reinitialisations"].get<int>(), 1);
     }
+  EXPECT_TRUE(laptop_mote_found) << "mote 5 is not in metrics.json's motes";
   const Result r = smartobj("replay " + (dir / "run" / "replay.csv").string() + " --out " + (dir / "replay").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(slurp(dir / "run" / "motes.csv"), slurp(dir / "replay" / "motes.csv"));
