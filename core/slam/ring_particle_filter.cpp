@@ -156,21 +156,8 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
     auto inject = static_cast<std::size_t>(want);
     const double fraction = want - static_cast<double>(inject);
     if (fraction > 0.0 && rng.uniform() < fraction) ++inject;  // no draw when exact: streams unchanged
-    // Reference: how well the cloud's current estimate explains the recent ranges.
-    double ref = 0.0;
-    for (const auto& h : history_) ref += log_likelihood(h.s, h.m, estimate_.mean.x(), estimate_.mean.y());
-    for (std::size_t k = 0; k < inject; ++k) {
-      const auto i = static_cast<std::size_t>(rng.uniform_int(n));
-      Particle p;
-      draw_uniform(p, rng);
-      xs_[i] = p.x;
-      ys_[i] = p.y;
-      // A fresh particle starts as an average particle (weight 1/N) scaled by how much better or worse
-      // than the cloud's estimate it explains the recent ranges.
-      double lw = -std::log(static_cast<double>(n)) - ref;
-      for (const auto& h : history_) lw += log_likelihood(h.s, h.m, p.x, p.y);
-      logw_[i] = bounds_.contains(p.x, p.y) ? lw : -std::numeric_limits<double>::infinity();
-    }
+    const double ref = estimate_log_likelihood();
+    for (std::size_t k = 0; k < inject; ++k) redraw_uniform(static_cast<std::size_t>(rng.uniform_int(n)), ref, rng);
     for (std::size_t i = 0; i < n; ++i) {
       // Roughening can push a particle out of the environment, where the prior is zero.
       logw_[i] = bounds_.contains(xs_[i], ys_[i]) ? logw_[i] + log_likelihood(s, m, xs_[i], ys_[i])
@@ -192,21 +179,27 @@ void RingParticleFilter::exclude(const ExcludedDisc& disc, common::Rng& rng) {
   free_area_ = std::max(bounds_.free_area(), 1e-6 * bounds_.area());
   grid_.exclude(disc);
   if (xs_.empty()) return;  // not seeded yet: the first ring will respect the disc
+  const double ref = estimate_log_likelihood();
+  for (std::size_t i = 0; i < xs_.size(); ++i)
+    if (disc.contains(xs_[i], ys_[i])) redraw_uniform(i, ref, rng);
+  normalise_and_estimate();
+  if (last_ess_ < config_.resample_ess_fraction * static_cast<double>(xs_.size())) resample_and_roughen(rng);
+}
+
+double RingParticleFilter::estimate_log_likelihood() const {
   double ref = 0.0;
   for (const auto& h : history_) ref += log_likelihood(h.s, h.m, estimate_.mean.x(), estimate_.mean.y());
-  const double n = static_cast<double>(xs_.size());
-  for (std::size_t i = 0; i < xs_.size(); ++i) {
-    if (!disc.contains(xs_[i], ys_[i])) continue;
-    Particle p;
-    draw_uniform(p, rng);
-    xs_[i] = p.x;
-    ys_[i] = p.y;
-    double lw = -std::log(n) - ref;
-    for (const auto& h : history_) lw += log_likelihood(h.s, h.m, p.x, p.y);
-    logw_[i] = bounds_.contains(p.x, p.y) ? lw : -std::numeric_limits<double>::infinity();
-  }
-  normalise_and_estimate();
-  if (last_ess_ < config_.resample_ess_fraction * n) resample_and_roughen(rng);
+  return ref;
+}
+
+void RingParticleFilter::redraw_uniform(std::size_t i, double ref, common::Rng& rng) {
+  Particle p;
+  draw_uniform(p, rng);
+  xs_[i] = p.x;
+  ys_[i] = p.y;
+  double lw = -std::log(static_cast<double>(xs_.size())) - ref;
+  for (const auto& h : history_) lw += log_likelihood(h.s, h.m, p.x, p.y);
+  logw_[i] = bounds_.contains(p.x, p.y) ? lw : -std::numeric_limits<double>::infinity();
 }
 
 void RingParticleFilter::normalise_and_estimate() {

@@ -143,6 +143,12 @@ class RingParticleFilter {
   void normalise_and_estimate();
   void resample_and_roughen(common::Rng& rng);
   void draw_uniform(Particle& p, common::Rng& rng) const;
+  // Particle i replaced by a uniform draw over the environment, weighted as an average particle (1/N)
+  // scaled by how much better or worse than the cloud's estimate (log-likelihood `ref` over the recent
+  // ranges) it explains those ranges.
+  void redraw_uniform(std::size_t i, double ref, common::Rng& rng);
+  // The recent ranges' log-likelihood at the cloud's estimate: redraw_uniform's reference.
+  double estimate_log_likelihood() const;
 
   RingParticleFilterConfig config_;
   EnvironmentBounds bounds_;
