@@ -52,7 +52,9 @@ std::optional<cv::Point2d> floor_point(const FloorCamera& camera, const cv::Poin
 
 std::optional<CompassReading> read_floor_compass(const cv::Mat& image, const ports::CameraIntrinsics& k,
                                                  const FloorCamera& camera, const FloorCompassParams& params) {
-  if (image.empty() || !(k.fx > 0) || !(k.fy > 0) || k.height != image.rows || k.width != image.cols) return std::nullopt;
+  if (image.empty() || !(k.fx > 0) || !(k.fy > 0) || k.height != image.rows || k.width != image.cols ||
+      !(params.hough_theta_rad > 0.0))
+    return std::nullopt;
   const int top = first_row_within(k, camera, params.max_range_m);
   if (top >= image.rows - 8) return std::nullopt;
   const cv::Mat gray = to_gray(image)(cv::Range(top, image.rows), cv::Range::all());
@@ -66,8 +68,10 @@ std::optional<CompassReading> read_floor_compass(const cv::Mat& image, const por
   std::vector<cv::Vec4i> lines;
   cv::HoughLinesP(edges, lines, 1, params.hough_theta_rad, std::max(8, 30 / f), std::max(6.0, 25.0 / f), 3);
 
-  // Centre of a searched pixel in the full image (INTER_AREA averages f x f blocks).
-  const auto full = [&](int c, int r) { return cv::Point2d(f * c + 0.5 * (f - 1), f * r + 0.5 * (f - 1) + top); };
+  // Centre of a searched pixel in the full image. INTER_AREA averages blocks of the actual scale, which is
+  // not f when f does not divide the size (cv::resize rounds it); with f dividing it this is f * c + (f - 1) / 2.
+  const double sx = static_cast<double>(gray.cols) / small.cols, sy = static_cast<double>(gray.rows) / small.rows;
+  const auto full = [&](int c, int r) { return cv::Point2d((c + 0.5) * sx - 0.5, (r + 0.5) * sy - 0.5 + top); };
   std::vector<FloorSegment> segments;
   double total = 0;
   for (const auto& l : lines) {

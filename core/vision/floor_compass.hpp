@@ -42,7 +42,7 @@ struct FloorCompassParams {
   // Cost knobs (bench/compass): the Hough transform's angular step, and a factor the floor part of the
   // image is shrunk by before edges are found (1 = full resolution). The segments' directions come from
   // their end points, not from the Hough bin, so a coarser step mainly changes which segments are found.
-  double hough_theta_rad = 0.03490658503988659;  // 2 degrees
+  double hough_theta_rad = 0.03490658503988659;  // 2 degrees; not positive: no reading
   int downsample = 1;
 };
 

@@ -67,6 +67,27 @@ TEST(FloorCompass, ReadsTheHeadingModuloNinetyDegreesFromTiles) {
   }
 }
 
+// The cost knobs (bench/compass): a coarser Hough step and a half-resolution search still read the heading,
+// the half-resolution reading less accurately (bench: 0.5 deg rms). A step that is not positive gives no
+// reading.
+TEST(FloorCompass, ReadsWithTheCostKnobsAndRefusesAStepThatIsNotPositive) {
+  const auto k = camera_intrinsics();
+  const cv::Mat img = render(k, 3.1, 2.3, 7 * kDeg, tiles(0.0));
+  FloorCompassParams p;
+  p.hough_theta_rad = 3 * kDeg;
+  const auto coarse = read_floor_compass(img, k, kCamera, p);
+  ASSERT_TRUE(coarse.has_value());
+  EXPECT_NEAR(wrap_quarter_turn(coarse->grid_in_robot_rad + 7 * kDeg), 0.0, 0.3 * kDeg);
+  p.downsample = 2;
+  const auto half = read_floor_compass(img, k, kCamera, p);
+  ASSERT_TRUE(half.has_value());
+  EXPECT_NEAR(wrap_quarter_turn(half->grid_in_robot_rad + 7 * kDeg), 0.0, 0.6 * kDeg);
+  p.hough_theta_rad = 0.0;
+  EXPECT_FALSE(read_floor_compass(img, k, kCamera, p).has_value());
+  p.hough_theta_rad = -1.0;
+  EXPECT_FALSE(read_floor_compass(img, k, kCamera, p).has_value());
+}
+
 TEST(FloorCompass, UndistortsBeforeProjecting) {
   const auto k = camera_intrinsics(-0.08);
   const auto r = read_floor_compass(render(k, 1.0, 1.0, 20 * kDeg, tiles(0.0)), k, kCamera);
