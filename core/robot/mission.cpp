@@ -219,7 +219,7 @@ void Mission::choose_target() {
     }
     command(0, 0);
     set_phase(MissionPhase::kDone);
-    emit("mission_complete", 0, std::to_string(labels_.size()) + " objects labelled");
+    emit("complete", 0, std::to_string(labels_.size()) + " objects labelled");
     return;
   }
   const std::uint16_t best = next->id;

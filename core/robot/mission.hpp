@@ -57,7 +57,7 @@ struct ObjectLabel {
 
 struct MissionEvent {
   common::Time time;
-  std::string type;  // target_chosen, discovery_mode, descriptors, scan, sighted, labelled, gave_up, ...
+  std::string type;  // target_chosen, discovery_mode, descriptors, scan, sighted, labelled, gave_up, complete, ...
   std::uint16_t mote_id = 0;
   std::string detail;
 };

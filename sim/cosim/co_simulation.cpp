@@ -154,7 +154,7 @@ struct CoSimulation::Impl {
   void on_mission_event(const core::robot::MissionEvent& e) {
     record.events.add(sim.now(), "mission_" + e.type, {{"mote", e.mote_id}, {"detail", e.detail}});
     if (e.type == "explored" || e.type == "labelled") snapshot_map(e.type + (e.mote_id ? "_mote" + std::to_string(e.mote_id) : ""));
-    if (e.type == "mission_complete") mission_end = sim.now();
+    if (e.type == "complete") mission_end = sim.now();
     if (e.type == "labelled") score_camera(mission->labels().back());
   }
 

@@ -35,8 +35,8 @@ TEST(MissionRun, SameSeedGivesIdenticalFilesThroughEveryPhase) {
     EXPECT_EQ(slurp(a / name), slurp(b / name)) << name;
   const std::string events = slurp(a / "events.jsonl");
   for (const char* phase : {"mission_explored", "mission_target_chosen", "mission_discovery_mode", "mission_descriptors",
-                            "mission_scan", "mission_mission_complete"})
-    EXPECT_NE(events.find(phase), std::string::npos) << phase;
+                            "mission_scan", "mission_complete"})
+    EXPECT_NE(events.find("\"type\":\"" + std::string(phase) + "\""), std::string::npos) << phase;
   EXPECT_TRUE(fs::exists(a / "maps")) << "map snapshots";
   fs::remove_all(a);
   fs::remove_all(b);
@@ -50,7 +50,7 @@ TEST(MissionRun, OnlyTheWantedObjectIsTargetedAndFramesAreWrittenWhenAsked) {
   const std::string events = slurp(out / "events.jsonl");
   EXPECT_NE(events.find("\"type\":\"mission_target_chosen\",\"mote\":1"), std::string::npos);
   EXPECT_EQ(events.find("\"type\":\"mission_target_chosen\",\"mote\":2"), std::string::npos);
-  EXPECT_NE(events.find("mission_mission_complete"), std::string::npos);
+  EXPECT_NE(events.find("\"type\":\"mission_complete\""), std::string::npos);
   ASSERT_TRUE(fs::is_directory(out / "frames"));
   EXPECT_GT(std::distance(fs::directory_iterator(out / "frames"), fs::directory_iterator{}), 5);
   fs::remove_all(out);
@@ -92,7 +92,7 @@ TEST(MissionRun, AnObjectDescribedWithAnotherMethodIsSearchedWithThatMethod) {
     EXPECT_NE(events.find("\"type\":\"mission_descriptor_method\",\"mote\":2,\"detail\":\"a " + name + " cloud"),
               std::string::npos);
     EXPECT_NE(events.find("\"type\":\"mission_scan\",\"mote\":2"), std::string::npos);
-    EXPECT_NE(events.find("mission_mission_complete"), std::string::npos);
+    EXPECT_NE(events.find("\"type\":\"mission_complete\""), std::string::npos);
     fs::remove_all(out);
   }
 }
