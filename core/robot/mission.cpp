@@ -14,12 +14,6 @@
 
 namespace smartobj::core::robot {
 
-using common::Point2D;
-using common::Pose2D;
-using common::Time;
-using mission_text::fixed;
-using mission_text::xy;
-
 Point2D Mission::clamped_to_bounds(const slam::MoteEstimate& est) const {
   const auto& b = config_.explore.slam.bounds;
   return {std::clamp(est.mean.x(), b.min_x + 0.3, b.max_x - 0.3), std::clamp(est.mean.y(), b.min_y + 0.3, b.max_y - 0.3)};

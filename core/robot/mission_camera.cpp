@@ -12,12 +12,6 @@
 
 namespace smartobj::core::robot {
 
-using common::Point2D;
-using common::Pose2D;
-using common::Time;
-using mission_text::fixed;
-using mission_text::xy;
-
 namespace {
 
 // A blurred frame shows the scene around the middle of its exposure.

@@ -17,29 +17,34 @@
 
 namespace smartobj::core::robot {
 
+// The names every mission file uses (this header is included by those files only).
+using common::Point2D;
+using common::Pose2D;
+using common::Time;
+
 // What the mission knows about the object it is after.
 struct Mission::Target {
   std::uint16_t id = 0;
   std::string name;
-  common::Point2D coarse;                         // radio-only estimate when chosen, then at each scan
-  common::Point2D ring_centre;                    // the estimate the last viewpoint was chosen around
-  int failed_sweeps = 0;                          // scans that ended without the object
-  std::vector<double> described_headings;         // of the frames described in this sweep (scan_frame_spacing_rad)
-  std::vector<Viewpoint> viewpoints;              // tried so far
-  vision::DescriptorCloud cloud;                  // the recogniser keeps a pointer to it
+  Point2D coarse;                          // radio-only estimate when chosen, then at each scan
+  Point2D ring_centre;                     // the estimate the last viewpoint was chosen around
+  int failed_sweeps = 0;                   // scans that ended without the object
+  std::vector<double> described_headings;  // of the frames described in this sweep (scan_frame_spacing_rad)
+  std::vector<Viewpoint> viewpoints;       // tried so far
+  vision::DescriptorCloud cloud;           // the recogniser keeps a pointer to it
   std::unique_ptr<vision::Recogniser> recogniser;
   // Features of the cloud's method when its manufacturer used another than the robot's own (the
   // matcher compares like with like); null otherwise.
   std::unique_ptr<vision::FeatureExtractor> extractor;
   std::size_t cloud_size = 0;
-  std::vector<double> scan_headings;              // robot headings the sweep turns to, in order
+  std::vector<double> scan_headings;       // robot headings the sweep turns to, in order
   std::size_t scan_step = 0;
-  std::optional<common::Point2D> sighting;        // where the scan saw it
-  std::optional<common::Point2D> facing;          // what the robot turns to face before refining
-  std::vector<common::Point2D> refined;           // stand-off detections
-  std::vector<common::Point2D> refined_relative;  // the same in the robot frame
-  common::Point2D sighting_relative;
-  common::Time sighting_time, last_seen;
+  std::optional<Point2D> sighting;         // where the scan saw it
+  std::optional<Point2D> facing;           // what the robot turns to face before refining
+  std::vector<Point2D> refined;            // stand-off detections
+  std::vector<Point2D> refined_relative;   // the same in the robot frame
+  Point2D sighting_relative;
+  Time sighting_time, last_seen;
   int refine_frames_seen = 0;
 };
 
@@ -53,7 +58,11 @@ inline std::string fixed(double v, int digits = 2) {
   return s.str();
 }
 
-inline std::string xy(common::Point2D p) { return "(" + fixed(p.x) + ", " + fixed(p.y) + ")"; }
+inline std::string xy(Point2D p) { return "(" + fixed(p.x) + ", " + fixed(p.y) + ")"; }
 
 }  // namespace mission_text
+
+using mission_text::fixed;
+using mission_text::xy;
+
 }  // namespace smartobj::core::robot

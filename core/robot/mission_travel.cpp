@@ -9,12 +9,6 @@
 
 namespace smartobj::core::robot {
 
-using common::Point2D;
-using common::Pose2D;
-using common::Time;
-using mission_text::fixed;
-using mission_text::xy;
-
 // The next viewpoint (core/robot/viewpoints.hpp) around the estimate the search started from.
 bool Mission::go_to_next_viewpoint() {
   Target& t = *target_;
