@@ -7,12 +7,16 @@
 namespace smartobj::core::slam {
 
 EkfSlam::EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& initial_cov, MotionNoise noise,
-                 OdometryBiasPrior bias_prior)
+                 OdometryBiasPrior bias_prior, double shadowing_sigma_db)
     : noise_(noise) {
+  if (shadowing_sigma_db > 0.0) {
+    block_ = 3;
+    shadowing_prior_var_ = shadowing_sigma_db * shadowing_sigma_db;
+  }
   if (bias_prior.curvature_sigma_rad_per_m > 0.0) curvature_index_ = robot_dim_++;
   if (bias_prior.turn_scale_sigma > 0.0) turn_scale_index_ = robot_dim_++;
   dim_ = static_cast<std::size_t>(robot_dim_);
-  reserve(dim_ + 2 * 8);
+  reserve(dim_ + static_cast<std::size_t>(block_) * 8);
   mu_.head<3>() << initial_pose.x, initial_pose.y, common::wrap_angle(initial_pose.theta);
   P_.topLeftCorner<3, 3>() = 0.5 * (initial_cov + initial_cov.transpose());
   // The bias starts at zero (the nominal geometry), independent of the pose.
@@ -79,9 +83,10 @@ OdometryBiasEstimate EkfSlam::odometry_bias() const {
   return e;
 }
 
-bool EkfSlam::add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov) {
+bool EkfSlam::add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
+                       const ShadowingJoin& shadowing) {
   if (index_.count(id) != 0) return false;
-  reserve(dim_ + 2);
+  reserve(dim_ + static_cast<std::size_t>(block_));
   const auto n = static_cast<Eigen::Index>(dim_);
   mu_.segment<2>(n) = mean;
   // m = p + delta: rows of m equal the rows of p (robot x, y) against everything already in the state.
@@ -89,11 +94,34 @@ bool EkfSlam::add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eige
   P_.block(0, n, n, 2) = P_.block(0, 0, n, 2);
   const Eigen::Matrix2d sym = 0.5 * (offset_cov + offset_cov.transpose());
   P_.block<2, 2>(n, n) = P_.topLeftCorner<2, 2>() + sym;
+  if (block_ == 3) {
+    // The shadowing is independent of the robot; it is correlated with the offset only (the initialiser's
+    // places and shadowing means were estimated together).
+    const Eigen::Index s = n + 2;
+    mu_(s) = shadowing.mean;
+    P_.row(s).head(n + 3).setZero();
+    P_.col(s).head(n + 3).setZero();
+    P_(s, s) = shadowing.variance > 0.0 ? shadowing.variance : shadowing_prior_var_;
+    P_(n, s) = P_(s, n) = shadowing.cross.x();
+    P_(n + 1, s) = P_(s, n + 1) = shadowing.cross.y();
+  }
   index_[id] = n;
   order_.push_back(id);
-  dim_ += 2;
+  dim_ += static_cast<std::size_t>(block_);
   return true;
 }
+
+void EkfSlam::predict_shadowing(std::uint16_t id, double rho) {
+  if (block_ != 3) return;
+  const Eigen::Index s = offset_of(id) + 2;
+  const auto n = static_cast<Eigen::Index>(dim_);
+  mu_(s) *= rho;
+  P_.row(s).head(n) *= rho;
+  P_.col(s).head(n) *= rho;  // the diagonal entry has now been scaled by rho^2
+  P_(s, s) += (1.0 - rho * rho) * shadowing_prior_var_;
+}
+
+double EkfSlam::shadowing_mean(std::uint16_t id) const { return block_ == 3 ? mu_(offset_of(id) + 2) : 0.0; }
 
 UpdateOutcome EkfSlam::update(std::uint16_t id, const ScalarMeasurement& meas, double gate_nis) {
   assert(meas.variance > 0.0);
@@ -106,9 +134,26 @@ UpdateOutcome EkfSlam::update(std::uint16_t id, const ScalarMeasurement& meas, d
   // v = P H^T from four (five) columns of P; H P H^T from the sub-block (read through v).
   Eigen::VectorXd v = p.col(0) * hx + p.col(1) * hy + p.col(j) * hmx + p.col(j + 1) * hmy;
   if (ht != 0.0) v += p.col(2) * ht;
-  const double hph = hx * v(0) + hy * v(1) + ht * v(2) + hmx * v(j) + hmy * v(j + 1);
+  double hph = hx * v(0) + hy * v(1) + ht * v(2) + hmx * v(j) + hmy * v(j + 1);
+  if (meas.d_shadowing != 0.0 && block_ == 3) {
+    v += p.col(j + 2) * meas.d_shadowing;
+    hph = hx * v(0) + hy * v(1) + ht * v(2) + hmx * v(j) + hmy * v(j + 1) + meas.d_shadowing * v(j + 2);
+  }
   const double s = hph + meas.variance;
   return apply_scalar(v, s, meas.innovation, gate_nis);
+}
+
+double EkfSlam::predicted_variance(std::uint16_t id, const ScalarMeasurement& meas) const {
+  const Eigen::Index j = offset_of(id);
+  Eigen::Matrix<double, 6, 1> h = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<Eigen::Index, 6, 1> at;
+  at << 0, 1, 2, j, j + 1, block_ == 3 ? j + 2 : j;
+  h << meas.d_robot(0), meas.d_robot(1), meas.d_theta, meas.d_mote(0), meas.d_mote(1),
+      block_ == 3 ? meas.d_shadowing : 0.0;
+  double hph = 0.0;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) hph += h(a) * P_(at(a), at(b)) * h(b);
+  return hph;
 }
 
 UpdateOutcome EkfSlam::update_heading(double innovation, double variance, double gate_nis) {
@@ -145,22 +190,23 @@ bool EkfSlam::remove_mote(std::uint16_t id) {
   if (it == index_.end()) return false;
   const Eigen::Index j = it->second;
   const auto n = static_cast<Eigen::Index>(dim_);
-  const Eigen::Index tail = n - j - 2;
+  const Eigen::Index b = block_;
+  const Eigen::Index tail = n - j - b;
   if (tail > 0) {
     // Overlapping blocks: evaluate the source first.
-    mu_.segment(j, tail) = mu_.segment(j + 2, tail).eval();
-    P_.block(j, 0, tail, n) = P_.block(j + 2, 0, tail, n).eval();
-    P_.block(0, j, n, tail) = P_.block(0, j + 2, n, tail).eval();
+    mu_.segment(j, tail) = mu_.segment(j + b, tail).eval();
+    P_.block(j, 0, tail, n) = P_.block(j + b, 0, tail, n).eval();
+    P_.block(0, j, n, tail) = P_.block(0, j + b, n, tail).eval();
   }
   // The freed rows and columns are rewritten by the next add_mote; zero them so no stale value can leak.
-  mu_.segment<2>(n - 2).setZero();
-  P_.block(n - 2, 0, 2, n).setZero();
-  P_.block(0, n - 2, n, 2).setZero();
+  mu_.segment(n - b, b).setZero();
+  P_.block(n - b, 0, b, n).setZero();
+  P_.block(0, n - b, n, b).setZero();
   index_.erase(it);
   for (auto& [other, offset] : index_)
-    if (offset > j) offset -= 2;
+    if (offset > j) offset -= b;
   order_.erase(std::find(order_.begin(), order_.end(), id));
-  dim_ -= 2;
+  dim_ -= static_cast<std::size_t>(b);
   return true;
 }
 

@@ -1,5 +1,7 @@
 #pragma once
 // EKF for range-only SLAM (PAPER.md 3.1): state [x, y, theta, x_m1, y_m1, ...], growing as motes join.
+// With shadowing states (RangeOnlySlamConfig::track_shadowing) each mote's block is [x_m, y_m, s_m], s_m the
+// current shadowing of its link in dB, an AR(1) state along the robot's travel (correlated_shadowing.hpp).
 // With an OdometryBiasPrior the robot block also holds the odometry's bias (odometry_bias.hpp):
 // [x, y, theta, (b), (s), x_m1, y_m1, ...]. No measurement depends on it directly (H is zero there); the
 // prediction does, and updates move it through its correlation with the pose.
@@ -36,6 +38,14 @@ struct ScalarMeasurement {
   Eigen::Vector2d d_robot;      // d h / d (robot x, y)
   Eigen::Vector2d d_mote;       // d h / d (mote x, y)
   double d_theta = 0.0;         // d h / d (robot heading): 0 for a range, -1 for a bearing
+  double d_shadowing = 0.0;     // d h / d (the mote's shadowing state): 1 for a tracked RSSI, else 0
+};
+
+// A joining mote's shadowing state: its mean, variance and covariance with the mote's offset from the robot.
+struct ShadowingJoin {
+  double mean = 0.0;
+  double variance = 0.0;  // 0: the prior's
+  Eigen::Vector2d cross = Eigen::Vector2d::Zero();
 };
 
 // The bias states' estimate; a sigma of 0 means that state is not estimated (its value stays 0).
@@ -53,8 +63,9 @@ struct UpdateOutcome {
 
 class EkfSlam {
  public:
+  // shadowing_sigma_db > 0 gives every mote a shadowing state with that prior sigma.
   EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& initial_cov, MotionNoise noise,
-          OdometryBiasPrior bias_prior = {});
+          OdometryBiasPrior bias_prior = {}, double shadowing_sigma_db = 0.0);
 
   void predict(const ports::OdometryIncrement& u);
 
@@ -62,15 +73,23 @@ class EkfSlam {
   // independent of the state: P_mm = P_pp + offset_cov, P_m,* = P_p,*. This carries the cross-covariance
   // with the robot pose (and through it with every mote) that the initialiser's estimate has because it
   // was measured from the robot. Returns false if `id` is already in the state.
-  bool add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov);
+  bool add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
+                const ShadowingJoin& shadowing = {});
+  // Before a tracked packet: the mote's shadowing state decays by rho (its correlation with the last
+  // packet) towards the prior, s <- rho s + sqrt(1 - rho^2) sigma w. O(n). No-op without shadowing states.
+  void predict_shadowing(std::uint16_t id, double rho);
+  bool has_shadowing_states() const { return block_ == 3; }
+  double shadowing_mean(std::uint16_t id) const;
 
   // Drops a mote from the state (marginalisation: its rows and columns go, the rest of P is untouched;
-  // later motes move up by two). O(n^2). Returns false if `id` is not in the state. What the mote's
+  // later motes move up by one block). O(n^2). Returns false if `id` is not in the state. What the mote's
   // updates did to the robot and the other motes stays: the EKF cannot take them back.
   bool remove_mote(std::uint16_t id);
 
   // Kalman update; rejected (state untouched) if y^2/S > gate_nis (gate_nis <= 0 disables gating).
   UpdateOutcome update(std::uint16_t id, const ScalarMeasurement& m, double gate_nis);
+  // H P H^T of that measurement, without updating. O(1).
+  double predicted_variance(std::uint16_t id, const ScalarMeasurement& m) const;
   // A direct measurement of the robot's heading (a compass): innovation z - theta (wrapped by the caller),
   // variance R. Same gating and covariance update as a range; H touches the heading only, so v = P e_theta.
   UpdateOutcome update_heading(double innovation, double variance, double gate_nis);
@@ -110,6 +129,8 @@ class EkfSlam {
   Eigen::Index curvature_index_ = -1;  // where b lives in the state; -1: not estimated
   Eigen::Index turn_scale_index_ = -1;  // where s lives; -1: not estimated
   Eigen::Index robot_dim_ = 3;
+  Eigen::Index block_ = 2;          // state entries per mote: 2, or 3 with a shadowing state
+  double shadowing_prior_var_ = 0.0;
   std::size_t dim_ = 3;
   std::map<std::uint16_t, Eigen::Index> index_;  // ordered: no hash order can leak into outputs
   std::vector<std::uint16_t> order_;

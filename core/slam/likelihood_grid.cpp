@@ -23,6 +23,15 @@ void LikelihoodGrid::add(const std::function<double(double, double)>& log_likeli
   }
 }
 
+void LikelihoodGrid::add(const std::function<double(double, double, double&)>& log_likelihood) {
+  state_.resize(log_likelihood_.size(), 0.0);
+  std::size_t k = 0;
+  for (int j = 0; j < ny_; ++j) {
+    const double y = bounds_.min_y + (j + 0.5) * cell_y_;
+    for (int i = 0; i < nx_; ++i, ++k) log_likelihood_[k] += log_likelihood(bounds_.min_x + (i + 0.5) * cell_x_, y, state_[k]);
+  }
+}
+
 LikelihoodGrid::Split LikelihoodGrid::best_split(const Eigen::Vector2d& point, double radius) const {
   Split s{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   const double r2 = radius * radius;

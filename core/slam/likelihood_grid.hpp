@@ -24,6 +24,9 @@ class LikelihoodGrid {
 
   // Adds log_likelihood(x, y) at every cell centre.
   void add(const std::function<double(double, double)>& log_likelihood);
+  // The same for a likelihood with a state per cell (tracked shadowing, correlated_shadowing.hpp): each
+  // call gets that cell's state, 0 before the first call, to read and update.
+  void add(const std::function<double(double, double, double&)>& log_likelihood);
 
   struct Split {
     double inside;   // best cell whose centre is within `radius` of the point (-inf if none)
@@ -41,6 +44,7 @@ class LikelihoodGrid {
   int nx_ = 1, ny_ = 1;
   double cell_x_ = 1.0, cell_y_ = 1.0;
   std::vector<double> log_likelihood_;  // row-major, y outer
+  std::vector<double> state_;           // the same layout; sized by the first stateful add
 };
 
 }  // namespace smartobj::core::slam

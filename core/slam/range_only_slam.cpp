@@ -11,13 +11,18 @@ namespace {
 ranging::CalibrationTable table_for(const RangeOnlySlamConfig& c) {
   return c.calibration ? *c.calibration : ranging::CalibrationTable::analytic(c.path_loss, c.sigma_db);
 }
+
+bool tracks_shadowing(const RangeOnlySlamConfig& c) {
+  return c.track_shadowing && c.domain == MeasurementDomain::kDb && c.init == InitMethod::kParticleFilter;
+}
 }  // namespace
 
 RangeOnlySlam::RangeOnlySlam(RangeOnlySlamConfig config, common::Rng rng)
     : config_(std::move(config)),
       table_(table_for(config_)),
       rng_(rng),
-      ekf_(config_.initial_pose, config_.initial_pose_cov, config_.motion, config_.odometry_bias),
+      ekf_(config_.initial_pose, config_.initial_pose_cov, config_.motion, config_.odometry_bias,
+           tracks_shadowing(config_) ? config_.sigma_db : 0.0),
       median_(config_.median_window) {}
 
 void RangeOnlySlam::predict(const ports::OdometryIncrement& u) {
@@ -33,8 +38,8 @@ bool RangeOnlySlam::add_known_mote(std::uint16_t id, const Eigen::Vector2d& mean
 }
 
 void RangeOnlySlam::join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
-                         common::Time time) {
-  ekf_.add_mote(id, mean, offset_cov);
+                         common::Time time, const ShadowingJoin& shadowing) {
+  ekf_.add_mote(id, mean, offset_cov, shadowing);
   Book& book = book_[id];
   book.init_time = time;
   // Watched only where the test is meaningful (measured in the hall, 100 seeds):
@@ -51,42 +56,44 @@ void RangeOnlySlam::join(std::uint16_t id, const Eigen::Vector2d& mean, const Ei
 
 double RangeOnlySlam::range_sigma(double distance_m) const { return table_.sigma_at(distance_m); }
 
-std::optional<double> RangeOnlySlam::decorrelation_inflation(Book& book) {
-  if (config_.shadowing_decorrelation_m <= 0.0) return 1.0;
-  double factor = 1.0;
+std::optional<RangeOnlySlam::Decorrelation> RangeOnlySlam::decorrelation(Book& book) {
+  if (config_.shadowing_decorrelation_m <= 0.0) return Decorrelation{};
+  Decorrelation d;
   if (book.travelled_at_last_use_m) {
-    const double rho = std::exp(-(travelled_m_ - *book.travelled_at_last_use_m) / config_.shadowing_decorrelation_m);
-    if (rho > kMaxShadowingCorrelation) return std::nullopt;
-    factor = (1.0 + rho) / (1.0 - rho);
+    d.rho = std::exp(-(travelled_m_ - *book.travelled_at_last_use_m) / config_.shadowing_decorrelation_m);
+    if (d.rho > kMaxShadowingCorrelation) return std::nullopt;
+    d.inflation = (1.0 + d.rho) / (1.0 - d.rho);
   }
   book.travelled_at_last_use_m = travelled_m_;
-  return factor;
+  return d;
 }
 
 void RangeOnlySlam::observe(const RangeObservation& obs) {
   const double p = median_.push(obs.mote_id, obs.rssi_dbm);
   Book& book = book_[obs.mote_id];
   ++book.observations;
-  const std::optional<double> inflation = decorrelation_inflation(book);
-  if (!inflation) return;
+  const std::optional<Decorrelation> d = decorrelation(book);
+  if (!d) return;
   if (ekf_.has_mote(obs.mote_id)) {
-    ekf_update(obs.mote_id, p, *inflation, obs.time);
+    ekf_update(obs.mote_id, p, *d, obs.time);
   } else {
-    feed_initializer(obs.mote_id, ring_measurement(p, *inflation), obs.time);
+    feed_initializer(obs.mote_id, ring_measurement(p, *d), obs.time);
   }
 }
 
-RingMeasurement RangeOnlySlam::ring_measurement(double rssi_dbm, double inflation) const {
+RingMeasurement RangeOnlySlam::ring_measurement(double rssi_dbm, const Decorrelation& d) const {
   RingMeasurement m;
   m.robot_xy = ekf_.robot_xy();
   m.robot_xy_cov = ekf_.pose_cov().topLeftCorner<2, 2>();
   m.rssi_dbm = rssi_dbm;
-  m.noise_variance_scale = inflation;
+  m.noise_variance_scale = d.inflation;
+  m.shadowing_rho = d.rho;
   return m;
 }
 
-void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, double inflation, common::Time time) {
-  const RingMeasurement before = ring_measurement(rssi_dbm, inflation);
+void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrelation& d, common::Time time) {
+  const double inflation = d.inflation;
+  const RingMeasurement before = ring_measurement(rssi_dbm, d);
   const MeasurementPrediction pred =
       predict_measurement(config_.domain, ekf_.robot_xy(), ekf_.mote_mean(id), config_.path_loss);
   // On top of the mote the range Jacobian is undefined and the dB model explodes: skip, as a real
@@ -114,11 +121,26 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, double inflati
     m.variance = config_.sigma_db * config_.sigma_db * inflation + so.variance;
     independent_variance = config_.sigma_db * config_.sigma_db + so.variance;
   }
+  // The monitor's view: the innovation against the map alone, with the inflated variance it is built for.
+  const double monitor_innovation = m.innovation, monitor_variance = m.variance;
+  double monitor_hph = 0.0;
+  if (ekf_.has_shadowing_states()) {
+    // Tracked: the packet is the map's prediction plus the link's shadowing state, with only the
+    // independent noise on top. H P H^T without the shadowing block is what the monitor compares against.
+    ekf_.predict_shadowing(id, d.rho);
+    m.innovation -= ekf_.shadowing_mean(id);
+    m.variance = config_.independent_noise_db * config_.independent_noise_db + so.variance;
+    m.d_shadowing = 1.0;
+    ScalarMeasurement map_only = m;
+    map_only.d_shadowing = 0.0;
+    monitor_hph = ekf_.predicted_variance(id, map_only);
+  }
   const UpdateOutcome out = ekf_.update(id, m, config_.gate_nis);
   Book& book = book_[id];
   if (!out.applied) ++book.rejected;
   if (!book.monitor) return;
-  book.monitor->add(m.innovation, m.variance, out.innovation_variance - m.variance, independent_variance);
+  if (!ekf_.has_shadowing_states()) monitor_hph = out.innovation_variance - m.variance;
+  book.monitor->add(monitor_innovation, monitor_variance, monitor_hph, independent_variance);
   book.recent.push(before, 1.0 / inflation);
   if (book.monitor->inconsistent()) reinitialise(id, time);
 }
@@ -142,16 +164,20 @@ void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
 void RangeOnlySlam::feed_initializer(std::uint16_t id, const RingMeasurement& m, common::Time time) {
   Pending& pend = pending_[id];
   if (config_.init == InitMethod::kParticleFilter) {
-    if (!pend.pf)
-      pend.pf = std::make_unique<RingParticleFilter>(config_.particle_filter, bounds_of(id), config_.domain,
-                                                     config_.path_loss, table_, config_.sigma_db, config_.walls);
+    if (!pend.pf) {
+      RingParticleFilterConfig pf = config_.particle_filter;
+      pf.track_shadowing = tracks_shadowing(config_);
+      pf.independent_noise_db = config_.independent_noise_db;
+      pend.pf = std::make_unique<RingParticleFilter>(pf, bounds_of(id), config_.domain, config_.path_loss, table_,
+                                                     config_.sigma_db, config_.walls);
+    }
     pend.pf->update(m, rng_);
     if (!pend.pf->converged()) return;
     // The cloud is in the world frame but was measured from the robot: join as robot + offset, with the
     // cloud's covariance as the offset's. P_mm = P_pp + cov_pf is conservative (the robot uncertainty
     // already widened the weights), which we prefer to an overconfident first estimate.
     const ClusterEstimate e = pend.pf->estimate();
-    join(id, e.mean, e.cov, time);
+    join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross});
   } else {
     if (!pend.tri) pend.tri = std::make_unique<TrilaterationInitializer>(config_.trilateration);
     const double r = config_.path_loss.range_from_dbm(m.rssi_dbm);
@@ -193,7 +219,7 @@ bool RangeOnlySlam::exclude(const MoteExclusion& e) {
     pend->second.pf->exclude(disc, rng_);
     if (pend->second.pf->converged()) {
       const ClusterEstimate c = pend->second.pf->estimate();  // join() drops the filter
-      join(e.mote_id, c.mean, c.cov, e.time);
+      join(e.mote_id, c.mean, c.cov, e.time, {c.shadowing_mean, c.shadowing_var, c.shadowing_cross});
     }
   }
   return true;

@@ -69,6 +69,13 @@ struct RangeOnlySlamConfig {
   // particle filters converged on their first few metres of correlated error (measured in the office:
   // joins within 20 s, mote errors of 1.5-3 m, robot NEES 25).
   double shadowing_decorrelation_m = 0.0;
+  // Track each mote's shadowing as a state (correlated_shadowing.hpp), dB domain with particle-filter
+  // initialisation: the particles carry it and the EKF holds it ([x_m, y_m, s_m] per mote), so each
+  // packet is used with the exact AR(1) likelihood (shadowing sigma_db, correlation from
+  // shadowing_decorrelation_m) instead of an inflated variance. independent_noise_db: the per-packet noise
+  // on top (fast fading, the register's rounding). The innovation monitor still sees the inflated view.
+  bool track_shadowing = false;
+  double independent_noise_db = 2.0;
   int median_window = 1;                 // 1 = no pre-filter
   bool second_order = true;              // second-order EKF terms (measurement_model.hpp)
   EnvironmentBounds bounds;              // where motes can be (PF prior and recovery particles)
@@ -163,14 +170,21 @@ class RangeOnlySlam {
   };
   // Noise variance factor of this packet from the correlation of its shadowing with the last one used;
   // nullopt: the robot has not moved enough for it to carry new information.
-  std::optional<double> decorrelation_inflation(Book& book);
+  // A packet's shadowing correlation with its mote's previous used packet, and the variance factor the
+  // EKF (and an untracked particle filter) apply for it; nullopt: the robot has not moved, do not use it.
+  struct Decorrelation {
+    double rho = 0.0;
+    double inflation = 1.0;
+  };
+  std::optional<Decorrelation> decorrelation(Book& book);
   void feed_initializer(std::uint16_t id, const RingMeasurement& m, common::Time time);
   // The environment minus where the mote is known not to be.
   EnvironmentBounds bounds_of(std::uint16_t id) const;
-  void join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov, common::Time time);
-  void ekf_update(std::uint16_t id, double rssi_dbm, double inflation, common::Time time);
+  void join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov, common::Time time,
+            const ShadowingJoin& shadowing = {});
+  void ekf_update(std::uint16_t id, double rssi_dbm, const Decorrelation& d, common::Time time);
   void reinitialise(std::uint16_t id, common::Time time);
-  RingMeasurement ring_measurement(double rssi_dbm, double inflation) const;
+  RingMeasurement ring_measurement(double rssi_dbm, const Decorrelation& d) const;
   double range_sigma(double distance_m) const;
 
   RangeOnlySlamConfig config_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <numbers>
 #include <utility>
@@ -36,6 +37,7 @@ RingParticleFilter::RingParticleFilter(const RingParticleFilterConfig& config, c
       sigma_db_(sigma_db),
       walls_(std::move(walls)),
       grid_(bounds, config.ambiguity_grid_cells),
+      shadow_var_(sigma_db, config.independent_noise_db),
       history_(config.history_window) {
   assert(config_.num_particles > 0 && bounds_.area() > 0.0);
   const double diag = std::hypot(bounds_.width(), bounds_.height());
@@ -63,7 +65,8 @@ double RingParticleFilter::expected_z(double rho) const {
   return domain_ == MeasurementDomain::kRange ? rho : model_.expected_dbm(rho);
 }
 
-double RingParticleFilter::log_likelihood(const Sigma& s, const RingMeasurement& m, double px, double py) const {
+RingParticleFilter::Residual RingParticleFilter::residual(const Sigma& s, const RingMeasurement& m, double px,
+                                                          double py) const {
   const double dx = px - m.robot_xy.x(), dy = py - m.robot_xy.y();
   const double rho = std::max(std::hypot(dx, dy), kMinRhoM);
   const double ux = dx / rho, uy = dy / rho;
@@ -77,7 +80,7 @@ double RingParticleFilter::log_likelihood(const Sigma& s, const RingMeasurement&
     const double sr = table_.sigma_at(rho);
     var_z = sr * sr * m.noise_variance_scale;
   }
-  const double var = var_z + slope * slope * std::max(0.0, proj);
+  const double pose_var = slope * slope * std::max(0.0, proj);
   double e = s.z - expected_z(rho);
   if (!walls_.empty()) {
     const double loss = walls_.loss_db(m.robot_xy, Eigen::Vector2d(px, py));
@@ -85,8 +88,58 @@ double RingParticleFilter::log_likelihood(const Sigma& s, const RingMeasurement&
       e = domain_ == MeasurementDomain::kRange ? model_.range_from_dbm(m.rssi_dbm + loss) - rho
                                                : s.z - (expected_z(rho) - loss);
   }
+  return {e, var_z + pose_var, pose_var};
+}
+
+double RingParticleFilter::mixture_log_likelihood(double e, double var) const {
   const double gauss = std::exp(-0.5 * e * e / var) / std::sqrt(2.0 * std::numbers::pi * var);
   return std::log((1.0 - config_.outlier_probability) * gauss + std::exp(log_floor_density_));
+}
+
+double RingParticleFilter::log_likelihood(const Sigma& s, const RingMeasurement& m, double px, double py) const {
+  const Residual r = residual(s, m, px, py);
+  return mixture_log_likelihood(r.e, r.var);
+}
+
+double RingParticleFilter::tracked_step(const Sigma& s, const RingMeasurement& m, double px, double py,
+                                        const ShadowingVariance& var, double& mu) const {
+  const Residual r = residual(s, m, px, py);
+  const double innovation = r.e - mu;
+  const double s_var = var.innovation_variance() + r.pose_var;
+  const double inlier = (1.0 - config_.outlier_probability) * std::exp(-0.5 * innovation * innovation / s_var) /
+                        std::sqrt(2.0 * std::numbers::pi * s_var);
+  const double floor = std::exp(log_floor_density_);
+  // An outlier says nothing about the shadowing: the mean moves by the packet's chance of being an inlier.
+  mu += inlier / (inlier + floor) * var.variance() / s_var * innovation;
+  return std::log(inlier + floor);
+}
+
+double RingParticleFilter::particle_log_likelihood(const Sigma& s, const RingMeasurement& m, std::size_t i) {
+  if (!tracked()) return log_likelihood(s, m, xs_[i], ys_[i]);
+  return tracked_step(s, m, xs_[i], ys_[i], shadow_var_, shadow_[i]);
+}
+
+double RingParticleFilter::history_log_likelihood(double start, double px, double py, double* mu_out) const {
+  double ll = start;
+  if (!tracked()) {
+    for (const auto& h : history_) ll += log_likelihood(h.s, h.m, px, py);
+    return ll;
+  }
+  // The window's first packet starts the link afresh: what came before it has been forgotten.
+  ShadowingVariance var(sigma_db_, config_.independent_noise_db);
+  double mu = 0.0;
+  bool first = true;
+  for (const auto& h : history_) {
+    if (!first) {
+      var.predict(h.m.shadowing_rho);
+      mu *= h.m.shadowing_rho;
+    }
+    first = false;
+    ll += tracked_step(h.s, h.m, px, py, var, mu);
+    var.update();
+  }
+  if (mu_out) *mu_out = mu;
+  return ll;
 }
 
 void RingParticleFilter::draw_uniform(Particle& p, common::Rng& rng) const {
@@ -105,6 +158,8 @@ void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
   xs_.assign(n, 0.0);
   ys_.assign(n, 0.0);
   logw_.assign(n, 0.0);
+  shadow_.assign(n, 0.0);
+  shadow_var_.reset();
   const Sigma s = measurement(m);
   const double r0 = std::max(domain_ == MeasurementDomain::kRange ? s.z : model_.range_from_dbm(s.z), kMinRhoM);
   // Proposal: annulus around the robot, Gaussian in the measurement domain, widened isotropically by the
@@ -139,13 +194,14 @@ void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
     const double q_ring = std::exp(-0.5 * e * e) / (std::sqrt(2.0 * std::numbers::pi) * sample_sigma) *
                           std::abs(dz_drho(rho)) / (2.0 * std::numbers::pi * rho);
     const double q = ring_share * q_ring + (1.0 - ring_share) / free_area_;
-    logw_[i] = log_likelihood(s, m, p.x, p.y) - std::log(q);
+    logw_[i] = particle_log_likelihood(s, m, i) - std::log(q);
   }
 }
 
 void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
   const Sigma s = measurement(m);
-  if (xs_.empty()) {
+  const bool first = xs_.empty();
+  if (first) {
     seed(m, rng);
   } else {
     const auto n = xs_.size();
@@ -158,13 +214,29 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
     if (fraction > 0.0 && rng.uniform() < fraction) ++inject;  // no draw when exact: streams unchanged
     const double ref = estimate_log_likelihood();
     for (std::size_t k = 0; k < inject; ++k) redraw_uniform(static_cast<std::size_t>(rng.uniform_int(n)), ref, rng);
+    if (tracked()) {
+      shadow_var_.predict(m.shadowing_rho);
+      for (double& mu : shadow_) mu *= m.shadowing_rho;
+    }
     for (std::size_t i = 0; i < n; ++i) {
       // Roughening can push a particle out of the environment, where the prior is zero.
-      logw_[i] = bounds_.contains(xs_[i], ys_[i]) ? logw_[i] + log_likelihood(s, m, xs_[i], ys_[i])
+      logw_[i] = bounds_.contains(xs_[i], ys_[i]) ? logw_[i] + particle_log_likelihood(s, m, i)
                                                   : -std::numeric_limits<double>::infinity();
     }
   }
-  if (config_.ambiguity_margin > 0.0) grid_.add([&](double x, double y) { return log_likelihood(s, m, x, y); });
+  if (config_.ambiguity_margin > 0.0) {
+    if (tracked()) {
+      // The grid's cells keep their own shadowing means, under the particles' shared variance.
+      const double rho = first ? 0.0 : m.shadowing_rho;
+      grid_.add([&](double x, double y, double& mu) {
+        mu *= rho;
+        return tracked_step(s, m, x, y, shadow_var_, mu);
+      });
+    } else {
+      grid_.add([&](double x, double y) { return log_likelihood(s, m, x, y); });
+    }
+  }
+  if (tracked()) shadow_var_.update();
   pos_sum_ += m.robot_xy;
   pos_sq_sum_ += m.robot_xy * m.robot_xy.transpose();
   history_.push({m, s}, 1.0 / m.noise_variance_scale);
@@ -187,9 +259,7 @@ void RingParticleFilter::exclude(const ExcludedDisc& disc, common::Rng& rng) {
 }
 
 double RingParticleFilter::estimate_log_likelihood() const {
-  double ref = 0.0;
-  for (const auto& h : history_) ref += log_likelihood(h.s, h.m, estimate_.mean.x(), estimate_.mean.y());
-  return ref;
+  return history_log_likelihood(0.0, estimate_.mean.x(), estimate_.mean.y(), nullptr);
 }
 
 void RingParticleFilter::redraw_uniform(std::size_t i, double ref, common::Rng& rng) {
@@ -197,8 +267,9 @@ void RingParticleFilter::redraw_uniform(std::size_t i, double ref, common::Rng& 
   draw_uniform(p, rng);
   xs_[i] = p.x;
   ys_[i] = p.y;
-  double lw = -std::log(static_cast<double>(xs_.size())) - ref;
-  for (const auto& h : history_) lw += log_likelihood(h.s, h.m, p.x, p.y);
+  double mu = 0.0;
+  const double lw = history_log_likelihood(-std::log(static_cast<double>(xs_.size())) - ref, p.x, p.y, &mu);
+  if (tracked()) shadow_[i] = mu;
   logw_[i] = bounds_.contains(p.x, p.y) ? lw : -std::numeric_limits<double>::infinity();
 }
 
@@ -247,6 +318,25 @@ void RingParticleFilter::normalise_and_estimate() {
     in_mass += p.weight;
   }
   if (in_mass > 0.0) cov /= in_mass;
+  if (tracked() && in_mass > 0.0) {
+    double s_mean = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      if ((Eigen::Vector2d(xs_[i], ys_[i]) - mean).squaredNorm() <= r2) s_mean += shown_[i].weight * shadow_[i];
+    s_mean /= in_mass;
+    double s_var = 0.0;
+    Eigen::Vector2d cross = Eigen::Vector2d::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d d = Eigen::Vector2d(xs_[i], ys_[i]) - mean;
+      if (d.squaredNorm() > r2) continue;
+      const double ds = shadow_[i] - s_mean;
+      s_var += shown_[i].weight * ds * ds;
+      cross += shown_[i].weight * ds * d;
+    }
+    // Each particle's own shadowing is uncertain by the shared variance, on top of the spread of the means.
+    estimate_.shadowing_mean = s_mean;
+    estimate_.shadowing_var = shadow_var_.variance() + s_var / in_mass;
+    estimate_.shadowing_cross = cross / in_mass;
+  }
   estimate_.mean = mean;
   estimate_.cov = cov;
   estimate_.mass = in_mass;
@@ -288,12 +378,20 @@ void RingParticleFilter::resample_and_roughen(common::Rng& rng) {
   double u = rng.uniform() * step;
   double cum = shown_[0].weight;
   std::size_t src = 0;
+  const std::vector<double> shadow_before = tracked() ? shadow_ : std::vector<double>{};
   for (std::size_t i = 0; i < n; ++i) {
     while (u > cum && src + 1 < n) cum += shown_[++src].weight;
+    if (tracked()) shadow_[i] = shadow_before[src];
     const Eigen::Vector2d e(rng.normal(), rng.normal());
     const Eigen::Vector2d j = l * e;
     xs_[i] = shown_[src].x + j.x();
     ys_[i] = shown_[src].y + j.y();
+    if (tracked() && !history_.empty()) {
+      // The shadowing mean is what the parent's place left unexplained of the recent packets; the jittered
+      // place leaves that much more or less of the last one.
+      const Stored& last = *std::prev(history_.end());
+      shadow_[i] += residual(last.s, last.m, xs_[i], ys_[i]).e - residual(last.s, last.m, shown_[src].x, shown_[src].y).e;
+    }
     logw_[i] = -std::log(static_cast<double>(n));
     u += step;
   }

@@ -22,6 +22,11 @@
 //    sigma_dB-wide spread covers a drywall's few dB.
 //  - A small outlier floor, L = (1 - eps) N + eps / span, keeps one gross error from wiping out the
 //    particles that are right (RSSI indoors has heavy tails).
+//  - Correlated shadowing (optional, dB domain): either each packet's variance is inflated by the caller
+//    (noise_variance_scale), or, with track_shadowing, every particle carries the mean of its link's
+//    shadowing and the likelihood is the exact AR(1) one (correlated_shadowing.hpp says why it matters).
+//    A re-injected particle gets its mean, like its weight, by running the recent packets. Roughening
+//    keeps a particle's mean: a few centimetres do not change what its link has been shadowed by.
 //  - Re-injected particles are weighted against the cloud, not given a resampled particle's weight: a fresh
 //    particle x gets log w = sum over the last history_window ranges of [log L(x) - log L(cloud mean)].
 //    Given equal weight, fresh particles would keep a fixed share of the cloud whatever the data say,
@@ -45,6 +50,7 @@
 #include "core/ranging/calibration_table.hpp"
 #include "core/ranging/path_loss.hpp"
 #include "core/ranging/wall_loss_model.hpp"
+#include "core/slam/correlated_shadowing.hpp"
 #include "core/slam/environment_bounds.hpp"
 #include "core/slam/information_window.hpp"
 #include "core/slam/likelihood_grid.hpp"
@@ -80,6 +86,13 @@ struct RingParticleFilterConfig {
   double ambiguity_radius_m = 3.0;  // the cluster's own radius: a rival nearer than that is the same cluster
   double ambiguity_margin = 3.0;
   int ambiguity_grid_cells = 2048;
+  // dB domain: track each particle's shadowing as a state (correlated_shadowing.hpp) instead of inflating
+  // the packets' variance. The likelihood is then the exact one for AR(1) shadowing of sigma_db along the
+  // route plus independent per-packet noise of independent_noise_db (fast fading and the register's
+  // rounding); each packet's correlation with the previous one is RingMeasurement::shadowing_rho.
+  // RangeOnlySlam sets both from RangeOnlySlamConfig::track_shadowing / independent_noise_db.
+  bool track_shadowing = false;
+  double independent_noise_db = 2.0;
 };
 
 // What the filter is told by each packet: the robot position (and its uncertainty) and the measurement.
@@ -88,6 +101,7 @@ struct RingMeasurement {
   Eigen::Matrix2d robot_xy_cov = Eigen::Matrix2d::Zero();
   double rssi_dbm = 0.0;
   double noise_variance_scale = 1.0;  // > 1 for a packet whose shadowing is correlated with earlier ones
+  double shadowing_rho = 0.0;         // that correlation with the mote's previous packet (0: independent)
 };
 
 struct Particle {
@@ -101,6 +115,10 @@ struct ClusterEstimate {
   Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();
   double mass = 0.0;          // weight inside the cluster
   double spread_m = 0.0;      // sqrt(largest eigenvalue of cov)
+  // Tracked shadowing: the cluster's shadowing mean, its variance and its covariance with (x, y).
+  double shadowing_mean = 0.0;
+  double shadowing_var = 0.0;
+  Eigen::Vector2d shadowing_cross = Eigen::Vector2d::Zero();
 };
 
 class RingParticleFilter {
@@ -138,7 +156,24 @@ class RingParticleFilter {
   Sigma measurement(const RingMeasurement& m) const;
   double dz_drho(double rho) const;
   double expected_z(double rho) const;
+  struct Residual {
+    double e;         // measurement minus expected, walls included
+    double var;       // its variance: the measurement's and the robot position's
+    double pose_var;  // the robot position's share of var
+  };
+  Residual residual(const Sigma& s, const RingMeasurement& m, double px, double py) const;
+  double mixture_log_likelihood(double e, double var) const;  // Gaussian with the outlier floor
   double log_likelihood(const Sigma& s, const RingMeasurement& m, double px, double py) const;
+  bool tracked() const { return config_.track_shadowing && domain_ == MeasurementDomain::kDb; }
+  // Tracked shadowing: the log-likelihood of one packet at (px, py) given that place's shadowing mean `mu`
+  // (already predicted to this packet), and mu's update; `var` is shadow_var_ as predicted to this packet.
+  double tracked_step(const Sigma& s, const RingMeasurement& m, double px, double py, const ShadowingVariance& var,
+                      double& mu) const;
+  // One packet at particle i, in either mode (tracked: also updates shadow_[i]).
+  double particle_log_likelihood(const Sigma& s, const RingMeasurement& m, std::size_t i);
+  // `start` plus the recent packets' log-likelihood at (px, py), summed in packet order; tracked, `mu_out`
+  // gets that place's shadowing mean.
+  double history_log_likelihood(double start, double px, double py, double* mu_out) const;
   void seed(const RingMeasurement& m, common::Rng& rng);
   void normalise_and_estimate();
   void resample_and_roughen(common::Rng& rng);
@@ -166,6 +201,8 @@ class RingParticleFilter {
     Sigma s;
   };
   std::vector<double> xs_, ys_, logw_;
+  std::vector<double> shadow_;      // tracked shadowing: each particle's shadowing mean (dB)
+  ShadowingVariance shadow_var_;    // and its variance, the same for every particle
   InformationWindow<Stored> history_;  // the last history_window packets' worth
   Eigen::Vector2d pos_sum_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2d pos_sq_sum_ = Eigen::Matrix2d::Zero();

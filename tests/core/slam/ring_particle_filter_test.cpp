@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace smartobj::core::slam {
 namespace {
@@ -194,6 +198,81 @@ TEST_P(RingPf, AnExcludedDiscLeavesTheOtherMirrorImage) {
     ASSERT_TRUE(pf.converged());
     EXPECT_LT((pf.estimate().mean - (exclude_mirror ? mote : mirror)).norm(), 1.0);
   }
+}
+
+// Shadowing correlated along the route (AR(1), 2 m decorrelation, packets 0.25 m apart: rho 0.88) plus 2 dB
+// of independent noise, as the co-simulated channel draws it. With track_shadowing the cloud must follow the
+// exact posterior: its estimate is compared with the posterior mean computed on a 0.1 m grid with the same
+// likelihood (ShadowingVariance, checked against the dense Gaussian in correlated_shadowing_test.cpp).
+// Measured over these 12 seeds: 0.85 m from the mote on average (the exact posterior mean: 0.65 m), 0.44 m from
+// that posterior mean, 10 converged, mean NEES 8.2 (2 expected: the cloud is somewhat narrow).
+TEST(RingPf, TrackedShadowingFollowsTheExactPosterior) {
+  const ranging::PathLossModel model;
+  const EnvironmentBounds bounds{0, 0, 12, 12};
+  const double sigma_s = 4.0, sigma_v = 2.0, rho = std::exp(-0.25 / 2.0);
+  const Eigen::Vector2d mote(7.0, 4.5);
+  RingParticleFilterConfig config;
+  config.track_shadowing = true;
+  config.independent_noise_db = sigma_v;
+  double error = 0.0, off_posterior = 0.0, nees = 0.0;
+  int converged = 0;
+  const int seeds = 12;
+  for (int seed = 0; seed < seeds; ++seed) {
+    RingParticleFilter pf(config, bounds, MeasurementDomain::kDb, model, ranging::CalibrationTable::analytic(model, sigma_s),
+                          sigma_s);
+    common::Rng rng(100 + seed), noise(200 + seed);
+    std::vector<RingMeasurement> packets;
+    double shadow = noise.normal(0.0, sigma_s);
+    for (int k = 0; k < 256; ++k) {
+      if (k > 0) shadow = rho * shadow + std::sqrt(1.0 - rho * rho) * noise.normal(0.0, sigma_s);
+      const Eigen::Vector2d r = robot_at(k);
+      RingMeasurement m{r, Eigen::Matrix2d::Zero(), model.expected_dbm((mote - r).norm()) + shadow + noise.normal(0.0, sigma_v)};
+      m.shadowing_rho = k > 0 ? rho : 0.0;
+      m.noise_variance_scale = k > 0 ? (1.0 + rho) / (1.0 - rho) : 1.0;  // the information it is worth
+      pf.update(m, rng);
+      packets.push_back(m);
+    }
+    // The exact posterior mean under a uniform prior.
+    std::vector<std::pair<Eigen::Vector2d, double>> cells;
+    double best = -1e300;
+    for (double x = 0.05; x < 12.0; x += 0.1) {
+      for (double y = 0.05; y < 12.0; y += 0.1) {
+        ShadowingVariance var(sigma_s, sigma_v);
+        double ll = 0.0, mu = 0.0;
+        for (std::size_t k = 0; k < packets.size(); ++k) {
+          if (k > 0) {
+            var.predict(rho);
+            mu *= rho;
+          }
+          const double e = packets[k].rssi_dbm - model.expected_dbm((Eigen::Vector2d(x, y) - packets[k].robot_xy).norm());
+          const double nu = e - mu, s = var.innovation_variance();
+          ll += -0.5 * nu * nu / s;  // log s is the same at every cell
+          mu += var.gain() * nu;
+          var.update();
+        }
+        cells.push_back({{x, y}, ll});
+        best = std::max(best, ll);
+      }
+    }
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    double total = 0.0;
+    for (const auto& [p, ll] : cells) {
+      mean += std::exp(ll - best) * p;
+      total += std::exp(ll - best);
+    }
+    mean /= total;
+    error += (pf.estimate().mean - mote).norm() / seeds;
+    off_posterior += (pf.estimate().mean - mean).norm() / seeds;
+    if (pf.converged()) ++converged;
+    const Eigen::Vector2d d = pf.estimate().mean - mote;
+    nees += d.dot(pf.estimate().cov.inverse() * d) / seeds;
+  }
+  EXPECT_LT(error, 1.0);
+  EXPECT_LT(off_posterior, 0.6);
+  EXPECT_GE(converged, 8);
+  // The cloud's own covariance must be about its error: a filter that forgets to carry the shadowing
+  // (each packet then counted as independent) lands as near but with a cloud ~10x too narrow (NEES 149).
+  EXPECT_LT(nees, 20.0);
 }
 
 TEST(EnvironmentBounds, ExcludedDiscsAreOutsideAndTakeTheirArea) {
