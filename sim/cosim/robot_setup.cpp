@@ -43,6 +43,8 @@ core::robot::ExplorerConfig explorer_config(const scenario::Scenario& s) {
   slam.bounds = {s.bounds.min.x, s.bounds.min.y, s.bounds.max.x, s.bounds.max.y};
   if (s.slam.wall_losses) slam.walls = slam_walls(s);
   slam.shadowing_decorrelation_m = s.slam.shadowing_decorrelation_m;
+  slam.track_shadowing = s.slam.track_shadowing;
+  slam.independent_noise_db = s.slam.independent_noise_db;
   slam.particle_filter.ambiguity_margin = s.slam.ambiguity_margin;
   slam.reinitialisation.enabled = s.slam.reinitialise;
   slam.odometry_bias = {s.slam.curvature_bias_sigma_rad_per_m, s.slam.turn_scale_bias_sigma};

@@ -55,6 +55,7 @@ void add_slam_meta(core::slam::ReplayLog& log, const core::slam::RangeOnlySlamCo
   meta("rssi_offset_dbm", exact(c.path_loss.rssi_offset_dbm));
   meta("start_pose", exact(c.initial_pose.x) + "," + exact(c.initial_pose.y) + "," + exact(c.initial_pose.theta));
   if (c.shadowing_decorrelation_m > 0.0) meta("shadowing_decorrelation_m", exact(c.shadowing_decorrelation_m));
+  if (c.track_shadowing) meta("track_shadowing", exact(c.independent_noise_db));
   meta("ambiguity_margin", exact(c.particle_filter.ambiguity_margin));
   meta("reinitialise", c.reinitialisation.enabled ? "1" : "0");
   if (c.odometry_bias.curvature_sigma_rad_per_m > 0.0)
@@ -126,6 +127,12 @@ core::slam::RangeOnlySlamConfig slam_config_from_meta(const core::slam::ReplayLo
     c.shadowing_decorrelation_m = number_meta("shadowing_decorrelation_m", *v);
     if (!(c.shadowing_decorrelation_m >= 0.0))
       throw core::slam::ReplayLogError("meta shadowing_decorrelation_m: expected a distance >= 0, got '" + *v + "'");
+  }
+  if (const auto* v = log.find_meta("track_shadowing")) {
+    c.track_shadowing = true;
+    c.independent_noise_db = number_meta("track_shadowing", *v);
+    if (!(c.independent_noise_db > 0.0) || !std::isfinite(c.independent_noise_db))
+      throw core::slam::ReplayLogError("meta track_shadowing: expected the independent noise in dB (> 0), got '" + *v + "'");
   }
   if (const auto* v = log.find_meta("ambiguity_margin")) {
     c.particle_filter.ambiguity_margin = number_meta("ambiguity_margin", *v);

@@ -26,6 +26,8 @@ void parse_slam(const YAML::Node& node, const ParseContext& ctx, Slam& out) {
   out.wall_losses = map.boolean("wall_losses", out.wall_losses);
   out.shadowing_decorrelation_m =
       map.number("shadowing_decorrelation_m", out.shadowing_decorrelation_m, Range{0.0, 1000.0});
+  out.track_shadowing = map.boolean("track_shadowing", out.track_shadowing);
+  out.independent_noise_db = map.number("independent_noise_db", out.independent_noise_db, Range{0.1, 30.0});
   out.ambiguity_margin = map.number("ambiguity_margin", out.ambiguity_margin, Range{0.0, 1000.0});
   out.reinitialise = map.boolean("reinitialise", out.reinitialise);
   out.curvature_bias_sigma_rad_per_m =

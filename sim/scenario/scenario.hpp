@@ -148,6 +148,10 @@ struct Slam {
   // Shadowing decorrelation distance the filter assumes (RangeOnlySlamConfig::shadowing_decorrelation_m);
   // 0: packets independent (the paper).
   double shadowing_decorrelation_m = 0.0;
+  // Track each mote's shadowing as a state, with independent_noise_db of per-packet noise on top
+  // (RangeOnlySlamConfig::track_shadowing). False: packets' variances inflated by their correlation.
+  bool track_shadowing = false;
+  double independent_noise_db = 2.0;
   // A particle filter does not converge while another place explains the packets within this
   // log-likelihood margin (RingParticleFilterConfig::ambiguity_margin); 0: the paper's cluster test alone.
   double ambiguity_margin = 3.0;

@@ -249,6 +249,8 @@ void write_slam(YAML::Emitter& out, const Slam& sl) {
   kv(out, "hello_period_s", sl.hello_period_s);
   kv(out, "wall_losses", sl.wall_losses);
   kv(out, "shadowing_decorrelation_m", sl.shadowing_decorrelation_m);
+  kv(out, "track_shadowing", sl.track_shadowing);
+  kv(out, "independent_noise_db", sl.independent_noise_db);
   kv(out, "ambiguity_margin", sl.ambiguity_margin);
   kv(out, "reinitialise", sl.reinitialise);
   kv(out, "curvature_bias_sigma_rad_per_m", sl.curvature_bias_sigma_rad_per_m);

@@ -48,5 +48,33 @@ TEST(SlamRecords, AMalformedBiasSigmaNamesItsKey) {
   }
 }
 
+TEST(SlamRecords, TrackedShadowingRoundTripsWithItsNoise) {
+  core::slam::RangeOnlySlamConfig config;
+  config.track_shadowing = true;
+  config.independent_noise_db = 1.75;
+  core::slam::ReplayLog log;
+  add_slam_meta(log, config, 3);
+  std::uint64_t seed = 0;
+  const core::slam::RangeOnlySlamConfig back = slam_config_from_meta(log, seed);
+  EXPECT_TRUE(back.track_shadowing);
+  EXPECT_EQ(back.independent_noise_db, 1.75);
+
+  core::slam::ReplayLog untracked;
+  add_slam_meta(untracked, core::slam::RangeOnlySlamConfig{}, 3);
+  EXPECT_EQ(untracked.find_meta("track_shadowing"), nullptr);
+  EXPECT_FALSE(slam_config_from_meta(untracked, seed).track_shadowing);
+
+  for (const std::string bad : {"0", "-2", "nan", "inf", "yes"}) {
+    core::slam::ReplayLog malformed;
+    malformed.meta.emplace_back("track_shadowing", bad);
+    try {
+      (void)slam_config_from_meta(malformed, seed);
+      ADD_FAILURE() << "accepted track_shadowing '" << bad << "'";
+    } catch (const core::slam::ReplayLogError& e) {
+      EXPECT_NE(std::string(e.what()).find("track_shadowing"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace smartobj::sim::cosim

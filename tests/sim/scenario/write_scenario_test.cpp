@@ -108,6 +108,8 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.slam.hello_period_s, b.slam.hello_period_s);
   EXPECT_EQ(a.slam.wall_losses, b.slam.wall_losses);
   EXPECT_EQ(a.slam.shadowing_decorrelation_m, b.slam.shadowing_decorrelation_m);
+  EXPECT_EQ(a.slam.track_shadowing, b.slam.track_shadowing);
+  EXPECT_EQ(a.slam.independent_noise_db, b.slam.independent_noise_db);
   EXPECT_EQ(a.slam.ambiguity_margin, b.slam.ambiguity_margin);
   EXPECT_EQ(a.slam.reinitialise, b.slam.reinitialise);
   EXPECT_EQ(a.slam.curvature_bias_sigma_rad_per_m, b.slam.curvature_bias_sigma_rad_per_m);
