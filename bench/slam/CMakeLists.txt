@@ -8,3 +8,5 @@ target_link_libraries(bench_slam_accuracy PRIVATE bench_slam_sources smartobj::s
 
 add_executable(bench_slam_cost bench_slam_cost.cpp)
 target_link_libraries(bench_slam_cost PRIVATE smartobj::core_slam benchmark::benchmark smartobj_warnings)
+add_executable(bench_far_motes bench_far_motes.cpp)
+target_link_libraries(bench_far_motes PRIVATE bench_slam_sources smartobj_warnings)

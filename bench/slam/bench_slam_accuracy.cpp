@@ -14,7 +14,7 @@
 // --odometry-bias S gives the filter a curvature bias state with prior sigma S rad/m (odometry_bias.hpp):
 // the co-simulated sources' encoders have the scenario's unequal wheel radii.
 //
-//   bench_slam_accuracy [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S]
+//   bench_slam_accuracy [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB]
 //                       [--scenario hall|office|office_open|office_cosim|office_cosim_walls]
 #include <cstdint>
 #include <cstdio>
@@ -91,7 +91,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--scenario hall|office|office_open|office_cosim|office_cosim_walls]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--scenario hall|office|office_open|office_cosim|office_cosim_walls]\n", argv0);
   return 2;
 }
 
@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
   double odo_scale = 1.0;
   double decorrelation_m = 0.0;
   double curvature_bias_sigma = 0.0;
+  double tracked_noise_db = 0.0;  // > 0: the particle filter tracks the shadowing, this the per-packet noise
   std::string only;
   std::vector<double> sigmas = {2.0, 4.0, 6.0, 8.0};
   for (int i = 1; i < argc; ++i) {
@@ -124,11 +125,13 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[i], "--scenario") == 0 && i + 1 < argc) {
       only = argv[++i];
     } else if ((std::strcmp(argv[i], "--odometry-variance-scale") == 0 || std::strcmp(argv[i], "--sigma") == 0 ||
-                std::strcmp(argv[i], "--decorrelation") == 0 || std::strcmp(argv[i], "--odometry-bias") == 0) &&
+                std::strcmp(argv[i], "--decorrelation") == 0 || std::strcmp(argv[i], "--odometry-bias") == 0 ||
+                std::strcmp(argv[i], "--track-shadowing") == 0) &&
                i + 1 < argc) {
       const bool is_sigma = argv[i][2] == 's';
       const bool is_decorrelation = argv[i][2] == 'd';
       const bool is_bias = std::strcmp(argv[i], "--odometry-bias") == 0;
+      const bool is_track = std::strcmp(argv[i], "--track-shadowing") == 0;
       char* end = nullptr;
       const double v = std::strtod(argv[++i], &end);
       if (*end != '\0' || !(v >= 0.0) || (is_sigma && !(v > 0.0))) {
@@ -138,6 +141,7 @@ int main(int argc, char** argv) {
       if (is_sigma) sigmas = {v};
       else if (is_decorrelation) decorrelation_m = v;
       else if (is_bias) curvature_bias_sigma = v;
+      else if (is_track) tracked_noise_db = v;
       else odo_scale = v;
     } else {
       return usage(argv[0]);
@@ -175,6 +179,10 @@ int main(int argc, char** argv) {
             cfg.shadowing_decorrelation_m = decorrelation_m;
             cfg.odometry_bias.curvature_sigma_rad_per_m = curvature_bias_sigma;
             cfg.init = inits[ii];
+            if (tracked_noise_db > 0.0) {
+              cfg.track_shadowing = true;
+              cfg.independent_noise_db = tracked_noise_db;
+            }
             cfg.domain = domains[di];
             cfg.initial_pose = log.truth_poses.front().pose;
             if (paper_checks) {

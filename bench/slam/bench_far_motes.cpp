@@ -1,0 +1,146 @@
+// Where do the data point for the motes that end far off? For every mote of the co-simulated office (walls
+// known) whose particle-filter estimate ends more than --threshold m off, the log-likelihood of all its
+// packets on a 0.1 m grid under two models of the shadowing, each along the true robot path and along the
+// filter's own:
+//   inflated: each packet independent with its variance times (1 + rho) / (1 - rho), rho from 1 m
+//             (office.yaml's filter before session 13);
+//   tracked:  the exact AR(1) likelihood with the channel's 2 m and 2 dB of independent noise
+//             (core/slam/correlated_shadowing.hpp).
+// One CSV row per (mote, path, model): where the grid's best cell is, how far from the truth, and how much
+// less likely the truth and the filter's estimate are than that cell. The filter whose far-off motes are
+// examined is the inflated one (1 m) or, with --tracked 1, the tracked one (2 m, 2 dB).
+//
+//   bench_far_motes [--runs N] [--sigma S] [--threshold M] [--tracked 0|1]
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "bench/slam/cosim_source.hpp"
+#include "core/slam/correlated_shadowing.hpp"
+#include "core/slam/replay_run.hpp"
+
+namespace {
+
+using namespace smartobj;
+
+struct Packet {
+  Eigen::Vector2d robot;
+  double rssi_dbm;
+  double moved_m;  // robot travel since this mote's previous packet
+};
+
+// The packets of one mote, heard from the true robot positions or from the filter's.
+std::vector<Packet> packets_of(const core::slam::ReplayLog& log, const core::slam::ReplayResult& res, std::uint16_t id,
+                               bool true_path) {
+  std::vector<Packet> out;
+  std::size_t k = 0, j = 0;
+  double travelled = 0.0, at_last = 0.0;
+  for (const auto& e : log.events) {
+    const auto* o = std::get_if<core::slam::RangeObservation>(&e);
+    if (!o || o->mote_id != id) continue;
+    while (k + 1 < log.truth_poses.size() && log.truth_poses[k + 1].time <= o->time) {
+      travelled += std::hypot(log.truth_poses[k + 1].pose.x - log.truth_poses[k].pose.x,
+                              log.truth_poses[k + 1].pose.y - log.truth_poses[k].pose.y);
+      ++k;
+    }
+    while (j + 1 < res.trajectory.size() && res.trajectory[j + 1].time <= o->time) ++j;
+    const auto& p = true_path ? log.truth_poses[k].pose : res.trajectory[j].pose;
+    out.push_back({{p.x, p.y}, o->rssi_dbm, travelled - at_last});
+    at_last = travelled;
+  }
+  return out;
+}
+
+double log_likelihood(const std::vector<Packet>& packets, const Eigen::Vector2d& mote, const core::slam::RangeOnlySlamConfig& cfg,
+                      bool tracked) {
+  double ll = 0.0, mu = 0.0;
+  core::slam::ShadowingVariance var(cfg.sigma_db, 2.0);
+  for (std::size_t k = 0; k < packets.size(); ++k) {
+    const Packet& q = packets[k];
+    const double e = q.rssi_dbm - (cfg.path_loss.expected_dbm(std::max((mote - q.robot).norm(), 0.05)) -
+                                   cfg.walls.loss_db(q.robot, mote));
+    if (!tracked) {
+      const double rho = k == 0 ? 0.0 : std::exp(-q.moved_m / 1.0);
+      if (rho > core::slam::kMaxShadowingCorrelation) continue;
+      const double v = cfg.sigma_db * cfg.sigma_db * (1.0 + rho) / (1.0 - rho);
+      ll += -0.5 * e * e / v - 0.5 * std::log(v);
+      continue;
+    }
+    if (k > 0) {
+      const double rho = std::exp(-q.moved_m / 2.0);
+      var.predict(rho);
+      mu *= rho;
+    }
+    const double s = var.innovation_variance(), nu = e - mu;
+    ll += -0.5 * nu * nu / s - 0.5 * std::log(s);
+    mu += var.gain() * nu;
+    var.update();
+  }
+  return ll;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 100;
+  double sigma = 4.0, threshold = 3.0;
+  bool tracked_filter = false;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const double v = std::atof(argv[i + 1]);
+    if (std::strcmp(argv[i], "--runs") == 0 && v >= 1) runs = static_cast<int>(v);
+    else if (std::strcmp(argv[i], "--sigma") == 0 && v > 0) sigma = v;
+    else if (std::strcmp(argv[i], "--threshold") == 0 && v > 0) threshold = v;
+    else if (std::strcmp(argv[i], "--tracked") == 0 && (v == 0 || v == 1)) tracked_filter = v == 1;
+    else {
+      std::fprintf(stderr, "usage: %s [--runs N] [--sigma S] [--threshold M] [--tracked 0|1]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (argc % 2 == 0) {
+    std::fprintf(stderr, "usage: %s [--runs N] [--sigma S] [--threshold M] [--tracked 0|1]\n", argv[0]);
+    return 2;
+  }
+  const bench::slam::CoSimSource source("office_cosim_walls", "scenarios/office.yaml", true);
+  std::printf("seed,mote,error_m,joined,path,model,best_x,best_y,best_from_truth_m,truth_below_best,estimate_below_best\n");
+  for (int run = 0; run < runs; ++run) {
+    const auto seed = static_cast<std::uint64_t>(run);
+    const core::slam::ReplayLog log = source.generate(seed, sigma);
+    core::slam::RangeOnlySlamConfig cfg;
+    cfg.sigma_db = sigma;
+    cfg.bounds = source.bounds();
+    cfg.motion = source.odometry_noise();
+    cfg.walls = source.filter_walls();
+    cfg.shadowing_decorrelation_m = tracked_filter ? 2.0 : 1.0;
+    cfg.track_shadowing = tracked_filter;
+    cfg.independent_noise_db = 2.0;
+    cfg.initial_pose = log.truth_poses.front().pose;
+    const core::slam::ReplayResult res = core::slam::run_replay(log, cfg, seed);
+    for (const auto& est : res.motes) {
+      const auto t = log.truth_motes.at(est.id);
+      const Eigen::Vector2d truth(t.x, t.y);
+      const double err = (est.mean - truth).norm();
+      if (err < threshold) continue;
+      for (const bool true_path : {true, false}) {
+        const std::vector<Packet> packets = packets_of(log, res, est.id, true_path);
+        for (const bool tracked : {false, true}) {
+          double best = -1e300;
+          Eigen::Vector2d at(0, 0);
+          for (double x = cfg.bounds.min_x + 0.05; x < cfg.bounds.max_x; x += 0.1)
+            for (double y = cfg.bounds.min_y + 0.05; y < cfg.bounds.max_y; y += 0.1)
+              if (const double l = log_likelihood(packets, {x, y}, cfg, tracked); l > best) {
+                best = l;
+                at = {x, y};
+              }
+          std::printf("%d,%d,%.3f,%d,%s,%s,%.2f,%.2f,%.3f,%.2f,%.2f\n", run, est.id, err, est.initialized ? 1 : 0,
+                      true_path ? "true" : "estimated", tracked ? "tracked" : "inflated", at.x(), at.y(), (at - truth).norm(),
+                      best - log_likelihood(packets, truth, cfg, tracked), best - log_likelihood(packets, est.mean, cfg, tracked));
+        }
+      }
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
