@@ -100,16 +100,19 @@ run:
   physics_step_s: 0.01
   seed: 1
 
-# The robot's filter knows the building: the walls and their materials' losses (slam.wall_losses), and that
-# the shadowing of successive packets is correlated over about a metre of travel. Measured on the
-# exploration route, 20 paired seeds (bench/README.md, "Range-only SLAM"): mean mote error 1.58 m with the
-# free-space model at 8 dB, 0.87 m with walls, 5 dB and 1 m decorrelation; mote NEES 12.6 -> 3.2 (2 expected).
-# The channel's own decorrelation distance is 2 m; the filter told 2 m is consistent too but needs twice the
-# driving before its particle filters converge, more than the exploration route gives.
+# The robot's filter knows the building: the walls and their materials' losses (slam.wall_losses), and the
+# channel's shadowing: 4 dB, correlated over 2 m of travel, tracked as a state of each mote's link, with 2 dB
+# of fast fading on top (slam.track_shadowing; core/slam/correlated_shadowing.hpp). Until session 13 each
+# packet's variance was inflated instead (sigma_db 5, decorrelation 1 m). Tracking, 20 paired seeds
+# (bench/mission/README.md, "Session 13"): coarse error -0.26 m [-0.39, -0.13], refined -0.050 m [-0.095,
+# -0.006], all 8 recognised in 20 of 20 either way; on the exploration route alone (bench/slam/README.md,
+# 100 seeds at 4 dB) mean mote error 0.97 -> 0.80 m, motes more than 5 m off 5 -> 1 of 800.
 slam:
-  sigma_db: 5
+  sigma_db: 4
   wall_losses: true
-  shadowing_decorrelation_m: 1
+  shadowing_decorrelation_m: 2
+  track_shadowing: true
+  independent_noise_db: 2
 
 # The camera delivers what the robot can process: a MoBIF extraction takes about 70 ms.
 camera:

@@ -105,8 +105,13 @@ TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
   scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
   ASSERT_TRUE(s.mission);
   ASSERT_GT(s.mission->max_learned_detour_m, 0.0);
-  // The stall needs the drift of a robot without the floor compass (with it the pose is right in the door).
+  // The stall needs the drift of a robot without the floor compass (with it the pose is right in the door),
+  // and the map of office.yaml's filter before session 13 (variances inflated for the correlated shadowing,
+  // not the shadowing tracked): the door logic is the same either way, the stall is where it was found.
   s.mission->floor_compass = false;
+  s.slam.track_shadowing = false;
+  s.slam.sigma_db = 5.0;
+  s.slam.shadowing_decorrelation_m = 1.0;
   const auto run = [&](const std::string& tag) {
     CoSimulation cosim(s, {3, 140.0, "smartobj test"});
     const fs::path out = fs::temp_directory_path() / ("smartobj-mission-test-" + tag);
