@@ -13,6 +13,9 @@
 // check of the particle filter (ambiguity_margin) and the re-initialisation of biased motes.
 // --odometry-bias S gives the filter a curvature bias state with prior sigma S rad/m (odometry_bias.hpp):
 // the co-simulated sources' encoders have the scenario's unequal wheel radii.
+// --track-shadowing N: the filter tracks each mote's shadowing as a state (correlated_shadowing.hpp) with N dB
+// of independent per-packet noise; it applies to particle-filter initialisation in the dB domain only, the
+// other rows keep the inflated variances of --decorrelation.
 //
 //   bench_slam_accuracy [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB]
 //                       [--scenario hall|office|office_open|office_cosim|office_cosim_walls]

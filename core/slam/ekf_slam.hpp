@@ -1,7 +1,7 @@
 #pragma once
 // EKF for range-only SLAM (PAPER.md 3.1): state [x, y, theta, x_m1, y_m1, ...], growing as motes join.
 // With shadowing states (RangeOnlySlamConfig::track_shadowing) each mote's block is [x_m, y_m, s_m], s_m the
-// current shadowing of its link in dB, an AR(1) state along the robot's travel (correlated_shadowing.hpp).
+// current shadowing of its link in dB (not the turn scale error s of the robot block), an AR(1) state along the robot's travel (correlated_shadowing.hpp).
 // With an OdometryBiasPrior the robot block also holds the odometry's bias (odometry_bias.hpp):
 // [x, y, theta, (b), (s), x_m1, y_m1, ...]. No measurement depends on it directly (H is zero there); the
 // prediction does, and updates move it through its correlation with the pose.

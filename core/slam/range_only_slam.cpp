@@ -94,6 +94,9 @@ RingMeasurement RangeOnlySlam::ring_measurement(double rssi_dbm, const Decorrela
 void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrelation& d, common::Time time) {
   const double inflation = d.inflation;
   const RingMeasurement before = ring_measurement(rssi_dbm, d);
+  // First, so that a packet skipped below still decays the state: decorrelation() has moved the travel
+  // mark, and the next packet's rho is counted from here.
+  ekf_.predict_shadowing(id, d.rho);
   const MeasurementPrediction pred =
       predict_measurement(config_.domain, ekf_.robot_xy(), ekf_.mote_mean(id), config_.path_loss);
   // On top of the mote the range Jacobian is undefined and the dB model explodes: skip, as a real
@@ -127,7 +130,6 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   if (ekf_.has_shadowing_states()) {
     // Tracked: the packet is the map's prediction plus the link's shadowing state, with only the
     // independent noise on top. H P H^T without the shadowing block is what the monitor compares against.
-    ekf_.predict_shadowing(id, d.rho);
     m.innovation -= ekf_.shadowing_mean(id);
     m.variance = config_.independent_noise_db * config_.independent_noise_db + so.variance;
     m.d_shadowing = 1.0;

@@ -168,10 +168,9 @@ class RangeOnlySlam {
     std::optional<InnovationMonitor> monitor;       // while in the EKF
     InformationWindow<RingMeasurement> recent;      // the packets of the monitor's window, to re-seed from
   };
-  // Noise variance factor of this packet from the correlation of its shadowing with the last one used;
-  // nullopt: the robot has not moved enough for it to carry new information.
-  // A packet's shadowing correlation with its mote's previous used packet, and the variance factor the
-  // EKF (and an untracked particle filter) apply for it; nullopt: the robot has not moved, do not use it.
+  // A packet's shadowing correlation with its mote's previous used packet, and the variance factor that
+  // inflates it where the shadowing is not tracked (and in the innovation monitor's view); nullopt: the
+  // robot has not moved enough for it to carry new information, do not use it.
   struct Decorrelation {
     double rho = 0.0;
     double inflation = 1.0;

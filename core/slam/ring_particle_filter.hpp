@@ -25,8 +25,11 @@
 //  - Correlated shadowing (optional, dB domain): either each packet's variance is inflated by the caller
 //    (noise_variance_scale), or, with track_shadowing, every particle carries the mean of its link's
 //    shadowing and the likelihood is the exact AR(1) one (correlated_shadowing.hpp says why it matters).
-//    A re-injected particle gets its mean, like its weight, by running the recent packets. Roughening
-//    keeps a particle's mean: a few centimetres do not change what its link has been shadowed by.
+//    A re-injected particle gets its mean, like its weight, by running the recent packets. A roughened
+//    particle's mean shifts by how much more or less of the last packet its new place leaves unexplained.
+//    Approximation: the shared variance is updated as if the robot's position were known and no packet
+//    an outlier, so it shrinks somewhat faster than each particle's own would (their means use the full
+//    innovation variance and the inlier probability).
 //  - Re-injected particles are weighted against the cloud, not given a resampled particle's weight: a fresh
 //    particle x gets log w = sum over the last history_window ranges of [log L(x) - log L(cloud mean)].
 //    Given equal weight, fresh particles would keep a fixed share of the cloud whatever the data say,

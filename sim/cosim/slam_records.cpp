@@ -131,8 +131,8 @@ core::slam::RangeOnlySlamConfig slam_config_from_meta(const core::slam::ReplayLo
   if (const auto* v = log.find_meta("track_shadowing")) {
     c.track_shadowing = true;
     c.independent_noise_db = number_meta("track_shadowing", *v);
-    if (!(c.independent_noise_db > 0.0) || !std::isfinite(c.independent_noise_db))
-      throw core::slam::ReplayLogError("meta track_shadowing: expected the independent noise in dB (> 0), got '" + *v + "'");
+    if (!(c.independent_noise_db >= 0.1 && c.independent_noise_db <= 30.0))
+      throw core::slam::ReplayLogError("meta track_shadowing: expected the independent noise in dB, 0.1-30, got '" + *v + "'");
   }
   if (const auto* v = log.find_meta("ambiguity_margin")) {
     c.particle_filter.ambiguity_margin = number_meta("ambiguity_margin", *v);

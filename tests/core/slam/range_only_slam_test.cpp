@@ -32,6 +32,38 @@ RangeOnlySlamConfig room_config() {
   return cfg;
 }
 
+// track_shadowing gives each mote a shadowing state in the EKF, [x, y, s], where the particle filter tracks
+// it too: particle-filter initialisation in the dB domain. The range domain and the trilateration baseline
+// keep the inflated variances and two entries per mote.
+TEST(RangeOnlySlam, TrackedShadowingAddsAStateOnlyWithParticleFiltersInDb) {
+  struct Case {
+    InitMethod init;
+    MeasurementDomain domain;
+    bool tracked;
+  };
+  for (const Case c : {Case{InitMethod::kParticleFilter, MeasurementDomain::kDb, true},
+                       Case{InitMethod::kParticleFilter, MeasurementDomain::kRange, false},
+                       Case{InitMethod::kTrilateration, MeasurementDomain::kDb, false}}) {
+    RangeOnlySlamConfig cfg = room_config();
+    cfg.track_shadowing = true;
+    cfg.shadowing_decorrelation_m = 0.5;
+    cfg.init = c.init;
+    cfg.domain = c.domain;
+    RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
+    common::Rng noise(2);
+    drive(slam, 400, noise, {6, 7}, 1);
+    EXPECT_EQ(slam.ekf().has_shadowing_states(), c.tracked) << to_string(c.init);
+    ASSERT_TRUE(slam.ekf().has_mote(1)) << to_string(c.init);
+    EXPECT_EQ(slam.ekf().dimension(), c.tracked ? 6u : 5u) << to_string(c.init);
+    if (c.tracked) {
+      EXPECT_LT((slam.mote(1)->mean - Eigen::Vector2d(6, 7)).norm(), 1.0);
+      const Eigen::Index s = 5;  // the mote's shadowing state
+      EXPECT_GT(slam.ekf().covariance()(s, s), 0.0);
+      EXPECT_LT(slam.ekf().covariance()(s, s), cfg.sigma_db * cfg.sigma_db);  // the packets told it something
+    }
+  }
+}
+
 TEST(RangeOnlySlam, MoteNeverHeardNeverEntersTheState) {
   RangeOnlySlamConfig cfg = room_config();
   RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));

@@ -64,7 +64,7 @@ TEST(SlamRecords, TrackedShadowingRoundTripsWithItsNoise) {
   EXPECT_EQ(untracked.find_meta("track_shadowing"), nullptr);
   EXPECT_FALSE(slam_config_from_meta(untracked, seed).track_shadowing);
 
-  for (const std::string bad : {"0", "-2", "nan", "inf", "yes"}) {
+  for (const std::string bad : {"0", "0.05", "31", "-2", "nan", "inf", "yes"}) {
     core::slam::ReplayLog malformed;
     malformed.meta.emplace_back("track_shadowing", bad);
     try {
