@@ -16,36 +16,24 @@ LikelihoodGrid::LikelihoodGrid(const EnvironmentBounds& bounds, int max_cells, d
 }
 
 void LikelihoodGrid::add(const std::function<double(double, double)>& log_likelihood) {
-  std::size_t k = 0;
-  for (int j = 0; j < ny_; ++j) {
-    const double y = bounds_.min_y + (j + 0.5) * cell_y_;
-    for (int i = 0; i < nx_; ++i) log_likelihood_[k++] += log_likelihood(bounds_.min_x + (i + 0.5) * cell_x_, y);
-  }
+  for_each_cell([&](std::size_t k, double x, double y) { log_likelihood_[k] += log_likelihood(x, y); });
 }
 
 void LikelihoodGrid::add(const std::function<double(double, double, double&)>& log_likelihood) {
   state_.resize(log_likelihood_.size(), 0.0);
-  std::size_t k = 0;
-  for (int j = 0; j < ny_; ++j) {
-    const double y = bounds_.min_y + (j + 0.5) * cell_y_;
-    for (int i = 0; i < nx_; ++i, ++k) log_likelihood_[k] += log_likelihood(bounds_.min_x + (i + 0.5) * cell_x_, y, state_[k]);
-  }
+  for_each_cell([&](std::size_t k, double x, double y) { log_likelihood_[k] += log_likelihood(x, y, state_[k]); });
 }
 
 LikelihoodGrid::Split LikelihoodGrid::best_split(const Eigen::Vector2d& point, double radius) const {
   Split s{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   const double r2 = radius * radius;
-  std::size_t k = 0;
-  for (int j = 0; j < ny_; ++j) {
-    const double dy = bounds_.min_y + (j + 0.5) * cell_y_ - point.y();
-    for (int i = 0; i < nx_; ++i, ++k) {
-      const double dx = bounds_.min_x + (i + 0.5) * cell_x_ - point.x();
-      // A place where the mote is known not to be is no rival (every cell centre is in the box).
-      if (!bounds_.excluded.empty() && !bounds_.contains(point.x() + dx, point.y() + dy)) continue;
-      double& best = dx * dx + dy * dy <= r2 ? s.inside : s.outside;
-      best = std::max(best, log_likelihood_[k]);
-    }
-  }
+  for_each_cell([&](std::size_t k, double x, double y) {
+    const double dx = x - point.x(), dy = y - point.y();
+    // A place where the mote is known not to be is no rival (every cell centre is in the box).
+    if (!bounds_.excluded.empty() && !bounds_.contains(point.x() + dx, point.y() + dy)) return;
+    double& best = dx * dx + dy * dy <= r2 ? s.inside : s.outside;
+    best = std::max(best, log_likelihood_[k]);
+  });
   return s;
 }
 

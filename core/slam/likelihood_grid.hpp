@@ -45,6 +45,15 @@ class LikelihoodGrid {
   double cell_x_ = 1.0, cell_y_ = 1.0;
   std::vector<double> log_likelihood_;  // row-major, y outer
   std::vector<double> state_;           // the same layout; sized by the first stateful add
+  // Calls f(k, x, y) for every cell k with centre (x, y), in storage order.
+  template <class F>
+  void for_each_cell(F&& f) const {
+    std::size_t k = 0;
+    for (int j = 0; j < ny_; ++j) {
+      const double y = bounds_.min_y + (j + 0.5) * cell_y_;
+      for (int i = 0; i < nx_; ++i, ++k) f(k, bounds_.min_x + (i + 0.5) * cell_x_, y);
+    }
+  }
 };
 
 }  // namespace smartobj::core::slam

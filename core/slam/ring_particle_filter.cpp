@@ -45,7 +45,7 @@ RingParticleFilter::RingParticleFilter(const RingParticleFilterConfig& config, c
   const double span = domain_ == MeasurementDomain::kRange
                           ? diag
                           : model_.expected_dbm(kMinRhoM) - model_.expected_dbm(std::max(diag, 2 * kMinRhoM));
-  log_floor_density_ = std::log(config_.outlier_probability / span);
+  floor_density_ = std::exp(std::log(config_.outlier_probability / span));  // as exp(log) was, to the bit
 }
 
 RingParticleFilter::Sigma RingParticleFilter::measurement(const RingMeasurement& m) const {
@@ -93,7 +93,7 @@ RingParticleFilter::Residual RingParticleFilter::residual(const Sigma& s, const 
 
 double RingParticleFilter::mixture_log_likelihood(double e, double var) const {
   const double gauss = std::exp(-0.5 * e * e / var) / std::sqrt(2.0 * std::numbers::pi * var);
-  return std::log((1.0 - config_.outlier_probability) * gauss + std::exp(log_floor_density_));
+  return std::log((1.0 - config_.outlier_probability) * gauss + floor_density_);
 }
 
 double RingParticleFilter::log_likelihood(const Sigma& s, const RingMeasurement& m, double px, double py) const {
@@ -108,7 +108,7 @@ double RingParticleFilter::tracked_step(const Sigma& s, const RingMeasurement& m
   const double s_var = var.innovation_variance() + r.pose_var;
   const double inlier = (1.0 - config_.outlier_probability) * std::exp(-0.5 * innovation * innovation / s_var) /
                         std::sqrt(2.0 * std::numbers::pi * s_var);
-  const double floor = std::exp(log_floor_density_);
+  const double floor = floor_density_;
   // An outlier says nothing about the shadowing: the mean moves by the packet's chance of being an inlier.
   mu += inlier / (inlier + floor) * var.variance() / s_var * innovation;
   return std::log(inlier + floor);
@@ -311,17 +311,17 @@ void RingParticleFilter::normalise_and_estimate() {
   }
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   double in_mass = 0.0;
-  for (const auto& p : shown_) {
+  double s_mean = 0.0;  // tracked: the cluster's shadowing mean
+  for (std::size_t i = 0; i < n; ++i) {
+    const Particle& p = shown_[i];
     const Eigen::Vector2d d = Eigen::Vector2d(p.x, p.y) - mean;
     if (d.squaredNorm() > r2) continue;
     cov += p.weight * d * d.transpose();
     in_mass += p.weight;
+    if (tracked()) s_mean += p.weight * shadow_[i];
   }
   if (in_mass > 0.0) cov /= in_mass;
   if (tracked() && in_mass > 0.0) {
-    double s_mean = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-      if ((Eigen::Vector2d(xs_[i], ys_[i]) - mean).squaredNorm() <= r2) s_mean += shown_[i].weight * shadow_[i];
     s_mean /= in_mass;
     double s_var = 0.0;
     Eigen::Vector2d cross = Eigen::Vector2d::Zero();

@@ -196,7 +196,7 @@ class RingParticleFilter {
   ranging::CalibrationTable table_;
   double sigma_db_;
   ranging::WallLossModel walls_;
-  double log_floor_density_;
+  double floor_density_;  // the outlier floor's density, computed once rather than per particle and packet
   LikelihoodGrid grid_;
 
   struct Stored {
