@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -84,7 +85,7 @@ double log_likelihood(const std::vector<Packet>& packets, const Eigen::Vector2d&
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run_benchmark(int argc, char** argv) {
   int runs = 100;
   double sigma = 4.0, threshold = 3.0;
   bool tracked_filter = false;
@@ -143,4 +144,13 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run_benchmark(argc, argv);
+  } catch (const std::exception& e) {  // e.g. scenarios/office.yaml not found: run from the project root
+    std::fprintf(stderr, "bench_far_motes: %s\n", e.what());
+    return 1;
+  }
 }

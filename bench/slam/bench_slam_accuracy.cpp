@@ -18,11 +18,14 @@
 // other rows keep the inflated variances of --decorrelation.
 //
 //   bench_slam_accuracy [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB]
-//                       [--scenario hall|office|office_open|office_cosim|office_cosim_walls]
+//                       [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]
+// --quick runs 4 seeds of every source but office_mission (a whole mission per seed), unless --scenario names it.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <map>
 #include <memory>
 #include <string>
@@ -64,6 +67,10 @@ std::vector<std::unique_ptr<SlamDataSource>> make_sources(double odometry_varian
   s.push_back(std::make_unique<bench::slam::CoSimSource>("office_cosim", "scenarios/office.yaml", false));
   // The same runs with the walls and their losses known to the filter (slam.wall_losses).
   s.push_back(std::make_unique<bench::slam::CoSimSource>("office_cosim_walls", "scenarios/office.yaml", true));
+  // The whole office mission (explore, then visit every mote), walls known; the filters get its odometry, RSSI
+  // and floor-compass headings, not its camera fixes. 10-30 s per run: --quick leaves it out unless named.
+  s.push_back(std::make_unique<bench::slam::CoSimSource>("office_mission", "scenarios/office.yaml", true,
+                                                         bench::slam::CoSimSource::Length::kMission));
   return s;
 }
 
@@ -94,7 +101,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--scenario hall|office|office_open|office_cosim|office_cosim_walls]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
   return 2;
 }
 
@@ -102,6 +109,7 @@ int usage(const char* argv0) {
 
 int main(int argc, char** argv) {
   int runs = 100;
+  bool quick = false;
   bool extended = false;
   bool paper_checks = false;
   double odo_scale = 1.0;
@@ -113,6 +121,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       runs = 4;
+      quick = true;
     } else if (std::strcmp(argv[i], "--paper-checks") == 0) {
       paper_checks = true;
     } else if (std::strcmp(argv[i], "--extended") == 0) {
@@ -153,10 +162,22 @@ int main(int argc, char** argv) {
   const core::slam::InitMethod inits[] = {core::slam::InitMethod::kParticleFilter, core::slam::InitMethod::kTrilateration};
   const core::slam::MeasurementDomain domains[] = {core::slam::MeasurementDomain::kRange, core::slam::MeasurementDomain::kDb};
 
+  std::vector<std::unique_ptr<SlamDataSource>> sources;
+  try {
+    sources = make_sources(odo_scale);  // loads scenarios/office.yaml: run from the project root
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_slam_accuracy: %s\n", e.what());
+    return 1;
+  }
+  if (!only.empty() && std::none_of(sources.begin(), sources.end(), [&](const auto& s) { return s->name() == only; })) {
+    std::fprintf(stderr, "--scenario: no source named '%s'\n", only.c_str());
+    return usage(argv[0]);
+  }
   std::printf("scenario,sigma_db,init,domain,runs,mean_error_m,rms_error_m,crlb_rms_m,diverged%s\n",
               extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees,crlb_corr_rms_m,reinitialisations,crlb_slam_rms_m" : "");
-  for (const auto& source : make_sources(odo_scale)) {
+  for (const auto& source : sources) {
     if (!only.empty() && source->name() != only) continue;
+    if (only.empty() && quick && source->name() == "office_mission") continue;
     for (double sigma : sigmas) {
       std::map<std::pair<int, int>, Accum> acc;
       for (int run = 0; run < runs; ++run) {

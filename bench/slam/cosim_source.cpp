@@ -1,5 +1,12 @@
 #include "bench/slam/cosim_source.hpp"
 
+#include <stdexcept>
+#include <variant>
+
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include "sim/cosim/co_simulation.hpp"
 #include "sim/cosim/mote_scoring.hpp"
 #include "sim/cosim/robot_setup.hpp"
@@ -7,14 +14,38 @@
 
 namespace smartobj::bench::slam {
 
+namespace {
+
+// A mission's camera allocates and frees frame-sized buffers several times a second. Run after run in one
+// process, glibc's defaults kept handing the heap's top back to the kernel and faulting it in again: an
+// office mission took 41 s here (17 s of it in the kernel) against 14 s for `smartobj run`. Keeping freed
+// memory in the process: 13.6 s, the same figures.
+void keep_freed_memory() {
+#ifdef __GLIBC__
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+#endif
+}
+
+}  // namespace
+
 struct CoSimSource::Scenario {
   sim::scenario::Scenario s;
 };
 
-CoSimSource::CoSimSource(std::string name, const std::string& scenario_path, bool filter_knows_walls)
-    : name_(std::move(name)), scenario_(std::make_unique<Scenario>()), filter_knows_walls_(filter_knows_walls) {
+CoSimSource::CoSimSource(std::string name, const std::string& scenario_path, bool filter_knows_walls, Length length)
+    : name_(std::move(name)),
+      scenario_(std::make_unique<Scenario>()),
+      filter_knows_walls_(filter_knows_walls),
+      length_(length) {
   scenario_->s = sim::scenario::load_scenario(scenario_path);
-  scenario_->s.mission.reset();  // explore only: the route, HELLO discovery and SLAM
+  if (length_ == Length::kExploration) {
+    scenario_->s.mission.reset();  // explore only: the route, HELLO discovery and SLAM
+  } else if (!scenario_->s.mission) {
+    throw std::runtime_error(scenario_path + ": the mission source needs a scenario with a mission");
+  } else {
+    keep_freed_memory();
+  }
   scenario_->s.run.outputs = {};
   scenario_->s.run.outputs.map_png = false;
   scenario_->s.run.outputs.events = false;
@@ -44,9 +75,17 @@ core::ranging::WallLossModel CoSimSource::filter_walls() const {
 core::slam::ReplayLog CoSimSource::generate(std::uint64_t seed, double sigma_db) const {
   sim::scenario::Scenario s = scenario_->s;
   s.radio.channel.shadowing_sigma_db = sigma_db;
+  // The mission's robot steers by its own map: it is told the channel's sigma, as the benchmark's filters are.
+  if (length_ == Length::kMission) s.slam.sigma_db = sigma_db;
   sim::cosim::CoSimulation cosim(s, {seed, std::nullopt, "bench_slam_accuracy"});
   const sim::output::RunRecord record = cosim.run();
-  return core::slam::read_replay_log_text(record.extra_files.at("replay.csv"), name_ + " seed " + std::to_string(seed));
+  core::slam::ReplayLog log =
+      core::slam::read_replay_log_text(record.extra_files.at("replay.csv"), name_ + " seed " + std::to_string(seed));
+  // What the camera told the run's filter stays out: a range-only benchmark must not see where the objects are.
+  std::erase_if(log.events, [](const core::slam::ReplayEvent& e) {
+    return std::holds_alternative<core::slam::CameraFix>(e) || std::holds_alternative<core::slam::MoteExclusion>(e);
+  });
+  return log;
 }
 
 }  // namespace smartobj::bench::slam
