@@ -19,6 +19,8 @@
 //
 //   bench_slam_accuracy [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB]
 //                       [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]
+// --first-seed N: seeds N .. N + runs - 1 (default 0), to split a long batch across processes. --list-diverged names
+// every mote more than 5 m off on stderr (source, sigma, variant, seed, mote, where it ended).
 // --quick runs 4 seeds of every source but office_mission (a whole mission per seed), unless --scenario names it.
 #include <algorithm>
 #include <cstdint>
@@ -101,7 +103,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--first-seed N] [--list-diverged] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
   return 2;
 }
 
@@ -110,6 +112,8 @@ int usage(const char* argv0) {
 int main(int argc, char** argv) {
   int runs = 100;
   bool quick = false;
+  int first_seed = 0;           // seeds first_seed .. first_seed + runs - 1: split a long batch across processes
+  bool list_diverged = false;   // name every mote more than 5 m off on stderr
   bool extended = false;
   bool paper_checks = false;
   double odo_scale = 1.0;
@@ -126,14 +130,17 @@ int main(int argc, char** argv) {
       paper_checks = true;
     } else if (std::strcmp(argv[i], "--extended") == 0) {
       extended = true;
-    } else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
+    } else if (std::strcmp(argv[i], "--list-diverged") == 0) {
+      list_diverged = true;
+    } else if ((std::strcmp(argv[i], "--runs") == 0 || std::strcmp(argv[i], "--first-seed") == 0) && i + 1 < argc) {
+      const bool is_runs = argv[i][2] == 'r';
       char* end = nullptr;
       const long v = std::strtol(argv[++i], &end, 10);
-      if (*end != '\0' || v < 1 || v > 100000) {
-        std::fprintf(stderr, "--runs: expected an integer in 1..100000, got '%s'\n", argv[i]);
+      if (*end != '\0' || v < (is_runs ? 1 : 0) || v > 100000) {
+        std::fprintf(stderr, "%s: expected an integer in %d..100000, got '%s'\n", argv[i - 1], is_runs ? 1 : 0, argv[i]);
         return 2;
       }
-      runs = static_cast<int>(v);
+      (is_runs ? runs : first_seed) = static_cast<int>(v);
     } else if (std::strcmp(argv[i], "--scenario") == 0 && i + 1 < argc) {
       only = argv[++i];
     } else if ((std::strcmp(argv[i], "--odometry-variance-scale") == 0 || std::strcmp(argv[i], "--sigma") == 0 ||
@@ -181,7 +188,7 @@ int main(int argc, char** argv) {
     for (double sigma : sigmas) {
       std::map<std::pair<int, int>, Accum> acc;
       for (int run = 0; run < runs; ++run) {
-        const auto seed = static_cast<std::uint64_t>(run);
+        const auto seed = static_cast<std::uint64_t>(first_seed + run);
         const core::slam::ReplayLog log = source->generate(seed, sigma);
         const auto positions = packet_positions(log);
         std::map<std::uint16_t, double> slam_bound;
@@ -232,7 +239,15 @@ int main(int argc, char** argv) {
               const double err = sim::scoring::position_error(est->mean, truth);
               a.reinitialisations += est->reinitialisations;
               a.errors.push_back(err);
-              if (err > 5.0) ++a.diverged;
+              if (err > 5.0) {
+                ++a.diverged;
+                if (list_diverged)
+                  std::fprintf(stderr, "diverged: %s sigma %g %s/%s seed %llu mote %u: %.2f m off at (%.2f, %.2f), %s\n",
+                               source->name().c_str(), sigma, core::slam::to_string(inits[ii]),
+                               core::slam::to_string(domains[di]), static_cast<unsigned long long>(seed),
+                               static_cast<unsigned>(id), err, est->mean.x(), est->mean.y(),
+                               est->initialized ? "in the EKF" : "still initialising");
+              }
               if (!est->initialized) {
                 ++a.uninitialised;
               } else {
