@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
               extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees,crlb_corr_rms_m,reinitialisations,crlb_slam_rms_m" : "");
   for (const auto& source : sources) {
     if (!only.empty() && source->name() != only) continue;
-    if (only.empty() && quick && source->name() == "office_mission") continue;
+    if (only.empty() && quick && !source->fits_quick_mode()) continue;
     for (double sigma : sigmas) {
       std::map<std::pair<int, int>, Accum> acc;
       for (int run = 0; run < runs; ++run) {

@@ -34,6 +34,7 @@ class CoSimSource final : public SlamDataSource {
   core::ranging::WallLossModel filter_walls() const override;
   double shadowing_decorrelation_m() const override;
   std::optional<sim::scoring::WheelRandomWalk> true_wheel_noise() const override;
+  bool fits_quick_mode() const override { return length_ == Length::kExploration; }
   core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const override;
 
  private:

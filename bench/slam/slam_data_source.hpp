@@ -32,6 +32,8 @@ class SlamDataSource {
   // The odometry's true random error when it is not odometry_noise()'s law (the co-simulator's encoders),
   // for the bound with the path unknown (sim/scoring/slam_crlb.hpp).
   virtual std::optional<sim::scoring::WheelRandomWalk> true_wheel_noise() const { return std::nullopt; }
+  // False for a source whose runs take many seconds each (a whole mission): --quick leaves it out unless named.
+  virtual bool fits_quick_mode() const { return true; }
   // Must fill truth_motes and a truth_pose at (or before) every observation's time. Deterministic in seed.
   virtual core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const = 0;
 };
