@@ -63,13 +63,13 @@ void BM_ParticleFilterUpdate(benchmark::State& state) {
   common::Rng rng(3), noise(4);
   const Eigen::Vector2d mote(12, 7);
   int k = 0;
-  // Fill the re-injection history first so the steady-state cost is measured.
+  // A few packets first, so the steady state (re-injection, likelihood grid) is measured.
   auto step = [&] {
     const Eigen::Vector2d r(2.0 + 0.1 * (k % 160), 3.0 + 0.05 * (k % 200));
     pf.update({r, Eigen::Matrix2d::Identity() * 0.01, model.expected_dbm((mote - r).norm()) + noise.normal(0, 4)}, rng);
     ++k;
   };
-  for (int i = 0; i < cfg.history_window + 1; ++i) step();
+  for (int i = 0; i < 31; ++i) step();
   for (auto _ : state) step();
   state.SetComplexityN(cfg.num_particles);
 }

@@ -24,6 +24,26 @@ void LikelihoodGrid::add(const std::function<double(double, double, double&)>& l
   for_each_cell([&](std::size_t k, double x, double y) { log_likelihood_[k] += log_likelihood(x, y, state_[k]); });
 }
 
+double LikelihoodGrid::log_mean_likelihood() const {
+  // Over the free cells; over all of them if the discs cover every centre (RangeOnlySlam keeps a tenth of the
+  // environment free, but a coarse grid may not see it).
+  bool any_free = false;
+  for_each_cell([&](std::size_t, double x, double y) { any_free = any_free || bounds_.contains(x, y); });
+  double best = -std::numeric_limits<double>::infinity();
+  for_each_cell([&](std::size_t k, double x, double y) {
+    if (!any_free || bounds_.contains(x, y)) best = std::max(best, log_likelihood_[k]);
+  });
+  if (!std::isfinite(best)) return 0.0;  // no evidence anywhere: every place as likely
+  double sum = 0.0;
+  std::size_t n = 0;
+  for_each_cell([&](std::size_t k, double x, double y) {
+    if (any_free && !bounds_.contains(x, y)) return;
+    sum += std::exp(log_likelihood_[k] - best);
+    ++n;
+  });
+  return best + std::log(sum / static_cast<double>(n));
+}
+
 LikelihoodGrid::Split LikelihoodGrid::best_split(const Eigen::Vector2d& point, double radius) const {
   Split s{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   const double r2 = radius * radius;

@@ -1,6 +1,7 @@
 #pragma once
 // The log-likelihood of all of a mote's packets so far, on a coarse grid over the whole environment: the
-// particle filter's check that its cluster is the only place the data allow.
+// particle filter's check that its cluster is the only place the data allow, and the weight of the
+// particles it re-injects uniformly (ring_particle_filter.hpp).
 //
 // Why the particles cannot tell: a mode they never sampled, or lost in a resampling, is invisible to
 // them, and a cloud sitting on one of two equally likely modes looks exactly like a converged one
@@ -8,6 +9,7 @@
 // more than 3 m off, 17 had joined on a mode whose log-likelihood, over the packets so far, was within 3
 // of the true position's). A grid of a couple of thousand cells costs about what the particles cost per
 // packet and misses nothing wider than a cell.
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -36,6 +38,13 @@ class LikelihoodGrid {
   Split best_split(const Eigen::Vector2d& point, double radius) const;
   void exclude(const ExcludedDisc& disc) { bounds_.excluded.push_back(disc); }
 
+  // The cell containing (x, y) (clamped to the box): its log-likelihood, and its state (0 if stateless).
+  double log_likelihood_at(double x, double y) const { return log_likelihood_[cell_index(x, y)]; }
+  double state_at(double x, double y) const { return state_.empty() ? 0.0 : state_[cell_index(x, y)]; }
+  // log of the mean likelihood over the cells outside the excluded discs, log E_prior[L] under a uniform
+  // prior: the normaliser that makes a uniform draw's importance weight L(x) / Z (ring_particle_filter.hpp).
+  double log_mean_likelihood() const;
+
   int cells() const { return nx_ * ny_; }
   double cell_m() const { return cell_x_; }
 
@@ -45,6 +54,11 @@ class LikelihoodGrid {
   double cell_x_ = 1.0, cell_y_ = 1.0;
   std::vector<double> log_likelihood_;  // row-major, y outer
   std::vector<double> state_;           // the same layout; sized by the first stateful add
+  std::size_t cell_index(double x, double y) const {
+    const int i = std::clamp(static_cast<int>((x - bounds_.min_x) / cell_x_), 0, nx_ - 1);
+    const int j = std::clamp(static_cast<int>((y - bounds_.min_y) / cell_y_), 0, ny_ - 1);
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
+  }
   // Calls f(k, x, y) for every cell k with centre (x, y), in storage order.
   template <class F>
   void for_each_cell(F&& f) const {

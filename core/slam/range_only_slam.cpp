@@ -12,6 +12,11 @@ ranging::CalibrationTable table_for(const RangeOnlySlamConfig& c) {
   return c.calibration ? *c.calibration : ranging::CalibrationTable::analytic(c.path_loss, c.sigma_db);
 }
 
+// The bounds' box widened by `margin` on every side holds the point.
+bool inside_environment_box(const EnvironmentBounds& b, const Eigen::Vector2d& p, double margin) {
+  return p.x() >= b.min_x - margin && p.x() <= b.max_x + margin && p.y() >= b.min_y - margin && p.y() <= b.max_y + margin;
+}
+
 bool tracks_shadowing(const RangeOnlySlamConfig& c) {
   return c.track_shadowing && c.domain == MeasurementDomain::kDb && c.init == InitMethod::kParticleFilter;
 }
@@ -144,7 +149,13 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   if (!ekf_.has_shadowing_states()) monitor_hph = out.innovation_variance - m.variance;
   book.monitor->add(monitor_innovation, monitor_variance, monitor_hph, independent_variance);
   book.recent.push(before, 1.0 / inflation);
-  if (book.monitor->inconsistent()) reinitialise(id, time);
+  // Re-initialised too when the estimate has left the environment, where the particle filter's prior (and
+  // the world) has no mote: the EKF, which knows nothing of the bounds, can drag a mote that joined on the
+  // wrong mode through a wall and out, explaining quiet packets by distance (measured in the office mission
+  // at 6 dB, seed 83: the mug's estimate walked from (4.4, 6.6) to (4.1, 8.8), 0.8 m north of the building).
+  // The margin lets a mote on the boundary, estimated a little beyond it by noise, stay.
+  if (book.monitor->inconsistent() || !inside_environment_box(config_.bounds, ekf_.mote_mean(id), kLeftEnvironmentMarginM))
+    reinitialise(id, time);
 }
 
 void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {

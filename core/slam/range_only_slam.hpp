@@ -86,11 +86,16 @@ struct RangeOnlySlamConfig {
   // ones that show where it is not). Why: a particle filter that converged on the wrong mode, or a
   // trilateration fix from a poor geometry, otherwise stays wrong for the rest of the run, the EKF
   // dragging the robot to fit it. Particle-filter initialisation in the dB domain only
-  // (range_only_slam.cpp says why).
+  // (range_only_slam.cpp says why). Such a mote is re-initialised too when its estimate leaves the
+  // environment's box by more than kLeftEnvironmentMarginM.
   InnovationMonitorConfig reinitialisation;
 };
 
 inline constexpr double kMaxShadowingCorrelation = 0.98;
+// Measured in the office mission at 6 dB (100 seeds): 0.25 and 0.5 m re-initialise 2 and 1 of 800 motes, and
+// both bring the mug of seed 83 back; 1 m lets it walk out. A mote on the boundary estimated a little
+// beyond it by noise stays.
+inline constexpr double kLeftEnvironmentMarginM = 0.5;
 
 struct MoteEstimate {
   std::uint16_t id = 0;

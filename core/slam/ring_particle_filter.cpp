@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <iterator>
 #include <limits>
 #include <numbers>
 #include <utility>
@@ -37,8 +36,7 @@ RingParticleFilter::RingParticleFilter(const RingParticleFilterConfig& config, c
       sigma_db_(sigma_db),
       walls_(std::move(walls)),
       grid_(bounds, config.ambiguity_grid_cells),
-      shadow_var_(sigma_db, config.independent_noise_db),
-      history_(config.history_window) {
+      shadow_var_(sigma_db, config.independent_noise_db) {
   assert(config_.num_particles > 0 && bounds_.area() > 0.0);
   const double diag = std::hypot(bounds_.width(), bounds_.height());
   // Floor density: an outlier is uniform over the measurement's plausible span in the environment.
@@ -119,29 +117,6 @@ double RingParticleFilter::particle_log_likelihood(const Sigma& s, const RingMea
   return tracked_step(s, m, xs_[i], ys_[i], shadow_var_, shadow_[i]);
 }
 
-double RingParticleFilter::history_log_likelihood(double start, double px, double py, double* mu_out) const {
-  double ll = start;
-  if (!tracked()) {
-    for (const auto& h : history_) ll += log_likelihood(h.s, h.m, px, py);
-    return ll;
-  }
-  // The window's first packet starts the link afresh: what came before it has been forgotten.
-  ShadowingVariance var(sigma_db_, config_.independent_noise_db);
-  double mu = 0.0;
-  bool first = true;
-  for (const auto& h : history_) {
-    if (!first) {
-      var.predict(h.m.shadowing_rho);
-      mu *= h.m.shadowing_rho;
-    }
-    first = false;
-    ll += tracked_step(h.s, h.m, px, py, var, mu);
-    var.update();
-  }
-  if (mu_out) *mu_out = mu;
-  return ll;
-}
-
 void RingParticleFilter::draw_uniform(Particle& p, common::Rng& rng) const {
   // Uniform over the box minus its excluded discs, by rejection; without discs the first draw is kept, so the
   // random streams are those of a plain box. A draw that never leaves the discs gets zero weight (the callers
@@ -212,8 +187,8 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
     auto inject = static_cast<std::size_t>(want);
     const double fraction = want - static_cast<double>(inject);
     if (fraction > 0.0 && rng.uniform() < fraction) ++inject;  // no draw when exact: streams unchanged
-    const double ref = estimate_log_likelihood();
-    for (std::size_t k = 0; k < inject; ++k) redraw_uniform(static_cast<std::size_t>(rng.uniform_int(n)), ref, rng);
+    const double log_z = inject > 0 ? grid_.log_mean_likelihood() : 0.0;
+    for (std::size_t k = 0; k < inject; ++k) redraw_uniform(static_cast<std::size_t>(rng.uniform_int(n)), log_z, rng);
     if (tracked()) {
       shadow_var_.predict(m.shadowing_rho);
       for (double& mu : shadow_) mu *= m.shadowing_rho;
@@ -224,22 +199,22 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
                                                   : -std::numeric_limits<double>::infinity();
     }
   }
-  if (config_.ambiguity_margin > 0.0) {
-    if (tracked()) {
-      // The grid's cells keep their own shadowing means, under the particles' shared variance.
-      const double rho = first ? 0.0 : m.shadowing_rho;
-      grid_.add([&](double x, double y, double& mu) {
-        mu *= rho;
-        return tracked_step(s, m, x, y, shadow_var_, mu);
-      });
-    } else {
-      grid_.add([&](double x, double y) { return log_likelihood(s, m, x, y); });
-    }
+  // Every packet enters the grid: it weighs the re-injected particles and, with ambiguity_margin > 0, tests
+  // the cluster for rivals.
+  if (tracked()) {
+    // The grid's cells keep their own shadowing means, under the particles' shared variance.
+    const double rho = first ? 0.0 : m.shadowing_rho;
+    grid_.add([&](double x, double y, double& mu) {
+      mu *= rho;
+      return tracked_step(s, m, x, y, shadow_var_, mu);
+    });
+  } else {
+    grid_.add([&](double x, double y) { return log_likelihood(s, m, x, y); });
   }
   if (tracked()) shadow_var_.update();
   pos_sum_ += m.robot_xy;
   pos_sq_sum_ += m.robot_xy * m.robot_xy.transpose();
-  history_.push({m, s}, 1.0 / m.noise_variance_scale);
+  last_ = Stored{m, s};
   ++updates_;
   information_ += 1.0 / m.noise_variance_scale;
   normalise_and_estimate();
@@ -251,26 +226,24 @@ void RingParticleFilter::exclude(const ExcludedDisc& disc, common::Rng& rng) {
   free_area_ = std::max(bounds_.free_area(), 1e-6 * bounds_.area());
   grid_.exclude(disc);
   if (xs_.empty()) return;  // not seeded yet: the first ring will respect the disc
-  const double ref = estimate_log_likelihood();
+  const double log_z = grid_.log_mean_likelihood();
   for (std::size_t i = 0; i < xs_.size(); ++i)
-    if (disc.contains(xs_[i], ys_[i])) redraw_uniform(i, ref, rng);
+    if (disc.contains(xs_[i], ys_[i])) redraw_uniform(i, log_z, rng);
   normalise_and_estimate();
   if (last_ess_ < config_.resample_ess_fraction * static_cast<double>(xs_.size())) resample_and_roughen(rng);
 }
 
-double RingParticleFilter::estimate_log_likelihood() const {
-  return history_log_likelihood(0.0, estimate_.mean.x(), estimate_.mean.y(), nullptr);
-}
-
-void RingParticleFilter::redraw_uniform(std::size_t i, double ref, common::Rng& rng) {
+void RingParticleFilter::redraw_uniform(std::size_t i, double log_z, common::Rng& rng) {
   Particle p;
   draw_uniform(p, rng);
   xs_[i] = p.x;
   ys_[i] = p.y;
-  double mu = 0.0;
-  const double lw = history_log_likelihood(-std::log(static_cast<double>(xs_.size())) - ref, p.x, p.y, &mu);
-  if (tracked()) shadow_[i] = mu;
-  logw_[i] = bounds_.contains(p.x, p.y) ? lw : -std::numeric_limits<double>::infinity();
+  // A uniform draw is a sample of the prior; as a sample of the posterior its importance weight is
+  // L(x) / Z, Z = E_prior[L], relative to an average particle's 1 / N.
+  if (tracked()) shadow_[i] = grid_.state_at(p.x, p.y);
+  logw_[i] = bounds_.contains(p.x, p.y)
+                 ? grid_.log_likelihood_at(p.x, p.y) - log_z - std::log(static_cast<double>(xs_.size()))
+                 : -std::numeric_limits<double>::infinity();
 }
 
 void RingParticleFilter::normalise_and_estimate() {
@@ -386,10 +359,10 @@ void RingParticleFilter::resample_and_roughen(common::Rng& rng) {
     const Eigen::Vector2d j = l * e;
     xs_[i] = shown_[src].x + j.x();
     ys_[i] = shown_[src].y + j.y();
-    if (tracked() && !history_.empty()) {
-      // The shadowing mean is what the parent's place left unexplained of the recent packets; the jittered
-      // place leaves that much more or less of the last one.
-      const Stored& last = *std::prev(history_.end());
+    if (tracked() && last_) {
+      // The shadowing mean is what the parent's place left unexplained of the packets; the jittered place
+      // leaves that much more or less of the last one.
+      const Stored& last = *last_;
       shadow_[i] += residual(last.s, last.m, xs_[i], ys_[i]).e - residual(last.s, last.m, shown_[src].x, shown_[src].y).e;
     }
     logw_[i] = -std::log(static_cast<double>(n));

@@ -25,17 +25,25 @@
 //  - Correlated shadowing (optional, dB domain): either each packet's variance is inflated by the caller
 //    (noise_variance_scale), or, with track_shadowing, every particle carries the mean of its link's
 //    shadowing and the likelihood is the exact AR(1) one (correlated_shadowing.hpp says why it matters).
-//    A re-injected particle gets its mean, like its weight, by running the recent packets. A roughened
+//    A re-injected particle gets its mean, like its weight, from the likelihood grid's cell. A roughened
 //    particle's mean shifts by how much more or less of the last packet its new place leaves unexplained.
 //    Approximation: the shared variance is updated as if the robot's position were known and no packet
 //    an outlier, so it shrinks somewhat faster than each particle's own would (their means use the full
 //    innovation variance and the inlier probability).
-//  - Re-injected particles are weighted against the cloud, not given a resampled particle's weight: a fresh
-//    particle x gets log w = sum over the last history_window ranges of [log L(x) - log L(cloud mean)].
-//    Given equal weight, fresh particles would keep a fixed share of the cloud whatever the data say,
-//    so the filter would forget at a rate of uniform_fraction per range and never sharpen (measured: the
-//    cluster stayed ~1 m wide for hundreds of ranges). Weighted so, they die when the cloud is right and
-//    take over within a few ranges when it is wrong (the outlier-start recovery the paper wants).
+//  - Re-injected particles are weighted as what they are, uniform draws from the prior: as samples of the
+//    posterior their importance weight is L(x) / Z relative to an average particle's 1 / N, with L(x) the
+//    likelihood of all the packets so far at x and Z = E_prior[L] its mean over the environment, both read
+//    from the likelihood grid (likelihood_grid.hpp; L at x's cell). Their total weight is then about their
+//    share of the count, spent where the data say: they die where the posterior is empty and are a
+//    posterior's worth where it is not, so a cloud on the wrong mode gives way to the right one as the
+//    packets accumulate, and a wrong first ring is recovered from (the paper's kidnapped-robot case).
+//    Why not the earlier rule, log w = sum over the last 30 packets' worth of [log L(x) - log L(cloud
+//    mean)]: (1) the mean of a broad or two-lobed cloud is a poor place, so a fresh particle beat it by
+//    e^4-e^11 and took 90 % of the weight at once, and the resampled cloud collapsed onto that one point
+//    (measured in the office mission at 6 dB, seed 83: spread 1.71 m -> 0.05 m on one packet); (2) the
+//    window forgot: a place the earlier packets had ruled out won on a stretch of weak recent ones, and the
+//    cloud hopped between modes 4-5 m apart until one hop joined the EKF (seeds 5, 74). Of the 4 motes of
+//    800 more than 5 m off at 6 dB (bench/slam/README.md), all 4 ended so after such a takeover.
 //  - The first ring is an importance sample: weight = likelihood / proposal density, the prior being
 //    uniform over the environment (particles outside the bounds get zero weight).
 //  - Convergence: a mean-shift step finds the dominant cluster (weight within cluster_radius_m of its mean);
@@ -44,6 +52,7 @@
 //    used and the robot positions were not collinear (min_lateral_spread_m).
 //    Statistics are taken over the cluster so the always-present recovery particles do not inflate them.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -55,7 +64,6 @@
 #include "core/ranging/wall_loss_model.hpp"
 #include "core/slam/correlated_shadowing.hpp"
 #include "core/slam/environment_bounds.hpp"
-#include "core/slam/information_window.hpp"
 #include "core/slam/likelihood_grid.hpp"
 #include "core/slam/measurement_model.hpp"
 
@@ -77,7 +85,6 @@ struct RingParticleFilterConfig {
   // scatter) >= this. From a straight stretch the likelihood is mirror-symmetric about the robot's line,
   // so a single cluster there is a coin flip (measured: motes joined 5 m off on the first lawnmower lane).
   double min_lateral_spread_m = 0.3;
-  int history_window = 30;              // packets' worth of recent ranges used to weigh re-injected particles
   // Resample when ESS < this fraction of N. Not on every range: along a straight stretch of the route the
   // likelihood is mirror-symmetric about the robot's line, and resampling every time lets random drift
   // pick one mirror mode, which the cluster test then accepts as converged (measured at sigma_dB = 2:
@@ -85,7 +92,8 @@ struct RingParticleFilterConfig {
   double resample_ess_fraction = 0.5;
   // Not converged while a place farther than ambiguity_radius_m from the cluster explains all the packets
   // so far within ambiguity_margin (log-likelihood) of the best place near it (likelihood_grid.hpp):
-  // e^3 = 20 to 1. A margin <= 0 turns the check off.
+  // e^3 = 20 to 1. A margin <= 0 turns the check off; the grid itself is always kept, for the weights of
+  // the re-injected particles.
   double ambiguity_radius_m = 3.0;  // the cluster's own radius: a rival nearer than that is the same cluster
   double ambiguity_margin = 3.0;
   int ambiguity_grid_cells = 2048;
@@ -174,19 +182,13 @@ class RingParticleFilter {
                       double& mu) const;
   // One packet at particle i, in either mode (tracked: also updates shadow_[i]).
   double particle_log_likelihood(const Sigma& s, const RingMeasurement& m, std::size_t i);
-  // `start` plus the recent packets' log-likelihood at (px, py), summed in packet order; tracked, `mu_out`
-  // gets that place's shadowing mean.
-  double history_log_likelihood(double start, double px, double py, double* mu_out) const;
   void seed(const RingMeasurement& m, common::Rng& rng);
   void normalise_and_estimate();
   void resample_and_roughen(common::Rng& rng);
   void draw_uniform(Particle& p, common::Rng& rng) const;
-  // Particle i replaced by a uniform draw over the environment, weighted as an average particle (1/N)
-  // scaled by how much better or worse than the cloud's estimate (log-likelihood `ref` over the recent
-  // ranges) it explains those ranges.
-  void redraw_uniform(std::size_t i, double ref, common::Rng& rng);
-  // The recent ranges' log-likelihood at the cloud's estimate: redraw_uniform's reference.
-  double estimate_log_likelihood() const;
+  // Particle i replaced by a uniform draw over the environment, weighted L(x) / Z against an average
+  // particle's 1 / N; log_z = log Z, the grid's LikelihoodGrid::log_mean_likelihood().
+  void redraw_uniform(std::size_t i, double log_z, common::Rng& rng);
 
   RingParticleFilterConfig config_;
   EnvironmentBounds bounds_;
@@ -206,7 +208,7 @@ class RingParticleFilter {
   std::vector<double> xs_, ys_, logw_;
   std::vector<double> shadow_;      // tracked shadowing: each particle's shadowing mean (dB)
   ShadowingVariance shadow_var_;    // and its variance, the same for every particle
-  InformationWindow<Stored> history_;  // the last history_window packets' worth
+  std::optional<Stored> last_;        // the last packet, for the roughened particles' shadowing means
   Eigen::Vector2d pos_sum_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2d pos_sq_sum_ = Eigen::Matrix2d::Zero();
   std::vector<Particle> shown_;

@@ -144,27 +144,38 @@ namespace smartobj::core::slam {
 namespace {
 
 // From a straight line the packets cannot tell a mote from its mirror image across the line; the
-// likelihood grid sees the mirror, so the filter waits until the robot leaves the line.
+// likelihood grid sees the mirror, so the filter waits until the robot leaves the line. Over 20 noise
+// seeds, because one seed is a coin with 20:1 odds at best: the filter converges once one image is e^3 more
+// likely, and in the range domain the bias of inverting eq. (1) sometimes hands that to the mirror (measured
+// over 100 seeds: 93 on the mote in the range domain, 98 in dB).
 TEST_P(RingPf, WaitsWhileItsMirrorImageIsAsLikely) {
   Fixture fx(GetParam());
   RingParticleFilterConfig cfg;
   cfg.min_lateral_spread_m = 0.0;  // the geometry guard would also wait; test the likelihood check alone
-  RingParticleFilter pf(cfg, fx.bounds, fx.domain, fx.model, ranging::CalibrationTable::analytic(fx.model, fx.sigma_db),
-                        fx.sigma_db);
-  common::Rng rng(21), noise(22);
   const Eigen::Vector2d mote(6.0, 8.5);  // mirror image across y = 6: (6, 3.5)
-  auto packet = [&](const Eigen::Vector2d& r) {
-    pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)}, rng);
-  };
-  for (int k = 0; k <= 40; ++k) {  // along y = 6, x from 1 to 11
-    packet({1.0 + 0.25 * k, 6.0});
-    ASSERT_FALSE(pf.converged()) << "converged on the line at packet " << k << ", margin " << pf.rival_margin();
+  int on_the_line = 0, on_the_mote = 0;
+  constexpr int kSeeds = 20;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    RingParticleFilter pf(cfg, fx.bounds, fx.domain, fx.model,
+                          ranging::CalibrationTable::analytic(fx.model, fx.sigma_db), fx.sigma_db);
+    common::Rng rng(21 + 2 * seed), noise(22 + 2 * seed);
+    auto packet = [&](const Eigen::Vector2d& r) {
+      pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)},
+                rng);
+    };
+    bool converged_on_line = false;
+    for (int k = 0; k <= 40; ++k) {  // along y = 6, x from 1 to 11
+      packet({1.0 + 0.25 * k, 6.0});
+      converged_on_line = converged_on_line || pf.converged();
+    }
+    on_the_line += converged_on_line ? 1 : 0;
+    for (int k = 0; k < 40 && !pf.converged(); ++k) packet({11.0 - 0.25 * k, 6.0 + 0.1 * k});  // off the line
+    ASSERT_TRUE(pf.converged()) << "seed " << seed;
+    EXPECT_LE(pf.rival_margin(), -cfg.ambiguity_margin);
+    on_the_mote += (pf.estimate().mean - mote).norm() < 1.0 ? 1 : 0;
   }
-  int k = 0;
-  for (; k < 40 && !pf.converged(); ++k) packet({11.0 - 0.25 * k, 6.0 + 0.1 * k});  // off the line, towards the mote
-  ASSERT_TRUE(pf.converged());
-  EXPECT_LT((pf.estimate().mean - mote).norm(), 1.0);
-  EXPECT_LE(pf.rival_margin(), -cfg.ambiguity_margin);
+  EXPECT_LE(on_the_line, 1);  // 1 of 100 in the range domain, 0 in dB
+  EXPECT_GE(on_the_mote, 17) << "of " << kSeeds;
 }
 
 // From the same line, a disc where the mote is known not to be (a camera searched there) settles the
