@@ -97,7 +97,7 @@ TEST(MissionRun, AnObjectDescribedWithAnotherMethodIsSearchedWithThatMethod) {
   }
 }
 
-// office.yaml, seed 3: at 138.45 s the robot stalls in the door from the west room to the north-east one, its
+// office.yaml, seed 3: at 144.8 s the robot stalls in the door from the west room to the north-east one, its
 // pose 0.2-0.3 m off. With max_learned_detour_m (the office sets 5 m) the door stays open in its plan and the
 // leg is retried with the steering shifted across it; at 0 the stall becomes an obstacle in the door. Until
 // that stall the two runs are the same.
@@ -113,7 +113,7 @@ TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
   s.slam.sigma_db = 5.0;
   s.slam.shadowing_decorrelation_m = 1.0;
   const auto run = [&](const std::string& tag) {
-    CoSimulation cosim(s, {3, 140.0, "smartobj test"});
+    CoSimulation cosim(s, {3, 146.0, "smartobj test"});
     const fs::path out = fs::temp_directory_path() / ("smartobj-mission-test-" + tag);
     output::write_run(cosim.run(), out.string());
     const std::string events = slurp(out / "events.jsonl");
@@ -131,7 +131,7 @@ TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
   const auto stall_line = retried.rfind('\n', veto) + 1;
   EXPECT_EQ(retried.substr(0, stall_line), learned.substr(0, stall_line));
   const std::string same_stall =
-      R"json("t":138.45,"type":"mission_bump","mote":4,"detail":"obstacle learned at (3.96, 6.58)")json";
+      R"json("t":144.8,"type":"mission_bump","mote":4,"detail":"obstacle learned at (4.00, 6.59)")json";
   EXPECT_NE(learned.find(same_stall, stall_line), std::string::npos);
 }
 
