@@ -42,8 +42,10 @@
 //    e^4-e^11 and took 90 % of the weight at once, and the resampled cloud collapsed onto that one point
 //    (measured in the office mission at 6 dB, seed 83: spread 1.71 m -> 0.05 m on one packet); (2) the
 //    window forgot: a place the earlier packets had ruled out won on a stretch of weak recent ones, and the
-//    cloud hopped between modes 4-5 m apart until one hop joined the EKF (seeds 5, 74). Of the 4 motes of
-//    800 more than 5 m off at 6 dB (bench/slam/README.md), all 4 ended so after such a takeover.
+//    cloud hopped between modes 4-5 m apart until one hop joined the EKF (seeds 5, 74). Each of the 4 motes
+//    of 800 more than 5 m off there (seeds 5, 34, 74, 83) reached its wrong place in such a jump. Replayed on
+//    the same 100 missions' data this rule alone leaves 2 motes that far off (seed 83's and a new one) and
+//    takes the mean error from 0.705 to 0.625 m (bench/slam/README.md, session 15).
 //  - The first ring is an importance sample: weight = likelihood / proposal density, the prior being
 //    uniform over the environment (particles outside the bounds get zero weight).
 //  - Convergence: a mean-shift step finds the dominant cluster (weight within cluster_radius_m of its mean);
