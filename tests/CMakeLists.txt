@@ -28,3 +28,6 @@ add_subdirectory(sim/scoring)
 add_subdirectory(sim/batch)
 add_subdirectory(regression)
 add_subdirectory(fuzz)
+if(SMARTOBJ_BUILD_BENCH)
+  add_subdirectory(bench/slam)  # the benchmarks' own helpers
+endif()

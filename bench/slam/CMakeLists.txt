@@ -1,5 +1,5 @@
 # SLAM benchmarks (issue 4): Monte Carlo accuracy against the Cramer-Rao bound, and the filters' cost.
-add_library(bench_slam_sources STATIC synthetic_source.cpp cosim_source.cpp)
+add_library(bench_slam_sources STATIC synthetic_source.cpp cosim_source.cpp log_cache.cpp)
 target_include_directories(bench_slam_sources PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_slam_sources PUBLIC smartobj::core_slam smartobj::sim_scoring PRIVATE smartobj::sim_cosim smartobj_warnings)
 

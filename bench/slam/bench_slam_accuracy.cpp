@@ -22,6 +22,8 @@
 // --first-seed N: seeds N .. N + runs - 1 (default 0), to split a long batch across processes. --list-diverged names
 // every mote more than 5 m off on stderr (source, sigma, variant, seed, mote, where it ended).
 // --quick runs 4 seeds of every source but office_mission (a whole mission per seed), unless --scenario names it.
+// --logs DIR replays the logs found in DIR and saves the ones it generates there (log_cache.hpp): the same data
+// for two builds of the filter.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -34,6 +36,7 @@
 #include <vector>
 
 #include "bench/slam/cosim_source.hpp"
+#include "bench/slam/log_cache.hpp"
 #include "bench/slam/synthetic_source.hpp"
 #include "core/slam/replay_run.hpp"
 #include "sim/scoring/consistency.hpp"
@@ -103,7 +106,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--first-seed N] [--list-diverged] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
   return 2;
 }
 
@@ -121,6 +124,7 @@ int main(int argc, char** argv) {
   double curvature_bias_sigma = 0.0;
   double tracked_noise_db = 0.0;  // > 0: the particle filter tracks the shadowing, this the per-packet noise
   std::string only;
+  std::string log_dir;  // non-empty: replay the logs found there, save the ones generated
   std::vector<double> sigmas = {2.0, 4.0, 6.0, 8.0};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
@@ -143,6 +147,12 @@ int main(int argc, char** argv) {
       (is_runs ? runs : first_seed) = static_cast<int>(v);
     } else if (std::strcmp(argv[i], "--scenario") == 0 && i + 1 < argc) {
       only = argv[++i];
+    } else if (std::strcmp(argv[i], "--logs") == 0 && i + 1 < argc) {
+      log_dir = argv[++i];
+      if (log_dir.empty()) {
+        std::fprintf(stderr, "--logs: expected a directory, got ''\n");
+        return 2;
+      }
     } else if ((std::strcmp(argv[i], "--odometry-variance-scale") == 0 || std::strcmp(argv[i], "--sigma") == 0 ||
                 std::strcmp(argv[i], "--decorrelation") == 0 || std::strcmp(argv[i], "--odometry-bias") == 0 ||
                 std::strcmp(argv[i], "--track-shadowing") == 0) &&
@@ -189,7 +199,14 @@ int main(int argc, char** argv) {
       std::map<std::pair<int, int>, Accum> acc;
       for (int run = 0; run < runs; ++run) {
         const auto seed = static_cast<std::uint64_t>(first_seed + run);
-        const core::slam::ReplayLog log = source->generate(seed, sigma);
+        core::slam::ReplayLog log;
+        try {
+          log = log_dir.empty() ? source->generate(seed, sigma)
+                                : bench::slam::cached_or_generated(*source, seed, sigma, log_dir);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "bench_slam_accuracy: %s\n", e.what());
+          return 1;
+        }
         const auto positions = packet_positions(log);
         std::map<std::uint16_t, double> slam_bound;
         if (extended) {

@@ -1,0 +1,1 @@
+smartobj_test(bench_slam_tests SOURCES log_cache_test.cpp LIBS bench_slam_sources)
