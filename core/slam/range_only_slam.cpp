@@ -154,8 +154,9 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   // wrong mode through a wall and out, explaining quiet packets by distance (measured in the office mission
   // at 6 dB, seed 83: the mug's estimate walked from (4.4, 6.6) to (4.1, 8.8), 0.8 m north of the building).
   // The margin lets a mote on the boundary, estimated a little beyond it by noise, stay.
-  if (book.monitor->inconsistent() || !inside_environment_box(config_.bounds, ekf_.mote_mean(id), kLeftEnvironmentMarginM))
-    reinitialise(id, time);
+  const bool left_environment = config_.reinitialisation.enabled &&
+                                !inside_environment_box(config_.bounds, ekf_.mote_mean(id), kLeftEnvironmentMarginM);
+  if (book.monitor->inconsistent() || left_environment) reinitialise(id, time);
 }
 
 void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {

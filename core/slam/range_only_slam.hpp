@@ -87,7 +87,7 @@ struct RangeOnlySlamConfig {
   // trilateration fix from a poor geometry, otherwise stays wrong for the rest of the run, the EKF
   // dragging the robot to fit it. Particle-filter initialisation in the dB domain only
   // (range_only_slam.cpp says why). Such a mote is re-initialised too when its estimate leaves the
-  // environment's box by more than kLeftEnvironmentMarginM.
+  // environment's box by more than kLeftEnvironmentMarginM; `enabled = false` turns both off.
   InnovationMonitorConfig reinitialisation;
 };
 

@@ -39,7 +39,7 @@
 //    packets accumulate, and a wrong first ring is recovered from (the paper's kidnapped-robot case).
 //    Why not the earlier rule, log w = sum over the last 30 packets' worth of [log L(x) - log L(cloud
 //    mean)]: (1) the mean of a broad or two-lobed cloud is a poor place, so a fresh particle beat it by
-//    e^4-e^11 and took 90 % of the weight at once, and the resampled cloud collapsed onto that one point
+//    e^2-e^11, the fresh ones took 99 % of the weight at once, and the resampled cloud collapsed onto one point
 //    (measured in the office mission at 6 dB, seed 83: spread 1.71 m -> 0.05 m on one packet); (2) the
 //    window forgot: a place the earlier packets had ruled out won on a stretch of weak recent ones, and the
 //    cloud hopped between modes 4-5 m apart until one hop joined the EKF (seeds 5, 74). Each of the 4 motes

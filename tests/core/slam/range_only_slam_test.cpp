@@ -195,6 +195,29 @@ TEST(RangeOnlySlam, AMoteInTheWrongPlaceIsReinitialisedAndFound) {
   }
 }
 
+// A mote in the map outside the building, 2 m beyond the room's east wall, leaves the map at its first packet
+// and is initialised again; 0.3 m beyond it (within kLeftEnvironmentMarginM: a mote on the wall estimated a
+// little outside) it stays, and so does the far one with re-initialisation off.
+TEST(RangeOnlySlam, AMoteMappedOutsideTheEnvironmentIsReinitialised) {
+  struct Case {
+    Eigen::Vector2d mapped;
+    bool reinitialise;
+    int expected;
+  };
+  for (const Case& c : {Case{{14.0, 6.0}, true, 1}, Case{{12.3, 6.0}, true, 0}, Case{{14.0, 6.0}, false, 0}}) {
+    RangeOnlySlamConfig cfg = room_config();
+    cfg.reinitialisation.enabled = c.reinitialise;
+    RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
+    ASSERT_TRUE(slam.add_known_mote(1, c.mapped, Eigen::Matrix2d::Identity() * 0.01, Time::ms(0)));
+    const ranging::PathLossModel model;
+    slam.observe({Time::ms(100), 1, model.expected_dbm((c.mapped - Eigen::Vector2d(2, 2)).norm())});
+    const auto m = slam.mote(1);
+    ASSERT_TRUE(m.has_value());
+    EXPECT_EQ(m->reinitialisations, c.expected) << c.mapped.transpose();
+    EXPECT_EQ(m->initialized, c.expected == 0) << c.mapped.transpose();
+  }
+}
+
 TEST(RangeOnlySlam, ARightMoteIsNotReinitialised) {
   RangeOnlySlam slam(room_config(), common::Rng::stream(1, "slam"));
   common::Rng noise(2);
