@@ -1,7 +1,6 @@
 #include "bench/slam/cosim_source.hpp"
 
 #include <stdexcept>
-#include <variant>
 
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -81,10 +80,7 @@ core::slam::ReplayLog CoSimSource::generate(std::uint64_t seed, double sigma_db)
   const sim::output::RunRecord record = cosim.run();
   core::slam::ReplayLog log =
       core::slam::read_replay_log_text(record.extra_files.at("replay.csv"), name_ + " seed " + std::to_string(seed));
-  // What the camera told the run's filter stays out: a range-only benchmark must not see where the objects are.
-  std::erase_if(log.events, [](const core::slam::ReplayEvent& e) {
-    return std::holds_alternative<core::slam::CameraFix>(e) || std::holds_alternative<core::slam::MoteExclusion>(e);
-  });
+  keep_radio_only(log);
   return log;
 }
 

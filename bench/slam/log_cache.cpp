@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
-#include <variant>
 
 namespace smartobj::bench::slam {
 
@@ -16,9 +15,7 @@ core::slam::ReplayLog cached_or_generated(const SlamDataSource& source, std::uin
   const fs::path path = fs::path(dir) / name;
   if (fs::exists(path)) {
     core::slam::ReplayLog log = core::slam::read_replay_log_file(path.string());
-    std::erase_if(log.events, [](const core::slam::ReplayEvent& e) {
-      return std::holds_alternative<core::slam::CameraFix>(e) || std::holds_alternative<core::slam::MoteExclusion>(e);
-    });
+    keep_radio_only(log);
     if (log.truth_poses.empty()) throw core::slam::ReplayLogError(path.string() + ":0: no truth_pose row, nothing to score");
     return log;
   }

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include "core/ranging/wall_loss_model.hpp"
 #include "core/slam/environment_bounds.hpp"
@@ -37,5 +38,13 @@ class SlamDataSource {
   // Must fill truth_motes and a truth_pose at (or before) every observation's time. Deterministic in seed.
   virtual core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const = 0;
 };
+
+// Drops what a camera told a run's filter (its fixes and exclusions): a range-only benchmark must not see where
+// the objects are.
+inline void keep_radio_only(core::slam::ReplayLog& log) {
+  std::erase_if(log.events, [](const core::slam::ReplayEvent& e) {
+    return std::holds_alternative<core::slam::CameraFix>(e) || std::holds_alternative<core::slam::MoteExclusion>(e);
+  });
+}
 
 }  // namespace smartobj::bench::slam

@@ -25,7 +25,10 @@ struct EnvironmentBounds {
   double max_y = 20.0;
   std::vector<ExcludedDisc> excluded;
 
-  bool in_box(double x, double y) const { return x >= min_x && x <= max_x && y >= min_y && y <= max_y; }
+  // In the box widened by `margin` on every side.
+  bool in_box(double x, double y, double margin = 0.0) const {
+    return x >= min_x - margin && x <= max_x + margin && y >= min_y - margin && y <= max_y + margin;
+  }
   bool contains(double x, double y) const {
     if (!in_box(x, y)) return false;
     for (const ExcludedDisc& d : excluded)

@@ -27,12 +27,15 @@ void LikelihoodGrid::add(const std::function<double(double, double, double&)>& l
 double LikelihoodGrid::log_mean_likelihood() const {
   // Over the free cells; over all of them if the discs cover every centre (RangeOnlySlam keeps a tenth of the
   // environment free, but a coarse grid may not see it).
+  double best_free = -std::numeric_limits<double>::infinity(), best_all = best_free;
   bool any_free = false;
-  for_each_cell([&](std::size_t, double x, double y) { any_free = any_free || bounds_.contains(x, y); });
-  double best = -std::numeric_limits<double>::infinity();
   for_each_cell([&](std::size_t k, double x, double y) {
-    if (!any_free || bounds_.contains(x, y)) best = std::max(best, log_likelihood_[k]);
+    best_all = std::max(best_all, log_likelihood_[k]);
+    if (!bounds_.contains(x, y)) return;
+    any_free = true;
+    best_free = std::max(best_free, log_likelihood_[k]);
   });
+  const double best = any_free ? best_free : best_all;
   if (!std::isfinite(best)) return 0.0;  // no evidence anywhere: every place as likely
   double sum = 0.0;
   std::size_t n = 0;

@@ -12,11 +12,6 @@ ranging::CalibrationTable table_for(const RangeOnlySlamConfig& c) {
   return c.calibration ? *c.calibration : ranging::CalibrationTable::analytic(c.path_loss, c.sigma_db);
 }
 
-// The bounds' box widened by `margin` on every side holds the point.
-bool inside_environment_box(const EnvironmentBounds& b, const Eigen::Vector2d& p, double margin) {
-  return p.x() >= b.min_x - margin && p.x() <= b.max_x + margin && p.y() >= b.min_y - margin && p.y() <= b.max_y + margin;
-}
-
 bool tracks_shadowing(const RangeOnlySlamConfig& c) {
   return c.track_shadowing && c.domain == MeasurementDomain::kDb && c.init == InitMethod::kParticleFilter;
 }
@@ -154,8 +149,9 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   // wrong mode through a wall and out, explaining quiet packets by distance (measured in the office mission
   // at 6 dB, seed 83: the mug's estimate walked from (4.4, 6.6) to (4.1, 8.8), 0.8 m north of the building).
   // The margin lets a mote on the boundary, estimated a little beyond it by noise, stay.
-  const bool left_environment = config_.reinitialisation.enabled &&
-                                !inside_environment_box(config_.bounds, ekf_.mote_mean(id), kLeftEnvironmentMarginM);
+  const Eigen::Vector2d mote = ekf_.mote_mean(id);
+  const bool left_environment =
+      config_.reinitialisation.enabled && !config_.bounds.in_box(mote.x(), mote.y(), kLeftEnvironmentMarginM);
   if (book.monitor->inconsistent() || left_environment) reinitialise(id, time);
 }
 
