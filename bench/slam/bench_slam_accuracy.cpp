@@ -32,6 +32,7 @@
 #include <exception>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -106,7 +107,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--rival-margin M] [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
   return 2;
 }
 
@@ -123,6 +124,7 @@ int main(int argc, char** argv) {
   double decorrelation_m = 0.0;
   double curvature_bias_sigma = 0.0;
   double tracked_noise_db = 0.0;  // > 0: the particle filter tracks the shadowing, this the per-packet noise
+  std::optional<double> rival_margin;  // RangeOnlySlamConfig::rival_margin; 0 turns that test off
   std::string only;
   std::string log_dir;  // non-empty: replay the logs found there, save the ones generated
   std::vector<double> sigmas = {2.0, 4.0, 6.0, 8.0};
@@ -155,12 +157,13 @@ int main(int argc, char** argv) {
       }
     } else if ((std::strcmp(argv[i], "--odometry-variance-scale") == 0 || std::strcmp(argv[i], "--sigma") == 0 ||
                 std::strcmp(argv[i], "--decorrelation") == 0 || std::strcmp(argv[i], "--odometry-bias") == 0 ||
-                std::strcmp(argv[i], "--track-shadowing") == 0) &&
+                std::strcmp(argv[i], "--track-shadowing") == 0 || std::strcmp(argv[i], "--rival-margin") == 0) &&
                i + 1 < argc) {
       const bool is_sigma = argv[i][2] == 's';
       const bool is_decorrelation = argv[i][2] == 'd';
       const bool is_bias = std::strcmp(argv[i], "--odometry-bias") == 0;
       const bool is_track = std::strcmp(argv[i], "--track-shadowing") == 0;
+      const bool is_rival = std::strcmp(argv[i], "--rival-margin") == 0;
       char* end = nullptr;
       const double v = std::strtod(argv[++i], &end);
       if (*end != '\0' || !(v >= 0.0) || (is_sigma && !(v > 0.0))) {
@@ -171,6 +174,7 @@ int main(int argc, char** argv) {
       else if (is_decorrelation) decorrelation_m = v;
       else if (is_bias) curvature_bias_sigma = v;
       else if (is_track) tracked_noise_db = v;
+      else if (is_rival) rival_margin = v;
       else odo_scale = v;
     } else {
       return usage(argv[0]);
@@ -232,6 +236,7 @@ int main(int argc, char** argv) {
               cfg.independent_noise_db = tracked_noise_db;
             }
             cfg.domain = domains[di];
+            if (rival_margin) cfg.rival_margin = *rival_margin;
             cfg.initial_pose = log.truth_poses.front().pose;
             if (paper_checks) {
               cfg.particle_filter.ambiguity_margin = 0.0;

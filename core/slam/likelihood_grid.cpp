@@ -47,6 +47,62 @@ double LikelihoodGrid::log_mean_likelihood() const {
   return best + std::log(sum / static_cast<double>(n));
 }
 
+std::vector<Eigen::Vector2d> LikelihoodGrid::sample(std::size_t n, common::Rng& rng) const {
+  std::vector<Eigen::Vector2d> out;
+  if (n == 0) return out;
+  out.reserve(n);
+  // The free cells and their unnormalised posterior; all cells if the discs cover every centre, as in
+  // log_mean_likelihood.
+  std::vector<std::size_t> cells;
+  std::vector<double> weights;
+  double best = -std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < 2 && cells.empty(); ++pass)
+    for_each_cell([&](std::size_t k, double x, double y) {
+      if (pass == 0 && !bounds_.contains(x, y)) return;
+      cells.push_back(k);
+      best = std::max(best, log_likelihood_[k]);
+    });
+  double total = 0.0;
+  for (std::size_t k : cells) {
+    weights.push_back(std::isfinite(best) ? std::exp(log_likelihood_[k] - best) : 1.0);
+    total += weights.back();
+  }
+  const double step = total / static_cast<double>(n);
+  double u = rng.uniform() * step, cum = weights[0];
+  std::size_t c = 0;
+  for (std::size_t i = 0; i < n; ++i, u += step) {
+    while (u > cum && c + 1 < cells.size()) cum += weights[++c];
+    const double x0 = bounds_.min_x + static_cast<double>(cells[c] % static_cast<std::size_t>(nx_)) * cell_x_;
+    const double y0 = bounds_.min_y + static_cast<double>(cells[c] / static_cast<std::size_t>(nx_)) * cell_y_;
+    Eigen::Vector2d p;
+    for (int tries = 0; tries < 8; ++tries) {
+      p = {x0 + rng.uniform() * cell_x_, y0 + rng.uniform() * cell_y_};
+      if (bounds_.contains(p.x(), p.y())) break;
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+Eigen::Vector2d LikelihoodGrid::best_cell() const {
+  Eigen::Vector2d best_free(0, 0), best_all(0, 0);
+  double top_free = -std::numeric_limits<double>::infinity(), top_all = top_free;
+  bool any_free = false;
+  for_each_cell([&](std::size_t k, double x, double y) {
+    if (log_likelihood_[k] > top_all || k == 0) {
+      top_all = log_likelihood_[k];
+      best_all = {x, y};
+    }
+    if (!bounds_.contains(x, y)) return;
+    if (!any_free || log_likelihood_[k] > top_free) {
+      top_free = log_likelihood_[k];
+      best_free = {x, y};
+    }
+    any_free = true;
+  });
+  return any_free ? best_free : best_all;
+}
+
 LikelihoodGrid::Split LikelihoodGrid::best_split(const Eigen::Vector2d& point, double radius) const {
   Split s{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   const double r2 = radius * radius;

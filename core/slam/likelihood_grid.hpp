@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "core/common/rng.hpp"
 #include "core/slam/environment_bounds.hpp"
 
 namespace smartobj::core::slam {
@@ -36,6 +37,9 @@ class LikelihoodGrid {
   };
   // Cells whose centre lies in an excluded disc of the bounds take part in neither.
   Split best_split(const Eigen::Vector2d& point, double radius) const;
+  // The centre of the most likely cell outside the excluded discs (of all cells if the discs cover every
+  // centre): where the packets so far put the mote.
+  Eigen::Vector2d best_cell() const;
   void exclude(const ExcludedDisc& disc) { bounds_.excluded.push_back(disc); }
 
   // The cell containing (x, y) (clamped to the box): its log-likelihood, and its state (0 if stateless).
@@ -44,6 +48,12 @@ class LikelihoodGrid {
   // log of the mean likelihood over the cells outside the excluded discs, log E_prior[L] under a uniform
   // prior: the normaliser that makes a uniform draw's importance weight L(x) / Z (ring_particle_filter.hpp).
   double log_mean_likelihood() const;
+  // n places drawn from the grid's posterior under a uniform prior: a cell with probability L / sum L over the
+  // cells outside the excluded discs, then uniformly within it (a draw landing in a disc is drawn again in its
+  // cell, a few times). Systematic over the cells, so each cell gets within one of n times its probability.
+  // Why: a filter started again from all of a mote's packets (RingParticleFilter::restart) has its whole
+  // posterior here, where a ring around the robot would start it from one packet.
+  std::vector<Eigen::Vector2d> sample(std::size_t n, common::Rng& rng) const;
 
   int cells() const { return nx_ * ny_; }
   double cell_m() const { return cell_x_; }

@@ -51,7 +51,11 @@ void RangeOnlySlam::join(std::uint16_t id, const Eigen::Vector2d& mean, const Ei
   if (config_.init == InitMethod::kParticleFilter && config_.domain == MeasurementDomain::kDb)
     book.monitor.emplace(config_.reinitialisation);
   book.recent = InformationWindow<RingMeasurement>(config_.reinitialisation.window_packets);
-  pending_.erase(id);
+  book.evidence.reset();
+  if (const auto it = pending_.find(id); it != pending_.end()) {
+    if (book.monitor && it->second.pf) book.evidence = std::move(it->second.pf);
+    pending_.erase(it);
+  }
 }
 
 double RangeOnlySlam::range_sigma(double distance_m) const { return table_.sigma_at(distance_m); }
@@ -94,6 +98,9 @@ RingMeasurement RangeOnlySlam::ring_measurement(double rssi_dbm, const Decorrela
 void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrelation& d, common::Time time) {
   const double inflation = d.inflation;
   const RingMeasurement before = ring_measurement(rssi_dbm, d);
+  Book& book = book_[id];
+  // Before the EKF moves the robot, as the particle filter would have had it.
+  if (book.evidence) book.evidence->add_evidence(before);
   // First, so that a packet skipped below still decays the state: decorrelation() has moved the travel
   // mark, and the next packet's rho is counted from here.
   ekf_.predict_shadowing(id, d.rho);
@@ -138,7 +145,6 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
     monitor_hph = ekf_.predicted_variance(id, map_only);
   }
   const UpdateOutcome out = ekf_.update(id, m, config_.gate_nis);
-  Book& book = book_[id];
   if (!out.applied) ++book.rejected;
   if (!book.monitor) return;
   if (!ekf_.has_shadowing_states()) monitor_hph = out.innovation_variance - m.variance;
@@ -152,7 +158,9 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   const Eigen::Vector2d mote = ekf_.mote_mean(id);
   const bool left_environment =
       config_.reinitialisation.enabled && !config_.bounds.in_box(mote.x(), mote.y(), kLeftEnvironmentMarginM);
-  if (book.monitor->inconsistent() || left_environment) reinitialise(id, time);
+  const bool outexplained = config_.reinitialisation.enabled && config_.rival_margin > 0.0 && book.evidence &&
+                            book.evidence->rival_margin_at(mote) > config_.rival_margin;
+  if (book.monitor->inconsistent() || left_environment || outexplained) reinitialise(id, time);
 }
 
 void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
@@ -161,6 +169,18 @@ void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
   book.init_time.reset();
   book.monitor.reset();
   ++book.reinitialisations;
+  if (book.evidence) {
+    // All the mote's packets are in its grid: the new cloud starts from them.
+    Pending& pend = pending_[id];
+    pend.pf = std::move(book.evidence);
+    pend.pf->restart(rng_);
+    book.recent.clear();
+    if (pend.pf->converged()) {
+      const ClusterEstimate e = pend.pf->estimate();
+      join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross});
+    }
+    return;
+  }
   const InformationWindow<RingMeasurement> recent = std::move(book.recent);
   book.recent.clear();
   // The window's packets are the evidence against the old estimate: the new initialiser starts from them
@@ -219,6 +239,7 @@ bool RangeOnlySlam::exclude(const MoteExclusion& e) {
   after.excluded.push_back(disc);
   if (after.free_area() < kMinFreeShare * after.area()) return false;
   it->second.excluded.push_back(disc);
+  if (it->second.evidence) it->second.evidence->exclude(disc, rng_);
   if (ekf_.has_mote(e.mote_id)) {
     const Eigen::Vector2d m = ekf_.mote_mean(e.mote_id);
     if (disc.contains(m.x(), m.y())) reinitialise(e.mote_id, e.time);
@@ -251,6 +272,7 @@ bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
         fix.range_m * fix.range_m * (fix.sigma_bearing_rad * fix.sigma_bearing_rad + ekf_.pose_cov()(2, 2));
     const Eigen::Matrix2d offset_cov =
         fix.sigma_range_m * fix.sigma_range_m * u * u.transpose() + across * n * n.transpose();
+    pending_.erase(id);  // the camera placed it: no radio evidence to overrule that (rival_margin)
     join(id, ekf_.robot_xy() + fix.range_m * u, offset_cov, fix.time);
     return true;
   }
@@ -258,6 +280,7 @@ bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
   Book& book = book_[id];
   if (book.monitor) book.monitor->clear();
   book.recent.clear();
+  book.evidence.reset();
   const MeasurementPrediction range = predict_range(ekf_.robot_xy(), ekf_.mote_mean(id));
   if (range.distance_m < kMinLinearisableDistanceM) return false;
   ScalarMeasurement r;
@@ -302,8 +325,9 @@ std::optional<MoteEstimate> RangeOnlySlam::mote(std::uint16_t id) const {
   }
   const auto p = pending_.find(id);
   if (p != pending_.end() && p->second.pf && p->second.pf->updates() > 0) {
-    e.mean = p->second.pf->estimate().mean;
-    e.cov = p->second.pf->estimate().cov;
+    const ClusterEstimate c = p->second.pf->most_likely_cluster();
+    e.mean = c.mean;
+    e.cov = c.cov;
   } else {
     // Trilateration has no estimate before three positions: report "somewhere", flagged uninitialised.
     e.mean = ekf_.robot_xy();

@@ -82,13 +82,25 @@ struct RangeOnlySlamConfig {
   RingParticleFilterConfig particle_filter;
   TrilaterationConfig trilateration;
   // A mote in the EKF whose recent innovations are biased beyond chance (innovation_monitor.hpp) leaves
-  // the state and is initialised again, its initialiser fed with the packets of the biased window (the
-  // ones that show where it is not). Why: a particle filter that converged on the wrong mode, or a
+  // the state and is initialised again: from all its packets when it joined from the particle filter
+  // (rival_margin below), else its initialiser fed with the packets of the biased window (the ones that
+  // show where it is not). Why: a particle filter that converged on the wrong mode, or a
   // trilateration fix from a poor geometry, otherwise stays wrong for the rest of the run, the EKF
   // dragging the robot to fit it. Particle-filter initialisation in the dB domain only
   // (range_only_slam.cpp says why). Such a mote is re-initialised too when its estimate leaves the
   // environment's box by more than kLeftEnvironmentMarginM; `enabled = false` turns both off.
   InnovationMonitorConfig reinitialisation;
+  // A mote that joined from its particle filter keeps that filter's likelihood grid, fed with every later
+  // packet of it (RingParticleFilter::add_evidence): the likelihood of all its packets over the environment.
+  // It is re-initialised too when a place farther than the filter's ambiguity_radius_m from its EKF
+  // estimate explains them all better than any place near it by more than this log-likelihood margin
+  // (<= 0: no such test); and when it is re-initialised, for whatever reason, the new cloud is drawn from
+  // that grid (RingParticleFilter::restart), so from all its packets, not from the monitor's window.
+  // Why: the monitor sees only a window of recent innovations, and in the mission a packet is worth a tenth
+  // of an independent one or less, so it needs 100-200 s near the mote to judge; a mote that joined on the
+  // wrong mode while the robot drove elsewhere stayed there. Off with `reinitialisation.enabled`, like the
+  // monitor. A camera fix of the mote drops the grid: radio evidence then no longer overrules it.
+  double rival_margin = 6.0;
 };
 
 inline constexpr double kMaxShadowingCorrelation = 0.98;
@@ -172,6 +184,9 @@ class RangeOnlySlam {
     std::vector<ExcludedDisc> excluded;             // where it is known not to be (exclude)
     std::optional<InnovationMonitor> monitor;       // while in the EKF
     InformationWindow<RingMeasurement> recent;      // the packets of the monitor's window, to re-seed from
+    // While in the EKF, after joining from the particle filter: that filter, holding all the packets in its
+    // likelihood grid (RangeOnlySlamConfig::rival_margin).
+    std::unique_ptr<RingParticleFilter> evidence;
   };
   // A packet's shadowing correlation with its mote's previous used packet, and the variance factor that
   // inflates it where the shadowing is not tracked (and in the innovation monitor's view); nullopt: the

@@ -199,8 +199,14 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
                                                   : -std::numeric_limits<double>::infinity();
     }
   }
-  // Every packet enters the grid: it weighs the re-injected particles and, with ambiguity_margin > 0, tests
-  // the cluster for rivals.
+  record(s, m, first);
+  normalise_and_estimate();
+  if (last_ess_ < config_.resample_ess_fraction * static_cast<double>(xs_.size())) resample_and_roughen(rng);
+}
+
+void RingParticleFilter::record(const Sigma& s, const RingMeasurement& m, bool first) {
+  // Every packet enters the grid: it weighs the re-injected particles, tests the cluster for rivals (with
+  // ambiguity_margin > 0) and, after the join, is what a restart starts from.
   if (tracked()) {
     // The grid's cells keep their own shadowing means, under the particles' shared variance.
     const double rho = first ? 0.0 : m.shadowing_rho;
@@ -217,8 +223,34 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
   last_ = Stored{m, s};
   ++updates_;
   information_ += 1.0 / m.noise_variance_scale;
+}
+
+void RingParticleFilter::add_evidence(const RingMeasurement& m) {
+  const bool first = xs_.empty() && updates_ == 0;
+  if (tracked() && !first) shadow_var_.predict(m.shadowing_rho);
+  record(measurement(m), m, first);
+}
+
+void RingParticleFilter::restart(common::Rng& rng) {
+  const auto n = static_cast<std::size_t>(config_.num_particles);
+  const std::vector<Eigen::Vector2d> places = grid_.sample(n, rng);
+  xs_.assign(n, 0.0);
+  ys_.assign(n, 0.0);
+  shadow_.assign(n, 0.0);
+  // Samples of the (gridded) posterior: equal weights; a place the discs still hold has none.
+  logw_.assign(n, -std::log(static_cast<double>(n)));
+  for (std::size_t i = 0; i < n; ++i) {
+    xs_[i] = places[i].x();
+    ys_[i] = places[i].y();
+    if (tracked()) shadow_[i] = grid_.state_at(xs_[i], ys_[i]);
+    if (!bounds_.contains(xs_[i], ys_[i])) logw_[i] = -std::numeric_limits<double>::infinity();
+  }
   normalise_and_estimate();
-  if (last_ess_ < config_.resample_ess_fraction * static_cast<double>(xs_.size())) resample_and_roughen(rng);
+}
+
+double RingParticleFilter::rival_margin_at(const Eigen::Vector2d& point) const {
+  const LikelihoodGrid::Split s = grid_.best_split(point, config_.ambiguity_radius_m);
+  return s.outside - s.inside;
 }
 
 void RingParticleFilter::exclude(const ExcludedDisc& disc, common::Rng& rng) {
@@ -266,14 +298,25 @@ void RingParticleFilter::normalise_and_estimate() {
   // Keep the normalised log weights: without resampling they carry the history to the next range.
   for (std::size_t i = 0; i < n; ++i) logw_[i] = std::log(shown_[i].weight);
 
-  // Dominant cluster by a few mean-shift steps with a flat kernel of radius cluster_radius_m.
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : shown_) mean += p.weight * Eigen::Vector2d(p.x, p.y);
+  // Dominant cluster, by a mean shift from the cloud's weighted mean.
+  Eigen::Vector2d cloud_mean = Eigen::Vector2d::Zero();
+  for (const auto& p : shown_) cloud_mean += p.weight * Eigen::Vector2d(p.x, p.y);
+  estimate_ = cluster_from(cloud_mean);
+  converged_ = information_ >= config_.min_updates - 1e-9 && lateral_spread_m() >= config_.min_lateral_spread_m &&
+               estimate_.mass >= config_.min_cluster_mass &&
+               estimate_.spread_m <= config_.max_spread_m &&
+               last_ess_ >= config_.min_ess_fraction * static_cast<double>(n);
+  // Last and only when the rest holds: the grid scan is the expensive part.
+  if (converged_ && config_.ambiguity_margin > 0.0) converged_ = rival_margin() <= -config_.ambiguity_margin;
+}
+
+ClusterEstimate RingParticleFilter::cluster_from(Eigen::Vector2d mean) const {
+  // A few mean-shift steps with a flat kernel of radius cluster_radius_m.
+  const auto n = shown_.size();
   const double r2 = config_.cluster_radius_m * config_.cluster_radius_m;
-  double mass = 0.0;
   for (int it = 0; it < 6; ++it) {
     Eigen::Vector2d acc = Eigen::Vector2d::Zero();
-    mass = 0.0;
+    double mass = 0.0;
     for (const auto& p : shown_) {
       if ((Eigen::Vector2d(p.x, p.y) - mean).squaredNorm() > r2) continue;
       acc += p.weight * Eigen::Vector2d(p.x, p.y);
@@ -294,6 +337,7 @@ void RingParticleFilter::normalise_and_estimate() {
     if (tracked()) s_mean += p.weight * shadow_[i];
   }
   if (in_mass > 0.0) cov /= in_mass;
+  ClusterEstimate e;
   if (tracked() && in_mass > 0.0) {
     s_mean /= in_mass;
     double s_var = 0.0;
@@ -306,26 +350,25 @@ void RingParticleFilter::normalise_and_estimate() {
       cross += shown_[i].weight * ds * d;
     }
     // Each particle's own shadowing is uncertain by the shared variance, on top of the spread of the means.
-    estimate_.shadowing_mean = s_mean;
-    estimate_.shadowing_var = shadow_var_.variance() + s_var / in_mass;
-    estimate_.shadowing_cross = cross / in_mass;
+    e.shadowing_mean = s_mean;
+    e.shadowing_var = shadow_var_.variance() + s_var / in_mass;
+    e.shadowing_cross = cross / in_mass;
   }
-  estimate_.mean = mean;
-  estimate_.cov = cov;
-  estimate_.mass = in_mass;
-  estimate_.spread_m = std::sqrt(largest_eigenvalue(cov));
-  converged_ = information_ >= config_.min_updates - 1e-9 && lateral_spread_m() >= config_.min_lateral_spread_m &&
-               in_mass >= config_.min_cluster_mass &&
-               estimate_.spread_m <= config_.max_spread_m &&
-               last_ess_ >= config_.min_ess_fraction * static_cast<double>(n);
-  // Last and only when the rest holds: the grid scan is the expensive part.
-  if (converged_ && config_.ambiguity_margin > 0.0) converged_ = rival_margin() <= -config_.ambiguity_margin;
+  e.mean = mean;
+  e.cov = cov;
+  e.mass = in_mass;
+  e.spread_m = std::sqrt(largest_eigenvalue(cov));
+  return e;
 }
 
-double RingParticleFilter::rival_margin() const {
-  const LikelihoodGrid::Split s = grid_.best_split(estimate_.mean, config_.ambiguity_radius_m);
-  return s.outside - s.inside;
+ClusterEstimate RingParticleFilter::most_likely_cluster() const {
+  if (updates_ == 0 || shown_.empty()) return estimate_;
+  const ClusterEstimate e = cluster_from(grid_.best_cell());
+  // Where the particles have not reached the grid's best cell the cloud has no estimate there to give.
+  return e.mass >= config_.uniform_fraction ? e : estimate_;
 }
+
+double RingParticleFilter::rival_margin() const { return rival_margin_at(estimate_.mean); }
 
 double RingParticleFilter::lateral_spread_m() const {
   if (updates_ < 2) return 0.0;

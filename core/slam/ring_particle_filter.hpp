@@ -149,12 +149,37 @@ class RingParticleFilter {
   // recovery particles are; the convergence test runs again.
   void exclude(const ExcludedDisc& disc, common::Rng& rng);
 
+  // After the join, RangeOnlySlam keeps the filter as the mote's record of all its packets: a packet then
+  // enters the likelihood grid (and the counts of updates, information and robot positions) only, and the
+  // particles are left as they were.
+  void add_evidence(const RingMeasurement& m);
+  // Start again from all the packets so far (the mote left the EKF, RangeOnlySlam::reinitialise): every
+  // particle drawn from the grid's posterior (LikelihoodGrid::sample), its shadowing mean its cell's, equal
+  // weights, and the convergence test run on that cloud. Why not a new ring fed with the latest packets: a
+  // mote joined on the wrong mode is found out by its recent packets, but where it is instead is told by
+  // all of them (measured in the office mission at 6 dB, seed 5: the mug, re-initialised from its
+  // monitor's window, went to a third place 5.6 m off).
+  void restart(common::Rng& rng);
+  // As rival_margin, around `point` (the mote's EKF estimate, after the join).
+  double rival_margin_at(const Eigen::Vector2d& point) const;
+
   bool converged() const { return converged_; }
   int updates() const { return updates_; }
   // sqrt of the smallest eigenvalue of the scatter of the robot positions used so far.
   double lateral_spread_m() const;
   double last_ess() const { return last_ess_; }
   const ClusterEstimate& estimate() const { return estimate_; }
+  // The cluster around where all the packets so far put the mote (the likelihood grid's best cell), for
+  // reporting a mote still initialising; estimate() when the particles have not reached that place (under
+  // uniform_fraction of the weight within cluster_radius_m of it). On a converged cloud it is estimate().
+  // Why not estimate(): on a cloud over two places the weighted mean lies between them, and which one the
+  // mean shift reaches follows the particles' weights, which flip with the Monte Carlo noise of a few
+  // re-injected or resampled particles (measured in the office mission at 6 dB, seed 69: the shoe box's
+  // cloud held 0.51-0.66 of its weight on each of two places 5 m apart, and its estimate flipped between
+  // them packet by packet, while the grid put it on the right one by e^0.5-e^1.1 throughout). The
+  // convergence test keeps estimate(): started from the grid's cell it joined 10 fewer motes of 800
+  // there, for no fewer errors.
+  ClusterEstimate most_likely_cluster() const;
   // Log-likelihood of the best place outside ambiguity_radius_m of the cluster minus the best inside (< 0:
   // the cluster is the better explanation); -inf while nothing lies outside.
   double rival_margin() const;
@@ -185,7 +210,11 @@ class RingParticleFilter {
   // One packet at particle i, in either mode (tracked: also updates shadow_[i]).
   double particle_log_likelihood(const Sigma& s, const RingMeasurement& m, std::size_t i);
   void seed(const RingMeasurement& m, common::Rng& rng);
+  // The packet into the grid, the counters and last_ (shadow_var_ already predicted to it).
+  void record(const Sigma& s, const RingMeasurement& m, bool first);
   void normalise_and_estimate();
+  // The cluster a mean shift with a flat kernel of radius cluster_radius_m reaches from `start`.
+  ClusterEstimate cluster_from(Eigen::Vector2d start) const;
   void resample_and_roughen(common::Rng& rng);
   void draw_uniform(Particle& p, common::Rng& rng) const;
   // Particle i replaced by a uniform draw over the environment, weighted L(x) / Z against an average

@@ -158,6 +158,10 @@ struct Slam {
   // A mote whose innovations stay biased leaves the EKF and is initialised again
   // (RangeOnlySlamConfig::reinitialisation). False: once joined, a mote stays (the paper).
   bool reinitialise = true;
+  // With reinitialise: a mote is initialised again too when its packets, all of them, are explained better
+  // by a place away from its estimate than by any near it, by more than this log-likelihood margin
+  // (RangeOnlySlamConfig::rival_margin); 0: that test off.
+  double rival_margin = 6.0;
   // Prior sigmas of the odometry bias states the filter estimates (core/slam/odometry_bias.hpp): the
   // heading drift per metre driven (b, rad/m) and the turn scale error (s). 0: not estimated (the paper).
   double curvature_bias_sigma_rad_per_m = 0.0;

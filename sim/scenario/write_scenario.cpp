@@ -253,6 +253,7 @@ void write_slam(YAML::Emitter& out, const Slam& sl) {
   kv(out, "independent_noise_db", sl.independent_noise_db);
   kv(out, "ambiguity_margin", sl.ambiguity_margin);
   kv(out, "reinitialise", sl.reinitialise);
+  kv(out, "rival_margin", sl.rival_margin);
   kv(out, "curvature_bias_sigma_rad_per_m", sl.curvature_bias_sigma_rad_per_m);
   kv(out, "turn_scale_bias_sigma", sl.turn_scale_bias_sigma);
   out << YAML::EndMap;

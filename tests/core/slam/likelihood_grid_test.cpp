@@ -33,5 +33,45 @@ TEST(LikelihoodGrid, TheSplitSeesARivalPeakFarFromThePoint) {
   EXPECT_NEAR(at_second.outside, 0.0, 3 * 0.02);
 }
 
+// A Gaussian bump of sigma 0.5 m at (3, 4): the draws have its mean and spread (to the cell's 0.2 m and the
+// draw's noise), none lies in an excluded disc, and the same generator gives the same draws.
+TEST(LikelihoodGrid, SamplesFollowThePosteriorOutsideTheDiscs) {
+  LikelihoodGrid grid({0, 0, 10, 8}, 2048);
+  grid.add([](double x, double y) { return -0.5 * ((x - 3) * (x - 3) + (y - 4) * (y - 4)) / 0.25; });
+  common::Rng rng(7);
+  const auto draws = grid.sample(4000, rng);
+  ASSERT_EQ(draws.size(), 4000u);
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : draws) mean += p;
+  mean /= 4000.0;
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& p : draws) cov += (p - mean) * (p - mean).transpose();
+  cov /= 4000.0;
+  EXPECT_NEAR(mean.x(), 3.0, 0.03);
+  EXPECT_NEAR(mean.y(), 4.0, 0.03);
+  // The bump's variance plus a cell's uniform spread, 0.2^2 / 12.
+  EXPECT_NEAR(cov(0, 0), 0.25 + 0.04 / 12, 0.03);
+  EXPECT_NEAR(cov(1, 1), 0.25 + 0.04 / 12, 0.03);
+  EXPECT_NEAR(cov(0, 1), 0.0, 0.02);
+  common::Rng again(7);
+  EXPECT_EQ(grid.sample(4000, again), draws);
+
+  grid.exclude({3.0, 4.0, 0.5});
+  const auto outside = grid.sample(4000, rng);
+  for (const auto& p : outside) ASSERT_GE((p - Eigen::Vector2d(3, 4)).norm(), 0.5) << p.transpose();
+}
+
+TEST(LikelihoodGrid, SamplesOfAnEmptyGridAreUniform) {
+  const LikelihoodGrid grid({0, 0, 10, 8}, 2048);
+  common::Rng rng(3);
+  int west = 0;
+  for (const auto& p : grid.sample(2000, rng)) {
+    ASSERT_TRUE(p.x() >= 0 && p.x() < 10 && p.y() >= 0 && p.y() < 8) << p.transpose();
+    west += p.x() < 5 ? 1 : 0;
+  }
+  EXPECT_EQ(west, 1000);  // systematic: each half of the cells gets its share to the draw
+  EXPECT_TRUE(grid.sample(0, rng).empty());
+}
+
 }  // namespace
 }  // namespace smartobj::core::slam

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace smartobj::core::slam {
 namespace {
@@ -215,6 +216,65 @@ TEST(RangeOnlySlam, AMoteMappedOutsideTheEnvironmentIsReinitialised) {
     ASSERT_TRUE(m.has_value());
     EXPECT_EQ(m->reinitialisations, c.expected) << c.mapped.transpose();
     EXPECT_EQ(m->initialized, c.expected == 0) << c.mapped.transpose();
+  }
+}
+
+// Along a straight line a mote and its mirror image across it explain the packets equally; with the join's
+// safeguards off (the rival test, the lateral spread, a single cluster) the particle filter joins on one of them, here
+// (noise seed chosen for it, asserted) the mirror image. The robot then drives up the room's east side
+// and back along its north side, where the packets tell the two apart. The innovation monitor is silenced;
+// what re-initialises the mote is its likelihood grid, whose packets now put it 5 m away
+// (RangeOnlySlamConfig::rival_margin), and the new cloud, drawn from that grid, lies on the mote. With
+// rival_margin 0 nothing re-initialises it.
+TEST(RangeOnlySlam, AMoteOutexplainedByItsPacketsElsewhereIsReinitialised) {
+  const Eigen::Vector2d mote(6.0, 8.5), mirror(6.0, 3.5);
+  for (const double rival_margin : {6.0, 0.0}) {
+    SCOPED_TRACE(testing::Message() << "rival_margin " << rival_margin);
+    RangeOnlySlamConfig cfg = room_config();
+    cfg.initial_pose = {1, 6, 0};
+    cfg.particle_filter.ambiguity_margin = 0.0;
+    cfg.particle_filter.min_lateral_spread_m = 0.0;
+    cfg.particle_filter.min_cluster_mass = 0.4;  // the heavier of the two images is enough
+    cfg.reinitialisation.threshold = std::numeric_limits<double>::infinity();
+    cfg.rival_margin = rival_margin;
+    RangeOnlySlam slam(cfg, common::Rng::stream(2, "slam"));
+    // Known anchors hold the robot, as the other motes do in the office; alone, the mote would drag the
+    // robot's estimate to fit it.
+    const std::vector<Eigen::Vector2d> anchors{{1, 1}, {11, 1}, {1, 11}};
+    for (std::size_t a = 0; a < anchors.size(); ++a)
+      ASSERT_TRUE(slam.add_known_mote(static_cast<std::uint16_t>(2 + a), anchors[a], Eigen::Matrix2d::Identity() * 1e-4,
+                                      Time::zero()));
+    const ranging::PathLossModel model;
+    common::Rng noise(102);
+    common::Pose2D truth = cfg.initial_pose;
+    int k = 0;
+    auto leg = [&](int steps, double turn_first) {
+      for (int i = 0; i < steps; ++i) {
+        ++k;
+        const double dth = i == 0 ? turn_first : 0.0, d = i == 0 && turn_first != 0.0 ? 0.0 : 0.2;
+        truth = apply_odometry(truth, d, dth);
+        slam.predict({Time::ms(100 * k), d, dth});
+        const Eigen::Vector2d at(truth.x, truth.y);
+        slam.observe({Time::ms(100 * k), 1, model.expected_dbm((mote - at).norm()) + noise.normal(0, 3.0)});
+        for (std::size_t a = 0; a < anchors.size(); ++a)
+          slam.observe({Time::ms(100 * k), static_cast<std::uint16_t>(2 + a),
+                        model.expected_dbm((anchors[a] - at).norm()) + noise.normal(0, 3.0)});
+      }
+    };
+    leg(50, 0.0);  // (1, 6) -> (11, 6)
+    ASSERT_TRUE(slam.mote(1)->initialized);
+    ASSERT_LT((slam.mote(1)->mean - mirror).norm(), 1.0) << slam.mote(1)->mean.transpose();
+    leg(21, std::numbers::pi / 2);  // up to (11, 10)
+    leg(51, std::numbers::pi / 2);  // west to (1, 10)
+    const MoteEstimate m = *slam.mote(1);
+    if (rival_margin > 0.0) {
+      EXPECT_GE(m.reinitialisations, 1);
+      EXPECT_TRUE(m.initialized);
+      EXPECT_LT((m.mean - mote).norm(), 1.0) << m.mean.transpose();
+    } else {
+      EXPECT_EQ(m.reinitialisations, 0);
+      EXPECT_GT((m.mean - mote).norm(), 1.5) << m.mean.transpose();
+    }
   }
 }
 

@@ -211,6 +211,60 @@ TEST_P(RingPf, AnExcludedDiscLeavesTheOtherMirrorImage) {
   }
 }
 
+// After the join the filter is the mote's record (RangeOnlySlam): packets given as evidence only enter the
+// grid, so a restart draws the cloud from all of them. Here the filter never saw a packet as an update; 200
+// packets as evidence, then a restart: one cluster on the mote, equal weights, converged at once.
+TEST_P(RingPf, RestartDrawsTheCloudFromAllThePackets) {
+  const Fixture fx(GetParam());
+  RingParticleFilter pf = fx.make();
+  common::Rng rng(31), noise(32);
+  const Eigen::Vector2d mote(7.0, 4.5);
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector2d r = robot_at(k);
+    pf.add_evidence({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)});
+  }
+  EXPECT_EQ(pf.updates(), 200);
+  EXPECT_TRUE(pf.particles().empty());  // evidence does not touch particles
+  pf.restart(rng);
+  ASSERT_TRUE(pf.converged());
+  EXPECT_LT((pf.estimate().mean - mote).norm(), 0.5);
+  EXPECT_NEAR(pf.last_ess(), RingParticleFilterConfig{}.num_particles, 1e-6);
+  // On a converged cloud the cluster around the grid's best cell is the estimate.
+  EXPECT_LT((pf.most_likely_cluster().mean - pf.estimate().mean).norm(), 1e-6);
+  // A later packet is an ordinary SIR step on the restarted cloud.
+  const Eigen::Vector2d r = robot_at(200);
+  pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm())}, rng);
+  EXPECT_LT((pf.estimate().mean - mote).norm(), 0.5);
+}
+
+// Restarted along a straight line the grid holds both mirror images: the cloud covers both and does not
+// converge; the rival margin at each image is about 0 (both explain the packets equally).
+TEST_P(RingPf, ARestartFromAmbiguousPacketsKeepsBothImages) {
+  const Fixture fx(GetParam());
+  RingParticleFilter pf = fx.make();
+  common::Rng rng(41), noise(42);
+  const Eigen::Vector2d mote(6.0, 8.5), mirror(6.0, 3.5);
+  for (int k = 0; k <= 40; ++k) {
+    const Eigen::Vector2d r(1.0 + 0.25 * k, 6.0);
+    pf.add_evidence({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)});
+  }
+  pf.restart(rng);
+  EXPECT_FALSE(pf.converged());
+  double north = 0.0, south = 0.0;
+  for (const Particle& p : pf.particles()) (p.y > 6.0 ? north : south) += p.weight;
+  EXPECT_GT(north, 0.3);
+  EXPECT_GT(south, 0.3);
+  EXPECT_LT(std::abs(pf.rival_margin_at(mote)), 0.5);
+  EXPECT_LT(std::abs(pf.rival_margin_at(mirror)), 0.5);
+  // Ten packets heard from 1 m north of the line make the mote's side the likelier: the cluster reported for
+  // a mote still initialising is the one around the grid's best cell, on the mote.
+  for (int k = 0; k < 10; ++k) {
+    const Eigen::Vector2d r(4.0 + 0.4 * k, 7.0);
+    pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)}, rng);
+  }
+  EXPECT_LT((pf.most_likely_cluster().mean - mote).norm(), 1.0) << pf.most_likely_cluster().mean.transpose();
+}
+
 // Shadowing correlated along the route (AR(1), 2 m decorrelation, packets 0.25 m apart: rho 0.88) plus 2 dB
 // of independent noise, as the co-simulated channel draws it. With track_shadowing the cloud must follow the
 // exact posterior: its estimate is compared with the posterior mean computed on a 0.1 m grid with the same

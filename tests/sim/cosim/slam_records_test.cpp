@@ -76,5 +76,30 @@ TEST(SlamRecords, TrackedShadowingRoundTripsWithItsNoise) {
   }
 }
 
+// The rival-place test's margin replays as run, 0 (off) included; a log without it replays with the default.
+TEST(SlamRecords, RivalMarginRoundTripsAndAMalformedOneNamesItsKey) {
+  for (const double margin : {0.0, 4.5}) {
+    core::slam::RangeOnlySlamConfig config;
+    config.rival_margin = margin;
+    core::slam::ReplayLog log;
+    add_slam_meta(log, config, 5);
+    std::uint64_t seed = 0;
+    EXPECT_EQ(slam_config_from_meta(log, seed).rival_margin, margin);
+  }
+  std::uint64_t seed = 0;
+  EXPECT_EQ(slam_config_from_meta(core::slam::ReplayLog{}, seed).rival_margin,
+            core::slam::RangeOnlySlamConfig{}.rival_margin);
+  for (const std::string bad : {"-1", "nan", "inf", "high"}) {
+    core::slam::ReplayLog malformed;
+    malformed.meta.emplace_back("rival_margin", bad);
+    try {
+      (void)slam_config_from_meta(malformed, seed);
+      ADD_FAILURE() << "accepted rival_margin '" << bad << "'";
+    } catch (const core::slam::ReplayLogError& e) {
+      EXPECT_NE(std::string(e.what()).find("rival_margin"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace smartobj::sim::cosim

@@ -38,6 +38,7 @@ const Expected kCases[] = {
     {"physics_step_too_big.yaml", 7, 19, "run.physics_step_s: expected a number in [0.0001, 0.1], got 0.5"},
     {"seed_negative.yaml", 6, 9, "run.seed: expected an integer in [0, 9e+15], got -7"},
     {"slam_negative_ambiguity_margin.yaml", 6, 21, "slam.ambiguity_margin: expected a number in [0, 1000], got -1"},
+    {"slam_negative_rival_margin.yaml", 6, 17, "slam.rival_margin: expected a number in [0, 1000], got -2"},
     {"slam_zero_independent_noise.yaml", 7, 25, "slam.independent_noise_db: expected a number in [0.1, 30], got 0"},
     {"slam_reinitialise_not_bool.yaml", 6, 17, "slam.reinitialise: expected true or false, got 'yes please'"},
     {"route_localisation_unknown.yaml", 7, 3, "route.localisation: expected 'dead_reckoning' or 'slam', got 'gps'"},

@@ -111,6 +111,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.slam.track_shadowing, b.slam.track_shadowing);
   EXPECT_EQ(a.slam.independent_noise_db, b.slam.independent_noise_db);
   EXPECT_EQ(a.slam.ambiguity_margin, b.slam.ambiguity_margin);
+  EXPECT_EQ(a.slam.rival_margin, b.slam.rival_margin);
   EXPECT_EQ(a.slam.reinitialise, b.slam.reinitialise);
   EXPECT_EQ(a.slam.curvature_bias_sigma_rad_per_m, b.slam.curvature_bias_sigma_rad_per_m);
   EXPECT_EQ(a.slam.turn_scale_bias_sigma, b.slam.turn_scale_bias_sigma);
