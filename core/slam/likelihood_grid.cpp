@@ -84,25 +84,6 @@ std::vector<Eigen::Vector2d> LikelihoodGrid::sample(std::size_t n, common::Rng& 
   return out;
 }
 
-Eigen::Vector2d LikelihoodGrid::best_cell() const {
-  Eigen::Vector2d best_free(0, 0), best_all(0, 0);
-  double top_free = -std::numeric_limits<double>::infinity(), top_all = top_free;
-  bool any_free = false;
-  for_each_cell([&](std::size_t k, double x, double y) {
-    if (log_likelihood_[k] > top_all || k == 0) {
-      top_all = log_likelihood_[k];
-      best_all = {x, y};
-    }
-    if (!bounds_.contains(x, y)) return;
-    if (!any_free || log_likelihood_[k] > top_free) {
-      top_free = log_likelihood_[k];
-      best_free = {x, y};
-    }
-    any_free = true;
-  });
-  return any_free ? best_free : best_all;
-}
-
 LikelihoodGrid::Split LikelihoodGrid::best_split(const Eigen::Vector2d& point, double radius) const {
   Split s{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   const double r2 = radius * radius;

@@ -37,9 +37,6 @@ class LikelihoodGrid {
   };
   // Cells whose centre lies in an excluded disc of the bounds take part in neither.
   Split best_split(const Eigen::Vector2d& point, double radius) const;
-  // The centre of the most likely cell outside the excluded discs (of all cells if the discs cover every
-  // centre): where the packets so far put the mote.
-  Eigen::Vector2d best_cell() const;
   void exclude(const ExcludedDisc& disc) { bounds_.excluded.push_back(disc); }
 
   // The cell containing (x, y) (clamped to the box): its log-likelihood, and its state (0 if stateless).

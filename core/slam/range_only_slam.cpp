@@ -325,9 +325,8 @@ std::optional<MoteEstimate> RangeOnlySlam::mote(std::uint16_t id) const {
   }
   const auto p = pending_.find(id);
   if (p != pending_.end() && p->second.pf && p->second.pf->updates() > 0) {
-    const ClusterEstimate c = p->second.pf->most_likely_cluster();
-    e.mean = c.mean;
-    e.cov = c.cov;
+    e.mean = p->second.pf->estimate().mean;
+    e.cov = p->second.pf->estimate().cov;
   } else {
     // Trilateration has no estimate before three positions: report "somewhere", flagged uninitialised.
     e.mean = ekf_.robot_xy();

@@ -361,13 +361,6 @@ ClusterEstimate RingParticleFilter::cluster_from(Eigen::Vector2d mean) const {
   return e;
 }
 
-ClusterEstimate RingParticleFilter::most_likely_cluster() const {
-  if (updates_ == 0 || shown_.empty()) return estimate_;
-  const ClusterEstimate e = cluster_from(grid_.best_cell());
-  // Where the particles have not reached the grid's best cell the cloud has no estimate there to give.
-  return e.mass >= config_.uniform_fraction ? e : estimate_;
-}
-
 double RingParticleFilter::rival_margin() const { return rival_margin_at(estimate_.mean); }
 
 double RingParticleFilter::lateral_spread_m() const {

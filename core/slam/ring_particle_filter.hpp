@@ -169,17 +169,6 @@ class RingParticleFilter {
   double lateral_spread_m() const;
   double last_ess() const { return last_ess_; }
   const ClusterEstimate& estimate() const { return estimate_; }
-  // The cluster around where all the packets so far put the mote (the likelihood grid's best cell), for
-  // reporting a mote still initialising; estimate() when the particles have not reached that place (under
-  // uniform_fraction of the weight within cluster_radius_m of it). On a converged cloud it is estimate().
-  // Why not estimate(): on a cloud over two places the weighted mean lies between them, and which one the
-  // mean shift reaches follows the particles' weights, which flip with the Monte Carlo noise of a few
-  // re-injected or resampled particles (measured in the office mission at 6 dB, seed 69: the shoe box's
-  // cloud held 0.51-0.66 of its weight on each of two places 5 m apart, and its estimate flipped between
-  // them packet by packet, while the grid put it on the right one by e^0.5-e^1.1 throughout). The
-  // convergence test keeps estimate(): started from the grid's cell it joined 10 fewer motes of 800
-  // there, for no fewer errors.
-  ClusterEstimate most_likely_cluster() const;
   // Log-likelihood of the best place outside ambiguity_radius_m of the cluster minus the best inside (< 0:
   // the cluster is the better explanation); -inf while nothing lies outside.
   double rival_margin() const;

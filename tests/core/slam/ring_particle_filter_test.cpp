@@ -229,8 +229,6 @@ TEST_P(RingPf, RestartDrawsTheCloudFromAllThePackets) {
   ASSERT_TRUE(pf.converged());
   EXPECT_LT((pf.estimate().mean - mote).norm(), 0.5);
   EXPECT_NEAR(pf.last_ess(), RingParticleFilterConfig{}.num_particles, 1e-6);
-  // On a converged cloud the cluster around the grid's best cell is the estimate.
-  EXPECT_LT((pf.most_likely_cluster().mean - pf.estimate().mean).norm(), 1e-6);
   // A later packet is an ordinary SIR step on the restarted cloud.
   const Eigen::Vector2d r = robot_at(200);
   pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm())}, rng);
@@ -256,13 +254,6 @@ TEST_P(RingPf, ARestartFromAmbiguousPacketsKeepsBothImages) {
   EXPECT_GT(south, 0.3);
   EXPECT_LT(std::abs(pf.rival_margin_at(mote)), 0.5);
   EXPECT_LT(std::abs(pf.rival_margin_at(mirror)), 0.5);
-  // Ten packets heard from 1 m north of the line make the mote's side the likelier: the cluster reported for
-  // a mote still initialising is the one around the grid's best cell, on the mote.
-  for (int k = 0; k < 10; ++k) {
-    const Eigen::Vector2d r(4.0 + 0.4 * k, 7.0);
-    pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)}, rng);
-  }
-  EXPECT_LT((pf.most_likely_cluster().mean - mote).norm(), 1.0) << pf.most_likely_cluster().mean.transpose();
 }
 
 // Shadowing correlated along the route (AR(1), 2 m decorrelation, packets 0.25 m apart: rho 0.88) plus 2 dB
