@@ -4,10 +4,26 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <string>
 
 namespace smartobj::sim::cosim {
 namespace {
+
+// A log whose only meta row is `key` = each of `bads` is refused, and the error names the key.
+void expect_rejected(const std::string& key, std::initializer_list<const char*> bads) {
+  for (const std::string bad : bads) {
+    core::slam::ReplayLog log;
+    log.meta.emplace_back(key, bad);
+    std::uint64_t seed = 0;
+    try {
+      (void)slam_config_from_meta(log, seed);
+      ADD_FAILURE() << key << ": accepted '" << bad << "'";
+    } catch (const core::slam::ReplayLogError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
 
 TEST(SlamRecords, OdometryBiasPriorRoundTripsThroughTheMetaRows) {
   core::slam::RangeOnlySlamConfig config;
@@ -33,19 +49,8 @@ TEST(SlamRecords, NoBiasStatesWriteNoBiasRowsAndReadBackAsNone) {
 }
 
 TEST(SlamRecords, AMalformedBiasSigmaNamesItsKey) {
-  for (const std::string key : {"curvature_bias_sigma_rad_per_m", "turn_scale_bias_sigma"}) {
-    for (const std::string bad : {"-0.01", "0", "nan", "inf", "lots"}) {
-      core::slam::ReplayLog log;
-      log.meta.emplace_back(key, bad);
-      std::uint64_t seed = 0;
-      try {
-        (void)slam_config_from_meta(log, seed);
-        ADD_FAILURE() << key << ": accepted '" << bad << "'";
-      } catch (const core::slam::ReplayLogError& e) {
-        EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-      }
-    }
-  }
+  for (const std::string key : {"curvature_bias_sigma_rad_per_m", "turn_scale_bias_sigma"})
+    expect_rejected(key, {"-0.01", "0", "nan", "inf", "lots"});
 }
 
 TEST(SlamRecords, TrackedShadowingRoundTripsWithItsNoise) {
@@ -64,16 +69,7 @@ TEST(SlamRecords, TrackedShadowingRoundTripsWithItsNoise) {
   EXPECT_EQ(untracked.find_meta("track_shadowing"), nullptr);
   EXPECT_FALSE(slam_config_from_meta(untracked, seed).track_shadowing);
 
-  for (const std::string bad : {"0", "0.05", "31", "-2", "nan", "inf", "yes"}) {
-    core::slam::ReplayLog malformed;
-    malformed.meta.emplace_back("track_shadowing", bad);
-    try {
-      (void)slam_config_from_meta(malformed, seed);
-      ADD_FAILURE() << "accepted track_shadowing '" << bad << "'";
-    } catch (const core::slam::ReplayLogError& e) {
-      EXPECT_NE(std::string(e.what()).find("track_shadowing"), std::string::npos) << e.what();
-    }
-  }
+  expect_rejected("track_shadowing", {"0", "0.05", "31", "-2", "nan", "inf", "yes"});
 }
 
 // The rival-place test's margin replays as run, 0 (off) included; a log without it replays with the default.
@@ -89,16 +85,7 @@ TEST(SlamRecords, RivalMarginRoundTripsAndAMalformedOneNamesItsKey) {
   std::uint64_t seed = 0;
   EXPECT_EQ(slam_config_from_meta(core::slam::ReplayLog{}, seed).rival_margin,
             core::slam::RangeOnlySlamConfig{}.rival_margin);
-  for (const std::string bad : {"-1", "nan", "inf", "high"}) {
-    core::slam::ReplayLog malformed;
-    malformed.meta.emplace_back("rival_margin", bad);
-    try {
-      (void)slam_config_from_meta(malformed, seed);
-      ADD_FAILURE() << "accepted rival_margin '" << bad << "'";
-    } catch (const core::slam::ReplayLogError& e) {
-      EXPECT_NE(std::string(e.what()).find("rival_margin"), std::string::npos) << e.what();
-    }
-  }
+  expect_rejected("rival_margin", {"-1", "nan", "inf", "high"});
 }
 
 }  // namespace
