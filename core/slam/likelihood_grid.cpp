@@ -24,23 +24,18 @@ void LikelihoodGrid::add(const std::function<double(double, double, double&)>& l
   for_each_cell([&](std::size_t k, double x, double y) { log_likelihood_[k] += log_likelihood(x, y, state_[k]); });
 }
 
+double LikelihoodGrid::best_posterior_cell() const {
+  double best = -std::numeric_limits<double>::infinity();
+  for_each_posterior_cell([&](std::size_t k, double, double) { best = std::max(best, log_likelihood_[k]); });
+  return best;
+}
+
 double LikelihoodGrid::log_mean_likelihood() const {
-  // Over the free cells; over all of them if the discs cover every centre (RangeOnlySlam keeps a tenth of the
-  // environment free, but a coarse grid may not see it).
-  double best_free = -std::numeric_limits<double>::infinity(), best_all = best_free;
-  bool any_free = false;
-  for_each_cell([&](std::size_t k, double x, double y) {
-    best_all = std::max(best_all, log_likelihood_[k]);
-    if (!bounds_.contains(x, y)) return;
-    any_free = true;
-    best_free = std::max(best_free, log_likelihood_[k]);
-  });
-  const double best = any_free ? best_free : best_all;
+  const double best = best_posterior_cell();
   if (!std::isfinite(best)) return 0.0;  // no evidence anywhere: every place as likely
   double sum = 0.0;
   std::size_t n = 0;
-  for_each_cell([&](std::size_t k, double x, double y) {
-    if (any_free && !bounds_.contains(x, y)) return;
+  for_each_posterior_cell([&](std::size_t k, double, double) {
     sum += std::exp(log_likelihood_[k] - best);
     ++n;
   });
@@ -51,22 +46,16 @@ std::vector<Eigen::Vector2d> LikelihoodGrid::sample(std::size_t n, common::Rng& 
   std::vector<Eigen::Vector2d> out;
   if (n == 0) return out;
   out.reserve(n);
-  // The free cells and their unnormalised posterior; all cells if the discs cover every centre, as in
-  // log_mean_likelihood.
+  // The posterior's cells and their unnormalised weights.
   std::vector<std::size_t> cells;
   std::vector<double> weights;
-  double best = -std::numeric_limits<double>::infinity();
-  for (int pass = 0; pass < 2 && cells.empty(); ++pass)
-    for_each_cell([&](std::size_t k, double x, double y) {
-      if (pass == 0 && !bounds_.contains(x, y)) return;
-      cells.push_back(k);
-      best = std::max(best, log_likelihood_[k]);
-    });
+  const double best = best_posterior_cell();
   double total = 0.0;
-  for (std::size_t k : cells) {
+  for_each_posterior_cell([&](std::size_t k, double, double) {
+    cells.push_back(k);
     weights.push_back(std::isfinite(best) ? std::exp(log_likelihood_[k] - best) : 1.0);
     total += weights.back();
-  }
+  });
   const double step = total / static_cast<double>(n);
   double u = rng.uniform() * step, cum = weights[0];
   std::size_t c = 0;

@@ -66,6 +66,19 @@ class LikelihoodGrid {
     const int j = std::clamp(static_cast<int>((y - bounds_.min_y) / cell_y_), 0, ny_ - 1);
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
   }
+  // Calls f(k, x, y) for every cell the posterior is over: the cells outside the excluded discs, or all of them
+  // if the discs cover every centre (RangeOnlySlam keeps a tenth of the environment free, but a coarse grid may
+  // not see it). Storage order.
+  template <class F>
+  void for_each_posterior_cell(F&& f) const {
+    bool any_free = false;
+    for_each_cell([&](std::size_t, double x, double y) { any_free = any_free || bounds_.contains(x, y); });
+    for_each_cell([&](std::size_t k, double x, double y) {
+      if (!any_free || bounds_.contains(x, y)) f(k, x, y);
+    });
+  }
+  // The largest log-likelihood over those cells (-inf if there is none finite).
+  double best_posterior_cell() const;
   // Calls f(k, x, y) for every cell k with centre (x, y), in storage order.
   template <class F>
   void for_each_cell(F&& f) const {
