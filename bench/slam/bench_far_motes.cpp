@@ -6,11 +6,19 @@
 //             (office.yaml's filter before session 13);
 //   tracked:  the exact AR(1) likelihood with the channel's 2 m and 2 dB of independent noise
 //             (core/slam/correlated_shadowing.hpp).
+//   filter:   the filter's own likelihood (the outlier floor of --outlier-probability, default the filter's, the
+//             packets it skips as too correlated; tracked or inflated as the filter examined), read off the grid
+//             of a particle filter given all the packets as evidence (0.2 m cells; the robot positions exact).
 // One CSV row per (mote, path, model): where the grid's best cell is, how far from the truth, and how much
 // less likely the truth and the filter's estimate are than that cell. The filter whose far-off motes are
 // examined is the inflated one (1 m) or, with --tracked 1, the tracked one (2 m, 2 dB).
 //
-//   bench_far_motes [--runs N] [--sigma S] [--threshold M] [--tracked 0|1]
+// --scenario office_mission examines the whole mission instead of the exploration route (cosim_source.hpp), and
+// --logs DIR replays the missions saved there by bench_slam_accuracy --logs (log_cache.hpp; a missing one is
+// generated and saved), so the motes a benchmark row left far off can be looked at on the very same data.
+//
+//   bench_far_motes [--runs N] [--first-seed N] [--sigma S] [--threshold M] [--tracked 0|1]
+//                   [--scenario office_cosim_walls|office_mission] [--logs DIR] [--outlier-probability P]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,8 +28,11 @@
 #include <vector>
 
 #include "bench/slam/cosim_source.hpp"
+#include "bench/slam/log_cache.hpp"
 #include "core/slam/correlated_shadowing.hpp"
 #include "core/slam/replay_run.hpp"
+#include "core/slam/ring_particle_filter.hpp"
+#include "core/slam/range_only_slam.hpp"
 
 namespace {
 
@@ -83,32 +94,73 @@ double log_likelihood(const std::vector<Packet>& packets, const Eigen::Vector2d&
   return ll;
 }
 
+// The filter's own model of all the packets (RangeOnlySlam's decorrelation rule, RingParticleFilter's likelihood).
+core::slam::LikelihoodGrid filter_grid(const std::vector<Packet>& packets, const core::slam::RangeOnlySlamConfig& cfg) {
+  core::slam::RingParticleFilterConfig pf = cfg.particle_filter;
+  pf.track_shadowing = cfg.track_shadowing;
+  pf.independent_noise_db = cfg.independent_noise_db;
+  core::slam::RingParticleFilter filter(pf, cfg.bounds, core::slam::MeasurementDomain::kDb, cfg.path_loss,
+                                        core::ranging::CalibrationTable::analytic(cfg.path_loss, cfg.sigma_db),
+                                        cfg.sigma_db, cfg.walls);
+  double since_used_m = 0.0;
+  bool first = true;
+  for (const Packet& q : packets) {
+    since_used_m += q.moved_m;
+    const double rho = first ? 0.0 : std::exp(-since_used_m / cfg.shadowing_decorrelation_m);
+    if (rho > core::slam::kMaxShadowingCorrelation) continue;
+    core::slam::RingMeasurement m;
+    m.robot_xy = q.robot;
+    m.rssi_dbm = q.rssi_dbm;
+    m.shadowing_rho = rho;
+    m.noise_variance_scale = (1.0 + rho) / (1.0 - rho);
+    filter.add_evidence(m);
+    since_used_m = 0.0;
+    first = false;
+  }
+  return filter.likelihood_grid();
+}
+
 }  // namespace
 
+int usage(const char* argv0) {
+  std::fprintf(stderr,
+               "usage: %s [--runs N] [--first-seed N] [--sigma S] [--threshold M] [--tracked 0|1] "
+               "[--scenario office_cosim_walls|office_mission] [--logs DIR] [--outlier-probability P]\n",
+               argv0);
+  return 2;
+}
+
 int run_benchmark(int argc, char** argv) {
-  int runs = 100;
+  int runs = 100, first_seed = 0;
   double sigma = 4.0, threshold = 3.0;
   bool tracked_filter = false;
+  double outlier_probability = core::slam::RingParticleFilterConfig{}.outlier_probability;
+  std::string scenario = "office_cosim_walls", log_dir;
+  if (argc % 2 == 0) return usage(argv[0]);
   for (int i = 1; i + 1 < argc; i += 2) {
-    const double v = std::atof(argv[i + 1]);
-    if (std::strcmp(argv[i], "--runs") == 0 && v >= 1) runs = static_cast<int>(v);
-    else if (std::strcmp(argv[i], "--sigma") == 0 && v > 0) sigma = v;
-    else if (std::strcmp(argv[i], "--threshold") == 0 && v > 0) threshold = v;
-    else if (std::strcmp(argv[i], "--tracked") == 0 && (v == 0 || v == 1)) tracked_filter = v == 1;
-    else {
-      std::fprintf(stderr, "usage: %s [--runs N] [--sigma S] [--threshold M] [--tracked 0|1]\n", argv[0]);
-      return 2;
-    }
+    const char* flag = argv[i];
+    const char* text = argv[i + 1];
+    const double v = std::atof(text);
+    if (std::strcmp(flag, "--runs") == 0 && v >= 1) runs = static_cast<int>(v);
+    else if (std::strcmp(flag, "--first-seed") == 0 && v >= 0) first_seed = static_cast<int>(v);
+    else if (std::strcmp(flag, "--sigma") == 0 && v > 0) sigma = v;
+    else if (std::strcmp(flag, "--threshold") == 0 && v > 0) threshold = v;
+    else if (std::strcmp(flag, "--tracked") == 0 && (v == 0 || v == 1)) tracked_filter = v == 1;
+    else if (std::strcmp(flag, "--scenario") == 0 &&
+             (std::strcmp(text, "office_cosim_walls") == 0 || std::strcmp(text, "office_mission") == 0))
+      scenario = text;
+    else if (std::strcmp(flag, "--logs") == 0 && *text != '\0') log_dir = text;
+    else if (std::strcmp(flag, "--outlier-probability") == 0 && v > 0 && v < 1) outlier_probability = v;
+    else return usage(argv[0]);
   }
-  if (argc % 2 == 0) {
-    std::fprintf(stderr, "usage: %s [--runs N] [--sigma S] [--threshold M] [--tracked 0|1]\n", argv[0]);
-    return 2;
-  }
-  const bench::slam::CoSimSource source("office_cosim_walls", "scenarios/office.yaml", true);
-  std::printf("seed,mote,error_m,joined,path,model,best_x,best_y,best_from_truth_m,truth_below_best,estimate_below_best\n");
-  for (int run = 0; run < runs; ++run) {
+  const bench::slam::CoSimSource source(scenario, "scenarios/office.yaml", true,
+                                        scenario == "office_mission" ? bench::slam::CoSimSource::Length::kMission
+                                                                     : bench::slam::CoSimSource::Length::kExploration);
+  std::printf("seed,mote,error_m,est_x,est_y,joined,path,model,best_x,best_y,best_from_truth_m,truth_below_best,estimate_below_best\n");
+  for (int run = first_seed; run < first_seed + runs; ++run) {
     const auto seed = static_cast<std::uint64_t>(run);
-    const core::slam::ReplayLog log = source.generate(seed, sigma);
+    const core::slam::ReplayLog log =
+        log_dir.empty() ? source.generate(seed, sigma) : bench::slam::cached_or_generated(source, seed, sigma, log_dir);
     core::slam::RangeOnlySlamConfig cfg;
     cfg.sigma_db = sigma;
     cfg.bounds = source.bounds();
@@ -118,6 +170,7 @@ int run_benchmark(int argc, char** argv) {
     cfg.track_shadowing = tracked_filter;
     cfg.independent_noise_db = 2.0;
     cfg.initial_pose = log.truth_poses.front().pose;
+    cfg.particle_filter.outlier_probability = outlier_probability;
     const core::slam::ReplayResult res = core::slam::run_replay(log, cfg, seed);
     for (const auto& est : res.motes) {
       const auto t = log.truth_motes.at(est.id);
@@ -126,6 +179,11 @@ int run_benchmark(int argc, char** argv) {
       if (err < threshold) continue;
       for (const bool true_path : {true, false}) {
         const std::vector<Packet> packets = packets_of(log, res, est.id, true_path);
+        const auto print = [&](const char* model, const Eigen::Vector2d& at, double best, double at_truth, double at_estimate) {
+          std::printf("%d,%d,%.3f,%.2f,%.2f,%d,%s,%s,%.2f,%.2f,%.3f,%.2f,%.2f\n", run, est.id, err, est.mean.x(),
+                      est.mean.y(), est.initialized ? 1 : 0, true_path ? "true" : "estimated", model, at.x(), at.y(),
+                      (at - truth).norm(), best - at_truth, best - at_estimate);
+        };
         for (const bool tracked : {false, true}) {
           double best = -1e300;
           Eigen::Vector2d at(0, 0);
@@ -135,10 +193,19 @@ int run_benchmark(int argc, char** argv) {
                 best = l;
                 at = {x, y};
               }
-          std::printf("%d,%d,%.3f,%d,%s,%s,%.2f,%.2f,%.3f,%.2f,%.2f\n", run, est.id, err, est.initialized ? 1 : 0,
-                      true_path ? "true" : "estimated", tracked ? "tracked" : "inflated", at.x(), at.y(), (at - truth).norm(),
-                      best - log_likelihood(packets, truth, cfg, tracked), best - log_likelihood(packets, est.mean, cfg, tracked));
+          print(tracked ? "tracked" : "inflated", at, best, log_likelihood(packets, truth, cfg, tracked),
+                log_likelihood(packets, est.mean, cfg, tracked));
         }
+        const core::slam::LikelihoodGrid grid = filter_grid(packets, cfg);
+        double best = -1e300;
+        Eigen::Vector2d at(0, 0);
+        for (double x = cfg.bounds.min_x + 0.05; x < cfg.bounds.max_x; x += 0.1)
+          for (double y = cfg.bounds.min_y + 0.05; y < cfg.bounds.max_y; y += 0.1)
+            if (const double l = grid.log_likelihood_at(x, y); l > best) {
+              best = l;
+              at = {x, y};
+            }
+        print("filter", at, best, grid.log_likelihood_at(truth.x(), truth.y()), grid.log_likelihood_at(est.mean.x(), est.mean.y()));
       }
     }
     std::fflush(stdout);

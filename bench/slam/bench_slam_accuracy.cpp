@@ -24,6 +24,8 @@
 // --quick runs 4 seeds of every source but office_mission (a whole mission per seed), unless --scenario names it.
 // --logs DIR replays the logs found in DIR and saves the ones it generates there (log_cache.hpp): the same data
 // for two builds of the filter.
+// --outlier-probability P sets the particle filter's likelihood floor (RingParticleFilterConfig::outlier_probability,
+// 0.05): how much a packet its Gaussian cannot explain may cost a place (bench/slam/README.md, session 17).
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -107,7 +109,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--rival-margin M] [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--rival-margin M] [--outlier-probability P] [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
   return 2;
 }
 
@@ -125,6 +127,7 @@ int main(int argc, char** argv) {
   double curvature_bias_sigma = 0.0;
   double tracked_noise_db = 0.0;  // > 0: the particle filter tracks the shadowing, this the per-packet noise
   std::optional<double> rival_margin;  // RangeOnlySlamConfig::rival_margin; 0 turns that test off
+  std::optional<double> outlier_probability;  // the particle filter's likelihood floor (ring_particle_filter.hpp)
   std::string only;
   std::string log_dir;  // non-empty: replay the logs found there, save the ones generated
   std::vector<double> sigmas = {2.0, 4.0, 6.0, 8.0};
@@ -157,15 +160,21 @@ int main(int argc, char** argv) {
       }
     } else if ((std::strcmp(argv[i], "--odometry-variance-scale") == 0 || std::strcmp(argv[i], "--sigma") == 0 ||
                 std::strcmp(argv[i], "--decorrelation") == 0 || std::strcmp(argv[i], "--odometry-bias") == 0 ||
-                std::strcmp(argv[i], "--track-shadowing") == 0 || std::strcmp(argv[i], "--rival-margin") == 0) &&
+                std::strcmp(argv[i], "--track-shadowing") == 0 || std::strcmp(argv[i], "--rival-margin") == 0 ||
+                std::strcmp(argv[i], "--outlier-probability") == 0) &&
                i + 1 < argc) {
       const bool is_sigma = argv[i][2] == 's';
       const bool is_decorrelation = argv[i][2] == 'd';
       const bool is_bias = std::strcmp(argv[i], "--odometry-bias") == 0;
       const bool is_track = std::strcmp(argv[i], "--track-shadowing") == 0;
       const bool is_rival = std::strcmp(argv[i], "--rival-margin") == 0;
+      const bool is_outlier = std::strcmp(argv[i], "--outlier-probability") == 0;
       char* end = nullptr;
       const double v = std::strtod(argv[++i], &end);
+      if (is_outlier && (*end != '\0' || !(v > 0.0 && v < 1.0))) {
+        std::fprintf(stderr, "%s: expected a number in (0, 1), got '%s'\n", argv[i - 1], argv[i]);
+        return 2;
+      }
       if (*end != '\0' || !(v >= 0.0) || (is_sigma && !(v > 0.0))) {
         std::fprintf(stderr, "%s: expected a number %s, got '%s'\n", argv[i - 1], is_sigma ? "> 0" : ">= 0", argv[i]);
         return 2;
@@ -175,6 +184,7 @@ int main(int argc, char** argv) {
       else if (is_bias) curvature_bias_sigma = v;
       else if (is_track) tracked_noise_db = v;
       else if (is_rival) rival_margin = v;
+      else if (is_outlier) outlier_probability = v;
       else odo_scale = v;
     } else {
       return usage(argv[0]);
@@ -237,6 +247,7 @@ int main(int argc, char** argv) {
             }
             cfg.domain = domains[di];
             if (rival_margin) cfg.rival_margin = *rival_margin;
+            if (outlier_probability) cfg.particle_filter.outlier_probability = *outlier_probability;
             cfg.initial_pose = log.truth_poses.front().pose;
             if (paper_checks) {
               cfg.particle_filter.ambiguity_margin = 0.0;

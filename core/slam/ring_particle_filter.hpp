@@ -174,6 +174,9 @@ class RingParticleFilter {
   double rival_margin() const;
   // The weighted cloud of the last update (before resampling), for drawing.
   const std::vector<Particle>& particles() const { return shown_; }
+  // The log-likelihood of all the packets so far, per cell (likelihood_grid.hpp): for diagnostics that ask
+  // what the filter's own model says of a place (bench/slam/bench_far_motes.cpp).
+  const LikelihoodGrid& likelihood_grid() const { return grid_; }
 
  private:
   struct Sigma {
