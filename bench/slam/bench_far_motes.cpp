@@ -25,6 +25,7 @@
 #include <cstring>
 #include <exception>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/slam/cosim_source.hpp"
@@ -92,6 +93,20 @@ double log_likelihood(const std::vector<Packet>& packets, const Eigen::Vector2d&
     var.update();
   }
   return ll;
+}
+
+// The best place for a log-likelihood f(place) on a 0.1 m grid over the bounds, and its value.
+template <class F>
+std::pair<Eigen::Vector2d, double> best_place(const core::slam::EnvironmentBounds& b, F&& f) {
+  double best = -1e300;
+  Eigen::Vector2d at(0, 0);
+  for (double x = b.min_x + 0.05; x < b.max_x; x += 0.1)
+    for (double y = b.min_y + 0.05; y < b.max_y; y += 0.1)
+      if (const double l = f(Eigen::Vector2d(x, y)); l > best) {
+        best = l;
+        at = {x, y};
+      }
+  return {at, best};
 }
 
 // The filter's own model of all the packets (RangeOnlySlam's decorrelation rule, RingParticleFilter's likelihood).
@@ -185,27 +200,14 @@ int run_benchmark(int argc, char** argv) {
                       (at - truth).norm(), best - at_truth, best - at_estimate);
         };
         for (const bool tracked : {false, true}) {
-          double best = -1e300;
-          Eigen::Vector2d at(0, 0);
-          for (double x = cfg.bounds.min_x + 0.05; x < cfg.bounds.max_x; x += 0.1)
-            for (double y = cfg.bounds.min_y + 0.05; y < cfg.bounds.max_y; y += 0.1)
-              if (const double l = log_likelihood(packets, {x, y}, cfg, tracked); l > best) {
-                best = l;
-                at = {x, y};
-              }
-          print(tracked ? "tracked" : "inflated", at, best, log_likelihood(packets, truth, cfg, tracked),
-                log_likelihood(packets, est.mean, cfg, tracked));
+          const auto ll = [&](const Eigen::Vector2d& p) { return log_likelihood(packets, p, cfg, tracked); };
+          const auto [at, best] = best_place(cfg.bounds, ll);
+          print(tracked ? "tracked" : "inflated", at, best, ll(truth), ll(est.mean));
         }
         const core::slam::LikelihoodGrid grid = filter_grid(packets, cfg);
-        double best = -1e300;
-        Eigen::Vector2d at(0, 0);
-        for (double x = cfg.bounds.min_x + 0.05; x < cfg.bounds.max_x; x += 0.1)
-          for (double y = cfg.bounds.min_y + 0.05; y < cfg.bounds.max_y; y += 0.1)
-            if (const double l = grid.log_likelihood_at(x, y); l > best) {
-              best = l;
-              at = {x, y};
-            }
-        print("filter", at, best, grid.log_likelihood_at(truth.x(), truth.y()), grid.log_likelihood_at(est.mean.x(), est.mean.y()));
+        const auto ll = [&](const Eigen::Vector2d& p) { return grid.log_likelihood_at(p.x(), p.y()); };
+        const auto [at, best] = best_place(cfg.bounds, ll);
+        print("filter", at, best, ll(truth), ll(est.mean));
       }
     }
     std::fflush(stdout);
