@@ -1,7 +1,6 @@
 // Where do the data point for the motes that end far off? For every mote of the co-simulated office (walls
 // known) whose particle-filter estimate ends more than --threshold m off, the log-likelihood of all its
-// packets on a 0.1 m grid under two models of the shadowing, each along the true robot path and along the
-// filter's own:
+// packets on a 0.1 m grid under three models, each along the true robot path and along the filter's own:
 //   inflated: each packet independent with its variance times (1 + rho) / (1 - rho), rho from 1 m
 //             (office.yaml's filter before session 13);
 //   tracked:  the exact AR(1) likelihood with the channel's 2 m and 2 dB of independent noise
@@ -135,8 +134,6 @@ core::slam::LikelihoodGrid filter_grid(const std::vector<Packet>& packets, const
   return filter.likelihood_grid();
 }
 
-}  // namespace
-
 int usage(const char* argv0) {
   std::fprintf(stderr,
                "usage: %s [--runs N] [--first-seed N] [--sigma S] [--threshold M] [--tracked 0|1] "
@@ -144,6 +141,8 @@ int usage(const char* argv0) {
                argv0);
   return 2;
 }
+
+}  // namespace
 
 int run_benchmark(int argc, char** argv) {
   int runs = 100, first_seed = 0;

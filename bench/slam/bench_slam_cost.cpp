@@ -75,6 +75,30 @@ void BM_ParticleFilterUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_ParticleFilterUpdate)->RangeMultiplier(4)->Range(256, 16384)->Complexity();
 
+// What a joined mote's packet costs beyond its EKF update (session 16): it enters the mote's likelihood grid,
+// one likelihood per cell (RingParticleFilter::add_evidence), so that a restart can start from all its packets.
+// Against the grid's cell count; tracked (1) or independent (0) shadowing. Expected O(cells), independent of the
+// particle count and of the map's size.
+void BM_JoinedMoteEvidence(benchmark::State& state) {
+  const ranging::PathLossModel model;
+  slam::RingParticleFilterConfig cfg;
+  cfg.ambiguity_grid_cells = static_cast<int>(state.range(0));
+  cfg.track_shadowing = state.range(1) == 1;
+  const auto table = ranging::CalibrationTable::analytic(model, 4.0);
+  slam::RingParticleFilter pf(cfg, {0, 0, 20, 20}, slam::MeasurementDomain::kDb, model, table, 4.0);
+  common::Rng noise(4);
+  const Eigen::Vector2d mote(12, 7);
+  int k = 0;
+  for (auto _ : state) {
+    const Eigen::Vector2d r(2.0 + 0.1 * (k % 160), 3.0 + 0.05 * (k % 200));
+    pf.add_evidence({r, Eigen::Matrix2d::Identity() * 0.01, model.expected_dbm((mote - r).norm()) + noise.normal(0, 4),
+                     1.0, 0.8});
+    ++k;
+  }
+  state.counters["cells"] = pf.likelihood_grid().cells();
+}
+BENCHMARK(BM_JoinedMoteEvidence)->ArgsProduct({{512, 2048, 8192}, {0, 1}});
+
 }  // namespace
 
 BENCHMARK_MAIN();
