@@ -154,7 +154,9 @@ int run_benchmark(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const char* flag = argv[i];
     const char* text = argv[i + 1];
-    const double v = std::atof(text);
+    char* end = nullptr;
+    const double parsed = std::strtod(text, &end);
+    const double v = *text != '\0' && *end == '\0' ? parsed : std::nan("");  // not a number: no flag accepts it
     if (std::strcmp(flag, "--runs") == 0 && v >= 1) runs = static_cast<int>(v);
     else if (std::strcmp(flag, "--first-seed") == 0 && v >= 0) first_seed = static_cast<int>(v);
     else if (std::strcmp(flag, "--sigma") == 0 && v > 0) sigma = v;
