@@ -13,6 +13,13 @@ LikelihoodGrid::LikelihoodGrid(const EnvironmentBounds& bounds, int max_cells, d
   cell_x_ = bounds.width() / nx_;
   cell_y_ = bounds.height() / ny_;
   log_likelihood_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0.0);
+  any_free_ = any_free_centre();
+}
+
+bool LikelihoodGrid::any_free_centre() const {
+  bool any = false;
+  for_each_cell([&](std::size_t, double x, double y) { any = any || bounds_.contains(x, y); });
+  return any;
 }
 
 void LikelihoodGrid::add(const std::function<double(double, double)>& log_likelihood) {

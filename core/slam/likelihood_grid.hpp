@@ -37,7 +37,10 @@ class LikelihoodGrid {
   };
   // Cells whose centre lies in an excluded disc of the bounds take part in neither.
   Split best_split(const Eigen::Vector2d& point, double radius) const;
-  void exclude(const ExcludedDisc& disc) { bounds_.excluded.push_back(disc); }
+  void exclude(const ExcludedDisc& disc) {
+    bounds_.excluded.push_back(disc);
+    any_free_ = any_free_centre();
+  }
 
   // The cell containing (x, y) (clamped to the box): its log-likelihood, and its state (0 if stateless).
   double log_likelihood_at(double x, double y) const { return log_likelihood_[cell_index(x, y)]; }
@@ -57,6 +60,7 @@ class LikelihoodGrid {
 
  private:
   EnvironmentBounds bounds_;
+  bool any_free_ = true;  // some cell centre lies outside the excluded discs (kept by the constructor and exclude)
   int nx_ = 1, ny_ = 1;
   double cell_x_ = 1.0, cell_y_ = 1.0;
   std::vector<double> log_likelihood_;  // row-major, y outer
@@ -71,12 +75,11 @@ class LikelihoodGrid {
   // not see it). Storage order.
   template <class F>
   void for_each_posterior_cell(F&& f) const {
-    bool any_free = false;
-    for_each_cell([&](std::size_t, double x, double y) { any_free = any_free || bounds_.contains(x, y); });
     for_each_cell([&](std::size_t k, double x, double y) {
-      if (!any_free || bounds_.contains(x, y)) f(k, x, y);
+      if (!any_free_ || bounds_.contains(x, y)) f(k, x, y);
     });
   }
+  bool any_free_centre() const;
   // The largest log-likelihood over those cells (-inf if there is none finite).
   double best_posterior_cell() const;
   // Calls f(k, x, y) for every cell k with centre (x, y), in storage order.
