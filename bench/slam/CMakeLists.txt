@@ -1,7 +1,8 @@
 # SLAM benchmarks (issue 4): Monte Carlo accuracy against the Cramer-Rao bound, and the filters' cost.
-add_library(bench_slam_sources STATIC synthetic_source.cpp cosim_source.cpp log_cache.cpp)
+add_library(bench_slam_sources STATIC synthetic_source.cpp cosim_source.cpp log_cache.cpp parallel_runs.cpp)
 target_include_directories(bench_slam_sources PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bench_slam_sources PUBLIC smartobj::core_slam smartobj::sim_scoring PRIVATE smartobj::sim_cosim smartobj_warnings)
+find_package(Threads REQUIRED)  # parallel_runs: seeds on threads
+target_link_libraries(bench_slam_sources PUBLIC smartobj::core_slam smartobj::sim_scoring Threads::Threads PRIVATE smartobj::sim_cosim smartobj_warnings)
 
 add_executable(bench_slam_accuracy bench_slam_accuracy.cpp)
 target_link_libraries(bench_slam_accuracy PRIVATE bench_slam_sources smartobj::sim_scoring smartobj_warnings)

@@ -19,7 +19,8 @@
 //
 //   bench_slam_accuracy [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB]
 //                       [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]
-// --first-seed N: seeds N .. N + runs - 1 (default 0), to split a long batch across processes. --list-diverged names
+// --jobs N runs N seeds at a time on threads (default: the machine's hardware threads); the output is the same
+// for every N. --first-seed N: seeds N .. N + runs - 1 (default 0), to split a long batch across processes. --list-diverged names
 // every mote more than 5 m off on stderr (source, sigma, variant, seed, mote, where it ended).
 // --quick runs 4 seeds of every source but office_mission (a whole mission per seed), unless --scenario names it.
 // --logs DIR replays the logs found in DIR and saves the ones it generates there (log_cache.hpp): the same data
@@ -40,6 +41,7 @@
 
 #include "bench/slam/cosim_source.hpp"
 #include "bench/slam/log_cache.hpp"
+#include "bench/slam/parallel_runs.hpp"
 #include "bench/slam/synthetic_source.hpp"
 #include "core/slam/replay_run.hpp"
 #include "sim/scoring/consistency.hpp"
@@ -93,6 +95,26 @@ struct Accum {
   int diverged = 0;
   int uninitialised = 0;
   int reinitialisations = 0;
+
+  // Appends another batch's motes after this one's: merging seeds in seed order gives the serial loop's order,
+  // so the means below are summed in the same order whatever --jobs is.
+  void append(const Accum& o) {
+    for (auto [to, from] : {std::pair{&errors, &o.errors}, {&crlb_sq, &o.crlb_sq}, {&crlb_corr_sq, &o.crlb_corr_sq},
+                            {&crlb_slam_sq, &o.crlb_slam_sq}, {&mote_nees, &o.mote_nees}, {&pose_nees, &o.pose_nees},
+                            {&init_times, &o.init_times}})
+      to->insert(to->end(), from->begin(), from->end());
+    diverged += o.diverged;
+    uninitialised += o.uninitialised;
+    reinitialisations += o.reinitialisations;
+  }
+};
+
+using Variant = std::pair<int, int>;  // (index into kInits, index into kDomains)
+
+// One seed's scores for every variant, and the lines --list-diverged prints for it.
+struct SeedScores {
+  std::map<Variant, Accum> acc;
+  std::string diverged_lines;
 };
 
 // True robot position at each received packet, per mote (the truth pose at or before the packet).
@@ -109,14 +131,14 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--rival-margin M] [--outlier-probability P] [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--jobs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--rival-margin M] [--outlier-probability P] [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
   return 2;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// What the command line sets; the defaults are the benchmark.
+struct Options {
   int runs = 100;
+  int jobs = bench::slam::default_jobs();
   bool quick = false;
   int first_seed = 0;           // seeds first_seed .. first_seed + runs - 1: split a long batch across processes
   bool list_diverged = false;   // name every mote more than 5 m off on stderr
@@ -131,30 +153,38 @@ int main(int argc, char** argv) {
   std::string only;
   std::string log_dir;  // non-empty: replay the logs found there, save the ones generated
   std::vector<double> sigmas = {2.0, 4.0, 6.0, 8.0};
+};
+
+// Parses argv into `o`; returns 0, or the exit code after printing what was wrong.
+int parse(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
-      runs = 4;
-      quick = true;
+      o.runs = 4;
+      o.quick = true;
     } else if (std::strcmp(argv[i], "--paper-checks") == 0) {
-      paper_checks = true;
+      o.paper_checks = true;
     } else if (std::strcmp(argv[i], "--extended") == 0) {
-      extended = true;
+      o.extended = true;
     } else if (std::strcmp(argv[i], "--list-diverged") == 0) {
-      list_diverged = true;
-    } else if ((std::strcmp(argv[i], "--runs") == 0 || std::strcmp(argv[i], "--first-seed") == 0) && i + 1 < argc) {
-      const bool is_runs = argv[i][2] == 'r';
+      o.list_diverged = true;
+    } else if ((std::strcmp(argv[i], "--runs") == 0 || std::strcmp(argv[i], "--first-seed") == 0 ||
+                std::strcmp(argv[i], "--jobs") == 0) &&
+               i + 1 < argc) {
+      const bool is_seed = argv[i][2] == 'f';
+      const long lowest = is_seed ? 0 : 1;
+      const long highest = argv[i][2] == 'j' ? 1024 : 100000;
       char* end = nullptr;
       const long v = std::strtol(argv[++i], &end, 10);
-      if (*end != '\0' || v < (is_runs ? 1 : 0) || v > 100000) {
-        std::fprintf(stderr, "%s: expected an integer in %d..100000, got '%s'\n", argv[i - 1], is_runs ? 1 : 0, argv[i]);
+      if (*end != '\0' || argv[i][0] == '\0' || v < lowest || v > highest) {
+        std::fprintf(stderr, "%s: expected an integer in %ld..%ld, got '%s'\n", argv[i - 1], lowest, highest, argv[i]);
         return 2;
       }
-      (is_runs ? runs : first_seed) = static_cast<int>(v);
+      (is_seed ? o.first_seed : argv[i - 1][2] == 'j' ? o.jobs : o.runs) = static_cast<int>(v);
     } else if (std::strcmp(argv[i], "--scenario") == 0 && i + 1 < argc) {
-      only = argv[++i];
+      o.only = argv[++i];
     } else if (std::strcmp(argv[i], "--logs") == 0 && i + 1 < argc) {
-      log_dir = argv[++i];
-      if (log_dir.empty()) {
+      o.log_dir = argv[++i];
+      if (o.log_dir.empty()) {
         std::fprintf(stderr, "--logs: expected a directory, got ''\n");
         return 2;
       }
@@ -179,133 +209,164 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s: expected a number %s, got '%s'\n", argv[i - 1], is_sigma ? "> 0" : ">= 0", argv[i]);
         return 2;
       }
-      if (is_sigma) sigmas = {v};
-      else if (is_decorrelation) decorrelation_m = v;
-      else if (is_bias) curvature_bias_sigma = v;
-      else if (is_track) tracked_noise_db = v;
-      else if (is_rival) rival_margin = v;
-      else if (is_outlier) outlier_probability = v;
-      else odo_scale = v;
+      if (is_sigma) o.sigmas = {v};
+      else if (is_decorrelation) o.decorrelation_m = v;
+      else if (is_bias) o.curvature_bias_sigma = v;
+      else if (is_track) o.tracked_noise_db = v;
+      else if (is_rival) o.rival_margin = v;
+      else if (is_outlier) o.outlier_probability = v;
+      else o.odo_scale = v;
     } else {
       return usage(argv[0]);
     }
   }
-  const core::slam::InitMethod inits[] = {core::slam::InitMethod::kParticleFilter, core::slam::InitMethod::kTrilateration};
-  const core::slam::MeasurementDomain domains[] = {core::slam::MeasurementDomain::kRange, core::slam::MeasurementDomain::kDb};
+  return 0;
+}
+
+constexpr core::slam::InitMethod kInits[] = {core::slam::InitMethod::kParticleFilter, core::slam::InitMethod::kTrilateration};
+constexpr core::slam::MeasurementDomain kDomains[] = {core::slam::MeasurementDomain::kRange, core::slam::MeasurementDomain::kDb};
+
+// The filter of one variant, as the options configure it for this source and sigma.
+core::slam::RangeOnlySlamConfig filter_config(const SlamDataSource& source, double sigma, Variant v,
+                                              const core::slam::ReplayLog& log, const Options& o) {
+  core::slam::RangeOnlySlamConfig cfg;
+  cfg.sigma_db = sigma;
+  cfg.bounds = source.bounds();
+  cfg.motion = source.odometry_noise();
+  cfg.walls = source.filter_walls();
+  cfg.shadowing_decorrelation_m = o.decorrelation_m;
+  cfg.odometry_bias.curvature_sigma_rad_per_m = o.curvature_bias_sigma;
+  cfg.init = kInits[v.first];
+  if (o.tracked_noise_db > 0.0) {
+    cfg.track_shadowing = true;
+    cfg.independent_noise_db = o.tracked_noise_db;
+  }
+  cfg.domain = kDomains[v.second];
+  if (o.rival_margin) cfg.rival_margin = *o.rival_margin;
+  if (o.outlier_probability) cfg.particle_filter.outlier_probability = *o.outlier_probability;
+  cfg.initial_pose = log.truth_poses.front().pose;
+  if (o.paper_checks) {
+    cfg.particle_filter.ambiguity_margin = 0.0;
+    cfg.reinitialisation.enabled = false;
+  }
+  return cfg;
+}
+
+// Generates (or reads) one seed's data and scores every variant's filter on it. Touches nothing shared, so
+// seeds may run on different threads.
+SeedScores score_seed(const SlamDataSource& source, std::uint64_t seed, double sigma, const Options& o) {
+  const core::slam::ReplayLog log = o.log_dir.empty() ? source.generate(seed, sigma)
+                                                      : bench::slam::cached_or_generated(source, seed, sigma, o.log_dir);
+  const auto positions = packet_positions(log);
+  std::map<std::uint16_t, double> slam_bound;
+  if (o.extended) {
+    sim::scoring::SlamBoundModel bound_model;
+    bound_model.odometry = source.odometry_noise();
+    bound_model.wheels = source.true_wheel_noise();
+    bound_model.sigma_db = sigma;
+    bound_model.decorrelation_m = source.shadowing_decorrelation_m();
+    slam_bound = sim::scoring::slam_crlb_rms(log, bound_model);
+  }
+  SeedScores out;
+  for (int ii = 0; ii < 2; ++ii) {
+    for (int di = 0; di < 2; ++di) {
+      const core::slam::RangeOnlySlamConfig cfg = filter_config(source, sigma, {ii, di}, log, o);
+      const core::slam::ReplayResult res = core::slam::run_replay(log, cfg, seed);
+      Accum& a = out.acc[{ii, di}];
+      a.pose_nees.push_back(sim::scoring::pose_nees(res.final_pose, log.truth_poses.back().pose, res.final_pose_cov));
+      for (const auto& [id, truth] : log.truth_motes) {
+        const auto pos = positions.find(id);
+        if (pos == positions.end()) continue;  // never heard: nothing to score
+        const double crlb = sim::scoring::rss_crlb_rms(pos->second, truth, sigma, cfg.path_loss.n_p);
+        a.crlb_sq.push_back(crlb * crlb);
+        const double crlb_corr = sim::scoring::rss_crlb_rms_correlated(pos->second, truth, sigma, cfg.path_loss.n_p,
+                                                                       source.shadowing_decorrelation_m());
+        a.crlb_corr_sq.push_back(crlb_corr * crlb_corr);
+        if (const auto b = slam_bound.find(id); b != slam_bound.end()) a.crlb_slam_sq.push_back(b->second * b->second);
+        const core::slam::MoteEstimate* est = nullptr;
+        for (const auto& m : res.motes)
+          if (m.id == id) est = &m;
+        if (!est) continue;
+        const double err = sim::scoring::position_error(est->mean, truth);
+        a.reinitialisations += est->reinitialisations;
+        a.errors.push_back(err);
+        if (err > 5.0) {
+          ++a.diverged;
+          if (o.list_diverged) {
+            char line[320];
+            std::snprintf(line, sizeof line, "diverged: %s sigma %g %s/%s seed %llu mote %u: %.2f m off at (%.2f, %.2f), %s\n",
+                          source.name().c_str(), sigma, core::slam::to_string(kInits[ii]),
+                          core::slam::to_string(kDomains[di]), static_cast<unsigned long long>(seed),
+                          static_cast<unsigned>(id), err, est->mean.x(), est->mean.y(),
+                          est->initialized ? "in the EKF" : "still initialising");
+            out.diverged_lines += line;
+          }
+        }
+        if (!est->initialized) {
+          ++a.uninitialised;
+        } else {
+          a.mote_nees.push_back(sim::scoring::position_nees(est->mean, truth, est->cov));
+          a.init_times.push_back(est->init_time->seconds());
+        }
+      }
+    }
+  }
+  return out;
+}
+
+void print_row(const std::string& source, double sigma, Variant v, int runs, const Accum& a, bool extended) {
+  std::printf("%s,%g,%s,%s,%d,%.4f,%.4f,%.4f,%d", source.c_str(), sigma, core::slam::to_string(kInits[v.first]),
+              core::slam::to_string(kDomains[v.second]), runs, sim::scoring::mean(a.errors), sim::scoring::rms(a.errors),
+              std::sqrt(sim::scoring::mean(a.crlb_sq)), a.diverged);
+  if (extended)
+    std::printf(",%d,%.2f,%.3f,%.3f,%.4f,%d,%.4f", a.uninitialised, sim::scoring::mean(a.init_times),
+                sim::scoring::mean(a.mote_nees), sim::scoring::mean(a.pose_nees),
+                std::sqrt(sim::scoring::mean(a.crlb_corr_sq)), a.reinitialisations,
+                std::sqrt(sim::scoring::mean(a.crlb_slam_sq)));
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const int rc = parse(argc, argv, o)) return rc;
 
   std::vector<std::unique_ptr<SlamDataSource>> sources;
   try {
-    sources = make_sources(odo_scale);  // loads scenarios/office.yaml: run from the project root
+    sources = make_sources(o.odo_scale);  // loads scenarios/office.yaml: run from the project root
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_slam_accuracy: %s\n", e.what());
     return 1;
   }
-  if (!only.empty() && std::none_of(sources.begin(), sources.end(), [&](const auto& s) { return s->name() == only; })) {
-    std::fprintf(stderr, "--scenario: no source named '%s'\n", only.c_str());
+  if (!o.only.empty() && std::none_of(sources.begin(), sources.end(), [&](const auto& s) { return s->name() == o.only; })) {
+    std::fprintf(stderr, "--scenario: no source named '%s'\n", o.only.c_str());
     return usage(argv[0]);
   }
   std::printf("scenario,sigma_db,init,domain,runs,mean_error_m,rms_error_m,crlb_rms_m,diverged%s\n",
-              extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees,crlb_corr_rms_m,reinitialisations,crlb_slam_rms_m" : "");
+              o.extended ? ",uninitialised,mean_init_time_s,mean_mote_nees,mean_pose_nees,crlb_corr_rms_m,reinitialisations,crlb_slam_rms_m" : "");
   for (const auto& source : sources) {
-    if (!only.empty() && source->name() != only) continue;
-    if (only.empty() && quick && !source->fits_quick_mode()) continue;
-    for (double sigma : sigmas) {
-      std::map<std::pair<int, int>, Accum> acc;
-      for (int run = 0; run < runs; ++run) {
-        const auto seed = static_cast<std::uint64_t>(first_seed + run);
-        core::slam::ReplayLog log;
-        try {
-          log = log_dir.empty() ? source->generate(seed, sigma)
-                                : bench::slam::cached_or_generated(*source, seed, sigma, log_dir);
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "bench_slam_accuracy: %s\n", e.what());
-          return 1;
-        }
-        const auto positions = packet_positions(log);
-        std::map<std::uint16_t, double> slam_bound;
-        if (extended) {
-          sim::scoring::SlamBoundModel bound_model;
-          bound_model.odometry = source->odometry_noise();
-          bound_model.wheels = source->true_wheel_noise();
-          bound_model.sigma_db = sigma;
-          bound_model.decorrelation_m = source->shadowing_decorrelation_m();
-          slam_bound = sim::scoring::slam_crlb_rms(log, bound_model);
-        }
-        for (int ii = 0; ii < 2; ++ii) {
-          for (int di = 0; di < 2; ++di) {
-            core::slam::RangeOnlySlamConfig cfg;
-            cfg.sigma_db = sigma;
-            cfg.bounds = source->bounds();
-            cfg.motion = source->odometry_noise();
-            cfg.walls = source->filter_walls();
-            cfg.shadowing_decorrelation_m = decorrelation_m;
-            cfg.odometry_bias.curvature_sigma_rad_per_m = curvature_bias_sigma;
-            cfg.init = inits[ii];
-            if (tracked_noise_db > 0.0) {
-              cfg.track_shadowing = true;
-              cfg.independent_noise_db = tracked_noise_db;
-            }
-            cfg.domain = domains[di];
-            if (rival_margin) cfg.rival_margin = *rival_margin;
-            if (outlier_probability) cfg.particle_filter.outlier_probability = *outlier_probability;
-            cfg.initial_pose = log.truth_poses.front().pose;
-            if (paper_checks) {
-              cfg.particle_filter.ambiguity_margin = 0.0;
-              cfg.reinitialisation.enabled = false;
-            }
-            const core::slam::ReplayResult res = core::slam::run_replay(log, cfg, seed);
-            Accum& a = acc[{ii, di}];
-            a.pose_nees.push_back(sim::scoring::pose_nees(res.final_pose, log.truth_poses.back().pose, res.final_pose_cov));
-            for (const auto& [id, truth] : log.truth_motes) {
-              const auto pos = positions.find(id);
-              if (pos == positions.end()) continue;  // never heard: nothing to score
-              const double crlb = sim::scoring::rss_crlb_rms(pos->second, truth, sigma, cfg.path_loss.n_p);
-              a.crlb_sq.push_back(crlb * crlb);
-              const double crlb_corr = sim::scoring::rss_crlb_rms_correlated(pos->second, truth, sigma, cfg.path_loss.n_p,
-                                                                             source->shadowing_decorrelation_m());
-              a.crlb_corr_sq.push_back(crlb_corr * crlb_corr);
-              if (const auto b = slam_bound.find(id); b != slam_bound.end()) a.crlb_slam_sq.push_back(b->second * b->second);
-              const core::slam::MoteEstimate* est = nullptr;
-              for (const auto& m : res.motes)
-                if (m.id == id) est = &m;
-              if (!est) continue;
-              const double err = sim::scoring::position_error(est->mean, truth);
-              a.reinitialisations += est->reinitialisations;
-              a.errors.push_back(err);
-              if (err > 5.0) {
-                ++a.diverged;
-                if (list_diverged)
-                  std::fprintf(stderr, "diverged: %s sigma %g %s/%s seed %llu mote %u: %.2f m off at (%.2f, %.2f), %s\n",
-                               source->name().c_str(), sigma, core::slam::to_string(inits[ii]),
-                               core::slam::to_string(domains[di]), static_cast<unsigned long long>(seed),
-                               static_cast<unsigned>(id), err, est->mean.x(), est->mean.y(),
-                               est->initialized ? "in the EKF" : "still initialising");
-              }
-              if (!est->initialized) {
-                ++a.uninitialised;
-              } else {
-                a.mote_nees.push_back(sim::scoring::position_nees(est->mean, truth, est->cov));
-                a.init_times.push_back(est->init_time->seconds());
-              }
-            }
-          }
-        }
+    if (!o.only.empty() && source->name() != o.only) continue;
+    if (o.only.empty() && o.quick && !source->fits_quick_mode()) continue;
+    for (double sigma : o.sigmas) {
+      std::vector<SeedScores> per_seed(static_cast<std::size_t>(o.runs));
+      try {
+        bench::slam::run_indexed(o.runs, o.jobs, [&](int run) {
+          per_seed[static_cast<std::size_t>(run)] =
+              score_seed(*source, static_cast<std::uint64_t>(o.first_seed + run), sigma, o);
+        });
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_slam_accuracy: %s\n", e.what());
+        return 1;
       }
-      for (int ii = 0; ii < 2; ++ii) {
-        for (int di = 0; di < 2; ++di) {
-          const Accum& a = acc[{ii, di}];
-          std::printf("%s,%g,%s,%s,%d,%.4f,%.4f,%.4f,%d", source->name().c_str(), sigma, core::slam::to_string(inits[ii]),
-                      core::slam::to_string(domains[di]), runs, sim::scoring::mean(a.errors), sim::scoring::rms(a.errors),
-                      std::sqrt(sim::scoring::mean(a.crlb_sq)), a.diverged);
-          if (extended)
-            std::printf(",%d,%.2f,%.3f,%.3f,%.4f,%d,%.4f", a.uninitialised, sim::scoring::mean(a.init_times),
-                        sim::scoring::mean(a.mote_nees), sim::scoring::mean(a.pose_nees),
-                        std::sqrt(sim::scoring::mean(a.crlb_corr_sq)), a.reinitialisations,
-                        std::sqrt(sim::scoring::mean(a.crlb_slam_sq)));
-          std::printf("\n");
-          std::fflush(stdout);
-        }
+      std::map<Variant, Accum> acc;
+      for (const SeedScores& s : per_seed) {  // seed order: the output does not depend on --jobs
+        for (const auto& [v, a] : s.acc) acc[v].append(a);
+        std::fputs(s.diverged_lines.c_str(), stderr);
       }
+      for (int ii = 0; ii < 2; ++ii)
+        for (int di = 0; di < 2; ++di) print_row(source->name(), sigma, {ii, di}, o.runs, acc[{ii, di}], o.extended);
     }
   }
   return 0;
