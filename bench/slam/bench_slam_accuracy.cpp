@@ -27,6 +27,8 @@
 // for two builds of the filter.
 // --outlier-probability P sets the particle filter's likelihood floor (RingParticleFilterConfig::outlier_probability,
 // 0.05): how much a packet its Gaussian cannot explain may cost a place (bench/slam/README.md, session 17).
+// --pending-from-cloud reports a mote still initialising at its particles' dominant cluster, as before session 18,
+// instead of its likelihood grid's posterior mode (RangeOnlySlamConfig::pending_estimate_from_grid).
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -131,7 +133,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--jobs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--rival-margin M] [--outlier-probability P] [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--jobs N] [--extended] [--paper-checks] [--pending-from-cloud] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--rival-margin M] [--outlier-probability P] [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
   return 2;
 }
 
@@ -144,6 +146,7 @@ struct Options {
   bool list_diverged = false;   // name every mote more than 5 m off on stderr
   bool extended = false;
   bool paper_checks = false;
+  bool pending_from_cloud = false;  // RangeOnlySlamConfig::pending_estimate_from_grid off: the session 17 reports
   double odo_scale = 1.0;
   double decorrelation_m = 0.0;
   double curvature_bias_sigma = 0.0;
@@ -163,6 +166,8 @@ int parse(int argc, char** argv, Options& o) {
       o.quick = true;
     } else if (std::strcmp(argv[i], "--paper-checks") == 0) {
       o.paper_checks = true;
+    } else if (std::strcmp(argv[i], "--pending-from-cloud") == 0) {
+      o.pending_from_cloud = true;
     } else if (std::strcmp(argv[i], "--extended") == 0) {
       o.extended = true;
     } else if (std::strcmp(argv[i], "--list-diverged") == 0) {
@@ -243,6 +248,7 @@ core::slam::RangeOnlySlamConfig filter_config(const SlamDataSource& source, doub
   }
   cfg.domain = kDomains[v.second];
   if (o.rival_margin) cfg.rival_margin = *o.rival_margin;
+  if (o.pending_from_cloud) cfg.pending_estimate_from_grid = false;
   if (o.outlier_probability) cfg.particle_filter.outlier_probability = *o.outlier_probability;
   cfg.initial_pose = log.truth_poses.front().pose;
   if (o.paper_checks) {

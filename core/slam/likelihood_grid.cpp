@@ -49,6 +49,39 @@ double LikelihoodGrid::log_mean_likelihood() const {
   return best + std::log(sum / static_cast<double>(n));
 }
 
+LikelihoodGrid::Mode LikelihoodGrid::posterior_mode(double radius) const {
+  Mode m;
+  const double best = best_posterior_cell();
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();
+  bool found = false;
+  for_each_posterior_cell([&](std::size_t k, double x, double y) {
+    if (!found && log_likelihood_[k] == best) {
+      at = {x, y};
+      found = true;
+    }
+  });
+  if (!found) return m;
+  double total = 0.0, inside = 0.0;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d sq = Eigen::Matrix2d::Zero();
+  const double cell_var_x = cell_x_ * cell_x_ / 12.0, cell_var_y = cell_y_ * cell_y_ / 12.0;
+  for_each_posterior_cell([&](std::size_t k, double x, double y) {
+    const double w = std::exp(log_likelihood_[k] - best);
+    total += w;
+    const Eigen::Vector2d c(x, y);
+    if ((c - at).squaredNorm() > radius * radius) return;
+    inside += w;
+    sum += w * c;
+    sq += w * c * c.transpose();
+  });
+  m.mean = sum / inside;
+  m.cov = sq / inside - m.mean * m.mean.transpose();
+  m.cov(0, 0) += cell_var_x;  // a cell is an area, not a point
+  m.cov(1, 1) += cell_var_y;
+  m.mass = inside / total;
+  return m;
+}
+
 std::vector<Eigen::Vector2d> LikelihoodGrid::sample(std::size_t n, common::Rng& rng) const {
   std::vector<Eigen::Vector2d> out;
   if (n == 0) return out;

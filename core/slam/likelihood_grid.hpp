@@ -55,6 +55,15 @@ class LikelihoodGrid {
   // posterior here, where a ring around the robot would start it from one packet.
   std::vector<Eigen::Vector2d> sample(std::size_t n, common::Rng& rng) const;
 
+  // The posterior's mode region: the weighted mean and covariance (under a uniform prior, over the cells the
+  // posterior is over) of the cells whose centre lies within `radius` of the best cell's.
+  struct Mode {
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    double mass = 0.0;  // its share of the posterior
+  };
+  Mode posterior_mode(double radius) const;
+
   int cells() const { return nx_ * ny_; }
   double cell_m() const { return cell_x_; }
 

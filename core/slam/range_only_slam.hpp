@@ -101,6 +101,12 @@ struct RangeOnlySlamConfig {
   // wrong mode while the robot drove elsewhere stayed there. Off with `reinitialisation.enabled`, like the
   // monitor. A camera fix of the mote drops the grid: radio evidence then no longer overrules it.
   double rival_margin = 6.0;
+  // A mote still initialising (particle filter) is reported, and so targeted by the mission, at its likelihood
+  // grid's posterior mode (RingParticleFilter::posterior_mode, which says why) instead of its cloud's dominant
+  // cluster. Measured on the 100 office missions at 6 dB (bench/slam/README.md, session 18): mean error
+  // 0.6181 -> 0.6086 m, motes more than 5 m off 3 -> 2 of 800, the joined motes untouched. Scenario key
+  // slam.pending_from_grid.
+  bool pending_estimate_from_grid = true;
 };
 
 inline constexpr double kMaxShadowingCorrelation = 0.98;

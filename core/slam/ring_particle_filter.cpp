@@ -361,6 +361,16 @@ ClusterEstimate RingParticleFilter::cluster_from(Eigen::Vector2d mean) const {
   return e;
 }
 
+ClusterEstimate RingParticleFilter::posterior_mode() const {
+  const LikelihoodGrid::Mode m = grid_.posterior_mode(config_.cluster_radius_m);
+  ClusterEstimate e;
+  e.mean = m.mean;
+  e.cov = m.cov;
+  e.mass = m.mass;
+  e.spread_m = std::sqrt(largest_eigenvalue(m.cov));
+  return e;
+}
+
 double RingParticleFilter::rival_margin() const { return rival_margin_at(estimate_.mean); }
 
 double RingParticleFilter::lateral_spread_m() const {

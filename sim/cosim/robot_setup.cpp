@@ -48,6 +48,7 @@ core::robot::ExplorerConfig explorer_config(const scenario::Scenario& s) {
   slam.particle_filter.ambiguity_margin = s.slam.ambiguity_margin;
   slam.reinitialisation.enabled = s.slam.reinitialise;
   slam.rival_margin = s.slam.rival_margin;
+  slam.pending_estimate_from_grid = s.slam.pending_from_grid;
   slam.odometry_bias = {s.slam.curvature_bias_sigma_rad_per_m, s.slam.turn_scale_bias_sigma};
   return c;
 }

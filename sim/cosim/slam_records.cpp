@@ -59,6 +59,7 @@ void add_slam_meta(core::slam::ReplayLog& log, const core::slam::RangeOnlySlamCo
   meta("ambiguity_margin", exact(c.particle_filter.ambiguity_margin));
   meta("reinitialise", c.reinitialisation.enabled ? "1" : "0");
   meta("rival_margin", exact(c.rival_margin));
+  meta("pending_from_grid", c.pending_estimate_from_grid ? "1" : "0");
   if (c.odometry_bias.curvature_sigma_rad_per_m > 0.0)
     meta("curvature_bias_sigma_rad_per_m", exact(c.odometry_bias.curvature_sigma_rad_per_m));
   if (c.odometry_bias.turn_scale_sigma > 0.0) meta("turn_scale_bias_sigma", exact(c.odometry_bias.turn_scale_sigma));
@@ -156,6 +157,10 @@ core::slam::RangeOnlySlamConfig slam_config_from_meta(const core::slam::ReplayLo
     c.rival_margin = number_meta("rival_margin", *v);
     if (!(c.rival_margin >= 0.0) || !std::isfinite(c.rival_margin))
       throw core::slam::ReplayLogError("meta rival_margin: expected a number >= 0, got '" + *v + "'");
+  }
+  if (const auto* v = log.find_meta("pending_from_grid")) {
+    if (*v != "0" && *v != "1") throw core::slam::ReplayLogError("meta pending_from_grid: expected 0 or 1, got '" + *v + "'");
+    c.pending_estimate_from_grid = *v == "1";
   }
   if (const auto* v = log.find_meta("calibration")) {
     std::vector<core::ranging::CalibrationRow> rows;

@@ -31,6 +31,7 @@ void parse_slam(const YAML::Node& node, const ParseContext& ctx, Slam& out) {
   out.ambiguity_margin = map.number("ambiguity_margin", out.ambiguity_margin, Range{0.0, 1000.0});
   out.reinitialise = map.boolean("reinitialise", out.reinitialise);
   out.rival_margin = map.number("rival_margin", out.rival_margin, Range{0.0, 1000.0});
+  out.pending_from_grid = map.boolean("pending_from_grid", out.pending_from_grid);
   out.curvature_bias_sigma_rad_per_m =
       map.number("curvature_bias_sigma_rad_per_m", out.curvature_bias_sigma_rad_per_m, Range{0.0, 1.0});
   out.turn_scale_bias_sigma = map.number("turn_scale_bias_sigma", out.turn_scale_bias_sigma, Range{0.0, 0.5});

@@ -162,6 +162,9 @@ struct Slam {
   // by a place away from its estimate than by any near it, by more than this log-likelihood margin
   // (RangeOnlySlamConfig::rival_margin); 0: that test off.
   double rival_margin = 6.0;
+  // A mote still initialising is reported and targeted at its likelihood grid's posterior mode, not its
+  // particles' dominant cluster (RangeOnlySlamConfig::pending_estimate_from_grid). False: the cloud's.
+  bool pending_from_grid = true;
   // Prior sigmas of the odometry bias states the filter estimates (core/slam/odometry_bias.hpp): the
   // heading drift per metre driven (b, rad/m) and the turn scale error (s). 0: not estimated (the paper).
   double curvature_bias_sigma_rad_per_m = 0.0;

@@ -254,6 +254,7 @@ void write_slam(YAML::Emitter& out, const Slam& sl) {
   kv(out, "ambiguity_margin", sl.ambiguity_margin);
   kv(out, "reinitialise", sl.reinitialise);
   kv(out, "rival_margin", sl.rival_margin);
+  kv(out, "pending_from_grid", sl.pending_from_grid);
   kv(out, "curvature_bias_sigma_rad_per_m", sl.curvature_bias_sigma_rad_per_m);
   kv(out, "turn_scale_bias_sigma", sl.turn_scale_bias_sigma);
   out << YAML::EndMap;

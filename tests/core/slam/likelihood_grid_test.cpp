@@ -33,6 +33,32 @@ TEST(LikelihoodGrid, TheSplitSeesARivalPeakFarFromThePoint) {
   EXPECT_NEAR(at_second.outside, 0.0, 3 * 0.02);
 }
 
+// Two Gaussian bumps of sigma 0.4 m, (2, 2) e^2 likelier than (8, 6): the mode is the first's mean and spread,
+// with its share of the posterior; an excluded disc over it leaves the second.
+TEST(LikelihoodGrid, ThePosteriorModeIsTheLikelierBumpAndItsSpread) {
+  LikelihoodGrid grid({0, 0, 10, 8}, 2048);
+  auto bumps = [](double x, double y) {
+    const double a = -0.5 * ((x - 2) * (x - 2) + (y - 2) * (y - 2)) / 0.16;
+    const double b = -2.0 - 0.5 * ((x - 8) * (x - 8) + (y - 6) * (y - 6)) / 0.16;
+    return std::log(std::exp(a) + std::exp(b));
+  };
+  grid.add(bumps);
+  const LikelihoodGrid::Mode m = grid.posterior_mode(3.0);
+  EXPECT_NEAR(m.mean.x(), 2.0, 0.02);
+  EXPECT_NEAR(m.mean.y(), 2.0, 0.02);
+  // 0.16 m^2, plus the cell's own 0.2^2 / 12
+  EXPECT_NEAR(m.cov(0, 0), 0.16 + 0.04 / 12.0, 0.01);
+  EXPECT_NEAR(m.cov(1, 1), 0.16 + 0.04 / 12.0, 0.01);
+  EXPECT_NEAR(m.cov(0, 1), 0.0, 0.005);
+  EXPECT_NEAR(m.mass, 1.0 / (1.0 + std::exp(-2.0)), 0.01);
+
+  grid.exclude({2, 2, 1.5});
+  const LikelihoodGrid::Mode other = grid.posterior_mode(3.0);
+  EXPECT_NEAR(other.mean.x(), 8.0, 0.02);
+  EXPECT_NEAR(other.mean.y(), 6.0, 0.02);
+  EXPECT_GT(other.mass, 0.99);
+}
+
 // A Gaussian bump of sigma 0.5 m at (3, 4): the draws have its mean and spread (to the cell's 0.2 m and the
 // draw's noise), none lies in an excluded disc, and the same generator gives the same draws.
 TEST(LikelihoodGrid, SamplesFollowThePosteriorOutsideTheDiscs) {

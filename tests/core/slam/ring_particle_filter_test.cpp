@@ -235,6 +235,29 @@ TEST_P(RingPf, RestartDrawsTheCloudFromAllThePackets) {
   EXPECT_LT((pf.estimate().mean - mote).norm(), 0.5);
 }
 
+// The grid's posterior mode (what RangeOnlySlam can report for a mote still initialising) is the packets',
+// not the particles': two filters on different random streams, fed the same packets, give the same one, on
+// the mote, while their clouds differ.
+TEST_P(RingPf, ThePosteriorModeDoesNotDependOnTheStream) {
+  const Fixture fx(GetParam());
+  RingParticleFilter a = fx.make(), b = fx.make();
+  common::Rng rng_a(51), rng_b(52), noise(53);
+  const Eigen::Vector2d mote(7.0, 4.5);
+  for (int k = 0; k < 120; ++k) {
+    const Eigen::Vector2d r = robot_at(k);
+    const RingMeasurement m{r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm()) + noise.normal(0, fx.sigma_db)};
+    a.update(m, rng_a);
+    b.update(m, rng_b);
+  }
+  EXPECT_NE(a.estimate().mean, b.estimate().mean);
+  const ClusterEstimate ma = a.posterior_mode(), mb = b.posterior_mode();
+  EXPECT_EQ(ma.mean, mb.mean);
+  EXPECT_EQ(ma.cov, mb.cov);
+  EXPECT_LT((ma.mean - mote).norm(), 0.7);
+  EXPECT_GT(ma.mass, 0.9);
+  EXPECT_LT(ma.spread_m, 1.0);
+}
+
 // Restarted along a straight line the grid holds both mirror images: the cloud covers both and does not
 // converge; the rival margin at each image is about 0 (both explain the packets equally).
 TEST_P(RingPf, ARestartFromAmbiguousPacketsKeepsBothImages) {

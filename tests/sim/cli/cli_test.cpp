@@ -112,27 +112,29 @@ TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
   fs::remove_all(dir);
 }
 
-// office.yaml, seed 12: the shoe box's mote is in the map at (9.06, 4.00), 0.3 m from the box, but the search
-// around that estimate does not recognise the box from 4 viewpoints (at 239.4 s; a floor object seen from
-// above, bench/mission/README.md). The mission tells SLAM the mote is not there: the mote leaves the map to
-// be initialised again, the replay log holds the exclusion, and the replay still reproduces the map.
+// office.yaml, seed 4: the plant pot's mote is in the map at (9.69, 7.70), 0.3 m from the pot, but the search
+// around that estimate does not recognise the pot from 3 viewpoints (at 341.15 s; a floor object seen from
+// above, bench/mission/README.md). The mission tells SLAM the mote is not there: the mote leaves the map to be
+// initialised again, the replay log holds the exclusion, and the replay still reproduces the map. (Until
+// session 18 this was seed 12's shoe box; since session 18 places a mote still initialising at its grid's
+// posterior mode, the mission visits the motes in another order there and labels the box at 184 s.)
 TEST(Cli, AFailedSearchExcludesThePlaceAndTheReplayStillReproducesTheMap) {
   const fs::path dir = fs::temp_directory_path() / "smartobj-cli-replay-excluded";
   fs::remove_all(dir);
   ASSERT_NE(slurp("scenarios/office.yaml").find("\n  not_seen_radius_m: 1\n"), std::string::npos)
       << "office.yaml no longer excludes failed searches: give this test a scenario that does";
-  ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 12 --duration 245 --out " + (dir / "run").string()).exit_code, 0);
-  EXPECT_NE(slurp(dir / "run" / "events.jsonl").find("\"type\":\"mission_excluded\",\"mote\":6,"), std::string::npos);
+  ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 4 --duration 345 --out " + (dir / "run").string()).exit_code, 0);
+  EXPECT_NE(slurp(dir / "run" / "events.jsonl").find("\"type\":\"mission_excluded\",\"mote\":8,"), std::string::npos);
   const std::string log = slurp(dir / "run" / "replay.csv");
-  ASSERT_NE(log.find("\nexclusion,"), std::string::npos) << "no exclusion in 245 s: the test proves nothing";
+  ASSERT_NE(log.find("\nexclusion,"), std::string::npos) << "no exclusion in 345 s: the test proves nothing";
   const auto metrics = nlohmann::json::parse(slurp(dir / "run" / "metrics.json"));
-  bool shoe_box_mote_found = false;
+  bool plant_pot_mote_found = false;
   for (const auto& m : metrics["motes"])
-    if (m["id"] == 6) {
-      shoe_box_mote_found = true;
+    if (m["id"] == 8) {
+      plant_pot_mote_found = true;
       EXPECT_GE(m["reinitialisations"].get<int>(), 1);
     }
-  EXPECT_TRUE(shoe_box_mote_found) << "mote 6 is not in metrics.json's motes";
+  EXPECT_TRUE(plant_pot_mote_found) << "mote 8 is not in metrics.json's motes";
   const Result r = smartobj("replay " + (dir / "run" / "replay.csv").string() + " --out " + (dir / "replay").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(slurp(dir / "run" / "motes.csv"), slurp(dir / "replay" / "motes.csv"));
