@@ -52,6 +52,7 @@ double LikelihoodGrid::log_mean_likelihood() const {
 LikelihoodGrid::Mode LikelihoodGrid::posterior_mode(double radius) const {
   Mode m;
   const double best = best_posterior_cell();
+  if (!std::isfinite(best)) return m;  // no cell any place can be weighed by
   Eigen::Vector2d at = Eigen::Vector2d::Zero();
   bool found = false;
   for_each_posterior_cell([&](std::size_t k, double x, double y) {

@@ -56,7 +56,8 @@ class LikelihoodGrid {
   std::vector<Eigen::Vector2d> sample(std::size_t n, common::Rng& rng) const;
 
   // The posterior's mode region: the weighted mean and covariance (under a uniform prior, over the cells the
-  // posterior is over) of the cells whose centre lies within `radius` of the best cell's.
+  // posterior is over) of the cells whose centre lies within `radius` of the best cell's. Mass 0 (and the
+  // rest zero) when no cell's log-likelihood is finite.
   struct Mode {
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
     Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();

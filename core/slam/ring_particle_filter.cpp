@@ -363,6 +363,7 @@ ClusterEstimate RingParticleFilter::cluster_from(Eigen::Vector2d mean) const {
 
 ClusterEstimate RingParticleFilter::posterior_mode() const {
   const LikelihoodGrid::Mode m = grid_.posterior_mode(config_.cluster_radius_m);
+  if (!(m.mass > 0.0)) return estimate_;  // a grid that weighs no place: the cloud's is all there is
   ClusterEstimate e;
   e.mean = m.mean;
   e.cov = m.cov;

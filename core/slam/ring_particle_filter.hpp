@@ -174,8 +174,9 @@ class RingParticleFilter {
   // share of the posterior; no shadowing terms). What RangeOnlySlam reports for a mote still initialising.
   // Why not the cloud's cluster: while the posterior has two modes, which one the particles' dominant
   // cluster sits on is a matter of their random stream (office mission at 6 dB, seed 69: the run's own robot
-  // put the shoe box 0.2 m from the truth, the benchmark's replay of the same packets, with another stream,
-  // 5.6 m off), where the grid, the same likelihood without sampling, is the same for every stream.
+  // put the shoe box 0.4 m from the truth, the benchmark's replay of the same packets, with another stream,
+  // 5.6 m off), where the grid, the same likelihood without sampling, is the same for every stream. The
+  // cloud's estimate if the grid weighs no place (no finite log-likelihood).
   ClusterEstimate posterior_mode() const;
   // Log-likelihood of the best place outside ambiguity_radius_m of the cluster minus the best inside (< 0:
   // the cluster is the better explanation); -inf while nothing lies outside.
