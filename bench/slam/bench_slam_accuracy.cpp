@@ -146,7 +146,7 @@ struct Options {
   bool list_diverged = false;   // name every mote more than 5 m off on stderr
   bool extended = false;
   bool paper_checks = false;
-  bool pending_from_cloud = false;  // RangeOnlySlamConfig::pending_estimate_from_grid off: the session 17 reports
+  bool pending_from_cloud = false;  // RangeOnlySlamConfig::pending_estimate_from_grid off, as before session 18
   double odo_scale = 1.0;
   double decorrelation_m = 0.0;
   double curvature_bias_sigma = 0.0;
@@ -175,16 +175,17 @@ int parse(int argc, char** argv, Options& o) {
     } else if ((std::strcmp(argv[i], "--runs") == 0 || std::strcmp(argv[i], "--first-seed") == 0 ||
                 std::strcmp(argv[i], "--jobs") == 0) &&
                i + 1 < argc) {
-      const bool is_seed = argv[i][2] == 'f';
+      const bool is_seed = std::strcmp(argv[i], "--first-seed") == 0;
+      const bool is_jobs = std::strcmp(argv[i], "--jobs") == 0;
       const long lowest = is_seed ? 0 : 1;
-      const long highest = argv[i][2] == 'j' ? 1024 : 100000;
+      const long highest = is_jobs ? 1024 : 100000;
       char* end = nullptr;
       const long v = std::strtol(argv[++i], &end, 10);
       if (*end != '\0' || argv[i][0] == '\0' || v < lowest || v > highest) {
         std::fprintf(stderr, "%s: expected an integer in %ld..%ld, got '%s'\n", argv[i - 1], lowest, highest, argv[i]);
         return 2;
       }
-      (is_seed ? o.first_seed : argv[i - 1][2] == 'j' ? o.jobs : o.runs) = static_cast<int>(v);
+      (is_seed ? o.first_seed : is_jobs ? o.jobs : o.runs) = static_cast<int>(v);
     } else if (std::strcmp(argv[i], "--scenario") == 0 && i + 1 < argc) {
       o.only = argv[++i];
     } else if (std::strcmp(argv[i], "--logs") == 0 && i + 1 < argc) {

@@ -51,17 +51,16 @@ double LikelihoodGrid::log_mean_likelihood() const {
 
 LikelihoodGrid::Mode LikelihoodGrid::posterior_mode(double radius) const {
   Mode m;
-  const double best = best_posterior_cell();
-  if (!std::isfinite(best)) return m;  // no cell any place can be weighed by
+  // The best cell (the first in storage order on a tie) and its value, in one pass.
+  double best = -std::numeric_limits<double>::infinity();
   Eigen::Vector2d at = Eigen::Vector2d::Zero();
-  bool found = false;
   for_each_posterior_cell([&](std::size_t k, double x, double y) {
-    if (!found && log_likelihood_[k] == best) {
+    if (log_likelihood_[k] > best) {
+      best = log_likelihood_[k];
       at = {x, y};
-      found = true;
     }
   });
-  if (!found) return m;
+  if (!std::isfinite(best)) return m;  // no cell any place can be weighed by
   double total = 0.0, inside = 0.0;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   Eigen::Matrix2d sq = Eigen::Matrix2d::Zero();
