@@ -28,7 +28,7 @@
 // --outlier-probability P sets the particle filter's likelihood floor (RingParticleFilterConfig::outlier_probability,
 // 0.05): how much a packet its Gaussian cannot explain may cost a place (bench/slam/README.md, session 17).
 // --pending-from-cloud reports a mote still initialising at its particles' dominant cluster, as before session 18,
-// instead of its likelihood grid's posterior mode (RangeOnlySlamConfig::pending_estimate_from_grid).
+// instead of its likelihood grid's posterior mode (RangeOnlySlamConfig::pending_from_grid).
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -146,7 +146,7 @@ struct Options {
   bool list_diverged = false;   // name every mote more than 5 m off on stderr
   bool extended = false;
   bool paper_checks = false;
-  bool pending_from_cloud = false;  // RangeOnlySlamConfig::pending_estimate_from_grid off, as before session 18
+  bool pending_from_cloud = false;  // RangeOnlySlamConfig::pending_from_grid off, as before session 18
   double odo_scale = 1.0;
   double decorrelation_m = 0.0;
   double curvature_bias_sigma = 0.0;
@@ -249,7 +249,7 @@ core::slam::RangeOnlySlamConfig filter_config(const SlamDataSource& source, doub
   }
   cfg.domain = kDomains[v.second];
   if (o.rival_margin) cfg.rival_margin = *o.rival_margin;
-  if (o.pending_from_cloud) cfg.pending_estimate_from_grid = false;
+  if (o.pending_from_cloud) cfg.pending_from_grid = false;
   if (o.outlier_probability) cfg.particle_filter.outlier_probability = *o.outlier_probability;
   cfg.initial_pose = log.truth_poses.front().pose;
   if (o.paper_checks) {

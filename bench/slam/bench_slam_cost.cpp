@@ -56,7 +56,7 @@ BENCHMARK(BM_EkfPredict)->Arg(8)->Arg(64)->Arg(256)->Arg(1024)->Complexity();
 void BM_ParticleFilterUpdate(benchmark::State& state) {
   const ranging::PathLossModel model;
   slam::RingParticleFilterConfig cfg;
-  cfg.num_particles = static_cast<int>(state.range(0));
+  cfg.particles = static_cast<int>(state.range(0));
   cfg.max_spread_m = 0.0;  // never converge: keep updating
   const auto table = ranging::CalibrationTable::analytic(model, 4.0);
   slam::RingParticleFilter pf(cfg, {0, 0, 20, 20}, slam::MeasurementDomain::kDb, model, table, 4.0);
@@ -71,7 +71,7 @@ void BM_ParticleFilterUpdate(benchmark::State& state) {
   };
   for (int i = 0; i < 31; ++i) step();
   for (auto _ : state) step();
-  state.SetComplexityN(cfg.num_particles);
+  state.SetComplexityN(cfg.particles);
 }
 BENCHMARK(BM_ParticleFilterUpdate)->RangeMultiplier(4)->Range(256, 16384)->Complexity();
 

@@ -6,6 +6,8 @@
 // benchmarks all configure; a default-constructed model carries the paper's calibration.
 #include <cstdint>
 
+#include "core/common/config_fields.hpp"
+
 namespace smartobj::core::ranging {
 
 // CC2420 datasheet: P[dBm] = RSSI_VAL + RSSI_OFFSET, offset "approximately -45".
@@ -16,6 +18,16 @@ struct PathLossModel {
   double d0_m = 1.071467;        // far-field reference distance
   double n_p = 2.0;              // path-loss exponent
   double rssi_offset_dbm = kCc2420RssiOffsetDbm;
+
+  static constexpr const char* kDefinedIn = "core/ranging/path_loss.hpp";
+  // rssi_offset_dbm is not listed: it is the radio's (radio.phy.rssi_offset_dbm, or the log's meta row).
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using config::Range;
+    v.field(c.a_dbm, {"a_dbm", "dBm", Range::between(-120, 30), "A of eq. (1): the received power the robot expects at d0"});
+    v.field(c.d0_m, {"d0_m", "m", Range::between(0.01, 100), "d0 of eq. (1): the reference distance"});
+    v.field(c.n_p, {"n_p", "", Range::between(0.5, 10), "n_p of eq. (1): the path-loss exponent"});
+  }
 
   // Register value (signed, 1 dB steps) -> received power.
   double dbm_from_register(std::int8_t rssi_register) const {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/config_fields.hpp"
 #include "core/common/time.hpp"
 #include "core/ports/radio.hpp"
 #include "core/ports/timer.hpp"
@@ -54,6 +55,18 @@ struct DiscoveryConfig {
   Time transfer_idle_timeout = Time::ms(300);  // no new fragment for this long: request what is missing
   int max_request_rounds = 4;                  // the first request plus up to 3 re-requests
   int sleep_repeats = 2;                       // SLEEP is unacknowledged: send it this many times
+
+  static constexpr const char* kDefinedIn = "core/robot/discovery.hpp";
+  // rssi_offset_dbm and payload_bytes are the radio's (radio.phy), not listed.
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using config::Range;
+    v.field(c.hello_period, {"hello_period_s", "s", Range::between(0.05, 600), "HELLO broadcast period while exploring"});
+    v.field(c.reply_window_ms, {"reply_window_ms", "ms", Range::between(1, 10000), "carried in the HELLO: motes reply at a random time within it"});
+    v.field(c.transfer_idle_timeout, {"transfer_idle_timeout_s", "s", Range::between(0.01, 60), "no new descriptor fragment for this long: request what is missing"});
+    v.field(c.max_request_rounds, {"max_request_rounds", "", Range::between(1, 100), "descriptor requests per transfer (the first plus re-requests)"});
+    v.field(c.sleep_repeats, {"sleep_repeats", "", Range::between(1, 100), "SLEEP is unacknowledged: sent this many times"});
+  }
 };
 
 struct TransferStatus {

@@ -1,5 +1,7 @@
 #pragma once
 // Which pose the mission steers by and places its labels from.
+#include "core/common/config_fields.hpp"
+
 namespace smartobj::core::robot {
 
 enum class Localisation {
@@ -10,3 +12,9 @@ enum class Localisation {
 inline const char* to_string(Localisation l) { return l == Localisation::kSlam ? "slam" : "dead_reckoning"; }
 
 }  // namespace smartobj::core::robot
+
+template <>
+struct smartobj::core::config::EnumNames<smartobj::core::robot::Localisation> {
+  static constexpr std::array values{std::pair{robot::Localisation::kDeadReckoning, "dead_reckoning"},
+                                     std::pair{robot::Localisation::kSlam, "slam"}};
+};

@@ -258,12 +258,12 @@ void Mission::enter_discovery_mode() {
     return;
   }
   // The other motes are quieted for the transfer only: with every block in hand from an earlier search there
-  // is none, and a SLEEP would only keep the next target deaf for sleep_duration.
+  // is none, and a SLEEP would only keep the next target deaf for sleep.
   int slept = 0;
   if (!explorer_.discovery().holds_all_blocks(t.id))
     for (const auto& [id, m] : explorer_.discovery().motes())
       if (id != t.id) {
-        explorer_.discovery().send_sleep(id, config_.sleep_duration);
+        explorer_.discovery().send_sleep(id, config_.sleep);
         ++slept;
       }
   set_phase(MissionPhase::kTransfer);

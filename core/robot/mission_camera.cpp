@@ -173,7 +173,7 @@ void Mission::label(bool refined) {
     l.seen_at = t.sighting_time;
     l.detections = 1;
   }
-  if (config_.localisation == Localisation::kSlam && config_.fuse_camera_fixes && l.refined) {
+  if (config_.localisation == Localisation::kSlam && config_.fuse_camera && l.refined) {
     // Camera observations fused into the SLAM filter (the paper's future work): the fix ties the mote to
     // the robot, corrects both, and the label is the fused estimate. The robot has stood still since the
     // frames, so the fix holds for its current pose.

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/config_fields.hpp"
 #include "core/common/time.hpp"
 #include "core/robot/explorer.hpp"
 #include "core/robot/floor_plan.hpp"
@@ -33,7 +34,7 @@ struct MissionConfig {
   Localisation localisation = Localisation::kDeadReckoning;
   // With kSlam: fuse each refined camera fix into the SLAM map and label from the fused mote estimate
   // (else the label is the camera's fix placed at the robot's pose).
-  bool fuse_camera_fixes = false;
+  bool fuse_camera = false;
   // The camera fix's noise for that fusion: the recogniser's distance comes from the apparent size (about
   // 15 % at 1-2 m, bench/mission), its bearing from pixels plus the mount's calibration.
   double camera_range_sigma_fraction = 0.15;
@@ -49,11 +50,11 @@ struct MissionConfig {
   vision::FloorCompassParams compass;
   common::Time explore_timeout = common::Time::s(400);
   common::Time phase_timeout = common::Time::s(90);  // travel, transfer, scan and approach each
-  common::Time sleep_duration = common::Time::s(15);  // SLEEP to the other motes in Discovery Mode
+  common::Time sleep = common::Time::s(15);  // SLEEP to the other motes in Discovery Mode
   double search_radius_m = 1.8;     // scan from this far from the mote's radio estimate
   double standoff_m = 1.3;          // look at the recognised object from this far
-  double scan_turn_rate_rad_s = 0.52;
-  double scan_half_width_rad = 1.92;  // sweep +-110 degrees around the radio estimate's direction
+  double scan_turn_rate_rad_s = 0.6981317007977318;  // 40 deg/s
+  double scan_half_width_rad = 1.9198621771937625;  // sweep +-110 degrees around the radio estimate's direction
   // A scan frame is described only if the robot's heading differs by at least this from that of every frame
   // already described in the same sweep. The sweep turns back across the estimate's direction to reach its
   // other side, and a frame of a heading already looked at, from the same place, repeats what was seen. 0 =
@@ -88,6 +89,41 @@ struct MissionConfig {
   // reference-view default (500) the strongest responses are clutter and a small object loses its few.
   int frame_max_features = 1500;
   vision::RecogniserParams recogniser;
+
+  static constexpr const char* kDefinedIn = "core/robot/mission_config.hpp";
+  // Not listed, as the host derives them from the scenario: explore (route, discovery and SLAM sections),
+  // floor_plan (the walls and furniture), planner clearances (the robot's body), camera_mount, method.
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using config::Range;
+    v.field(c.targets, {"targets", "", {}, "names of the objects to find; empty: every smart object discovered"});
+    v.field(c.localisation, {"localisation", "", {}, "the pose the mission steers by and labels from: dead_reckoning or slam"});
+    v.field(c.fuse_camera, {"fuse_camera", "", {}, "with localisation slam: refined camera fixes go into the SLAM map, labels from it"});
+    v.field(c.explore_timeout, {"explore_timeout_s", "s", Range::between(1, 1e6), "exploration ends after this at the latest"});
+    v.field(c.phase_timeout, {"phase_timeout_s", "s", Range::between(1, 1e5), "travel, transfer, scan and approach each give up after this"});
+    v.field(c.sleep, {"sleep_s", "s", Range::between(0, 3600), "SLEEP sent to the other motes in Discovery Mode (covers the transfer)"});
+    v.field(c.search_radius_m, {"search_radius_m", "m", Range::between(0.5, 10), "scan from this far from the mote's radio estimate"});
+    v.field(c.standoff_m, {"standoff_m", "m", Range::between(0.5, 5), "look at the recognised object from this far"});
+    v.field(c.scan_turn_rate_rad_s, {"scan_turn_rate", "rad/s", Range::between(0.017, 3.1416), "turn rate while scanning"});
+    v.field(c.scan_half_width_rad, {"scan_half_width", "rad", Range::between(0.17, 3.1416), "the sweep's half width around the radio estimate's direction"});
+    v.field(c.scan_frame_spacing_rad, {"scan_frame_spacing", "rad", Range::between(0, 0.5236), "a scan frame within this of a heading already described is not described; 0: every frame"});
+    v.field(c.viewpoints, {"viewpoints", "", Range::between(1, 16), "scan positions tried per target before giving up"});
+    v.field(c.retry_moved_m, {"retry_moved_m", "m", Range::between(0, 100), "search a failed target once more if its estimate moved this far; 0: never"});
+    v.field(c.not_seen_radius_m, {"not_seen_radius_m", "m", Range::between(0, 100), "after a failed search, SLAM is told the mote is not this near where it looked; 0: off"});
+    v.field(c.max_bumps_per_leg, {"max_bumps_per_leg", "", Range::between(1, 100), "stalls on the way to one viewpoint before trying the next"});
+    v.field(c.max_learned_detour_m, {"max_learned_detour_m", "m", Range::between(0, 1000), "a stall's obstacle that would lengthen the path more than this is not learned; 0: always learned"});
+    v.field(c.refine_frames, {"refine_frames", "", Range::between(1, 50), "still frames averaged for the refined position"});
+    v.field(c.refine_attempts, {"refine_attempts", "", Range::between(1, 500), "frames tried at the stand-off before settling for what was seen"});
+    v.field(c.settle_time, {"settle_time_s", "s", Range::between(0, 60), "after stopping, before trusting still frames"});
+    v.field(c.min_blocks, {"min_blocks", "", Range::between(1, 100000), "a target with fewer descriptor blocks received is not searched for"});
+    v.field(c.frame_max_features, {"frame_max_features", "", Range::between(10, 100000), "features kept per camera frame"});
+    v.field(c.camera_range_sigma_fraction, {"camera_range_sigma_fraction", "", Range::between(0.001, 10), "a camera fix's range sigma, as a fraction of the range"});
+    v.field(c.camera_bearing_sigma_rad, {"camera_bearing_sigma", "rad", Range::between(0.0001, 1), "a camera fix's bearing sigma"});
+    v.field(c.floor_compass, {"floor_compass", "", {}, "read the heading from the floor's grid of lines and fuse it into SLAM"});
+    v.field(c.floor_grid_angle_rad, {"floor_grid_angle", "rad", Range::between(-3.1416, 3.1416), "direction of the floor grid's lines in the map frame"});
+    v.field(c.compass_period, {"compass_period_s", "s", Range::between(0.05, 3600), "a compass frame this often outside scanning and refining"});
+    v.field(c.compass_max_yaw_rate, {"compass_max_yaw_rate", "rad/s", Range::between(0.01, 10), "frames taken while turning faster are not read"});
+  }
 };
 
 }  // namespace smartobj::core::robot

@@ -14,6 +14,7 @@
 // second the estimate's own uncertainty, which is common to every packet of the window and so does not
 // average out. T = m^2 / that variance is chi^2(1); the mote is inconsistent when T > threshold once the
 // window holds at least min_information. A rejected packet is evidence too and enters the window.
+#include "core/common/config_fields.hpp"
 #include "core/slam/information_window.hpp"
 
 namespace smartobj::core::slam {
@@ -26,6 +27,16 @@ struct InnovationMonitorConfig {
   double window_packets = 20.0;  // packets' worth of information in the window
   double min_packets = 10.0;     // no verdict on less
   double threshold = 20.0;       // chi^2(1): 4.5 sigma, a per-test false alarm of 8e-6
+
+  static constexpr const char* kDefinedIn = "core/slam/innovation_monitor.hpp";
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using config::Range;
+    v.field(c.enabled, {"enabled", "", {}, "a mote whose innovations stay biased, or whose packets favour another place, is initialised again"});
+    v.field(c.window_packets, {"window_packets", "", Range::between(1, 1e6), "packets' worth of information in the monitor's window"});
+    v.field(c.min_packets, {"min_packets", "", Range::between(1, 1e6), "no verdict on less information than this"});
+    v.field(c.threshold, {"threshold", "", Range::between(1, 1e6), "chi-square(1) statistic above which a mote is inconsistent"});
+  }
 };
 
 class InnovationMonitor {

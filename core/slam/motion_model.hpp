@@ -7,6 +7,8 @@
 #include "core/common/pose2d.hpp"
 #include "core/ports/odometry.hpp"
 
+#include "core/common/config_fields.hpp"
+
 namespace smartobj::core::slam {
 
 // Odometry noise grows with travelled distance and turned angle (Thrun's alpha model, in variances):
@@ -21,6 +23,18 @@ struct MotionNoise {
   // A floor keeps Q positive definite for zero increments (a stopped robot still jitters in the filter).
   double d_var_floor = 1e-10;
   double theta_var_floor = 1e-10;
+
+  static constexpr const char* kDefinedIn = "core/slam/motion_model.hpp";
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using config::Range;
+    v.field(c.d_var_per_m, {"d_var_per_m", "m^2/m", Range::non_negative(), "variance of the travelled distance per metre driven"});
+    v.field(c.d_var_per_rad, {"d_var_per_rad", "m^2/rad", Range::non_negative(), "variance of the travelled distance per radian turned"});
+    v.field(c.theta_var_per_rad, {"theta_var_per_rad", "rad^2/rad", Range::non_negative(), "variance of the heading change per radian turned"});
+    v.field(c.theta_var_per_m, {"theta_var_per_m", "rad^2/m", Range::non_negative(), "variance of the heading change per metre driven"});
+    v.field(c.d_var_floor, {"d_var_floor", "m^2", Range::positive(), "least distance variance of an increment (keeps Q positive definite)"});
+    v.field(c.theta_var_floor, {"theta_var_floor", "rad^2", Range::positive(), "least heading variance of an increment"});
+  }
 };
 
 struct MotionJacobians {

@@ -17,6 +17,7 @@
 // scale term is zero for radii that err in opposite directions, and ranges measure it poorly.
 #include <Eigen/Core>
 
+#include "core/common/config_fields.hpp"
 #include "core/common/pose2d.hpp"
 
 namespace smartobj::core::slam {
@@ -26,6 +27,14 @@ struct OdometryBiasPrior {
   double curvature_sigma_rad_per_m = 0.0;  // b
   double turn_scale_sigma = 0.0;           // s
   bool any() const { return curvature_sigma_rad_per_m > 0.0 || turn_scale_sigma > 0.0; }
+
+  static constexpr const char* kDefinedIn = "core/slam/odometry_bias.hpp";
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using config::Range;
+    v.field(c.curvature_sigma_rad_per_m, {"curvature_sigma_rad_per_m", "rad/m", Range::between(0, 1), "prior sigma of the heading drift per metre driven; 0: not estimated"});
+    v.field(c.turn_scale_sigma, {"turn_scale_sigma", "", Range::between(0, 0.5), "prior sigma of the turn scale error; 0: not estimated"});
+  }
 };
 
 struct OdometryBias {

@@ -326,7 +326,7 @@ std::optional<MoteEstimate> RangeOnlySlam::mote(std::uint16_t id) const {
   const auto p = pending_.find(id);
   if (p != pending_.end() && p->second.pf && p->second.pf->updates() > 0) {
     const ClusterEstimate& pf = p->second.pf->estimate();
-    const ClusterEstimate mode = config_.pending_estimate_from_grid ? p->second.pf->posterior_mode() : pf;
+    const ClusterEstimate mode = config_.pending_from_grid ? p->second.pf->posterior_mode() : pf;
     e.mean = mode.mean;
     e.cov = mode.cov;
   } else {

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "core/common/config_fields.hpp"
 #include "core/common/pose2d.hpp"
 #include "core/common/rng.hpp"
 #include "core/common/time.hpp"
@@ -40,6 +41,20 @@ namespace smartobj::core::slam {
 
 enum class InitMethod { kParticleFilter, kTrilateration };
 const char* to_string(InitMethod m);
+}  // namespace smartobj::core::slam
+
+template <>
+struct smartobj::core::config::EnumNames<smartobj::core::slam::InitMethod> {
+  static constexpr std::array values{std::pair{slam::InitMethod::kParticleFilter, "particle_filter"},
+                                     std::pair{slam::InitMethod::kTrilateration, "trilateration"}};
+};
+template <>
+struct smartobj::core::config::EnumNames<smartobj::core::slam::MeasurementDomain> {
+  static constexpr std::array values{std::pair{slam::MeasurementDomain::kDb, "db"},
+                                     std::pair{slam::MeasurementDomain::kRange, "range"}};
+};
+
+namespace smartobj::core::slam {
 
 struct RangeOnlySlamConfig {
   ranging::PathLossModel path_loss;      // eq. (1), the paper's constants
@@ -103,10 +118,34 @@ struct RangeOnlySlamConfig {
   double rival_margin = 6.0;
   // A mote still initialising (particle filter) is reported, and so targeted by the mission, at its likelihood
   // grid's posterior mode (RingParticleFilter::posterior_mode, which says why) instead of its cloud's dominant
-  // cluster. Measured on the 100 office missions at 6 dB (bench/slam/README.md, session 18): mean error
-  // 0.6181 -> 0.6086 m, motes more than 5 m off 3 -> 2 of 800, the joined motes untouched. Scenario key
-  // slam.pending_from_grid.
-  bool pending_estimate_from_grid = true;
+  // cluster: with two modes, which one a cloud sits on depends on its random stream; the grid does not
+  // (bench/slam/README.md: 100 office missions at 6 dB, mean error 0.6181 -> 0.6086 m).
+  bool pending_from_grid = true;
+
+  static constexpr const char* kDefinedIn = "core/slam/range_only_slam.hpp";
+  // Not listed, as the host derives them from its world or the log: calibration (a table, from a file),
+  // walls, initial_pose(_cov), bounds, path_loss.rssi_offset_dbm.
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using config::Range;
+    v.field(c.init, {"init", "", {}, "how a new mote is initialised: particle_filter (the paper) or trilateration (the older baseline)"});
+    v.field(c.domain, {"domain", "", {}, "EKF update on the RSSI in dB, or on the range from eq. (1)"});
+    v.field(c.sigma_db, {"sigma_db", "dB", Range::between(0.1, 30), "the shadowing sigma the filter assumes (and its analytic range-sigma table)"});
+    v.field(c.median_window, {"median_window", "", Range::between(1, 31), "RSSI median pre-filter length per mote (1 = none)"});
+    v.field(c.gate_nis, {"gate_nis", "", Range::between(0, 1e6), "Mahalanobis gate on a packet's innovation (<= 0: none)"});
+    v.field(c.second_order, {"second_order", "", {}, "second-order EKF terms of the range model"});
+    v.field(c.shadowing_decorrelation_m, {"shadowing_decorrelation_m", "m", Range::between(0, 1000), "decorrelation distance of the shadowing the filter assumes (0: packets independent, the paper)"});
+    v.field(c.track_shadowing, {"track_shadowing", "", {}, "track each mote's shadowing as a state (exact AR(1) likelihood) instead of inflating variances"});
+    v.field(c.independent_noise_db, {"independent_noise_db", "dB", Range::between(0.1, 30), "with track_shadowing: per-packet noise on top of the shadowing"});
+    v.field(c.rival_margin, {"rival_margin", "", Range::between(0, 1000), "a joined mote is initialised again when a place away from it explains its packets better by this log-likelihood (0: off)"});
+    v.field(c.pending_from_grid, {"pending_from_grid", "", {}, "a mote still initialising is reported at its likelihood grid's posterior mode, not its cloud's cluster"});
+    v.section("path_loss", c.path_loss);
+    v.section("motion_noise", c.motion);
+    v.section("odometry_bias", c.odometry_bias);
+    v.section("particle_filter", c.particle_filter);
+    v.section("trilateration", c.trilateration);
+    v.section("reinitialisation", c.reinitialisation);
+  }
 };
 
 inline constexpr double kMaxShadowingCorrelation = 0.98;
@@ -157,8 +196,8 @@ class RangeOnlySlam {
   // later one, gives that disc no weight and draws no recovery particle there. A mote in the EKF whose
   // estimate lies in the disc leaves the EKF and is initialised again, as a biased one is (reinitialise).
   // Why: a particle filter that converged on the wrong mode stays there while the packets along the route
-  // favour it, and a failed camera search is evidence the radio cannot give (bench/mission/README.md,
-  // session 11). The trilateration baseline does not place a mote in a disc either. False, and nothing
+  // favour it, and a failed camera search is evidence the radio cannot give (bench/mission/README.md).
+  // The trilateration baseline does not place a mote in a disc either. False, and nothing
   // changes, when the mote was never heard, the disc is degenerate (non-finite, radius <= 0), or the discs
   // would leave less than kMinFreeShare of the environment to the mote: a filter with nowhere to go would
   // weigh every particle zero and never converge.

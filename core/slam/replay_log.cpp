@@ -76,8 +76,8 @@ std::string fmt(double v) {
 }  // namespace
 
 const std::string* ReplayLog::find_meta(const std::string& key) const {
-  for (const auto& [k, v] : meta)
-    if (k == key) return &v;
+  for (const auto& row : meta)
+    if (row.key == key) return &row.value;
   return nullptr;
 }
 
@@ -87,6 +87,7 @@ common::Time event_time(const ReplayEvent& e) {
 
 ReplayLog read_replay_log_text(const std::string& text, const std::string& source_name) {
   ReplayLog log;
+  log.source = source_name;
   std::istringstream in(text);
   std::string raw;
   std::size_t line_no = 0;
@@ -101,9 +102,11 @@ ReplayLog read_replay_log_text(const std::string& text, const std::string& sourc
     if (!header) {
       if (f.size() != 2 || f[0] != "smartobj-replay")
         p.fail("expected header 'smartobj-replay," + std::to_string(kReplayFormatVersion) + "'");
-      if (p.integer(f[1], "format version") != kReplayFormatVersion)
+      const auto version = p.integer(f[1], "format version");
+      if (version < kOldestReplayFormatVersion || version > kReplayFormatVersion)
         p.fail("unsupported format version '" + std::string(f[1]) + "', this reader knows " +
-               std::to_string(kReplayFormatVersion));
+               std::to_string(kOldestReplayFormatVersion) + " to " + std::to_string(kReplayFormatVersion));
+      log.version = static_cast<int>(version);
       header = true;
       continue;
     }
@@ -162,12 +165,12 @@ ReplayLog read_replay_log_text(const std::string& text, const std::string& sourc
       // The value is the rest of the line after "meta,key," (it may hold commas).
       const auto first = line.find(',');
       const auto second = line.find(',', first + 1);
-      log.meta.emplace_back(std::string(f[1]), std::string(trim(line.substr(second + 1))));
+      log.meta.push_back({std::string(f[1]), std::string(trim(line.substr(second + 1))), line_no});
     } else {
       p.fail("expected a record kind (odom, rssi, range, camera_fix, heading_fix, exclusion, truth_pose, truth_mote, meta), got '" + std::string(kind) + "'");
     }
   }
-  if (!header) throw ReplayLogError(source_name + ":" + std::to_string(line_no) + ": expected header 'smartobj-replay,1', file is empty");
+  if (!header) throw ReplayLogError(source_name + ":" + std::to_string(line_no) + ": expected header 'smartobj-replay," + std::to_string(kReplayFormatVersion) + "', file is empty");
   return log;
 }
 
@@ -181,7 +184,7 @@ ReplayLog read_replay_log_file(const std::string& path) {
 
 void write_replay_log(std::ostream& out, const ReplayLog& log) {
   out << "smartobj-replay," << kReplayFormatVersion << "\n";
-  for (const auto& [k, v] : log.meta) out << "meta," << k << "," << v << "\n";
+  for (const auto& row : log.meta) out << "meta," << row.key << "," << row.value << "\n";
   for (const auto& [id, p] : log.truth_motes) out << "truth_mote," << id << "," << fmt(p.x) << "," << fmt(p.y) << "\n";
   // Truth poses are interleaved with the events by time so the file reads as a chronicle.
   std::size_t t = 0;

@@ -28,7 +28,10 @@ class ReplayLogError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr int kReplayFormatVersion = 1;
+// Version 2 names its meta keys as the scenario's `slam:` section does (core/slam/replay_meta.hpp); version 1
+// logs are still read, their keys renamed.
+inline constexpr int kReplayFormatVersion = 2;
+inline constexpr int kOldestReplayFormatVersion = 1;
 
 // A range already converted by the recorder (e.g. a UWB or ultrasonic sensor, or an old dataset).
 struct RangeRecord {
@@ -45,8 +48,18 @@ struct TruthPose {
   common::Pose2D pose;
 };
 
+// A `meta,key,value` row; `line` is its line in the file (0 for rows made in memory).
+struct MetaRow {
+  std::string key;
+  std::string value;
+  std::size_t line = 0;
+  bool operator==(const MetaRow& o) const { return key == o.key && value == o.value; }
+};
+
 struct ReplayLog {
-  std::vector<std::pair<std::string, std::string>> meta;  // in file order
+  std::string source;                                     // the file name, for messages
+  int version = kReplayFormatVersion;                     // of the file it was read from
+  std::vector<MetaRow> meta;                              // in file order
   std::vector<ReplayEvent> events;                        // time-ordered, as processed
   std::vector<TruthPose> truth_poses;
   std::map<std::uint16_t, common::Point2D> truth_motes;

@@ -1,47 +1,7 @@
 #include "core/slam/replay_run.hpp"
 
-#include <charconv>
-#include <cmath>
-#include <string_view>
 
 namespace smartobj::core::slam {
-namespace {
-
-std::vector<double> parse_numbers(const std::string& key, const std::string& value) {
-  std::vector<double> out;
-  std::string_view s(value);
-  while (true) {
-    const auto c = s.find(',');
-    std::string_view f = s.substr(0, c);
-    while (!f.empty() && f.front() == ' ') f.remove_prefix(1);
-    while (!f.empty() && f.back() == ' ') f.remove_suffix(1);
-    double v = 0.0;
-    const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
-    if (f.empty() || r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(v))
-      throw ReplayLogError("meta " + key + ": expected numbers, got '" + value + "'");
-    out.push_back(v);
-    if (c == std::string_view::npos) break;
-    s.remove_prefix(c + 1);
-  }
-  return out;
-}
-
-}  // namespace
-
-void apply_replay_meta(const ReplayLog& log, RangeOnlySlamConfig& config) {
-  if (const auto* v = log.find_meta("sigma_db")) {
-    const auto n = parse_numbers("sigma_db", *v);
-    if (n.size() != 1 || !(n[0] > 0.0)) throw ReplayLogError("meta sigma_db: expected one number > 0, got '" + *v + "'");
-    config.sigma_db = n[0];
-  }
-  if (const auto* v = log.find_meta("bounds_m")) {
-    const auto n = parse_numbers("bounds_m", *v);
-    if (n.size() != 4 || !(n[2] > n[0]) || !(n[3] > n[1]))
-      throw ReplayLogError("meta bounds_m: expected 'min_x,min_y,max_x,max_y' with max > min, got '" + *v + "'");
-    config.bounds = {n[0], n[1], n[2], n[3]};
-  }
-}
-
 ReplayResult run_replay(const ReplayLog& log, const RangeOnlySlamConfig& config, std::uint64_t seed) {
   RangeOnlySlam slam(config, common::Rng::stream(seed, "slam"));
   ReplayResult result;

@@ -8,6 +8,7 @@
 
 #include "core/slam/range_only_slam.hpp"
 #include "core/slam/replay_log.hpp"
+#include "core/slam/replay_meta.hpp"
 
 namespace smartobj::core::slam {
 
@@ -17,10 +18,6 @@ struct ReplayResult {
   Eigen::Matrix3d final_pose_cov = Eigen::Matrix3d::Zero();
   std::vector<MoteEstimate> motes;     // by increasing id
 };
-
-// Known meta keys override the config: `sigma_db,<dB>` and `bounds_m,<min_x>,<min_y>,<max_x>,<max_y>`.
-// Throws ReplayLogError on a malformed known key (unknown keys are kept for the reader's use only).
-void apply_replay_meta(const ReplayLog& log, RangeOnlySlamConfig& config);
 
 // Range records are turned back into dBm with the config's path-loss model (the exact inverse of eq. (1)),
 // so they flow through the same pipeline as RSSI rows.

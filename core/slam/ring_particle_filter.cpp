@@ -37,7 +37,7 @@ RingParticleFilter::RingParticleFilter(const RingParticleFilterConfig& config, c
       walls_(std::move(walls)),
       grid_(bounds, config.ambiguity_grid_cells),
       shadow_var_(sigma_db, config.independent_noise_db) {
-  assert(config_.num_particles > 0 && bounds_.area() > 0.0);
+  assert(config_.particles > 0 && bounds_.area() > 0.0);
   const double diag = std::hypot(bounds_.width(), bounds_.height());
   // Floor density: an outlier is uniform over the measurement's plausible span in the environment.
   const double span = domain_ == MeasurementDomain::kRange
@@ -129,7 +129,7 @@ void RingParticleFilter::draw_uniform(Particle& p, common::Rng& rng) const {
 }
 
 void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
-  const auto n = static_cast<std::size_t>(config_.num_particles);
+  const auto n = static_cast<std::size_t>(config_.particles);
   xs_.assign(n, 0.0);
   ys_.assign(n, 0.0);
   logw_.assign(n, 0.0);
@@ -232,7 +232,7 @@ void RingParticleFilter::add_evidence(const RingMeasurement& m) {
 }
 
 void RingParticleFilter::restart(common::Rng& rng) {
-  const auto n = static_cast<std::size_t>(config_.num_particles);
+  const auto n = static_cast<std::size_t>(config_.particles);
   const std::vector<Eigen::Vector2d> places = grid_.sample(n, rng);
   xs_.assign(n, 0.0);
   ys_.assign(n, 0.0);

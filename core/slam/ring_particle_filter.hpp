@@ -45,7 +45,7 @@
 //    cloud hopped between modes 4-5 m apart until one hop joined the EKF (seeds 5, 74). Each of the 4 motes
 //    of 800 more than 5 m off there (seeds 5, 34, 74, 83) reached its wrong place in such a jump. Replayed on
 //    the same 100 missions' data this rule alone leaves 2 motes that far off (seed 83's and a new one) and
-//    takes the mean error from 0.705 to 0.625 m (bench/slam/README.md, session 15).
+//    takes the mean error from 0.705 to 0.625 m (bench/slam/README.md).
 //  - The first ring is an importance sample: weight = likelihood / proposal density, the prior being
 //    uniform over the environment (particles outside the bounds get zero weight).
 //  - Convergence: a mean-shift step finds the dominant cluster (weight within cluster_radius_m of its mean);
@@ -59,6 +59,7 @@
 
 #include <Eigen/Core>
 
+#include "core/common/config_fields.hpp"
 #include "core/common/rng.hpp"
 #include "core/common/time.hpp"
 #include "core/ranging/calibration_table.hpp"
@@ -72,7 +73,7 @@
 namespace smartobj::core::slam {
 
 struct RingParticleFilterConfig {
-  int num_particles = 1000;
+  int particles = 1000;
   double uniform_fraction = 0.05;       // PAPER.md 3.2: "about 5 %"
   double outlier_probability = 0.05;    // eps of the likelihood floor
   double roughening = 0.5;              // fraction of the regularised-PF optimal kernel bandwidth (.cpp)
@@ -106,6 +107,28 @@ struct RingParticleFilterConfig {
   // RangeOnlySlam sets both from RangeOnlySlamConfig::track_shadowing / independent_noise_db.
   bool track_shadowing = false;
   double independent_noise_db = 2.0;
+
+  static constexpr const char* kDefinedIn = "core/slam/ring_particle_filter.hpp";
+  // track_shadowing and independent_noise_db are not listed: RangeOnlySlam sets them from its own settings.
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using config::Range;
+    v.field(c.particles, {"particles", "", Range::between(50, 1'000'000), "particles per initialising mote"});
+    v.field(c.uniform_fraction, {"uniform_fraction", "", Range::between(0, 0.5), "share of particles redrawn uniformly over the environment (PAPER.md 3.2: about 5 %)"});
+    v.field(c.outlier_probability, {"outlier_probability", "", Range::between(0, 0.5), "floor of a packet's likelihood: the chance it is an outlier"});
+    v.field(c.roughening, {"roughening", "", Range::between(0, 10), "resampling jitter, as a fraction of the regularised-PF optimal bandwidth"});
+    v.field(c.min_roughening_m, {"min_roughening_m", "m", Range::between(0, 10), "least resampling jitter"});
+    v.field(c.cluster_radius_m, {"cluster_radius_m", "m", Range::between(0.1, 100), "radius of the dominant cluster the convergence test looks at"});
+    v.field(c.min_cluster_mass, {"min_cluster_mass", "", Range::between(0, 1), "converged: at least this weight inside the cluster"});
+    v.field(c.max_spread_m, {"max_spread_m", "m", Range::between(0.01, 100), "converged: the cluster's largest sigma at most this"});
+    v.field(c.min_ess_fraction, {"min_ess_fraction", "", Range::between(0, 1), "converged: effective sample size at least this fraction of the particles"});
+    v.field(c.min_updates, {"min_updates", "", Range::between(1, 100000), "converged: at least this many packets' worth of information"});
+    v.field(c.min_lateral_spread_m, {"min_lateral_spread_m", "m", Range::between(0, 100), "converged: the robot positions of the packets at least this far off a line"});
+    v.field(c.resample_ess_fraction, {"resample_ess_fraction", "", Range::between(0, 1), "resample when the effective sample size falls below this fraction"});
+    v.field(c.ambiguity_radius_m, {"ambiguity_radius_m", "m", Range::between(0.1, 100), "a rival place must be at least this far from the cluster"});
+    v.field(c.ambiguity_margin, {"ambiguity_margin", "", Range::between(0, 1000), "not converged while a rival place explains the packets within this log-likelihood; 0: off"});
+    v.field(c.ambiguity_grid_cells, {"ambiguity_grid_cells", "", Range::between(16, 1'000'000), "cells of the likelihood grid over the environment"});
+  }
 };
 
 // What the filter is told by each packet: the robot position (and its uncertainty) and the measurement.

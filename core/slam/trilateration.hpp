@@ -11,11 +11,21 @@
 
 #include <Eigen/Core>
 
+#include "core/common/config_fields.hpp"
+
 namespace smartobj::core::slam {
 
 struct TrilaterationConfig {
   double min_baseline_m = 2.0;   // second position this far from the first; third this far off their line
   int gauss_newton_iterations = 8;
+
+  static constexpr const char* kDefinedIn = "core/slam/trilateration.hpp";
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using config::Range;
+    v.field(c.min_baseline_m, {"min_baseline_m", "m", Range::between(0.01, 100), "the three positions' least spacing and offset from a line"});
+    v.field(c.gauss_newton_iterations, {"gauss_newton_iterations", "", Range::between(1, 100), "iterations of the least-squares fix"});
+  }
 };
 
 struct TrilaterationResult {

@@ -9,6 +9,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/common/config_fields.hpp"
+
 namespace smartobj::core::vision {
 
 enum class DescriptorNorm {
@@ -24,6 +26,15 @@ std::string_view method_name(Method m);
 bool parse_method(std::string_view name, Method& out);
 DescriptorNorm method_norm(Method m);
 int method_descriptor_bytes(Method m);
+}  // namespace smartobj::core::vision
+
+template <>
+struct smartobj::core::config::EnumNames<smartobj::core::vision::Method> {
+  static constexpr std::array values{std::pair{vision::Method::kMobif, "mobif"}, std::pair{vision::Method::kSift, "sift"},
+                                     std::pair{vision::Method::kOrb, "orb"}, std::pair{vision::Method::kAkaze, "akaze"}};
+};
+
+namespace smartobj::core::vision {
 
 // Motion blur predicted from odometry over the exposure (optional input of an extractor).
 // Either a uniform blur (angle, length) or, when `field` is set, a per-pixel blur vector field

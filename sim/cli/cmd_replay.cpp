@@ -6,10 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/ranging/calibration_table.hpp"
+#include "core/slam/mote_table.hpp"
+#include "core/slam/replay_meta.hpp"
 #include "core/slam/replay_run.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
-#include "sim/cosim/slam_records.hpp"
 #include "sim/output/run_directory.hpp"
 #include "sim/output/trajectory.hpp"
 
@@ -48,7 +49,7 @@ int run_replay_command(const ReplayArgs& args) {
   std::uint64_t seed = 1;
   try {
     log = core::slam::read_replay_log_file(args.log);
-    config = cosim::slam_config_from_meta(log, seed);
+    if (const auto given = core::slam::apply_replay_meta(log, config)) seed = *given;
   } catch (const core::slam::ReplayLogError& e) {
     std::cerr << args.log << ": error: " << e.what() << "\n";
     return kExitScenario;
@@ -60,7 +61,7 @@ int run_replay_command(const ReplayArgs& args) {
   try {
     const core::slam::ReplayResult result = core::slam::run_replay(log, config, seed);
     output::RunDirectory dir(args.out);
-    dir.write_text("motes.csv", cosim::motes_csv(result.motes));
+    dir.write_text("motes.csv", core::slam::motes_csv(result.motes));
     output::Trajectory path;
     for (const auto& p : result.trajectory) path.push_back({p.time, p.pose});
     dir.write_text("slam.tum", output::to_tum(path));

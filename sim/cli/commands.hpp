@@ -16,5 +16,6 @@ void add_merge_command(CLI::App& app, CommandResult& result);
 void add_render_command(CLI::App& app, CommandResult& result);
 void add_replay_command(CLI::App& app, CommandResult& result);
 void add_cloud_command(CLI::App& app, CommandResult& result);
+void add_schema_command(CLI::App& app, CommandResult& result);
 
 }  // namespace smartobj::sim::cli

@@ -10,6 +10,8 @@
 
 #include "core/robot/explorer.hpp"
 #include "core/robot/mission.hpp"
+#include "core/slam/mote_table.hpp"
+#include "core/slam/replay_meta.hpp"
 #include "sim/camera/camera_port.hpp"
 #include "sim/camera/simulated_camera.hpp"
 #include "sim/cosim/descriptor_store.hpp"
@@ -21,7 +23,6 @@
 #include "sim/cosim/radio_report.hpp"
 #include "sim/cosim/radio_setup.hpp"
 #include "sim/cosim/robot_setup.hpp"
-#include "sim/cosim/slam_records.hpp"
 #include "sim/kernel/kernel_timer.hpp"
 #include "sim/kernel/random_streams.hpp"
 #include "sim/kernel/simulator.hpp"
@@ -273,9 +274,9 @@ struct CoSimulation::Impl {
   void finish_map() {
     record.map = current_map();
     record.extra_files["slam.tum"] = output::to_tum(slam_path);
-    record.extra_files["motes.csv"] = motes_csv(explorer().slam().motes());
+    record.extra_files["motes.csv"] = core::slam::motes_csv(explorer().slam().motes());
     replay.meta.insert(replay.meta.begin(), {"source", "smartobj run " + scenario.name});
-    add_slam_meta(replay, explorer().slam().config(), scenario.run.seed);  // truth_motes: finish_metrics
+    core::slam::write_slam_meta(replay, explorer().slam().config(), scenario.run.seed);  // truth_motes: finish_metrics
     std::ostringstream text;
     core::slam::write_replay_log(text, replay);
     record.extra_files["replay.csv"] = text.str();

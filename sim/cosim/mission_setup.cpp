@@ -22,33 +22,15 @@ core::robot::FloorPlan floor_plan(const scenario::Scenario& s) {
 
 core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   const scenario::Mission& m = *s.mission;
-  core::robot::MissionConfig c;
+  // The robot's settings as given; what it knows of the world and of itself is derived here.
+  core::robot::MissionConfig c = m;
   c.explore = explorer_config(s);
-  c.targets = m.targets;
   if (m.floor_plan) c.floor_plan = floor_plan(s);
   // The planner keeps the body's half diagonal plus a margin for dead-reckoning drift off the walls.
   c.planner.clearance_m = std::hypot(s.robot.body_length_m, s.robot.body_width_m) / 2 + 0.03;
   c.planner.preferred_clearance_m = c.planner.clearance_m + 0.35;
   c.camera_mount = {s.robot.camera_mount.x_m, s.robot.camera_mount.y_m, s.robot.camera_mount.yaw,
                     s.robot.camera_mount.pitch, s.robot.camera_mount.z_m};
-  c.explore_timeout = core::common::Time::from_seconds(m.explore_timeout_s);
-  c.phase_timeout = core::common::Time::from_seconds(m.phase_timeout_s);
-  c.sleep_duration = core::common::Time::from_seconds(m.sleep_s);
-  c.search_radius_m = m.search_radius_m;
-  c.standoff_m = m.standoff_m;
-  c.scan_turn_rate_rad_s = m.scan_turn_rate_rad_s;
-  c.scan_half_width_rad = m.scan_half_width_rad;
-  c.scan_frame_spacing_rad = m.scan_frame_spacing_rad;
-  c.viewpoints = m.viewpoints;
-  c.retry_moved_m = m.retry_moved_m;
-  c.not_seen_radius_m = m.not_seen_radius_m;
-  c.max_learned_detour_m = m.max_learned_detour_m;
-  c.refine_frames = m.refine_frames;
-  c.localisation = m.localisation;
-  c.fuse_camera_fixes = m.fuse_camera;
-  c.floor_compass = m.floor_compass;
-  c.floor_grid_angle_rad = m.floor_grid_angle_rad;
-  c.compass_period = core::common::Time::from_seconds(m.compass_period_s);
   c.method = m.descriptors.method;
   return c;
 }

@@ -25,31 +25,19 @@ core::robot::ExplorerConfig explorer_config(const scenario::Scenario& s) {
   c.start = s.robot.start;
   c.control_period = core::common::Time::from_seconds(1.0 / s.run.controller_rate_hz);
 
-  c.discovery.hello_period = core::common::Time::from_seconds(s.slam.hello_period_s);
+  c.discovery = s.discovery;
   c.discovery.rssi_offset_dbm = s.radio.phy.rssi_offset_dbm;
   c.discovery.payload_bytes = s.radio.phy.payload_bytes;
 
+  // The filter's settings as given; what it is told of the world is derived here.
+  c.slam = s.slam;
   auto& slam = c.slam;
-  // The robot believes the paper's calibration (eq. 1 constants), whatever the world's channel really is.
+  // The robot believes eq. (1) with the radio's register offset, whatever the world's channel really is.
   slam.path_loss.rssi_offset_dbm = s.radio.phy.rssi_offset_dbm;
-  slam.sigma_db = s.slam.sigma_db;
-  slam.domain = s.slam.domain;
-  slam.init = s.slam.init;
-  slam.median_window = s.slam.median_window;
-  slam.gate_nis = s.slam.gate_nis;
-  slam.particle_filter.num_particles = s.slam.particles;
   if (!s.slam.calibration_file.empty())
     slam.calibration = core::ranging::CalibrationTable::from_csv_file(s.slam.calibration_file);
   slam.bounds = {s.bounds.min.x, s.bounds.min.y, s.bounds.max.x, s.bounds.max.y};
   if (s.slam.wall_losses) slam.walls = slam_walls(s);
-  slam.shadowing_decorrelation_m = s.slam.shadowing_decorrelation_m;
-  slam.track_shadowing = s.slam.track_shadowing;
-  slam.independent_noise_db = s.slam.independent_noise_db;
-  slam.particle_filter.ambiguity_margin = s.slam.ambiguity_margin;
-  slam.reinitialisation.enabled = s.slam.reinitialise;
-  slam.rival_margin = s.slam.rival_margin;
-  slam.pending_estimate_from_grid = s.slam.pending_from_grid;
-  slam.odometry_bias = {s.slam.curvature_bias_sigma_rad_per_m, s.slam.turn_scale_bias_sigma};
   return c;
 }
 

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <map>
 
-#include "sim/scenario/did_you_mean.hpp"
+#include "core/common/did_you_mean.hpp"
 #include "sim/scenario/section_parsers.hpp"
 
 namespace smartobj::sim::scenario {
@@ -42,7 +42,7 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
     const std::string what = "world.walls[" + std::to_string(i) + "]";
     if (!s.materials.count(w.material)) {
       std::string message = what + ".material: unknown material '" + w.material + "'";
-      if (const auto m = closest_match(w.material, material_names)) message += " (did you mean '" + *m + "'?)";
+      if (const auto m = core::common::closest_match(w.material, material_names)) message += " (did you mean '" + *m + "'?)";
       else message += "; define it under world.materials";
       throw ScenarioError(w.where, message);
     }
@@ -109,7 +109,7 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
     for (const std::string& t : s.mission->targets)
       if (std::find(smart_names.begin(), smart_names.end(), t) == smart_names.end()) {
         std::string message = "mission.targets: '" + t + "' is not the name of a smart object";
-        if (const auto m = closest_match(t, smart_names)) message += " (did you mean '" + *m + "'?)";
+        if (const auto m = core::common::closest_match(t, smart_names)) message += " (did you mean '" + *m + "'?)";
         throw ScenarioError(s.mission->where, message);
       }
   }

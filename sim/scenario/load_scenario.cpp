@@ -22,6 +22,7 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   if (const YAML::Node route = top.child("route")) parse_route(route, ctx, s.route);
   if (const YAML::Node run = top.child("run")) parse_run(run, ctx, s.run);
   if (const YAML::Node radio = top.child("radio")) parse_radio(radio, ctx, s.radio);
+  if (const YAML::Node discovery = top.child("discovery")) parse_discovery(discovery, ctx, s.discovery);
   if (const YAML::Node slam = top.child("slam")) parse_slam(slam, ctx, s.slam);
   if (const YAML::Node camera = top.child("camera")) parse_camera(camera, ctx, s.camera);
   if (top.has("mission")) parse_mission(top.child("mission"), ctx, s.mission.emplace());

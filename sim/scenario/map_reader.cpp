@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/scenario/did_you_mean.hpp"
+#include "core/common/did_you_mean.hpp"
 
 namespace smartobj::sim::scenario {
 
@@ -20,20 +20,6 @@ std::string format_number(double v) {
 bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
 
 }  // namespace
-
-bool Range::contains(double v) const {
-  if (min_exclusive ? v <= min : v < min) return false;
-  if (max_exclusive ? v >= max : v > max) return false;
-  return true;
-}
-
-std::string Range::describe() const {
-  const bool has_min = min > -1e299, has_max = max < 1e299;
-  if (has_min && has_max) return "a number in [" + format_number(min) + ", " + format_number(max) + "]";
-  if (has_min) return std::string("a number ") + (min_exclusive ? "> " : ">= ") + format_number(min);
-  if (has_max) return std::string("a number ") + (max_exclusive ? "< " : "<= ") + format_number(max);
-  return "a number";
-}
 
 SourceLocation location_of(const YAML::Node& node, const std::string& file) {
   const YAML::Mark mark = node.Mark();
@@ -156,7 +142,7 @@ void MapReader::missing(const std::string& key) const {
     if (kv.first.IsScalar() && std::find(known_.begin(), known_.end(), kv.first.Scalar()) == known_.end())
       unread.push_back(kv.first.Scalar());
   for (const auto& candidate : unread)
-    if (closest_match(candidate, {key}))
+    if (core::common::closest_match(candidate, {key}))
       throw ScenarioError(location_of(candidate), where + ": unknown key '" + candidate + "' (did you mean '" + key +
                                                       "'?); '" + key + "' is required");
   throw ScenarioError(location(), where + ": missing required key '" + key + "'");
@@ -173,7 +159,7 @@ void MapReader::finish() const {
     seen.push_back(key);
     if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
     std::string message = (path_.empty() ? std::string("scenario") : path_) + ": unknown key '" + key + "'";
-    if (const auto suggestion = closest_match(key, known_)) message += " (did you mean '" + *suggestion + "'?)";
+    if (const auto suggestion = core::common::closest_match(key, known_)) message += " (did you mean '" + *suggestion + "'?)";
     else {
       message += "; expected one of:";
       for (const auto& k : known_) message += " " + k;

@@ -8,22 +8,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/common/config_fields.hpp"
 #include "sim/scenario/scenario_error.hpp"
 
 namespace smartobj::sim::scenario {
 
-// Accepted interval of a number; open ends are infinite.
-struct Range {
-  double min = -1e300;
-  double max = 1e300;
-  bool min_exclusive = false;
-  bool max_exclusive = false;
-  static Range positive() { return {0.0, 1e300, true, false}; }
-  static Range non_negative() { return {0.0, 1e300, false, false}; }
-  static Range between(double lo, double hi) { return {lo, hi, false, false}; }
-  bool contains(double v) const;
-  std::string describe() const;
-};
+// Accepted interval of a number (core/common/config_fields.hpp).
+using Range = core::config::Range;
 
 class MapReader {
  public:

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "sim/scenario/did_you_mean.hpp"
+#include "core/common/did_you_mean.hpp"
 #include "sim/scenario/parse_helpers.hpp"
 #include "sim/scenario/section_parsers.hpp"
 
@@ -19,7 +19,7 @@ void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, s
     const auto& known = ctx.options->known_textures;
     if (!known.empty() && std::find(known.begin(), known.end(), name) == known.end()) {
       std::string message = map.path_of("texture") + ": unknown built-in texture '" + name + "'";
-      if (const auto s = closest_match(name, known)) message += " (did you mean '" + *s + "'?)";
+      if (const auto s = core::common::closest_match(name, known)) message += " (did you mean '" + *s + "'?)";
       throw ScenarioError(map.location_of("texture"), message);
     }
   } else {
@@ -78,11 +78,12 @@ SceneObject parse_object(const YAML::Node& node, const std::string& what, const 
       throw ScenarioError(map.location_of("descriptor_method"),
                           what + ".descriptor_method: only a smart object (with a mote_id) carries descriptors");
     const std::string method = map.string("descriptor_method", "");
-    core::vision::Method m{};
-    if (!core::vision::parse_method(method, m))
-      throw ScenarioError(map.location_of("descriptor_method"),
-                          what + ".descriptor_method: expected mobif, sift, orb or akaze, got '" + method + "'");
-    o.descriptor_method = m;
+    const auto m = core::config::enum_from_name<core::vision::Method>(method);
+    if (!m)
+      throw ScenarioError(map.location_of("descriptor_method"), what + ".descriptor_method: expected " +
+                                                                    core::config::enum_choices<core::vision::Method>() +
+                                                                    ", got '" + method + "'");
+    o.descriptor_method = *m;
   }
   map.finish();
   return o;

@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "core/common/pose2d.hpp"
+#include "core/robot/discovery.hpp"
 #include "core/robot/localisation.hpp"
+#include "core/robot/mission_config.hpp"
 #include "core/slam/measurement_model.hpp"
 #include "core/slam/range_only_slam.hpp"
 #include "core/vision/features.hpp"
@@ -131,45 +133,22 @@ struct Run {
   Outputs outputs;
 };
 
-// The robot's discovery and range-only SLAM settings (core/robot/discovery.hpp, core/slam): what the
-// robot's software is configured with, not properties of the world.
-struct Slam {
-  core::slam::InitMethod init = core::slam::InitMethod::kParticleFilter;
-  core::slam::MeasurementDomain domain = core::slam::MeasurementDomain::kDb;
-  double sigma_db = 4.0;            // the shadowing sigma the filter assumes
-  int median_window = 1;            // RSSI median pre-filter length (1 = none)
-  double gate_nis = 9.0;            // Mahalanobis gate on the innovation (<= 0 disables)
-  int particles = 1000;             // per initialising mote
-  std::string calibration_file;     // distance_m,sigma_m CSV (absolute); empty = analytic from sigma_db
-  double hello_period_s = 1.0;      // HELLO broadcast period while exploring
-  // The filter knows the walls and their materials' losses (core/ranging/wall_loss_model.hpp): the
-  // building's plan, as a floor plan is given to the mission's planner. False: the paper's free-space model.
+// The `slam:` section: the robot's range-only SLAM settings (core/slam/range_only_slam.hpp) and what the
+// filter is told of the building, from which the host derives the rest (sim/cosim/robot_setup.cpp).
+struct Slam : core::slam::RangeOnlySlamConfig {
+  // The filter knows the walls and their materials' losses (core/ranging/wall_loss_model.hpp): the building's
+  // plan, as a floor plan is given to the mission's planner. False: the paper's free-space model.
   bool wall_losses = false;
-  // Shadowing decorrelation distance the filter assumes (RangeOnlySlamConfig::shadowing_decorrelation_m);
-  // 0: packets independent (the paper).
-  double shadowing_decorrelation_m = 0.0;
-  // Track each mote's shadowing as a state, with independent_noise_db of per-packet noise on top
-  // (RangeOnlySlamConfig::track_shadowing). False: packets' variances inflated by their correlation.
-  bool track_shadowing = false;
-  double independent_noise_db = 2.0;
-  // A particle filter does not converge while another place explains the packets within this
-  // log-likelihood margin (RingParticleFilterConfig::ambiguity_margin); 0: the paper's cluster test alone.
-  double ambiguity_margin = 3.0;
-  // A mote whose innovations stay biased leaves the EKF and is initialised again
-  // (RangeOnlySlamConfig::reinitialisation). False: once joined, a mote stays (the paper).
-  bool reinitialise = true;
-  // With reinitialise: a mote is initialised again too when its packets, all of them, are explained better
-  // by a place away from its estimate than by any near it, by more than this log-likelihood margin
-  // (RangeOnlySlamConfig::rival_margin); 0: that test off.
-  double rival_margin = 6.0;
-  // A mote still initialising is reported and targeted at its likelihood grid's posterior mode, not its
-  // particles' dominant cluster (RangeOnlySlamConfig::pending_estimate_from_grid). False: the cloud's.
-  bool pending_from_grid = true;
-  // Prior sigmas of the odometry bias states the filter estimates (core/slam/odometry_bias.hpp): the
-  // heading drift per metre driven (b, rad/m) and the turn scale error (s). 0: not estimated (the paper).
-  double curvature_bias_sigma_rad_per_m = 0.0;
-  double turn_scale_bias_sigma = 0.0;
+  std::string calibration_file;  // distance_m,sigma_m CSV (absolute); empty = analytic from sigma_db
   SourceLocation where;
+
+  static constexpr const char* kDefinedIn = "sim/scenario/scenario.hpp";
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    v.base(core::config::as_base<core::slam::RangeOnlySlamConfig>(c));
+    v.field(c.wall_losses, {"wall_losses", "", {}, "the filter is told the walls and their materials' radio losses"});
+    v.field(c.calibration_file, {"calibration_file", "", {}, "distance_m,sigma_m CSV of the range sigma, relative to the scenario; absent: analytic from sigma_db"});
+  }
 };
 
 // How each smart object's manufacturer built the descriptor cloud stored in its mote (PAPER.md 4.2).
@@ -178,35 +157,32 @@ struct DescriptorSettings {
   std::vector<double> distances_m{1.0, 3.0, 5.0};
   double step_rad = 0.5235987755982988;  // 30 degrees between reference views
   std::size_t budget_bytes = 32 * 1024;  // of a 1 MB flash: the transfer time, not the flash, is the limit
+
+  static constexpr const char* kDefinedIn = "sim/scenario/scenario.hpp";
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using core::config::Range;
+    v.field(c.method, {"method", "", {}, "descriptor method of the clouds in the motes (and of the robot's frames)"});
+    v.field(c.distances_m, {"distances_m", "m", Range::between(0.3, 20), "distances of the reference views"});
+    v.field(c.step_rad, {"step", "rad", Range::between(0.087, 3.1416), "angle between reference views"});
+    v.field(c.budget_bytes, {"budget_bytes", "bytes", Range::between(1024, 1024 * 1024), "a cloud's size in the mote's flash"});
+  }
 };
 
-// The end-to-end mission (PAPER.md section 5): present = the robot runs it after exploring.
-struct Mission {
-  std::vector<std::string> targets;  // wanted object names; empty = every smart object discovered
-  bool floor_plan = true;            // the robot is given the walls and furniture (grid A*); else bump-and-recover
-  double explore_timeout_s = 400.0;
-  double search_radius_m = 1.8;      // where to stand, from the mote's radio estimate, to scan
-  double standoff_m = 1.3;           // final distance to the recognised object
-  double scan_turn_rate_rad_s = 0.6981317007977318;  // 40 deg/s
-  double scan_half_width_rad = 1.9198621771937625;   // sweep +-110 degrees around the radio estimate
-  double scan_frame_spacing_rad = 0.0;  // a scan frame within this of a heading already described is not; 0 = all
-  int viewpoints = 3;                // scan positions tried per target before giving up
-  double retry_moved_m = 0.0;        // search a failed target once more if its estimate moved this far; 0 = never
-  double not_seen_radius_m = 0.0;    // after a failed search, the mote is not this near where it looked; 0 = off
-  double max_learned_detour_m = 0.0; // a stall's obstacle that would lengthen the path more than this is not learned; 0 = always
-  double phase_timeout_s = 90.0;     // travel, transfer, scan and approach each
-  double sleep_s = 15.0;             // SLEEP sent to the other motes in Discovery Mode (covers the transfer)
-  int refine_frames = 3;             // still frames averaged for the refined position
-  // The pose the mission steers by and labels from: dead reckoning (default) or the SLAM estimate.
-  core::robot::Localisation localisation = core::robot::Localisation::kDeadReckoning;
-  bool fuse_camera = false;          // with localisation slam: camera fixes into the SLAM map, labels from it
-  // The floor compass: the heading read from the floor's grid of lines (core/vision/floor_compass.hpp), which
-  // runs at floor_grid_angle_rad in the map frame (0: along the x axis, as the simulated tiles do).
-  bool floor_compass = false;
-  double floor_grid_angle_rad = 0.0;
-  double compass_period_s = 1.0;     // a compass frame this often outside scanning and refining (each is rendered)
+// The end-to-end mission (PAPER.md section 5): present = the robot runs it after exploring. The robot's
+// settings (core/robot/mission_config.hpp) plus what the host derives the rest from.
+struct Mission : core::robot::MissionConfig {
+  bool floor_plan = true;  // the robot is given the walls and furniture (grid A*); else bump-and-recover
   DescriptorSettings descriptors;
   SourceLocation where;
+
+  static constexpr const char* kDefinedIn = "sim/scenario/scenario.hpp";
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    v.base(core::config::as_base<core::robot::MissionConfig>(c));
+    v.field(c.floor_plan, {"floor_plan", "", {}, "the robot is given the walls and furniture (grid A*); false: bump and recover"});
+    v.section("descriptors", c.descriptors);
+  }
 };
 
 struct Scenario {
@@ -222,6 +198,7 @@ struct Scenario {
   Route route;
   Run run;
   radio::RadioConfig radio;
+  core::robot::DiscoveryConfig discovery;  // rssi_offset_dbm and payload_bytes are radio.phy's
   Slam slam;
   camera::CameraConfig camera;  // the mount is robot.camera_mount
   std::optional<Mission> mission;  // absent: the robot only explores (drives the route and maps the motes)

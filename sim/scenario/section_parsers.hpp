@@ -32,6 +32,7 @@ void parse_route(const YAML::Node& node, const ParseContext& ctx, Route& out);
 void parse_run(const YAML::Node& node, const ParseContext& ctx, Run& out);
 void parse_radio(const YAML::Node& node, const ParseContext& ctx, radio::RadioConfig& out);
 void parse_slam(const YAML::Node& node, const ParseContext& ctx, Slam& out);
+void parse_discovery(const YAML::Node& node, const ParseContext& ctx, core::robot::DiscoveryConfig& out);
 void parse_camera(const YAML::Node& node, const ParseContext& ctx, camera::CameraConfig& out);
 void parse_mission(const YAML::Node& node, const ParseContext& ctx, Mission& out);
 void parse_lighting(const YAML::Node& node, const ParseContext& ctx, camera::Lighting& out);

@@ -6,6 +6,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "sim/scenario/field_yaml.hpp"
+
 namespace smartobj::sim::scenario {
 
 namespace {
@@ -239,24 +241,13 @@ void write_radio(YAML::Emitter& out, const radio::RadioConfig& r) {
 
 void write_slam(YAML::Emitter& out, const Slam& sl) {
   out << YAML::Key << "slam" << YAML::Value << YAML::BeginMap;
-  kv(out, "init", std::string(sl.init == core::slam::InitMethod::kParticleFilter ? "particle_filter" : "trilateration"));
-  kv(out, "domain", std::string(sl.domain == core::slam::MeasurementDomain::kDb ? "db" : "range"));
-  kv(out, "sigma_db", sl.sigma_db);
-  kv(out, "median_window", static_cast<std::int64_t>(sl.median_window));
-  kv(out, "gate_nis", sl.gate_nis);
-  kv(out, "particles", static_cast<std::int64_t>(sl.particles));
-  if (!sl.calibration_file.empty()) kv(out, "calibration_file", sl.calibration_file);
-  kv(out, "hello_period_s", sl.hello_period_s);
-  kv(out, "wall_losses", sl.wall_losses);
-  kv(out, "shadowing_decorrelation_m", sl.shadowing_decorrelation_m);
-  kv(out, "track_shadowing", sl.track_shadowing);
-  kv(out, "independent_noise_db", sl.independent_noise_db);
-  kv(out, "ambiguity_margin", sl.ambiguity_margin);
-  kv(out, "reinitialise", sl.reinitialise);
-  kv(out, "rival_margin", sl.rival_margin);
-  kv(out, "pending_from_grid", sl.pending_from_grid);
-  kv(out, "curvature_bias_sigma_rad_per_m", sl.curvature_bias_sigma_rad_per_m);
-  kv(out, "turn_scale_bias_sigma", sl.turn_scale_bias_sigma);
+  write_fields(out, sl);
+  out << YAML::EndMap;
+}
+
+void write_discovery(YAML::Emitter& out, const core::robot::DiscoveryConfig& d) {
+  out << YAML::Key << "discovery" << YAML::Value << YAML::BeginMap;
+  write_fields(out, d);
   out << YAML::EndMap;
 }
 
@@ -290,36 +281,7 @@ void write_camera(YAML::Emitter& out, const camera::CameraConfig& c) {
 
 void write_mission(YAML::Emitter& out, const Mission& m) {
   out << YAML::Key << "mission" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "targets" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const auto& t : m.targets) out << t;
-  out << YAML::EndSeq;
-  kv(out, "floor_plan", m.floor_plan);
-  kv(out, "explore_timeout_s", m.explore_timeout_s);
-  kv(out, "search_radius_m", m.search_radius_m);
-  kv(out, "standoff_m", m.standoff_m);
-  kv(out, "scan_turn_rate", m.scan_turn_rate_rad_s);
-  kv(out, "scan_half_width", m.scan_half_width_rad);
-  kv(out, "scan_frame_spacing", m.scan_frame_spacing_rad);
-  kv(out, "viewpoints", static_cast<std::int64_t>(m.viewpoints));
-  kv(out, "retry_moved_m", m.retry_moved_m);
-  kv(out, "not_seen_radius_m", m.not_seen_radius_m);
-  kv(out, "max_learned_detour_m", m.max_learned_detour_m);
-  kv(out, "phase_timeout_s", m.phase_timeout_s);
-  kv(out, "sleep_s", m.sleep_s);
-  kv(out, "refine_frames", static_cast<std::int64_t>(m.refine_frames));
-  kv(out, "localisation", std::string(core::robot::to_string(m.localisation)));
-  kv(out, "fuse_camera", m.fuse_camera);
-  kv(out, "floor_compass", m.floor_compass);
-  kv(out, "floor_grid_angle", m.floor_grid_angle_rad);
-  kv(out, "compass_period_s", m.compass_period_s);
-  out << YAML::Key << "descriptors" << YAML::Value << YAML::BeginMap;
-  kv(out, "method", std::string(core::vision::method_name(m.descriptors.method)));
-  out << YAML::Key << "distances_m" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (double d : m.descriptors.distances_m) out << number(d);
-  out << YAML::EndSeq;
-  kv(out, "step", m.descriptors.step_rad);
-  kv(out, "budget_bytes", static_cast<std::int64_t>(m.descriptors.budget_bytes));
-  out << YAML::EndMap;
+  write_fields(out, m);
   out << YAML::EndMap;
 }
 
@@ -342,6 +304,7 @@ std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
   write_route(out, s.route);
   write_run(out, s.run, info.seed);
   write_radio(out, s.radio);
+  write_discovery(out, s.discovery);
   write_slam(out, s.slam);
   write_camera(out, s.camera);
   if (s.mission) write_mission(out, *s.mission);

@@ -89,7 +89,7 @@ TEST(RangeOnlySlam, CloudIsVisibleWhileInitialising) {
   const auto clouds = slam.particle_clouds();
   ASSERT_EQ(clouds.size(), 1u);
   EXPECT_EQ(clouds[0].id, 4);
-  EXPECT_EQ(clouds[0].particles.size(), static_cast<std::size_t>(cfg.particle_filter.num_particles));
+  EXPECT_EQ(clouds[0].particles.size(), static_cast<std::size_t>(cfg.particle_filter.particles));
   EXPECT_FALSE(slam.mote(4)->initialized);
 }
 

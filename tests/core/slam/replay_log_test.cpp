@@ -133,8 +133,8 @@ std::string read_error(const std::string& text) {
 }
 
 TEST(ReplayLog, ErrorsNameSourceLineAndExpectation) {
-  EXPECT_NE(read_error("odom,1,2,3\n").find("run.csv:1: expected header 'smartobj-replay,1'"), std::string::npos);
-  EXPECT_NE(read_error("smartobj-replay,2\n").find("run.csv:1: unsupported format version"), std::string::npos);
+  EXPECT_NE(read_error("odom,1,2,3\n").find("run.csv:1: expected header 'smartobj-replay,2'"), std::string::npos);
+  EXPECT_NE(read_error("smartobj-replay,3\n").find("run.csv:1: unsupported format version"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\nodom,1,0.1\n").find("run.csv:2: expected 4 fields 'odom,time_ns,delta_distance_m,delta_theta_rad'"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\n# c\nrssi,5,70000,-60\n").find("run.csv:3: expected mote_id in 0..65535"), std::string::npos);
   EXPECT_NE(read_error("smartobj-replay,1\nrssi,5,1,loud\n").find("run.csv:2: expected rssi_dbm as a finite number"), std::string::npos);

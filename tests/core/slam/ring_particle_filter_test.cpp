@@ -228,7 +228,7 @@ TEST_P(RingPf, RestartDrawsTheCloudFromAllThePackets) {
   pf.restart(rng);
   ASSERT_TRUE(pf.converged());
   EXPECT_LT((pf.estimate().mean - mote).norm(), 0.5);
-  EXPECT_NEAR(pf.last_ess(), RingParticleFilterConfig{}.num_particles, 1e-6);
+  EXPECT_NEAR(pf.last_ess(), RingParticleFilterConfig{}.particles, 1e-6);
   // A later packet is an ordinary SIR step on the restarted cloud.
   const Eigen::Vector2d r = robot_at(200);
   pf.update({r, Eigen::Matrix2d::Zero(), fx.model.expected_dbm((mote - r).norm())}, rng);

@@ -4,12 +4,28 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
+#include "core/common/config_text.hpp"
+
 #include <string>
 
 #include "sim/scenario/load_scenario.hpp"
 
 namespace smartobj::sim::scenario {
 namespace {
+
+// Every setting of a field list, compared as its exact text (core/common/config_text.hpp).
+template <class C>
+void expect_same_fields(const C& a, const C& b, const std::string& prefix) {
+  std::map<std::string, std::string> first;
+  core::config::for_each_field(a, [&](const std::string& k, const auto& v, const core::config::Field&, const char*) {
+    first[k] = core::config::to_text(v);
+  });
+  core::config::for_each_field(b, [&](const std::string& k, const auto& v, const core::config::Field&, const char*) {
+    EXPECT_EQ(first[k], core::config::to_text(v)) << prefix << k;
+  });
+}
 
 void expect_same_point(const Point2D& a, const Point2D& b, const std::string& what) {
   EXPECT_EQ(a.x, b.x) << what;
@@ -99,22 +115,8 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.route.cruise_speed_mps, b.route.cruise_speed_mps);
   EXPECT_EQ(a.route.goal_tolerance_m, b.route.goal_tolerance_m);
   EXPECT_EQ(a.route.localisation, b.route.localisation);
-  EXPECT_EQ(a.slam.init, b.slam.init);
-  EXPECT_EQ(a.slam.domain, b.slam.domain);
-  EXPECT_EQ(a.slam.sigma_db, b.slam.sigma_db);
-  EXPECT_EQ(a.slam.median_window, b.slam.median_window);
-  EXPECT_EQ(a.slam.gate_nis, b.slam.gate_nis);
-  EXPECT_EQ(a.slam.particles, b.slam.particles);
-  EXPECT_EQ(a.slam.hello_period_s, b.slam.hello_period_s);
-  EXPECT_EQ(a.slam.wall_losses, b.slam.wall_losses);
-  EXPECT_EQ(a.slam.shadowing_decorrelation_m, b.slam.shadowing_decorrelation_m);
-  EXPECT_EQ(a.slam.track_shadowing, b.slam.track_shadowing);
-  EXPECT_EQ(a.slam.independent_noise_db, b.slam.independent_noise_db);
-  EXPECT_EQ(a.slam.ambiguity_margin, b.slam.ambiguity_margin);
-  EXPECT_EQ(a.slam.rival_margin, b.slam.rival_margin);
-  EXPECT_EQ(a.slam.reinitialise, b.slam.reinitialise);
-  EXPECT_EQ(a.slam.curvature_bias_sigma_rad_per_m, b.slam.curvature_bias_sigma_rad_per_m);
-  EXPECT_EQ(a.slam.turn_scale_bias_sigma, b.slam.turn_scale_bias_sigma);
+  expect_same_fields(a.slam, b.slam, "slam.");
+  expect_same_fields(a.discovery, b.discovery, "discovery.");
   EXPECT_EQ(a.run.duration_s, b.run.duration_s);
   EXPECT_EQ(a.run.physics_step_s, b.run.physics_step_s);
   EXPECT_EQ(a.run.odometry_rate_hz, b.run.odometry_rate_hz);
@@ -170,31 +172,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(c.blur.max_px_per_subframe, d.blur.max_px_per_subframe);
   ASSERT_EQ(a.mission.has_value(), b.mission.has_value());
   if (!a.mission) return;
-  const Mission &m = *a.mission, &n = *b.mission;
-  EXPECT_EQ(m.targets, n.targets);
-  EXPECT_EQ(m.floor_plan, n.floor_plan);
-  EXPECT_EQ(m.explore_timeout_s, n.explore_timeout_s);
-  EXPECT_EQ(m.search_radius_m, n.search_radius_m);
-  EXPECT_EQ(m.standoff_m, n.standoff_m);
-  EXPECT_EQ(m.scan_turn_rate_rad_s, n.scan_turn_rate_rad_s);
-  EXPECT_EQ(m.scan_half_width_rad, n.scan_half_width_rad);
-  EXPECT_EQ(m.scan_frame_spacing_rad, n.scan_frame_spacing_rad);
-  EXPECT_EQ(m.viewpoints, n.viewpoints);
-  EXPECT_EQ(m.retry_moved_m, n.retry_moved_m);
-  EXPECT_EQ(m.not_seen_radius_m, n.not_seen_radius_m);
-  EXPECT_EQ(m.max_learned_detour_m, n.max_learned_detour_m);
-  EXPECT_EQ(m.phase_timeout_s, n.phase_timeout_s);
-  EXPECT_EQ(m.sleep_s, n.sleep_s);
-  EXPECT_EQ(m.refine_frames, n.refine_frames);
-  EXPECT_EQ(m.localisation, n.localisation);
-  EXPECT_EQ(m.fuse_camera, n.fuse_camera);
-  EXPECT_EQ(m.floor_compass, n.floor_compass);
-  EXPECT_EQ(m.floor_grid_angle_rad, n.floor_grid_angle_rad);
-  EXPECT_EQ(m.compass_period_s, n.compass_period_s);
-  EXPECT_EQ(m.descriptors.method, n.descriptors.method);
-  EXPECT_EQ(m.descriptors.distances_m, n.descriptors.distances_m);
-  EXPECT_EQ(m.descriptors.step_rad, n.descriptors.step_rad);
-  EXPECT_EQ(m.descriptors.budget_bytes, n.descriptors.budget_bytes);
+  expect_same_fields(*a.mission, *b.mission, "mission.");
 }
 
 // load -> write -> load -> write: the two texts are identical and the structs match.

@@ -3,4 +3,5 @@ world:
 robot:
   start: {x: 1, y: 1}
 slam:
-  ambiguity_margin: -1
+  particle_filter:
+    ambiguity_margin: -1

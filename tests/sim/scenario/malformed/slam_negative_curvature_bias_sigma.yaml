@@ -3,4 +3,5 @@ world:
 robot:
   start: {x: 1, y: 1}
 slam:
-  curvature_bias_sigma_rad_per_m: -0.01
+  odometry_bias:
+    curvature_sigma_rad_per_m: -0.01

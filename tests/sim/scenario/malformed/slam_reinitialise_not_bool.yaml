@@ -3,4 +3,4 @@ world:
 robot:
   start: {x: 1, y: 1}
 slam:
-  reinitialise: yes please
+  reinitialisation: {enabled: yes please}

@@ -24,7 +24,7 @@ route:
   waypoints: [[-3, 0], [3, 0]]
   cruise_speed_mps: 0.30000000000000004
   localisation: slam
-slam: {curvature_bias_sigma_rad_per_m: 0.01, turn_scale_bias_sigma: 0.005}
+slam: {odometry_bias: {curvature_sigma_rad_per_m: 0.01, turn_scale_sigma: 0.005}}
 run:
   duration_s: 12.5
   physics_step_s: 0.005

@@ -1,8 +1,8 @@
-#include "sim/scenario/did_you_mean.hpp"
+#include "core/common/did_you_mean.hpp"
 
 #include <algorithm>
 
-namespace smartobj::sim::scenario {
+namespace smartobj::core::common {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   // Damerau-free Levenshtein with a rolling row; keys are short.
@@ -37,4 +37,4 @@ std::optional<std::string> closest_match(std::string_view word, const std::vecto
   return best;
 }
 
-}  // namespace smartobj::sim::scenario
+}  // namespace smartobj::core::common

@@ -1,8 +1,8 @@
-#include "sim/scenario/did_you_mean.hpp"
+#include "core/common/did_you_mean.hpp"
 
 #include <gtest/gtest.h>
 
-namespace smartobj::sim::scenario {
+namespace smartobj::core::common {
 namespace {
 
 TEST(EditDistance, CountsInsertionsDeletionsAndSubstitutions) {
@@ -44,4 +44,4 @@ TEST(ClosestMatch, PrefersTheNearestAndTheFirstOnTies) {
 }
 
 }  // namespace
-}  // namespace smartobj::sim::scenario
+}  // namespace smartobj::core::common

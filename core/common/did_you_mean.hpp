@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-namespace smartobj::sim::scenario {
+namespace smartobj::core::common {
 
 // The closest candidate to `word` by edit distance, if it is close enough to be a plausible typo
 // (at most a third of the word's length, at least 1 edit; none for words under 3 letters).
@@ -12,4 +12,4 @@ std::optional<std::string> closest_match(std::string_view word, const std::vecto
 
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
-}  // namespace smartobj::sim::scenario
+}  // namespace smartobj::core::common

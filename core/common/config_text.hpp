@@ -1,0 +1,52 @@
+#pragma once
+// A setting's value as one line of text (replay meta rows, `--set KEY=VALUE`): numbers in their shortest exact
+// form, so text -> value -> text is lossless; booleans `true`/`false` (`1`/`0` read too); times in seconds;
+// lists comma-separated.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/common/config_fields.hpp"
+#include "core/common/time.hpp"
+
+namespace smartobj::core::config {
+
+std::string shortest(double v);
+
+std::string to_text(double v);
+std::string to_text(int v);
+std::string to_text(bool v);
+std::string to_text(std::size_t v);
+std::string to_text(std::uint16_t v);
+std::string to_text(common::Time v);
+std::string to_text(const std::string& v);
+std::string to_text(const std::vector<std::string>& v);
+std::string to_text(const std::vector<double>& v);
+template <NamedEnum E>
+std::string to_text(E v) {
+  return enum_name(v);
+}
+
+// Each parses `text` into `out` and checks `f.range`; on failure returns what was expected ("a number in
+// [0.1, 30], got 'x'") and leaves `out` untouched.
+std::optional<std::string> from_text(std::string_view text, const Field& f, double& out);
+std::optional<std::string> from_text(std::string_view text, const Field& f, int& out);
+std::optional<std::string> from_text(std::string_view text, const Field& f, bool& out);
+std::optional<std::string> from_text(std::string_view text, const Field& f, std::size_t& out);
+std::optional<std::string> from_text(std::string_view text, const Field& f, std::uint16_t& out);
+std::optional<std::string> from_text(std::string_view text, const Field& f, common::Time& out);
+std::optional<std::string> from_text(std::string_view text, const Field& f, std::string& out);
+std::optional<std::string> from_text(std::string_view text, const Field& f, std::vector<std::string>& out);
+std::optional<std::string> from_text(std::string_view text, const Field& f, std::vector<double>& out);
+template <NamedEnum E>
+std::optional<std::string> from_text(std::string_view text, const Field&, E& out) {
+  if (const auto v = enum_from_name<E>(text)) {
+    out = *v;
+    return std::nullopt;
+  }
+  return "expected " + enum_choices<E>() + ", got '" + std::string(text) + "'";
+}
+
+}  // namespace smartobj::core::config

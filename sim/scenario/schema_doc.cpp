@@ -1,0 +1,83 @@
+#include "sim/scenario/schema_doc.hpp"
+
+#include <stdexcept>
+#include <string_view>
+
+#include "core/common/config_text.hpp"
+#include "core/slam/range_only_slam.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace smartobj::sim::scenario {
+
+namespace {
+
+std::string range_text(const core::config::Field& f, bool integral) {
+  const std::string d = f.range.describe();
+  if (d == "a number") return "";
+  return integral ? "integer" + d.substr(8) : d.substr(9);
+}
+
+template <class T>
+constexpr bool is_integral_setting = std::is_same_v<T, int> || std::is_same_v<T, std::size_t> || std::is_same_v<T, std::uint16_t>;
+
+template <class C>
+std::string table(const std::string& section, const C& defaults) {
+  std::string out = "| key | default | unit | accepted | meaning | declared in |\n|---|---|---|---|---|---|\n";
+  core::config::for_each_field(defaults, [&](const std::string& key, const auto& value, const core::config::Field& f,
+                                             const char* defined_in) {
+    using T = std::remove_cvref_t<decltype(value)>;
+    std::string shown = "`" + core::config::to_text(value) + "`";
+    if (shown == "``") shown = "(none)";
+    std::string unit = f.unit;
+    if (std::string_view(f.unit).starts_with("rad")) unit += " (or `" + std::string(f.key) + "_deg`)";
+    std::string accepted = range_text(f, is_integral_setting<T>);
+    if constexpr (std::is_same_v<T, bool>) accepted = "true, false";
+    if constexpr (core::config::NamedEnum<T>) accepted = core::config::enum_choices<T>();
+    out += "| `" + section + key + "` | " + shown + " | " + unit + " | " + accepted + " | " + f.doc + " | [" +
+           defined_in + "](../" + defined_in + ") |\n";
+  });
+  return out;
+}
+
+}  // namespace
+
+std::string scenario_keys_markdown() {
+  std::string out;
+  const core::robot::DiscoveryConfig discovery;
+  const Slam slam;
+  const Mission mission;
+  out += "\n### `discovery:`\n\n" + table("discovery.", discovery);
+  out += "\n### `slam:`\n\n" + table("slam.", slam);
+  out += "\n### `mission:`\n\n" + table("mission.", mission);
+  return out + "\n";
+}
+
+std::string replay_meta_keys_markdown() {
+  std::string out = "\n| key | default | meaning |\n|---|---|---|\n";
+  const core::slam::RangeOnlySlamConfig defaults;
+  core::config::for_each_field(defaults, [&](const std::string& key, const auto& value,
+                                                                      const core::config::Field& f, const char*) {
+    out += "| `" + key + "` | `" + core::config::to_text(value) + "` | " + f.doc + " |\n";
+  });
+  return out + "\n";
+}
+
+std::string generated_block(const std::string& document) {
+  const auto b = document.find(kGeneratedBegin);
+  const auto e = document.find(kGeneratedEnd);
+  if (b == std::string::npos || e == std::string::npos || e < b) return "";
+  const auto start = b + std::string_view(kGeneratedBegin).size();
+  return document.substr(start, e - start);
+}
+
+std::string replace_generated_block(const std::string& document, const std::string& block) {
+  const auto b = document.find(kGeneratedBegin);
+  const auto e = document.find(kGeneratedEnd);
+  if (b == std::string::npos || e == std::string::npos || e < b)
+    throw std::runtime_error(std::string("no generated block: expected the lines '") + kGeneratedBegin + "' and '" +
+                             kGeneratedEnd + "'");
+  const auto start = b + std::string_view(kGeneratedBegin).size();
+  return document.substr(0, start) + block + document.substr(e);
+}
+
+}  // namespace smartobj::sim::scenario
