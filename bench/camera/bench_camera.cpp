@@ -1,4 +1,4 @@
-// Milliseconds per 640 x 480 camera frame in an office scene (issue 5, Measure): sharp, and with 8 and
+// Milliseconds per 640 x 480 camera frame in an office scene: sharp, and with 8 and
 // 16 motion-blur sub-frames, split into GL rendering and the sensor stages.
 // Usage: bench_camera [frames_per_case=60]
 #include <time.h>

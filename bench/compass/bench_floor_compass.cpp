@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
         t += Time::ms(250);
       }
 
-  // The first variant is the reference of the cpu_ratio column: the compass as session 10 introduced it.
+  // The first variant is the reference of the cpu_ratio column: the finest Hough step, 0.5 degrees, full resolution.
   std::vector<Variant> variants;
   const auto add = [&](const std::string& name, double step_deg, int downsample) {
     Variant v{name, {}};

@@ -2,7 +2,7 @@
 // known) whose particle-filter estimate ends more than --threshold m off, the log-likelihood of all its
 // packets on a 0.1 m grid under three models, each along the true robot path and along the filter's own:
 //   inflated: each packet independent with its variance times (1 + rho) / (1 - rho), rho from 1 m
-//             (office.yaml's filter before session 13);
+//             (the filter's alternative to tracking the shadowing);
 //   tracked:  the exact AR(1) likelihood with the channel's 2 m and 2 dB of independent noise
 //             (core/slam/correlated_shadowing.hpp).
 //   filter:   the filter's own likelihood (the outlier floor of --outlier-probability, default the filter's, the

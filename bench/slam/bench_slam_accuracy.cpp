@@ -1,4 +1,4 @@
-// Monte Carlo accuracy of range-only SLAM (issue 4): particle-filter vs trilateration initialisation,
+// Monte Carlo accuracy of range-only SLAM: particle-filter vs trilateration initialisation,
 // range vs dB update domain, against the Cramer-Rao bound. One CSV row per (scenario, sigma_dB, variant):
 //   scenario,sigma_db,init,domain,runs,mean_error_m,rms_error_m,crlb_rms_m,diverged
 // Errors are Euclidean, per mote, at the end of the run, over all motes of all runs (a mote still
@@ -26,9 +26,9 @@
 // --logs DIR replays the logs found in DIR and saves the ones it generates there (log_cache.hpp): the same data
 // for two builds of the filter.
 // --outlier-probability P sets the particle filter's likelihood floor (RingParticleFilterConfig::outlier_probability,
-// 0.05): how much a packet its Gaussian cannot explain may cost a place (bench/slam/README.md, session 17).
-// --pending-from-cloud reports a mote still initialising at its particles' dominant cluster, as before session 18,
-// instead of its likelihood grid's posterior mode (RangeOnlySlamConfig::pending_estimate_from_grid).
+// 0.05): how much a packet its Gaussian cannot explain may cost a place (bench/slam/README.md, "The likelihood floor stays at 0.05").
+// --pending-from-cloud reports a mote still initialising at its particles' dominant cluster, the alternative measured
+// against its likelihood grid's posterior mode (RangeOnlySlamConfig::pending_estimate_from_grid).
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -137,7 +137,7 @@ int usage(const char* argv0) {
   return 2;
 }
 
-// What the command line sets; the defaults are the issue's benchmark.
+// What the command line sets; the defaults are the benchmark bench/slam/README.md documents.
 struct Options {
   int runs = 100;
   int jobs = bench::slam::default_jobs();
@@ -146,7 +146,7 @@ struct Options {
   bool list_diverged = false;   // name every mote more than 5 m off on stderr
   bool extended = false;
   bool paper_checks = false;
-  bool pending_from_cloud = false;  // RangeOnlySlamConfig::pending_estimate_from_grid off, as before session 18
+  bool pending_from_cloud = false;  // RangeOnlySlamConfig::pending_estimate_from_grid off: the cloud's cluster instead
   double odo_scale = 1.0;
   double decorrelation_m = 0.0;
   double curvature_bias_sigma = 0.0;

@@ -1,4 +1,4 @@
-// Cost of the range-only SLAM filters (issue 4): one EKF scalar update for 8..1024 motes (expected O(n^2):
+// Cost of the range-only SLAM filters: one EKF scalar update for 8..1024 motes (expected O(n^2):
 // the Joseph update touches the live n x n covariance once), one EKF prediction (O(n)), and one particle
 // filter update against the particle count (expected O(N)). Google Benchmark's Complexity() fits and
 // prints the growth rate.
@@ -75,7 +75,7 @@ void BM_ParticleFilterUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_ParticleFilterUpdate)->RangeMultiplier(4)->Range(256, 16384)->Complexity();
 
-// What a joined mote's packet costs beyond its EKF update (session 16): it enters the mote's likelihood grid,
+// What a joined mote's packet costs beyond its EKF update: it enters the mote's likelihood grid,
 // one likelihood per cell (RingParticleFilter::add_evidence), so that a restart can start from all its packets.
 // Against the grid's cell count; tracked (1) or independent (0) shadowing. Expected O(cells), independent of the
 // particle count and of the map's size.

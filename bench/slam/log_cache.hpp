@@ -3,7 +3,7 @@
 // replayed instead of generated, a missing one is generated and saved. Why: the office_mission source's data
 // depend on the filter (the mission's robot steers by its own map), so a new filter run on new missions changes
 // the data and the method at once. Saved by one build and replayed by another, the same logs compare two filters
-// on identical data (bench/slam/README.md, session 15), and a cluster can generate once and replay many times.
+// on identical data (bench/slam/README.md, the same-data rows), and a cluster can generate once and replay many times.
 //
 // Files: <dir>/<source>_<sigma>db_seed<seed>.csv in core/slam/REPLAY_FORMAT.md, written whole under a temporary
 // name and then renamed, so an interrupted run leaves no half log behind. Camera fixes and exclusions are dropped

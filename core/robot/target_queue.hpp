@@ -7,7 +7,7 @@
 // A mote the robot could not even reach a viewpoint of (stalls in a door, no path) gets one more try at the
 // end whatever its estimate does: that failure was the way there, not the search, and the way from wherever
 // the robot ends up is another one, planned without the obstacles learned on the first (they are forgotten with
-// the target). Office seed 7 lost its laptop so (session 12).
+// the target). In the office a seed that stalled 10 times in one door reached its laptop so, by another door.
 #include <cstdint>
 #include <map>
 #include <optional>

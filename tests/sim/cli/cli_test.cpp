@@ -115,9 +115,9 @@ TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
 // office.yaml, seed 4: the plant pot's mote is in the map at (9.69, 7.70), 0.3 m from the pot, but the search
 // around that estimate does not recognise the pot from 3 viewpoints (at 341.15 s; a floor object seen from
 // above, bench/mission/README.md). The mission tells SLAM the mote is not there: the mote leaves the map to be
-// initialised again, the replay log holds the exclusion, and the replay still reproduces the map. (Until
-// session 18 this was seed 12's shoe box; since session 18 places a mote still initialising at its grid's
-// posterior mode, the mission visits the motes in another order there and labels the box at 184 s.)
+// initialised again, the replay log holds the exclusion, and the replay still reproduces the map. The seed is
+// one whose mission shows a failed search: the event depends on the order the mission visits the motes, which
+// follows where SLAM reports the motes still initialising (their grid's posterior mode).
 TEST(Cli, AFailedSearchExcludesThePlaceAndTheReplayStillReproducesTheMap) {
   const fs::path dir = fs::temp_directory_path() / "smartobj-cli-replay-excluded";
   fs::remove_all(dir);

@@ -64,7 +64,7 @@ TEST(CoSimulation, OptionsOverrideSeedAndDuration) {
 namespace smartobj::sim::cosim {
 namespace {
 
-// Issue 3's acceptance, on the office: every mote answers HELLO, its packets become range observations,
+// The radio stack's acceptance, on the office: every mote answers HELLO, its packets become range observations,
 // and losses are logged with their reason.
 TEST(CoSimulation, OfficeRunDiscoversEveryMoteAndLogsRangesAndLossesWithReasons) {
   const scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");

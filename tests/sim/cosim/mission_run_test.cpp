@@ -106,14 +106,14 @@ TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
   ASSERT_TRUE(s.mission);
   ASSERT_GT(s.mission->max_learned_detour_m, 0.0);
   // The stall needs the drift of a robot without the floor compass (with it the pose is right in the door),
-  // and the map of office.yaml's filter before session 13 (variances inflated for the correlated shadowing,
-  // not the shadowing tracked; motes still initialising placed at their clouds, as before session 18): the door
-  // logic is the same either way, the stall is where it was found.
+  // and the map of a filter with variances inflated for the correlated shadowing instead of the shadowing
+  // tracked, motes still initialising placed at their clouds: the door logic is the same either way, and with
+  // these settings seed 3 stalls in a door.
   s.mission->floor_compass = false;
   s.slam.track_shadowing = false;
   s.slam.sigma_db = 5.0;
   s.slam.shadowing_decorrelation_m = 1.0;
-  s.slam.pending_from_grid = false;  // session 18's estimate of the motes still initialising steers elsewhere
+  s.slam.pending_from_grid = false;  // the grid's mode for motes still initialising steers the robot elsewhere
   const auto run = [&](const std::string& tag) {
     CoSimulation cosim(s, {3, 146.0, "smartobj test"});
     const fs::path out = fs::temp_directory_path() / ("smartobj-mission-test-" + tag);

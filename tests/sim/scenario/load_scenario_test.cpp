@@ -56,7 +56,7 @@ TEST(LoadScenario, OfficeHasTheRoomsObjectsAndRouteOfTheIssue) {
   EXPECT_EQ(s.furniture.size(), raw["world"]["furniture"].size());
   EXPECT_EQ(s.objects.size(), raw["objects"].size());
   EXPECT_EQ(s.route.waypoints.size(), raw["route"]["waypoints"].size());
-  // What issue 2 asks of the office: about 10 m x 8 m, rooms, 8 smart objects and at least 12 dummies.
+  // What the reference scenario must be: about 10 m x 8 m, rooms, 8 smart objects and at least 12 dummies.
   EXPECT_EQ(s.bounds.max.x - s.bounds.min.x, 10.0);
   EXPECT_EQ(s.bounds.max.y - s.bounds.min.y, 8.0);
   EXPECT_GE(s.walls.size(), 3u);
