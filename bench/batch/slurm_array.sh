@@ -6,7 +6,7 @@
 #   sbatch --dependency=afterok:$jobid --wrap "build/release/sim/cli/smartobj merge mc-office/shard-* --out mc-office/all"
 #
 # Variants and other mc flags go after the script name (sbatch passes them on):
-#   sbatch --array=0-15 bench/batch/slurm_array.sh --vary radio.shadowing.sigma_db=2,4,6
+#   sbatch --array=0-15 bench/batch/slurm_array.sh --vary radio.channel.shadowing_sigma_db=2,4,6
 # Re-submitting the same array (or single failed tasks, --array=3,7) resumes: finished runs are skipped,
 # interrupted ones (a pre-empted or timed-out task) left only hidden temporary folders that are cleaned.
 # Without Slurm (SLURM_ARRAY_TASK_ID unset) it runs every shard one after another and merges: a local check.
