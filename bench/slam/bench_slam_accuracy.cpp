@@ -26,7 +26,8 @@
 // --logs DIR replays the logs found in DIR and saves the ones it generates there (log_cache.hpp): the same data
 // for two builds of the filter.
 // --outlier-probability P sets the particle filter's likelihood floor (RingParticleFilterConfig::outlier_probability,
-// 0.05): how much a packet its Gaussian cannot explain may cost a place (bench/slam/README.md, "The likelihood floor stays at 0.05").
+// 0.05): how much a packet its Gaussian cannot explain may cost a place (bench/slam/README.md, "The likelihood
+// floor stays at 0.05").
 // --pending-from-cloud reports a mote still initialising at its particles' dominant cluster, the alternative measured
 // against its likelihood grid's posterior mode (RangeOnlySlamConfig::pending_estimate_from_grid).
 #include <algorithm>
