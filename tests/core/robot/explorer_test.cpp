@@ -133,6 +133,30 @@ TEST(Explorer, EveryReceivedPacketBecomesASlamObservation) {
   EXPECT_EQ(heard.odometry, 500);  // a 10 ms base for 5 s
 }
 
+// Bytes that are not a mote's packet are not a range either: a malformed payload, a HELLO reply whose mote id
+// is not its sender, another robot's HELLO. None reaches SLAM.
+TEST(Explorer, PacketsThatAreNotAMotesAreNoObservation) {
+  const ExplorerConfig config = config_with_route({{4, 1}});
+  Rig rig(base_at(config.start));
+  rig.air.add(ScriptedMote{4, "mug", {2, 4}, {}});
+  Explorer explorer(config, rig.base, rig.base, rig.air, rig.timer, common::Rng(1));
+  Recorder heard(explorer);
+  explorer.start();
+  rig.timer.advance(Time::ms(500));
+  const std::size_t before = heard.observations.size();
+  ASSERT_EQ(before, 1U);
+  const auto reply = protocol::encode(protocol::HelloReply{4, 0, 0, "mug"});
+  rig.air.inject({4, 0, protocol::kAmHelloReply, {1, 2, 3}});  // too short
+  rig.air.inject({7, 0, reply.am_type, reply.payload});         // mote 4's reply sent by mote 7
+  const auto hello = protocol::encode(protocol::Hello{3, 100});
+  rig.air.inject({9, ports::kBroadcastAddress, hello.am_type, hello.payload});
+  EXPECT_EQ(heard.observations.size(), before);
+  EXPECT_EQ(explorer.discovery().stats().malformed, 2U);
+  EXPECT_FALSE(explorer.slam().mote(7));
+  EXPECT_FALSE(explorer.slam().mote(9));
+  EXPECT_EQ(explorer.slam().mote(4)->observations, 1);
+}
+
 // Three motes whose places the map knows from the start (camera fixes), two of them ahead on the route, and
 // odometry that reads 25 % too far: dead reckoning stops short of the route's end, the SLAM pose, held by the
 // motes' ranges, much less so. Each

@@ -192,6 +192,12 @@ class FakeAir final : public core::ports::Radio {
     const double reg = std::round(model_.expected_dbm(d) - model_.rssi_offset_dbm);
     return static_cast<std::int8_t>(std::clamp(reg, -128.0, 127.0));
   }
+  // Any frame, as if a mote had just sent it (malformed ones included).
+  void inject(const core::ports::RadioFrame& f, std::int8_t rssi_register = -20) {
+    if (!on_ || !on_receive_) return;
+    ++delivered_;
+    on_receive_({f, timer_.now(), rssi_register, 100});
+  }
   // Frames the motes sent that the robot's radio took in.
   int delivered() const { return delivered_; }
 
@@ -249,7 +255,8 @@ class FakeCamera final : public core::ports::Camera {
     }
   }
   bool streaming() const { return !next_.is_null(); }
-  int frames() const { return frames_; }
+  int frames() const { return static_cast<int>(frame_times_.size()); }
+  const std::vector<Time>& frame_times() const { return frame_times_; }  // exposure ends
 
  private:
   void shoot() {
@@ -259,7 +266,7 @@ class FakeCamera final : public core::ports::Camera {
     f.exposure_start = f.exposure_end - config_.exposure;
     f.intrinsics = config_.intrinsics;
     f.image = scene_(base_.pose_at(f.exposure_start + Time::ns(config_.exposure.count_ns() / 2)));
-    ++frames_;
+    frame_times_.push_back(f.exposure_end);
     if (handler_) handler_(f);
   }
 
@@ -268,7 +275,7 @@ class FakeCamera final : public core::ports::Camera {
   Config config_;
   Scene scene_;
   core::ports::TimerHandle next_;
-  int frames_ = 0;
+  std::vector<Time> frame_times_;
   std::function<void(const core::ports::CameraFrame&)> handler_;
 };
 
@@ -286,6 +293,7 @@ class Recorder {
     // The mission keeps the explorer's odometry listener for itself; it passes the increments on.
     mission.explorer().set_observation_listener([this](const core::slam::RangeObservation& o) { observations.push_back(o); });
     mission.set_odometry_listener([this](const core::ports::OdometryIncrement&) { ++odometry; });
+    mission.explorer().set_exclusion_listener([this](const core::slam::MoteExclusion& e) { exclusions.push_back(e); });
     mission.set_event_listener([this, &mission](const core::robot::MissionEvent& e) {
       events.push_back(e);
       poses.push_back(mission.pose());
@@ -331,6 +339,7 @@ class Recorder {
   std::vector<Pose2D> poses;  // the mission's pose at each event
   std::vector<core::slam::RangeObservation> observations;
   std::vector<Recognised> recognitions;
+  std::vector<core::slam::MoteExclusion> exclusions;
   int odometry = 0;
 
  private:

@@ -489,6 +489,11 @@ TEST(Mission, ARecognisedObjectIsLabelledNearWhereItIs) {
   // Refined at the stand-off.
   const Pose2D at_label = *w.heard->pose_at_first("labelled");
   EXPECT_NEAR(distance(at_label, object), config.standoff_m, 0.25);
+  // The camera streams only while scanning and refining: no frame before the scan or after the label.
+  ASSERT_GT(w.camera->frames(), 0);
+  EXPECT_GT(w.camera->frame_times().front(), w.heard->first("scan")->time);
+  EXPECT_LE(w.camera->frame_times().back(), w.heard->first("labelled")->time);
+  EXPECT_FALSE(w.camera->streaming());
 }
 
 // With a floor plan, a stall on a leg is learned as an obstacle and counted: past max_bumps_per_leg the leg
@@ -587,6 +592,59 @@ TEST(Mission, AnObjectLostAtTheStandOffIsLabelledFromItsScanSighting) {
   EXPECT_EQ(w.heard->count("approach_timeout"), 0);
   ASSERT_EQ(w.mission->labels().size(), 1U);
   EXPECT_FALSE(w.mission->labels()[0].refined);
+}
+
+// A target none of whose viewpoints could be reached is tried once more when nothing else is left, if retries
+// are on: that failure was the way there, not the search.
+TEST(Mission, AnUnreachedTargetIsTriedOnceMoreAtTheEnd) {
+  MissionConfig config = basic_config();
+  config.viewpoints = 1;
+  config.phase_timeout = Time::s(10);
+  config.retry_moved_m = 0.5;
+  config.explore.discovery.transfer_idle_timeout = Time::ms(200);
+  config.explore.discovery.max_request_rounds = 1;
+  World w(config, {silent(5, "mug", {5, 3})}, blank_scene());
+  w.start_with_known_motes();
+  ASSERT_TRUE(w.run_until("explored"));
+  w.base->set_blocked([](const Pose2D&) { return true; });
+  ASSERT_TRUE(w.run_until("gave_up")) << w.heard->story();
+  EXPECT_EQ(w.heard->first("gave_up")->detail, "could not reach a viewpoint");
+  w.base->set_blocked(nullptr);
+  w.run();
+  ASSERT_TRUE(w.mission->done()) << w.heard->story();
+  const auto retry = w.heard->first("retry");
+  ASSERT_TRUE(retry) << w.heard->story();
+  EXPECT_EQ(retry->mote_id, 5);
+  EXPECT_TRUE(contains(retry->detail, "no viewpoint was reached before")) << retry->detail;
+  EXPECT_EQ(w.heard->count("target_chosen"), 2);
+  EXPECT_EQ(w.heard->count("discovery_mode"), 1) << "the retry got there\n" << w.heard->story();
+  const auto gave_up = w.heard->of("gave_up");
+  ASSERT_EQ(gave_up.size(), 2U);
+  EXPECT_EQ(gave_up[1].detail, "mote silent: no descriptor arrived");
+}
+
+// Failed sweeps from two viewpoints tell SLAM where the mote is not (not_seen_radius_m): around the estimate
+// the viewpoints were chosen around, once, when the target is given up.
+TEST(Mission, FailedSweepsFromTwoViewpointsExcludeTheSearchedPlace) {
+  MissionConfig config = basic_config();
+  config.viewpoints = 2;
+  config.scan_half_width_rad = 0.6;
+  config.not_seen_radius_m = 1.0;
+  const Point2D mug{4, 3};
+  FakeCamera::Config camera;
+  camera.intrinsics = intrinsics(160, 120);
+  World w(config, {ScriptedMote{5, "mug", mug, poster_blocks(20)}}, blank_scene(), camera);
+  w.start_with_known_motes();
+  w.run();
+  ASSERT_TRUE(w.mission->done()) << w.heard->story();
+  EXPECT_EQ(w.heard->count("not_seen"), 2);
+  ASSERT_EQ(w.heard->count("excluded"), 1) << w.heard->story();
+  ASSERT_EQ(w.heard->exclusions.size(), 1U);
+  const auto& e = w.heard->exclusions[0];
+  EXPECT_EQ(e.mote_id, 5);
+  EXPECT_DOUBLE_EQ(e.radius_m, 1.0);
+  EXPECT_LT(std::hypot(e.x_m - mug.x, e.y_m - mug.y), 0.2);
+  EXPECT_EQ(e.time, w.heard->first("gave_up")->time);
 }
 
 }  // namespace
