@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -80,11 +81,19 @@ class FakeBase final : public core::ports::Drive, public core::ports::Odometry {
   double travelled_m() const { return travelled_m_; }
   // Steps in which the wheels were commanded but the body could not move.
   int blocked_steps() const { return blocked_steps_; }
+  // Steps with both wheels commanded backwards (the core drives forwards only, except to back off a stall).
+  int reversing_steps() const { return reversing_steps_; }
+  // The times at which a run of reversing steps began.
+  const std::vector<Time>& reversals() const { return reversals_; }
   void set_blocked(std::function<bool(const Pose2D&)> blocked) { config_.blocked = std::move(blocked); }
 
  private:
   void step() {
     const double dt = config_.step.seconds();
+    const bool reversing = left_ < 0 && right_ < 0;
+    if (reversing && !was_reversing_) reversals_.push_back(timer_.now());
+    was_reversing_ = reversing;
+    reversing_steps_ += reversing ? 1 : 0;
     const double l = left_ * config_.left_scale * dt, r = right_ * config_.right_scale * dt;
     double d = (l + r) / 2, dth = (r - l) / config_.wheel_base_m;
     // Midpoint integration, as DeadReckoning does: with a perfect base, dead reckoning is the truth.
@@ -111,6 +120,9 @@ class FakeBase final : public core::ports::Drive, public core::ports::Odometry {
   int commands_ = 0;
   double travelled_m_ = 0;
   int blocked_steps_ = 0;
+  int reversing_steps_ = 0;
+  bool was_reversing_ = false;
+  std::vector<Time> reversals_;
   std::vector<std::pair<Time, Pose2D>> history_;
   std::function<void(const core::ports::OdometryIncrement&)> handler_;
 };
@@ -294,6 +306,7 @@ class Recorder {
     mission.explorer().set_observation_listener([this](const core::slam::RangeObservation& o) { observations.push_back(o); });
     mission.set_odometry_listener([this](const core::ports::OdometryIncrement&) { ++odometry; });
     mission.explorer().set_exclusion_listener([this](const core::slam::MoteExclusion& e) { exclusions.push_back(e); });
+    mission.explorer().set_camera_fix_listener([this](const core::slam::CameraFix& f) { camera_fixes.push_back(f); });
     mission.set_event_listener([this, &mission](const core::robot::MissionEvent& e) {
       events.push_back(e);
       poses.push_back(mission.pose());
@@ -340,6 +353,7 @@ class Recorder {
   std::vector<core::slam::RangeObservation> observations;
   std::vector<Recognised> recognitions;
   std::vector<core::slam::MoteExclusion> exclusions;
+  std::vector<core::slam::CameraFix> camera_fixes;  // every fix into SLAM, the tests' own included
   int odometry = 0;
 
  private:

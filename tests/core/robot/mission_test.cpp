@@ -8,11 +8,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "core/robot/object_sighting.hpp"
 #include "core/vision/cloud_block.hpp"
@@ -109,8 +112,10 @@ ScriptedMote silent(std::uint16_t id, std::string name, Point2D at) {
 
 // The robot's world and its mission.
 struct World {
+  // `origin`: the host's clock when the robot boots (a real robot's clock is not zero then).
   World(MissionConfig config, std::vector<ScriptedMote> motes, FakeCamera::Scene scene,
-        FakeCamera::Config camera_config = {}) {
+        FakeCamera::Config camera_config = {}, Time origin = Time::zero()) {
+    timer.advance_to(origin);
     FakeBase::Config b;
     b.start = config.explore.start;
     base = std::make_unique<FakeBase>(timer, b);
@@ -145,13 +150,15 @@ struct World {
 
   // Runs until the first event of `type` (true), or the mission is done or `limit` has passed without it.
   bool run_until(const std::string& type, Time limit = Time::s(400)) {
-    while (!heard->first(type) && !mission->done() && timer.now() < limit) timer.advance(Time::ms(50));
+    const Time end = timer.now() + limit;
+    while (!heard->first(type) && !mission->done() && timer.now() < end) timer.advance(Time::ms(50));
     return heard->first(type).has_value();
   }
 
   // Runs until the mission is done or `limit` (simulated) has passed.
   void run(Time limit = Time::s(400)) {
-    while (!mission->done() && timer.now() < limit) timer.advance(Time::ms(100));
+    const Time end = timer.now() + limit;
+    while (!mission->done() && timer.now() < end) timer.advance(Time::ms(100));
   }
 
   FakeTimer timer;
@@ -494,6 +501,8 @@ TEST(Mission, ARecognisedObjectIsLabelledNearWhereItIs) {
   EXPECT_GT(w.camera->frame_times().front(), w.heard->first("scan")->time);
   EXPECT_LE(w.camera->frame_times().back(), w.heard->first("labelled")->time);
   EXPECT_FALSE(w.camera->streaming());
+  // In open space a perfect base never stalls, so it never backs off.
+  EXPECT_EQ(w.base->reversing_steps(), 0) << "first reversal at " << (w.base->reversals().empty() ? -1.0 : w.base->reversals()[0].seconds()) << "\n" << w.heard->story();
 }
 
 // With a floor plan, a stall on a leg is learned as an obstacle and counted: past max_bumps_per_leg the leg
@@ -645,6 +654,54 @@ TEST(Mission, FailedSweepsFromTwoViewpointsExcludeTheSearchedPlace) {
   EXPECT_DOUBLE_EQ(e.radius_m, 1.0);
   EXPECT_LT(std::hypot(e.x_m - mug.x, e.y_m - mug.y), 0.2);
   EXPECT_EQ(e.time, w.heard->first("gave_up")->time);
+}
+
+// With SLAM localisation and camera fusion the refined fix goes into the map, and the label is the mote's map
+// estimate, now and as the map moves on.
+TEST(Mission, AFusedLabelIsTheMotesMapEstimate) {
+  MissionConfig config = basic_config();
+  config.localisation = Localisation::kSlam;
+  config.fuse_camera_fixes = true;
+  const Point2D object{4.5, 2.5};
+  World w(config, {ScriptedMote{5, "poster", object, poster_blocks()}}, poster_scene(object, config.camera_mount));
+  w.start_with_known_motes();
+  w.run();
+  ASSERT_TRUE(w.mission->done()) << w.heard->story();
+  ASSERT_FALSE(w.heard->camera_fixes.empty());
+  const auto& fix = w.heard->camera_fixes.back();
+  EXPECT_EQ(fix.mote_id, 5);
+  EXPECT_EQ(fix.time, w.heard->first("labelled")->time);
+  EXPECT_NEAR(fix.range_m, config.standoff_m, 0.3);
+  const auto labels = w.mission->labels();
+  ASSERT_EQ(labels.size(), 1U);
+  EXPECT_TRUE(labels[0].in_map);
+  const auto map = w.mission->explorer().slam().mote(5);
+  ASSERT_TRUE(map);
+  EXPECT_DOUBLE_EQ(labels[0].position.x, map->mean.x());
+  EXPECT_DOUBLE_EQ(labels[0].position.y, map->mean.y());
+  EXPECT_LT(std::hypot(labels[0].position.x - object.x, labels[0].position.y - object.y), 0.25);
+}
+
+// The core has no clock of its own but the Timer port's: a mission booted at another time of the host's clock
+// does the same things, at the same offsets from its start.
+TEST(Mission, DoesTheSameWhateverTheClockReadsAtBoot) {
+  const MissionConfig config = basic_config();
+  const Point2D object{4.5, 2.5};
+  const auto story = [&](Time origin) {
+    World w(config, {ScriptedMote{5, "poster", object, poster_blocks()}, silent(6, "kettle", {2, 4})},
+            poster_scene(object, config.camera_mount), {}, origin);
+    w.start_with_known_motes();
+    w.run();
+    EXPECT_TRUE(w.mission->done()) << w.heard->story();
+    std::vector<std::string> out;
+    for (const auto& e : w.heard->events)
+      out.push_back(std::to_string((e.time - origin).count_ns()) + " " + e.type + " " + std::to_string(e.mote_id) + " " +
+                    e.detail);
+    return out;
+  };
+  const auto at_zero = story(Time::zero());
+  EXPECT_EQ(story(Time::s(86'400)), at_zero);
+  EXPECT_GE(at_zero.size(), 10U);
 }
 
 }  // namespace
