@@ -248,7 +248,7 @@ TEST(Mission, ADiscoveredMoteBecomesATargetAndDiscoveryModeSleepsTheOthers) {
   for (const auto& s : sleeps) {
     EXPECT_EQ(s.frame.destination, 6);
     EXPECT_EQ(s.time, mode->time);
-    EXPECT_EQ(std::get<protocol::Sleep>(s.message).duration_ms, config.sleep_duration.count_ns() / 1'000'000);
+    EXPECT_EQ(std::get<protocol::Sleep>(s.message).duration_ms, config.sleep.count_ns() / 1'000'000);
   }
   const auto requests = w.air->sent_of<protocol::DescriptorRequest>();
   ASSERT_FALSE(requests.empty());
@@ -661,7 +661,7 @@ TEST(Mission, FailedSweepsFromTwoViewpointsExcludeTheSearchedPlace) {
 TEST(Mission, AFusedLabelIsTheMotesMapEstimate) {
   MissionConfig config = basic_config();
   config.localisation = Localisation::kSlam;
-  config.fuse_camera_fixes = true;
+  config.fuse_camera = true;
   const Point2D object{4.5, 2.5};
   World w(config, {ScriptedMote{5, "poster", object, poster_blocks()}}, poster_scene(object, config.camera_mount));
   w.start_with_known_motes();
