@@ -102,10 +102,9 @@ run:
 
 # The robot's filter knows the building: the walls and their materials' losses (slam.wall_losses), and the
 # channel's shadowing: 4 dB, correlated over 2 m of travel, tracked as a state of each mote's link, with 2 dB
-# of fast fading on top (slam.track_shadowing; core/slam/correlated_shadowing.hpp). Until session 13 each
-# packet's variance was inflated instead (sigma_db 5, decorrelation 1 m). Tracking, 20 paired seeds
-# (bench/mission/README.md, "Session 13"): coarse error -0.26 m [-0.39, -0.13], refined -0.050 m [-0.095,
-# -0.006], all 8 recognised in 20 of 20 either way; on the exploration route alone (bench/slam/README.md,
+# of fast fading on top (slam.track_shadowing; core/slam/correlated_shadowing.hpp). Against inflating each
+# packet's variance instead (sigma_db 5, decorrelation 1 m), 20 paired seeds (bench/mission/README.md):
+# coarse error -0.26 m [-0.39, -0.13], refined -0.050 m [-0.095, -0.006], all 8 recognised in 20 of 20 either way; on the exploration route alone (bench/slam/README.md,
 # 100 seeds at 4 dB) mean mote error 0.97 -> 0.80 m, motes more than 5 m off 5 -> 1 of 800.
 slam:
   sigma_db: 4
@@ -123,15 +122,13 @@ camera:
 mission:
   floor_plan: true
   search_radius_m: 1.5
-  # Refine from 1.5 m. Until the recogniser's depth was read as depth (e98038a), sightings put objects too
-  # near and the robot stood about 1.5 m off anyway; at a true 1.1 m the fused fixes pull the map harder
-  # than they deserve (20 paired seeds, 1.5 against 1.1: mote map -0.076 m [-0.153, 0.002], recognised
+  # Refine from 1.5 m: at 1.1 m the fused fixes pull the map harder than they deserve (20 paired seeds, 1.5 against 1.1: mote map -0.076 m [-0.153, 0.002], recognised
   # +0.45 [-0.06, 0.96], correct +0.25 [-0.32, 0.82]; bench/mission/README.md).
   standoff_m: 1.5
   viewpoints: 4
   # The sweep turns back across the estimate's direction to reach its other side; frames of headings already
   # described from the same place are not described again (4 Hz at 30 deg/s puts frames 7.5 deg apart, so 5 deg
-  # drops only those). 20 paired seeds (bench/mission/README.md, session 11): wall time per run 41.0 -> 32.4 s
+  # drops only those). 20 paired seeds (bench/mission/README.md): wall time per run 41.0 -> 32.4 s
   # in the 2-job batch, refined +0.000 m [-0.010, 0.010], recognised -0.05 [-0.15, 0.05] (seed 7 stalled in a
   # door and missed the laptop after the cereal box was found a sweep earlier), mission time +2.7 s [-1.6, 7.1].
   scan_frame_spacing_deg: 5
@@ -142,8 +139,8 @@ mission:
   retry_moved_m: 1
   # A search that found nothing from every viewpoint tells SLAM the mote is not within 1 m of where it looked
   # (RangeOnlySlam::exclude): a particle filter that converged on the wrong place starts again elsewhere, and
-  # the retry above then goes where the radio now puts it. 20 paired seeds (bench/mission/README.md, session
-  # 11): all 8 in 20 of 20 instead of 18 (seed 5's teapot, seed 6's laptop, both 3.6-4.7 m off), refined and
+  # the retry above then goes where the radio now puts it. 20 paired seeds (bench/mission/README.md):
+  # all 8 in 20 of 20 instead of 18 (seed 5's teapot, seed 6's laptop, both 3.6-4.7 m off), refined and
   # coarse unchanged, mission time +2.6 s [-0.6, 5.7].
   not_seen_radius_m: 1
   # A stall that would close a door or the gap between two desks in the plan (its learned box adding more than
@@ -161,7 +158,7 @@ mission:
   fuse_camera: true
   # The floor compass: the tiles' lines give the heading modulo 90 degrees, a frame a second (every frame
   # while scanning), into SLAM. Without it the heading drifted by 6.5 degrees on average (up to 24) and took the
-  # pose 0.42 m off; with it 0.4 degrees and 0.1 m. 20 paired seeds (bench/mission/README.md, session 10): all 8
+  # pose 0.42 m off; with it 0.4 degrees and 0.1 m. 20 paired seeds (bench/mission/README.md): all 8
   # in 17 instead of 13, placed right +1.55 [0.79, 2.31], refined error 0.46 -> 0.20 m [-0.37, -0.16].
   floor_compass: true
   # 5 m views are useless in rooms of 4-6 m, and 219 descriptors (32 KB) left about 6 per view; at 96 KB

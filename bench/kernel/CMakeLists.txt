@@ -1,3 +1,3 @@
-# Event-kernel throughput (issue 2, Measure): schedule + dispatch with 10^3 and 10^6 pending events.
+# Event-kernel throughput: schedule + dispatch with 10^3 and 10^6 pending events.
 add_executable(bench_kernel bench_kernel.cpp)
 target_link_libraries(bench_kernel PRIVATE smartobj::sim_kernel smartobj::core_common benchmark::benchmark smartobj_warnings)

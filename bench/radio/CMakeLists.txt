@@ -1,4 +1,4 @@
-# Radio benchmarks (issue 3, Measure): calibration walk, descriptor transfer, channel-model throughput.
+# Radio benchmarks: calibration walk, descriptor transfer, channel-model throughput.
 add_executable(bench_radio_calibration bench_radio_calibration.cpp)
 target_link_libraries(bench_radio_calibration PRIVATE smartobj::sim_radio CLI11::CLI11 smartobj_warnings)
 add_executable(bench_radio_transfer bench_radio_transfer.cpp)

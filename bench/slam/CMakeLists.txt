@@ -1,4 +1,4 @@
-# SLAM benchmarks (issue 4): Monte Carlo accuracy against the Cramer-Rao bound, and the filters' cost.
+# SLAM benchmarks: Monte Carlo accuracy against the Cramer-Rao bound, and the filters' cost.
 add_library(bench_slam_sources STATIC synthetic_source.cpp cosim_source.cpp log_cache.cpp parallel_runs.cpp)
 target_include_directories(bench_slam_sources PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # parallel_runs: seeds on threads

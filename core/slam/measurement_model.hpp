@@ -1,5 +1,5 @@
 #pragma once
-// The two measurement models of a received packet (PAPER.md 3.1 and issue 4):
+// The two measurement models of a received packet (PAPER.md 3.1):
 //  - range domain: z = d from eq. (1), h = |m - r|, noise sigma_d from the calibration table (the paper);
 //  - dB domain:    z = P in dBm,     h = A - 10 n_p log10(|m - r| / d0), noise sigma_dB.
 // Why both: log-normal shadowing is Gaussian in dB, so the dB model is the exact likelihood; inverting
