@@ -157,7 +157,7 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   // The margin lets a mote on the boundary, estimated a little beyond it by noise, stay.
   const Eigen::Vector2d mote = ekf_.mote_mean(id);
   const bool left_environment =
-      config_.reinitialisation.enabled && !config_.bounds.in_box(mote.x(), mote.y(), kLeftEnvironmentMarginM);
+      config_.reinitialisation.enabled && !config_.bounds.in_box(mote.x(), mote.y(), config_.left_environment_margin_m);
   const bool outexplained = config_.reinitialisation.enabled && config_.rival_margin > 0.0 && book.evidence &&
                             book.evidence->rival_margin_at(mote) > config_.rival_margin;
   if (book.monitor->inconsistent() || left_environment || outexplained) reinitialise(id, time);

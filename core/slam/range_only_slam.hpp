@@ -103,7 +103,7 @@ struct RangeOnlySlamConfig {
   // trilateration fix from a poor geometry, otherwise stays wrong for the rest of the run, the EKF
   // dragging the robot to fit it. Particle-filter initialisation in the dB domain only
   // (range_only_slam.cpp says why). Such a mote is re-initialised too when its estimate leaves the
-  // environment's box by more than kLeftEnvironmentMarginM; `enabled = false` turns both off.
+  // environment's box by more than left_environment_margin_m; `enabled = false` turns both off.
   InnovationMonitorConfig reinitialisation;
   // A mote that joined from its particle filter keeps that filter's likelihood grid, fed with every later
   // packet of it (RingParticleFilter::add_evidence): the likelihood of all its packets over the environment.
@@ -121,6 +121,11 @@ struct RangeOnlySlamConfig {
   // cluster: with two modes, which one a cloud sits on depends on its random stream; the grid does not
   // (bench/slam/README.md: 100 office missions at 6 dB, mean error 0.6181 -> 0.6086 m).
   bool pending_from_grid = true;
+  // A mote in the EKF whose estimate leaves the environment's box by more than this is initialised again
+  // (with reinitialisation.enabled); one on the boundary, estimated a little beyond it by noise, stays.
+  // Office mission at 6 dB, 100 seeds: 0.25 and 0.5 m re-initialise 2 and 1 of 800 motes; 1 m lets a mote
+  // that converged on the wrong side walk out of the building.
+  double left_environment_margin_m = 0.5;
 
   static constexpr const char* kDefinedIn = "core/slam/range_only_slam.hpp";
   // Not listed, as the host derives them from its world or the log: calibration (a table, from a file),
@@ -139,6 +144,7 @@ struct RangeOnlySlamConfig {
     v.field(c.independent_noise_db, {"independent_noise_db", "dB", Range::between(0.1, 30), "with track_shadowing: per-packet noise on top of the shadowing"});
     v.field(c.rival_margin, {"rival_margin", "", Range::between(0, 1000), "a joined mote is initialised again when a place away from it explains its packets better by this log-likelihood (0: off)"});
     v.field(c.pending_from_grid, {"pending_from_grid", "", {}, "a mote still initialising is reported at its likelihood grid's posterior mode, not its cloud's cluster"});
+    v.field(c.left_environment_margin_m, {"left_environment_margin_m", "m", Range::between(0, 1000), "a joined mote estimated farther than this outside the environment's box is initialised again"});
     v.section("path_loss", c.path_loss);
     v.section("motion_noise", c.motion);
     v.section("odometry_bias", c.odometry_bias);
@@ -149,10 +155,6 @@ struct RangeOnlySlamConfig {
 };
 
 inline constexpr double kMaxShadowingCorrelation = 0.98;
-// Measured in the office mission at 6 dB (100 seeds): 0.25 and 0.5 m re-initialise 2 and 1 of 800 motes, and
-// both bring the mug of seed 83 back; 1 m lets it walk out. A mote on the boundary estimated a little
-// beyond it by noise stays.
-inline constexpr double kLeftEnvironmentMarginM = 0.5;
 
 struct MoteEstimate {
   std::uint16_t id = 0;

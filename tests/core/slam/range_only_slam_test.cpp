@@ -197,7 +197,7 @@ TEST(RangeOnlySlam, AMoteInTheWrongPlaceIsReinitialisedAndFound) {
 }
 
 // A mote in the map outside the building, 2 m beyond the room's east wall, leaves the map at its first packet
-// and is initialised again; 0.3 m beyond it (within kLeftEnvironmentMarginM: a mote on the wall estimated a
+// and is initialised again; 0.3 m beyond it (within RangeOnlySlamConfig::left_environment_margin_m: a mote on the wall estimated a
 // little outside) it stays, and so does the far one with re-initialisation off.
 TEST(RangeOnlySlam, AMoteMappedOutsideTheEnvironmentIsReinitialised) {
   struct Case {
