@@ -25,12 +25,15 @@
 // --quick runs 4 seeds of every source but office_mission (a whole mission per seed), unless --scenario names it.
 // --logs DIR replays the logs found in DIR and saves the ones it generates there (log_cache.hpp): the same data
 // for two builds of the filter.
-// --outlier-probability P sets the particle filter's likelihood floor (RingParticleFilterConfig::outlier_probability,
-// 0.05): how much a packet its Gaussian cannot explain may cost a place (bench/slam/README.md, "The likelihood
-// floor stays at 0.05").
-// --pending-from-cloud reports a mote still initialising at its particles' dominant cluster, the alternative measured
-// against its likelihood grid's posterior mode (RangeOnlySlamConfig::pending_from_grid).
+// --set KEY=VALUE sets any filter setting by its scenario name below `slam:` (the replay meta's key), after
+// everything else, e.g. --set particle_filter.outlier_probability=0.01 (the likelihood floor, bench/slam/README.md
+// "The likelihood floor stays at 0.05") or --set pending_from_grid=false (a mote still initialising reported at its
+// particles' dominant cluster, the alternative measured against its likelihood grid's posterior mode).
 #include <algorithm>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -42,6 +45,8 @@
 #include <string>
 #include <vector>
 
+#include "core/common/config_text.hpp"
+#include "core/common/did_you_mean.hpp"
 #include "bench/slam/cosim_source.hpp"
 #include "bench/slam/log_cache.hpp"
 #include "bench/slam/parallel_runs.hpp"
@@ -134,7 +139,7 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--jobs N] [--extended] [--paper-checks] [--pending-from-cloud] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--rival-margin M] [--outlier-probability P] [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--jobs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--set KEY=VALUE]... [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
   return 2;
 }
 
@@ -147,13 +152,11 @@ struct Options {
   bool list_diverged = false;   // name every mote more than 5 m off on stderr
   bool extended = false;
   bool paper_checks = false;
-  bool pending_from_cloud = false;  // RangeOnlySlamConfig::pending_from_grid off: the cloud's cluster instead
   double odo_scale = 1.0;
   double decorrelation_m = 0.0;
   double curvature_bias_sigma = 0.0;
   double tracked_noise_db = 0.0;  // > 0: the particle filter tracks the shadowing, this the per-packet noise
-  std::optional<double> rival_margin;  // RangeOnlySlamConfig::rival_margin; 0 turns that test off
-  std::optional<double> outlier_probability;  // the particle filter's likelihood floor (ring_particle_filter.hpp)
+  std::vector<std::pair<std::string, std::string>> settings;  // --set KEY=VALUE, applied last, in order
   std::string only;
   std::string log_dir;  // non-empty: replay the logs found there, save the ones generated
   std::vector<double> sigmas = {2.0, 4.0, 6.0, 8.0};
@@ -167,8 +170,6 @@ int parse(int argc, char** argv, Options& o) {
       o.quick = true;
     } else if (std::strcmp(argv[i], "--paper-checks") == 0) {
       o.paper_checks = true;
-    } else if (std::strcmp(argv[i], "--pending-from-cloud") == 0) {
-      o.pending_from_cloud = true;
     } else if (std::strcmp(argv[i], "--extended") == 0) {
       o.extended = true;
     } else if (std::strcmp(argv[i], "--list-diverged") == 0) {
@@ -187,6 +188,23 @@ int parse(int argc, char** argv, Options& o) {
         return 2;
       }
       (is_seed ? o.first_seed : is_jobs ? o.jobs : o.runs) = static_cast<int>(v);
+    } else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
+      const std::string kv = argv[++i];
+      const auto eq = kv.find('=');
+      core::slam::RangeOnlySlamConfig probe;
+      bool found = false;
+      const auto error = eq == std::string::npos ? std::optional<std::string>("expected KEY=VALUE")
+                                                 : core::config::set_field(probe, kv.substr(0, eq), kv.substr(eq + 1), found);
+      if (error || !found) {
+        std::string message = error ? *error : "unknown key '" + kv.substr(0, eq) + "'";
+        if (!error) {
+          if (const auto near = core::common::closest_match(kv.substr(0, eq), core::config::field_keys(probe)))
+            message += " (did you mean '" + *near + "'?)";
+        }
+        std::fprintf(stderr, "--set %s: %s\n", kv.c_str(), message.c_str());
+        return 2;
+      }
+      o.settings.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else if (std::strcmp(argv[i], "--scenario") == 0 && i + 1 < argc) {
       o.only = argv[++i];
     } else if (std::strcmp(argv[i], "--logs") == 0 && i + 1 < argc) {
@@ -197,21 +215,14 @@ int parse(int argc, char** argv, Options& o) {
       }
     } else if ((std::strcmp(argv[i], "--odometry-variance-scale") == 0 || std::strcmp(argv[i], "--sigma") == 0 ||
                 std::strcmp(argv[i], "--decorrelation") == 0 || std::strcmp(argv[i], "--odometry-bias") == 0 ||
-                std::strcmp(argv[i], "--track-shadowing") == 0 || std::strcmp(argv[i], "--rival-margin") == 0 ||
-                std::strcmp(argv[i], "--outlier-probability") == 0) &&
+                std::strcmp(argv[i], "--track-shadowing") == 0) &&
                i + 1 < argc) {
       const bool is_sigma = argv[i][2] == 's';
       const bool is_decorrelation = argv[i][2] == 'd';
       const bool is_bias = std::strcmp(argv[i], "--odometry-bias") == 0;
       const bool is_track = std::strcmp(argv[i], "--track-shadowing") == 0;
-      const bool is_rival = std::strcmp(argv[i], "--rival-margin") == 0;
-      const bool is_outlier = std::strcmp(argv[i], "--outlier-probability") == 0;
       char* end = nullptr;
       const double v = std::strtod(argv[++i], &end);
-      if (is_outlier && (*end != '\0' || !(v > 0.0 && v < 1.0))) {
-        std::fprintf(stderr, "%s: expected a number in (0, 1), got '%s'\n", argv[i - 1], argv[i]);
-        return 2;
-      }
       if (*end != '\0' || !(v >= 0.0) || (is_sigma && !(v > 0.0))) {
         std::fprintf(stderr, "%s: expected a number %s, got '%s'\n", argv[i - 1], is_sigma ? "> 0" : ">= 0", argv[i]);
         return 2;
@@ -220,8 +231,6 @@ int parse(int argc, char** argv, Options& o) {
       else if (is_decorrelation) o.decorrelation_m = v;
       else if (is_bias) o.curvature_bias_sigma = v;
       else if (is_track) o.tracked_noise_db = v;
-      else if (is_rival) o.rival_margin = v;
-      else if (is_outlier) o.outlier_probability = v;
       else o.odo_scale = v;
     } else {
       return usage(argv[0]);
@@ -249,13 +258,14 @@ core::slam::RangeOnlySlamConfig filter_config(const SlamDataSource& source, doub
     cfg.independent_noise_db = o.tracked_noise_db;
   }
   cfg.domain = kDomains[v.second];
-  if (o.rival_margin) cfg.rival_margin = *o.rival_margin;
-  if (o.pending_from_cloud) cfg.pending_from_grid = false;
-  if (o.outlier_probability) cfg.particle_filter.outlier_probability = *o.outlier_probability;
   cfg.initial_pose = log.truth_poses.front().pose;
   if (o.paper_checks) {
     cfg.particle_filter.ambiguity_margin = 0.0;
     cfg.reinitialisation.enabled = false;
+  }
+  for (const auto& [key, value] : o.settings) {
+    bool found = false;
+    (void)core::config::set_field(cfg, key, value, found);  // checked when parsed
   }
   return cfg;
 }

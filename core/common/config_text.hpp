@@ -49,4 +49,27 @@ std::optional<std::string> from_text(std::string_view text, const Field&, E& out
   return "expected " + enum_choices<E>() + ", got '" + std::string(text) + "'";
 }
 
+// Sets the setting named `key` (dotted below sections, as in the replay meta rows) of `config` from `text`:
+// KEY=VALUE overrides of the benchmarks and of the replay meta reader. `found` says whether the key exists;
+// the result is what was wrong with the value, if anything.
+template <Configurable C>
+std::optional<std::string> set_field(C& config, std::string_view key, std::string_view text, bool& found) {
+  found = false;
+  std::optional<std::string> error;
+  for_each_field(config, [&](const std::string& k, auto& member, const Field& f, const char*) {
+    if (found || k != key) return;
+    found = true;
+    error = from_text(text, f, member);
+  });
+  return error;
+}
+
+// Every dotted key of `config`'s field list, in declaration order.
+template <Configurable C>
+std::vector<std::string> field_keys(const C& config) {
+  std::vector<std::string> keys;
+  for_each_field(config, [&](const std::string& k, const auto&, const Field&, const char*) { keys.push_back(k); });
+  return keys;
+}
+
 }  // namespace smartobj::core::config

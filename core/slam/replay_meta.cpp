@@ -74,11 +74,7 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
 
 bool apply_setting(RangeOnlySlamConfig& config, const std::string& key, const std::string& value, const MetaError& err) {
   bool found = false;
-  config::for_each_field(config, [&](const std::string& k, auto& member, const config::Field& f, const char*) {
-    if (found || k != key) return;
-    found = true;
-    if (const auto error = config::from_text(value, f, member)) err.fail(*error);
-  });
+  if (const auto error = config::set_field(config, key, value, found)) err.fail(*error);
   return found;
 }
 
@@ -133,11 +129,7 @@ void apply_data(RangeOnlySlamConfig& config, const std::string& key, const std::
 }  // namespace
 
 std::vector<std::string> known_meta_keys() {
-  std::vector<std::string> keys;
-  const RangeOnlySlamConfig defaults;
-  config::for_each_field(defaults, [&](const std::string& k, const auto&, const config::Field&, const char*) {
-    keys.push_back(k);
-  });
+  std::vector<std::string> keys = config::field_keys(RangeOnlySlamConfig{});
   for (const char* k : kDataKeys) keys.emplace_back(k);
   for (const char* k : kDescriptiveMetaKeys) keys.emplace_back(k);
   return keys;
