@@ -59,8 +59,12 @@ Result run(int interferers, std::size_t blocks, std::size_t block_bytes, int max
   discovery.start();
   sim.run_until(Time::s(60), [&] { return discovery.motes().count(10) > 0; });
   discovery.stop();
-  bool done = false;
-  discovery.set_transfer_handler([&](const core::robot::TransferStatus&) { done = true; });
+  struct TransferDone final : core::robot::RobotObserver {
+    bool done = false;
+    void on_transfer(const core::robot::TransferStatus&) override { done = true; }
+  } transfer;
+  discovery.set_observer(&transfer);
+  const bool& done = transfer.done;
   Result r;
   medium.set_event_callback([&](const sim::radio::RadioEvent& e) {
     if (e.source != 10) return;

@@ -175,7 +175,7 @@ void Discovery::finish(Transfer& t) {
   t.check = {};
   t.status.finished = true;
   t.status.finished_at = timer_.now();
-  if (on_transfer_) on_transfer_(t.status);
+  if (observer_) observer_->on_transfer(t.status);
 }
 
 std::optional<TransferStatus> Discovery::transfer(std::uint16_t mote_id) const {
@@ -220,7 +220,7 @@ void Discovery::on_receive(const core::ports::ReceivedFrame& rf) {
 
   const double rssi_dbm = rf.rssi_register + config_.rssi_offset_dbm;
   ++stats_.observations;
-  if (on_observation_) on_observation_(RssiObservation{rf.time, f.source, rssi_dbm});
+  if (observer_) observer_->on_rssi(RssiObservation{rf.time, f.source, rssi_dbm});
 
   auto [it, inserted] = motes_.try_emplace(f.source);
   DiscoveredMote& m = it->second;
@@ -236,7 +236,7 @@ void Discovery::on_receive(const core::ports::ReceivedFrame& rf) {
     m.replied = true;
     m.name = reply->name;
     m.block_count = reply->block_count;
-    if (first_reply && on_discovered_) on_discovered_(m);
+    if (first_reply && observer_) observer_->on_mote_discovered(m);
   }
 }
 
@@ -245,7 +245,7 @@ void Discovery::on_block(const proto::CompletedBlock& b) {
   if (mine.count(b.sid)) return;
   mine.emplace(b.sid, b.bytes);
   ++stats_.blocks;
-  if (on_block_) on_block_(b);
+  if (observer_) observer_->on_block(b);
   auto it = transfers_.find(b.source);
   if (it == transfers_.end() || it->second.status.finished) return;
   Transfer& t = it->second;

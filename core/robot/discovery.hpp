@@ -10,7 +10,6 @@
 // Malformed packets are counted by reason and dropped (no observation either: their bytes are not trusted).
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -22,6 +21,7 @@
 #include "core/ports/timer.hpp"
 #include "core/protocol/messages.hpp"
 #include "core/protocol/reassembler.hpp"
+#include "core/robot/robot_observer.hpp"
 
 namespace smartobj::core::robot {
 
@@ -92,10 +92,8 @@ class Discovery {
   void stop();
   bool running() const { return !hello_timer_.is_null(); }
 
-  void set_observation_handler(std::function<void(const RssiObservation&)> fn) { on_observation_ = std::move(fn); }
-  void set_discovered_handler(std::function<void(const DiscoveredMote&)> fn) { on_discovered_ = std::move(fn); }
-  void set_block_handler(std::function<void(const protocol::CompletedBlock&)> fn) { on_block_ = std::move(fn); }
-  void set_transfer_handler(std::function<void(const TransferStatus&)> fn) { on_transfer_ = std::move(fn); }
+  // Gets on_rssi, on_mote_discovered, on_block and on_transfer; null: reports nobody.
+  void set_observer(RobotObserver* observer) { observer_ = observer; }
 
   // SLEEP for `duration` to one mote (or kBroadcastAddress for all).
   void send_sleep(std::uint16_t mote_id, Time duration);
@@ -141,10 +139,7 @@ class Discovery {
   std::map<std::uint16_t, std::map<std::uint16_t, std::vector<std::uint8_t>>> blocks_;
   std::map<std::uint16_t, Time> awake_at_;  // when a mote told to SLEEP listens again
   DiscoveryStats stats_;
-  std::function<void(const RssiObservation&)> on_observation_;
-  std::function<void(const DiscoveredMote&)> on_discovered_;
-  std::function<void(const protocol::CompletedBlock&)> on_block_;
-  std::function<void(const TransferStatus&)> on_transfer_;
+  RobotObserver* observer_ = nullptr;
 };
 
 }  // namespace smartobj::core::robot

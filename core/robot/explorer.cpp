@@ -14,13 +14,15 @@ Explorer::Explorer(ExplorerConfig config, ports::Drive& drive, ports::Odometry& 
   odometry.set_handler([this](const ports::OdometryIncrement& inc) {
     driver_.on_odometry(inc);
     slam_.predict(inc);
-    if (on_odometry_) on_odometry_(inc);
+    relay_.on_odometry(inc);
   });
-  discovery_.set_observation_handler([this](const RssiObservation& o) {
-    const slam::RangeObservation obs{o.time, o.mote_id, o.rssi_dbm};
-    slam_.observe(obs);
-    if (on_observation_) on_observation_(obs);
-  });
+  discovery_.set_observer(&relay_);
+}
+
+void Explorer::DiscoveryRelay::on_rssi(const RssiObservation& o) {
+  const slam::RangeObservation obs{o.time, o.mote_id, o.rssi_dbm};
+  explorer.slam_.observe(obs);
+  on_range_observation(obs);
 }
 
 void Explorer::start() {

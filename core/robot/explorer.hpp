@@ -3,14 +3,13 @@
 // by HELLO and mapping them with range-only SLAM (PAPER.md steps 1-2). Every odometry increment goes to
 // both dead reckoning and the SLAM prediction; every packet's RSSI becomes a SLAM update. The route is
 // steered by dead reckoning, or by the SLAM pose (ExplorerConfig::steer_by_slam).
-#include <functional>
-
 #include "core/common/rng.hpp"
 #include "core/ports/drive.hpp"
 #include "core/ports/odometry.hpp"
 #include "core/ports/radio.hpp"
 #include "core/ports/timer.hpp"
 #include "core/robot/discovery.hpp"
+#include "core/robot/robot_observer.hpp"
 #include "core/robot/route_driver.hpp"
 #include "core/slam/range_only_slam.hpp"
 
@@ -33,48 +32,48 @@ class Explorer {
            ports::Timer& timer, common::Rng slam_rng);
 
   void start();
-  // Called after every SLAM update (for logging and scoring on the host side).
-  void set_observation_listener(std::function<void(const slam::RangeObservation&)> fn) { on_observation_ = std::move(fn); }
-  // Called after every SLAM prediction: with the observation listener, the exact input sequence of SLAM.
-  void set_odometry_listener(std::function<void(const ports::OdometryIncrement&)> fn) { on_odometry_ = std::move(fn); }
+  // Gets every report of the explorer and its Discovery (RobotObserver): SLAM's whole input sequence, camera
+  // fixes, headings and exclusions included, discoveries, blocks and transfers. Discovery's RSSI readings
+  // arrive as the range observations SLAM took from them. Null: reports nobody.
+  void set_observer(RobotObserver* observer) { relay_.set_next(observer); }
 
   const RouteDriver& driver() const { return driver_; }
   RouteDriver& driver() { return driver_; }
   const Discovery& discovery() const { return discovery_; }
   Discovery& discovery() { return discovery_; }
   const slam::RangeOnlySlam& slam() const { return slam_; }
-  // A camera fix into SLAM (RangeOnlySlam::observe_fix), then the camera-fix listener.
+  // A camera fix into SLAM (RangeOnlySlam::observe_fix), then to the observer.
   bool observe_camera_fix(const slam::CameraFix& fix) {
     const bool used = slam_.observe_fix(fix);
-    if (on_camera_fix_) on_camera_fix_(fix);
+    relay_.on_camera_fix(fix);
     return used;
   }
-  // A heading fix into SLAM (RangeOnlySlam::observe_heading), then the heading-fix listener.
+  // A heading fix into SLAM (RangeOnlySlam::observe_heading), then to the observer.
   bool observe_heading_fix(const slam::HeadingFix& fix) {
     const bool used = slam_.observe_heading(fix);
-    if (on_heading_fix_) on_heading_fix_(fix);
+    relay_.on_heading_fix(fix);
     return used;
   }
-  // A mote exclusion into SLAM (RangeOnlySlam::exclude), then the exclusion listener.
+  // A mote exclusion into SLAM (RangeOnlySlam::exclude), then to the observer.
   bool observe_exclusion(const slam::MoteExclusion& e) {
     const bool used = slam_.exclude(e);
-    if (on_exclusion_) on_exclusion_(e);
+    relay_.on_exclusion(e);
     return used;
   }
-  // With the other listeners: SLAM's whole input sequence, camera fixes, headings and exclusions included.
-  void set_camera_fix_listener(std::function<void(const slam::CameraFix&)> fn) { on_camera_fix_ = std::move(fn); }
-  void set_heading_fix_listener(std::function<void(const slam::HeadingFix&)> fn) { on_heading_fix_ = std::move(fn); }
-  void set_exclusion_listener(std::function<void(const slam::MoteExclusion&)> fn) { on_exclusion_ = std::move(fn); }
 
  private:
+  // Discovery's observer, through which the explorer's own reports go out too: an RSSI reading becomes a
+  // SLAM update here, and everything goes on to the host's observer.
+  struct DiscoveryRelay final : ObserverRelay {
+    explicit DiscoveryRelay(Explorer& e) : explorer(e) {}
+    void on_rssi(const RssiObservation& o) override;
+    Explorer& explorer;
+  };
+
+  DiscoveryRelay relay_{*this};  // first: it outlives the parts that report through it
   RouteDriver driver_;
   Discovery discovery_;
   slam::RangeOnlySlam slam_;
-  std::function<void(const slam::RangeObservation&)> on_observation_;
-  std::function<void(const ports::OdometryIncrement&)> on_odometry_;
-  std::function<void(const slam::CameraFix&)> on_camera_fix_;
-  std::function<void(const slam::HeadingFix&)> on_heading_fix_;
-  std::function<void(const slam::MoteExclusion&)> on_exclusion_;
 };
 
 }  // namespace smartobj::core::robot

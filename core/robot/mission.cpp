@@ -78,11 +78,7 @@ Mission::Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odo
   if (config_.floor_plan) planner_.emplace(*config_.floor_plan, config_.planner);
   queue_ = TargetQueue(config_.retry_moved_m);
   track_.push(Time::zero(), config_.explore.start);
-  explorer_.set_odometry_listener([this](const ports::OdometryIncrement& inc) {
-    track_.push(inc.time, pose());
-    if (on_odometry_) on_odometry_(inc);
-  });
-  explorer_.discovery().set_transfer_handler([this](const TransferStatus& s) { on_transfer(s); });
+  explorer_.set_observer(&relay_);
   camera_.set_frame_handler([this](const ports::CameraFrame& f) { on_frame(f); });
 }
 
@@ -90,13 +86,23 @@ Mission::~Mission() = default;
 
 void Mission::start() {
   phase_start_ = timer_.now();
-  emit("explore", 0, std::to_string(config_.explore.route.waypoints.size()) + " waypoints");
+  emit(Event::kExplore, 0, std::to_string(config_.explore.route.waypoints.size()) + " waypoints");
   explorer_.start();
   tick_timer_ = timer_.call_in(config_.explore.control_period, [this] { tick(); });
 }
 
-void Mission::emit(const std::string& type, std::uint16_t mote, const std::string& detail) {
-  if (on_event_) on_event_({timer_.now(), type, mote, detail});
+void Mission::emit(MissionEventType type, std::uint16_t mote, const std::string& detail) {
+  relay_.on_mission_event({timer_.now(), type, mote, detail});
+}
+
+void Mission::ExplorerRelay::on_odometry(const ports::OdometryIncrement& inc) {
+  mission.track_.push(inc.time, mission.pose());
+  ObserverRelay::on_odometry(inc);
+}
+
+void Mission::ExplorerRelay::on_transfer(const TransferStatus& s) {
+  mission.on_transfer(s);
+  ObserverRelay::on_transfer(s);
 }
 
 void Mission::set_phase(MissionPhase p) {
@@ -120,7 +126,7 @@ void Mission::tick() {
       break;
     case MissionPhase::kTravel:
       if (timed_out || leg_bumps_ > config_.max_bumps_per_leg) {
-        emit(timed_out ? "travel_timeout" : "travel_blocked", target_->id,
+        emit(timed_out ? Event::kTravelTimeout : Event::kTravelBlocked, target_->id,
              std::to_string(leg_bumps_) + " bumps on the way");
         if (!go_to_next_viewpoint()) give_up("could not reach a viewpoint", true);
       } else if (leg_->finished() && !mid_recovery()) {
@@ -142,8 +148,8 @@ void Mission::tick() {
         error = common::wrap_angle(t.scan_headings[t.scan_step] - pose().theta);
       }
       if ((std::abs(error) < 0.05 && t.scan_step + 1 == t.scan_headings.size()) || timed_out) {
-        emit("not_seen", t.id, "sweep of +-" + fixed(config_.scan_half_width_rad * 180 / std::numbers::pi, 0) +
-                                   " deg around the estimate without the object");
+        emit(Event::kNotSeen, t.id, "sweep of +-" + fixed(config_.scan_half_width_rad * 180 / std::numbers::pi, 0) +
+                                        " deg around the estimate without the object");
         ++t.failed_sweeps;
         if (!go_to_next_viewpoint()) give_up("not visible from any viewpoint", true);
       } else {
@@ -155,7 +161,7 @@ void Mission::tick() {
     }
     case MissionPhase::kApproach:
       if (timed_out) {
-        emit("approach_timeout", target_->id);
+        emit(Event::kApproachTimeout, target_->id);
         label(false);
       } else if (!leg_->finished() || mid_recovery()) {
         replan_if_recovered();
@@ -189,7 +195,7 @@ void Mission::tick() {
 void Mission::finish_exploration(const std::string& why) {
   explorer_.driver().stop();
   const auto& motes = explorer_.discovery().motes();
-  emit("explored", 0, why + ", " + std::to_string(motes.size()) + " motes discovered");
+  emit(Event::kExplored, 0, why + ", " + std::to_string(motes.size()) + " motes discovered");
   choose_target();
 }
 
@@ -209,11 +215,11 @@ void Mission::choose_target() {
   if (!next) {
     for (const auto& name : config_.targets) {
       const bool labelled = std::any_of(labels_.begin(), labels_.end(), [&](const ObjectLabel& l) { return l.name == name; });
-      if (!labelled) emit("not_found", 0, name);
+      if (!labelled) emit(Event::kNotFound, 0, name);
     }
     command(0, 0);
     set_phase(MissionPhase::kDone);
-    emit("complete", 0, std::to_string(labels_.size()) + " objects labelled");
+    emit(Event::kComplete, 0, std::to_string(labels_.size()) + " objects labelled");
     return;
   }
   const std::uint16_t best = next->id;
@@ -224,12 +230,12 @@ void Mission::choose_target() {
   target_->coarse = best_estimate;
   target_->ring_centre = best_estimate;
   if (const auto before = next->searched_before)
-    emit("retry", best,
+    emit(Event::kRetry, best,
          "its estimate moved " + fixed(std::hypot(best_estimate.x - before->x, best_estimate.y - before->y)) +
              " m since the search at " + xy(*before));
   else if (next->retry)
-    emit("retry", best, "no viewpoint was reached before; from " + xy({here.x, here.y}) + " now");
-  emit("target_chosen", target_->id, target_->name + " near " + xy(best_estimate));
+    emit(Event::kRetry, best, "no viewpoint was reached before; from " + xy({here.x, here.y}) + " now");
+  emit(Event::kTargetChosen, target_->id, target_->name + " near " + xy(best_estimate));
   if (explorer_.discovery().motes().at(best).block_count == 0) {
     give_up("its mote holds no descriptors");
     return;
@@ -267,7 +273,7 @@ void Mission::enter_discovery_mode() {
         ++slept;
       }
   set_phase(MissionPhase::kTransfer);
-  emit("discovery_mode", t.id, "SLEEP to " + std::to_string(slept) + " motes, DESCRIPTOR_REQUEST");
+  emit(Event::kDiscoveryMode, t.id, "SLEEP to " + std::to_string(slept) + " motes, DESCRIPTOR_REQUEST");
   if (!explorer_.discovery().request_descriptors(t.id)) give_up("descriptor request refused (unknown block count)");
 }
 
@@ -277,7 +283,7 @@ void Mission::on_transfer(const TransferStatus& s) {
   if (const auto* got = explorer_.discovery().blocks(s.mote_id))
     for (const auto& [sid, bytes] : *got) blocks.push_back({sid, bytes});
   vision::CloudDecode decoded = vision::cloud_from_blocks(blocks);
-  emit("descriptors", s.mote_id,
+  emit(Event::kDescriptors, s.mote_id,
        std::to_string(s.blocks_received) + "/" + std::to_string(s.block_count) + " blocks in " +
            std::to_string(s.rounds) + " requests, " + std::to_string(decoded.rejected.size()) + " rejected");
   if (decoded.cloud.size() < config_.min_blocks) {
@@ -286,8 +292,8 @@ void Mission::on_transfer(const TransferStatus& s) {
   }
   if (decoded.cloud.method != config_.method) {
     const std::string theirs(vision::method_name(decoded.cloud.method)), ours(vision::method_name(config_.method));
-    emit("descriptor_method", s.mote_id, "a " + theirs + " cloud: this target's frames are described with " + theirs +
-                                             " instead of " + ours);
+    emit(Event::kDescriptorMethod, s.mote_id,
+         "a " + theirs + " cloud: this target's frames are described with " + theirs + " instead of " + ours);
     target_->extractor = frame_extractor(decoded.cloud.method, config_.frame_max_features);
   }
   target_->cloud_size = decoded.cloud.size();
@@ -317,8 +323,8 @@ void Mission::exclude_searched_place(const Target& t) {
   e.y_m = t.ring_centre.y;
   e.radius_m = config_.not_seen_radius_m;
   explorer_.observe_exclusion(e);
-  emit("excluded", t.id, "not within " + fixed(e.radius_m) + " m of " + xy(t.ring_centre) + " after " +
-                             std::to_string(t.failed_sweeps) + " sweeps");
+  emit(Event::kExcluded, t.id, "not within " + fixed(e.radius_m) + " m of " + xy(t.ring_centre) + " after " +
+                                   std::to_string(t.failed_sweeps) + " sweeps");
 }
 
 void Mission::give_up(const std::string& reason, bool search_failed) {
@@ -328,7 +334,7 @@ void Mission::give_up(const std::string& reason, bool search_failed) {
   if (target_ && search_failed && target_->failed_sweeps == 0) queue_.unreached(id);
   else if (target_ && search_failed) queue_.search_failed(id, target_->ring_centre);
   else if (target_) queue_.done(id);
-  emit("gave_up", id, reason);
+  emit(Event::kGaveUp, id, reason);
   command(0, 0);
   choose_target();
 }

@@ -13,7 +13,6 @@
 // Steering and labelling use dead reckoning or the SLAM pose (MissionConfig::localisation); the targets
 // come from the SLAM map, which shares dead reckoning's frame (the start). With MissionConfig::floor_compass
 // the camera also gives SLAM the heading, from a frame a second in every phase (core/vision/floor_compass.hpp).
-#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,8 +22,10 @@
 #include "core/ports/camera.hpp"
 #include "core/robot/explorer.hpp"
 #include "core/robot/mission_config.hpp"
+#include "core/robot/mission_event.hpp"
 #include "core/robot/passage_probe.hpp"
 #include "core/robot/pose_track.hpp"
+#include "core/robot/robot_observer.hpp"
 #include "core/robot/stall_recovery.hpp"
 #include "core/robot/target_queue.hpp"
 #include "core/robot/waypoint_follower.hpp"
@@ -55,13 +56,6 @@ struct ObjectLabel {
   common::Time seen_at;
 };
 
-struct MissionEvent {
-  common::Time time;
-  std::string type;  // target_chosen, discovery_mode, descriptors, scan, sighted, labelled, gave_up, complete, ...
-  std::uint16_t mote_id = 0;
-  std::string detail;
-};
-
 class Mission {
  public:
   // All ports must outlive the mission.
@@ -90,20 +84,24 @@ class Mission {
   // The route explored (the scenario's, or the coverage pattern made for it).
   const std::vector<common::Point2D>& exploration_route() const { return config_.explore.route.waypoints; }
 
-  void set_event_listener(std::function<void(const MissionEvent&)> fn) { on_event_ = std::move(fn); }
-  // Every frame the recogniser examined, with its result and the target it looked for.
-  void set_recognition_listener(
-      std::function<void(const ports::CameraFrame&, const vision::Recognition&, std::uint16_t)> fn) {
-    on_recognition_ = std::move(fn);
-  }
-  // After odometry reaches dead reckoning and SLAM (the host's SLAM log needs the raw increments too).
-  void set_odometry_listener(std::function<void(const ports::OdometryIncrement&)> fn) { on_odometry_ = std::move(fn); }
+  // Gets every report of the mission and of its Explorer and Discovery (RobotObserver): the mission's events
+  // and recognitions, SLAM's inputs, discoveries. A host observes here, not through explorer(), whose
+  // reports the mission takes first (odometry for its pose track, finished transfers). Null: reports nobody.
+  void set_observer(RobotObserver* observer) { relay_.set_next(observer); }
 
  private:
   struct Target;
+  // The explorer's observer, through which the mission's own reports go out too: odometry extends the
+  // pose track and a finished transfer moves the mission on, then everything goes on to the host's observer.
+  struct ExplorerRelay final : ObserverRelay {
+    explicit ExplorerRelay(Mission& m) : mission(m) {}
+    void on_odometry(const ports::OdometryIncrement& inc) override;
+    void on_transfer(const TransferStatus& s) override;
+    Mission& mission;
+  };
 
   void tick();
-  void emit(const std::string& type, std::uint16_t mote, const std::string& detail = {});
+  void emit(MissionEventType type, std::uint16_t mote, const std::string& detail = {});
   void finish_exploration(const std::string& why);
   void choose_target();
   bool go_to_next_viewpoint();
@@ -142,6 +140,7 @@ class Mission {
   // A mote estimate pulled back inside the building (biased ranges can push one outside it).
   common::Point2D clamped_to_bounds(const slam::MoteEstimate& est) const;
 
+  ExplorerRelay relay_{*this};  // first: it outlives the parts that report through it
   MissionConfig config_;
   ports::Drive& drive_;
   ports::Timer& timer_;
@@ -166,10 +165,6 @@ class Mission {
   std::vector<ObjectLabel> labels_;
   ports::TimerHandle tick_timer_;
   common::Time next_compass_frame_;
-
-  std::function<void(const MissionEvent&)> on_event_;
-  std::function<void(const ports::CameraFrame&, const vision::Recognition&, std::uint16_t)> on_recognition_;
-  std::function<void(const ports::OdometryIncrement&)> on_odometry_;
 };
 
 }  // namespace smartobj::core::robot

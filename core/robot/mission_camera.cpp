@@ -72,7 +72,7 @@ void Mission::start_scan() {
   t.scan_step = 0;
   t.described_headings.clear();
   set_phase(MissionPhase::kScan);
-  emit("scan", t.id, std::to_string(t.cloud_size) + " descriptors");
+  emit(Event::kScan, t.id, std::to_string(t.cloud_size) + " descriptors");
 }
 
 bool Mission::new_scan_heading(double heading) {
@@ -97,9 +97,10 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   const vision::FeatureExtractor& extractor = target_->extractor ? *target_->extractor : *extractor_;
   const vision::Recognition r = target_->recogniser->recognise(frame, extractor, &prior);
   ++frames_described_;
-  if (on_recognition_) on_recognition_(frame, r, target_->id);
+  relay_.on_recognition(frame, r, target_->id);
   const bool seen = plausible_sighting(r, frame.intrinsics);
-  if (r.present && !seen) emit("implausible", target_->id, std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
+  if (r.present && !seen)
+    emit(Event::kImplausible, target_->id, std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
   if (phase_ == MissionPhase::kScan) {
     if (seen) on_sighting(frame, r);
     return;
@@ -124,7 +125,8 @@ void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recogni
   t.sighting_relative = in_robot_frame(at, seen);
   t.sighting_time = mid_exposure(frame);
   t.facing = seen;
-  emit("sighted", t.id, "at " + xy(seen) + ", " + std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
+  emit(Event::kSighted, t.id,
+       "at " + xy(seen) + ", " + std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
   // Stand off on the line from the object to the robot.
   const Pose2D here = pose();
   const double d = std::hypot(here.x - seen.x, here.y - seen.y);
@@ -139,7 +141,7 @@ void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recogni
   probe_ = {};
   if (!drive_to(goal)) drive_to({here.x, here.y});
   set_phase(MissionPhase::kApproach);
-  emit("approach", t.id, "to " + xy(goal));
+  emit(Event::kApproach, t.id, "to " + xy(goal));
 }
 
 void Mission::start_refine() {
@@ -192,7 +194,7 @@ void Mission::label(bool refined) {
   }
   labels_.push_back(l);
   queue_.done(t.id);
-  emit("labelled", t.id, t.name + " at " + xy(l.position) + (l.refined ? "" : " (scan sighting only)"));
+  emit(Event::kLabelled, t.id, t.name + " at " + xy(l.position) + (l.refined ? "" : " (scan sighting only)"));
   command(0, 0);
   choose_target();
 }

@@ -21,6 +21,7 @@ namespace smartobj::core::robot {
 using common::Point2D;
 using common::Pose2D;
 using common::Time;
+using Event = MissionEventType;
 
 // What the mission knows about the object it is after.
 struct Mission::Target {

@@ -20,7 +20,7 @@ bool Mission::go_to_next_viewpoint() {
   t.ring_centre = t.coarse;
   probe_ = {};
   leg_goal_ = next->at;
-  emit("travel", t.id, "viewpoint " + std::to_string(t.viewpoints.size() + 1) + " at " + xy(next->at));
+  emit(Event::kTravel, t.id, "viewpoint " + std::to_string(t.viewpoints.size() + 1) + " at " + xy(next->at));
   start_leg(next->path);
   t.viewpoints.push_back(std::move(*next));
   leg_bumps_ = 0;
@@ -90,14 +90,14 @@ void Mission::learn_obstacle() {
     if (detour > config_.max_learned_detour_m) {
       probe_.on_stall(p, *planner_);
       ++target_probes_;
-      emit("bump", id, "at " + xy({p.x, p.y}) + ", not learned: it would close a passage (" +
-                           (std::isfinite(detour) ? fixed(detour) + " m detour" : std::string("no path")) +
-                           "); steering shifted by " + xy(probe_.offset()));
+      emit(Event::kBump, id, "at " + xy({p.x, p.y}) + ", not learned: it would close a passage (" +
+                                 (std::isfinite(detour) ? fixed(detour) + " m detour" : std::string("no path")) +
+                                 "); steering shifted by " + xy(probe_.offset()));
       return;
     }
   }
   planner_.emplace(std::move(learned));
-  emit("bump", id, "obstacle learned at " + xy({p.x, p.y}));
+  emit(Event::kBump, id, "obstacle learned at " + xy({p.x, p.y}));
 }
 
 Pose2D Mission::steering_pose() const { return probe_.steering(pose()); }

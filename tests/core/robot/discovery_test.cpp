@@ -15,14 +15,23 @@ using testing::FakeTimer;
 
 RadioFrame from_mote(std::uint16_t mote, const proto::Encoded& e) { return RadioFrame{mote, 1, e.am_type, e.payload}; }
 
+// What the discovery reports, kept.
+struct Reports final : RobotObserver {
+  std::vector<RssiObservation> observations;
+  std::vector<std::uint16_t> discovered;
+  std::vector<TransferStatus> transfers;
+  void on_rssi(const RssiObservation& o) override { observations.push_back(o); }
+  void on_mote_discovered(const DiscoveredMote& m) override { discovered.push_back(m.id); }
+  void on_transfer(const TransferStatus& s) override { transfers.push_back(s); }
+};
+
 struct Rig {
   FakeRadio radio{1};
   FakeTimer timer;
   Discovery discovery{DiscoveryConfig{}, radio, timer};
-  std::vector<RssiObservation> observations;
-  Rig() {
-    discovery.set_observation_handler([this](const RssiObservation& o) { observations.push_back(o); });
-  }
+  Reports reports;
+  std::vector<RssiObservation>& observations = reports.observations;
+  Rig() { discovery.set_observer(&reports); }
 };
 
 TEST(Discovery, BroadcastsHelloPeriodically) {
@@ -42,8 +51,7 @@ TEST(Discovery, BroadcastsHelloPeriodically) {
 
 TEST(Discovery, RepliesFillTheTableAndEveryPacketIsARangeObservation) {
   Rig rig;
-  std::vector<std::uint16_t> discovered;
-  rig.discovery.set_discovered_handler([&](const DiscoveredMote& m) { discovered.push_back(m.id); });
+  const std::vector<std::uint16_t>& discovered = rig.reports.discovered;
   rig.radio.deliver(from_mote(5, proto::encode(proto::HelloReply{5, 0, 12, "cup"})), Time::ms(10), -30);
   rig.radio.deliver(from_mote(5, proto::encode(proto::HelloReply{5, 1, 12, "cup"})), Time::ms(20), -31);
   rig.radio.deliver(from_mote(6, proto::encode(proto::fragment_block(0, std::vector<std::uint8_t>(5, 1))[0])),
@@ -79,8 +87,7 @@ TEST(Discovery, MalformedPacketsAreCountedAndDropped) {
 // for exactly those two, and the transfer completes once they arrive.
 TEST(Discovery, RequestsTheMissingBlocksAgain) {
   Rig rig;
-  std::vector<TransferStatus> done;
-  rig.discovery.set_transfer_handler([&](const TransferStatus& s) { done.push_back(s); });
+  const std::vector<TransferStatus>& done = rig.reports.transfers;
   rig.radio.deliver(from_mote(5, proto::encode(proto::HelloReply{5, 0, 20, "cup"})), rig.timer.now());
   ASSERT_TRUE(rig.discovery.request_descriptors(5));
   EXPECT_FALSE(rig.discovery.request_descriptors(9));
@@ -112,8 +119,7 @@ TEST(Discovery, RequestsTheMissingBlocksAgain) {
 
 TEST(Discovery, GivesUpAfterTheLastRound) {
   Rig rig;
-  std::vector<TransferStatus> done;
-  rig.discovery.set_transfer_handler([&](const TransferStatus& s) { done.push_back(s); });
+  const std::vector<TransferStatus>& done = rig.reports.transfers;
   rig.radio.deliver(from_mote(5, proto::encode(proto::HelloReply{5, 0, 20, "cup"})), rig.timer.now());
   rig.discovery.request_descriptors(5);
   rig.timer.advance(Time::s(10));

@@ -43,12 +43,18 @@ TEST(DiscoveryExchange, RobotDiscoversMotesSleepsTheOthersAndCollectsEveryBlock)
     motes.push_back(std::make_unique<core::mote::MoteFirmware>(mote_config(id, id == 10 ? 60 : 5), radio, timer,
                                                                streams.stream("mote." + std::to_string(id))));
   }
-  std::size_t observations = 0;
-  discovery.set_observation_handler([&](const core::robot::RssiObservation& o) {
-    ++observations;
-    EXPECT_LT(o.rssi_dbm, -40.0);
-    EXPECT_GT(o.rssi_dbm, -95.0);
-  });
+  struct Reports final : core::robot::RobotObserver {
+    std::size_t observations = 0;
+    bool done = false;
+    void on_rssi(const core::robot::RssiObservation& o) override {
+      ++observations;
+      EXPECT_LT(o.rssi_dbm, -40.0);
+      EXPECT_GT(o.rssi_dbm, -95.0);
+    }
+    void on_transfer(const core::robot::TransferStatus&) override { done = true; }
+  } reports;
+  discovery.set_observer(&reports);
+  const std::size_t& observations = reports.observations;
   discovery.start();
   sim.run_until(3_s);
   discovery.stop();
@@ -62,8 +68,7 @@ TEST(DiscoveryExchange, RobotDiscoversMotesSleepsTheOthersAndCollectsEveryBlock)
   sim.run_until(sim.now() + 100_ms);
   EXPECT_TRUE(motes[1]->asleep());
   EXPECT_TRUE(motes[2]->asleep());
-  bool done = false;
-  discovery.set_transfer_handler([&](const core::robot::TransferStatus&) { done = true; });
+  const bool& done = reports.done;
   ASSERT_TRUE(discovery.request_descriptors(10));
   sim.run_until(sim.now() + 30_s, [&] { return done; });
   ASSERT_TRUE(done);

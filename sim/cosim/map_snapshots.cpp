@@ -1,0 +1,70 @@
+#include "sim/cosim/map_snapshots.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "sim/cosim/mote_scoring.hpp"
+#include "sim/cosim/object_scoring.hpp"
+#include "sim/cosim/run_recorder.hpp"
+#include "sim/cosim/run_rig.hpp"
+
+namespace smartobj::sim::cosim {
+
+namespace {
+
+using core::common::Time;
+
+constexpr Time kCloudSnapshotPeriod = Time::s(20);
+constexpr int kMaxCloudSnapshots = 12;  // counted with the milestones' pictures before them
+
+}  // namespace
+
+MapSnapshots::MapSnapshots(const RunRig& rig, RunRecorder& recorder, const MoteScoring& scoring)
+    : rig_(rig), recorder_(recorder), scoring_(scoring) {}
+
+output::MapContent MapSnapshots::current_map() const {
+  const scenario::Scenario& s = rig_.scenario;
+  const auto& slam = rig_.explorer().slam();
+  const output::RunRecord& record = recorder_.record();
+  output::MapContent map;
+  map.title = s.name + "  seed " + std::to_string(s.run.seed) + "  t = " +
+              std::to_string(static_cast<long long>(std::llround(rig_.sim.now().seconds()))) + " s";
+  map.paths.push_back({"odometry", record.odometry, cv::Scalar(40, 40, 220)});
+  map.paths.push_back({"SLAM", recorder_.slam_path(), cv::Scalar(200, 120, 0)});
+  map.paths.push_back({"true path", record.truth, cv::Scalar(60, 170, 60)});
+  map.motes = scoring_.map_marks(slam);
+  for (const auto& cloud : slam.particle_clouds()) {
+    std::vector<core::common::Point2D> pts;
+    pts.reserve(cloud.particles.size());
+    for (const auto& p : cloud.particles) pts.push_back({p.x, p.y});
+    map.particle_clouds.push_back(std::move(pts));
+  }
+  if (rig_.mission) map.labels = label_marks(s, rig_.mission->labels());
+  return map;
+}
+
+void MapSnapshots::take(const std::string& tag) {
+  if (!rig_.scenario.run.outputs.map_png) return;
+  output::MapContent map = current_map();
+  map.scenario = &rig_.scenario;
+  std::vector<std::uint8_t> png;
+  cv::imencode(".png", output::draw_map(map), png);
+  const Time now = rig_.sim.now();
+  char name[96];
+  std::snprintf(name, sizeof name, "maps/%02d_t%04lld_%s.png", taken_++, static_cast<long long>(std::llround(now.seconds())),
+                tag.c_str());
+  recorder_.record().extra_files[name] = std::string(png.begin(), png.end());
+  last_taken_ = now;
+}
+
+void MapSnapshots::on_sample() {
+  const auto& mission = rig_.mission;
+  if (mission && mission->phase() == core::robot::MissionPhase::kExplore && taken_ < kMaxCloudSnapshots &&
+      rig_.sim.now() - last_taken_ >= kCloudSnapshotPeriod && !rig_.explorer().slam().particle_clouds().empty())
+    take("particles");
+}
+
+}  // namespace smartobj::sim::cosim

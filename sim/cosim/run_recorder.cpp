@@ -1,0 +1,51 @@
+#include "sim/cosim/run_recorder.hpp"
+
+#include <sstream>
+
+#include "sim/cosim/slam_records.hpp"
+
+namespace smartobj::sim::cosim {
+
+RunRecorder::RunRecorder(const scenario::Scenario& s, std::string program_version) : scenario_(s) {
+  record_.scenario = &s;
+  record_.program_version = std::move(program_version);
+  record_.events = output::EventLog(s.run.outputs.events);
+  for (const auto& o : s.objects)
+    if (o.is_smart()) replay_.truth_motes[*o.mote_id] = {o.pose.x, o.pose.y};
+}
+
+void RunRecorder::sample(core::common::Time now, const core::common::Pose2D& truth, const core::common::Pose2D& odometry,
+                         const core::common::Pose2D& slam, const core::robot::WaypointFollower& follower,
+                         std::size_t route_size) {
+  record_.truth.push_back({now, truth});
+  replay_.truth_poses.push_back({now, truth});
+  record_.odometry.push_back({now, odometry});
+  slam_path_.push_back({now, slam});
+  // The follower's target moves on when a waypoint is reached; a finished route's target is past its end.
+  // (Comparing the follower's last index with that past-the-end value would count the final waypoint again at
+  // every sample for as long as a mission goes on after its exploration.)
+  const std::size_t target = follower.finished() ? route_size : follower.target_index();
+  if (target != last_target_) {
+    ++waypoints_reached_;
+    record_.events.add(now, "waypoint_reached", {{"index", last_target_}, {"lap", follower.laps()}});
+    last_target_ = target;
+  }
+}
+
+void RunRecorder::count_contacts(core::common::Time now, std::uint64_t contact_count, const core::common::Pose2D& pose) {
+  if (contact_count == contacts_seen_) return;
+  contacts_seen_ = contact_count;
+  record_.events.add(now, "collision", {{"x", pose.x}, {"y", pose.y}});
+}
+
+void RunRecorder::finish(const core::slam::RangeOnlySlam& slam) {
+  record_.extra_files["slam.tum"] = output::to_tum(slam_path_);
+  record_.extra_files["motes.csv"] = motes_csv(slam.motes());
+  replay_.meta.insert(replay_.meta.begin(), {"source", "smartobj run " + scenario_.name});
+  add_slam_meta(replay_, slam.config(), scenario_.run.seed);
+  std::ostringstream text;
+  core::slam::write_replay_log(text, replay_);
+  record_.extra_files["replay.csv"] = text.str();
+}
+
+}  // namespace smartobj::sim::cosim

@@ -1,0 +1,74 @@
+#include "sim/cosim/run_rig.hpp"
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "sim/cosim/descriptor_store.hpp"
+#include "sim/cosim/mission_setup.hpp"
+#include "sim/cosim/robot_setup.hpp"
+#include "sim/cosim/scene_setup.hpp"
+
+namespace smartobj::sim::cosim {
+
+namespace {
+
+// The blocks every smart object's mote holds: none when no mission will ask for them.
+std::function<std::vector<core::mote::DescriptorBlock>(const scenario::SceneObject&)> blocks_source(
+    const scenario::Scenario& s, const camera::Scene* scene) {
+  if (!s.mission || !scene) return [](const scenario::SceneObject&) { return std::vector<core::mote::DescriptorBlock>{}; };
+  const camera::CameraConfig config = camera_config(s);
+  const auto settings = s.mission->descriptors;
+  const auto cache = default_cache_dir();
+  return [scene, config, settings, cache](const scenario::SceneObject& o) {
+    scenario::DescriptorSettings own = settings;
+    if (o.descriptor_method) own.method = *o.descriptor_method;
+    for (const auto& solid : scene->objects)
+      if (solid.name == o.name) return descriptor_blocks(solid, config, own, cache).blocks;
+    throw std::logic_error("no scene solid for object " + o.name);
+  };
+}
+
+}  // namespace
+
+RunRig::RunRig(const scenario::Scenario& s)
+    : scenario(s),
+      streams(s.run.seed),
+      world(s, streams.stream("world.encoders")),
+      timer(sim),
+      odometry(world),
+      medium(sim, s.radio, streams, radio_walls(s)),
+      robot_mote(medium.add_node(kRobotMoteAddress, robot_mote_position(world, s.robot.mote_mount))),
+      scene(s.mission ? std::optional<camera::Scene>(scene_from_scenario(s)) : std::nullopt),
+      object_motes(add_object_motes(s, medium, timer, streams, blocks_source(s, scene ? &*scene : nullptr))) {
+  if (s.mission) {
+    cam.emplace(*scene, camera_config(s), streams.stream("camera").next_u64());
+    camera_port.emplace(sim, *cam, [this](core::common::Time t) { return world.history().pose_at(t); });
+    mission = std::make_unique<core::robot::Mission>(mission_config(s), world, odometry, robot_mote, timer,
+                                                     *camera_port, streams.stream("slam"));
+    explorer_ptr = &mission->explorer();
+  } else {
+    explorer_only = std::make_unique<core::robot::Explorer>(explorer_config(s), world, odometry, robot_mote, timer,
+                                                            streams.stream("slam"));
+    explorer_ptr = explorer_only.get();
+  }
+}
+
+// The mission takes its explorer's reports first (Mission::set_observer).
+void RunRig::observe_core(core::robot::RobotObserver* observer) {
+  if (mission) mission->set_observer(observer);
+  else explorer().set_observer(observer);
+}
+
+void RunRig::start_core() {
+  if (mission) mission->start();
+  else explorer().start();
+}
+
+bool RunRig::finished() const { return mission ? mission->done() : explorer().driver().follower().finished(); }
+
+std::size_t RunRig::route_size() const {
+  return mission ? mission->exploration_route().size() : scenario.route.waypoints.size();
+}
+
+}  // namespace smartobj::sim::cosim

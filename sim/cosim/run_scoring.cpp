@@ -1,0 +1,60 @@
+#include "sim/cosim/run_scoring.hpp"
+
+#include <cmath>
+
+#include "sim/cosim/radio_report.hpp"
+#include "sim/cosim/run_recorder.hpp"
+#include "sim/cosim/run_rig.hpp"
+
+namespace smartobj::sim::cosim {
+
+RunScoring::RunScoring(const scenario::Scenario& s) : scenario_(s), motes_(s) {}
+
+void RunScoring::score_camera(const core::robot::ObjectLabel& l, core::common::Time now, const world::World& world,
+                              const output::Trajectory& truth) {
+  // A recent fix (the refine frames) from the physics pose history, which spans the last seconds: the
+  // 10 Hz truth trajectory may not reach it yet. An older one (a scan sighting) from the trajectory.
+  const bool recent = now - l.seen_at < core::common::Time::s(3);
+  const auto pose = recent ? std::optional<core::common::Pose2D>(world.pose_at(l.seen_at)) : output::pose_at(truth, l.seen_at);
+  if (!pose) return;
+  sightings_[l.mote_id] = pose->transform(l.relative);
+}
+
+void RunScoring::write_metrics(nlohmann::ordered_json& m, const RunRig& rig, const RunRecorder& recorder) const {
+  const auto truth = rig.world.pose();
+  const auto& explorer = rig.explorer();
+  const auto& driver = explorer.driver();
+  const auto odom = driver.odometry_estimate().pose();
+  m["scenario"] = scenario_.name;
+  m["seed"] = scenario_.run.seed;
+  m["sim_time_s"] = rig.sim.now().seconds();
+  m["distance_m"] = rig.world.distance_travelled_m();
+  m["odometry_final_error_m"] = std::hypot(truth.x - odom.x, truth.y - odom.y);
+  m["odometry_final_heading_error_rad"] = std::abs(core::common::wrap_angle(truth.theta - odom.theta));
+  m["waypoints_reached"] = recorder.waypoints_reached();
+  m["laps"] = driver.follower().laps();
+  m["route_finished"] = driver.follower().finished();
+  m["collisions"] = rig.world.contact_count();
+  m["stall_recoveries"] = driver.stall_recovery().recoveries();
+  m["events_dispatched"] = rig.sim.dispatched_count();
+  m["slam"] = motes_.summary_json(explorer.slam(), truth);
+  const auto bounds = motes_.slam_bounds(recorder.replay());
+  m["motes"] = motes_.motes_json(explorer.slam(), bounds);
+  m["radio"] = radio_metrics(rig.medium);
+  const auto& ds = explorer.discovery().stats();
+  m["discovery"] = {{"hellos_sent", ds.hellos_sent}, {"motes_discovered", explorer.discovery().motes().size()},
+                    {"observations", ds.observations}, {"malformed", ds.malformed},
+                    {"descriptor_requests", ds.requests_sent}, {"sleeps_sent", ds.sleeps_sent}, {"blocks", ds.blocks}};
+  if (const auto* mission = rig.mission.get()) {
+    const auto labels = mission->labels();
+    m["objects"] = objects_json(scenario_, labels, explorer.slam(), sightings_, bounds);
+    const LabelCounts counts = count_labels(scenario_, labels, sightings_);
+    m["false_labels"] = counts.false_labels;
+    m["misplaced_labels"] = counts.misplaced_labels;
+    m["mission"] = mission_summary_json(m["objects"], counts, mission->done(),
+                                        (mission_end_ ? *mission_end_ : rig.sim.now()).seconds());
+    m["mission"]["frames_described"] = mission->frames_described();
+  }
+}
+
+}  // namespace smartobj::sim::cosim
