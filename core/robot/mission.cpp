@@ -16,7 +16,8 @@ namespace smartobj::core::robot {
 
 Point2D Mission::clamped_to_bounds(const slam::MoteEstimate& est) const {
   const auto& b = config_.explore.slam.bounds;
-  return {std::clamp(est.mean.x(), b.min_x + 0.3, b.max_x - 0.3), std::clamp(est.mean.y(), b.min_y + 0.3, b.max_y - 0.3)};
+  const double m = config_.estimate_bounds_margin_m;
+  return {std::clamp(est.mean.x(), b.min_x + m, b.max_x - m), std::clamp(est.mean.y(), b.min_y + m, b.max_y - m)};
 }
 
 const char* to_string(MissionPhase p) {
@@ -46,7 +47,7 @@ MissionConfig with_route(MissionConfig c) {
   }
   std::optional<GridPlanner> planner;
   if (c.floor_plan) planner.emplace(plan, c.planner);
-  c.explore.route.waypoints = coverage_route(plan, 2.0, 0.8, planner ? &*planner : nullptr);
+  c.explore.route.waypoints = coverage_route(plan, c.coverage_lane_spacing_m, c.coverage_margin_m, planner ? &*planner : nullptr);
   return c;
 }
 
@@ -143,11 +144,12 @@ void Mission::tick() {
     case MissionPhase::kScan: {
       Target& t = *target_;
       double error = common::wrap_angle(t.scan_headings[t.scan_step] - pose().theta);
-      if (std::abs(error) < 0.05 && t.scan_step + 1 < t.scan_headings.size()) {
+      const double tolerance = config_.scan_heading_tolerance_rad;
+      if (std::abs(error) < tolerance && t.scan_step + 1 < t.scan_headings.size()) {
         ++t.scan_step;
         error = common::wrap_angle(t.scan_headings[t.scan_step] - pose().theta);
       }
-      if ((std::abs(error) < 0.05 && t.scan_step + 1 == t.scan_headings.size()) || timed_out) {
+      if ((std::abs(error) < tolerance && t.scan_step + 1 == t.scan_headings.size()) || timed_out) {
         emit(Event::kNotSeen, t.id, "sweep of +-" + fixed(config_.scan_half_width_rad * 180 / std::numbers::pi, 0) +
                                         " deg around the estimate without the object");
         ++t.failed_sweeps;
@@ -155,7 +157,7 @@ void Mission::tick() {
       } else {
         // The scan rate while sweeping (a constant blur), slowing down only on the last few degrees.
         const double rate = config_.scan_turn_rate_rad_s;
-        command(0, std::clamp(3.0 * error, -rate, rate));
+        command(0, std::clamp(config_.scan_turn_gain * error, -rate, rate));
       }
       break;
     }
@@ -171,11 +173,12 @@ void Mission::tick() {
         const Pose2D cam = camera_pose(pose(), config_.camera_mount);
         const Point2D f = *target_->facing;
         const double error = common::wrap_angle(std::atan2(f.y - cam.y, f.x - cam.x) - cam.theta);
-        if (std::abs(error) < 0.04) {
+        if (std::abs(error) < config_.facing_tolerance_rad) {
           command(0, 0);
           start_refine();
         } else {
-          command(0, std::clamp(2.0 * error, -0.6, 0.6));
+          const double rate = config_.facing_max_turn_rate_rad_s;
+          command(0, std::clamp(config_.facing_turn_gain * error, -rate, rate));
         }
       }
       break;
@@ -315,7 +318,7 @@ std::vector<ObjectLabel> Mission::labels() const {
 }
 
 void Mission::exclude_searched_place(const Target& t) {
-  if (!(config_.not_seen_radius_m > 0.0) || t.failed_sweeps < 2) return;
+  if (!(config_.not_seen_radius_m > 0.0) || t.failed_sweeps < config_.exclusion_min_failed_sweeps) return;
   slam::MoteExclusion e;
   e.time = timer_.now();
   e.mote_id = t.id;

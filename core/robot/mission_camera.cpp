@@ -135,7 +135,7 @@ void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recogni
     goal = {seen.x + (here.x - seen.x) / d * config_.standoff_m, seen.y + (here.y - seen.y) / d * config_.standoff_m};
   }
   if (planner_ && !planner_->free(goal)) {
-    if (const auto free = planner_->nearest_free(goal, 1.0)) goal = *free;
+    if (const auto free = planner_->nearest_free(goal, config_.standoff_free_search_m)) goal = *free;
     else goal = {here.x, here.y};
   }
   probe_ = {};
@@ -184,7 +184,7 @@ void Mission::label(bool refined) {
     fix.mote_id = t.id;
     fix.range_m = std::hypot(l.relative.x, l.relative.y);
     fix.bearing_rad = std::atan2(l.relative.y, l.relative.x);
-    fix.sigma_range_m = std::max(0.05, config_.camera_range_sigma_fraction * fix.range_m);
+    fix.sigma_range_m = std::max(config_.camera_range_sigma_min_m, config_.camera_range_sigma_fraction * fix.range_m);
     fix.sigma_bearing_rad = config_.camera_bearing_sigma_rad;
     if (explorer_.observe_camera_fix(fix)) {
       const auto est = explorer_.slam().mote(t.id);

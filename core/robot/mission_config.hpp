@@ -88,6 +88,33 @@ struct MissionConfig {
   // reference-view default (500) the strongest responses are clutter and a small object loses its few.
   int frame_max_features = 1500;
   vision::RecogniserParams recogniser;
+  // The phases' steering and geometry (Mission::tick and its helpers), each a constant of the mission's own.
+  // A mote estimate outside slam.bounds is pulled back this far inside them [m].
+  double estimate_bounds_margin_m = 0.3;
+  // Lane spacing of the coverage route made when the scenario gives no route [m].
+  double coverage_lane_spacing_m = 2.0;
+  // That coverage route's inset from the floor plan's bounds [m].
+  double coverage_margin_m = 0.8;
+  // A sweep's heading counts as reached within this [rad].
+  double scan_heading_tolerance_rad = 0.05;
+  // Sweep turn rate per radian still to turn, up to scan_turn_rate_rad_s [1/s].
+  double scan_turn_gain = 3.0;
+  // At the stand-off, the camera faces the object within this [rad].
+  double facing_tolerance_rad = 0.04;
+  // Turn rate per radian of bearing error while turning to face the object [1/s].
+  double facing_turn_gain = 2.0;
+  // Turn-rate limit while turning to face the object [rad/s].
+  double facing_max_turn_rate_rad_s = 0.6;
+  // A stand-off goal inside an obstacle moves to the nearest free point within this [m].
+  double standoff_free_search_m = 1.0;
+  // Floor of a camera fix's range sigma, however near the object [m].
+  double camera_range_sigma_min_m = 0.05;
+  // Failed sweeps (one per viewpoint) before a search excludes its place (not_seen_radius_m) [count].
+  int exclusion_min_failed_sweeps = 2;
+  // A stall's learned obstacle is centred this far beyond the planner's clearance ahead of the robot [m].
+  double learned_obstacle_ahead_m = 0.1;
+  // Side of that square learned obstacle [m].
+  double learned_obstacle_size_m = 0.3;
 };
 
 }  // namespace smartobj::core::robot

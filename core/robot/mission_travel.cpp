@@ -75,9 +75,10 @@ void Mission::learn_obstacle() {
   // steering stays put when the next leg starts unshifted: up to 0.45 m from where the pose says the stall
   // was, which is within the pose's own error here.
   const Pose2D p = steering_pose();
-  const double ahead = config_.planner.clearance_m + 0.1;
+  const double ahead = config_.planner.clearance_m + config_.learned_obstacle_ahead_m;
   FloorPlan plan = planner_->floor_plan();
-  plan.boxes.push_back({{p.x + ahead * std::cos(p.theta), p.y + ahead * std::sin(p.theta), p.theta}, 0.3, 0.3});
+  plan.boxes.push_back({{p.x + ahead * std::cos(p.theta), p.y + ahead * std::sin(p.theta), p.theta}, config_.learned_obstacle_size_m,
+                         config_.learned_obstacle_size_m});
   GridPlanner learned(plan, config_.planner);
   ++leg_bumps_;
   replan_pending_ = true;
