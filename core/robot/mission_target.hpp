@@ -1,8 +1,9 @@
 #pragma once
 // Inside the mission only (core/robot/mission*.cpp): what it knows about the object it is after, and the
-// number formatting of its event details. The mission is one state machine in three files: the phases and
-// target choice (mission.cpp), travel to viewpoints (mission_travel.cpp), and the camera: scanning,
-// recognising, refining, labelling and the floor compass (mission_camera.cpp).
+// number formatting of its event details. The mission is one state machine in five files: the phases
+// (mission.cpp), which target next and how a target ends (mission_targets.cpp), travel to viewpoints
+// (mission_travel.cpp), Discovery Mode and the descriptor transfer (mission_transfer.cpp), and the camera:
+// scanning, recognising, refining, labelling and the floor compass (mission_camera.cpp).
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -48,6 +49,9 @@ struct Mission::Target {
   Time sighting_time, last_seen;
   int refine_frames_seen = 0;
 };
+
+// The extractor for the camera's frames of a cloud of method `m` (mission.cpp).
+std::unique_ptr<vision::FeatureExtractor> frame_extractor(vision::Method m, int max_features);
 
 namespace mission_text {
 
