@@ -3,4 +3,5 @@
 smartobj_module(core_slam
   SOURCES motion_model.cpp odometry_bias.cpp measurement_model.cpp ekf_slam.cpp innovation_monitor.cpp likelihood_grid.cpp ring_particle_filter.cpp trilateration.cpp
           rssi_median_filter.cpp range_only_slam.cpp replay_log.cpp replay_run.cpp
+          ring_estimate.cpp ring_recovery.cpp
   PUBLIC_LIBS smartobj::core_ranging smartobj::core_ports smartobj::core_common Eigen3::Eigen)

@@ -8,18 +8,11 @@
 #include <utility>
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 
 namespace smartobj::core::slam {
 namespace {
 
 constexpr double kMinRhoM = 0.05;
-
-double largest_eigenvalue(const Eigen::Matrix2d& c) {
-  const double tr = c(0, 0) + c(1, 1);
-  const double det = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0);
-  return 0.5 * tr + std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
-}
 
 }  // namespace
 
@@ -115,17 +108,6 @@ double RingParticleFilter::tracked_step(const Sigma& s, const RingMeasurement& m
 double RingParticleFilter::particle_log_likelihood(const Sigma& s, const RingMeasurement& m, std::size_t i) {
   if (!tracked()) return log_likelihood(s, m, xs_[i], ys_[i]);
   return tracked_step(s, m, xs_[i], ys_[i], shadow_var_, shadow_[i]);
-}
-
-void RingParticleFilter::draw_uniform(Particle& p, common::Rng& rng) const {
-  // Uniform over the box minus its excluded discs, by rejection; without discs the first draw is kept, so the
-  // random streams are those of a plain box. A draw that never leaves the discs gets zero weight (the callers
-  // test contains()).
-  for (int tries = 0; tries < 64; ++tries) {
-    p.x = rng.uniform(bounds_.min_x, bounds_.max_x);
-    p.y = rng.uniform(bounds_.min_y, bounds_.max_y);
-    if (bounds_.contains(p.x, p.y)) return;
-  }
 }
 
 void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
@@ -231,53 +213,6 @@ void RingParticleFilter::add_evidence(const RingMeasurement& m) {
   record(measurement(m), m, first);
 }
 
-void RingParticleFilter::restart(common::Rng& rng) {
-  const auto n = static_cast<std::size_t>(config_.num_particles);
-  const std::vector<Eigen::Vector2d> places = grid_.sample(n, rng);
-  xs_.assign(n, 0.0);
-  ys_.assign(n, 0.0);
-  shadow_.assign(n, 0.0);
-  // Samples of the (gridded) posterior: equal weights; a place the discs still hold has none.
-  logw_.assign(n, -std::log(static_cast<double>(n)));
-  for (std::size_t i = 0; i < n; ++i) {
-    xs_[i] = places[i].x();
-    ys_[i] = places[i].y();
-    if (tracked()) shadow_[i] = grid_.state_at(xs_[i], ys_[i]);
-    if (!bounds_.contains(xs_[i], ys_[i])) logw_[i] = -std::numeric_limits<double>::infinity();
-  }
-  normalise_and_estimate();
-}
-
-double RingParticleFilter::rival_margin_at(const Eigen::Vector2d& point) const {
-  const LikelihoodGrid::Split s = grid_.best_split(point, config_.ambiguity_radius_m);
-  return s.outside - s.inside;
-}
-
-void RingParticleFilter::exclude(const ExcludedDisc& disc, common::Rng& rng) {
-  bounds_.excluded.push_back(disc);
-  free_area_ = std::max(bounds_.free_area(), 1e-6 * bounds_.area());
-  grid_.exclude(disc);
-  if (xs_.empty()) return;  // not seeded yet: the first ring will respect the disc
-  const double log_z = grid_.log_mean_likelihood();
-  for (std::size_t i = 0; i < xs_.size(); ++i)
-    if (disc.contains(xs_[i], ys_[i])) redraw_uniform(i, log_z, rng);
-  normalise_and_estimate();
-  if (last_ess_ < config_.resample_ess_fraction * static_cast<double>(xs_.size())) resample_and_roughen(rng);
-}
-
-void RingParticleFilter::redraw_uniform(std::size_t i, double log_z, common::Rng& rng) {
-  Particle p;
-  draw_uniform(p, rng);
-  xs_[i] = p.x;
-  ys_[i] = p.y;
-  // A uniform draw is a sample of the prior; as a sample of the posterior its importance weight is
-  // L(x) / Z, Z = E_prior[L], relative to an average particle's 1 / N.
-  if (tracked()) shadow_[i] = grid_.state_at(p.x, p.y);
-  logw_[i] = bounds_.contains(p.x, p.y)
-                 ? grid_.log_likelihood_at(p.x, p.y) - log_z - std::log(static_cast<double>(xs_.size()))
-                 : -std::numeric_limits<double>::infinity();
-}
-
 void RingParticleFilter::normalise_and_estimate() {
   const auto n = xs_.size();
   double max_lw = -std::numeric_limits<double>::infinity();
@@ -308,79 +243,6 @@ void RingParticleFilter::normalise_and_estimate() {
                last_ess_ >= config_.min_ess_fraction * static_cast<double>(n);
   // Last and only when the rest holds: the grid scan is the expensive part.
   if (converged_ && config_.ambiguity_margin > 0.0) converged_ = rival_margin() <= -config_.ambiguity_margin;
-}
-
-ClusterEstimate RingParticleFilter::cluster_from(Eigen::Vector2d mean) const {
-  // A few mean-shift steps with a flat kernel of radius cluster_radius_m.
-  const auto n = shown_.size();
-  const double r2 = config_.cluster_radius_m * config_.cluster_radius_m;
-  for (int it = 0; it < 6; ++it) {
-    Eigen::Vector2d acc = Eigen::Vector2d::Zero();
-    double mass = 0.0;
-    for (const auto& p : shown_) {
-      if ((Eigen::Vector2d(p.x, p.y) - mean).squaredNorm() > r2) continue;
-      acc += p.weight * Eigen::Vector2d(p.x, p.y);
-      mass += p.weight;
-    }
-    if (mass <= 0.0) break;
-    mean = acc / mass;
-  }
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  double in_mass = 0.0;
-  double s_mean = 0.0;  // tracked: the cluster's shadowing mean
-  for (std::size_t i = 0; i < n; ++i) {
-    const Particle& p = shown_[i];
-    const Eigen::Vector2d d = Eigen::Vector2d(p.x, p.y) - mean;
-    if (d.squaredNorm() > r2) continue;
-    cov += p.weight * d * d.transpose();
-    in_mass += p.weight;
-    if (tracked()) s_mean += p.weight * shadow_[i];
-  }
-  if (in_mass > 0.0) cov /= in_mass;
-  ClusterEstimate e;
-  if (tracked() && in_mass > 0.0) {
-    s_mean /= in_mass;
-    double s_var = 0.0;
-    Eigen::Vector2d cross = Eigen::Vector2d::Zero();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector2d d = Eigen::Vector2d(xs_[i], ys_[i]) - mean;
-      if (d.squaredNorm() > r2) continue;
-      const double ds = shadow_[i] - s_mean;
-      s_var += shown_[i].weight * ds * ds;
-      cross += shown_[i].weight * ds * d;
-    }
-    // Each particle's own shadowing is uncertain by the shared variance, on top of the spread of the means.
-    e.shadowing_mean = s_mean;
-    e.shadowing_var = shadow_var_.variance() + s_var / in_mass;
-    e.shadowing_cross = cross / in_mass;
-  }
-  e.mean = mean;
-  e.cov = cov;
-  e.mass = in_mass;
-  e.spread_m = std::sqrt(largest_eigenvalue(cov));
-  return e;
-}
-
-ClusterEstimate RingParticleFilter::posterior_mode() const {
-  const LikelihoodGrid::Mode m = grid_.posterior_mode(config_.cluster_radius_m);
-  if (!(m.mass > 0.0)) return estimate_;  // a grid that weighs no place: the cloud's is all there is
-  ClusterEstimate e;
-  e.mean = m.mean;
-  e.cov = m.cov;
-  e.mass = m.mass;
-  e.spread_m = std::sqrt(largest_eigenvalue(m.cov));
-  return e;
-}
-
-double RingParticleFilter::rival_margin() const { return rival_margin_at(estimate_.mean); }
-
-double RingParticleFilter::lateral_spread_m() const {
-  if (updates_ < 2) return 0.0;
-  const double k = static_cast<double>(updates_);
-  const Eigen::Vector2d mean = pos_sum_ / k;
-  const Eigen::Matrix2d c = pos_sq_sum_ / k - mean * mean.transpose();
-  const double tr = c.trace(), det = c.determinant();
-  return std::sqrt(std::max(0.0, 0.5 * tr - std::sqrt(std::max(0.0, 0.25 * tr * tr - det))));
 }
 
 void RingParticleFilter::resample_and_roughen(common::Rng& rng) {

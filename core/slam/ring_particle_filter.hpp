@@ -1,5 +1,8 @@
 #pragma once
 // Per-mote particle filter for delayed initialisation, PAPER.md section 3.2.
+// In three files: the SIR step with its per-packet likelihood (ring_particle_filter.cpp), the estimate and
+// its rival test (ring_estimate.cpp), and the recoveries: re-drawn particles, exclusions, restart
+// (ring_recovery.cpp).
 //
 // First range: particles on the annulus of radius r around the robot (Gaussian across the ring), plus a
 // fraction drawn uniformly over the environment. Every further range: re-inject that fraction uniformly
