@@ -72,7 +72,7 @@ void Mission::start_scan() {
   t.scan_step = 0;
   t.described_headings.clear();
   set_phase(MissionPhase::kScan);
-  emit("scan", t.id, std::to_string(t.cloud_size) + " descriptors");
+  emit(Event::kScan, t.id, std::to_string(t.cloud_size) + " descriptors");
 }
 
 bool Mission::new_scan_heading(double heading) {
@@ -97,9 +97,10 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   const vision::FeatureExtractor& extractor = target_->extractor ? *target_->extractor : *extractor_;
   const vision::Recognition r = target_->recogniser->recognise(frame, extractor, &prior);
   ++frames_described_;
-  if (on_recognition_) on_recognition_(frame, r, target_->id);
+  relay_.on_recognition(frame, r, target_->id);
   const bool seen = plausible_sighting(r, frame.intrinsics);
-  if (r.present && !seen) emit("implausible", target_->id, std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
+  if (r.present && !seen)
+    emit(Event::kImplausible, target_->id, std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
   if (phase_ == MissionPhase::kScan) {
     if (seen) on_sighting(frame, r);
     return;
@@ -124,7 +125,8 @@ void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recogni
   t.sighting_relative = in_robot_frame(at, seen);
   t.sighting_time = mid_exposure(frame);
   t.facing = seen;
-  emit("sighted", t.id, "at " + xy(seen) + ", " + std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
+  emit(Event::kSighted, t.id,
+       "at " + xy(seen) + ", " + std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
   // Stand off on the line from the object to the robot.
   const Pose2D here = pose();
   const double d = std::hypot(here.x - seen.x, here.y - seen.y);
@@ -133,13 +135,13 @@ void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recogni
     goal = {seen.x + (here.x - seen.x) / d * config_.standoff_m, seen.y + (here.y - seen.y) / d * config_.standoff_m};
   }
   if (planner_ && !planner_->free(goal)) {
-    if (const auto free = planner_->nearest_free(goal, 1.0)) goal = *free;
+    if (const auto free = planner_->nearest_free(goal, config_.standoff_free_search_m)) goal = *free;
     else goal = {here.x, here.y};
   }
   probe_ = {};
   if (!drive_to(goal)) drive_to({here.x, here.y});
   set_phase(MissionPhase::kApproach);
-  emit("approach", t.id, "to " + xy(goal));
+  emit(Event::kApproach, t.id, "to " + xy(goal));
 }
 
 void Mission::start_refine() {
@@ -182,7 +184,7 @@ void Mission::label(bool refined) {
     fix.mote_id = t.id;
     fix.range_m = std::hypot(l.relative.x, l.relative.y);
     fix.bearing_rad = std::atan2(l.relative.y, l.relative.x);
-    fix.sigma_range_m = std::max(0.05, config_.camera_range_sigma_fraction * fix.range_m);
+    fix.sigma_range_m = std::max(config_.camera_range_sigma_min_m, config_.camera_range_sigma_fraction * fix.range_m);
     fix.sigma_bearing_rad = config_.camera_bearing_sigma_rad;
     if (explorer_.observe_camera_fix(fix)) {
       const auto est = explorer_.slam().mote(t.id);
@@ -192,7 +194,7 @@ void Mission::label(bool refined) {
   }
   labels_.push_back(l);
   queue_.done(t.id);
-  emit("labelled", t.id, t.name + " at " + xy(l.position) + (l.refined ? "" : " (scan sighting only)"));
+  emit(Event::kLabelled, t.id, t.name + " at " + xy(l.position) + (l.refined ? "" : " (scan sighting only)"));
   command(0, 0);
   choose_target();
 }

@@ -89,6 +89,33 @@ struct MissionConfig {
   // reference-view default (500) the strongest responses are clutter and a small object loses its few.
   int frame_max_features = 1500;
   vision::RecogniserParams recogniser;
+  // The phases' steering and geometry (Mission::tick and its helpers), each a constant of the mission's own.
+  // A mote estimate outside slam.bounds is pulled back this far inside them [m].
+  double estimate_bounds_margin_m = 0.3;
+  // Lane spacing of the coverage route made when the scenario gives no route [m].
+  double coverage_lane_spacing_m = 2.0;
+  // That coverage route's inset from the floor plan's bounds [m].
+  double coverage_margin_m = 0.8;
+  // A sweep's heading counts as reached within this [rad].
+  double scan_heading_tolerance_rad = 0.05;
+  // Sweep turn rate per radian still to turn, up to scan_turn_rate_rad_s [1/s].
+  double scan_turn_gain = 3.0;
+  // At the stand-off, the camera faces the object within this [rad].
+  double facing_tolerance_rad = 0.04;
+  // Turn rate per radian of bearing error while turning to face the object [1/s].
+  double facing_turn_gain = 2.0;
+  // Turn-rate limit while turning to face the object [rad/s].
+  double facing_max_turn_rate_rad_s = 0.6;
+  // A stand-off goal inside an obstacle moves to the nearest free point within this [m].
+  double standoff_free_search_m = 1.0;
+  // Floor of a camera fix's range sigma, however near the object [m].
+  double camera_range_sigma_min_m = 0.05;
+  // Failed sweeps (one per viewpoint) before a search excludes its place (not_seen_radius_m) [count].
+  int exclusion_min_failed_sweeps = 2;
+  // A stall's learned obstacle is centred this far beyond the planner's clearance ahead of the robot [m].
+  double learned_obstacle_ahead_m = 0.1;
+  // Side of that square learned obstacle [m].
+  double learned_obstacle_size_m = 0.3;
 
   static constexpr const char* kDefinedIn = "core/robot/mission_config.hpp";
   // Not listed, as the host derives them from the scenario: explore (route, discovery and SLAM sections),
@@ -123,6 +150,19 @@ struct MissionConfig {
     v.field(c.floor_grid_angle_rad, {"floor_grid_angle", "rad", Range::between(-3.1416, 3.1416), "direction of the floor grid's lines in the map frame"});
     v.field(c.compass_period, {"compass_period_s", "s", Range::between(0.05, 3600), "a compass frame this often outside scanning and refining"});
     v.field(c.compass_max_yaw_rate, {"compass_max_yaw_rate", "rad/s", Range::between(0.01, 10), "frames taken while turning faster are not read"});
+    v.field(c.estimate_bounds_margin_m, {"estimate_bounds_margin_m", "m", Range::between(0, 100), "a mote estimate outside the environment's box is pulled back this far inside it"});
+    v.field(c.coverage_lane_spacing_m, {"coverage_lane_spacing_m", "m", Range::between(0.2, 100), "lane spacing of the coverage route made when the scenario gives no route"});
+    v.field(c.coverage_margin_m, {"coverage_margin_m", "m", Range::between(0, 100), "that coverage route's inset from the floor plan's bounds"});
+    v.field(c.scan_heading_tolerance_rad, {"scan_heading_tolerance", "rad", Range::between(0.001, 1), "a sweep's heading counts as reached within this"});
+    v.field(c.scan_turn_gain, {"scan_turn_gain", "1/s", Range::between(0.01, 100), "sweep turn rate per radian still to turn, up to scan_turn_rate"});
+    v.field(c.facing_tolerance_rad, {"facing_tolerance", "rad", Range::between(0.001, 1), "at the stand-off, the camera faces the object within this"});
+    v.field(c.facing_turn_gain, {"facing_turn_gain", "1/s", Range::between(0.01, 100), "turn rate per radian of bearing error while turning to face the object"});
+    v.field(c.facing_max_turn_rate_rad_s, {"facing_max_turn_rate", "rad/s", Range::between(0.01, 10), "turn-rate limit while turning to face the object"});
+    v.field(c.standoff_free_search_m, {"standoff_free_search_m", "m", Range::between(0, 10), "a stand-off goal inside an obstacle moves to the nearest free point within this"});
+    v.field(c.camera_range_sigma_min_m, {"camera_range_sigma_min_m", "m", Range::between(0.001, 10), "floor of a camera fix's range sigma, however near the object"});
+    v.field(c.exclusion_min_failed_sweeps, {"exclusion_min_failed_sweeps", "", Range::between(1, 100), "failed sweeps (one per viewpoint) before a search excludes its place"});
+    v.field(c.learned_obstacle_ahead_m, {"learned_obstacle_ahead_m", "m", Range::between(0, 10), "a stall's learned obstacle is centred this far beyond the planner's clearance ahead"});
+    v.field(c.learned_obstacle_size_m, {"learned_obstacle_size_m", "m", Range::between(0.01, 10), "side of that square learned obstacle"});
   }
 };
 

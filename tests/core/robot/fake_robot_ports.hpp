@@ -291,8 +291,8 @@ class FakeCamera final : public core::ports::Camera {
   std::function<void(const core::ports::CameraFrame&)> handler_;
 };
 
-// Everything the tests hear from the core, recorded. The only code that calls the core's listener setters.
-class Recorder {
+// Everything the tests hear from the core, recorded: the one observer the tests give the core.
+class Recorder final : public core::robot::RobotObserver {
  public:
   struct Recognised {
     Time time;
@@ -300,51 +300,50 @@ class Recorder {
     bool present = false;
   };
 
-  explicit Recorder(core::robot::Explorer& explorer) { listen(explorer); }
-  explicit Recorder(core::robot::Mission& mission) {
-    // The mission keeps the explorer's odometry listener for itself; it passes the increments on.
-    mission.explorer().set_observation_listener([this](const core::slam::RangeObservation& o) { observations.push_back(o); });
-    mission.set_odometry_listener([this](const core::ports::OdometryIncrement&) { ++odometry; });
-    mission.explorer().set_exclusion_listener([this](const core::slam::MoteExclusion& e) { exclusions.push_back(e); });
-    mission.explorer().set_camera_fix_listener([this](const core::slam::CameraFix& f) { camera_fixes.push_back(f); });
-    mission.set_event_listener([this, &mission](const core::robot::MissionEvent& e) {
-      events.push_back(e);
-      poses.push_back(mission.pose());
-    });
-    mission.set_recognition_listener(
-        [this](const core::ports::CameraFrame& f, const core::vision::Recognition& r, std::uint16_t target) {
-          recognitions.push_back({f.exposure_end, target, r.present});
-        });
+  explicit Recorder(core::robot::Explorer& explorer) { explorer.set_observer(this); }
+  explicit Recorder(core::robot::Mission& mission) : mission_(&mission) { mission.set_observer(this); }
+
+  void on_range_observation(const core::slam::RangeObservation& o) override { observations.push_back(o); }
+  void on_odometry(const core::ports::OdometryIncrement&) override { ++odometry; }
+  void on_exclusion(const core::slam::MoteExclusion& e) override { exclusions.push_back(e); }
+  void on_camera_fix(const core::slam::CameraFix& f) override { camera_fixes.push_back(f); }
+  void on_mission_event(const core::robot::MissionEvent& e) override {
+    events.push_back(e);
+    poses.push_back(mission_ ? mission_->pose() : Pose2D{});
+  }
+  void on_recognition(const core::ports::CameraFrame& f, const core::vision::Recognition& r, std::uint16_t target) override {
+    recognitions.push_back({f.exposure_end, target, r.present});
   }
 
   std::vector<core::robot::MissionEvent> of(const std::string& type) const {
     std::vector<core::robot::MissionEvent> out;
     for (const auto& e : events)
-      if (e.type == type) out.push_back(e);
+      if (is(e, type)) out.push_back(e);
     return out;
   }
   std::optional<core::robot::MissionEvent> first(const std::string& type) const {
     for (const auto& e : events)
-      if (e.type == type) return e;
+      if (is(e, type)) return e;
     return std::nullopt;
   }
   // The mission's pose when the first event of `type` came.
   std::optional<Pose2D> pose_at_first(const std::string& type) const {
     for (std::size_t i = 0; i < events.size(); ++i)
-      if (events[i].type == type) return poses[i];
+      if (is(events[i], type)) return poses[i];
     return std::nullopt;
   }
   int count(const std::string& type) const { return static_cast<int>(of(type).size()); }
   std::optional<core::robot::MissionEvent> last(const std::string& type) const {
     for (auto it = events.rbegin(); it != events.rend(); ++it)
-      if (it->type == type) return *it;
+      if (is(*it, type)) return *it;
     return std::nullopt;
   }
   // The event types in order, for a failure message.
   std::string story() const {
     std::string s;
     for (const auto& e : events)
-      s += std::to_string(e.time.seconds()) + " " + e.type + " " + std::to_string(e.mote_id) + " " + e.detail + "\n";
+      s += std::to_string(e.time.seconds()) + " " + core::robot::to_string(e.type) + " " + std::to_string(e.mote_id) +
+           " " + e.detail + "\n";
     return s;
   }
 
@@ -357,10 +356,10 @@ class Recorder {
   int odometry = 0;
 
  private:
-  void listen(core::robot::Explorer& explorer) {
-    explorer.set_observation_listener([this](const core::slam::RangeObservation& o) { observations.push_back(o); });
-    explorer.set_odometry_listener([this](const core::ports::OdometryIncrement&) { ++odometry; });
-  }
+  // Events are named as the event log names them.
+  static bool is(const core::robot::MissionEvent& e, const std::string& type) { return core::robot::to_string(e.type) == type; }
+
+  core::robot::Mission* mission_ = nullptr;
 };
 
 }  // namespace smartobj::testing

@@ -362,7 +362,7 @@ TEST(Mission, AScanWhoseFramesNeverShowTheObjectGivesUpAfterItsViewpoints) {
   // The viewpoints: each at the search radius from the mug, at least 60 degrees around from the others.
   std::vector<double> bearings;
   for (std::size_t i = 0; i < w.heard->events.size(); ++i) {
-    if (w.heard->events[i].type != "scan") continue;
+    if (w.heard->events[i].type != core::robot::MissionEventType::kScan) continue;
     const Pose2D p = w.heard->poses[i];
     EXPECT_NEAR(distance(p, mug), config.search_radius_m, config.explore.route.goal_tolerance_m + 0.05);
     bearings.push_back(std::atan2(p.y - mug.y, p.x - mug.x));
@@ -437,7 +437,7 @@ TEST(Mission, TargetsAreVisitedNearestFirst) {
   std::set<std::uint16_t> left{1, 2, 3};
   for (std::size_t i = 0; i < w.heard->events.size(); ++i) {
     const auto& e = w.heard->events[i];
-    if (e.type != "target_chosen") continue;
+    if (e.type != core::robot::MissionEventType::kTargetChosen) continue;
     order.push_back(e.mote_id);
     const Pose2D at = w.heard->poses[i];
     for (const std::uint16_t other : left)
@@ -695,7 +695,7 @@ TEST(Mission, DoesTheSameWhateverTheClockReadsAtBoot) {
     EXPECT_TRUE(w.mission->done()) << w.heard->story();
     std::vector<std::string> out;
     for (const auto& e : w.heard->events)
-      out.push_back(std::to_string((e.time - origin).count_ns()) + " " + e.type + " " + std::to_string(e.mote_id) + " " +
+      out.push_back(std::to_string((e.time - origin).count_ns()) + " " + core::robot::to_string(e.type) + " " + std::to_string(e.mote_id) + " " +
                     e.detail);
     return out;
   };
