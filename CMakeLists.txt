@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(smartobj VERSION 0.1.0 LANGUAGES C CXX
-        DESCRIPTION "Discrete-event co-simulator for smart-object discovery, localization and recognition")
+        DESCRIPTION "Discrete-event co-simulator for smart-object discovery, localisation and recognition")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -45,7 +45,7 @@ struct Frame {
 
 struct Variant {
   std::string name;
-  sv::FloorCompassParams params;
+  sv::FloorCompassConfig params;
 };
 
 struct Tally {
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
     v.params.downsample = downsample;
     variants.push_back(v);
   };
-  const sv::FloorCompassParams defaults;
+  const sv::FloorCompassConfig defaults;
   add("Hough step 0.5 deg", 0.5, 1);
   add("Hough step 1 deg", 1.0, 1);
   add("Hough step 1.5 deg", 1.5, 1);

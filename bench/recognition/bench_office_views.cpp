@@ -21,7 +21,7 @@
 
 namespace sv = smartobj::core::vision;
 using smartobj::bench::recognition::OfficeView;
-using smartobj::bench::recognition::OfficeViewParams;
+using smartobj::bench::recognition::OfficeViewConfig;
 using smartobj::bench::recognition::OfficeViewsSource;
 
 namespace {
@@ -39,7 +39,7 @@ bool inside(const std::vector<cv::Point2f>& outline, cv::Point2f p, double margi
 
 int main(int argc, char** argv) {
   CLI::App app{"Recognition on mission-like views of the office scenario (bench/recognition/README.md)"};
-  OfficeViewParams vp;
+  OfficeViewConfig vp;
   int views = 12;
   bool quick = false, no_blur = false, detail = false;
   int max_features = 1500;
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-features", max_features, "frame features (MissionConfig::frame_max_features)");
   app.add_option("--ratio", ratio, "ratio test (squared distances)");
   app.add_option("--min-inliers", min_inliers, "geometric check inliers");
-  app.add_option("--contrast", contrast, "frames: DoG contrast threshold (default MobifParams')");
+  app.add_option("--contrast", contrast, "frames: DoG contrast threshold (default MobifConfig')");
   app.add_option("--distances", vp.distances_m, "reference view distances (default: the scenario's)");
   app.add_option("--step-deg", vp.step_deg, "reference view step (default: the scenario's)");
   app.add_option("--budget-bytes", vp.budget_bytes, "cloud budget (default: the scenario's)");
@@ -84,11 +84,11 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
-  sv::MobifParams mp;
+  sv::MobifConfig mp;
   mp.max_features = max_features;
   if (contrast > 0) mp.contrast_threshold = contrast;
   const sv::MobifExtractor extractor(mp);
-  sv::RecogniserParams rp;
+  sv::RecogniserConfig rp;
   rp.match.ratio = ratio;
   rp.geometry.min_inliers = min_inliers;
   std::vector<sv::Recogniser> recognisers;

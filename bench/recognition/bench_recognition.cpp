@@ -33,9 +33,9 @@ using bench::recognition::TestFrame;
 struct MethodSpec {
   std::string label;
   Method method = Method::kSift;
-  MobifParams mobif;
+  MobifConfig mobif;
   bool use_prior = false;
-  RecogniserParams rec;
+  RecogniserConfig rec;
 };
 
 std::unique_ptr<FeatureExtractor> extractor_for(const MethodSpec& m) {
@@ -151,7 +151,7 @@ void score(const MethodSpec& spec, const FeatureExtractor& ex, const std::vector
 }
 
 int run_main(const FrameSource& src, const std::vector<MethodSpec>& specs, const std::vector<double>& blurs, int frames,
-             const CloudParams& cp) {
+             const CloudConfig& cp) {
   std::vector<std::unique_ptr<FeatureExtractor>> ex;
   std::vector<std::vector<DescriptorCloud>> clouds;
   // Reference views are sharp (exact zero-blur prior), so only the method and MoBIF's reference blur
@@ -190,7 +190,7 @@ int run_main(const FrameSource& src, const std::vector<MethodSpec>& specs, const
   return 0;
 }
 
-int run_block_loss(const FrameSource& src, const std::vector<double>& blurs, int frames, const CloudParams& cp,
+int run_block_loss(const FrameSource& src, const std::vector<double>& blurs, int frames, const CloudConfig& cp,
                    std::uint64_t seed) {
   std::printf("method,blocks_lost,blur_px,recognition_rate,false_positive_rate,mean_blocks\n");
   for (Method method : {Method::kMobif, Method::kSift}) {
@@ -319,12 +319,12 @@ int main(int argc, char** argv) {
   std::unique_ptr<FrameSource> source;
   try {
     if (source_name == "rendered") {
-      bench::recognition::RenderedParams rp;
+      bench::recognition::RenderedConfig rp;
       rp.seed = seed;
       if (quick) rp.objects = 3;
       source = std::make_unique<bench::recognition::RenderedFrameSource>(rp);
     } else {
-      bench::recognition::SyntheticParams sp;
+      bench::recognition::SyntheticConfig sp;
       sp.seed = seed;
       if (quick) sp.objects = 4;
       source = std::make_unique<bench::recognition::SyntheticFrameSource>(sp);
@@ -355,7 +355,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (merge_stats) return run_merge_stats(src);
-  CloudParams cp;
+  CloudConfig cp;
   cp.byte_budget = budget;
   if (blurs.empty()) blurs = quick ? std::vector<double>{0, 15, 30} : std::vector<double>{0, 5, 10, 15, 20, 25, 30};
   if (frames == 0) frames = quick ? 8 : 40;

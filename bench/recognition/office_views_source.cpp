@@ -101,7 +101,7 @@ bool project(const cam::CameraPose3D& c, const core::ports::CameraIntrinsics& k,
 
 }  // namespace
 
-OfficeViewsSource::OfficeViewsSource(OfficeViewParams params) : params_(std::move(params)) {
+OfficeViewsSource::OfficeViewsSource(OfficeViewConfig params) : params_(std::move(params)) {
   scenario_ = sim::scenario::load_scenario(params_.scenario);
   if (!scenario_.mission) throw std::runtime_error(params_.scenario + ": no mission section (descriptor settings)");
   settings_ = scenario_.mission->descriptors;
@@ -146,7 +146,7 @@ std::vector<cv::Mat> OfficeViewsSource::reference_images(int target) const {
   std::vector<cv::Mat> out;
   for (const auto& s : scene_->objects)
     if (s.name == name) {
-      cam::ReferenceViewOptions o;
+      cam::ReferenceViewConfig o;
       o.supersample = params_.ref_supersample;
       cam::ReferenceViewRenderer r(s, camera_->config(), o);
       for (const auto& v : r.render_ring(settings_.distances_m, settings_.step_rad * 180.0 / kPi)) out.push_back(v.image);

@@ -26,7 +26,7 @@ struct Scene;
 
 namespace smartobj::bench::recognition {
 
-struct OfficeViewParams {
+struct OfficeViewConfig {
   std::string scenario = "scenarios/office.yaml";
   std::uint64_t seed = 1;
   double min_distance_m = 1.0;   // robot centre to the target's axis
@@ -67,13 +67,13 @@ struct OfficeView {
 
 class OfficeViewsSource {
  public:
-  explicit OfficeViewsSource(OfficeViewParams params);
+  explicit OfficeViewsSource(OfficeViewConfig params);
   ~OfficeViewsSource();
 
   const std::vector<OfficeTarget>& targets() const { return targets_; }
   const std::vector<core::vision::DescriptorCloud>& clouds() const { return clouds_; }
   const std::vector<std::string>& cloud_names() const { return cloud_names_; }
-  const sim::scenario::DescriptorSettings& descriptor_settings() const { return settings_; }
+  const sim::scenario::DescriptorConfig& descriptor_settings() const { return settings_; }
   // View `k` of target `t`; the viewpoint depends only on (seed, t, k), so turning=false/true give the
   // same viewpoint still and blurred (paired comparison).
   OfficeView view(int target, int k, bool turning);
@@ -85,10 +85,10 @@ class OfficeViewsSource {
   bool line_of_sight(const core::common::Point2D& from, int target) const;
 
   std::vector<cv::Point2f> outline_of(int object, const void* camera_pose) const;
-  OfficeViewParams params_;
+  OfficeViewConfig params_;
   std::vector<int> cloud_object_;  // cloud index -> index into scenario_.objects
   sim::scenario::Scenario scenario_;
-  sim::scenario::DescriptorSettings settings_;
+  sim::scenario::DescriptorConfig settings_;
   std::vector<OfficeTarget> targets_;
   std::vector<int> target_object_;  // index into scenario_.objects
   std::vector<core::vision::DescriptorCloud> clouds_;

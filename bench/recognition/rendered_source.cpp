@@ -55,7 +55,7 @@ std::vector<cv::Point2f> project_box(const cam::Solid& s, const cam::CameraPose3
 
 }  // namespace
 
-RenderedFrameSource::RenderedFrameSource(RenderedParams params) : params_(std::move(params)) {
+RenderedFrameSource::RenderedFrameSource(RenderedConfig params) : params_(std::move(params)) {
   config_.exposure.mode = cam::ExposurePolicy::Mode::kFixed;
   const auto& types = sim::textures::smart_texture_types();
   const int n = std::min<int>(params_.objects, static_cast<int>(types.size()));

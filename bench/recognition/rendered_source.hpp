@@ -12,7 +12,7 @@
 
 namespace smartobj::bench::recognition {
 
-struct RenderedParams {
+struct RenderedConfig {
   std::uint64_t seed = 1;
   int objects = 4;
   double exposure_ms = 20.0;
@@ -22,12 +22,12 @@ struct RenderedParams {
 
 class RenderedFrameSource final : public FrameSource {
  public:
-  explicit RenderedFrameSource(RenderedParams params);
+  explicit RenderedFrameSource(RenderedConfig params);
   const std::vector<ObjectModel>& objects() const override { return objects_; }
   TestFrame frame(int index, double blur_px) const override;
 
  private:
-  RenderedParams params_;
+  RenderedConfig params_;
   sim::camera::CameraConfig config_;
   std::vector<sim::camera::Solid> smart_, dummies_;
   std::vector<ObjectModel> objects_;

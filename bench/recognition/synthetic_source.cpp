@@ -133,7 +133,7 @@ core::ports::CameraIntrinsics SyntheticFrameSource::intrinsics() {
   return k;
 }
 
-SyntheticFrameSource::SyntheticFrameSource(SyntheticParams params) : params_(std::move(params)) {
+SyntheticFrameSource::SyntheticFrameSource(SyntheticConfig params) : params_(std::move(params)) {
   Rng rng = Rng::stream(params_.seed, "synthetic-posters");
   std::vector<Palette> palettes;
   for (int i = 0; i < params_.objects; ++i) {

@@ -11,7 +11,7 @@
 
 namespace smartobj::bench::recognition {
 
-struct SyntheticParams {
+struct SyntheticConfig {
   std::uint64_t seed = 1;
   int objects = 8;
   int dummies = 12;                  // of which one look-alike per smart object where possible
@@ -22,13 +22,13 @@ struct SyntheticParams {
 
 class SyntheticFrameSource final : public FrameSource {
  public:
-  explicit SyntheticFrameSource(SyntheticParams params);
+  explicit SyntheticFrameSource(SyntheticConfig params);
   const std::vector<ObjectModel>& objects() const override { return objects_; }
   TestFrame frame(int index, double blur_px) const override;
   static core::ports::CameraIntrinsics intrinsics();
 
  private:
-  SyntheticParams params_;
+  SyntheticConfig params_;
   std::vector<cv::Mat> object_textures_;
   std::vector<cv::Mat> dummy_textures_;
   std::vector<ObjectModel> objects_;

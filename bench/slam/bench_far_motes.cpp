@@ -197,7 +197,7 @@ int run_benchmark(int argc, char** argv) {
         const std::vector<Packet> packets = packets_of(log, res, est.id, true_path);
         const auto print = [&](const char* model, const Eigen::Vector2d& at, double best, double at_truth, double at_estimate) {
           std::printf("%d,%d,%.3f,%.2f,%.2f,%d,%s,%s,%.2f,%.2f,%.3f,%.2f,%.2f\n", run, est.id, err, est.mean.x(),
-                      est.mean.y(), est.initialized ? 1 : 0, true_path ? "true" : "estimated", model, at.x(), at.y(),
+                      est.mean.y(), est.initialised ? 1 : 0, true_path ? "true" : "estimated", model, at.x(), at.y(),
                       (at - truth).norm(), best - at_truth, best - at_estimate);
         };
         for (const bool tracked : {false, true}) {

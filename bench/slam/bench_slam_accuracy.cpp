@@ -316,11 +316,11 @@ SeedScores score_seed(const SlamDataSource& source, std::uint64_t seed, double s
                           source.name().c_str(), sigma, core::slam::to_string(kInits[ii]),
                           core::slam::to_string(kDomains[di]), static_cast<unsigned long long>(seed),
                           static_cast<unsigned>(id), err, est->mean.x(), est->mean.y(),
-                          est->initialized ? "in the EKF" : "still initialising");
+                          est->initialised ? "in the EKF" : "still initialising");
             out.diverged_lines += line;
           }
         }
-        if (!est->initialized) {
+        if (!est->initialised) {
           ++a.uninitialised;
         } else {
           a.mote_nees.push_back(sim::scoring::position_nees(est->mean, truth, est->cov));

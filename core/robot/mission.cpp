@@ -51,7 +51,7 @@ MissionConfig with_route(MissionConfig c) {
 std::unique_ptr<vision::FeatureExtractor> frame_extractor(vision::Method m, int max_features) {
   switch (m) {
     case vision::Method::kMobif: {
-      vision::MobifParams p;
+      vision::MobifConfig p;
       p.max_features = max_features;
       return std::make_unique<vision::MobifExtractor>(p);
     }

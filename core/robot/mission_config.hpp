@@ -47,7 +47,7 @@ struct MissionConfig {
   double floor_grid_angle_rad = 0.0;
   common::Time compass_period = common::Time::s(1);
   double compass_max_yaw_rate = 0.3;
-  vision::FloorCompassParams compass;
+  vision::FloorCompassConfig compass;
   common::Time explore_timeout = common::Time::s(400);
   common::Time phase_timeout = common::Time::s(90);  // travel, transfer, scan and approach each
   common::Time sleep = common::Time::s(15);  // SLEEP to the other motes in Discovery Mode
@@ -88,7 +88,7 @@ struct MissionConfig {
   // Features kept per camera frame. A whole office frame is mostly floor, walls and furniture: with the
   // reference-view default (500) the strongest responses are clutter and a small object loses its few.
   int frame_max_features = 1500;
-  vision::RecogniserParams recogniser;
+  vision::RecogniserConfig recogniser;
   // The phases' steering and geometry (Mission::tick and its helpers), each a constant of the mission's own.
   // A mote estimate outside slam.bounds is pulled back this far inside them [m].
   double estimate_bounds_margin_m = 0.3;

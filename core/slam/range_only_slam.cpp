@@ -81,7 +81,7 @@ void RangeOnlySlam::observe(const RangeObservation& obs) {
   if (ekf_.has_mote(obs.mote_id)) {
     ekf_update(obs.mote_id, p, *d, obs.time);
   } else {
-    feed_initializer(obs.mote_id, ring_measurement(p, *d), obs.time);
+    feed_initialiser(obs.mote_id, ring_measurement(p, *d), obs.time);
   }
 }
 
@@ -186,12 +186,12 @@ void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
   // The window's packets are the evidence against the old estimate: the new initialiser starts from them
   // (the robot positions they were heard from are the EKF's of the time).
   for (const RingMeasurement& m : recent) {
-    feed_initializer(id, m, time);
+    feed_initialiser(id, m, time);
     if (ekf_.has_mote(id)) break;
   }
 }
 
-void RangeOnlySlam::feed_initializer(std::uint16_t id, const RingMeasurement& m, common::Time time) {
+void RangeOnlySlam::feed_initialiser(std::uint16_t id, const RingMeasurement& m, common::Time time) {
   Pending& pend = pending_[id];
   if (config_.init == InitMethod::kParticleFilter) {
     if (!pend.pf) {
@@ -209,7 +209,7 @@ void RangeOnlySlam::feed_initializer(std::uint16_t id, const RingMeasurement& m,
     const ClusterEstimate e = pend.pf->estimate();
     join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross});
   } else {
-    if (!pend.tri) pend.tri = std::make_unique<TrilaterationInitializer>(config_.trilateration);
+    if (!pend.tri) pend.tri = std::make_unique<TrilaterationInitialiser>(config_.trilateration);
     const double r = config_.path_loss.range_from_dbm(m.rssi_dbm);
     pend.tri->add(m.robot_xy, r, range_sigma(r) * std::sqrt(m.noise_variance_scale));
     if (!pend.tri->ready()) return;
@@ -318,7 +318,7 @@ std::optional<MoteEstimate> RangeOnlySlam::mote(std::uint16_t id) const {
   e.reinitialisations = b->second.reinitialisations;
   e.init_time = b->second.init_time;
   if (ekf_.has_mote(id)) {
-    e.initialized = true;
+    e.initialised = true;
     e.mean = ekf_.mote_mean(id);
     e.cov = ekf_.mote_cov(id);
     return e;

@@ -160,7 +160,7 @@ struct MoteEstimate {
   std::uint16_t id = 0;
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();   // EKF mean, or the initialiser's current guess
   Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();
-  bool initialized = false;                         // true once in the EKF
+  bool initialised = false;                         // true once in the EKF
   std::optional<common::Time> init_time;
   int observations = 0;                             // packets received from it
   int rejected = 0;                                 // EKF updates refused by the gate
@@ -220,7 +220,7 @@ class RangeOnlySlam {
  private:
   struct Pending {
     std::unique_ptr<RingParticleFilter> pf;
-    std::unique_ptr<TrilaterationInitializer> tri;
+    std::unique_ptr<TrilaterationInitialiser> tri;
   };
   struct Book {
     int observations = 0;
@@ -243,7 +243,7 @@ class RangeOnlySlam {
     double inflation = 1.0;
   };
   std::optional<Decorrelation> decorrelation(Book& book);
-  void feed_initializer(std::uint16_t id, const RingMeasurement& m, common::Time time);
+  void feed_initialiser(std::uint16_t id, const RingMeasurement& m, common::Time time);
   // The environment minus where the mote is known not to be.
   EnvironmentBounds bounds_of(std::uint16_t id) const;
   void join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov, common::Time time,

@@ -6,7 +6,7 @@
 
 namespace smartobj::core::slam {
 
-void TrilaterationInitializer::add(const Eigen::Vector2d& robot_xy, double range_m, double sigma_m) {
+void TrilaterationInitialiser::add(const Eigen::Vector2d& robot_xy, double range_m, double sigma_m) {
   positions_.push_back(robot_xy);
   ranges_.push_back(range_m);
   sigmas_.push_back(sigma_m);
@@ -22,7 +22,7 @@ void TrilaterationInitializer::add(const Eigen::Vector2d& robot_xy, double range
   }
 }
 
-std::optional<TrilaterationResult> TrilaterationInitializer::solve() const {
+std::optional<TrilaterationResult> TrilaterationInitialiser::solve() const {
   if (!ready()) return std::nullopt;
   return solve_ranges(positions_, ranges_, sigmas_, config_.gauss_newton_iterations);
 }

@@ -33,9 +33,9 @@ struct TrilaterationResult {
   Eigen::Matrix2d cov;
 };
 
-class TrilaterationInitializer {
+class TrilaterationInitialiser {
  public:
-  explicit TrilaterationInitializer(TrilaterationConfig config) : config_(config) {}
+  explicit TrilaterationInitialiser(TrilaterationConfig config) : config_(config) {}
 
   void add(const Eigen::Vector2d& robot_xy, double range_m, double sigma_m);
   bool ready() const { return third_.has_value(); }

@@ -193,7 +193,7 @@ BlurPrior blur_prior_from_motion(const ports::CameraIntrinsics& k, double exposu
   return p;
 }
 
-PsfMap estimate_psf_map(const cv::Mat& gray, const PsfParams& params, const BlurPrior* prior) {
+PsfMap estimate_psf_map(const cv::Mat& gray, const PsfConfig& params, const BlurPrior* prior) {
   CV_Assert(gray.type() == CV_8UC1);
   PsfMap map;
   map.tile_px = params.tile_px;

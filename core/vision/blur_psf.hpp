@@ -17,7 +17,7 @@ struct LinearPsf {
   double confidence = 0.0;  // 0 = no information (flat patch); up to ~1 for a clean box-blur signature
 };
 
-struct PsfParams {
+struct PsfConfig {
   int tile_px = 64;              // patch side at full resolution
   int analysis_downscale = 2;    // estimation runs at 1/2 resolution: 4x cheaper, blur < 6 px is harmless
   int max_length_px = 48;        // longest blur searched (full-resolution px)
@@ -62,6 +62,6 @@ LinearPsf psf_from_signature(const std::vector<float>& sig, int directions, int 
 BlurPrior blur_prior_from_motion(const ports::CameraIntrinsics& k, double exposure_s, double yaw_rate_rad_s,
                                  double forward_speed_m_s = 0.0, double depth_m = 2.0);
 
-PsfMap estimate_psf_map(const cv::Mat& gray, const PsfParams& params = {}, const BlurPrior* prior = nullptr);
+PsfMap estimate_psf_map(const cv::Mat& gray, const PsfConfig& params = {}, const BlurPrior* prior = nullptr);
 
 }  // namespace smartobj::core::vision

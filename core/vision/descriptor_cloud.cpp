@@ -33,7 +33,7 @@ double descriptor_distance(const std::uint8_t* a, const std::uint8_t* b, int byt
 }
 
 void merge_view(DescriptorCloud& cloud, const FeatureSet& fs, const cv::Size& image_size, const cv::Mat& mask,
-                double distance_m, std::uint8_t view_id, const CloudParams& params) {
+                double distance_m, std::uint8_t view_id, const CloudConfig& params) {
   CV_Assert(fs.method == cloud.method);
   const int bytes = method_descriptor_bytes(cloud.method);
   const double merge = cloud.norm() == DescriptorNorm::kL2 ? params.merge_l2 : params.merge_hamming;
@@ -106,7 +106,7 @@ void apply_budget(DescriptorCloud& cloud, std::size_t byte_budget) {
 }
 
 DescriptorCloud build_cloud(const std::vector<ReferenceView>& views, const FeatureExtractor& extractor,
-                            const CloudParams& params) {
+                            const CloudConfig& params) {
   DescriptorCloud cloud;
   cloud.method = extractor.method();
   for (std::size_t v = 0; v < views.size(); ++v) {

@@ -33,7 +33,7 @@ struct ReferenceView {
   double yaw_rad = 0.0;     // viewpoint around the object (information only)
 };
 
-struct CloudParams {
+struct CloudConfig {
   // Merge: a new descriptor closer than this to one already in the cloud is a duplicate (its support
   // is counted on the kept one). L2 on uint8 SIFT-like vectors (norm ~512) and Hamming bits for binary
   // descriptors. Values chosen from bench_recognition --merge-stats (see bench/recognition/README.md):
@@ -63,7 +63,7 @@ double descriptor_distance(const std::uint8_t* a, const std::uint8_t* b, int byt
 // Adds one view's features; object centre/extent from the mask (or the whole image). Incremental:
 // a descriptor too similar to one already in the cloud is dropped and that entry's support grows.
 void merge_view(DescriptorCloud& cloud, const FeatureSet& features, const cv::Size& image_size, const cv::Mat& mask,
-                double distance_m, std::uint8_t view_id, const CloudParams& params = {});
+                double distance_m, std::uint8_t view_id, const CloudConfig& params = {});
 
 // Keeps the most useful entries that fit in `byte_budget`: usefulness = support (seen in many views,
 // so likely seen again) first, then detector response (stable under noise and blur).
@@ -71,6 +71,6 @@ void apply_budget(DescriptorCloud& cloud, std::size_t byte_budget);
 
 // The entry point for `smartobj cloud` and the co-simulator: extract, merge and budget.
 DescriptorCloud build_cloud(const std::vector<ReferenceView>& views, const FeatureExtractor& extractor,
-                            const CloudParams& params = {});
+                            const CloudConfig& params = {});
 
 }  // namespace smartobj::core::vision

@@ -51,7 +51,7 @@ std::optional<cv::Point2d> floor_point(const FloorCamera& camera, const cv::Poin
 }
 
 std::optional<CompassReading> read_floor_compass(const cv::Mat& image, const ports::CameraIntrinsics& k,
-                                                 const FloorCamera& camera, const FloorCompassParams& params) {
+                                                 const FloorCamera& camera, const FloorCompassConfig& params) {
   if (image.empty() || !(k.fx > 0) || !(k.fy > 0) || k.height != image.rows || k.width != image.cols ||
       !(params.hough_theta_rad > 0.0))
     return std::nullopt;

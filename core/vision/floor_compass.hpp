@@ -30,7 +30,7 @@ struct FloorCamera {
   double pitch_rad = 0.0;  // negative: looking down
 };
 
-struct FloorCompassParams {
+struct FloorCompassConfig {
   double min_range_m = 0.5, max_range_m = 4.0;  // floor points used (from the camera's foot)
   double min_segment_m = 0.2;                   // shorter floor segments are too noisy in direction
   double radial_exclusion_rad = 0.15;           // a segment this close to radial is not used
@@ -63,6 +63,6 @@ double wrap_quarter_turn(double a);
 std::optional<cv::Point2d> floor_point(const FloorCamera& camera, const cv::Point2d& normalised);
 
 std::optional<CompassReading> read_floor_compass(const cv::Mat& image, const ports::CameraIntrinsics& intrinsics,
-                                                 const FloorCamera& camera, const FloorCompassParams& params = {});
+                                                 const FloorCamera& camera, const FloorCompassConfig& params = {});
 
 }  // namespace smartobj::core::vision

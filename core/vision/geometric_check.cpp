@@ -71,7 +71,7 @@ GeometryResult summarise(const FeatureSet& frame, const DescriptorCloud& cloud,
 }  // namespace
 
 GeometryResult verify_geometry(const FeatureSet& frame, const DescriptorCloud& cloud,
-                               const std::vector<Correspondence>& matches, const GeometryParams& params) {
+                               const std::vector<Correspondence>& matches, const GeometryConfig& params) {
   std::vector<Hypothesis> hyp;
   hyp.reserve(matches.size());
   for (const auto& m : matches)

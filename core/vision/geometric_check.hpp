@@ -12,7 +12,7 @@
 
 namespace smartobj::core::vision {
 
-struct GeometryParams {
+struct GeometryConfig {
   double max_log_scale_diff = 0.45;  // |ln s_i - ln s_j|: ~x1.57; out-of-plane views distort scale
   double max_angle_diff_deg = 30.0;  // SIFT orientation noise plus in-plane view change
   double centre_tol = 0.35;          // centre disagreement allowed, as a fraction of the object half-diagonal
@@ -30,7 +30,7 @@ struct GeometryResult {
 };
 
 GeometryResult verify_geometry(const FeatureSet& frame, const DescriptorCloud& cloud,
-                               const std::vector<Correspondence>& matches, const GeometryParams& params = {});
+                               const std::vector<Correspondence>& matches, const GeometryConfig& params = {});
 
 // Object position and extent from a set of correspondences without geometric verification (used
 // when the check is switched off): medians of the per-correspondence predictions.

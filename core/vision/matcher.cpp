@@ -36,7 +36,7 @@ bool CloudMatcher::same_place(int a, int b) const {
   return d.dot(d) < kSamePlace * kSamePlace;
 }
 
-std::vector<Correspondence> CloudMatcher::match(const FeatureSet& frame, const MatchParams& params, std::size_t start,
+std::vector<Correspondence> CloudMatcher::match(const FeatureSet& frame, const MatchConfig& params, std::size_t start,
                                                 std::size_t& visited) const {
   std::vector<Correspondence> out;
   visited = start;

@@ -16,7 +16,7 @@ enum class MatcherBackend {
   kFlann,       // randomised kd-trees (L2) / LSH (Hamming): approximate, pays off for large clouds only
 };
 
-struct MatchParams {
+struct MatchConfig {
   double ratio = 0.49;  // the paper's value
   // The paper's 0.49 is 0.7 squared: implementations of the SIFT ratio test commonly compare squared
   // distances (Lowe's own demo does), and 0.49 on plain distances is far stricter than any published
@@ -47,9 +47,9 @@ class CloudMatcher {
   // Frame descriptors are visited strongest response first, so an early stop keeps the best ones.
   // `start` lets the caller resume after an early stop (the number of frame descriptors already visited
   // is returned in `visited`).
-  std::vector<Correspondence> match(const FeatureSet& frame, const MatchParams& params, std::size_t start,
+  std::vector<Correspondence> match(const FeatureSet& frame, const MatchConfig& params, std::size_t start,
                                     std::size_t& visited) const;
-  std::vector<Correspondence> match(const FeatureSet& frame, const MatchParams& params) const {
+  std::vector<Correspondence> match(const FeatureSet& frame, const MatchConfig& params) const {
     std::size_t visited = 0;
     return match(frame, params, 0, visited);
   }

@@ -18,8 +18,8 @@ enum class BlurCompensation {
   kDeconvolve,  // Wiener deconvolution with the estimated box PSF
 };
 
-struct MobifParams {
-  PsfParams psf;
+struct MobifConfig {
+  PsfConfig psf;
   BlurCompensation compensation = BlurCompensation::kDeconvolve;
   // Shorter blur barely moves SIFT-like descriptors, and on smooth rendered frames the estimator
   // reports spurious 6-8 px blurs (floor texture under perspective): below this nothing is compensated.
@@ -42,20 +42,20 @@ struct MobifParams {
 
 class MobifExtractor final : public FeatureExtractor {
  public:
-  explicit MobifExtractor(MobifParams params = {}) : params_(params) {}
+  explicit MobifExtractor(MobifConfig params = {}) : params_(params) {}
   Method method() const override { return Method::kMobif; }
   FeatureSet extract(const cv::Mat& image, const cv::Mat& mask, const BlurPrior* prior) const override;
   std::vector<FeatureSet> extract_reference(const cv::Mat& image, const cv::Mat& mask) const override;
   // The grey image the detector runs on (after normalisation and PSF compensation), and its scale
   // relative to the input (1 or 0.5). Exposed for tests and for inspecting the design.
   cv::Mat compensated(const cv::Mat& gray, const PsfMap& psf, double& scale) const;
-  const MobifParams& params() const { return params_; }
+  const MobifConfig& params() const { return params_; }
 
  private:
   // DoG detection + 128-byte description of a CV_32F image at `scale` of the input; keypoints are
   // returned in input coordinates.
   FeatureSet describe(const cv::Mat& img, const cv::Mat& mask, double scale) const;
-  MobifParams params_;
+  MobifConfig params_;
 };
 
 // Box PSF of `length_px` along `angle_rad`, CV_32F, sums to 1, odd square size (anti-aliased ends).

@@ -22,12 +22,12 @@ double bearing_from_pixel(const ports::CameraIntrinsics& k, double u, double v) 
   return std::atan2(-normalised_from_pixel(k, u, v).x, 1.0);
 }
 
-Recogniser::Recogniser(const DescriptorCloud& cloud, RecogniserParams params)
+Recogniser::Recogniser(const DescriptorCloud& cloud, RecogniserConfig params)
     : params_(params), matcher_(cloud, params.match.backend) {}
 
 Recognition Recogniser::recognise(const FeatureSet& frame, const ports::CameraIntrinsics& intrinsics) const {
   Recognition r;
-  MatchParams mp = params_.match;
+  MatchConfig mp = params_.match;
   mp.early_stop = params_.early_stop;
   std::size_t visited = 0;
   std::vector<Correspondence> matches = matcher_.match(frame, mp, 0, visited);

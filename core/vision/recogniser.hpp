@@ -9,9 +9,9 @@
 
 namespace smartobj::core::vision {
 
-struct RecogniserParams {
-  MatchParams match;                // ratio 0.49, brute force
-  GeometryParams geometry;          // min 5 agreeing correspondences
+struct RecogniserConfig {
+  MatchConfig match;                // ratio 0.49, brute force
+  GeometryConfig geometry;          // min 5 agreeing correspondences
   bool geometric_check = true;      // off: the paper's plain count of correspondences
   int min_correspondences = 8;      // presence threshold without the geometric check
   int early_stop = 30;              // correspondences gathered before trying to conclude
@@ -42,14 +42,14 @@ double bearing_from_pixel(const ports::CameraIntrinsics& k, double u, double v);
 class Recogniser {
  public:
   // Keeps a pointer to `cloud`: it must outlive the recogniser.
-  Recogniser(const DescriptorCloud& cloud, RecogniserParams params = {});
+  Recogniser(const DescriptorCloud& cloud, RecogniserConfig params = {});
   Recognition recognise(const FeatureSet& frame, const ports::CameraIntrinsics& intrinsics) const;
   Recognition recognise(const ports::CameraFrame& frame, const FeatureExtractor& extractor,
                         const BlurPrior* prior = nullptr) const;
-  const RecogniserParams& params() const { return params_; }
+  const RecogniserConfig& params() const { return params_; }
 
  private:
-  RecogniserParams params_;
+  RecogniserConfig params_;
   CloudMatcher matcher_;
 };
 

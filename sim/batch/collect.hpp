@@ -4,7 +4,7 @@
 // strings are ignored, and so is the top-level "seed" (it identifies the run, it is not a measurement).
 // A list of objects ("motes", "objects") becomes per-item values keyed by the item's "id" (or "name", or
 // its position): motes.3.error_m; and each of its numeric fields also gets a per-run mean over the items,
-// "motes[*].error_m", which is summarized like any other metric (e.g. objects[*].recognized is a rate).
+// "motes[*].error_m", which is summarised like any other metric (e.g. objects[*].recognised is a rate).
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -24,7 +24,7 @@ struct ItemValue {
   Value value;
 };
 
-// The position of one mote as the paper's Table 1 needs it; est is missing when it was never localized.
+// The position of one mote as the paper's Table 1 needs it; est is missing when it was never localised.
 struct MotePosition {
   std::string id;
   double true_x = 0, true_y = 0;

@@ -7,7 +7,7 @@
 namespace smartobj::sim::batch {
 
 scenario::Scenario load_variant(const std::string& path, const std::vector<Setting>& settings,
-                                const scenario::LoadOptions& options) {
+                                const scenario::LoadConfig& options) {
   if (settings.empty()) return scenario::load_scenario(path, options);
   std::ifstream in(path, std::ios::binary);
   if (!in) return scenario::load_scenario(path, options);  // let the loader word the missing-file error

@@ -11,6 +11,6 @@ namespace smartobj::sim::batch {
 // Throws scenario::ScenarioError for a bad scenario (file:line:column of the original file when the
 // settings only replaced values), UsageError for a setting the scenario cannot take.
 scenario::Scenario load_variant(const std::string& path, const std::vector<Setting>& settings,
-                                const scenario::LoadOptions& options);
+                                const scenario::LoadConfig& options);
 
 }  // namespace smartobj::sim::batch

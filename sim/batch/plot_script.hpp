@@ -50,7 +50,7 @@ if motes:
     ax.set_xticks(range(len(first)))
     ax.set_xticklabels([r["id"] for r in first])
     ax.set_xlabel("mote")
-    ax.set_ylabel("mean localization error (m), 95 % CI")
+    ax.set_ylabel("mean localisation error (m), 95 % CI")
     ax.legend(fontsize=7)
     save(fig, "mote_errors.png")
 

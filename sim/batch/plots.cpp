@@ -99,7 +99,7 @@ std::string plot_data_json(const std::vector<VariantData>& data, const Summary& 
       }
       series[d.variant.name] = values;
     }
-    j["cdf"] = {{"metric", any_motes ? "mote localization error (m)" : odo + " (m)"}, {"series", series}};
+    j["cdf"] = {{"metric", any_motes ? "mote localisation error (m)" : odo + " (m)"}, {"series", series}};
   }
   json motes = json::object();
   for (const MoteRow& m : summary.motes)
@@ -111,7 +111,7 @@ std::string plot_data_json(const std::vector<VariantData>& data, const Summary& 
   if (!motes.empty()) j["motes"] = motes;
   const json sigma = curve(summary, is_sigma, pick_metric(summary, {"motes[*].error_m", "odometry_final_error_m"}));
   if (!sigma.is_null()) j["sigma"] = sigma;
-  const json blur = curve(summary, is_blur, pick_metric(summary, {"objects[*].recognized", "recognition_rate"}));
+  const json blur = curve(summary, is_blur, pick_metric(summary, {"objects[*].recognised", "recognition_rate"}));
   if (!blur.is_null()) j["blur"] = blur;
   return j.dump(1) + "\n";
 }

@@ -2,7 +2,7 @@
 // Plots of a batch as PNG files in DIR/plots/, drawn by matplotlib: the batch writes the numbers
 // (plot_data.json) and a small script (make_plots.py) and runs it with the system Python
 // (/usr/bin/python3, where Debian's python3-matplotlib lives). Only the plots whose data exist are drawn:
-//   error_cdf.png         CDF of the localization error per variant (mote errors, else odometry_final_error_m)
+//   error_cdf.png         CDF of the localisation error per variant (mote errors, else odometry_final_error_m)
 //   mote_errors.png       mean error per mote with its 95 % CI, per variant
 //   error_vs_sigma.png    mean error against a varied key whose name contains "sigma"
 //   recognition_vs_blur.png  recognition rate against a varied key whose name contains "blur" or "exposure"

@@ -6,9 +6,9 @@
 
 namespace smartobj::sim::batch {
 
-void summarize_folder(const std::filesystem::path& dir, std::ostream& out, std::ostream& warnings) {
+void summarise_folder(const std::filesystem::path& dir, std::ostream& out, std::ostream& warnings) {
   const std::vector<VariantData> data = collect(dir);
-  const Summary summary = summarize(data);
+  const Summary summary = summarise(data);
   write_summary(dir, summary);
   const int pngs = make_plots(dir, data, summary, warnings);
   out << console_text(summary) << "\nSummary: " << (dir / "summary.md").string() << ", "

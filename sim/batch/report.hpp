@@ -6,6 +6,6 @@
 
 namespace smartobj::sim::batch {
 
-void summarize_folder(const std::filesystem::path& dir, std::ostream& out, std::ostream& warnings);
+void summarise_folder(const std::filesystem::path& dir, std::ostream& out, std::ostream& warnings);
 
 }  // namespace smartobj::sim::batch

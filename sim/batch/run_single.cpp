@@ -5,7 +5,7 @@
 
 namespace smartobj::sim::batch {
 
-void run_single(const SingleRun& run, const scenario::LoadOptions& options) {
+void run_single(const SingleRun& run, const scenario::LoadConfig& options) {
   const scenario::Scenario s = load_variant(run.scenario_path, run.settings, options);
   cosim::CoSimulation cosim(s, {run.seed, run.duration_s, run.program_version});
   const output::RunRecord record = cosim.run();

@@ -18,6 +18,6 @@ struct SingleRun {
   std::string out_dir;
   std::string program_version;
 };
-void run_single(const SingleRun& run, const scenario::LoadOptions& options);
+void run_single(const SingleRun& run, const scenario::LoadConfig& options);
 
 }  // namespace smartobj::sim::batch

@@ -1,7 +1,7 @@
 #pragma once
 // Descriptive statistics for Monte Carlo summaries: mean, sample standard deviation, median and the
 // Student-t 95 % confidence interval of the mean. The t quantile is computed here (no Boost): the
-// regularized incomplete beta function by its continued fraction, inverted by bisection.
+// regularised incomplete beta function by its continued fraction, inverted by bisection.
 #include <cstddef>
 #include <vector>
 
@@ -11,7 +11,7 @@ double mean(const std::vector<double>& x);                // NaN when empty
 double sample_sd(const std::vector<double>& x);           // n-1 denominator; NaN when n < 2
 double median(std::vector<double> x);                     // mean of the two middle values when n is even
 
-// Regularized incomplete beta I_x(a, b), 0 <= x <= 1, a, b > 0.
+// Regularised incomplete beta I_x(a, b), 0 <= x <= 1, a, b > 0.
 double incomplete_beta(double a, double b, double x);
 // CDF of Student's t with `dof` degrees of freedom (dof > 0, may be fractional).
 double student_t_cdf(double t, double dof);

@@ -95,11 +95,11 @@ std::string csv_stats(const Stats& st) {
 }
 
 void mote_table(std::ostringstream& out, const Summary& s, const std::string& variant) {
-  out << "| mote | localized / runs | mean abs x error (m) | mean abs y error (m) | mean error (m) | 95 % CI (m) |\n"
+  out << "| mote | localised / runs | mean abs x error (m) | mean abs y error (m) | mean error (m) | 95 % CI (m) |\n"
       << "|---|---|---|---|---|---|\n";
   for (const MoteRow& m : s.motes) {
     if (m.variant != variant) continue;
-    out << "| " << md_cell(m.id) << " | " << m.localized << " / " << m.runs << " | " << format_number(m.abs_x.mean, false)
+    out << "| " << md_cell(m.id) << " | " << m.localised << " / " << m.runs << " | " << format_number(m.abs_x.mean, false)
         << " | " << format_number(m.abs_y.mean, false) << " | " << format_number(m.error.mean, false) << " | "
         << ci_text(m.error) << " |\n";
   }
@@ -124,7 +124,7 @@ std::string format_number(double v, bool csv) {
   return buf;
 }
 
-Summary summarize(const std::vector<VariantData>& data) {
+Summary summarise(const std::vector<VariantData>& data) {
   Summary s;
   for (const VariantData& d : data) {
     s.variants.push_back({d.variant, d.runs.size()});
@@ -195,7 +195,7 @@ std::string to_markdown(const Summary& s) {
     bool any_mote = false;
     for (const MoteRow& m : s.motes) any_mote = any_mote || m.variant == name;
     if (any_mote) {
-      out << "\n### Mote localization (Table 1)\n\n";
+      out << "\n### Mote localisation (Table 1)\n\n";
       mote_table(out, s, name);
     }
     std::string list;
@@ -233,7 +233,7 @@ std::string to_csv(const Summary& s) {
         << csv_cell(r.field) << "," << r.missing << "," << csv_stats(r.stats) << "\n";
   for (const MoteRow& m : s.motes) {
     const std::string head = "mote_table," + csv_cell(m.variant) + ",motes," + csv_cell(m.id) + ",";
-    const std::string missing = std::to_string(m.runs - m.localized);
+    const std::string missing = std::to_string(m.runs - m.localised);
     out << head << "abs_x_error_m," << missing << "," << csv_stats(m.abs_x) << "\n"
         << head << "abs_y_error_m," << missing << "," << csv_stats(m.abs_y) << "\n"
         << head << "error_m," << missing << "," << csv_stats(m.error) << "\n";

@@ -26,7 +26,7 @@ struct ItemRow {
 // One line of the paper's Table 1: mean absolute x and y error and mean Euclidean error of a mote's estimate.
 struct MoteRow {
   std::string variant, id;
-  std::size_t runs = 0, localized = 0;
+  std::size_t runs = 0, localised = 0;
   Stats abs_x, abs_y, error;
 };
 
@@ -49,7 +49,7 @@ struct Summary {
   std::vector<DiffRow> diffs;
 };
 
-Summary summarize(const std::vector<VariantData>& data);
+Summary summarise(const std::vector<VariantData>& data);
 std::string to_markdown(const Summary& s);
 std::string to_csv(const Summary& s);
 // What the mc and merge commands print at the end: Table 1 when there are motes, else the metric tables.

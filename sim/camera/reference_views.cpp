@@ -10,7 +10,7 @@
 namespace smartobj::sim::camera {
 namespace {
 
-Scene single_object_scene(Solid object, const ReferenceViewOptions& o) {
+Scene single_object_scene(Solid object, const ReferenceViewConfig& o) {
   Scene s;
   s.has_floor = o.with_floor;
   s.floor = o.floor;
@@ -22,7 +22,7 @@ Scene single_object_scene(Solid object, const ReferenceViewOptions& o) {
 }
 
 // The reference views' camera: the robot's, as an ideal pinhole, with the rows added below.
-core::ports::CameraIntrinsics reference_intrinsics(const CameraConfig& config, const ReferenceViewOptions& options) {
+core::ports::CameraIntrinsics reference_intrinsics(const CameraConfig& config, const ReferenceViewConfig& options) {
   auto k = camera::intrinsics(config);
   k.k1 = k.k2 = 0.0;  // reference views are ideal pinhole images
   k.height += std::max(0, options.extend_below_px);
@@ -44,7 +44,7 @@ core::ports::CameraIntrinsics supersampled(core::ports::CameraIntrinsics k, int 
 }  // namespace
 
 ReferenceViewRenderer::ReferenceViewRenderer(const Solid& object, const CameraConfig& config,
-                                             const ReferenceViewOptions& options)
+                                             const ReferenceViewConfig& options)
     : object_(object),
       config_((validate(config), config)),
       options_(options),

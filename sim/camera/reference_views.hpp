@@ -12,7 +12,7 @@
 
 namespace smartobj::sim::camera {
 
-struct ReferenceViewOptions {
+struct ReferenceViewConfig {
   cv::Scalar background_bgr{128, 128, 128};
   bool with_floor = false;  // true: the object stands on `floor` instead of floating on the background
   Floor floor;
@@ -42,7 +42,7 @@ struct ReferenceView {
 class ReferenceViewRenderer {
  public:
   // The object is placed at the origin with yaw 0 (its pose is ignored). One GL context for all views.
-  ReferenceViewRenderer(const Solid& object, const CameraConfig& config, const ReferenceViewOptions& options = {});
+  ReferenceViewRenderer(const Solid& object, const CameraConfig& config, const ReferenceViewConfig& options = {});
 
   // The camera stands at `distance_m` from the object's axis at `bearing_rad`, at the mount height,
   // facing the object.
@@ -55,7 +55,7 @@ class ReferenceViewRenderer {
  private:
   Solid object_;
   CameraConfig config_;
-  ReferenceViewOptions options_;
+  ReferenceViewConfig options_;
   core::ports::CameraIntrinsics k_;
   SceneRenderer renderer_;
 };

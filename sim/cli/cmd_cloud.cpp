@@ -54,7 +54,7 @@ int run_cloud(const CloudArgs& args) {
     return kExitUsage;
   }
   try {
-    scenario::DescriptorSettings settings;
+    scenario::DescriptorConfig settings;
     settings.method = method;
     settings.distances_m = args.distances;
     settings.step_rad = args.step_deg * 3.14159265358979323846 / 180.0;

@@ -44,8 +44,8 @@ struct WorkerArgs {
   std::vector<std::string> set;
 };
 
-scenario::LoadOptions load_options() {
-  scenario::LoadOptions o;
+scenario::LoadConfig load_options() {
+  scenario::LoadConfig o;
   o.known_textures = textures::builtin_texture_names();
   return o;
 }
@@ -85,7 +85,7 @@ int run_mc(const McArgs& a) {
   for (const std::string& v : a.vary) specs.push_back(parse_vary(v));
   const std::vector<Variant> variants = expand_variants(specs);
   // Validate every variant before anything runs: errors name file:line:column (or the --vary key).
-  const scenario::LoadOptions options = load_options();
+  const scenario::LoadConfig options = load_options();
   std::string scenario_name;
   for (const Variant& v : variants) {
     try {
@@ -140,7 +140,7 @@ int run_mc(const McArgs& a) {
   for (const std::string& f : failures) std::cerr << "mc: FAILED " << f << "\n";
   remove_empty_log_folders(out / "logs");
 
-  summarize_folder(out, std::cout, std::cerr);
+  summarise_folder(out, std::cout, std::cerr);
   return failed ? kExitRun : kExitOk;
 }
 

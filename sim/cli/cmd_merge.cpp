@@ -29,7 +29,7 @@ int run_merge(const MergeArgs& a) {
     const MergeReport report = merge_dirs(inputs, out);
     std::cerr << "merge: " << report.copied << " run(s) copied, " << report.identical
               << " identical duplicate(s) skipped into " << out.string() << "\n";
-    summarize_folder(out, std::cout, std::cerr);
+    summarise_folder(out, std::cout, std::cerr);
     return kExitOk;
   } catch (const UsageError& e) {
     std::cerr << "merge: error: " << e.what() << "\n";

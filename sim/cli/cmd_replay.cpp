@@ -32,8 +32,8 @@ nlohmann::ordered_json mote_metrics(const core::slam::ReplayLog& log, const core
     const auto truth = log.truth_motes.find(m.id);
     j["true_xy"] = truth == log.truth_motes.end() ? nlohmann::ordered_json(nullptr)
                                                   : nlohmann::ordered_json::array({truth->second.x, truth->second.y});
-    j["est_xy"] = m.initialized ? nlohmann::ordered_json::array({m.mean.x(), m.mean.y()}) : nlohmann::ordered_json(nullptr);
-    j["error_m"] = m.initialized && truth != log.truth_motes.end()
+    j["est_xy"] = m.initialised ? nlohmann::ordered_json::array({m.mean.x(), m.mean.y()}) : nlohmann::ordered_json(nullptr);
+    j["error_m"] = m.initialised && truth != log.truth_motes.end()
                        ? nlohmann::ordered_json(std::hypot(m.mean.x() - truth->second.x, m.mean.y() - truth->second.y))
                        : nullptr;
     j["init_time_s"] = m.init_time ? nlohmann::ordered_json(m.init_time->seconds()) : nullptr;

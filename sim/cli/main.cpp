@@ -10,7 +10,7 @@
 int main(int argc, char** argv) {
   using namespace smartobj::sim::cli;
   smartobj::sim::kernel::tune_allocator_for_frames();
-  CLI::App app{"smartobj: discrete-event co-simulator for discovery, localization and recognition of smart objects"};
+  CLI::App app{"smartobj: discrete-event co-simulator for discovery, localisation and recognition of smart objects"};
   app.set_version_flag("--version", program_version());
   app.require_subcommand(1);
   CommandResult result;

@@ -10,7 +10,7 @@
 namespace smartobj::sim::cli {
 
 std::optional<scenario::Scenario> load_or_report(const std::string& path) {
-  scenario::LoadOptions options;
+  scenario::LoadConfig options;
   options.known_textures = textures::builtin_texture_names();
   try {
     return scenario::load_scenario(path, options);

@@ -17,7 +17,7 @@ namespace smartobj::sim::cosim {
 
 using core::common::Time;
 
-scenario::Scenario resolve(scenario::Scenario s, const RunOptions& options) {
+scenario::Scenario resolve(scenario::Scenario s, const RunConfig& options) {
   if (options.seed) s.run.seed = *options.seed;
   if (options.duration_s) s.run.duration_s = *options.duration_s;
   return s;
@@ -35,14 +35,14 @@ constexpr Time kTrajectorySamplePeriod = Time::ms(100);
 // and the event loop.
 struct CoSimulation::Impl final : core::robot::RobotObserver {
   scenario::Scenario scenario;
-  RunOptions options;
+  RunConfig options;
   RunRig rig;
   RunRecorder recorder;
   RunScoring scoring;
   MapSnapshots snapshots;
   std::optional<MissionFrames> frames;
 
-  Impl(const scenario::Scenario& s, RunOptions o)
+  Impl(const scenario::Scenario& s, RunConfig o)
       : scenario(resolve(s, o)),
         options(std::move(o)),
         rig(scenario),
@@ -128,7 +128,7 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
   }
 };
 
-CoSimulation::CoSimulation(const scenario::Scenario& scenario, RunOptions options)
+CoSimulation::CoSimulation(const scenario::Scenario& scenario, RunConfig options)
     : impl_(std::make_unique<Impl>(scenario, std::move(options))) {}
 CoSimulation::~CoSimulation() = default;
 output::RunRecord CoSimulation::run() { return impl_->run(); }

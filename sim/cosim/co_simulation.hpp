@@ -11,18 +11,18 @@
 
 namespace smartobj::sim::cosim {
 
-struct RunOptions {
+struct RunConfig {
   std::optional<std::uint64_t> seed;        // overrides run.seed
   std::optional<double> duration_s;         // overrides run.duration_s
   std::string program_version = "smartobj";
 };
 
 // The scenario with the options applied: what actually runs, and what scenario.yaml records.
-scenario::Scenario resolve(scenario::Scenario scenario, const RunOptions& options);
+scenario::Scenario resolve(scenario::Scenario scenario, const RunConfig& options);
 
 class CoSimulation {
  public:
-  CoSimulation(const scenario::Scenario& scenario, RunOptions options);
+  CoSimulation(const scenario::Scenario& scenario, RunConfig options);
   ~CoSimulation();
   CoSimulation(const CoSimulation&) = delete;
   CoSimulation& operator=(const CoSimulation&) = delete;

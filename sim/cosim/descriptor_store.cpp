@@ -95,7 +95,7 @@ std::optional<std::filesystem::path> default_cache_dir() {
   return std::nullopt;
 }
 
-std::string descriptor_key(const camera::Solid& o, const camera::CameraConfig& c, const scenario::DescriptorSettings& s) {
+std::string descriptor_key(const camera::Solid& o, const camera::CameraConfig& c, const scenario::DescriptorConfig& s) {
   KeyHasher h;
   h.text("smartobj descriptor cloud");
   h.number(kAlgorithmVersion);
@@ -136,13 +136,13 @@ std::string descriptor_key(const camera::Solid& o, const camera::CameraConfig& c
 }
 
 StoredBlocks build_descriptor_blocks(const camera::Solid& object, const camera::CameraConfig& camera,
-                                     const scenario::DescriptorSettings& settings) {
-  camera::ReferenceViewOptions options;
+                                     const scenario::DescriptorConfig& settings) {
+  camera::ReferenceViewConfig options;
   camera::ReferenceViewRenderer renderer(object, camera, options);
   std::vector<core::vision::ReferenceView> views;
   for (const auto& v : renderer.render_ring(settings.distances_m, settings.step_rad * 180.0 / 3.14159265358979323846))
     views.push_back({v.image, object_mask(v.image, options.background_bgr), v.depth_m, v.bearing_rad});
-  core::vision::CloudParams params;
+  core::vision::CloudConfig params;
   params.byte_budget = settings.budget_bytes;
   const auto extractor = core::vision::make_extractor(settings.method);
   const core::vision::DescriptorCloud cloud = core::vision::build_cloud(views, *extractor, params);
@@ -197,7 +197,7 @@ std::optional<std::vector<core::mote::DescriptorBlock>> parse_block_file(const s
 }
 
 StoredBlocks descriptor_blocks(const camera::Solid& object, const camera::CameraConfig& camera,
-                               const scenario::DescriptorSettings& settings,
+                               const scenario::DescriptorConfig& settings,
                                const std::optional<std::filesystem::path>& cache_dir) {
   if (!cache_dir) return build_descriptor_blocks(object, camera, settings);
   const std::filesystem::path file =

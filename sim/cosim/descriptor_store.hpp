@@ -39,15 +39,15 @@ std::optional<std::filesystem::path> default_cache_dir();
 
 // The key of an object's cloud (hex), from everything the blocks depend on.
 std::string descriptor_key(const camera::Solid& object, const camera::CameraConfig& camera,
-                           const scenario::DescriptorSettings& settings);
+                           const scenario::DescriptorConfig& settings);
 
 // Renders and builds the blocks (no cache).
 StoredBlocks build_descriptor_blocks(const camera::Solid& object, const camera::CameraConfig& camera,
-                                     const scenario::DescriptorSettings& settings);
+                                     const scenario::DescriptorConfig& settings);
 
 // From the cache when present and intact, else built (and stored when cache_dir is given).
 StoredBlocks descriptor_blocks(const camera::Solid& object, const camera::CameraConfig& camera,
-                               const scenario::DescriptorSettings& settings,
+                               const scenario::DescriptorConfig& settings,
                                const std::optional<std::filesystem::path>& cache_dir);
 
 // The block file format shared with `smartobj cloud`: "# comments", a "sid,data" header, then one

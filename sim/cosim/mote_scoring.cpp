@@ -47,7 +47,7 @@ nlohmann::ordered_json MoteScoring::motes_json(const core::slam::RangeOnlySlam& 
     m["name"] = t.name;
     m["true_xy"] = xy(t.xy.x, t.xy.y);
     const auto est = slam.mote(id);
-    const bool in_map = est && est->initialized;
+    const bool in_map = est && est->initialised;
     m["est_xy"] = in_map ? xy(est->mean.x(), est->mean.y()) : nlohmann::ordered_json(nullptr);
     m["error_m"] = in_map ? nlohmann::ordered_json(scoring::position_error(est->mean, t.xy)) : nullptr;
     m["init_time_s"] = in_map && est->init_time ? nlohmann::ordered_json(est->init_time->seconds()) : nullptr;
@@ -72,14 +72,14 @@ nlohmann::ordered_json MoteScoring::summary_json(const core::slam::RangeOnlySlam
   for (const auto& [id, t] : truth_) {
     const auto est = slam.mote(id);
     heard += est.has_value();
-    if (!est || !est->initialized) continue;
+    if (!est || !est->initialised) continue;
     ++initialised;
     errors.push_back(scoring::position_error(est->mean, t.xy));
     nees.push_back(scoring::position_nees(est->mean, t.xy, est->cov));
   }
   nlohmann::ordered_json s;
   s["motes_heard"] = heard;
-  s["motes_initialized"] = initialised;
+  s["motes_initialised"] = initialised;
   s["mote_mean_error_m"] = errors.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(scoring::mean(errors));
   s["mote_rms_error_m"] = errors.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(scoring::rms(errors));
   s["mote_mean_nees"] = nees.empty() ? nlohmann::ordered_json(nullptr) : finite_or_null(scoring::mean(nees));
@@ -107,7 +107,7 @@ nlohmann::ordered_json MoteScoring::summary_json(const core::slam::RangeOnlySlam
 std::vector<output::MoteEstimateMark> MoteScoring::map_marks(const core::slam::RangeOnlySlam& slam) const {
   std::vector<output::MoteEstimateMark> marks;
   for (const auto& e : slam.motes()) {
-    if (!e.initialized) continue;
+    if (!e.initialised) continue;
     marks.push_back({std::to_string(e.id), {e.mean.x(), e.mean.y()}, e.cov(0, 0), e.cov(0, 1), e.cov(1, 1)});
   }
   return marks;

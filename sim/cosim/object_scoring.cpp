@@ -50,7 +50,7 @@ nlohmann::ordered_json objects_json(const scenario::Scenario& s, const std::vect
     for (const auto& l : labels)
       if (l.mote_id == *o.mote_id) label = &l;
     const LabelVerdict verdict = label ? judge_label(s, *label, sightings) : LabelVerdict{};
-    j["recognized"] = label != nullptr;
+    j["recognised"] = label != nullptr;
     j["correct"] = verdict.correct;
     j["placed_right"] = verdict.placed_right;
     j["time_s"] = label ? nlohmann::ordered_json(label->time.seconds()) : nlohmann::ordered_json(nullptr);
@@ -92,7 +92,7 @@ nlohmann::ordered_json mission_summary_json(const nlohmann::ordered_json& object
   int recognised = 0, correct = 0, placed_right = 0, coarse_n = 0, refined_n = 0, camera_n = 0, bound_n = 0;
   double coarse = 0, refined = 0, camera = 0, bound = 0;
   for (const auto& o : objects) {
-    recognised += o["recognized"].get<bool>();
+    recognised += o["recognised"].get<bool>();
     correct += o["correct"].get<bool>();
     placed_right += o["placed_right"].get<bool>();
     if (!o["coarse_error_m"].is_null()) coarse += o["coarse_error_m"].get<double>(), ++coarse_n;
@@ -104,7 +104,7 @@ nlohmann::ordered_json mission_summary_json(const nlohmann::ordered_json& object
   j["complete"] = complete;
   j["time_s"] = time_s;
   j["objects"] = objects.size();
-  j["recognized"] = recognised;
+  j["recognised"] = recognised;
   j["correct"] = correct;
   j["placed_right"] = placed_right;
   j["false_labels"] = counts.false_labels;

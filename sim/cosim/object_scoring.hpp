@@ -36,7 +36,7 @@ struct LabelVerdict {
 LabelVerdict judge_label(const scenario::Scenario& s, const core::robot::ObjectLabel& label,
                          const SightingsInTruth& sightings);
 
-// One entry per smart object of the scenario, in scenario order: name, mote_id, recognized, correct,
+// One entry per smart object of the scenario, in scenario order: name, mote_id, recognised, correct,
 // placed_right (see LabelVerdict), time_s, coarse_error_m (radio only: the estimate the robot set out with,
 // else SLAM's final one), refined_error_m (after the camera; null when not recognised), camera_error_m (the
 // camera's relative measurement placed at the robot's true pose: the refined error without the dead-reckoning

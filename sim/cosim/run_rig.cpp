@@ -21,7 +21,7 @@ std::function<std::vector<core::mote::DescriptorBlock>(const scenario::SceneObje
   const auto settings = s.mission->descriptors;
   const auto cache = default_cache_dir();
   return [scene, config, settings, cache](const scenario::SceneObject& o) {
-    scenario::DescriptorSettings own = settings;
+    scenario::DescriptorConfig own = settings;
     if (o.descriptor_method) own.method = *o.descriptor_method;
     for (const auto& solid : scene->objects)
       if (solid.name == o.name) return descriptor_blocks(solid, config, own, cache).blocks;

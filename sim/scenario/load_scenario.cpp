@@ -31,7 +31,7 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   return s;
 }
 
-Scenario load_text(const std::string& yaml, const std::string& file, const LoadOptions& options) {
+Scenario load_text(const std::string& yaml, const std::string& file, const LoadConfig& options) {
   ParseContext ctx{file, std::filesystem::absolute(std::filesystem::path(file)).parent_path(), &options};
   YAML::Node root;
   try {
@@ -44,7 +44,7 @@ Scenario load_text(const std::string& yaml, const std::string& file, const LoadO
 
 }  // namespace
 
-Scenario load_scenario(const std::string& path, const LoadOptions& options) {
+Scenario load_scenario(const std::string& path, const LoadConfig& options) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw ScenarioError({path, 0, 0}, "scenario file not found");
   std::ifstream in(path, std::ios::binary);
@@ -54,7 +54,7 @@ Scenario load_scenario(const std::string& path, const LoadOptions& options) {
   return load_text(text.str(), path, options);
 }
 
-Scenario load_scenario_from_string(const std::string& yaml, const std::string& file, const LoadOptions& options) {
+Scenario load_scenario_from_string(const std::string& yaml, const std::string& file, const LoadConfig& options) {
   return load_text(yaml, file, options);
 }
 

@@ -9,14 +9,14 @@
 
 namespace smartobj::sim::scenario {
 
-struct LoadOptions {
+struct LoadConfig {
   // Names a texture may take besides a texture_file; empty = any name is accepted.
   std::vector<std::string> known_textures;
 };
 
-Scenario load_scenario(const std::string& path, const LoadOptions& options = {});
+Scenario load_scenario(const std::string& path, const LoadConfig& options = {});
 // The same from text already in memory (tests); `file` is the name used in messages and for
 // resolving relative texture files.
-Scenario load_scenario_from_string(const std::string& yaml, const std::string& file, const LoadOptions& options = {});
+Scenario load_scenario_from_string(const std::string& yaml, const std::string& file, const LoadConfig& options = {});
 
 }  // namespace smartobj::sim::scenario

@@ -152,7 +152,7 @@ struct Slam : core::slam::RangeOnlySlamConfig {
 };
 
 // How each smart object's manufacturer built the descriptor cloud stored in its mote (PAPER.md 4.2).
-struct DescriptorSettings {
+struct DescriptorConfig {
   core::vision::Method method = core::vision::Method::kMobif;
   std::vector<double> distances_m{1.0, 3.0, 5.0};
   double step_rad = 0.5235987755982988;  // 30 degrees between reference views
@@ -173,7 +173,7 @@ struct DescriptorSettings {
 // settings (core/robot/mission_config.hpp) plus what the host derives the rest from.
 struct Mission : core::robot::MissionConfig {
   bool floor_plan = true;  // the robot is given the walls and furniture (grid A*); else bump-and-recover
-  DescriptorSettings descriptors;
+  DescriptorConfig descriptors;
   SourceLocation where;
 
   static constexpr const char* kDefinedIn = "sim/scenario/scenario.hpp";

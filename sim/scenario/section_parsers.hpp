@@ -22,7 +22,7 @@ namespace smartobj::sim::scenario {
 struct ParseContext {
   std::string file;
   std::filesystem::path base_dir;  // relative files are resolved against the scenario's folder
-  const LoadOptions* options = nullptr;
+  const LoadConfig* options = nullptr;
 };
 
 void parse_world(const YAML::Node& node, const ParseContext& ctx, Scenario& out);

@@ -51,7 +51,7 @@ void add_walls(std::vector<Obstacle>& out, const scenario::Scenario& s) {
   }
 }
 
-void add_boundaries(std::vector<Obstacle>& out, const scenario::Scenario& s, const GeometryOptions& opt) {
+void add_boundaries(std::vector<Obstacle>& out, const scenario::Scenario& s, const StaticGeometryConfig& opt) {
   const Point2D lo = s.bounds.min, hi = s.bounds.max;
   if (!(hi.x > lo.x) || !(hi.y > lo.y)) throw std::invalid_argument("bounds: max must exceed min on both axes");
   const double t = opt.boundary_thickness_m;
@@ -91,7 +91,7 @@ void add_furniture(std::vector<Obstacle>& out, const scenario::Scenario& s) {
   }
 }
 
-void add_objects(std::vector<Obstacle>& out, const scenario::Scenario& s, const GeometryOptions& opt) {
+void add_objects(std::vector<Obstacle>& out, const scenario::Scenario& s, const StaticGeometryConfig& opt) {
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     const scenario::SceneObject& obj = s.objects[i];
     if (obj.base_z_m >= opt.obstacle_max_base_z_m) continue;  // on a desk: above the robot's body
@@ -116,7 +116,7 @@ void add_objects(std::vector<Obstacle>& out, const scenario::Scenario& s, const 
 
 }  // namespace
 
-std::vector<Obstacle> build_static_geometry(const scenario::Scenario& scenario, const GeometryOptions& options) {
+std::vector<Obstacle> build_static_geometry(const scenario::Scenario& scenario, const StaticGeometryConfig& options) {
   std::vector<Obstacle> out;
   add_boundaries(out, scenario, options);
   add_walls(out, scenario);

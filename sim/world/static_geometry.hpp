@@ -32,7 +32,7 @@ struct Obstacle {
   std::string name;      // for messages and labels: "wall 2", "bounds (bottom)", or the scenario's name
 };
 
-struct GeometryOptions {
+struct StaticGeometryConfig {
   // Objects standing on a surface at or above this height are on a desk or a shelf, above the
   // robot's body, so they are not obstacles for it.
   double obstacle_max_base_z_m = 0.5;
@@ -46,6 +46,6 @@ struct GeometryOptions {
 // at the corners (no gap a body could slip through). Throws std::invalid_argument naming the wall and
 // its source location for a degenerate wall (fewer than two points, a zero-length segment, a
 // non-positive thickness) or non-positive furniture/object sizes.
-std::vector<Obstacle> build_static_geometry(const scenario::Scenario& scenario, const GeometryOptions& options = {});
+std::vector<Obstacle> build_static_geometry(const scenario::Scenario& scenario, const StaticGeometryConfig& options = {});
 
 }  // namespace smartobj::sim::world

@@ -89,7 +89,7 @@ class AllHits final : public b2RayCastCallback {
 }  // namespace
 
 struct World::Impl final : b2ContactListener {
-  Impl(const scenario::Scenario& s, core::common::Rng rng, WorldOptions opt);
+  Impl(const scenario::Scenario& s, core::common::Rng rng, WorldConfig opt);
 
   void BeginContact(b2Contact* contact) override {
     if (involves_robot(contact)) {
@@ -109,7 +109,7 @@ struct World::Impl final : b2ContactListener {
     return {p.x, p.y, core::common::wrap_angle(robot->GetAngle())};
   }
 
-  WorldOptions options;
+  WorldConfig options;
   std::vector<Obstacle> obstacles;
   b2World world{b2Vec2(0.0f, 0.0f)};
   b2Body* robot = nullptr;
@@ -126,7 +126,7 @@ struct World::Impl final : b2ContactListener {
   double last_dt = 0.0;
 };
 
-World::Impl::Impl(const scenario::Scenario& s, core::common::Rng rng, WorldOptions opt)
+World::Impl::Impl(const scenario::Scenario& s, core::common::Rng rng, WorldConfig opt)
     : options(opt),
       obstacles(build_static_geometry(s, opt.geometry)),
       motors(positive(s.robot.max_wheel_speed_mps, "robot.max_wheel_speed_mps"),
@@ -206,7 +206,7 @@ double World::Impl::forward_speed() const {
   return b2Dot(robot->GetLinearVelocity(), vec(std::cos(mid_heading), std::sin(mid_heading)));
 }
 
-World::World(const scenario::Scenario& scenario, core::common::Rng rng, WorldOptions options)
+World::World(const scenario::Scenario& scenario, core::common::Rng rng, WorldConfig options)
     : impl_(std::make_unique<Impl>(scenario, rng, options)) {}
 World::~World() = default;
 World::World(World&&) noexcept = default;

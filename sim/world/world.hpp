@@ -29,8 +29,8 @@
 
 namespace smartobj::sim::world {
 
-struct WorldOptions {
-  GeometryOptions geometry;
+struct WorldConfig {
+  StaticGeometryConfig geometry;
   double history_s = 5.0;        // span of the pose history at the scenario's physics step
   double traction_mu = 0.8;      // tyre-floor friction: bounds the driving and sideways impulses
   double body_friction = 0.3;    // robot body against walls and furniture (sliding along a wall)
@@ -54,7 +54,7 @@ class World final : public core::ports::Drive {
  public:
   // `rng` drives the encoders' random error. Throws std::invalid_argument with a message naming the
   // field for inconsistent robot parameters or degenerate geometry (see build_static_geometry).
-  World(const scenario::Scenario& scenario, core::common::Rng rng, WorldOptions options = {});
+  World(const scenario::Scenario& scenario, core::common::Rng rng, WorldConfig options = {});
   ~World() override;
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;

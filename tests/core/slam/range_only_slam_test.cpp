@@ -75,7 +75,7 @@ TEST(RangeOnlySlam, MoteNeverHeardNeverEntersTheState) {
   EXPECT_EQ(motes[0].id, 1);
   EXPECT_FALSE(slam.mote(2).has_value());
   EXPECT_FALSE(slam.ekf().has_mote(2));
-  EXPECT_TRUE(motes[0].initialized);
+  EXPECT_TRUE(motes[0].initialised);
   EXPECT_EQ(slam.ekf().dimension(), 5u);
   EXPECT_LT((motes[0].mean - Eigen::Vector2d(6, 7)).norm(), 1.0);
   EXPECT_TRUE(slam.particle_clouds().empty());  // the cloud is gone once the mote joined
@@ -90,7 +90,7 @@ TEST(RangeOnlySlam, CloudIsVisibleWhileInitialising) {
   ASSERT_EQ(clouds.size(), 1u);
   EXPECT_EQ(clouds[0].id, 4);
   EXPECT_EQ(clouds[0].particles.size(), static_cast<std::size_t>(cfg.particle_filter.particles));
-  EXPECT_FALSE(slam.mote(4)->initialized);
+  EXPECT_FALSE(slam.mote(4)->initialised);
 }
 
 // Packets heard while the robot stands still share one shadowing draw: with a decorrelation distance the
@@ -119,7 +119,7 @@ TEST(RangeOnlySlam, DecorrelationWeighsPacketsByTheDistanceTravelled) {
   RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
   common::Rng noise(2);
   drive(slam, 2000, noise, {6, 7}, 1);
-  ASSERT_TRUE(slam.mote(1)->initialized);
+  ASSERT_TRUE(slam.mote(1)->initialised);
   EXPECT_GT(slam.mote(1)->init_time->seconds(), 10.0);  // 100+ packets: about 10 packets of information
   EXPECT_LT((slam.mote(1)->mean - Eigen::Vector2d(6, 7)).norm(), 1.0);
 }
@@ -145,11 +145,11 @@ TEST(RangeOnlySlam, CameraFixInitialisesAPendingMote) {
   RangeOnlySlam slam(cfg, common::Rng::stream(1, "slam"));
   common::Rng noise(2);
   drive(slam, 3, noise, {6, 7}, 4);
-  ASSERT_FALSE(slam.mote(4)->initialized);
+  ASSERT_FALSE(slam.mote(4)->initialised);
   const common::Pose2D p = slam.pose();
   const double range = std::hypot(6 - p.x, 7 - p.y), bearing = std::atan2(7 - p.y, 6 - p.x) - p.theta;
   ASSERT_TRUE(slam.observe_fix({Time::s(1), 4, range, bearing, 0.1, 0.02}));
-  EXPECT_TRUE(slam.mote(4)->initialized);
+  EXPECT_TRUE(slam.mote(4)->initialised);
   EXPECT_LT((slam.mote(4)->mean - Eigen::Vector2d(6, 7)).norm(), 0.05);
   EXPECT_TRUE(slam.particle_clouds().empty());
 }
@@ -162,7 +162,7 @@ TEST(RangeOnlySlam, TrilaterationBaselineInitialises) {
   drive(slam, 400, noise, {6, 7}, 1);
   const auto m = slam.mote(1);
   ASSERT_TRUE(m.has_value());
-  EXPECT_TRUE(m->initialized);
+  EXPECT_TRUE(m->initialised);
   EXPECT_TRUE(slam.particle_clouds().empty());
 }
 
@@ -187,7 +187,7 @@ TEST(RangeOnlySlam, AMoteInTheWrongPlaceIsReinitialisedAndFound) {
     ASSERT_TRUE(m.has_value());
     if (reinitialise) {
       EXPECT_GE(m->reinitialisations, 1);
-      EXPECT_TRUE(m->initialized);
+      EXPECT_TRUE(m->initialised);
       EXPECT_LT((m->mean - truth).norm(), 1.0);
     } else {
       EXPECT_EQ(m->reinitialisations, 0);
@@ -215,7 +215,7 @@ TEST(RangeOnlySlam, AMoteMappedOutsideTheEnvironmentIsReinitialised) {
     const auto m = slam.mote(1);
     ASSERT_TRUE(m.has_value());
     EXPECT_EQ(m->reinitialisations, c.expected) << c.mapped.transpose();
-    EXPECT_EQ(m->initialized, c.expected == 0) << c.mapped.transpose();
+    EXPECT_EQ(m->initialised, c.expected == 0) << c.mapped.transpose();
   }
 }
 
@@ -262,14 +262,14 @@ TEST(RangeOnlySlam, AMoteOutexplainedByItsPacketsElsewhereIsReinitialised) {
       }
     };
     leg(50, 0.0);  // (1, 6) -> (11, 6)
-    ASSERT_TRUE(slam.mote(1)->initialized);
+    ASSERT_TRUE(slam.mote(1)->initialised);
     ASSERT_LT((slam.mote(1)->mean - mirror).norm(), 1.0) << slam.mote(1)->mean.transpose();
     leg(21, std::numbers::pi / 2);  // up to (11, 10)
     leg(51, std::numbers::pi / 2);  // west to (1, 10)
     const MoteEstimate m = *slam.mote(1);
     if (rival_margin > 0.0) {
       EXPECT_GE(m.reinitialisations, 1);
-      EXPECT_TRUE(m.initialized);
+      EXPECT_TRUE(m.initialised);
       EXPECT_LT((m.mean - mote).norm(), 1.0) << m.mean.transpose();
     } else {
       EXPECT_EQ(m.reinitialisations, 0);
@@ -282,7 +282,7 @@ TEST(RangeOnlySlam, ARightMoteIsNotReinitialised) {
   RangeOnlySlam slam(room_config(), common::Rng::stream(1, "slam"));
   common::Rng noise(2);
   drive(slam, 1200, noise, {6, 7}, 1);
-  ASSERT_TRUE(slam.mote(1)->initialized);
+  ASSERT_TRUE(slam.mote(1)->initialised);
   EXPECT_EQ(slam.mote(1)->reinitialisations, 0);
 }
 
@@ -295,16 +295,16 @@ TEST(RangeOnlySlam, AnExcludedMoteLeavesTheMapAndIsFoundElsewhere) {
   ASSERT_TRUE(slam.add_known_mote(1, wrong, Eigen::Matrix2d::Identity() * 0.09, Time::ms(0)));
   common::Rng noise(2);
   drive(slam, 5, noise, truth, 1);
-  ASSERT_TRUE(slam.mote(1)->initialized);
+  ASSERT_TRUE(slam.mote(1)->initialised);
   ASSERT_EQ(slam.mote(1)->reinitialisations, 0);
   const Eigen::Vector2d before = slam.mote(1)->mean;
   ASSERT_GT((before - truth).norm(), 1.5);
   EXPECT_TRUE(slam.exclude({Time::ms(600), 1, before.x(), before.y(), 1.0}));
-  EXPECT_FALSE(slam.mote(1)->initialized);
+  EXPECT_FALSE(slam.mote(1)->initialised);
   EXPECT_FALSE(slam.ekf().has_mote(1));
   EXPECT_EQ(slam.mote(1)->reinitialisations, 1);
   drive(slam, 600, noise, truth, 1);
-  ASSERT_TRUE(slam.mote(1)->initialized);
+  ASSERT_TRUE(slam.mote(1)->initialised);
   EXPECT_LT((slam.mote(1)->mean - truth).norm(), 1.0);
 }
 
@@ -312,10 +312,10 @@ TEST(RangeOnlySlam, AnExclusionAwayFromTheEstimateOnlyNarrowsThePrior) {
   RangeOnlySlam slam(room_config(), common::Rng::stream(1, "slam"));
   common::Rng noise(2);
   drive(slam, 400, noise, {6, 7}, 1);
-  ASSERT_TRUE(slam.mote(1)->initialized);
+  ASSERT_TRUE(slam.mote(1)->initialised);
   const Eigen::Vector2d before = slam.mote(1)->mean;
   EXPECT_TRUE(slam.exclude({Time::ms(40000), 1, 2.0, 10.0, 1.0}));
-  EXPECT_TRUE(slam.mote(1)->initialized);
+  EXPECT_TRUE(slam.mote(1)->initialised);
   EXPECT_EQ(slam.mote(1)->reinitialisations, 0);
   EXPECT_EQ(slam.mote(1)->mean, before);
 }
@@ -331,7 +331,7 @@ TEST(RangeOnlySlam, AnExclusionThatLeavesTheMoteNowhereIsRefused) {
   EXPECT_FALSE(slam.exclude({Time::ms(600), 1, 6.0, 6.0, 7.5}));  // the room's corners are 8.5 m out: 4 % free
   EXPECT_TRUE(slam.exclude({Time::ms(600), 1, 0.0, 0.0, 2.0}));   // a corner of the room
   drive(slam, 600, noise, {6, 7}, 1);
-  ASSERT_TRUE(slam.mote(1)->initialized);
+  ASSERT_TRUE(slam.mote(1)->initialised);
   EXPECT_LT((slam.mote(1)->mean - Eigen::Vector2d(6, 7)).norm(), 1.0);
 }
 
@@ -352,9 +352,9 @@ TEST(RangeOnlySlam, TrilaterationDoesNotPlaceAMoteInAnExcludedDisc) {
     const auto m = slam.mote(1);
     ASSERT_TRUE(m.has_value());
     if (!excluded) {
-      ASSERT_TRUE(m->initialized);
+      ASSERT_TRUE(m->initialised);
       EXPECT_LT((m->mean - truth).norm(), 2.0);  // the control: without the disc it is placed there
-    } else if (m->initialized) {
+    } else if (m->initialised) {
       EXPECT_GE((m->mean - truth).norm(), 2.0 - 1e-9);
     }
   }

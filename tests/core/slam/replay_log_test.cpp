@@ -115,11 +115,11 @@ TEST(ReplayLog, RunningTwiceGivesIdenticalEstimates) {
     EXPECT_EQ(a.motes[i].id, b.motes[i].id);
     EXPECT_EQ(a.motes[i].mean, b.motes[i].mean);
     EXPECT_EQ(a.motes[i].cov, b.motes[i].cov);
-    EXPECT_EQ(a.motes[i].initialized, b.motes[i].initialized);
+    EXPECT_EQ(a.motes[i].initialised, b.motes[i].initialised);
   }
   EXPECT_EQ(a.final_pose_cov, b.final_pose_cov);
   EXPECT_EQ(a.trajectory.size(), 300u);
-  EXPECT_TRUE(a.motes[0].initialized);
+  EXPECT_TRUE(a.motes[0].initialised);
   EXPECT_LT(std::hypot(a.motes[0].mean.x() - 6.1, a.motes[0].mean.y() - 7.25), 1.5);
 }
 

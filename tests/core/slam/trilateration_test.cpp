@@ -8,7 +8,7 @@ namespace smartobj::core::slam {
 namespace {
 
 TEST(Trilateration, ExactRangesGiveExactPosition) {
-  TrilaterationInitializer tri(TrilaterationConfig{});
+  TrilaterationInitialiser tri(TrilaterationConfig{});
   const Eigen::Vector2d mote(4.0, -1.5);
   for (const Eigen::Vector2d& p : {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(3, 0),
                                   Eigen::Vector2d(3, 3)}) {
@@ -23,7 +23,7 @@ TEST(Trilateration, ExactRangesGiveExactPosition) {
 }
 
 TEST(Trilateration, AlignedPositionsAreNotEnough) {
-  TrilaterationInitializer tri(TrilaterationConfig{});
+  TrilaterationInitialiser tri(TrilaterationConfig{});
   for (int i = 0; i < 20; ++i) tri.add({0.5 * i, 0.0}, 3.0, 0.5);
   EXPECT_FALSE(tri.ready());
   EXPECT_FALSE(tri.solve().has_value());

@@ -62,7 +62,7 @@ TEST(FloorCompass, ReadsTheHeadingModuloNinetyDegreesFromTiles) {
       ASSERT_TRUE(r.has_value());
       EXPECT_NEAR(wrap_quarter_turn(r->grid_in_robot_rad - (grid_deg - theta_deg) * kDeg), 0.0, 0.3 * kDeg);
       EXPECT_GE(r->segments, 5);
-      EXPECT_GE(r->sigma_rad, FloorCompassParams{}.min_sigma_rad);
+      EXPECT_GE(r->sigma_rad, FloorCompassConfig{}.min_sigma_rad);
     }
   }
 }
@@ -73,7 +73,7 @@ TEST(FloorCompass, ReadsTheHeadingModuloNinetyDegreesFromTiles) {
 TEST(FloorCompass, ReadsWithTheCostKnobsAndRefusesAStepThatIsNotPositive) {
   const auto k = camera_intrinsics();
   const cv::Mat img = render(k, 3.1, 2.3, 7 * kDeg, tiles(0.0));
-  FloorCompassParams p;
+  FloorCompassConfig p;
   p.hough_theta_rad = 3 * kDeg;
   const auto coarse = read_floor_compass(img, k, kCamera, p);
   ASSERT_TRUE(coarse.has_value());

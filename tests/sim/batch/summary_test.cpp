@@ -53,7 +53,7 @@ std::vector<VariantData> two_variants() {
 }
 
 TEST(Summary, StatisticsMissingCountsMoteTableAndPairedDifferences) {
-  const Summary s = summarize(two_variants());
+  const Summary s = summarise(two_variants());
   const MetricRow* dist = nullptr;
   const MetricRow* lost = nullptr;
   for (const MetricRow& m : s.metrics) {
@@ -65,7 +65,7 @@ TEST(Summary, StatisticsMissingCountsMoteTableAndPairedDifferences) {
   EXPECT_DOUBLE_EQ(dist->stats.median, 12.0);
   EXPECT_EQ(lost->missing, 3u);
   EXPECT_EQ(lost->stats.n, 0u);
-  // Table 1: mote 1 of base has |dx| = 0.1, 0.2, 0.3 and |dy| = 0.5; mote 2 is localized in 2 of 3 runs.
+  // Table 1: mote 1 of base has |dx| = 0.1, 0.2, 0.3 and |dy| = 0.5; mote 2 is localised in 2 of 3 runs.
   const MoteRow* m1 = nullptr;
   const MoteRow* m2 = nullptr;
   for (const MoteRow& m : s.motes) {
@@ -75,7 +75,7 @@ TEST(Summary, StatisticsMissingCountsMoteTableAndPairedDifferences) {
   ASSERT_TRUE(m1 && m2);
   EXPECT_NEAR(m1->abs_x.mean, 0.2, 1e-12);
   EXPECT_NEAR(m1->abs_y.mean, 0.5, 1e-12);
-  EXPECT_EQ(m2->localized, 2u);
+  EXPECT_EQ(m2->localised, 2u);
   EXPECT_EQ(m2->runs, 3u);
   // distance_m of k=2 minus base is exactly 2 on every seed: zero-width interval.
   bool diff_found = false;
@@ -90,12 +90,12 @@ TEST(Summary, StatisticsMissingCountsMoteTableAndPairedDifferences) {
 }
 
 TEST(Summary, TextIsDeterministicAndHasTheTables) {
-  const std::string md = to_markdown(summarize(two_variants()));
-  EXPECT_EQ(md, to_markdown(summarize(two_variants())));
-  EXPECT_NE(md.find("### Mote localization (Table 1)"), std::string::npos);
+  const std::string md = to_markdown(summarise(two_variants()));
+  EXPECT_EQ(md, to_markdown(summarise(two_variants())));
+  EXPECT_NE(md.find("### Mote localisation (Table 1)"), std::string::npos);
   EXPECT_NE(md.find("## Paired differences"), std::string::npos);
   EXPECT_NE(md.find("| 2 | 2 / 3 |"), std::string::npos) << md;
-  const std::string csv = to_csv(summarize(two_variants()));
+  const std::string csv = to_csv(summarise(two_variants()));
   EXPECT_EQ(csv.rfind("kind,variant,list,item,metric,missing,n,mean,sd,median,ci95_low,ci95_high\n", 0), 0u);
   EXPECT_NE(csv.find("metric,base,,,distance_m,0,3,12,1,12,"), std::string::npos) << csv;
   EXPECT_EQ(format_number(-0.0, false), "0");
@@ -104,7 +104,7 @@ TEST(Summary, TextIsDeterministicAndHasTheTables) {
 
 TEST(Plots, DataHasOnlyThePlotsWhoseDataExist) {
   const auto data = two_variants();
-  const json j = json::parse(plot_data_json(data, summarize(data)));
+  const json j = json::parse(plot_data_json(data, summarise(data)));
   EXPECT_TRUE(j.contains("cdf"));
   EXPECT_TRUE(j.contains("motes"));
   EXPECT_FALSE(j.contains("sigma"));  // no varied key named like a sigma

@@ -40,7 +40,7 @@ TEST(ReferenceViews, RingIsCentredAndShrinksWithDistance) {
   CameraConfig c;
   c.width = 320;
   c.height = 240;
-  ReferenceViewOptions o;
+  ReferenceViewConfig o;
   o.aim_pitch = true;
   ReferenceViewRenderer views(mug(), c, o);
   const auto ring = views.render_ring({1.0, 3.0, 5.0}, 30.0);
@@ -69,16 +69,16 @@ TEST(ReferenceViews, DepthIsAlongTheOpticalAxisAndSetsTheImageScale) {
   c.height = 480;
   c.mount.height = 0.75;
   c.mount.pitch = 0.0;
-  ReferenceViewRenderer views(mug(), c, ReferenceViewOptions{});
+  ReferenceViewRenderer views(mug(), c, ReferenceViewConfig{});
   const ReferenceView v = views.render(1.2, 0.0);
   const double centre_z = 0.15, range = std::hypot(1.2, 0.75 - centre_z);
   EXPECT_NEAR(v.depth_m, 1.2, 1e-12);
-  const cv::Rect box = object_box(v.image, ReferenceViewOptions{}.background_bgr);
+  const cv::Rect box = object_box(v.image, ReferenceViewConfig{}.background_bgr);
   const double fx = views.intrinsics().fx;
   EXPECT_LT(std::abs(box.width - fx * 0.25 / v.depth_m), std::abs(box.width - fx * 0.25 / range));
   EXPECT_NEAR(box.width, fx * 0.25 / v.depth_m, 3.0);
   c.mount.pitch = -0.3;  // pitched down: depth = cos(p) d + sin(p) (centre_z - camera z)
-  ReferenceViewRenderer pitched(mug(), c, ReferenceViewOptions{});
+  ReferenceViewRenderer pitched(mug(), c, ReferenceViewConfig{});
   EXPECT_NEAR(pitched.render(1.2, 0.0).depth_m, std::cos(-0.3) * 1.2 + std::sin(-0.3) * (centre_z - 0.75), 1e-12);
 }
 

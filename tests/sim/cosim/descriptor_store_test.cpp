@@ -29,7 +29,7 @@ TEST(DescriptorStore, KeyChangesWithEveryInput) {
   o.name = "mug";
   o.texture = camera::TextureSpec::named("mug");
   camera::CameraConfig c;
-  scenario::DescriptorSettings d;
+  scenario::DescriptorConfig d;
   const std::string base = descriptor_key(o, c, d);
   EXPECT_EQ(base, descriptor_key(o, c, d));
   camera::Solid o2 = o;
@@ -38,7 +38,7 @@ TEST(DescriptorStore, KeyChangesWithEveryInput) {
   camera::CameraConfig c2 = c;
   c2.mount.height += 0.1;
   EXPECT_NE(base, descriptor_key(o, c2, d));
-  scenario::DescriptorSettings d2 = d;
+  scenario::DescriptorConfig d2 = d;
   d2.budget_bytes /= 2;
   EXPECT_NE(base, descriptor_key(o, c, d2));
   d2 = d;

@@ -134,7 +134,7 @@ TEST(LoadScenario, ExplicitValuesOverrideDefaults) {
 }
 
 TEST(LoadScenario, KnownTexturesRestrictNamesWithASuggestion) {
-  LoadOptions options;
+  LoadConfig options;
   options.known_textures = {"mug", "metal", "book"};
   try {
     load_scenario_from_string("world: {bounds: {min: [0, 0], max: [1, 1]}}\n"

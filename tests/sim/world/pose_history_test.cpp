@@ -63,7 +63,7 @@ TEST(PoseHistory, UnevenSpacingAndErrors) {
 
 TEST(PoseHistory, WorldRecordsEveryStepOverTheConfiguredSpan) {
   scenario::Scenario s = testing::open_floor();
-  WorldOptions opt;
+  WorldConfig opt;
   opt.history_s = 2.0;
   World w(s, core::common::Rng(1), opt);
   testing::drive(w, 0.5, 0.5, 5.0);
