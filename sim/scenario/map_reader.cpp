@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "core/common/did_you_mean.hpp"
@@ -18,6 +19,19 @@ std::string format_number(double v) {
 }
 
 bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
+
+// Keys that moved when the settings took their structs' names: a scenario written before says where they went.
+const std::map<std::string, std::string>& renamed_keys() {
+  static const std::map<std::string, std::string> moved{
+      {"slam.particles", "slam.particle_filter.particles"},
+      {"slam.ambiguity_margin", "slam.particle_filter.ambiguity_margin"},
+      {"slam.reinitialise", "slam.reinitialisation.enabled"},
+      {"slam.curvature_bias_sigma_rad_per_m", "slam.odometry_bias.curvature_sigma_rad_per_m"},
+      {"slam.turn_scale_bias_sigma", "slam.odometry_bias.turn_scale_sigma"},
+      {"slam.hello_period_s", "discovery.hello_period_s"},
+  };
+  return moved;
+}
 
 }  // namespace
 
@@ -159,6 +173,8 @@ void MapReader::finish() const {
     seen.push_back(key);
     if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
     std::string message = (path_.empty() ? std::string("scenario") : path_) + ": unknown key '" + key + "'";
+    if (const auto moved = renamed_keys().find(path_of(key)); moved != renamed_keys().end())
+      throw ScenarioError(scenario::location_of(kv.first, file_), message + " (it is now '" + moved->second + "')");
     if (const auto suggestion = core::common::closest_match(key, known_)) message += " (did you mean '" + *suggestion + "'?)";
     else {
       message += "; expected one of:";

@@ -63,6 +63,7 @@ const Expected kCases[] = {
      "run: unknown key 'colour'; expected one of: duration_s physics_step_s odometry_rate_hz controller_rate_hz seed "
      "outputs"},
     {"duplicate_key.yaml", 6, 3, "robot: duplicate key 'mass_kg'"},
+    {"slam_renamed_key.yaml", 6, 3, "slam: unknown key 'particles' (it is now 'slam.particle_filter.particles')"},
     // Whole-scenario consistency.
     {"duplicate_mote_id.yaml", 5, 5, "objects[1].mote_id: 4 is already used by objects[0]"},
     {"duplicate_object_name.yaml", 5, 5, "objects[1].name: 'crate' is already used by objects[0]"},
