@@ -67,10 +67,15 @@ void Mission::drive_leg() {
 
 // Bump-and-recover with memory: what stopped the robot (clutter the floor plan does not show, or a wall
 // where drift put it) becomes a small obstacle just ahead of where it stalled, and the leg is replanned
-// around it once the recovery manoeuvre is over. Without a floor plan the leg is simply kept. With
-// max_learned_detour_m, an obstacle that would close a passage the plan shows open is not kept (mission_config.hpp).
+// around it once the recovery manoeuvre is over. Without a floor plan there is nothing to learn into: the leg
+// is kept, but the stall still counts against max_bumps_per_leg, so a leg into an obstacle ends as blocked
+// instead of pushing until the phase times out. With max_learned_detour_m, an obstacle that would close a
+// passage the plan shows open is not kept (mission_config.hpp).
 void Mission::learn_obstacle() {
-  if (!planner_ || !leg_goal_) return;
+  if (!planner_ || !leg_goal_) {
+    ++leg_bumps_;
+    return;
+  }
   // In the frame this leg is planned and steered in. A box learned while a passage probe is shifting the
   // steering stays put when the next leg starts unshifted: up to 0.45 m from where the pose says the stall
   // was, which is within the pose's own error here.

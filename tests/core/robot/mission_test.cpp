@@ -531,12 +531,10 @@ TEST(Mission, StallsPastMaxBumpsPerLegEndTheLegAsBlocked) {
   EXPECT_EQ(w.heard->first("gave_up")->detail, "could not reach a viewpoint");
 }
 
-// Suspected bug (left unfixed, core/robot/mission_travel.cpp): without a floor plan a stall on a leg is never counted.
-// Mission::learn_obstacle returns before ++leg_bumps_ when there is no planner, so max_bumps_per_leg never ends
-// a leg, and the travel_timeout event says "0 bumps on the way" after a leg of nothing but stalls. The
-// robot keeps pushing against an unmapped obstacle for the whole phase_timeout (90 s by default), which is
-// what max_bumps_per_leg exists to prevent ("pushing on only adds drift").
-TEST(Mission, DISABLED_WithoutAFloorPlanStallsStillCountAgainstMaxBumpsPerLeg) {
+// Without a floor plan there is nothing to learn a stall's obstacle into, but the stall still counts: a leg
+// into an unmapped obstacle ends as blocked after max_bumps_per_leg stalls instead of pushing for the whole
+// phase_timeout, which is what max_bumps_per_leg exists to prevent ("pushing on only adds drift").
+TEST(Mission, WithoutAFloorPlanStallsStillCountAgainstMaxBumpsPerLeg) {
   MissionConfig config = basic_config();
   config.viewpoints = 1;
   config.max_bumps_per_leg = 2;
