@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/common/config_fields.hpp"
 #include "core/common/pose2d.hpp"
 
 namespace smartobj::core::robot {
@@ -23,6 +24,19 @@ struct WaypointFollowerConfig {
   double heading_gain = 2.0;         // rad/s of turn rate per rad of heading error
   double turn_in_place_rad = 0.8;    // above this heading error, rotate without advancing
   double slow_down_radius_m = 0.5;   // approach speed ramps down inside this distance (last waypoint only)
+
+  static constexpr const char* kDefinedIn = "core/robot/waypoint_follower.hpp";
+  // waypoints are the route itself; wheel_base_m and max_wheel_speed_mps are the robot's (robot.*).
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using config::Range;
+    v.field(c.loop, {"loop", "", {}, "drive the route again from its first waypoint when it ends"});
+    v.field(c.cruise_speed_mps, {"cruise_speed_mps", "m/s", Range::between(0.01, 5), "forward speed between waypoints (at most robot.max_wheel_speed_mps)"});
+    v.field(c.goal_tolerance_m, {"goal_tolerance_m", "m", Range::between(0.01, 5), "a waypoint counts as reached within this"});
+    v.field(c.heading_gain, {"heading_gain", "1/s", Range::between(0.01, 100), "turn rate per radian of heading error"});
+    v.field(c.turn_in_place_rad, {"turn_in_place", "rad", Range::between(0.01, 3.1416), "above this heading error the robot turns without advancing"});
+    v.field(c.slow_down_radius_m, {"slow_down_radius_m", "m", Range::between(0, 10), "the approach to the last waypoint slows down inside this"});
+  }
 };
 
 class WaypointFollower {

@@ -14,10 +14,7 @@ core::ranging::WallLossModel slam_walls(const scenario::Scenario& s) {
 
 core::robot::ExplorerConfig explorer_config(const scenario::Scenario& s) {
   core::robot::ExplorerConfig c;
-  c.route.waypoints = s.route.waypoints;
-  c.route.loop = s.route.loop;
-  c.route.cruise_speed_mps = s.route.cruise_speed_mps;
-  c.route.goal_tolerance_m = s.route.goal_tolerance_m;
+  c.route = s.route;
   c.steer_by_slam = s.route.localisation == core::robot::Localisation::kSlam;
   // The robot's software knows only the nominal geometry, never the true (scaled) one.
   c.route.wheel_base_m = s.robot.wheel_base_m;

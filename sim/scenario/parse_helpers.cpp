@@ -32,14 +32,6 @@ double read_angle(MapReader& map, const std::string& key, double fallback) {
   return deg ? core::common::deg_to_rad(d) : r;
 }
 
-core::robot::Localisation read_localisation(MapReader& map, core::robot::Localisation fallback) {
-  const std::string value = map.string("localisation", core::robot::to_string(fallback));
-  if (value == "slam") return core::robot::Localisation::kSlam;
-  if (value == "dead_reckoning") return core::robot::Localisation::kDeadReckoning;
-  throw ScenarioError(map.location_of("localisation"),
-                      map.path_of("localisation") + ": expected 'dead_reckoning' or 'slam', got '" + value + "'");
-}
-
 Pose2D parse_pose(const YAML::Node& node, const std::string& what, const std::string& file) {
   MapReader map(node, what, file);
   Pose2D pose;

@@ -19,7 +19,5 @@ std::vector<Point2D> parse_points(const YAML::Node& node, const std::string& wha
 Pose2D parse_pose(const YAML::Node& node, const std::string& what, const std::string& file);
 // Reads an angle given as `key` (radians) or `key_deg` (degrees), not both.
 double read_angle(MapReader& map, const std::string& key, double fallback);
-// Reads `localisation`: 'dead_reckoning' or 'slam' (route.localisation, mission.localisation).
-core::robot::Localisation read_localisation(MapReader& map, core::robot::Localisation fallback);
 
 }  // namespace smartobj::sim::scenario

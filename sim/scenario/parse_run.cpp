@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "sim/scenario/field_yaml.hpp"
 #include "sim/scenario/parse_helpers.hpp"
 #include "sim/scenario/section_parsers.hpp"
 
@@ -9,10 +10,7 @@ void parse_route(const YAML::Node& node, const ParseContext& ctx, Route& r) {
   MapReader map(node, "route", ctx.file);
   r.where = map.location();
   r.waypoints = parse_points(map.required_child("waypoints"), "route.waypoints", ctx.file, 1);
-  r.loop = map.boolean("loop", r.loop);
-  r.cruise_speed_mps = map.number("cruise_speed_mps", r.cruise_speed_mps, Range{0.01, 5.0});
-  r.goal_tolerance_m = map.number("goal_tolerance_m", r.goal_tolerance_m, Range{0.01, 5.0});
-  r.localisation = read_localisation(map, r.localisation);
+  read_fields(map, r);
   map.finish();
 }
 

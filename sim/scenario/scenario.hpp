@@ -11,6 +11,7 @@
 #include "core/robot/discovery.hpp"
 #include "core/robot/localisation.hpp"
 #include "core/robot/mission_config.hpp"
+#include "core/robot/waypoint_follower.hpp"
 #include "core/slam/measurement_model.hpp"
 #include "core/slam/range_only_slam.hpp"
 #include "core/vision/features.hpp"
@@ -106,14 +107,18 @@ struct Robot {
   SourceLocation where;  // of robot.start, for errors found later
 };
 
-struct Route {
-  std::vector<Point2D> waypoints;
-  bool loop = false;
-  double cruise_speed_mps = 0.4;
-  double goal_tolerance_m = 0.15;
+// The route the robot explores by: its waypoints and how it follows them (core/robot/waypoint_follower.hpp).
+struct Route : core::robot::WaypointFollowerConfig {
   // The pose the robot follows the route by (core/robot/explorer.hpp).
   core::robot::Localisation localisation = core::robot::Localisation::kDeadReckoning;
   SourceLocation where;
+
+  static constexpr const char* kDefinedIn = "sim/scenario/scenario.hpp";
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    v.base(core::config::as_base<core::robot::WaypointFollowerConfig>(c));
+    v.field(c.localisation, {"localisation", "", {}, "the pose the route is followed by: dead_reckoning or slam"});
+  }
 };
 
 struct Outputs {

@@ -43,9 +43,11 @@ std::string table(const std::string& section, const C& defaults) {
 
 std::string scenario_keys_markdown() {
   std::string out;
+  const Route route;
   const core::robot::DiscoveryConfig discovery;
   const Slam slam;
   const Mission mission;
+  out += "\n### `route:` (besides `waypoints`)\n\n" + table("route.", route);
   out += "\n### `discovery:`\n\n" + table("discovery.", discovery);
   out += "\n### `slam:`\n\n" + table("slam.", slam);
   out += "\n### `mission:`\n\n" + table("mission.", mission);

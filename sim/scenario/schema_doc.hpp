@@ -6,7 +6,7 @@
 
 namespace smartobj::sim::scenario {
 
-// One table per section with a field list (discovery, slam, mission): key, default, unit, range, meaning, and
+// One table per section with a field list (route, discovery, slam, mission): key, default, unit, range, meaning, and
 // the header that declares it.
 std::string scenario_keys_markdown();
 // The meta keys of a replay log that are settings (the slam section's filter settings).

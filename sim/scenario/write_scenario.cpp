@@ -178,10 +178,7 @@ void write_route(YAML::Emitter& out, const Route& r) {
   out << YAML::Key << "waypoints" << YAML::Value << YAML::BeginSeq;
   for (const Point2D& p : r.waypoints) point(out, p);
   out << YAML::EndSeq;
-  kv(out, "loop", r.loop);
-  kv(out, "cruise_speed_mps", r.cruise_speed_mps);
-  kv(out, "goal_tolerance_m", r.goal_tolerance_m);
-  kv(out, "localisation", std::string(core::robot::to_string(r.localisation)));
+  write_fields(out, r);
   out << YAML::EndMap;
 }
 
