@@ -2,6 +2,8 @@
 // exactly what `smartobj schema` generates, and every key's "declared in" header exists and names it.
 #include "sim/scenario/schema_doc.hpp"
 
+#include "sim/scenario/load_scenario.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -41,6 +43,18 @@ TEST(SchemaDoc, EveryKeyLinksToTheHeaderThatDeclaresIt) {
     EXPECT_NE(read(header).find("\"" + key + "\""), std::string::npos) << key << " is not named in " << header;
   }
   EXPECT_GT(rows, 60);
+}
+
+// The README's example scenario is a valid scenario (its one user image swapped for a built-in texture).
+TEST(SchemaDoc, TheReadmeExampleScenarioLoads) {
+  const std::string readme = read("scenarios/README.md");
+  const auto begin = readme.find("```yaml\n"), end = readme.find("```", begin + 8);
+  ASSERT_NE(begin, std::string::npos);
+  std::string yaml = readme.substr(begin + 8, end - begin - 8);
+  const std::string photo = "texture_file: my_photo.png";
+  ASSERT_NE(yaml.find(photo), std::string::npos);
+  yaml.replace(yaml.find(photo), photo.size(), "texture: wood");
+  EXPECT_NO_THROW((void)load_scenario_from_string(yaml, "scenarios/README.md"));
 }
 
 TEST(SchemaDoc, ABlockIsReplacedBetweenItsMarkersOnly) {
