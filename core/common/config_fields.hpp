@@ -8,13 +8,12 @@
 //     v.section("particle_filter", c.particle_filter);
 //   }
 //
-// A visitor has field(member, Field) for each setting type, section(key, sub) for a nested struct (a nested
-// mapping, a dotted key) and base(b) for the fields of a base class (at the same level).
-//
-// that every reader and writer walks: the scenario's YAML (sim/scenario/field_yaml.hpp), the replay log's meta
-// rows (core/slam/replay_meta.hpp), `--set KEY=VALUE` overrides and the generated key tables of
+// Every reader and writer walks that list: the scenario's YAML (sim/scenario/field_yaml.hpp), the replay log's
+// meta rows (core/slam/replay_meta.hpp), `--set KEY=VALUE` overrides and the generated key tables of
 // scenarios/README.md. `Self` is the struct or the const struct, so one list serves reading and writing.
 // Members a host derives from its world (bounds, walls, the robot's start) are not listed: they are no setting.
+// A visitor has field(member, Field) for each setting type, section(key, sub) for a nested struct (a nested
+// mapping, a dotted key) and base(b) for the fields of a base class (at the same level).
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -43,14 +42,18 @@ struct Range {
   }
   // "a number in [0.1, 30]", "a number > 0", "a number".
   std::string describe() const;
+  // The same for an integer: "an integer in [1, 100]".
+  std::string describe_integer() const;
 };
 
 // What a reader needs to know of one setting besides its type and default (the member itself).
 struct Field {
   const char* key;        // its name in every file: YAML key, replay meta key (dotted below a section)
-  const char* unit = "";  // "" for a plain number; "rad" (or "rad/s"): YAML also takes degrees as key_deg
+  const char* unit = "";  // "" for a plain number; "rad" or "rad/s": YAML also takes degrees as key_deg
   Range range = {};
   const char* doc = "";   // one line: what it does
+  // An angle or an angular rate: YAML takes it in degrees too, as key_deg.
+  bool is_angle() const { return std::string_view(unit) == "rad" || std::string_view(unit) == "rad/s"; }
 };
 
 // The names of an enum's values in files. Specialise with

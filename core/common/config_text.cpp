@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <sstream>
 
 namespace smartobj::core::config {
@@ -35,23 +36,28 @@ std::string got(std::string_view text) { return ", got '" + std::string(text) + 
 
 template <class Int>
 std::optional<std::string> integer_from_text(std::string_view text, const Field& f, Int& out) {
-  const std::string expected = f.range.describe() == "a number" ? "an integer" : "an integer" + f.range.describe().substr(8);
   const auto v = parse_integer(text);
-  if (!v || *v < static_cast<std::int64_t>(std::numeric_limits<Int>::min()) ||
-      static_cast<std::uint64_t>(*v) > static_cast<std::uint64_t>(std::numeric_limits<Int>::max()) ||
-      !f.range.contains(static_cast<double>(*v)))
-    return "expected " + expected + got(text);
+  const bool fits = v && std::cmp_greater_equal(*v, std::numeric_limits<Int>::min()) &&
+                    std::cmp_less_equal(*v, std::numeric_limits<Int>::max());
+  if (!fits || !f.range.contains(static_cast<double>(*v))) return "expected " + f.range.describe_integer() + got(text);
   out = static_cast<Int>(*v);
   return std::nullopt;
 }
 
 }  // namespace
 
-// Bounds in the stream's default format (6 significant digits): they are round numbers.
+// Bounds in the stream's default format (6 significant digits): they are round numbers. Whole bounds are
+// printed whole, so an integer's range reads exactly.
 static std::string bound(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
   std::ostringstream os;
   os << v;
   return os.str();
+}
+
+std::string Range::describe_integer() const {
+  const std::string d = describe();
+  return d == "a number" ? "an integer" : "an integer" + d.substr(std::string("a number").size());
 }
 
 std::string Range::describe() const {

@@ -38,8 +38,9 @@ class RobotObserver {
   virtual void on_camera_fix(const slam::CameraFix&) {}
   virtual void on_heading_fix(const slam::HeadingFix&) {}
   virtual void on_exclusion(const slam::MoteExclusion&) {}
-  // Discovery's: every valid packet's RSSI (before it reaches SLAM as a range observation), a mote's first
-  // HELLO reply, every new descriptor block and every finished transfer.
+  // Discovery's: every valid packet's RSSI (the Explorer turns it into SLAM's range observation and reports
+  // that instead; a host of Discovery alone sees it), a mote's first HELLO reply, every new descriptor block and
+  // every finished transfer.
   virtual void on_rssi(const RssiObservation&) {}
   virtual void on_mote_discovered(const DiscoveredMote&) {}
   virtual void on_block(const protocol::CompletedBlock&) {}

@@ -133,11 +133,11 @@ struct RangeOnlySlamConfig {
   template <class Self, class V>
   static void fields(Self& c, V& v) {
     using config::Range;
-    v.field(c.init, {"init", "", {}, "how a new mote is initialised: particle_filter (the paper) or trilateration (the older baseline)"});
+    v.field(c.init, {"init", "", {}, "how a new mote is initialised: particle_filter (the paper) or trilateration (the baseline it replaces)"});
     v.field(c.domain, {"domain", "", {}, "EKF update on the RSSI in dB, or on the range from eq. (1)"});
     v.field(c.sigma_db, {"sigma_db", "dB", Range::between(0.1, 30), "the shadowing sigma the filter assumes (and its analytic range-sigma table)"});
     v.field(c.median_window, {"median_window", "", Range::between(1, 31), "RSSI median pre-filter length per mote (1 = none)"});
-    v.field(c.gate_nis, {"gate_nis", "", Range::between(0, 1e6), "Mahalanobis gate on a packet's innovation (<= 0: none)"});
+    v.field(c.gate_nis, {"gate_nis", "", Range::between(0, 1e6), "Mahalanobis gate on a packet's innovation (0: none)"});
     v.field(c.second_order, {"second_order", "", {}, "second-order EKF terms of the range model"});
     v.field(c.shadowing_decorrelation_m, {"shadowing_decorrelation_m", "m", Range::between(0, 1000), "decorrelation distance of the shadowing the filter assumes (0: packets independent, the paper)"});
     v.field(c.track_shadowing, {"track_shadowing", "", {}, "track each mote's shadowing as a state (exact AR(1) likelihood) instead of inflating variances"});

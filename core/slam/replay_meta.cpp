@@ -164,8 +164,11 @@ std::optional<std::uint64_t> apply_replay_meta(const ReplayLog& log, RangeOnlySl
   std::optional<std::uint64_t> seed;
   bool start_given = false;
   const auto keys = known_meta_keys();
+  std::vector<std::string> seen;
   for (const MetaRow& row : log.meta) {
     const MetaError err(log, row);
+    if (std::find(seen.begin(), seen.end(), row.key) != seen.end()) err.fail("duplicate key");
+    seen.push_back(row.key);
     std::string key = row.key;
     std::string value = row.value;
     if (log.version == 1) {
@@ -184,6 +187,8 @@ std::optional<std::uint64_t> apply_replay_meta(const ReplayLog& log, RangeOnlySl
       continue;
     }
     if (apply_setting(config, key, value, err)) continue;
+    // Version 1 meta was free key/value: a key it does not know is the writer's own note.
+    if (log.version == 1) continue;
     std::string message = "unknown key";
     if (const auto near = common::closest_match(key, keys)) message += " (did you mean '" + *near + "'?)";
     else message += "; see core/slam/REPLAY_FORMAT.md for the known keys";

@@ -6,8 +6,9 @@
 //  - what the host derives from its world: `seed`, `bounds_m`, `start_pose`, `rssi_offset_dbm`, `walls`,
 //    `calibration`;
 //  - descriptive keys carried along for the reader (kDescriptiveMetaKeys).
-// Any other key is an error naming its line and the nearest known key: a misspelled setting must not run as if
-// it said nothing.
+// Any other key, or a key given twice, is an error naming its line (and the nearest known key): a misspelled
+// setting must not run as if it said nothing. Version 1 logs, whose meta was free key/value, keep their other
+// keys as notes.
 #include <array>
 #include <cstdint>
 #include <optional>

@@ -1,6 +1,8 @@
 #include "sim/scenario/field_yaml.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 #include "core/common/config_text.hpp"
@@ -9,8 +11,6 @@
 namespace smartobj::sim::scenario {
 
 namespace {
-
-bool is_angle(const core::config::Field& f) { return std::string_view(f.unit).starts_with("rad"); }
 
 core::config::Range in_degrees(const core::config::Range& r) {
   core::config::Range d = r;
@@ -22,7 +22,7 @@ core::config::Range in_degrees(const core::config::Range& r) {
 }  // namespace
 
 void YamlFieldReader::field(double& v, const core::config::Field& f) {
-  if (!is_angle(f)) {
+  if (!f.is_angle()) {
     v = map_.number(f.key, v, f.range);
     return;
   }
@@ -37,14 +37,25 @@ void YamlFieldReader::field(double& v, const core::config::Field& f) {
   v = deg_given ? core::common::deg_to_rad(d) : r;
 }
 
+namespace {
+// A field's range narrowed to what its integer type holds, so no value is cut on the way in.
+template <class Int>
+core::config::Range within_type(core::config::Range r) {
+  r.min = std::max(r.min, static_cast<double>(std::numeric_limits<Int>::min()));
+  r.max = std::min(r.max, static_cast<double>(std::numeric_limits<Int>::max()));
+  return r;
+}
+}  // namespace
+
 void YamlFieldReader::field(int& v, const core::config::Field& f) {
-  v = static_cast<int>(map_.integer(f.key, v, f.range));
+  v = static_cast<int>(map_.integer(f.key, v, within_type<int>(f.range)));
 }
 void YamlFieldReader::field(std::size_t& v, const core::config::Field& f) {
-  v = static_cast<std::size_t>(map_.integer(f.key, static_cast<std::int64_t>(v), f.range));
+  v = static_cast<std::size_t>(
+      map_.integer(f.key, static_cast<std::int64_t>(v), within_type<std::int64_t>(within_type<std::size_t>(f.range))));
 }
 void YamlFieldReader::field(std::uint16_t& v, const core::config::Field& f) {
-  v = static_cast<std::uint16_t>(map_.integer(f.key, v, f.range));
+  v = static_cast<std::uint16_t>(map_.integer(f.key, v, within_type<std::uint16_t>(f.range)));
 }
 void YamlFieldReader::field(bool& v, const core::config::Field& f) { v = map_.boolean(f.key, v); }
 

@@ -20,7 +20,7 @@ std::string format_number(double v) {
 
 bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
 
-// Keys that moved when the settings took their structs' names: a scenario written before says where they went.
+// Keys now named as their structs name them: an error on an old key names the new one.
 const std::map<std::string, std::string>& renamed_keys() {
   static const std::map<std::string, std::string> moved{
       {"slam.particles", "slam.particle_filter.particles"},
@@ -68,7 +68,7 @@ std::int64_t to_integer(const YAML::Node& node, const std::string& what, const s
   std::int64_t v = 0;
   const std::string& s = node.IsScalar() ? node.Scalar() : std::string();
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  const std::string expected = "an integer" + (range.describe() == "a number" ? "" : range.describe().substr(8));
+  const std::string expected = range.describe_integer();
   if (!node.IsScalar() || is_quoted(node) || ec != std::errc() || end != s.data() + s.size())
     fail_at(node, file, what + ": expected " + expected + ", got " + describe_node(node));
   if (!range.contains(static_cast<double>(v)))

@@ -11,10 +11,11 @@ namespace smartobj::sim::scenario {
 
 namespace {
 
+// "in [0.1, 30]", "integer in [1, 31]", "> 0": the range without its article and noun for plain numbers.
 std::string range_text(const core::config::Field& f, bool integral) {
-  const std::string d = f.range.describe();
-  if (d == "a number") return "";
-  return integral ? "integer" + d.substr(8) : d.substr(9);
+  if (f.range.describe() == "a number") return "";
+  if (integral) return f.range.describe_integer().substr(std::string("an ").size());
+  return f.range.describe().substr(std::string("a number ").size());
 }
 
 template <class T>
@@ -29,7 +30,7 @@ std::string table(const std::string& section, const C& defaults) {
     std::string shown = "`" + core::config::to_text(value) + "`";
     if (shown == "``") shown = "(none)";
     std::string unit = f.unit;
-    if (std::string_view(f.unit).starts_with("rad")) unit += " (or `" + std::string(f.key) + "_deg`)";
+    if (f.is_angle()) unit += " (or `" + std::string(f.key) + "_deg`)";
     std::string accepted = range_text(f, is_integral_setting<T>);
     if constexpr (std::is_same_v<T, bool>) accepted = "true, false";
     if constexpr (core::config::NamedEnum<T>) accepted = core::config::enum_choices<T>();

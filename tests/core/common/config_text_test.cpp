@@ -37,6 +37,11 @@ TEST(ConfigText, IntegersMustBeWholeAndFitTheirType) {
   EXPECT_TRUE(from_text("-5", f, n).has_value());
   std::uint16_t id = 0;
   EXPECT_TRUE(from_text("70000", Field{"id"}, id).has_value());
+  EXPECT_TRUE(from_text("-1", Field{"id"}, id).has_value());
+  int signed_n = 0;
+  EXPECT_EQ(from_text("-5", Field{"n", "", Range::between(-10, 10)}, signed_n), std::nullopt);
+  EXPECT_EQ(signed_n, -5);
+  EXPECT_EQ(from_text("12.5", f, n), std::optional<std::string>("expected an integer in [50, 1000000], got '12.5'"));
 }
 
 TEST(ConfigText, BooleansEnumsAndTimes) {

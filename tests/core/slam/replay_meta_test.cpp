@@ -86,6 +86,11 @@ TEST(ReplayMeta, AMalformedValueNamesItsKeyAndWhatWasExpected) {
   }
 }
 
+TEST(ReplayMeta, AKeyGivenTwiceIsAnError) {
+  const std::string e = error_of(log_with({{"sigma_db", "4", 2}, {"sigma_db", "6", 5}}));
+  EXPECT_NE(e.find("test.csv:5: meta sigma_db: duplicate key"), std::string::npos) << e;
+}
+
 TEST(ReplayMeta, DescriptiveKeysAreCarriedAlong) {
   EXPECT_EQ(error_of(log_with({{"source", "a robot", 2}, {"scenario", "hall", 3}, {"description", "d", 4}, {"note", "n", 5}})),
             "");
@@ -108,8 +113,9 @@ TEST(ReplayMeta, AVersionOneLogIsReadWithItsOldKeyNames) {
   EXPECT_EQ(c.odometry_bias.curvature_sigma_rad_per_m, 0.004);
   EXPECT_EQ(c.odometry_bias.turn_scale_sigma, 0.01);
   EXPECT_TRUE(c.pending_from_grid);
-  // In a version 2 log the old names are unknown keys.
+  // In a version 2 log the old names are unknown keys; in a version 1 log any other key is a note.
   EXPECT_NE(error_of(log_with({{"particles", "600", 3}})).find("unknown key"), std::string::npos);
+  EXPECT_EQ(error_of(log_with({{"operator", "jane", 3}}, 1)), "");
 }
 
 TEST(ReplayMeta, WithoutAStartPoseTheFirstTruePoseIsTheMapOrigin) {

@@ -30,7 +30,7 @@ const Expected kCases[] = {
     {"list_for_mapping.yaml", 5, 10, "robot.start: expected a mapping, got a list"},
     {"quoted_number.yaml", 6, 12, "robot.mass_kg: expected a number in [0.1, 500], got the string \"9.0\""},
     {"bool_expected.yaml", 8, 9, "route.loop: expected true or false, got 'sometimes'"},
-    {"encoder_ticks_fractional.yaml", 5, 26, "robot.encoder_ticks_per_rev: expected an integer in [1, 1e+06], got '500.5'"},
+    {"encoder_ticks_fractional.yaml", 5, 26, "robot.encoder_ticks_per_rev: expected an integer in [1, 1000000], got '500.5'"},
     {"objects_not_a_list.yaml", 4, 3, "objects: expected a list, got a mapping"},
     {"top_level_list.yaml", 1, 1, "scenario: expected a mapping, got a list"},
     // Out of range.

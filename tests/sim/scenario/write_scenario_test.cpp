@@ -111,10 +111,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   ASSERT_EQ(a.route.waypoints.size(), b.route.waypoints.size());
   for (std::size_t i = 0; i < a.route.waypoints.size(); ++i)
     expect_same_point(a.route.waypoints[i], b.route.waypoints[i], "route.waypoints");
-  EXPECT_EQ(a.route.loop, b.route.loop);
-  EXPECT_EQ(a.route.cruise_speed_mps, b.route.cruise_speed_mps);
-  EXPECT_EQ(a.route.goal_tolerance_m, b.route.goal_tolerance_m);
-  EXPECT_EQ(a.route.localisation, b.route.localisation);
+  expect_same_fields(a.route, b.route, "route.");
   expect_same_fields(a.slam, b.slam, "slam.");
   expect_same_fields(a.discovery, b.discovery, "discovery.");
   EXPECT_EQ(a.run.duration_s, b.run.duration_s);
