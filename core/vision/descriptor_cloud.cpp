@@ -106,13 +106,17 @@ void apply_budget(DescriptorCloud& cloud, std::size_t byte_budget) {
 }
 
 DescriptorCloud build_cloud(const std::vector<ReferenceView>& views, const FeatureExtractor& extractor,
-                            const CloudConfig& params) {
+                            const CloudConfig& params, std::vector<ReferenceViewReport>* report) {
   DescriptorCloud cloud;
   cloud.method = extractor.method();
+  if (report) report->clear();
   for (std::size_t v = 0; v < views.size(); ++v) {
     const ReferenceView& view = views[v];
-    for (const FeatureSet& fs : extractor.extract_reference(view.image, view.mask))
+    const std::size_t before = cloud.size();
+    const std::vector<FeatureSet> sets = extractor.extract_reference(view.image, view.mask);
+    for (const FeatureSet& fs : sets)
       merge_view(cloud, fs, view.image.size(), view.mask, view.distance_m, static_cast<std::uint8_t>(v & 0xFF), params);
+    if (report) report->push_back({sets.empty() ? 0 : sets.front().size(), cloud.size() - before});
   }
   apply_budget(cloud, params.byte_budget);
   return cloud;

@@ -69,8 +69,21 @@ void merge_view(DescriptorCloud& cloud, const FeatureSet& features, const cv::Si
 // so likely seen again) first, then detector response (stable under noise and blur).
 void apply_budget(DescriptorCloud& cloud, std::size_t byte_budget);
 
-// The entry point for `smartobj cloud` and the co-simulator: extract, merge and budget.
+// A reference view with fewer features than this in its sharp set weakens the cloud without failing:
+// the geometric check needs 5 agreeing correspondences out of those a frame matches.
+inline constexpr std::size_t kFewReferenceFeatures = 20;
+
+// What one reference view gave build_cloud, so that the caller can warn about a dim, flat or tiny view
+// (the core reports, it does not print).
+struct ReferenceViewReport {
+  std::size_t features = 0;  // in the view's sharp feature set (the first of extract_reference)
+  std::size_t entries = 0;   // cloud entries it added, before the byte budget
+  bool sparse() const { return features < kFewReferenceFeatures; }
+};
+
+// The entry point for `smartobj cloud` and the co-simulator: extract, merge and budget. Throws InputError
+// for a view the extractor refuses (input_check.hpp). `report`, when given, gets one line per view.
 DescriptorCloud build_cloud(const std::vector<ReferenceView>& views, const FeatureExtractor& extractor,
-                            const CloudConfig& params = {});
+                            const CloudConfig& params = {}, std::vector<ReferenceViewReport>* report = nullptr);
 
 }  // namespace smartobj::core::vision

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/common/config_fields.hpp"
+#include "core/vision/input_check.hpp"
 
 namespace smartobj::core::vision {
 
@@ -60,26 +61,38 @@ struct FeatureSet {
   std::size_t size() const { return keypoints.size(); }
 };
 
+// No keypoints, and a 0-row descriptor matrix of the method's width (what an image without features gives).
+FeatureSet empty_features(Method m);
+
 class FeatureExtractor {
  public:
   virtual ~FeatureExtractor() = default;
   virtual Method method() const = 0;
-  // image: CV_8UC1 or CV_8UC3 (BGR). mask: empty or CV_8UC1 (non-zero = use). prior may be null.
-  virtual FeatureSet extract(const cv::Mat& image, const cv::Mat& mask = cv::Mat(),
-                             const BlurPrior* prior = nullptr) const = 0;
-  // Features of a sharp reference view for a cloud. Default: one set from extract() with an exact
-  // zero blur. MoBIF adds sets from blurred copies of the view (see MOBIF.md, reference blur levels).
-  virtual std::vector<FeatureSet> extract_reference(const cv::Mat& image, const cv::Mat& mask) const {
+  // image: CV_8UC1, CV_8UC3 (BGR) or CV_8UC4 (BGRA). mask: empty or CV_8UC1 of the image's size
+  // (non-zero = use). prior may be null. Anything else throws InputError (input_check.hpp); an image
+  // smaller than kMinImageSide gives an empty set.
+  FeatureSet extract(const cv::Mat& image, const cv::Mat& mask = cv::Mat(), const BlurPrior* prior = nullptr) const;
+  // Features of a sharp reference view for a cloud, same checks as extract(). Default: one set from
+  // extract() with an exact zero blur. MoBIF adds sets from blurred copies of the view (see MOBIF.md,
+  // reference blur levels). The sets' sizes tell the caller how much the view gave (a dim or flat view
+  // gives few features; build_cloud reports them per view).
+  std::vector<FeatureSet> extract_reference(const cv::Mat& image, const cv::Mat& mask) const;
+
+ protected:
+  // What each extractor implements, on input already checked: `gray` is CV_8UC1 of at least
+  // kMinImageSide on each side, `mask` empty or CV_8UC1 of its size.
+  virtual FeatureSet extract_checked(const cv::Mat& gray, const cv::Mat& mask, const BlurPrior* prior) const = 0;
+  virtual std::vector<FeatureSet> extract_reference_checked(const cv::Mat& gray, const cv::Mat& mask) const {
     BlurPrior sharp;
     sharp.exact = true;
-    return {extract(image, mask, &sharp)};
+    return {extract_checked(gray, mask, &sharp)};
   }
 };
 
 // The extractor for `m` with its default parameters.
 std::unique_ptr<FeatureExtractor> make_extractor(Method m);
 
-// Grey CV_8UC1 view/copy of a BGR or grey image.
+// Grey CV_8UC1 view/copy of a grey, BGR or BGRA image; throws InputError for any other type.
 cv::Mat to_gray(const cv::Mat& image);
 
 }  // namespace smartobj::core::vision

@@ -117,6 +117,7 @@ cv::Mat MobifExtractor::compensated(const cv::Mat& gray, const PsfMap& psf, doub
 FeatureSet MobifExtractor::describe(const cv::Mat& img, const cv::Mat& mask, double scale) const {
   cv::Mat img8;
   img.convertTo(img8, CV_8U);
+  // The mask is checked to be the input's size; only a reduced resolution of the same image resizes it.
   cv::Mat m;
   if (!mask.empty()) {
     if (mask.size() != img8.size()) cv::resize(mask, m, img8.size(), 0, 0, cv::INTER_NEAREST);
@@ -136,20 +137,18 @@ FeatureSet MobifExtractor::describe(const cv::Mat& img, const cv::Mat& mask, dou
   return fs;
 }
 
-FeatureSet MobifExtractor::extract(const cv::Mat& image, const cv::Mat& mask, const BlurPrior* prior) const {
-  const cv::Mat gray = to_gray(image);
+FeatureSet MobifExtractor::extract_checked(const cv::Mat& gray, const cv::Mat& mask, const BlurPrior* prior) const {
   const PsfMap psf = estimate_psf_map(gray, params_.psf, prior);
   double scale = 1.0;
   const cv::Mat img = compensated(gray, psf, scale);
   return describe(img, mask, scale);
 }
 
-std::vector<FeatureSet> MobifExtractor::extract_reference(const cv::Mat& image, const cv::Mat& mask) const {
+std::vector<FeatureSet> MobifExtractor::extract_reference_checked(const cv::Mat& gray, const cv::Mat& mask) const {
   // Reference views are sharp, noise-free and well lit: no PSF and no contrast stretch. The stretch
   // is measured over the whole image, and a small object on a flat grey background has a tiny spread,
   // so it was amplified 3-5x and clipped to 8 bits on describing: descriptors of a saturated object
   // that no frame matched (bench_office_views: 0.22 -> see bench/recognition/README.md).
-  const cv::Mat gray = to_gray(image);
   cv::Mat base;
   gray.convertTo(base, CV_32F);
   std::vector<FeatureSet> out{describe(base, mask, 1.0)};

@@ -44,14 +44,14 @@ class MobifExtractor final : public FeatureExtractor {
  public:
   explicit MobifExtractor(MobifConfig params = {}) : params_(params) {}
   Method method() const override { return Method::kMobif; }
-  FeatureSet extract(const cv::Mat& image, const cv::Mat& mask, const BlurPrior* prior) const override;
-  std::vector<FeatureSet> extract_reference(const cv::Mat& image, const cv::Mat& mask) const override;
   // The grey image the detector runs on (after normalisation and PSF compensation), and its scale
   // relative to the input (1 or 0.5). Exposed for tests and for inspecting the design.
   cv::Mat compensated(const cv::Mat& gray, const PsfMap& psf, double& scale) const;
   const MobifConfig& params() const { return params_; }
 
  private:
+  FeatureSet extract_checked(const cv::Mat& gray, const cv::Mat& mask, const BlurPrior* prior) const override;
+  std::vector<FeatureSet> extract_reference_checked(const cv::Mat& gray, const cv::Mat& mask) const override;
   // DoG detection + 128-byte description of a CV_32F image at `scale` of the input; keypoints are
   // returned in input coordinates.
   FeatureSet describe(const cv::Mat& img, const cv::Mat& mask, double scale) const;

@@ -3,6 +3,7 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/vision/input_check.hpp"
 #include "core/vision/mobif.hpp"
 
 namespace smartobj::core::vision {
@@ -41,6 +42,13 @@ int method_descriptor_bytes(Method m) {
   return 0;
 }
 
+FeatureSet empty_features(Method m) {
+  FeatureSet fs;
+  fs.method = m;
+  fs.descriptors = cv::Mat(0, method_descriptor_bytes(m), CV_8U);
+  return fs;
+}
+
 cv::Vec2f BlurPrior::at(int x, int y) const {
   if (!field.empty()) {
     const int cx = std::clamp(x, 0, field.cols - 1);
@@ -50,12 +58,18 @@ cv::Vec2f BlurPrior::at(int x, int y) const {
   return {static_cast<float>(length_px * std::cos(angle_rad)), static_cast<float>(length_px * std::sin(angle_rad))};
 }
 
-cv::Mat to_gray(const cv::Mat& image) {
-  CV_Assert(image.type() == CV_8UC1 || image.type() == CV_8UC3);
-  if (image.channels() == 1) return image;
-  cv::Mat gray;
-  cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-  return gray;
+cv::Mat to_gray(const cv::Mat& image) { return checked_gray(image, cv::Mat()); }
+
+FeatureSet FeatureExtractor::extract(const cv::Mat& image, const cv::Mat& mask, const BlurPrior* prior) const {
+  const cv::Mat gray = checked_gray(image, mask);
+  if (too_small_for_features(gray)) return empty_features(method());
+  return extract_checked(gray, mask, prior);
+}
+
+std::vector<FeatureSet> FeatureExtractor::extract_reference(const cv::Mat& image, const cv::Mat& mask) const {
+  const cv::Mat gray = checked_gray(image, mask);
+  if (too_small_for_features(gray)) return {empty_features(method())};
+  return extract_reference_checked(gray, mask);
 }
 
 cv::Mat sift_descriptors_to_u8(const cv::Mat& float_descriptors) {
@@ -65,27 +79,27 @@ cv::Mat sift_descriptors_to_u8(const cv::Mat& float_descriptors) {
   return out;
 }
 
-FeatureSet SiftExtractor::extract(const cv::Mat& image, const cv::Mat& mask, const BlurPrior*) const {
+FeatureSet SiftExtractor::extract_checked(const cv::Mat& gray, const cv::Mat& mask, const BlurPrior*) const {
   FeatureSet fs;
   fs.method = Method::kSift;
   cv::Mat desc;
-  cv::SIFT::create(max_features_)->detectAndCompute(to_gray(image), mask, fs.keypoints, desc);
+  cv::SIFT::create(max_features_)->detectAndCompute(gray, mask, fs.keypoints, desc);
   fs.descriptors = sift_descriptors_to_u8(desc);
   return fs;
 }
 
-FeatureSet OrbExtractor::extract(const cv::Mat& image, const cv::Mat& mask, const BlurPrior*) const {
+FeatureSet OrbExtractor::extract_checked(const cv::Mat& gray, const cv::Mat& mask, const BlurPrior*) const {
   FeatureSet fs;
   fs.method = Method::kOrb;
-  cv::ORB::create(max_features_)->detectAndCompute(to_gray(image), mask, fs.keypoints, fs.descriptors);
+  cv::ORB::create(max_features_)->detectAndCompute(gray, mask, fs.keypoints, fs.descriptors);
   if (fs.descriptors.empty()) fs.descriptors = cv::Mat(0, 32, CV_8U);
   return fs;
 }
 
-FeatureSet AkazeExtractor::extract(const cv::Mat& image, const cv::Mat& mask, const BlurPrior*) const {
+FeatureSet AkazeExtractor::extract_checked(const cv::Mat& gray, const cv::Mat& mask, const BlurPrior*) const {
   FeatureSet fs;
   fs.method = Method::kAkaze;
-  cv::AKAZE::create()->detectAndCompute(to_gray(image), mask, fs.keypoints, fs.descriptors);
+  cv::AKAZE::create()->detectAndCompute(gray, mask, fs.keypoints, fs.descriptors);
   if (fs.descriptors.empty()) fs.descriptors = cv::Mat(0, 61, CV_8U);
   return fs;
 }

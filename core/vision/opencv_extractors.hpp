@@ -10,9 +10,9 @@ class SiftExtractor final : public FeatureExtractor {
  public:
   explicit SiftExtractor(int max_features = 0) : max_features_(max_features) {}
   Method method() const override { return Method::kSift; }
-  FeatureSet extract(const cv::Mat& image, const cv::Mat& mask, const BlurPrior* prior) const override;
 
  private:
+  FeatureSet extract_checked(const cv::Mat& gray, const cv::Mat& mask, const BlurPrior* prior) const override;
   int max_features_;
 };
 
@@ -21,16 +21,18 @@ class OrbExtractor final : public FeatureExtractor {
   // 1000 rather than OpenCV's 500: a 640x480 cluttered frame otherwise leaves few features on the object.
   explicit OrbExtractor(int max_features = 1000) : max_features_(max_features) {}
   Method method() const override { return Method::kOrb; }
-  FeatureSet extract(const cv::Mat& image, const cv::Mat& mask, const BlurPrior* prior) const override;
 
  private:
+  FeatureSet extract_checked(const cv::Mat& gray, const cv::Mat& mask, const BlurPrior* prior) const override;
   int max_features_;
 };
 
 class AkazeExtractor final : public FeatureExtractor {
  public:
   Method method() const override { return Method::kAkaze; }
-  FeatureSet extract(const cv::Mat& image, const cv::Mat& mask, const BlurPrior* prior) const override;
+
+ private:
+  FeatureSet extract_checked(const cv::Mat& gray, const cv::Mat& mask, const BlurPrior* prior) const override;
 };
 
 // SIFT float descriptors (values in [0, 255]) to CV_8U.

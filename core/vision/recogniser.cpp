@@ -25,7 +25,8 @@ double bearing_from_pixel(const ports::CameraIntrinsics& k, double u, double v) 
 Recogniser::Recogniser(const DescriptorCloud& cloud, RecogniserConfig params)
     : params_(params), matcher_(cloud, params.match.backend) {}
 
-Recognition Recogniser::recognise(const FeatureSet& frame, const ports::CameraIntrinsics& intrinsics) const {
+Recognition Recogniser::recognise(const FeatureSet& frame, const ports::CameraIntrinsics& intrinsics,
+                                  std::vector<Correspondence>* matches_out) const {
   Recognition r;
   MatchConfig mp = params_.match;
   mp.early_stop = params_.early_stop;
@@ -61,6 +62,7 @@ Recognition Recogniser::recognise(const FeatureSet& frame, const ports::CameraIn
     r.inlier_points.reserve(g.inliers.size());
     for (int i : g.inliers) r.inlier_points.push_back(frame.keypoints[static_cast<std::size_t>(matches[static_cast<std::size_t>(i)].query)].pt);
   }
+  if (matches_out) *matches_out = std::move(matches);
   return r;
 }
 

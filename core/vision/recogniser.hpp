@@ -43,7 +43,9 @@ class Recogniser {
  public:
   // Keeps a pointer to `cloud`: it must outlive the recogniser.
   Recogniser(const DescriptorCloud& cloud, RecogniserConfig params = {});
-  Recognition recognise(const FeatureSet& frame, const ports::CameraIntrinsics& intrinsics) const;
+  // `matches`, when given, gets the ratio-test correspondences examined (Recognition::correspondences of them).
+  Recognition recognise(const FeatureSet& frame, const ports::CameraIntrinsics& intrinsics,
+                        std::vector<Correspondence>* matches = nullptr) const;
   Recognition recognise(const ports::CameraFrame& frame, const FeatureExtractor& extractor,
                         const BlurPrior* prior = nullptr) const;
   const RecogniserConfig& params() const { return params_; }
