@@ -9,8 +9,9 @@
 namespace smartobj::sim::batch {
 
 // Throws scenario::ScenarioError for a bad scenario (file:line:column of the original file when the
-// settings only replaced values), UsageError for a setting the scenario cannot take.
+// settings only replaced values), UsageError for a setting the scenario cannot take; `flag` names the option
+// the settings came from in those messages.
 scenario::Scenario load_variant(const std::string& path, const std::vector<Setting>& settings,
-                                const scenario::LoadConfig& options);
+                                const scenario::LoadConfig& options, const std::string& flag = "--vary");
 
 }  // namespace smartobj::sim::batch

@@ -10,7 +10,7 @@ namespace smartobj::sim::batch {
 
 namespace {
 
-std::vector<std::string> split_key(const std::string& key) {
+std::vector<std::string> split_key(const std::string& key, const std::string& flag) {
   std::vector<std::string> segs;
   std::string cur;
   for (char c : key) {
@@ -23,7 +23,7 @@ std::vector<std::string> split_key(const std::string& key) {
   }
   segs.push_back(cur);
   for (const std::string& s : segs)
-    if (s.empty()) throw UsageError("--vary " + key + ": empty segment in the key (expected a dotted path like robot.mass_kg)");
+    if (s.empty()) throw UsageError(flag + " " + key + ": empty segment in the key (expected a dotted path like robot.mass_kg)");
   return segs;
 }
 
@@ -54,16 +54,17 @@ std::size_t offset_of(const std::string& text, const YAML::Mark& mark) {
 }
 
 // The node at `segs`, or an undefined node; throws when the path runs through a scalar or past a list.
-YAML::Node find_node(const YAML::Node& root, const std::vector<std::string>& segs, const std::string& key) {
+YAML::Node find_node(const YAML::Node& root, const std::vector<std::string>& segs, const std::string& key,
+                     const std::string& flag) {
   YAML::Node cur = root;
   std::string walked;
   for (const std::string& seg : segs) {
     const std::string here = walked.empty() ? seg : walked + "." + seg;
     if (cur.IsSequence()) {
-      if (!is_index(seg)) throw UsageError("--vary " + key + ": '" + walked + "' is a list; '" + seg + "' is not an index");
+      if (!is_index(seg)) throw UsageError(flag + " " + key + ": '" + walked + "' is a list; '" + seg + "' is not an index");
       const std::size_t i = std::stoul(seg);
       if (i >= cur.size())
-        throw UsageError("--vary " + key + ": '" + walked + "' has " + std::to_string(cur.size()) + " items; index " + seg +
+        throw UsageError(flag + " " + key + ": '" + walked + "' has " + std::to_string(cur.size()) + " items; index " + seg +
                          " is out of range");
       cur.reset(cur[i]);
     } else if (cur.IsMap()) {
@@ -72,7 +73,7 @@ YAML::Node find_node(const YAML::Node& root, const std::vector<std::string>& seg
       if (!next.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
       cur.reset(next);
     } else if (cur.IsScalar()) {
-      throw UsageError("--vary " + key + ": '" + walked + "' is a value, not a section; it has no key '" + seg + "'");
+      throw UsageError(flag + " " + key + ": '" + walked + "' is a value, not a section; it has no key '" + seg + "'");
     } else {
       return YAML::Node(YAML::NodeType::Undefined);
     }
@@ -111,7 +112,8 @@ std::pair<std::size_t, std::size_t> scalar_extent(const std::string& text, const
 }
 
 // Adds or replaces the key on the parsed document and re-emits it (line numbers change).
-std::string set_by_emitting(const std::string& text, const std::vector<std::string>& segs, const Setting& s) {
+std::string set_by_emitting(const std::string& text, const std::vector<std::string>& segs, const Setting& s,
+                            const std::string& flag) {
   YAML::Node root = YAML::Load(text);
   YAML::Node cur = root;
   for (std::size_t k = 0; k + 1 < segs.size(); ++k) {
@@ -129,7 +131,7 @@ std::string set_by_emitting(const std::string& text, const std::vector<std::stri
   try {
     value = YAML::Load(s.value);
   } catch (const YAML::Exception& e) {
-    throw UsageError("--vary " + s.key + "=" + s.value + ": the value is not valid YAML: " + e.msg);
+    throw UsageError(flag + " " + s.key + "=" + s.value + ": the value is not valid YAML: " + e.msg);
   }
   if (cur.IsSequence()) cur[std::stoul(segs.back())] = value;
   else cur[segs.back()] = value;
@@ -146,7 +148,7 @@ VarySpec parse_vary(const std::string& text) {
     throw UsageError("--vary '" + text + "': expected KEY=V1,V2,... (e.g. robot.mass_kg=8,10)");
   VarySpec spec;
   spec.key = text.substr(0, eq);
-  split_key(spec.key);  // validates the segments
+  split_key(spec.key, "--vary");  // validates the segments
   const std::string list = text.substr(eq + 1);
   std::string cur;
   int depth = 0;
@@ -227,12 +229,13 @@ std::string variant_name(const std::vector<Setting>& settings) {
   return name;
 }
 
-EditedScenario apply_settings(const std::string& yaml, const std::vector<Setting>& settings, const std::string& file) {
+EditedScenario apply_settings(const std::string& yaml, const std::vector<Setting>& settings, const std::string& file,
+                              const std::string& flag) {
   EditedScenario out;
   out.yaml = yaml;
   for (const Setting& s : settings) {
-    const std::vector<std::string> segs = split_key(s.key);
-    if (s.value.find('\n') != std::string::npos) throw UsageError("--vary " + s.key + ": a value must be on one line");
+    const std::vector<std::string> segs = split_key(s.key, flag);
+    if (s.value.find('\n') != std::string::npos) throw UsageError(flag + " " + s.key + ": a value must be on one line");
     YAML::Node root;
     try {
       root = YAML::Load(out.yaml);
@@ -240,8 +243,8 @@ EditedScenario apply_settings(const std::string& yaml, const std::vector<Setting
       // Let the loader report the file's own syntax error with its location.
       return out;
     }
-    if (!root.IsMap()) throw UsageError("--vary " + s.key + ": " + file + " is not a YAML mapping");
-    const YAML::Node node = find_node(root, segs, s.key);
+    if (!root.IsMap()) throw UsageError(flag + " " + s.key + ": " + file + " is not a YAML mapping");
+    const YAML::Node node = find_node(root, segs, s.key, flag);
     if (node.IsDefined() && node.IsScalar()) {
       const auto [begin, end] = scalar_extent(out.yaml, node);
       if (begin != std::string::npos) {
@@ -250,7 +253,7 @@ EditedScenario apply_settings(const std::string& yaml, const std::vector<Setting
       }
     }
     if (!node.IsDefined()) out.added_keys.push_back(s.key);
-    out.yaml = set_by_emitting(out.yaml, segs, s);
+    out.yaml = set_by_emitting(out.yaml, segs, s, flag);
     out.lines_preserved = false;
   }
   return out;

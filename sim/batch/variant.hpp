@@ -45,8 +45,10 @@ struct EditedScenario {
   bool lines_preserved = true;
   std::vector<std::string> added_keys;  // keys not present in the file (defaults overridden)
 };
-// Applies the settings to the YAML text; `file` names the document in errors. Throws UsageError naming the key
-// when the path cannot exist (it runs through a scalar, a bad list index, an empty segment).
-EditedScenario apply_settings(const std::string& yaml, const std::vector<Setting>& settings, const std::string& file);
+// Applies the settings to the YAML text; `file` names the document in errors and `flag` the option the settings
+// came from (mc --vary, run --set). Throws UsageError naming the key when the path cannot exist (it runs through
+// a scalar, a bad list index, an empty segment).
+EditedScenario apply_settings(const std::string& yaml, const std::vector<Setting>& settings, const std::string& file,
+                              const std::string& flag = "--vary");
 
 }  // namespace smartobj::sim::batch

@@ -17,6 +17,9 @@ struct RunArgs {
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
   std::string out;
+  std::vector<std::string> set;
+  bool quiet = false;
+  bool verbose = false;
 };
 
 // One scenario: --out is the run directory. Several: --out (default runs/) holds one folder per run.
@@ -26,16 +29,21 @@ std::string run_directory_for(const RunArgs& args, const scenario::Scenario& s, 
   return (std::filesystem::path(args.out.empty() ? "runs" : args.out) / leaf).string();
 }
 
-int run_one(const RunArgs& args, const std::string& path, bool batch) {
-  const auto loaded = load_or_report(path);
+int run_one(const RunArgs& args, const std::vector<batch::Setting>& settings, const std::string& path, bool batch) {
+  const auto loaded = load_or_report(path, settings, "--set");
   if (!loaded) return kExitScenario;
   try {
     cosim::CoSimulation cosim(*loaded, {args.seed, args.duration_s, program_version()});
-    const output::RunRecord record = cosim.run();
     const std::string out = run_directory_for(args, cosim.scenario(), batch);
+    // The simulator reports no progress while it runs: verbose says what starts, so a long batch shows where it is.
+    if (args.verbose)
+      std::cerr << path << ": running " << cosim.scenario().name << ", seed " << cosim.scenario().run.seed << ", "
+                << cosim.scenario().run.duration_s << " s simulated\n";
+    const output::RunRecord record = cosim.run();
     output::write_run(record, out);
-    std::cout << path << ": simulated " << record.metrics.value("sim_time_s", 0.0) << " s in " << record.wall_time_s
-              << " s wall; outputs in " << std::filesystem::absolute(out).lexically_normal().string() << "\n";
+    if (!args.quiet)
+      std::cout << path << ": simulated " << record.metrics.value("sim_time_s", 0.0) << " s in " << record.wall_time_s
+                << " s wall; outputs in " << std::filesystem::absolute(out).lexically_normal().string() << "\n";
     return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << path << ": error: " << e.what() << "\n";
@@ -54,11 +62,29 @@ void add_run_command(CLI::App& app, CommandResult& result) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out,
                   "Run directory (one scenario; default runs/NAME-seedN) or parent folder (several)");
+  cmd->add_option("--set", args->set,
+                  "KEY=VALUE: set a scenario key by its dotted path, as in the scenario file and mc --vary "
+                  "(e.g. slam.sigma_db=5); repeatable")
+      ->expected(1)
+      ->allow_extra_args(false)  // one value per --set, so a SCENARIO after it is not taken as a value
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  CLI::Option* quiet = cmd->add_flag("--quiet,-q", args->quiet, "Print nothing but errors (on stderr)");
+  cmd->add_flag("--verbose,-v", args->verbose, "Also say on stderr what each run is about to do")->excludes(quiet);
   cmd->callback([args, &result] {
+    std::vector<batch::Setting> settings;
+    for (const std::string& s : args->set) {
+      const std::size_t eq = s.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        std::cerr << "run: error: --set '" << s << "': expected KEY=VALUE (e.g. slam.sigma_db=5)\n";
+        result.exit_code = kExitUsage;
+        return;
+      }
+      settings.push_back({s.substr(0, eq), s.substr(eq + 1)});
+    }
     const std::vector<std::string> paths = expand_globs(args->scenarios);
     result.exit_code = kExitOk;
     for (const std::string& path : paths) {
-      const int code = run_one(*args, path, paths.size() > 1);
+      const int code = run_one(*args, settings, path, paths.size() > 1);
       if (code != kExitOk && result.exit_code == kExitOk) result.exit_code = code;
     }
   });

@@ -4,20 +4,44 @@
 
 #include <iostream>
 
+#include "sim/batch/load_variant.hpp"
 #include "sim/scenario/load_scenario.hpp"
 #include "sim/textures/texture_catalog.hpp"
 
 namespace smartobj::sim::cli {
 
-std::optional<scenario::Scenario> load_or_report(const std::string& path) {
+namespace {
+
+scenario::LoadConfig load_options() {
   scenario::LoadConfig options;
   options.known_textures = textures::builtin_texture_names();
+  return options;
+}
+
+}  // namespace
+
+std::optional<scenario::Scenario> load_or_report(const std::string& path) {
   try {
-    return scenario::load_scenario(path, options);
+    return scenario::load_scenario(path, load_options());
   } catch (const scenario::ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return std::nullopt;
   }
+}
+
+std::optional<scenario::Scenario> load_or_report(const std::string& path, const std::vector<batch::Setting>& settings,
+                                                 const std::string& flag) {
+  if (settings.empty()) return load_or_report(path);
+  std::string given;
+  for (const batch::Setting& s : settings) given += " " + flag + " " + s.key + "=" + s.value;
+  try {
+    return batch::load_variant(path, settings, load_options(), flag);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << e.what() << "\n  (with" << given << ")\n";
+  } catch (const batch::UsageError& e) {
+    std::cerr << path << ": error: " << e.what() << "\n";
+  }
+  return std::nullopt;
 }
 
 std::vector<std::string> expand_globs(const std::vector<std::string>& patterns) {

@@ -226,3 +226,86 @@ TEST(Cli, RunTakesAGlobOfScenariosAndWritesOneDirectoryEach) {
 }
 
 }  // namespace
+
+namespace {
+
+// stdout alone (stderr dropped): what --quiet must keep empty.
+std::string stdout_of(const std::string& args) {
+  const char* build = std::getenv("SMARTOBJ_BUILD_DIR");
+  const std::string exe = std::string(build ? build : "build/release") + "/sim/cli/smartobj";
+  FILE* pipe = ::popen((exe + " " + args + " 2>/dev/null").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  ::pclose(pipe);
+  return out;
+}
+
+const std::string kSmall = "run scenarios/mission_small.yaml --duration 1 ";
+
+TEST(Cli, RunSetsScenarioKeysByTheirDottedPathsAndTheResolvedScenarioHoldsThem) {
+  const fs::path out = fs::temp_directory_path() / "smartobj-cli-set";
+  fs::remove_all(out);
+  const std::string yaml = slurp("scenarios/mission_small.yaml");
+  ASSERT_NE(yaml.find("\nslam:\n  sigma_db: 8\n"), std::string::npos) << "the test sets a value the file holds";
+  ASSERT_EQ(yaml.find("viewpoints"), std::string::npos) << "and one it leaves to its default";
+  const Result r = smartobj(kSmall + "--set slam.sigma_db=5 --set mission.viewpoints=2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string resolved = slurp(out / "scenario.yaml");
+  EXPECT_NE(resolved.find("\n  sigma_db: 5\n"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("\n  viewpoints: 2\n"), std::string::npos) << resolved;
+  fs::remove_all(out);
+}
+
+TEST(Cli, RunSetRejectsAnUnknownKeyByNameAndAMalformedArgumentAsUsage) {
+  const fs::path out = fs::temp_directory_path() / "smartobj-cli-set-bad";
+  fs::remove_all(out);
+  Result r = smartobj(kSmall + "--set slam.sigma_bd=5 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output,
+            "scenarios/mission_small.yaml: error: --set slam.sigma_bd: not accepted by scenarios/mission_small.yaml "
+            "once added: slam: unknown key 'sigma_bd' (did you mean 'sigma_db'?) (line:column of the document "
+            "rewritten by --set)\n");
+  r = smartobj(kSmall + "--set slam.sigma_db.x=1 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output,
+            "scenarios/mission_small.yaml: error: --set slam.sigma_db.x: 'slam.sigma_db' is a value, not a section; "
+            "it has no key 'x'\n");
+  // A value the file holds is replaced in place, so the loader's error points at its line in the file.
+  r = smartobj(kSmall + "--set slam.sigma_db=-1 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("scenarios/mission_small.yaml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\n  (with --set slam.sigma_db=-1)\n"), std::string::npos) << r.output;
+  r = smartobj(kSmall + "--set slam.sigma_db --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.output, "run: error: --set 'slam.sigma_db': expected KEY=VALUE (e.g. slam.sigma_db=5)\n");
+  EXPECT_EQ(smartobj(kSmall + "--set =5 --out " + out.string()).exit_code, 1);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, RunQuietPrintsNothingVerboseSaysWhatStartsAndTheDefaultIsOneLine) {
+  const fs::path out = fs::temp_directory_path() / "smartobj-cli-quiet";
+  fs::remove_all(out);
+  const std::string args = kSmall + "--out " + out.string();
+  const Result quiet = smartobj(args + " --quiet");
+  EXPECT_EQ(quiet.exit_code, 0);
+  EXPECT_EQ(quiet.output, "");
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  const std::string line = stdout_of(args);
+  EXPECT_EQ(line.rfind("scenarios/mission_small.yaml: simulated 1 s in ", 0), 0u) << line;
+  EXPECT_NE(line.find(" s wall; outputs in " + out.string() + "\n"), std::string::npos) << line;
+  EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << line;
+  const Result verbose = smartobj(args + " --verbose");
+  EXPECT_EQ(verbose.exit_code, 0);
+  EXPECT_NE(verbose.output.find("scenarios/mission_small.yaml: running mission_small, seed 1, 1 s simulated\n"),
+            std::string::npos)
+      << verbose.output;
+  EXPECT_EQ(stdout_of(args + " --verbose").rfind("scenarios/mission_small.yaml: simulated 1 s in ", 0), 0u);
+  // Errors still reach stderr when quiet.
+  EXPECT_EQ(smartobj(kSmall + "--quiet --set slam.sigma_db").output,
+            "run: error: --set 'slam.sigma_db': expected KEY=VALUE (e.g. slam.sigma_db=5)\n");
+  EXPECT_EQ(smartobj(args + " --quiet --verbose").exit_code, 1);
+  fs::remove_all(out);
+}
+
+}  // namespace
