@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -305,6 +306,29 @@ TEST(Cli, RunQuietPrintsNothingVerboseSaysWhatStartsAndTheDefaultIsOneLine) {
   EXPECT_EQ(smartobj(kSmall + "--quiet --set slam.sigma_db").output,
             "run: error: --set 'slam.sigma_db': expected KEY=VALUE (e.g. slam.sigma_db=5)\n");
   EXPECT_EQ(smartobj(args + " --quiet --verbose").exit_code, 1);
+  fs::remove_all(out);
+}
+
+}  // namespace
+
+namespace {
+
+// --version names the commit when the program was built from a git checkout (the tests run in the source tree),
+// and every run records the same string in its resolved scenario.
+TEST(Cli, VersionNamesTheCommitAndTheResolvedScenarioRecordsTheSameProgram) {
+  const Result v = smartobj("--version");
+  ASSERT_EQ(v.exit_code, 0);
+  const std::regex form(R"(smartobj [0-9]+\.[0-9]+\.[0-9]+( \(git [0-9a-f]{4,40}\))?\n)");
+  EXPECT_TRUE(std::regex_match(v.output, form)) << v.output;
+  if (fs::exists(".git")) {
+    EXPECT_NE(v.output.find(" (git "), std::string::npos) << v.output;
+  }
+  const fs::path out = fs::temp_directory_path() / "smartobj-cli-version";
+  fs::remove_all(out);
+  ASSERT_EQ(smartobj("run scenarios/mission_small.yaml --duration 1 --quiet --out " + out.string()).exit_code, 0);
+  const std::string program = v.output.substr(0, v.output.size() - 1);
+  EXPECT_NE(slurp(out / "scenario.yaml").find("\n# program: " + program + "\n"), std::string::npos)
+      << slurp(out / "scenario.yaml");
   fs::remove_all(out);
 }
 
