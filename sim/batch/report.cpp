@@ -2,6 +2,7 @@
 
 #include "sim/batch/collect.hpp"
 #include "sim/batch/plots.hpp"
+#include "sim/batch/runs_table.hpp"
 #include "sim/batch/summary.hpp"
 
 namespace smartobj::sim::batch {
@@ -10,9 +11,11 @@ void summarise_folder(const std::filesystem::path& dir, std::ostream& out, std::
   const std::vector<VariantData> data = collect(dir);
   const Summary summary = summarise(data);
   write_summary(dir, summary);
+  write_runs_table(dir, data);
   const int pngs = make_plots(dir, data, summary, warnings);
   out << console_text(summary) << "\nSummary: " << (dir / "summary.md").string() << ", "
-      << (dir / "summary.csv").string();
+      << (dir / "summary.csv").string() << ", "
+      << (dir / "runs.csv").string();
   if (pngs > 0) out << "; " << pngs << " plot(s) in " << (dir / "plots").string();
   out << "\n";
 }

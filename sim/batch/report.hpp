@@ -1,6 +1,6 @@
 #pragma once
 // The last step of `mc` and `merge` alike: read every finished run of a batch folder, write summary.md,
-// summary.csv and the plots at its top, and print the console summary.
+// summary.csv, runs.csv and the plots at its top, and print the console summary.
 #include <filesystem>
 #include <ostream>
 

@@ -82,13 +82,6 @@ std::string ci_text(const Stats& st) {
   return "[" + format_number(st.ci_low, false) + ", " + format_number(st.ci_high, false) + "]";
 }
 
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 std::string csv_stats(const Stats& st) {
   return std::to_string(st.n) + "," + format_number(st.mean, true) + "," + format_number(st.sd, true) + "," +
          format_number(st.median, true) + "," + format_number(st.ci_low, true) + "," + format_number(st.ci_high, true);
@@ -116,6 +109,13 @@ void metric_table(std::ostringstream& out, const Summary& s, const std::string& 
 }
 
 }  // namespace
+
+std::string csv_cell(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
 
 std::string format_number(double v, bool csv) {
   if (std::isnan(v)) return csv ? "" : "-";

@@ -59,5 +59,7 @@ void write_summary(const std::filesystem::path& dir, const Summary& s);
 
 // Fixed formatting: "%.6g" (or "-" / "" for NaN in Markdown / CSV).
 std::string format_number(double v, bool csv);
+// A CSV field, quoted when it holds a comma, a quote or a newline.
+std::string csv_cell(const std::string& text);
 
 }  // namespace smartobj::sim::batch

@@ -4,6 +4,7 @@
 
 #include "tests/support/slurp.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -60,6 +62,29 @@ void expect_same_summary(const fs::path& a, const fs::path& b) {
   ASSERT_TRUE(fs::exists(b / "summary.md"));
   EXPECT_EQ(slurp(a / "summary.md"), slurp(b / "summary.md"));
   EXPECT_EQ(slurp(a / "summary.csv"), slurp(b / "summary.csv"));
+  EXPECT_EQ(slurp(a / "runs.csv"), slurp(b / "runs.csv"));
+}
+
+// runs.csv: a header, then one row per run, variants in order and seeds ascending, each naming its variant and seed.
+TEST(Mc, RunsTableHasOneRowPerRunOfEveryVariant) {
+  const fs::path dir = fresh("runs-table");
+  const Result r = smartobj(kBatch + "--runs 4 --jobs 2 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find((dir / "runs.csv").string()), std::string::npos) << r.output;
+  std::istringstream csv(slurp(dir / "runs.csv"));
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("variant,seed,", 0), 0u) << header;
+  EXPECT_NE(header.find(",distance_m,"), std::string::npos) << header;
+  const std::size_t columns = std::count(header.begin(), header.end(), ',');
+  std::vector<std::string> keys;
+  while (std::getline(csv, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
+    keys.push_back(line.substr(0, line.find(',', line.find(',') + 1)));
+  }
+  const std::string v = "robot.odometry_error.wheel_sigma_per_sqrt_m=";
+  EXPECT_EQ(keys, (std::vector<std::string>{v + "0.002,1", v + "0.002,2", v + "0.002,3", v + "0.002,4",
+                                            v + "0.02,1", v + "0.02,2", v + "0.02,3", v + "0.02,4"}));
 }
 
 TEST(Mc, TwoWorkersGiveTheSameSummaryAsOne) {

@@ -6,6 +6,7 @@
 
 #include "sim/batch/collect.hpp"
 #include "sim/batch/plots.hpp"
+#include "sim/batch/runs_table.hpp"
 
 namespace smartobj::sim::batch {
 namespace {
@@ -109,6 +110,28 @@ TEST(Plots, DataHasOnlyThePlotsWhoseDataExist) {
   EXPECT_TRUE(j.contains("motes"));
   EXPECT_FALSE(j.contains("sigma"));  // no varied key named like a sigma
   EXPECT_FALSE(j.contains("blur"));
+}
+
+}  // namespace
+}  // namespace smartobj::sim::batch
+
+namespace smartobj::sim::batch {
+namespace {
+
+TEST(RunsTable, OneRowPerRunWithTheUnionOfScalarColumnsAndEmptyCellsForMissingValues) {
+  auto data = two_variants();
+  // A metric only one run has: its column is added where it first appears, empty in the other runs.
+  data[1].runs[2].scalars.emplace_back("only_here", 0.1);
+  EXPECT_EQ(runs_csv(data),
+            "variant,seed,distance_m,motes[*].error_m,motes[*].est_xy.0,motes[*].est_xy.1,motes[*].init_time_s,"
+            "motes[*].true_xy.0,motes[*].true_xy.1,radio.lost,radio.sent,route_finished,sim_time_s,motes[*].est_xy,"
+            "only_here\n"
+            "base,1,11,0.75,2.55,1.75,3,2.5,1,,10,1,5,,\n"
+            "base,2,12,0.5,1.2,2.5,3,2.5,1,,10,1,5,,\n"
+            "base,3,13,0.75,2.65,1.75,3,2.5,1,,10,1,5,,\n"
+            "k=2,1,13,0.75,2.5,1.75,3,2.5,1,,10,1,5,,\n"
+            "k=2,2,14,0.75,2.5,1.75,3,2.5,1,,10,1,5,,\n"
+            "k=2,3,15,0.75,2.5,1.75,3,2.5,1,,10,1,5,,0.1\n");
 }
 
 }  // namespace
