@@ -40,15 +40,16 @@ if motes:
     fig, ax = plt.subplots(figsize=(7, 4))
     n = len(motes)
     width = 0.8 / n
+    ids = data["mote_ids"]
     for k, (label, rows) in enumerate(motes.items()):
-        xs = [i + (k - (n - 1) / 2) * width for i in range(len(rows))]
+        # By the mote's slot, not its position in this variant's list: variants may miss different motes.
+        xs = [r["slot"] + (k - (n - 1) / 2) * width for r in rows]
         means = [r["mean"] for r in rows]
         low = [r["mean"] - r["ci_low"] if r["ci_low"] is not None else 0 for r in rows]
         high = [r["ci_high"] - r["mean"] if r["ci_high"] is not None else 0 for r in rows]
         ax.bar(xs, means, width, yerr=[low, high], capsize=2, label=label)
-    first = next(iter(motes.values()))
-    ax.set_xticks(range(len(first)))
-    ax.set_xticklabels([r["id"] for r in first])
+    ax.set_xticks(range(len(ids)))
+    ax.set_xticklabels(ids)
     ax.set_xlabel("mote")
     ax.set_ylabel("mean localisation error (m), 95 % CI")
     ax.legend(fontsize=7)

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -73,6 +74,22 @@ json curve(const Summary& s, bool (*matches)(const std::string&), const std::str
   return {{"key", key}, {"metric", metric}, {"series", series}};
 }
 
+bool plotted(const MoteRow& m) { return m.id != "all" && m.error.n > 0; }
+
+bool is_count(const std::string& id) {
+  return !id.empty() && id.size() < 10 && std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// The motes any variant localised: numerically when every id is a number (mote ids are), else as first met.
+std::vector<std::string> plotted_mote_ids(const Summary& s) {
+  std::vector<std::string> ids;
+  for (const MoteRow& m : s.motes)
+    if (plotted(m) && std::find(ids.begin(), ids.end(), m.id) == ids.end()) ids.push_back(m.id);
+  if (std::all_of(ids.begin(), ids.end(), is_count))
+    std::sort(ids.begin(), ids.end(), [](const std::string& a, const std::string& b) { return std::stol(a) < std::stol(b); });
+  return ids;
+}
+
 bool is_sigma(const std::string& k) { return k.find("sigma") != std::string::npos; }
 bool is_blur(const std::string& k) { return k.find("blur") != std::string::npos || k.find("exposure") != std::string::npos; }
 
@@ -101,14 +118,21 @@ std::string plot_data_json(const std::vector<VariantData>& data, const Summary& 
     }
     j["cdf"] = {{"metric", any_motes ? "mote localisation error (m)" : odo + " (m)"}, {"series", series}};
   }
+  // Variants need not have localised the same motes: each bar carries the slot of its mote among all of them,
+  // so it stands above its own tick label whatever the variant's list holds.
+  const std::vector<std::string> ids = plotted_mote_ids(summary);
   json motes = json::object();
   for (const MoteRow& m : summary.motes)
-    if (m.id != "all" && m.error.n > 0)
+    if (plotted(m))
       motes[m.variant].push_back({{"id", m.id},
+                                  {"slot", std::find(ids.begin(), ids.end(), m.id) - ids.begin()},
                                   {"mean", m.error.mean},
                                   {"ci_low", number_or_null(m.error.ci_low)},
                                   {"ci_high", number_or_null(m.error.ci_high)}});
-  if (!motes.empty()) j["motes"] = motes;
+  if (!motes.empty()) {
+    j["mote_ids"] = ids;
+    j["motes"] = motes;
+  }
   const json sigma = curve(summary, is_sigma, pick_metric(summary, {"motes[*].error_m", "odometry_final_error_m"}));
   if (!sigma.is_null()) j["sigma"] = sigma;
   const json blur = curve(summary, is_blur, pick_metric(summary, {"objects[*].recognised", "recognition_rate"}));

@@ -136,3 +136,41 @@ TEST(RunsTable, OneRowPerRunWithTheUnionOfScalarColumnsAndEmptyCellsForMissingVa
 
 }  // namespace
 }  // namespace smartobj::sim::batch
+
+namespace smartobj::sim::batch {
+namespace {
+
+json mote_metrics(const std::vector<std::pair<int, bool>>& motes) {
+  json list = json::array();
+  for (const auto& [id, localised] : motes)
+    list.push_back({{"id", id}, {"true_xy", {1.0 * id, 0.0}}, {"est_xy", localised ? json{1.0 * id, 0.5} : json(nullptr)}});
+  return {{"motes", list}};
+}
+
+// Variant "a" localises motes 10 and 2 (listed in that order); "b" never localises 2. Placed by list position, b's
+// only bar (mote 10) stood at 0, and under a's first tick label whatever the ticks' order.
+TEST(Plots, MoteBarsStandAtTheSlotOfTheirMoteWhateverEachVariantLocalised) {
+  std::vector<VariantData> data(2);
+  data[0].variant = {"a", {}, 0};
+  data[1].variant = {"b", {{"k", "2"}}, 1};
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    data[0].runs.push_back(flatten_metrics(mote_metrics({{10, true}, {2, true}}), seed));
+    data[1].runs.push_back(flatten_metrics(mote_metrics({{10, true}, {2, false}}), seed));
+  }
+  const json j = json::parse(plot_data_json(data, summarise(data)));
+  ASSERT_EQ(j["mote_ids"], json({"2", "10"}));
+  ASSERT_EQ(j["motes"]["a"].size(), 2u);
+  ASSERT_EQ(j["motes"]["b"].size(), 1u);
+  EXPECT_EQ(j["motes"]["b"][0]["id"], "10");
+  EXPECT_EQ(j["motes"]["b"][0]["slot"], 1);
+  for (const auto& [variant, rows] : j["motes"].items())
+    for (const auto& r : rows) {
+      const auto& ids = j["mote_ids"];
+      const auto at = std::find(ids.begin(), ids.end(), r["id"]);
+      ASSERT_NE(at, ids.end()) << variant;
+      EXPECT_EQ(r["slot"], at - ids.begin()) << variant << " mote " << r["id"];
+    }
+}
+
+}  // namespace
+}  // namespace smartobj::sim::batch
