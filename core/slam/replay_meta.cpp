@@ -190,7 +190,10 @@ std::optional<std::uint64_t> apply_replay_meta(const ReplayLog& log, RangeOnlySl
     // Version 1 meta was free key/value: a key it does not know is the writer's own note.
     if (log.version == 1) continue;
     std::string message = "unknown key";
-    if (const auto near = common::closest_match(key, keys)) message += " (did you mean '" + *near + "'?)";
+    // A setting named without its section ("particles" for "particle_filter.particles") is the likeliest slip.
+    const auto in_section = std::find_if(keys.begin(), keys.end(), [&](const std::string& k) { return k.ends_with("." + key); });
+    if (in_section != keys.end()) message += " (did you mean '" + *in_section + "'?)";
+    else if (const auto near = common::closest_match(key, keys)) message += " (did you mean '" + *near + "'?)";
     else message += "; see core/slam/REPLAY_FORMAT.md for the known keys";
     err.fail(message);
   }

@@ -51,7 +51,8 @@ int run_replay_command(const ReplayArgs& args) {
     log = core::slam::read_replay_log_file(args.log);
     if (const auto given = core::slam::apply_replay_meta(log, config)) seed = *given;
   } catch (const core::slam::ReplayLogError& e) {
-    std::cerr << args.log << ": error: " << e.what() << "\n";
+    // Its message starts with "<file>:<line>: ", as a scenario error's location does.
+    std::cerr << "error: " << e.what() << "\n";
     return kExitScenario;
   } catch (const core::ranging::CalibrationError& e) {
     std::cerr << args.log << ": error: " << e.what() << "\n";

@@ -31,6 +31,7 @@ set_tests_properties(protocol_fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
 # cloud and recognised against a frame made from it: vision sources instrumented, OpenCV linked as is.
 set(SMARTOBJ_VISION_DIR ${PROJECT_SOURCE_DIR}/core/vision)
 add_executable(cloud_fuzz cloud_fuzz.cpp
+  ${SMARTOBJ_VISION_DIR}/input_check.cpp
   ${SMARTOBJ_VISION_DIR}/opencv_extractors.cpp
   ${SMARTOBJ_VISION_DIR}/blur_psf.cpp
   ${SMARTOBJ_VISION_DIR}/mobif.cpp

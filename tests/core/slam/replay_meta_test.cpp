@@ -73,6 +73,8 @@ TEST(ReplayMeta, AMisspelledKeyIsAnErrorNamingItsLineAndTheNearestKey) {
   EXPECT_NE(nested.find("test.csv:7:"), std::string::npos) << nested;
   EXPECT_NE(nested.find("did you mean 'particle_filter.particles'"), std::string::npos) << nested;
   EXPECT_NE(error_of(log_with({{"colour", "red", 4}})).find("test.csv:4: meta colour: unknown key"), std::string::npos);
+  // A setting named without its section.
+  EXPECT_NE(error_of(log_with({{"particles", "500", 6}})).find("did you mean 'particle_filter.particles'"), std::string::npos);
 }
 
 TEST(ReplayMeta, AMalformedValueNamesItsKeyAndWhatWasExpected) {

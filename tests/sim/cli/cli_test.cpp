@@ -166,6 +166,18 @@ TEST(Cli, ReplayRejectsAMalformedLogWithItsLine) {
   EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "smartobj-bad-replay-out"));
 }
 
+// A misspelled setting in a log's meta rows must not replay as if it said nothing.
+TEST(Cli, ReplayRejectsAMisspelledMetaKeyNamingItsLineAndTheNearestKey) {
+  const fs::path log = fs::temp_directory_path() / "smartobj-misspelled-replay.csv";
+  const fs::path out = fs::temp_directory_path() / "smartobj-misspelled-replay-out";
+  std::ofstream(log) << "smartobj-replay,2\nmeta,source,test\nmeta,sigma_dB,5\nodom,100,0.1,0\n";
+  const Result r = smartobj("replay " + log.string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(log.string() + ":3: meta sigma_dB: unknown key (did you mean 'sigma_db'?)"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, RenderWritesAFrameAndBlurNeedsMoreSubframes) {
   const fs::path sharp = fs::temp_directory_path() / "smartobj-render-sharp.png";
   const fs::path blurred = fs::temp_directory_path() / "smartobj-render-blur.png";
