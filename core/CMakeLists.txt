@@ -1,5 +1,6 @@
 # core/: the robot-and-mote software. Links Eigen and OpenCV only, never anything of sim/.
 add_subdirectory(common)
+add_subdirectory(io)
 add_subdirectory(ports)
 add_subdirectory(robot)
 add_subdirectory(protocol)

@@ -11,8 +11,8 @@
 #include "core/slam/replay_run.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
-#include "sim/output/run_directory.hpp"
-#include "sim/output/trajectory.hpp"
+#include "core/io/run_directory.hpp"
+#include "core/io/trajectory.hpp"
 
 namespace smartobj::sim::cli {
 
@@ -61,11 +61,11 @@ int run_replay_command(const ReplayArgs& args) {
   if (args.seed) seed = *args.seed;
   try {
     const core::slam::ReplayResult result = core::slam::run_replay(log, config, seed);
-    output::RunDirectory dir(args.out);
+    core::io::RunDirectory dir(args.out);
     dir.write_text("motes.csv", core::slam::motes_csv(result.motes));
-    output::Trajectory path;
+    core::io::Trajectory path;
     for (const auto& p : result.trajectory) path.push_back({p.time, p.pose});
-    dir.write_text("slam.tum", output::to_tum(path));
+    dir.write_text("slam.tum", core::io::to_tum(path));
     nlohmann::ordered_json m;
     m["log"] = std::filesystem::path(args.log).filename().string();
     m["seed"] = seed;

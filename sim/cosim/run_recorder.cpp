@@ -40,7 +40,7 @@ void RunRecorder::count_contacts(core::common::Time now, std::uint64_t contact_c
 }
 
 void RunRecorder::finish(const core::slam::RangeOnlySlam& slam) {
-  record_.extra_files["slam.tum"] = output::to_tum(slam_path_);
+  record_.extra_files["slam.tum"] = core::io::to_tum(slam_path_);
   record_.extra_files["motes.csv"] = core::slam::motes_csv(slam.motes());
   replay_.meta.insert(replay_.meta.begin(), {"source", "smartobj run " + scenario_.name});
   core::slam::write_slam_meta(replay_, slam.config(), scenario_.run.seed);

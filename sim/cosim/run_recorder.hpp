@@ -24,7 +24,7 @@ class RunRecorder {
   output::EventLog& events() { return record_.events; }
   output::RunRecord& record() { return record_; }
   const output::RunRecord& record() const { return record_; }
-  const output::Trajectory& slam_path() const { return slam_path_; }
+  const core::io::Trajectory& slam_path() const { return slam_path_; }
   // SLAM's input sequence so far, with the true robot poses and the true mote positions.
   const core::slam::ReplayLog& replay() const { return replay_; }
   std::size_t waypoints_reached() const { return waypoints_reached_; }
@@ -42,7 +42,7 @@ class RunRecorder {
  private:
   const scenario::Scenario& scenario_;
   output::RunRecord record_;
-  output::Trajectory slam_path_;
+  core::io::Trajectory slam_path_;
   core::slam::ReplayLog replay_;
   std::uint64_t contacts_seen_ = 0;
   std::size_t last_target_ = 0;

@@ -11,11 +11,11 @@ namespace smartobj::sim::cosim {
 RunScoring::RunScoring(const scenario::Scenario& s) : scenario_(s), motes_(s) {}
 
 void RunScoring::score_camera(const core::robot::ObjectLabel& l, core::common::Time now, const world::World& world,
-                              const output::Trajectory& truth) {
+                              const core::io::Trajectory& truth) {
   // A recent fix (the refine frames) from the physics pose history, which spans the last seconds: the
   // 10 Hz truth trajectory may not reach it yet. An older one (a scan sighting) from the trajectory.
   const bool recent = now - l.seen_at < core::common::Time::s(3);
-  const auto pose = recent ? std::optional<core::common::Pose2D>(world.pose_at(l.seen_at)) : output::pose_at(truth, l.seen_at);
+  const auto pose = recent ? std::optional<core::common::Pose2D>(world.pose_at(l.seen_at)) : core::io::pose_at(truth, l.seen_at);
   if (!pose) return;
   sightings_[l.mote_id] = pose->transform(l.relative);
 }

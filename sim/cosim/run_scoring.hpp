@@ -8,7 +8,7 @@
 #include "core/robot/mission.hpp"
 #include "sim/cosim/mote_scoring.hpp"
 #include "sim/cosim/object_scoring.hpp"
-#include "sim/output/trajectory.hpp"
+#include "core/io/trajectory.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/world/world.hpp"
 
@@ -30,7 +30,7 @@ class RunScoring {
   // names the object the robot recognised (judge_label) and gives camera_error_m. `truth` is the sampled
   // true trajectory so far.
   void score_camera(const core::robot::ObjectLabel& label, core::common::Time now, const world::World& world,
-                    const output::Trajectory& truth);
+                    const core::io::Trajectory& truth);
   void mission_complete(core::common::Time now) { mission_end_ = now; }
 
   // Every figure of metrics.json, at the end of the run.

@@ -6,14 +6,14 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "sim/output/trajectory.hpp"
+#include "core/io/trajectory.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace smartobj::sim::output {
 
 struct PathLayer {
   std::string label;
-  Trajectory path;
+  core::io::Trajectory path;
   cv::Scalar color;  // BGR
 };
 

@@ -10,7 +10,7 @@
 
 #include "sim/output/event_log.hpp"
 #include "sim/output/map_picture.hpp"
-#include "sim/output/trajectory.hpp"
+#include "core/io/trajectory.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace smartobj::sim::output {
@@ -18,8 +18,8 @@ namespace smartobj::sim::output {
 struct RunRecord {
   const scenario::Scenario* scenario = nullptr;  // as run (seed and duration already applied)
   std::string program_version;
-  Trajectory truth;
-  Trajectory odometry;
+  core::io::Trajectory truth;
+  core::io::Trajectory odometry;
   EventLog events;
   nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
   MapContent map;                               // paths, motes, particle clouds (scenario filled in by the writer)

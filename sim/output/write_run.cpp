@@ -1,6 +1,6 @@
 #include <cmath>
 
-#include "sim/output/run_directory.hpp"
+#include "core/io/run_directory.hpp"
 #include "sim/output/run_record.hpp"
 #include "sim/scenario/write_scenario.hpp"
 
@@ -8,10 +8,10 @@ namespace smartobj::sim::output {
 
 void write_run(const RunRecord& record, const std::string& out_dir) {
   const scenario::Scenario& s = *record.scenario;
-  RunDirectory dir(out_dir);
+  core::io::RunDirectory dir(out_dir);
   dir.write_text("scenario.yaml", scenario::write_scenario_yaml(s, {record.program_version, s.run.seed}));
-  dir.write_text("truth.tum", to_tum(record.truth));
-  dir.write_text("odometry.tum", to_tum(record.odometry));
+  dir.write_text("truth.tum", core::io::to_tum(record.truth));
+  dir.write_text("odometry.tum", core::io::to_tum(record.odometry));
   dir.write_text("events.jsonl", record.events.text());
   dir.write_text("metrics.json", record.metrics.dump(2) + "\n");
   nlohmann::ordered_json timing;

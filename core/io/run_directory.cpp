@@ -1,11 +1,11 @@
-#include "sim/output/run_directory.hpp"
+#include "core/io/run_directory.hpp"
 
 #include <unistd.h>
 
 #include <fstream>
 #include <stdexcept>
 
-namespace smartobj::sim::output {
+namespace smartobj::core::io {
 
 namespace fs = std::filesystem;
 
@@ -63,4 +63,4 @@ void RunDirectory::commit() {
   committed_ = true;
 }
 
-}  // namespace smartobj::sim::output
+}  // namespace smartobj::core::io

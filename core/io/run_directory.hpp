@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-namespace smartobj::sim::output {
+namespace smartobj::core::io {
 
 class RunDirectory {
  public:
@@ -29,4 +29,4 @@ class RunDirectory {
   bool committed_ = false;
 };
 
-}  // namespace smartobj::sim::output
+}  // namespace smartobj::core::io

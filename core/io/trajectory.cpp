@@ -1,11 +1,11 @@
-#include "sim/output/trajectory.hpp"
+#include "core/io/trajectory.hpp"
 
 #include <algorithm>
 
 #include <cmath>
 #include <cstdio>
 
-namespace smartobj::sim::output {
+namespace smartobj::core::io {
 
 std::optional<core::common::Pose2D> pose_at(const Trajectory& trajectory, core::common::Time t) {
   const auto after = std::lower_bound(trajectory.begin(), trajectory.end(), t,
@@ -33,4 +33,4 @@ std::string to_tum(const Trajectory& trajectory) {
   return text;
 }
 
-}  // namespace smartobj::sim::output
+}  // namespace smartobj::core::io

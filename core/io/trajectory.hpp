@@ -7,7 +7,7 @@
 #include "core/common/pose2d.hpp"
 #include "core/common/time.hpp"
 
-namespace smartobj::sim::output {
+namespace smartobj::core::io {
 
 struct StampedPose {
   core::common::Time time;
@@ -22,4 +22,4 @@ std::optional<core::common::Pose2D> pose_at(const Trajectory& trajectory, core::
 // Fixed-precision text, so equal trajectories give equal bytes.
 std::string to_tum(const Trajectory& trajectory);
 
-}  // namespace smartobj::sim::output
+}  // namespace smartobj::core::io

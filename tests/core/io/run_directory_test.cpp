@@ -1,13 +1,13 @@
-#include "sim/output/run_directory.hpp"
+#include "core/io/run_directory.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "sim/output/trajectory.hpp"
+#include "core/io/trajectory.hpp"
 
-namespace smartobj::sim::output {
+namespace smartobj::core::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -47,4 +47,4 @@ TEST(Trajectory, TumLinesCarryTimePositionAndYawQuaternion) {
 }
 
 }  // namespace
-}  // namespace smartobj::sim::output
+}  // namespace smartobj::core::io
