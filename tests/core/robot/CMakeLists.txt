@@ -2,4 +2,4 @@ smartobj_test(core_robot_tests SOURCES waypoint_follower_test.cpp discovery_test
   viewpoints_test.cpp target_queue_test.cpp route_driver_test.cpp passage_probe_test.cpp explorer_reports_test.cpp
   mission_event_test.cpp LIBS smartobj::core_robot)
 # Explorer and Mission on fake ports (fake_robot_ports.hpp): their logic without the simulator.
-smartobj_test(core_robot_mission_tests SOURCES explorer_test.cpp mission_test.cpp LIBS smartobj::core_robot)
+smartobj_test(core_robot_mission_tests SOURCES explorer_test.cpp mission_test.cpp mission_labelling_test.cpp LIBS smartobj::core_robot)
