@@ -70,9 +70,6 @@ robot:
     right_radius_scale: 0.999
     wheel_base_scale: 1.005
     wheel_sigma_per_sqrt_m: 0.004
-  # On a mast: from 0.45 m the 0.75 m desks hid most of the objects standing on them.
-  camera_mount: {x_m: 0.15, y_m: 0.0, z_m: 1.0, pitch_deg: -10}
-  mote_mount: {x_m: 0.0, y_m: 0.0, z_m: 0.40}
 
 # One pass: through the west room, into the north-east room, the south-east room and back west.
 route:
@@ -100,68 +97,8 @@ run:
   physics_step_s: 0.01
   seed: 1
 
-# The robot's filter knows the building: the walls and their materials' losses (slam.wall_losses), and the
-# channel's shadowing: 4 dB, correlated over 2 m of travel, tracked as a state of each mote's link, with 2 dB
-# of fast fading on top (slam.track_shadowing; core/slam/correlated_shadowing.hpp). Against inflating each
-# packet's variance instead (sigma_db 5, decorrelation 1 m), 20 paired seeds (bench/mission/README.md):
-# coarse error -0.26 m [-0.39, -0.13], refined -0.050 m [-0.095, -0.006], all 8 recognised in 20 of 20 either way; on the exploration route alone (bench/slam/README.md,
-# 100 seeds at 4 dB) mean mote error 0.97 -> 0.80 m, motes more than 5 m off 5 -> 1 of 800.
-slam:
-  sigma_db: 4
-  wall_losses: true
-  shadowing_decorrelation_m: 2
-  track_shadowing: true
-  independent_noise_db: 2
-
-# The camera delivers what the robot can process: a MoBIF extraction takes about 70 ms.
-camera:
-  frame_rate_hz: 4
-
+# Every setting of the robot's software is the default (scenarios/README.md); why each default is what it is,
+# with its measured effect on this office: bench/mission/README.md.
 # The paper's experiment (section 5): after exploring the route, visit every mote the robot discovered,
 # ask it for its descriptors, find its object with the camera and label it in the map.
-mission:
-  floor_plan: true
-  search_radius_m: 1.5
-  # Refine from 1.5 m: at 1.1 m the fused fixes pull the map harder than they deserve (20 paired seeds, 1.5 against 1.1: mote map -0.076 m [-0.153, 0.002], recognised
-  # +0.45 [-0.06, 0.96], correct +0.25 [-0.32, 0.82]; bench/mission/README.md).
-  standoff_m: 1.5
-  viewpoints: 4
-  # The sweep turns back across the estimate's direction to reach its other side; frames of headings already
-  # described from the same place are not described again (4 Hz at 30 deg/s puts frames 7.5 deg apart, so 5 deg
-  # drops only those). 20 paired seeds (bench/mission/README.md): wall time per run 41.0 -> 32.4 s
-  # in the 2-job batch, refined +0.000 m [-0.010, 0.010], recognised -0.05 [-0.15, 0.05] (seed 7 stalled in a
-  # door and missed the laptop after the cereal box was found a sweep earlier), mission time +2.7 s [-1.6, 7.1].
-  scan_frame_spacing_deg: 5
-  # A failed search is searched once more at the end if the mote's estimate has moved 1 m since: in 30 of 160
-  # targets the particle filter had not converged when the robot set out, and twice its mean was 4-5 m off
-  # (20 paired seeds: +0.1 objects recognised [-0.04, 0.24], mug in seed 5 and laptop in seed 6; nothing
-  # changes before the retry; bench/mission/README.md).
-  retry_moved_m: 1
-  # A search that found nothing from every viewpoint tells SLAM the mote is not within 1 m of where it looked
-  # (RangeOnlySlam::exclude): a particle filter that converged on the wrong place starts again elsewhere, and
-  # the retry above then goes where the radio now puts it. 20 paired seeds (bench/mission/README.md):
-  # all 8 in 20 of 20 instead of 18 (seed 5's teapot, seed 6's laptop, both 3.6-4.7 m off), refined and
-  # coarse unchanged, mission time +2.6 s [-0.6, 5.7].
-  not_seen_radius_m: 1
-  # A stall that would close a door or the gap between two desks in the plan (its learned box adding more than
-  # 5 m to the path) is the pose's fault: the robot retries the passage shifted across it, 0.25-0.45 m either
-  # way, for at most 4 such stalls per target (core/robot/passage_probe.hpp). 60 paired seeds
-  # (bench/mission/README.md): all 8 found in 32 of 60 instead of 26, recognised +0.20 [0.01, 0.39], placed
-  # right +0.25 [0.08, 0.42], refined -0.01 m, coarse +0.02 m [-0.00, 0.04].
-  max_learned_detour_m: 5
-  # Steer and label by the SLAM pose: over 10 paired seeds it labelled 1.1 more objects correctly
-  # (CI [0.01, 2.19]) and 0.9 fewer wrongly than dead reckoning, which drifts 1.0 m over a mission.
-  localisation: slam
-  # Each refined camera fix goes into the SLAM filter and the label is read from the fused map. Over 20
-  # paired seeds (bench/mission/README.md): +0.65 objects associated correctly [-0.14, 1.44], -0.5 false
-  # labels [-1.28, 0.28], refined error -0.10 m [-0.21, 0.01]; every figure moved the right way.
-  fuse_camera: true
-  # The floor compass: the tiles' lines give the heading modulo 90 degrees, a frame a second (every frame
-  # while scanning), into SLAM. Without it the heading drifted by 6.5 degrees on average (up to 24) and took the
-  # pose 0.42 m off; with it 0.4 degrees and 0.1 m. 20 paired seeds (bench/mission/README.md): all 8
-  # in 17 instead of 13, placed right +1.55 [0.79, 2.31], refined error 0.46 -> 0.20 m [-0.37, -0.16].
-  floor_compass: true
-  # 5 m views are useless in rooms of 4-6 m, and 219 descriptors (32 KB) left about 6 per view; at 96 KB
-  # about 650 blocks take 14 s to transfer. The robot looks from 0.85-1.65 m, so views at 1, 1.4 and 2 m
-  # (bench_office_views: 0.50 -> 0.55 of mission-like views recognised) rather than 1, 2 and 3 m.
-  descriptors: {distances_m: [1, 1.4, 2], step_deg: 30, budget_bytes: 98304}
+mission: {}

@@ -15,6 +15,9 @@ using common::Point2D;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSnapRadius_m = 1.5;
+// A point with no free cell in view within kSnapRadius_m (a pose estimate that drifted outside the building or
+// into a wall) starts from the nearest free cell within this, whatever lies between: the robot is somewhere free.
+constexpr double kLostSnapRadius_m = 4.0;
 
 double cross(Point2D o, Point2D a, Point2D b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 
@@ -219,11 +222,13 @@ std::optional<Point2D> GridPlanner::nearest_free(Point2D p, double max_radius_m)
   return centre(*cell);
 }
 
-std::optional<int> GridPlanner::snap_cell(Point2D p) const {
+std::optional<int> GridPlanner::snap_cell(Point2D p, bool is_start) const {
   const int own = cell_of(p);
   if (own >= 0 && free_[own]) return own;
   // Not through a wall: the nearest cell on the far side of thin drywall would strand the robot.
-  return nearest_free_cell(p, kSnapRadius_m, true);
+  if (const auto seen = nearest_free_cell(p, kSnapRadius_m, true)) return seen;
+  if (!is_start) return std::nullopt;
+  return nearest_free_cell(p, kLostSnapRadius_m, false);
 }
 
 double GridPlanner::penalty(double distance) const {
@@ -278,8 +283,8 @@ std::optional<std::vector<int>> GridPlanner::astar(int start, int goal) const {
 }
 
 std::optional<std::vector<Point2D>> GridPlanner::plan(Point2D from, Point2D to) const {
-  const auto start = snap_cell(from);
-  const auto goal = snap_cell(to);
+  const auto start = snap_cell(from, true);
+  const auto goal = snap_cell(to, false);
   if (!start || !goal) return std::nullopt;
   const auto cells = astar(*start, *goal);
   if (!cells) return std::nullopt;

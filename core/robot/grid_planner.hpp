@@ -30,7 +30,8 @@ class GridPlanner {
   // Nearest free point (cell centre) within max_radius_m of p, nearest first (ties: lower cell index), or nullopt.
   std::optional<common::Point2D> nearest_free(common::Point2D p, double max_radius_m = 1.5) const;
   // 8-connected A* with octile heuristic and a cost term for cells inside preferred_clearance_m; start and goal
-  // snap to their nearest free cell when blocked (within 1.5 m). Result: waypoints after `from`, simplified by
+  // snap to their nearest free cell when blocked (within 1.5 m and not behind a wall; a start failing that, to
+  // the nearest within 4 m: a pose estimate that left the free space). Result: waypoints after `from`, simplified by
   // line-of-sight shortcutting over free space (few waypoints, corners only), the last one the (snapped) goal.
   // When `from` is blocked the first waypoint is its snapped cell. nullopt when no path exists.
   std::optional<std::vector<common::Point2D>> plan(common::Point2D from, common::Point2D to) const;
@@ -73,8 +74,9 @@ class GridPlanner {
   // The cell holding p, or -1 outside the grid.
   int cell_of(common::Point2D p) const;
   bool inside(common::Point2D p) const;
-  // Cell to start from / end at for p: its own cell when free, else the nearest free one within 1.5 m.
-  std::optional<int> snap_cell(common::Point2D p) const;
+  // Cell to start from / end at for p: its own cell when free, else the nearest free one in view within 1.5 m,
+  // else (a start only) the nearest within 4 m.
+  std::optional<int> snap_cell(common::Point2D p, bool is_start) const;
   // Nearest free cell within max_radius_m (ties: lower index); with visible_only, only cells seen past walls.
   std::optional<int> nearest_free_cell(common::Point2D p, double max_radius_m, bool visible_only) const;
   // Smallest distance from any point of segment a-b to an obstacle (negative when it enters one); exact when

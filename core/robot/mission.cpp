@@ -47,6 +47,13 @@ MissionConfig with_route(MissionConfig c) {
 
 }  // namespace
 
+// A fixed timeout that suits a room cuts a leg across a large floor short.
+common::Time drive_allowance(common::Time at_least, common::Point2D from, const std::vector<common::Point2D>& path,
+                             double cruise_speed_mps) {
+  const double seconds = 2.0 * GridPlanner::path_length(from, path) / cruise_speed_mps;
+  return std::max(at_least, common::Time::from_seconds(seconds));
+}
+
 // Frames are described with more features than a reference view (MissionConfig::frame_max_features).
 std::unique_ptr<vision::FeatureExtractor> frame_extractor(vision::Method m, int max_features) {
   switch (m) {
@@ -73,6 +80,9 @@ Mission::Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odo
   assert(config_.max_learned_detour_m >= 0);
   if (config_.floor_plan) planner_.emplace(*config_.floor_plan, config_.planner);
   queue_ = TargetQueue(config_.retry_moved_m);
+  const Pose2D start = config_.explore.start;
+  explore_allowance_ = drive_allowance(config_.explore_timeout, {start.x, start.y}, config_.explore.route.waypoints,
+                                       config_.explore.route.cruise_speed_mps);
   track_.push(Time::zero(), config_.explore.start);
   explorer_.set_observer(&relay_);
   camera_.set_frame_handler([this](const ports::CameraFrame& f) { on_frame(f); });
@@ -114,11 +124,12 @@ void Mission::command(double v, double omega) {
 
 void Mission::tick() {
   const Time now = timer_.now();
-  const bool timed_out = now - phase_start_ > config_.phase_timeout;
+  const bool driving = phase_ == MissionPhase::kTravel || phase_ == MissionPhase::kApproach;
+  const bool timed_out = now - phase_start_ > (driving ? leg_allowance_ : config_.phase_timeout);
   switch (phase_) {
     case MissionPhase::kExplore:
       if (explorer_.driver().follower().finished()) finish_exploration("route done");
-      else if (now - phase_start_ > config_.explore_timeout) finish_exploration("explore timeout");
+      else if (now - phase_start_ > explore_allowance_) finish_exploration("explore timeout");
       break;
     case MissionPhase::kTravel:
       if (timed_out || leg_bumps_ > config_.max_bumps_per_leg) {

@@ -13,6 +13,7 @@
 // Steering and labelling use dead reckoning or the SLAM pose (MissionConfig::localisation); the targets
 // come from the SLAM map, which shares dead reckoning's frame (the start). With MissionConfig::floor_compass
 // the camera also gives SLAM the heading, from a frame a second in every phase (core/vision/floor_compass.hpp).
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,6 +57,19 @@ struct ObjectLabel {
   common::Time seen_at;
 };
 
+// Why a target was given up, for the host to tell apart the radio's, the planner's and the camera's failures.
+enum class GiveUpKind {
+  kUnreachable,  // no viewpoint of its estimate could be reached
+  kNotSeen,      // swept from its viewpoints without recognising the object
+  kTransfer,     // its descriptors could not be had (transfer timed out, none held, request refused)
+};
+
+struct GiveUp {
+  GiveUpKind kind = GiveUpKind::kTransfer;
+  std::string reason;          // as in the gave_up event
+  common::Point2D coarse;      // the radio estimate the search was planned around
+};
+
 class Mission {
  public:
   // All ports must outlive the mission.
@@ -80,6 +94,8 @@ class Mission {
   Explorer& explorer() { return explorer_; }
   // The labels as the map has them now: a fused label's position is its mote's current estimate.
   std::vector<ObjectLabel> labels() const;
+  // By mote: the last time each target was given up (a later label does not remove it).
+  const std::map<std::uint16_t, GiveUp>& given_up() const { return given_up_; }
   const MissionConfig& config() const { return config_; }
   // The route explored (the scenario's, or the coverage pattern made for it).
   const std::vector<common::Point2D>& exploration_route() const { return config_.explore.route.waypoints; }
@@ -160,9 +176,12 @@ class Mission {
   MissionPhase phase_ = MissionPhase::kExplore;
   int frames_described_ = 0;
   common::Time phase_start_;
+  common::Time explore_allowance_;  // explore_timeout, or longer for a long route
+  common::Time leg_allowance_;      // phase_timeout, or longer for a long leg
   std::unique_ptr<Target> target_;
   TargetQueue queue_;
   std::vector<ObjectLabel> labels_;
+  std::map<std::uint16_t, GiveUp> given_up_;
   ports::TimerHandle tick_timer_;
   common::Time next_compass_frame_;
 };

@@ -31,10 +31,10 @@ struct MissionConfig {
   std::optional<FloorPlan> floor_plan;  // walls and furniture: grid A*; absent = straight legs, bump-and-recover
   GridPlannerConfig planner;
   CameraMount2D camera_mount;
-  Localisation localisation = Localisation::kDeadReckoning;
+  Localisation localisation = Localisation::kSlam;
   // With kSlam: fuse each refined camera fix into the SLAM map and label from the fused mote estimate
   // (else the label is the camera's fix placed at the robot's pose).
-  bool fuse_camera = false;
+  bool fuse_camera = true;
   // The camera fix's noise for that fusion: the recogniser's distance comes from the apparent size (about
   // 15 % at 1-2 m, bench/mission), its bearing from pixels plus the mount's calibration.
   double camera_range_sigma_fraction = 0.15;
@@ -43,35 +43,36 @@ struct MissionConfig {
   // while scanning and refining), whose floor grid gives the heading modulo 90 degrees; the grid's lines run at
   // floor_grid_angle_rad in the map frame. Frames taken while turning faster than compass_max_yaw_rate are
   // not read (their lines are smeared). Off: the heading comes from odometry and ranges only.
-  bool floor_compass = false;
+  bool floor_compass = true;
   double floor_grid_angle_rad = 0.0;
   common::Time compass_period = common::Time::s(1);
   double compass_max_yaw_rate = 0.3;
   vision::FloorCompassConfig compass;
+  // Each at least; exploration and a travel or approach leg also get twice their path at cruise speed.
   common::Time explore_timeout = common::Time::s(400);
   common::Time phase_timeout = common::Time::s(90);  // travel, transfer, scan and approach each
   common::Time sleep = common::Time::s(15);  // SLEEP to the other motes in Discovery Mode
-  double search_radius_m = 1.8;     // scan from this far from the mote's radio estimate
-  double standoff_m = 1.3;          // look at the recognised object from this far
+  double search_radius_m = 1.5;     // scan from this far from the mote's radio estimate
+  double standoff_m = 1.5;          // look at the recognised object from this far
   double scan_turn_rate_rad_s = 0.6981317007977318;  // 40 deg/s
   double scan_half_width_rad = 1.9198621771937625;  // sweep +-110 degrees around the radio estimate's direction
   // A scan frame is described only if the robot's heading differs by at least this from that of every frame
   // already described in the same sweep. The sweep turns back across the estimate's direction to reach its
   // other side, and a frame of a heading already looked at, from the same place, repeats what was seen. 0 =
   // every frame.
-  double scan_frame_spacing_rad = 0.0;
-  int viewpoints = 3;               // scan positions per target before giving up
+  double scan_frame_spacing_rad = 0.08726646259971647;  // 5 degrees
+  int viewpoints = 4;               // scan positions per target before giving up
   // A target whose camera search failed is searched once more when every other target is done, if its radio
   // estimate has moved at least this far from where the failed search looked: a particle filter that
   // converged on the wrong place keeps hearing the mote while the robot visits the others, and the estimate
   // the robot first went to can be metres off. A target none of whose viewpoints could be reached is tried
   // once more then too, whatever its estimate does (TargetQueue::unreached). 0 = never retry.
-  double retry_moved_m = 0.0;
+  double retry_moved_m = 1.0;
   // A search that ended on failed sweeps from at least two viewpoints tells SLAM the mote is not within this
   // distance of the estimate the viewpoints were chosen around (RangeOnlySlam::exclude). A mote that converged
   // on the wrong place is then initialised again elsewhere, and its estimate moves far enough for the retry
   // above. 0 = never.
-  double not_seen_radius_m = 0.0;
+  double not_seen_radius_m = 1.0;
   // Stalls on the way to one viewpoint before trying the next: past a few, dead reckoning has drifted so
   // far that the plan no longer matches the walls, and pushing on only adds drift.
   int max_bumps_per_leg = 4;
@@ -79,7 +80,7 @@ struct MissionConfig {
   // or cut the goal off: it would close a passage the floor plan shows open (a door, the gap between two
   // desks), and there a stall means the pose is off by a few decimetres, not that the passage is shut. The
   // robot then tries the passage again (the stall still counts against max_bumps_per_leg). 0 = always learn; >= 0.
-  double max_learned_detour_m = 0.0;
+  double max_learned_detour_m = 5.0;
   int refine_frames = 3;            // detections averaged at the stand-off
   int refine_attempts = 10;         // frames tried there before settling for what was seen
   common::Time settle_time = common::Time::ms(600);  // after stopping, before trusting still frames
@@ -126,8 +127,8 @@ struct MissionConfig {
     v.field(c.targets, {"targets", "", {}, "names of the objects to find; empty: every smart object discovered"});
     v.field(c.localisation, {"localisation", "", {}, "the pose the mission steers by and labels from: dead_reckoning or slam"});
     v.field(c.fuse_camera, {"fuse_camera", "", {}, "with localisation slam: refined camera fixes go into the SLAM map, labels from it"});
-    v.field(c.explore_timeout, {"explore_timeout_s", "s", Range::between(1, 1e6), "exploration ends after this at the latest"});
-    v.field(c.phase_timeout, {"phase_timeout_s", "s", Range::between(1, 1e5), "travel, transfer, scan and approach each give up after this"});
+    v.field(c.explore_timeout, {"explore_timeout_s", "s", Range::between(1, 1e6), "exploration ends after this, or after twice the route at cruise speed if longer"});
+    v.field(c.phase_timeout, {"phase_timeout_s", "s", Range::between(1, 1e5), "travel, transfer, scan and approach each give up after this (a leg: or twice its path at cruise speed)"});
     v.field(c.sleep, {"sleep_s", "s", Range::between(0, 3600), "SLEEP sent to the other motes in Discovery Mode (covers the transfer)"});
     v.field(c.search_radius_m, {"search_radius_m", "m", Range::between(0.5, 10), "scan from this far from the mote's radio estimate"});
     v.field(c.standoff_m, {"standoff_m", "m", Range::between(0.5, 5), "look at the recognised object from this far"});

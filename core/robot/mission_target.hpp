@@ -52,6 +52,9 @@ struct Mission::Target {
 
 // The extractor for the camera's frames of a cloud of method `m` (mission.cpp).
 std::unique_ptr<vision::FeatureExtractor> frame_extractor(vision::Method m, int max_features);
+// The time a phase driving `path` from `from` may take: at_least, or twice the path at cruise speed (mission.cpp).
+common::Time drive_allowance(common::Time at_least, common::Point2D from, const std::vector<common::Point2D>& path,
+                             double cruise_speed_mps);
 
 namespace mission_text {
 

@@ -36,7 +36,13 @@ void Mission::choose_target() {
     }
     command(0, 0);
     set_phase(MissionPhase::kDone);
-    emit(Event::kComplete, 0, std::to_string(labels_.size()) + " objects labelled");
+    // Whatever was not labelled is named with why, so a mission that ends early says so.
+    std::string detail = std::to_string(labels_.size()) + " objects labelled";
+    for (const auto& [id, why] : given_up_) {
+      const bool labelled = std::any_of(labels_.begin(), labels_.end(), [&](const ObjectLabel& l) { return l.mote_id == id; });
+      if (!labelled) detail += "; mote " + std::to_string(id) + " given up: " + why.reason;
+    }
+    emit(Event::kComplete, 0, detail);
     return;
   }
   const std::uint16_t best = next->id;
@@ -104,6 +110,12 @@ void Mission::give_up(const std::string& reason, bool search_failed) {
   if (target_ && search_failed && target_->failed_sweeps == 0) queue_.unreached(id);
   else if (target_ && search_failed) queue_.search_failed(id, target_->ring_centre);
   else if (target_) queue_.done(id);
+  if (target_) {
+    const GiveUpKind kind = !search_failed              ? GiveUpKind::kTransfer
+                            : target_->failed_sweeps == 0 ? GiveUpKind::kUnreachable
+                                                          : GiveUpKind::kNotSeen;
+    given_up_[id] = {kind, reason, target_->coarse};
+  }
   emit(Event::kGaveUp, id, reason);
   command(0, 0);
   choose_target();

@@ -50,6 +50,8 @@ bool Mission::drive_to(Point2D goal) {
 // A leg is the exploration route's follower settings on a new, open path.
 void Mission::start_leg(std::vector<Point2D> path) {
   WaypointFollowerConfig leg = config_.explore.route;
+  const Pose2D here = pose();
+  leg_allowance_ = drive_allowance(config_.phase_timeout, {here.x, here.y}, path, leg.cruise_speed_mps);
   leg.waypoints = std::move(path);
   leg.loop = false;
   leg_.emplace(std::move(leg));

@@ -50,7 +50,7 @@ struct CameraConfig {
   double hfov_deg = 90.0;
   double k1 = 0.0, k2 = 0.0;  // radial distortion (OpenCV model), applied as a remap of the ideal image
   MountPose mount;
-  double frame_rate_hz = 15.0;
+  double frame_rate_hz = 4.0;  // what the robot can describe: a MoBIF extraction takes about 70 ms
   ExposurePolicy exposure;
   SensorConfig sensor;
   MotionBlurConfig blur;

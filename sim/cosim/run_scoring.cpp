@@ -1,7 +1,9 @@
 #include "sim/cosim/run_scoring.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "sim/cosim/object_outcome.hpp"
 #include "sim/cosim/radio_report.hpp"
 #include "sim/cosim/run_recorder.hpp"
 #include "sim/cosim/run_rig.hpp"
@@ -9,6 +11,33 @@
 namespace smartobj::sim::cosim {
 
 RunScoring::RunScoring(const scenario::Scenario& s) : scenario_(s), motes_(s) {}
+
+// Each object's outcome (object_outcome.hpp) beside its figures, and their counts in the mission summary.
+void RunScoring::add_outcomes(const core::robot::Mission& mission, const std::vector<core::robot::ObjectLabel>& labels,
+                              nlohmann::ordered_json& objects, nlohmann::ordered_json& summary) const {
+  std::map<std::string, int> counts;
+  for (ObjectOutcome o : kAllOutcomes) counts[to_string(o)] = 0;
+  const auto& motes = mission.explorer().discovery().motes();
+  for (auto& j : objects) {
+    const auto id = j["mote_id"].get<std::uint16_t>();
+    const scenario::SceneObject* object = nullptr;
+    for (const auto& o : scenario_.objects)
+      if (o.mote_id == id) object = &o;
+    ObjectFacts facts;
+    const auto mote = motes.find(id);
+    facts.discovered = mote != motes.end() && mote->second.replied;
+    facts.labelled = std::any_of(labels.begin(), labels.end(), [&](const auto& l) { return l.mote_id == id; });
+    facts.correct = j["correct"].get<bool>();
+    facts.placed_right = j["placed_right"].get<bool>();
+    if (const auto g = mission.given_up().find(id); g != mission.given_up().end()) facts.given_up = g->second;
+    const char* outcome = to_string(object_outcome(*object, facts));
+    j["outcome"] = outcome;
+    ++counts[outcome];
+  }
+  nlohmann::ordered_json out;
+  for (ObjectOutcome o : kAllOutcomes) out[to_string(o)] = counts[to_string(o)];
+  summary["outcomes"] = std::move(out);
+}
 
 void RunScoring::score_camera(const core::robot::ObjectLabel& l, core::common::Time now, const world::World& world,
                               const core::io::Trajectory& truth) {
@@ -54,6 +83,7 @@ void RunScoring::write_metrics(nlohmann::ordered_json& m, const RunRig& rig, con
     m["mission"] = mission_summary_json(m["objects"], counts, mission->done(),
                                         (mission_end_ ? *mission_end_ : rig.sim.now()).seconds());
     m["mission"]["frames_described"] = mission->frames_described();
+    add_outcomes(*mission, labels, m["objects"], m["mission"]);
   }
 }
 

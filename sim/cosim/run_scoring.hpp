@@ -37,6 +37,9 @@ class RunScoring {
   void write_metrics(nlohmann::ordered_json& m, const RunRig& rig, const RunRecorder& recorder) const;
 
  private:
+  void add_outcomes(const core::robot::Mission& mission, const std::vector<core::robot::ObjectLabel>& labels,
+                    nlohmann::ordered_json& objects, nlohmann::ordered_json& summary) const;
+
   const scenario::Scenario& scenario_;
   MoteScoring motes_;
   SightingsInTruth sightings_;  // by mote: see score_camera

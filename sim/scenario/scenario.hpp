@@ -102,7 +102,7 @@ struct Robot {
   double max_wheel_accel_mps2 = 1.0;
   int encoder_ticks_per_rev = 500;
   OdometryError odometry_error;
-  Mount camera_mount{0.15, 0.0, 0.45, 0.0, 0.0};
+  Mount camera_mount{0.15, 0.0, 1.0, 0.0, -0.17453292519943295};  // on a mast, 10 degrees down
   Mount mote_mount{0.0, 0.0, 0.40, 0.0, 0.0};
   SourceLocation where;  // of robot.start, for errors found later
 };
@@ -110,7 +110,7 @@ struct Robot {
 // The route the robot explores by: its waypoints and how it follows them (core/robot/waypoint_follower.hpp).
 struct Route : core::robot::WaypointFollowerConfig {
   // The pose the robot follows the route by (core/robot/explorer.hpp).
-  core::robot::Localisation localisation = core::robot::Localisation::kDeadReckoning;
+  core::robot::Localisation localisation = core::robot::Localisation::kSlam;
   SourceLocation where;
 
   static constexpr const char* kDefinedIn = "sim/scenario/scenario.hpp";
@@ -130,7 +130,7 @@ struct Outputs {
 };
 
 struct Run {
-  double duration_s = 600.0;
+  double duration_s = 3600.0;  // a cap: a run ends when its mission is done (or its route, without one)
   double physics_step_s = 0.01;
   double odometry_rate_hz = 50.0;
   double controller_rate_hz = 20.0;
@@ -143,9 +143,16 @@ struct Run {
 struct Slam : core::slam::RangeOnlySlamConfig {
   // The filter knows the walls and their materials' losses (core/ranging/wall_loss_model.hpp): the building's
   // plan, as a floor plan is given to the mission's planner. False: the paper's free-space model.
-  bool wall_losses = false;
+  bool wall_losses = true;
   std::string calibration_file;  // distance_m,sigma_m CSV (absolute); empty = analytic from sigma_db
   SourceLocation where;
+
+  // A building's filter expects shadowing correlated over the default channel's 2 m (radio.channel) and tracks
+  // it per link; on the office, against packets assumed independent: coarse error -0.26 m over 20 paired seeds.
+  Slam() {
+    shadowing_decorrelation_m = 2.0;
+    track_shadowing = true;
+  }
 
   static constexpr const char* kDefinedIn = "sim/scenario/scenario.hpp";
   template <class Self, class V>
@@ -159,9 +166,9 @@ struct Slam : core::slam::RangeOnlySlamConfig {
 // How each smart object's manufacturer built the descriptor cloud stored in its mote (PAPER.md 4.2).
 struct DescriptorConfig {
   core::vision::Method method = core::vision::Method::kMobif;
-  std::vector<double> distances_m{1.0, 3.0, 5.0};
+  std::vector<double> distances_m{1.0, 1.4, 2.0};
   double step_rad = 0.5235987755982988;  // 30 degrees between reference views
-  std::size_t budget_bytes = 32 * 1024;  // of a 1 MB flash: the transfer time, not the flash, is the limit
+  std::size_t budget_bytes = 96 * 1024;  // of a 1 MB flash: the transfer time, not the flash, is the limit
 
   static constexpr const char* kDefinedIn = "sim/scenario/scenario.hpp";
   template <class Self, class V>

@@ -49,6 +49,18 @@ inline MissionConfig basic_config() {
   c.method = vision::Method::kSift;
   c.explore_timeout = Time::s(60);
   c.phase_timeout = Time::s(40);
+  // The mechanisms under test on their own: steered and labelled by dead reckoning (the fake world's odometry
+  // is exact), no floor compass or camera fusion, no retries, exclusions or passage probes unless a test asks.
+  c.localisation = Localisation::kDeadReckoning;
+  c.fuse_camera = false;
+  c.floor_compass = false;
+  c.search_radius_m = 1.8;
+  c.standoff_m = 1.3;
+  c.scan_frame_spacing_rad = 0.0;
+  c.viewpoints = 3;
+  c.retry_moved_m = 0.0;
+  c.not_seen_radius_m = 0.0;
+  c.max_learned_detour_m = 0.0;
   return c;
 }
 

@@ -87,9 +87,9 @@ using smartobj::test::slurp;
 TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
   const fs::path dir = fs::temp_directory_path() / "smartobj-cli-replay-fused";
   fs::remove_all(dir);
-  ASSERT_NE(slurp("scenarios/office.yaml").find("\n  fuse_camera: true\n"), std::string::npos)
-      << "office.yaml no longer fuses camera fixes: give this test a scenario that does";
   ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 3 --duration 130 --out " + (dir / "run").string()).exit_code, 0);
+  ASSERT_NE(slurp(dir / "run" / "scenario.yaml").find("\n  fuse_camera: true\n"), std::string::npos)
+      << "the office mission no longer fuses camera fixes: give this test a scenario that does";
   const std::string log = slurp(dir / "run" / "replay.csv");
   ASSERT_NE(log.find("\ncamera_fix,"), std::string::npos) << "no camera fix in 130 s: the test proves nothing";
   EXPECT_NE(log.find("\nheading_fix,"), std::string::npos) << "office.yaml's floor compass logged no heading fix";
@@ -122,9 +122,13 @@ TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
 TEST(Cli, AFailedSearchExcludesThePlaceAndTheReplayStillReproducesTheMap) {
   const fs::path dir = fs::temp_directory_path() / "smartobj-cli-replay-excluded";
   fs::remove_all(dir);
-  ASSERT_NE(slurp("scenarios/office.yaml").find("\n  not_seen_radius_m: 1\n"), std::string::npos)
-      << "office.yaml no longer excludes failed searches: give this test a scenario that does";
-  ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 4 --duration 345 --out " + (dir / "run").string()).exit_code, 0);
+  // Explored by dead reckoning, as when this seed was found to show a failed search.
+  ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 4 --duration 345 --set route.localisation=dead_reckoning --out " +
+                     (dir / "run").string())
+                .exit_code,
+            0);
+  ASSERT_NE(slurp(dir / "run" / "scenario.yaml").find("\n  not_seen_radius_m: 1\n"), std::string::npos)
+      << "the office mission no longer excludes failed searches: give this test a scenario that does";
   EXPECT_NE(slurp(dir / "run" / "events.jsonl").find("\"type\":\"mission_excluded\",\"mote\":8,"), std::string::npos);
   const std::string log = slurp(dir / "run" / "replay.csv");
   ASSERT_NE(log.find("\nexclusion,"), std::string::npos) << "no exclusion in 345 s: the test proves nothing";

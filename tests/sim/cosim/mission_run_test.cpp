@@ -105,11 +105,13 @@ TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
   scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
   ASSERT_TRUE(s.mission);
   ASSERT_GT(s.mission->max_learned_detour_m, 0.0);
-  // The stall needs the drift of a robot without the floor compass (with it the pose is right in the door),
+  // The stall needs the drift of a robot without the floor compass, exploring by dead reckoning (with the
+  // compass the pose is right in the door),
   // and the map of a filter with variances inflated for the correlated shadowing instead of the shadowing
   // tracked, motes still initialising placed at their clouds: the door logic is the same either way, and with
   // these settings seed 3 stalls in a door.
   s.mission->floor_compass = false;
+  s.route.localisation = core::robot::Localisation::kDeadReckoning;
   s.slam.track_shadowing = false;
   s.slam.sigma_db = 5.0;
   s.slam.shadowing_decorrelation_m = 1.0;

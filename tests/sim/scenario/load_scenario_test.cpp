@@ -34,7 +34,7 @@ TEST(LoadScenario, MinimalScenarioTakesEveryDefault) {
   EXPECT_EQ(s.robot.encoder_ticks_per_rev, 500);
   EXPECT_EQ(s.robot.odometry_error.wheel_base_scale, 1.0);
   EXPECT_EQ(s.robot.odometry_error.wheel_sigma_per_sqrt_m, 0.0);
-  EXPECT_EQ(s.robot.camera_mount.z_m, 0.45);
+  EXPECT_EQ(s.robot.camera_mount.z_m, Robot{}.camera_mount.z_m);
   EXPECT_EQ(s.robot.mote_mount.z_m, 0.40);
   EXPECT_EQ(s.route.cruise_speed_mps, 0.4);
   EXPECT_EQ(s.run.duration_s, defaults_run.duration_s);
@@ -88,7 +88,7 @@ TEST(LoadScenario, DegreesBecomeRadiansAndAnglesAreWrapped) {
   EXPECT_EQ(s.furniture[0].pose.theta, -0.25);  // radians are taken as they are
   EXPECT_NEAR(s.robot.camera_mount.pitch, -10.0 * kPi / 180.0, 1e-15);
   EXPECT_EQ(s.robot.camera_mount.yaw, 0.1);
-  EXPECT_EQ(s.robot.camera_mount.z_m, 0.45);  // unspecified mount fields keep their defaults
+  EXPECT_EQ(s.robot.camera_mount.z_m, Robot{}.camera_mount.z_m);  // unspecified mount fields keep their defaults
 }
 
 TEST(LoadScenario, RelativeTextureFileResolvesAgainstTheScenarioFolder) {

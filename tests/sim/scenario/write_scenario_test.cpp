@@ -208,7 +208,7 @@ TEST(WriteScenario, WritesDefaultsAndRadians) {
   // Defaults are spelled out, not left implicit.
   EXPECT_NE(text.find("wheel_base_m: 0.33\n"), std::string::npos) << text;
   EXPECT_NE(text.find("physics_step_s: 0.01\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("camera_mount: {x_m: 0.15, y_m: 0, z_m: 0.45, yaw: 0, pitch: 0}"), std::string::npos) << text;
+  EXPECT_NE(text.find("camera_mount: {x_m: 0.15, y_m: 0, z_m: 1, yaw: 0, pitch: -0.17453292519943295}"), std::string::npos) << text;
   EXPECT_NE(text.find("\"drywall\": {loss_db: 4}"), std::string::npos) << text;
   // No route was given, so none is written (the loader wants at least one waypoint in a route).
   EXPECT_EQ(text.find("route:"), std::string::npos) << text;

@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""The generalisation benchmark's tables: one row per building, the failure table and the acceptance figures.
+
+Reads every runs.csv under the folder given (the batches bench/mission/generalisation.sh writes: one per
+scenario of the family, one for the generated buildings with a variant per generator seed) and prints Markdown.
+A run's outcomes are its metrics.json `mission.outcomes` counts (sim/cosim/object_outcome.hpp).
+"""
+import csv
+import statistics
+import sys
+from pathlib import Path
+
+OUTCOMES = ["found", "misplaced", "wrong_object", "never_discovered", "radio_off", "unreachable",
+            "not_recognised", "no_descriptors", "timed_out"]
+
+
+def number(row, key):
+    text = row.get(key, "")
+    return float(text) if text not in ("", None) else None
+
+
+def mean(values):
+    values = [v for v in values if v is not None]
+    return sum(values) / len(values) if values else None
+
+
+def fmt(v, digits=2):
+    return "-" if v is None else f"{v:.{digits}f}"
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: generalisation_table.py DIR")
+    root = Path(sys.argv[1])
+    tables = sorted(root.rglob("runs.csv"))
+    if not tables:
+        sys.exit(f"{root}: no runs.csv found (run bench/mission/generalisation.sh first)")
+    buildings = {}  # name -> rows
+    for table in tables:
+        batch = table.parent.relative_to(root).as_posix()
+        with table.open(newline="") as f:
+            for row in csv.DictReader(f):
+                name = batch if row["variant"] in ("", "base") else f"{batch} {row['variant']}"
+                buildings.setdefault(name, []).append(row)
+
+    print("| building | runs | objects | correct | found | false labels | coarse m | refined m | collisions (median) | mission s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    all_rows = []
+    for name, rows in buildings.items():
+        all_rows += rows
+        objects = sum(number(r, "mission.objects") or 0 for r in rows)
+        correct = sum(number(r, "mission.correct") or 0 for r in rows)
+        found = sum(number(r, "mission.outcomes.found") or 0 for r in rows)
+        false_labels = sum(number(r, "false_labels") or 0 for r in rows)
+        collisions = statistics.median(number(r, "collisions") or 0 for r in rows)
+        print(f"| {name} | {len(rows)} | {objects:.0f} | {correct:.0f} | {found:.0f} | {false_labels:.0f} | "
+              f"{fmt(mean(number(r, 'mission.mean_coarse_error_m') for r in rows))} | "
+              f"{fmt(mean(number(r, 'mission.mean_refined_error_m') for r in rows), 3)} | {collisions:.0f} | "
+              f"{fmt(mean(number(r, 'mission.time_s') for r in rows), 0)} |")
+
+    objects = sum(number(r, "mission.objects") or 0 for r in all_rows)
+    print("\n| outcome | objects | share |")
+    print("|---|---|---|")
+    for outcome in OUTCOMES:
+        n = sum(number(r, f"mission.outcomes.{outcome}") or 0 for r in all_rows)
+        print(f"| {outcome} | {n:.0f} | {100 * n / objects if objects else 0:.1f} % |")
+
+    correct = sum(number(r, "mission.correct") or 0 for r in all_rows)
+    print(f"\nover {len(all_rows)} runs, {objects:.0f} smart objects: "
+          f"{100 * correct / objects if objects else 0:.1f} % recognised and associated correctly; "
+          f"false labels {sum(number(r, 'false_labels') or 0 for r in all_rows):.0f}; "
+          f"mean coarse {fmt(mean(number(r, 'mission.mean_coarse_error_m') for r in all_rows))} m; "
+          f"mean refined {fmt(mean(number(r, 'mission.mean_refined_error_m') for r in all_rows), 3)} m; "
+          f"median collisions {statistics.median(number(r, 'collisions') or 0 for r in all_rows):.0f}")
+
+
+if __name__ == "__main__":
+    main()
