@@ -17,5 +17,6 @@ void add_render_command(CLI::App& app, CommandResult& result);
 void add_replay_command(CLI::App& app, CommandResult& result);
 void add_cloud_command(CLI::App& app, CommandResult& result);
 void add_schema_command(CLI::App& app, CommandResult& result);
+void add_generate_command(CLI::App& app, CommandResult& result);
 
 }  // namespace smartobj::sim::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   add_replay_command(app, result);
   add_cloud_command(app, result);
   add_schema_command(app, result);
+  add_generate_command(app, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

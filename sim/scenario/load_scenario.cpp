@@ -39,7 +39,7 @@ Scenario load_text(const std::string& yaml, const std::string& file, const LoadC
   } catch (const YAML::ParserException& e) {
     throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
   }
-  return parse_document(root, ctx);
+  return parse_document(expand_generator(root, ctx), ctx);
 }
 
 }  // namespace

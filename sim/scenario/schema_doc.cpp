@@ -5,6 +5,7 @@
 
 #include "core/common/config_text.hpp"
 #include "core/slam/range_only_slam.hpp"
+#include "sim/generator/generator_config.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace smartobj::sim::scenario {
@@ -52,6 +53,8 @@ std::string scenario_keys_markdown() {
   out += "\n### `discovery:`\n\n" + table("discovery.", discovery);
   out += "\n### `slam:`\n\n" + table("slam.", slam);
   out += "\n### `mission:`\n\n" + table("mission.", mission);
+  const generator::GeneratorConfig generator;
+  out += "\n### `generator:`\n\n" + table("generator.", generator);
   return out + "\n";
 }
 

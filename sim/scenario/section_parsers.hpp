@@ -36,6 +36,9 @@ void parse_discovery(const YAML::Node& node, const ParseContext& ctx, core::robo
 void parse_camera(const YAML::Node& node, const ParseContext& ctx, camera::CameraConfig& out);
 void parse_mission(const YAML::Node& node, const ParseContext& ctx, Mission& out);
 void parse_lighting(const YAML::Node& node, const ParseContext& ctx, camera::Lighting& out);
+// A file with a generator: section as the generated scenario with the file's other sections laid over it;
+// any other file as it is (sim/scenario/expand_generator.cpp).
+YAML::Node expand_generator(const YAML::Node& root, const ParseContext& ctx);
 // Checks that need the whole scenario: ids, names, things inside the bounds, known materials.
 void check_consistency(const Scenario& scenario, const ParseContext& ctx);
 

@@ -1,0 +1,57 @@
+// The `generator:` section: a scenario file that names a building by its generator settings instead of giving
+// world, objects and robot. The generated text is the base; every other section of the file is laid over it,
+// mapping by mapping (a key of the file replaces the generated one; nested mappings merge), so
+// `run: {duration_s: 60}` keeps the generated seed and `mission: {viewpoints: 2}` the generated mission.
+#include "sim/generator/generate_scenario.hpp"
+#include "sim/scenario/field_yaml.hpp"
+#include "sim/scenario/section_parsers.hpp"
+
+namespace smartobj::sim::scenario {
+
+namespace {
+
+// Adds to `file` (the user's nodes, which keep their locations for messages) what `generated` has and it lacks.
+void fill_from(YAML::Node file, const YAML::Node& generated) {
+  for (const auto& kv : generated) {
+    const std::string key = kv.first.Scalar();
+    const YAML::Node& const_file = file;
+    const YAML::Node mine = const_file[key];
+    if (!mine.IsDefined()) file[key] = kv.second;
+    else if (mine.IsMap() && kv.second.IsMap()) fill_from(file[key], kv.second);
+  }
+}
+
+}  // namespace
+
+YAML::Node expand_generator(const YAML::Node& root, const ParseContext& ctx) {
+  if (!root.IsMap()) return root;
+  const YAML::Node section = root["generator"];
+  if (!section.IsDefined()) return root;
+  for (const char* key : {"world", "objects"})
+    if (root[key].IsDefined())
+      throw ScenarioError(location_of(root[key], ctx.file), std::string(key) +
+                                                                ": a scenario with a generator: section gets its world, "
+                                                                "objects and robot from the generator; give generator "
+                                                                "or world and objects, not both");
+  generator::GeneratorConfig config;
+  if (!section.IsNull()) {
+    MapReader map(section, "generator", ctx.file);
+    read_fields(map, config);
+    map.finish();
+  }
+  std::string text;
+  try {
+    text = generator::generate_scenario(config);
+  } catch (const generator::GeneratorError& e) {
+    throw ScenarioError(location_of(section, ctx.file), std::string("generator: ") + e.what());
+  }
+  YAML::Node generated = YAML::Load(text);
+  generated.remove("name");  // the scenario is named after its own file, not after the seed
+  // The file's own tree (a handle to it: its nodes keep their locations), without the section.
+  YAML::Node out = root;
+  out.remove("generator");
+  fill_from(out, generated);
+  return out;
+}
+
+}  // namespace smartobj::sim::scenario
