@@ -140,6 +140,37 @@ std::string set_by_emitting(const std::string& text, const std::vector<std::stri
   return std::string(out.c_str()) + "\n";
 }
 
+// "A..B" (integers, A <= B) as its values A, A+1, ..., B; any other value as itself. Seeds and counts are swept
+// this way (--vary generator.seed=1..30) without listing thirty values.
+constexpr long long kMaxRangeValues = 10000;
+
+bool parse_integer(const std::string& text, long long& out) {
+  if (text.empty()) return false;
+  std::size_t used = 0;
+  try {
+    out = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used == text.size();
+}
+
+void append_value(const std::string& flag_text, const std::string& v, std::vector<std::string>& values) {
+  const std::size_t dots = v.find("..");
+  if (dots == std::string::npos || v.front() == '[' || v.front() == '{') {
+    values.push_back(v);
+    return;
+  }
+  long long a = 0, b = 0;
+  if (!parse_integer(v.substr(0, dots), a) || !parse_integer(v.substr(dots + 2), b))
+    throw UsageError("--vary " + flag_text + ": '" + v + "': a range is two integers, A..B (e.g. 1..30)");
+  if (b < a) throw UsageError("--vary " + flag_text + ": '" + v + "': the range ends before it starts");
+  if (b - a + 1 > kMaxRangeValues)
+    throw UsageError("--vary " + flag_text + ": '" + v + "': " + std::to_string(b - a + 1) + " values; at most " +
+                     std::to_string(kMaxRangeValues));
+  for (long long x = a; x <= b; ++x) values.push_back(std::to_string(x));
+}
+
 }  // namespace
 
 VarySpec parse_vary(const std::string& text) {
@@ -156,16 +187,20 @@ VarySpec parse_vary(const std::string& text) {
     if (c == '[' || c == '{') ++depth;
     if (c == ']' || c == '}') --depth;
     if (c == ',' && depth == 0) {
-      spec.values.push_back(cur);
+      if (cur.empty()) throw UsageError("--vary " + text + ": empty value (expected KEY=V1,V2,...)");
+      append_value(text, cur, spec.values);
       cur.clear();
     } else {
       cur += c;
     }
   }
-  spec.values.push_back(cur);
+  if (cur.empty()) throw UsageError("--vary " + text + ": empty value (expected KEY=V1,V2,...)");
+  append_value(text, cur, spec.values);
+  if (spec.values.size() > static_cast<std::size_t>(kMaxRangeValues))
+    throw UsageError("--vary " + text + ": " + std::to_string(spec.values.size()) + " values; at most " +
+                     std::to_string(kMaxRangeValues));
   std::set<std::string> seen;
   for (const std::string& v : spec.values) {
-    if (v.empty()) throw UsageError("--vary " + text + ": empty value (expected KEY=V1,V2,...)");
     if (!seen.insert(v).second) throw UsageError("--vary " + text + ": value '" + v + "' is listed twice");
   }
   return spec;

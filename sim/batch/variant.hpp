@@ -30,6 +30,7 @@ struct Variant {
 };
 
 // "KEY=V1,V2,...": commas inside [] or {} do not split, so list values work ("robot.start=[1,2]" is one value).
+// A value A..B (integers, A <= B, at most 10000 of them) stands for A, A+1, ..., B: "generator.seed=1..30".
 VarySpec parse_vary(const std::string& text);
 // Cartesian product, the first --vary outermost; no specs gives the single variant "base".
 std::vector<Variant> expand_variants(const std::vector<VarySpec>& specs);

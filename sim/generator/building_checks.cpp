@@ -217,7 +217,9 @@ std::vector<std::string> check_building(const Building& b, const CheckOptions& o
   check_start(b, opt, problems);
   core::robot::GridPlannerConfig pc;
   pc.resolution_m = opt.cell_m;
-  pc.clearance_m = opt.clearance_m;
+  // A micrometre of slack: a cell exactly at the clearance (centimetre geometry, cells on a 5 cm offset) is free
+  // whatever the last bits of the numbers, so the file's geometry and the generator's give the same verdict.
+  pc.clearance_m = opt.clearance_m - 1e-6;
   const core::robot::GridPlanner planner(floor_plan(b), pc);
   const Reach reach = flood_fill(b, planner, opt, problems);
   if (reach.reached.empty() || std::none_of(reach.reached.begin(), reach.reached.end(), [](char c) { return c; }))

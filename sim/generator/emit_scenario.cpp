@@ -36,7 +36,9 @@ void dim_lighting(std::ostringstream& out, const Building& b) {
 
 std::string number(double v) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f", round_cm(v) == 0.0 ? 0.0 : round_cm(v));
+  // Millimetres: the centre of a centimetre rectangle is exact, so the file holds the checked geometry.
+  const double mm = std::round(v * 1000.0) / 1000.0;
+  std::snprintf(buf, sizeof buf, "%.3f", mm == 0.0 ? 0.0 : mm);
   std::string s = buf;
   while (s.back() == '0') s.pop_back();
   if (s.back() == '.') s.pop_back();

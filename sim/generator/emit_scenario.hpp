@@ -1,5 +1,5 @@
 #pragma once
-// A generated building as scenario YAML: fixed number formatting (centimetres, no exponent) and a fixed key
+// A generated building as scenario YAML: fixed number formatting (millimetres, no exponent) and a fixed key
 // order, so the text depends on nothing but the building and the config.
 #include <string>
 
@@ -8,7 +8,7 @@
 
 namespace smartobj::sim::generator {
 
-// "1.2", "14", "0.75": at most two decimals, trailing zeros dropped.
+// "1.2", "14", "0.755": at most three decimals, trailing zeros dropped.
 std::string number(double v);
 
 std::string emit_scenario(const Building& b, const GeneratorConfig& config, const std::string& header);

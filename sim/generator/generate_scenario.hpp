@@ -26,6 +26,8 @@ Building generate_building(const GeneratorConfig& config);
 
 // The building as a scenario file, with a header saying how it was generated.
 std::string generate_scenario(const GeneratorConfig& config);
+// The same text for a building already generated from `config`.
+std::string scenario_text(const Building& b, const GeneratorConfig& config);
 
 // The command line that generates the same file ("smartobj generate --seed 7 --size 14x9 ...").
 std::string generate_command(const GeneratorConfig& config);

@@ -36,6 +36,27 @@ TEST(Vary, RejectsMalformedFlagsNamingThem) {
   EXPECT_THROW(expand_variants({parse_vary("a.b=1"), parse_vary("a.b=2")}), UsageError);
 }
 
+TEST(Vary, IntegerRangesExpandInOrderBesideListedValues) {
+  const VarySpec spec = parse_vary("generator.seed=1..4,10,-2..-1");
+  EXPECT_EQ(spec.key, "generator.seed");
+  EXPECT_EQ(spec.values, (std::vector<std::string>{"1", "2", "3", "4", "10", "-2", "-1"}));
+  EXPECT_EQ(parse_vary("generator.seed=7..7").values, (std::vector<std::string>{"7"}));
+  EXPECT_EQ(parse_vary("generator.seed=1..10000").values.size(), 10000u);
+  // A list value keeps its dots: it is one value, not a range.
+  EXPECT_EQ(parse_vary("robot.start=[1..2]").values, (std::vector<std::string>{"[1..2]"}));
+}
+
+TEST(Vary, RejectsBackwardNonIntegerAndHugeRanges) {
+  EXPECT_NE(message_of("generator.seed=5..1").find("ends before it starts"), std::string::npos);
+  EXPECT_NE(message_of("generator.seed=1.5..3").find("two integers"), std::string::npos);
+  EXPECT_NE(message_of("generator.seed=1..x").find("two integers"), std::string::npos);
+  EXPECT_NE(message_of("generator.seed=..3").find("two integers"), std::string::npos);
+  EXPECT_NE(message_of("generator.seed=1..10001").find("at most 10000"), std::string::npos);
+  EXPECT_NE(message_of("generator.seed=1..6000,7000..12000").find("at most 10000"), std::string::npos);
+  // A range that repeats a listed value is a value listed twice.
+  EXPECT_NE(message_of("generator.seed=1..3,2").find("listed twice"), std::string::npos);
+}
+
 TEST(Vary, CartesianProductFirstFlagOutermostWithStableNames) {
   const auto v = expand_variants({parse_vary("a.x=1,2"), parse_vary("b=p,q")});
   ASSERT_EQ(v.size(), 4u);
