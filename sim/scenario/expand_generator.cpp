@@ -27,12 +27,13 @@ YAML::Node expand_generator(const YAML::Node& root, const ParseContext& ctx) {
   if (!root.IsMap()) return root;
   const YAML::Node section = root["generator"];
   if (!section.IsDefined()) return root;
-  for (const char* key : {"world", "objects"})
-    if (root[key].IsDefined())
-      throw ScenarioError(location_of(root[key], ctx.file), std::string(key) +
-                                                                ": a scenario with a generator: section gets its world, "
-                                                                "objects and robot from the generator; give generator "
-                                                                "or world and objects, not both");
+  for (const auto& kv : root) {
+    const std::string key = kv.first.Scalar();
+    if (key == "world" || key == "objects")
+      throw ScenarioError(location_of(kv.first, ctx.file),
+                          key + ": given beside generator:, which makes the building's world and objects; give "
+                                "either generator or world and objects, not both");
+  }
   generator::GeneratorConfig config;
   if (!section.IsNull()) {
     MapReader map(section, "generator", ctx.file);

@@ -1,3 +1,3 @@
 smartobj_test(sim_scenario_tests
-  SOURCES malformed_scenarios_test.cpp load_scenario_test.cpp write_scenario_test.cpp schema_doc_test.cpp
+  SOURCES malformed_scenarios_test.cpp load_scenario_test.cpp write_scenario_test.cpp schema_doc_test.cpp generator_section_test.cpp
   LIBS smartobj::sim_scenario)

@@ -187,6 +187,8 @@ TEST(WriteScenario, OfficeRoundTripsExactly) { check_round_trip("scenarios/offic
 TEST(WriteScenario, MinimalRoundTripsExactly) { check_round_trip("tests/sim/scenario/valid/minimal.yaml"); }
 TEST(WriteScenario, TexturedRoundTripsExactly) { check_round_trip("tests/sim/scenario/valid/textured.yaml"); }
 TEST(WriteScenario, MissionAndCameraRoundTripExactly) { check_round_trip("tests/sim/scenario/valid/mission.yaml"); }
+// A generator: section is written out as the building it expanded to: the resolved file needs no generator.
+TEST(WriteScenario, GeneratedBuildingRoundTripsExactly) { check_round_trip("scenarios/generated.yaml"); }
 
 TEST(WriteScenario, IsDeterministicAndCarriesProvenanceInAComment) {
   const Scenario s = load_scenario("scenarios/office.yaml");
