@@ -18,6 +18,7 @@ namespace {
 
 struct GenerateArgs {
   generator::GeneratorConfig config;
+  long long seed = 0;  // signed, so that a negative seed is refused rather than wrapped
   std::string size;
   std::string lighting = "normal";
   std::string out;
@@ -59,6 +60,7 @@ int write_atomically(const std::filesystem::path& path, const std::string& text)
 
 int run_generate(GenerateArgs& args) {
   generator::GeneratorConfig& c = args.config;
+  c.seed = static_cast<std::size_t>(args.seed);
   if (!args.size.empty() && !parse_size(args.size, c.width_m, c.height_m)) {
     std::cerr << "generate: error: --size " << args.size << ": expected WIDTHxHEIGHT in metres (e.g. 14x9)\n";
     return kExitUsage;
@@ -93,7 +95,7 @@ int run_generate(GenerateArgs& args) {
 void add_generate_command(CLI::App& app, CommandResult& result) {
   auto args = std::make_shared<GenerateArgs>();
   CLI::App* cmd = app.add_subcommand("generate", "Write a seeded building (rooms, doors, furniture, objects) as a scenario file");
-  cmd->add_option("--seed", args->config.seed, "The building's seed")->required();
+  cmd->add_option("--seed", args->seed, "The building's seed (an integer >= 0)")->required()->check(CLI::NonNegativeNumber);
   cmd->add_option("--size", args->size, "WIDTHxHEIGHT in metres (default 14x9)");
   cmd->add_option("--rooms", args->config.rooms, "Rooms (default 4)");
   cmd->add_option("--objects", args->config.objects, "Smart objects, at most 12 (default 8)");

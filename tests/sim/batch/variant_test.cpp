@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "sim/batch/load_variant.hpp"
@@ -114,6 +115,19 @@ int line_of(const std::string& path, const std::string& needle) {
   for (int n = 1; std::getline(in, line); ++n)
     if (line.find(needle) != std::string::npos) return n;
   return -1;
+}
+
+TEST(LoadVariant, AGeneratorSeedSweepGivesOneBuildingPerSeed) {
+  std::set<double> starts;
+  for (const std::string& seed : parse_vary("generator.seed=1..3").values) {
+    const scenario::Scenario s = load_variant("scenarios/generated.yaml", {{"generator.seed", seed}}, {});
+    EXPECT_EQ(s.name, "generated");
+    starts.insert(s.robot.start.x * 1000 + s.robot.start.y);
+  }
+  EXPECT_EQ(starts.size(), 3u);
+  // Other generator settings, absent from the file, are added to its section.
+  const scenario::Scenario two = load_variant("scenarios/generated.yaml", {{"generator.rooms", "2"}}, {});
+  EXPECT_EQ(two.walls.size(), 1u + 2u);
 }
 
 TEST(LoadVariant, ABadValueIsReportedAtItsLineInTheOriginalFile) {
