@@ -20,7 +20,7 @@ double duration_s(const GeneratorConfig& c) {
 }
 
 // Dim: ceiling lights on a grid of about 4 m (at most 8, the renderer's limit) at under half the default
-// intensity, little ambient light and a tenth of the photometric scale (longer exposures, more gain, more noise).
+// intensity, little ambient light and 0.15 of the photometric scale (longer exposures, more gain, more noise).
 void dim_lighting(std::ostringstream& out, const Building& b) {
   int nx = std::max(1, static_cast<int>(std::lround(b.bounds.width() / 4.0)));
   int ny = std::max(1, static_cast<int>(std::lround(b.bounds.depth() / 4.0)));
