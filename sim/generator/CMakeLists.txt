@@ -3,4 +3,4 @@
 smartobj_module(sim_generator
   SOURCES floor_partition.cpp place_furniture.cpp place_objects.cpp building_checks.cpp emit_scenario.cpp
           generate_scenario.cpp
-  PUBLIC_LIBS smartobj::core_common smartobj::core_robot)
+  PUBLIC_LIBS smartobj::core_common)

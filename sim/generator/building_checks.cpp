@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <deque>
 #include <optional>
+#include <algorithm>
 
-#include "core/robot/grid_planner.hpp"
 
 namespace smartobj::sim::generator {
 
@@ -109,17 +109,31 @@ void check_start(const Building& b, const CheckOptions& opt, std::vector<std::st
       problems.push_back(what + " overlaps " + o.name);
 }
 
-core::robot::FloorPlan floor_plan(const Building& b) {
-  core::robot::FloorPlan plan;
-  plan.min = {b.bounds.x0, b.bounds.y0};
-  plan.max = {b.bounds.x1, b.bounds.y1};
-  for (const WallSegment& w : b.walls) plan.walls.push_back({w.a, w.b, w.thickness_m});
-  auto add_box = [&](const Rect& r) { plan.boxes.push_back({{r.centre().x, r.centre().y, 0.0}, r.width(), r.depth()}); };
-  for (const Piece& f : b.furniture) add_box(f.footprint);
-  // Objects on the floor block the robot too (the mission's plan does not know them: they must not close a way).
+// Distance from p to the nearest wall surface, piece of furniture or object on the floor (objects on the floor
+// block the robot too; the mission's plan does not know them, so they must not close a way).
+double obstacle_distance(const Building& b, Point2D p) {
+  double d = 1e300;
+  for (const WallSegment& w : b.walls) d = std::min(d, point_segment_distance(p, w.a, w.b) - w.thickness_m / 2);
+  for (const Piece& f : b.furniture) d = std::min(d, point_rect_distance(p, f.footprint));
   for (const Item& o : b.objects)
-    if (o.base_z_m == 0) add_box(o.footprint);
-  return plan;
+    if (o.base_z_m == 0) d = std::min(d, point_rect_distance(p, o.footprint));
+  return d;
+}
+
+double cross(Point2D o, Point2D a, Point2D b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+bool segments_intersect(Point2D p1, Point2D p2, Point2D q1, Point2D q2) {
+  const double d1 = cross(q1, q2, p1), d2 = cross(q1, q2, p2), d3 = cross(p1, p2, q1), d4 = cross(p1, p2, q2);
+  return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0) &&
+         std::min(p1.x, p2.x) <= std::max(q1.x, q2.x) && std::min(q1.x, q2.x) <= std::max(p1.x, p2.x) &&
+         std::min(p1.y, p2.y) <= std::max(q1.y, q2.y) && std::min(q1.y, q2.y) <= std::max(p1.y, p2.y);
+}
+
+// The camera's line of sight crosses no wall (its centre line: a sight line along a wall's face is not blocked).
+bool walls_clear(const Building& b, Point2D from, Point2D to) {
+  for (const WallSegment& w : b.walls)
+    if (segments_intersect(from, to, w.a, w.b)) return false;
+  return true;
 }
 
 // Reachable free floor: a flood fill over cell centres at the clearance, from the start's cell.
@@ -131,15 +145,17 @@ struct Reach {
   }
 };
 
-Reach flood_fill(const Building& b, const core::robot::GridPlanner& planner, const CheckOptions& opt,
-                 std::vector<std::string>& problems) {
+Reach flood_fill(const Building& b, const CheckOptions& opt, std::vector<std::string>& problems) {
   Reach r;
   r.nx = static_cast<int>(b.bounds.width() / opt.cell_m);
   r.ny = static_cast<int>(b.bounds.depth() / opt.cell_m);
   r.free.assign(static_cast<std::size_t>(r.nx * r.ny), 0);
   r.reached.assign(r.free.size(), 0);
   for (int j = 0; j < r.ny; ++j)
-    for (int i = 0; i < r.nx; ++i) r.free[j * r.nx + i] = planner.free(r.centre(i, j, b.bounds, opt.cell_m));
+    for (int i = 0; i < r.nx; ++i)
+      // A micrometre of slack: a cell exactly at the clearance (centimetre geometry, cells on a 5 cm offset) is
+      // free whatever the last bits of the numbers, so the file's geometry and the generator's agree.
+      r.free[j * r.nx + i] = obstacle_distance(b, r.centre(i, j, b.bounds, opt.cell_m)) >= opt.clearance_m - 1e-6;
   const int si = static_cast<int>((b.start.x - b.bounds.x0) / opt.cell_m);
   const int sj = static_cast<int>((b.start.y - b.bounds.y0) / opt.cell_m);
   if (si < 0 || sj < 0 || si >= r.nx || sj >= r.ny || !r.free[sj * r.nx + si]) {
@@ -180,10 +196,9 @@ void check_reachability(const Building& b, const Reach& r, const CheckOptions& o
   }
 }
 
-bool sight_clear(const Building& b, const core::robot::GridPlanner& planner, Point2D from, std::size_t object,
-                 std::optional<std::size_t> support) {
+bool sight_clear(const Building& b, Point2D from, std::size_t object, std::optional<std::size_t> support) {
   const Point2D to = b.objects[object].footprint.centre();
-  if (!planner.walls_clear(from, to)) return false;
+  if (!walls_clear(b, from, to)) return false;
   for (std::size_t i = 0; i < b.furniture.size(); ++i)
     if (i != support && segment_crosses_rect(from, to, b.furniture[i].footprint)) return false;
   for (std::size_t i = 0; i < b.objects.size(); ++i)
@@ -191,8 +206,7 @@ bool sight_clear(const Building& b, const core::robot::GridPlanner& planner, Poi
   return true;
 }
 
-void check_visibility(const Building& b, const core::robot::GridPlanner& planner, const Reach& r,
-                      const CheckOptions& opt, std::vector<std::string>& problems) {
+void check_visibility(const Building& b, const Reach& r, const CheckOptions& opt, std::vector<std::string>& problems) {
   for (std::size_t o = 0; o < b.objects.size(); ++o) {
     const Item& item = b.objects[o];
     const Point2D c = item.footprint.centre();
@@ -201,7 +215,7 @@ void check_visibility(const Building& b, const core::robot::GridPlanner& planner
     for (int k = 0; k < r.nx * r.ny && !seen; ++k) {
       if (!r.reached[k]) continue;
       const Point2D p = r.centre(k % r.nx, k / r.nx, b.bounds, opt.cell_m);
-      seen = std::hypot(p.x - c.x, p.y - c.y) <= opt.view_range_m && sight_clear(b, planner, p, o, support);
+      seen = std::hypot(p.x - c.x, p.y - c.y) <= opt.view_range_m && sight_clear(b, p, o, support);
     }
     if (!seen)
       problems.push_back("object " + item.name + " at " + xy(c) + " is seen from no reachable floor within " +
@@ -215,17 +229,11 @@ std::vector<std::string> check_building(const Building& b, const CheckOptions& o
   std::vector<std::string> problems;
   check_overlaps(b, problems);
   check_start(b, opt, problems);
-  core::robot::GridPlannerConfig pc;
-  pc.resolution_m = opt.cell_m;
-  // A micrometre of slack: a cell exactly at the clearance (centimetre geometry, cells on a 5 cm offset) is free
-  // whatever the last bits of the numbers, so the file's geometry and the generator's give the same verdict.
-  pc.clearance_m = opt.clearance_m - 1e-6;
-  const core::robot::GridPlanner planner(floor_plan(b), pc);
-  const Reach reach = flood_fill(b, planner, opt, problems);
+  const Reach reach = flood_fill(b, opt, problems);
   if (reach.reached.empty() || std::none_of(reach.reached.begin(), reach.reached.end(), [](char c) { return c; }))
     return problems;
   check_reachability(b, reach, opt, problems);
-  check_visibility(b, planner, reach, opt, problems);
+  check_visibility(b, reach, opt, problems);
   return problems;
 }
 

@@ -2,7 +2,7 @@
 // The geometric checks every generated building must pass, independent of how it was built: nothing overlaps a
 // wall (with its thickness) or another piece of furniture, nothing leaves the bounds, every object stands on the
 // floor or inside a furniture top of its base height, the start is free, every free cell is reachable from the
-// start at the planner's clearance, and every object is seen from reachable floor near it.
+// start at the mission planner's clearance, and every object is seen from reachable floor near it.
 #include <string>
 #include <vector>
 
