@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "sim/batch/load_variant.hpp"
@@ -34,6 +35,27 @@ TEST(Vary, RejectsMalformedFlagsNamingThem) {
   EXPECT_NE(message_of("robot.mass_kg=").find("empty value"), std::string::npos);
   EXPECT_NE(message_of("robot.mass_kg=3,3").find("listed twice"), std::string::npos);
   EXPECT_THROW(expand_variants({parse_vary("a.b=1"), parse_vary("a.b=2")}), UsageError);
+}
+
+TEST(Vary, IntegerRangesExpandInOrderBesideListedValues) {
+  const VarySpec spec = parse_vary("generator.seed=1..4,10,-2..-1");
+  EXPECT_EQ(spec.key, "generator.seed");
+  EXPECT_EQ(spec.values, (std::vector<std::string>{"1", "2", "3", "4", "10", "-2", "-1"}));
+  EXPECT_EQ(parse_vary("generator.seed=7..7").values, (std::vector<std::string>{"7"}));
+  EXPECT_EQ(parse_vary("generator.seed=1..10000").values.size(), 10000u);
+  // A list value keeps its dots: it is one value, not a range.
+  EXPECT_EQ(parse_vary("robot.start=[1..2]").values, (std::vector<std::string>{"[1..2]"}));
+}
+
+TEST(Vary, RejectsBackwardNonIntegerAndHugeRanges) {
+  EXPECT_NE(message_of("generator.seed=5..1").find("ends before it starts"), std::string::npos);
+  EXPECT_NE(message_of("generator.seed=1.5..3").find("two integers"), std::string::npos);
+  EXPECT_NE(message_of("generator.seed=1..x").find("two integers"), std::string::npos);
+  EXPECT_NE(message_of("generator.seed=..3").find("two integers"), std::string::npos);
+  EXPECT_NE(message_of("generator.seed=1..10001").find("at most 10000"), std::string::npos);
+  EXPECT_NE(message_of("generator.seed=1..6000,7000..12000").find("at most 10000"), std::string::npos);
+  // A range that repeats a listed value is a value listed twice.
+  EXPECT_NE(message_of("generator.seed=1..3,2").find("listed twice"), std::string::npos);
 }
 
 TEST(Vary, CartesianProductFirstFlagOutermostWithStableNames) {
@@ -93,6 +115,19 @@ int line_of(const std::string& path, const std::string& needle) {
   for (int n = 1; std::getline(in, line); ++n)
     if (line.find(needle) != std::string::npos) return n;
   return -1;
+}
+
+TEST(LoadVariant, AGeneratorSeedSweepGivesOneBuildingPerSeed) {
+  std::set<double> starts;
+  for (const std::string& seed : parse_vary("generator.seed=1..3").values) {
+    const scenario::Scenario s = load_variant("scenarios/generated.yaml", {{"generator.seed", seed}}, {});
+    EXPECT_EQ(s.name, "generated");
+    starts.insert(s.robot.start.x * 1000 + s.robot.start.y);
+  }
+  EXPECT_EQ(starts.size(), 3u);
+  // Other generator settings, absent from the file, are added to its section.
+  const scenario::Scenario two = load_variant("scenarios/generated.yaml", {{"generator.rooms", "2"}}, {});
+  EXPECT_EQ(two.walls.size(), 1u + 2u);
 }
 
 TEST(LoadVariant, ABadValueIsReportedAtItsLineInTheOriginalFile) {
