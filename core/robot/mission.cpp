@@ -80,9 +80,12 @@ Mission::Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odo
   assert(config_.max_learned_detour_m >= 0);
   if (config_.floor_plan) planner_.emplace(*config_.floor_plan, config_.planner);
   queue_ = TargetQueue(config_.retry_moved_m);
+  // A looping route never ends by itself: its timeout is all there is.
   const Pose2D start = config_.explore.start;
-  explore_allowance_ = drive_allowance(config_.explore_timeout, {start.x, start.y}, config_.explore.route.waypoints,
-                                       config_.explore.route.cruise_speed_mps);
+  explore_allowance_ = config_.explore.route.loop
+                           ? config_.explore_timeout
+                           : drive_allowance(config_.explore_timeout, {start.x, start.y},
+                                             config_.explore.route.waypoints, config_.explore.route.cruise_speed_mps);
   track_.push(Time::zero(), config_.explore.start);
   explorer_.set_observer(&relay_);
   camera_.set_frame_handler([this](const ports::CameraFrame& f) { on_frame(f); });

@@ -48,7 +48,8 @@ struct MissionConfig {
   common::Time compass_period = common::Time::s(1);
   double compass_max_yaw_rate = 0.3;
   vision::FloorCompassConfig compass;
-  // Each at least; exploration and a travel or approach leg also get twice their path at cruise speed.
+  // Each at least; exploration (unless its route loops) and a travel or approach leg also get twice their path
+  // at cruise speed.
   common::Time explore_timeout = common::Time::s(400);
   common::Time phase_timeout = common::Time::s(90);  // travel, transfer, scan and approach each
   common::Time sleep = common::Time::s(15);  // SLEEP to the other motes in Discovery Mode

@@ -91,7 +91,8 @@ TEST(Mission, ADiscoveredMoteBecomesATargetAndDiscoveryModeSleepsTheOthers) {
   EXPECT_EQ(gave_up[1].mote_id, 6);
   EXPECT_EQ(gave_up[1].detail, "its mote holds no descriptors");
   EXPECT_EQ(gave_up[1].time, chosen[1].time);
-  EXPECT_EQ(w.heard->first("complete")->detail, "0 objects labelled");
+  EXPECT_EQ(w.heard->first("complete")->detail,
+            "0 objects labelled; mote 5 given up: " + gave_up[0].detail + "; mote 6 given up: its mote holds no descriptors");
 }
 
 // A mote that answers HELLO and then sends no fragment: the request is repeated max_request_rounds times, an
@@ -198,7 +199,7 @@ TEST(Mission, AScanWhoseFramesNeverShowTheObjectGivesUpAfterItsViewpoints) {
   for (std::size_t i = 0; i < bearings.size(); ++i)
     for (std::size_t j = i + 1; j < bearings.size(); ++j)
       EXPECT_GE(std::abs(common::wrap_angle(bearings[i] - bearings[j])), std::numbers::pi / 3 - 0.1) << i << " " << j;
-  EXPECT_EQ(w.heard->first("complete")->detail, "0 objects labelled");
+  EXPECT_EQ(w.heard->first("complete")->detail, "0 objects labelled; mote 5 given up: not visible from any viewpoint");
 }
 
 // A sweep too slow to finish: the scan ends at the phase timeout, and so does each of the others.
@@ -228,7 +229,7 @@ TEST(Mission, AScanIsCutShortAtThePhaseTimeout) {
 TEST(Mission, ATravelThatNeverArrivesEndsAtThePhaseTimeoutViewpointByViewpoint) {
   MissionConfig config = basic_config();
   config.viewpoints = 2;
-  config.phase_timeout = Time::s(5);
+  config.phase_timeout = Time::s(30);  // more than twice the legs (3-4 m) at cruise speed
   config.max_bumps_per_leg = 1000;  // only the timeout ends a leg
   World w(config, {silent(5, "mug", {5, 3})}, blank_scene());
   w.start_with_known_motes();
@@ -245,7 +246,30 @@ TEST(Mission, ATravelThatNeverArrivesEndsAtThePhaseTimeoutViewpointByViewpoint) 
   }
   EXPECT_EQ(w.heard->first("gave_up")->detail, "could not reach a viewpoint");
   EXPECT_EQ(w.heard->count("discovery_mode"), 0);
+  EXPECT_NE(w.heard->first("complete")->detail.find("mote 5 given up: could not reach a viewpoint"), std::string::npos);
   EXPECT_TRUE(w.air->sent_of<protocol::DescriptorRequest>().empty());
+}
+
+// A leg longer than the phase timeout allows at cruise speed gets twice its path instead: a timeout that suits
+// a room must not cut a leg across a large floor short.
+TEST(Mission, ALongLegGetsTwiceItsPathAtCruiseSpeedBeforeItTimesOut) {
+  MissionConfig config = basic_config();
+  config.viewpoints = 1;
+  config.phase_timeout = Time::s(1);
+  config.max_bumps_per_leg = 1000;
+  const Point2D mug{5, 3};
+  World w(config, {silent(5, "mug", mug)}, blank_scene());
+  w.start_with_known_motes();
+  ASSERT_TRUE(w.run_until("explored"));
+  w.base->set_blocked([](const Pose2D&) { return true; });
+  w.run();
+  const auto travel = w.heard->first("travel"), timeout = w.heard->first("travel_timeout");
+  const auto at_travel = w.heard->pose_at_first("travel");
+  ASSERT_TRUE(travel && timeout && at_travel) << w.heard->story();
+  // The path is at least the straight line to the search ring.
+  const double shortest_m = distance(*at_travel, mug) - config.search_radius_m;
+  ASSERT_GT(shortest_m, 1.0);
+  EXPECT_GE((timeout->time - travel->time).seconds(), 2.0 * shortest_m / config.explore.route.cruise_speed_mps);
 }
 
 // Three motes, each given up quickly (silent): they are visited nearest first, from wherever the robot is
