@@ -7,8 +7,10 @@ namespace smartobj::sim::cosim {
 
 namespace {
 
-camera::TextureSpec texture_of(const std::string& name, const std::string& file) {
-  return file.empty() ? camera::TextureSpec::named(name) : camera::TextureSpec::from_file(file);
+// The variant is the built-in texture's seed (sim::textures::make_texture(name, seed)).
+camera::TextureSpec texture_of(const std::string& name, const std::string& file, int variant) {
+  return file.empty() ? camera::TextureSpec::named(name, static_cast<std::uint64_t>(variant))
+                      : camera::TextureSpec::from_file(file);
 }
 
 // Without lights in the scenario, ceiling lights on a grid of about 4 m over the bounds (at most 8, the
@@ -60,7 +62,7 @@ camera::Scene scene_from_scenario(const scenario::Scenario& s) {
     solid.size_x = f.size_x_m;
     solid.size_y = f.size_y_m;
     solid.size_z = f.height_m;
-    solid.texture = texture_of(f.texture, f.texture_file);
+    solid.texture = texture_of(f.texture, f.texture_file, f.texture_variant);
     scene.furniture.push_back(std::move(solid));
   }
   for (const auto& o : s.objects) {
@@ -72,7 +74,7 @@ camera::Scene scene_from_scenario(const scenario::Scenario& s) {
     solid.size_x = o.size_x_m;
     solid.size_y = o.size_y_m;
     solid.size_z = o.height_m;
-    solid.texture = texture_of(o.texture, o.texture_file);
+    solid.texture = texture_of(o.texture, o.texture_file, o.texture_variant);
     scene.objects.push_back(std::move(solid));
   }
   scene.lighting = s.lighting;

@@ -7,7 +7,8 @@
 
 namespace smartobj::sim::scenario {
 
-void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, std::string& file, bool required) {
+void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, std::string& file, int& variant,
+                   bool required) {
   const bool has_name = map.has("texture"), has_file = map.has("texture_file");
   if (has_name && has_file)
     throw ScenarioError(map.location_of("texture_file"),
@@ -35,6 +36,16 @@ void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, s
     file = std::filesystem::weakly_canonical(resolved).string();
   } else {
     map.child("texture_file");
+  }
+  // A variant is a seed of a built-in design; an image file has none, so the key there is a mistake.
+  if (map.has("texture_variant")) {
+    if (!has_name)
+      throw ScenarioError(map.location_of("texture_variant"),
+                          map.path_of("texture_variant") + ": only a built-in 'texture' has variants" +
+                              (has_file ? " (this one is a texture_file)" : ""));
+    variant = static_cast<int>(map.integer("texture_variant", 0, Range{0, kMaxTextureVariant}));
+  } else {
+    map.child("texture_variant");
   }
 }
 
@@ -72,7 +83,7 @@ SceneObject parse_object(const YAML::Node& node, const std::string& what, const 
     throw ScenarioError(map.location_of("shape"), what + ".shape: expected 'box' or 'cylinder', got '" + shape + "'");
   }
   o.height_m = map.required_number("height_m", Range{0.01, 3.0});
-  parse_texture(map, ctx, o.texture, o.texture_file, true);
+  parse_texture(map, ctx, o.texture, o.texture_file, o.texture_variant, true);
   if (map.has("descriptor_method")) {
     if (!o.mote_id)
       throw ScenarioError(map.location_of("descriptor_method"),

@@ -44,7 +44,7 @@ Furniture parse_furniture(const YAML::Node& node, const std::string& what, const
   f.size_x_m = s.x;
   f.size_y_m = s.y;
   f.height_m = map.number("height_m", f.height_m, Range{0.01, 5.0});
-  parse_texture(map, ctx, f.texture, f.texture_file, false);
+  parse_texture(map, ctx, f.texture, f.texture_file, f.texture_variant, false);
   if (!f.texture_file.empty()) f.texture.clear();
   map.finish();
   return f;

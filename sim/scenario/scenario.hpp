@@ -54,6 +54,7 @@ struct Furniture {
   double height_m = 0.75;
   std::string texture = "wood";  // a built-in texture name, or empty when texture_file is set
   std::string texture_file;      // absolute path, resolved against the scenario's folder
+  int texture_variant = 0;       // the built-in texture's seed: another variant of the same design
   SourceLocation where;
 };
 
@@ -70,6 +71,9 @@ struct SceneObject {
   double height_m = 0.3;
   std::string texture;       // a built-in texture name, or empty when texture_file is set
   std::string texture_file;  // absolute path, resolved against the scenario's folder
+  // The built-in texture's seed: another variant of the same design (different glyphs and blobs), so a
+  // building can hold more distinguishable smart objects than there are designs. Only with `texture`.
+  int texture_variant = 0;
   // A smart object whose manufacturer described it with another method than mission.descriptors.method
   // (the robot then extracts that method's features for this target only). Absent: the mission's method.
   std::optional<core::vision::Method> descriptor_method;

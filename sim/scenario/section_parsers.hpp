@@ -39,7 +39,11 @@ void parse_lighting(const YAML::Node& node, const ParseContext& ctx, camera::Lig
 // Checks that need the whole scenario: ids, names, things inside the bounds, known materials.
 void check_consistency(const Scenario& scenario, const ParseContext& ctx);
 
-// Texture name or file of a furniture or object entry, validated.
-void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, std::string& file, bool required);
+// Largest `texture_variant`: far more than a building needs, small enough to stay a readable seed.
+inline constexpr double kMaxTextureVariant = 1000;
+
+// Texture name or file (and the built-in's variant) of a furniture or object entry, validated.
+void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, std::string& file, int& variant,
+                   bool required);
 
 }  // namespace smartobj::sim::scenario

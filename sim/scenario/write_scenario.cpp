@@ -106,6 +106,7 @@ void write_world(YAML::Emitter& out, const Scenario& s) {
     kv(out, "height_m", f.height_m);
     if (!f.texture_file.empty()) kv(out, "texture_file", f.texture_file);
     else kv(out, "texture", f.texture);
+    if (f.texture_variant != 0) kv(out, "texture_variant", static_cast<std::int64_t>(f.texture_variant));
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -132,6 +133,7 @@ void write_objects(YAML::Emitter& out, const Scenario& s) {
     kv(out, "height_m", o.height_m);
     if (!o.texture_file.empty()) kv(out, "texture_file", o.texture_file);
     else kv(out, "texture", o.texture);
+    if (o.texture_variant != 0) kv(out, "texture_variant", static_cast<std::int64_t>(o.texture_variant));
     if (o.descriptor_method) kv(out, "descriptor_method", std::string(core::vision::method_name(*o.descriptor_method)));
     out << YAML::EndMap;
   }

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/cosim/scene_setup.hpp"
+#include "sim/scenario/load_scenario.hpp"
+
 namespace smartobj::sim::cosim {
 namespace {
 
@@ -44,6 +47,36 @@ TEST(DescriptorStore, KeyChangesWithEveryInput) {
   d2 = d;
   d2.method = core::vision::Method::kSift;
   EXPECT_NE(base, descriptor_key(o, c, d2));
+}
+
+
+// A scenario's texture_variant reaches the scene as the built-in texture's seed, and two variants of one
+// design never share a cache entry nor a cloud: the robot must be able to tell two mugs apart.
+TEST(DescriptorStore, TextureVariantsGetTheirOwnKeyAndCloud) {
+  const scenario::Scenario s = scenario::load_scenario_from_string(
+      "world: {bounds: {min: [0, 0], max: [4, 4]}}\n"
+      "objects:\n"
+      "  - {name: mug_a, mote_id: 1, pose: {x: 1, y: 1}, shape: cylinder, diameter_m: 0.22, height_m: 0.26, texture: mug}\n"
+      "  - {name: mug_b, mote_id: 2, pose: {x: 3, y: 3}, shape: cylinder, diameter_m: 0.22, height_m: 0.26, texture: mug,"
+      " texture_variant: 7}\n"
+      "robot: {start: {x: 2, y: 1}}\n",
+      "inline.yaml");
+  const camera::Scene scene = scene_from_scenario(s);
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_EQ(scene.objects[0].texture.seed, 0u);
+  EXPECT_EQ(scene.objects[1].texture.seed, 7u);
+  const camera::CameraConfig c = camera_config(s);
+  scenario::DescriptorConfig d;
+  d.distances_m = {1.0};  // two views: enough to show the clouds differ, cheap enough for a unit test
+  d.step_rad = 3.14159;
+  EXPECT_NE(descriptor_key(scene.objects[0], c, d), descriptor_key(scene.objects[1], c, d));
+  const StoredBlocks a = build_descriptor_blocks(scene.objects[0], c, d);
+  const StoredBlocks b = build_descriptor_blocks(scene.objects[1], c, d);
+  ASSERT_FALSE(a.blocks.empty());
+  ASSERT_FALSE(b.blocks.empty());
+  EXPECT_NE(format_block_file(a.blocks, ""), format_block_file(b.blocks, ""));
+  // The same variant again gives the same bytes: the cloud is a function of the variant, not of the run.
+  EXPECT_EQ(format_block_file(b.blocks, ""), format_block_file(build_descriptor_blocks(scene.objects[1], c, d).blocks, ""));
 }
 
 }  // namespace

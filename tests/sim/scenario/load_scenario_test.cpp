@@ -133,6 +133,15 @@ TEST(LoadScenario, ExplicitValuesOverrideDefaults) {
   EXPECT_FALSE(s.run.outputs.events);
 }
 
+TEST(LoadScenario, TextureVariantDefaultsToTheDesignAndIsReadForObjectsAndFurniture) {
+  const Scenario s = load_scenario("tests/sim/scenario/valid/textured.yaml");
+  EXPECT_EQ(s.objects[0].texture_variant, 0);  // a texture_file: no variant
+  EXPECT_EQ(s.objects[1].texture_variant, 1000);
+  EXPECT_EQ(s.furniture[0].texture_variant, 2);
+  const Scenario minimal = load_scenario("tests/sim/scenario/valid/minimal.yaml");
+  for (const auto& o : minimal.objects) EXPECT_EQ(o.texture_variant, 0) << o.name;
+}
+
 TEST(LoadScenario, KnownTexturesRestrictNamesWithASuggestion) {
   LoadConfig options;
   options.known_textures = {"mug", "metal", "book"};

@@ -79,6 +79,9 @@ const Expected kCases[] = {
     {"empty.yaml", 1, 1, "scenario: the file is empty"},
     // Contradictory or malformed shapes.
     {"texture_and_texture_file.yaml", 4, 88, "objects[0]: give either 'texture' (a built-in name) or 'texture_file', not both"},
+    {"texture_variant_with_file.yaml", 4, 119,
+     "objects[0].texture_variant: only a built-in 'texture' has variants (this one is a texture_file)"},
+    {"texture_variant_out_of_range.yaml", 4, 117, "objects[0].texture_variant: expected an integer in [0, 1000], got 1001"},
     {"cylinder_with_size.yaml", 8, 5, "objects[0].size_m: a cylinder takes 'diameter_m', not 'size_m'"},
     {"box_with_diameter.yaml", 8, 5, "objects[0].diameter_m: only a cylinder has a diameter"},
     {"unknown_shape.yaml", 4, 38, "objects[0].shape: expected 'box' or 'cylinder', got 'sphere'"},

@@ -75,6 +75,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(x.size_y_m, y.size_y_m) << what;
     EXPECT_EQ(x.height_m, y.height_m) << what;
     EXPECT_EQ(x.texture, y.texture) << what;
+    EXPECT_EQ(x.texture_variant, y.texture_variant) << what;
   }
   ASSERT_EQ(a.objects.size(), b.objects.size());
   for (std::size_t i = 0; i < a.objects.size(); ++i) {
@@ -90,6 +91,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(x.height_m, y.height_m) << what;
     EXPECT_EQ(x.texture, y.texture) << what;
     EXPECT_EQ(x.texture_file, y.texture_file) << what;
+    EXPECT_EQ(x.texture_variant, y.texture_variant) << what;
     EXPECT_EQ(x.descriptor_method, y.descriptor_method) << what;
   }
   const Robot &r = a.robot, &q = b.robot;

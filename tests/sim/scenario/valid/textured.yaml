@@ -1,4 +1,5 @@
-# Relative texture files resolve against this file's folder; angles may be given in degrees.
+# Relative texture files resolve against this file's folder; angles may be given in degrees; a built-in
+# texture may name a variant.
 name: textured
 world:
   bounds: {min: [-5, -4], max: [5, 4]}
@@ -7,7 +8,7 @@ world:
   walls:
     - {points: [[0, -4], [0, -1]], material: plasterboard}
   furniture:
-    - {name: shelf, pose: {x: 3, y: 3, theta: -0.25}, size_m: [1.2, 0.4]}
+    - {name: shelf, pose: {x: 3, y: 3, theta: -0.25}, size_m: [1.2, 0.4], texture: wood, texture_variant: 2}
 objects:
   - name: poster
     mote_id: 65534
@@ -15,7 +16,7 @@ objects:
     size_m: [0.4, 0.05]
     height_m: 0.6
     texture_file: textures/label.png
-  - {name: can, pose: {x: -2, y: 2}, shape: cylinder, diameter_m: 0.066, height_m: 0.12, texture: metal}
+  - {name: can, pose: {x: -2, y: 2}, shape: cylinder, diameter_m: 0.066, height_m: 0.12, texture: metal, texture_variant: 1000}
 robot:
   start: {x: -3, y: -3, theta_deg: -45}
   camera_mount: {pitch_deg: -10, yaw: 0.1}
