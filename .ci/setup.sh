@@ -22,6 +22,9 @@ packages=(
   libeigen3-dev libopencv-dev libbox2d-dev libosmesa6-dev libyaml-cpp-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
+  # Its sample photographs (public domain / CC0, credited in assets/README.md) are the texture_file of some
+  # objects in scenarios/, by absolute path under /usr/lib/python3/dist-packages/skimage/data/.
+  python3-skimage
 )
 # libFuzzer is clang's; only the fuzz mode needs it.
 [[ "$mode" == fuzz ]] && packages+=(clang-14 libclang-rt-14-dev)

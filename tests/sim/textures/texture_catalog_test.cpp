@@ -105,5 +105,24 @@ TEST(TextureCatalog, LoadsUserImage) {
   std::filesystem::remove(path);
 }
 
+
+// The photographs the scenarios wrap objects in (assets/README.md): PNG and JPEG, odd widths, up to 1000 px,
+// one of them with a colour profile libpng warns about; each must decode to BGR at its own size.
+TEST(TextureCatalog, LoadsThePhotographsTheScenariosUse) {
+  const std::string dir = "/usr/lib/python3/dist-packages/skimage/data/";
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "python3-skimage is not installed (.ci/setup.sh installs it)";
+  const struct {
+    const char* file;
+    int width, height;
+  } photos[] = {{"coffee.png", 600, 400}, {"chelsea.png", 451, 300}, {"rocket.jpg", 640, 427},
+                {"astronaut.png", 512, 512}, {"hubble_deep_field.jpg", 1000, 872}};
+  for (const auto& p : photos) {
+    const cv::Mat img = load_texture_image(dir + p.file);
+    EXPECT_EQ(img.type(), CV_8UC3) << p.file;
+    EXPECT_EQ(img.cols, p.width) << p.file;
+    EXPECT_EQ(img.rows, p.height) << p.file;
+  }
+}
+
 }  // namespace
 }  // namespace smartobj::sim::textures
