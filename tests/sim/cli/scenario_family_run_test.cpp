@@ -5,9 +5,10 @@
 //
 // Cheap on a cold descriptor cache: a run builds every smart object's cloud before its first HELLO (the
 // reply carries the cloud's block count, which the robot logs and plans its transfer by), so deferring
-// the build to the first request would change the run. In 30 s the mission is still exploring and asks no
-// mote for its cloud, so the short form builds clouds from two reference views instead of the scenario's
-// ring: about 0.3 s per object instead of about 20 s (a 32-object floor: 10 s, not 10 min).
+// the build to the first request would change the run. In 30 s the mission is still exploring (only
+// mission_small, whose route is 8 m, gets to ask a mote for its cloud and scan for it), so the short form
+// builds clouds from two reference views instead of the scenario's ring: a poorer cloud, the same code
+// path, about 0.3 s of CPU per object instead of about 20 s (a 32-object floor: 10 s, not 10 min).
 #include <gtest/gtest.h>
 
 #include "tests/support/slurp.hpp"
