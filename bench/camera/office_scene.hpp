@@ -14,11 +14,16 @@ inline sim::camera::Scene office_scene() {
   s.floor = {-1, -4, 9, 4, 1.0, TextureSpec::named("floor_tiles")};
   s.ceiling = {true, 2.6, TextureSpec::named("wall_paint")};
   const double h = 2.6;
-  s.walls = {{{-1, -4}, {9, -4}, h, 0.1, 1.0, TextureSpec::named("wall_paint")},
-             {{9, -4}, {9, 4}, h, 0.1, 1.0, TextureSpec::named("wall_brick")},
-             {{9, 4}, {-1, 4}, h, 0.1, 1.0, TextureSpec::named("wall_paint")},
-             {{-1, 4}, {-1, -4}, h, 0.1, 1.0, TextureSpec::named("wall_paint")},
-             {{4, 4}, {4, 1}, h, 0.1, 1.0, TextureSpec::named("wall_brick")}};
+  const auto wall = [h](core::common::Point2D a, core::common::Point2D b, const char* texture) {
+    Wall w;
+    w.a = a;
+    w.b = b;
+    w.height = h;
+    w.texture = TextureSpec::named(texture);
+    return w;
+  };
+  s.walls = {wall({-1, -4}, {9, -4}, "wall_paint"), wall({9, -4}, {9, 4}, "wall_brick"), wall({9, 4}, {-1, 4}, "wall_paint"),
+             wall({-1, 4}, {-1, -4}, "wall_paint"), wall({4, 4}, {4, 1}, "wall_brick")};
   const char* materials[] = {"wood", "metal", "fabric", "wood", "plain_plastic"};
   for (int i = 0; i < 10; ++i) {  // desks, shelves, cabinets along the walls and in the middle
     Solid f;

@@ -36,7 +36,13 @@ void validate(const Scene& scene) {
     if (std::hypot(w.b.x - w.a.x, w.b.y - w.a.y) <= 0) throw std::invalid_argument("scene: " + where + " has zero length");
     if (!(w.height > 0 && w.thickness > 0 && w.tile_m > 0))
       throw std::invalid_argument("scene: " + where + " needs height, thickness, tile_m > 0");
-    check_texture(w.texture, where);
+    if (!w.glass) {
+      check_texture(w.texture, where);
+      continue;
+    }
+    const Glazing& g = w.glazing;
+    if (!(g.opacity >= 0 && g.opacity <= 1)) throw std::invalid_argument("scene: " + where + " glass opacity must be in [0, 1]");
+    if (!(g.frame_m >= 0 && 2 * g.frame_m < w.height)) throw std::invalid_argument("scene: " + where + " glass frame must be >= 0 and leave a pane");
   }
   for (std::size_t i = 0; i < scene.furniture.size(); ++i)
     check_solid(scene.furniture[i], "furniture " + std::to_string(i) + " '" + scene.furniture[i].name + "'");

@@ -40,12 +40,23 @@ struct Ceiling {
   TextureSpec texture = TextureSpec::named("wall_paint");
 };
 
+// How a glass wall looks: a tinted pane the camera sees through, in an opaque frame. The pane is blended
+// over what is behind it and leaves the depth buffer alone, so nothing behind it is hidden.
+struct Glazing {
+  cv::Scalar tint_bgr{205, 215, 195};  // the pane's own colour (lit like any surface)
+  double opacity = 0.12;               // share of that colour in a pixel seen through the pane, 0..1
+  double frame_m = 0.04;               // width of the frame's rails and posts (0: a bare pane)
+  cv::Scalar frame_bgr{95, 95, 100};
+};
+
 // A wall is a segment with a thickness and a height, standing on the floor.
 struct Wall {
   core::common::Point2D a, b;
   double height = 2.5, thickness = 0.10;
   double tile_m = 1.0;
-  TextureSpec texture = TextureSpec::named("wall_paint");
+  TextureSpec texture = TextureSpec::named("wall_paint");  // unused for glass
+  bool glass = false;  // see-through: drawn as `glazing` after every opaque surface
+  Glazing glazing;
 };
 
 enum class Shape { kBox, kCylinder };

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -46,6 +47,8 @@ struct Drawable {
 
 }  // namespace
 
+using core::common::Pose2D;
+
 struct SceneRenderer::Impl {
   OSMesaContext ctx = nullptr;
   cv::Mat colour;  // BGRA, the context's colour buffer
@@ -56,6 +59,8 @@ struct SceneRenderer::Impl {
   std::map<std::string, GLuint> textures;
   std::vector<Drawable> statics;  // floor, ceiling, walls, furniture
   std::vector<Drawable> objects;
+  std::vector<Drawable> panes;  // glass, blended after everything opaque
+  std::vector<std::pair<double, std::size_t>> pane_order;  // reused per frame: no allocation while rendering
   bool fast_sampling = false;
   double jitter_x = 0.0, jitter_y = 0.0;
   bool projection_set = false;
@@ -115,6 +120,43 @@ struct SceneRenderer::Impl {
     }
     glEndList();
     return list;
+  }
+
+  // A glass wall: its frame (opaque, flat paint) joins the statics; the pane between the rails and posts
+  // is a tinted box whose colour carries the pane's opacity as its alpha.
+  void glass_wall(const Wall& w, const Pose2D& pose, double length) {
+    const Glazing& g = w.glazing;
+    const double fr = g.frame_m, h = w.height, t = w.thickness;
+    if (fr > 0) {
+      const auto piece = [](double x, double z, double sx, double sy, double sz) {
+        glPushMatrix();
+        glTranslated(x, 0.0, z);
+        gl::emit_box(sx, sy, sz, 0.0);
+        glPopMatrix();
+      };
+      const double post_x = 0.5 * (length - fr);
+      statics.push_back({compile(TextureSpec::colour(g.frame_bgr), [&] {
+                           piece(0.0, 0.0, length, t, fr);
+                           piece(0.0, h - fr, length, t, fr);
+                           piece(-post_x, fr, fr, t, h - 2 * fr);
+                           piece(post_x, fr, fr, t, h - 2 * fr);
+                         }), pose, 0.0});
+    }
+    const GLfloat c[4] = {static_cast<GLfloat>(g.tint_bgr[2] / 255.0), static_cast<GLfloat>(g.tint_bgr[1] / 255.0),
+                          static_cast<GLfloat>(g.tint_bgr[0] / 255.0), static_cast<GLfloat>(g.opacity)};
+    const GLfloat white[4] = {1, 1, 1, 1};
+    const GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glDisable(GL_TEXTURE_2D);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, c);
+    glPushMatrix();
+    glTranslated(0.0, 0.0, fr);
+    gl::emit_box(std::max(length - 2 * fr, 1e-3), t, h - 2 * fr, 0.0);
+    glPopMatrix();
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, white);
+    glEnable(GL_TEXTURE_2D);
+    glEndList();
+    panes.push_back({list, pose, 0.0});
   }
 
   Drawable solid(const Solid& s) {
@@ -199,8 +241,13 @@ SceneRenderer::SceneRenderer(const Scene& scene, const core::ports::CameraIntrin
     const double dx = w.b.x - w.a.x, dy = w.b.y - w.a.y;
     const double len = std::hypot(dx, dy);
     // A wall is a box along its segment, extended by half its thickness so corners close.
+    const core::common::Pose2D pose{0.5 * (w.a.x + w.b.x), 0.5 * (w.a.y + w.b.y), std::atan2(dy, dx)};
+    if (w.glass) {
+      m.glass_wall(w, pose, len + w.thickness);
+      continue;
+    }
     m.statics.push_back({m.compile(w.texture, [&] { gl::emit_box(len + w.thickness, w.thickness, w.height, w.tile_m); }),
-                         {0.5 * (w.a.x + w.b.x), 0.5 * (w.a.y + w.b.y), std::atan2(dy, dx)}, 0.0});
+                         pose, 0.0});
   }
   for (const Solid& s : scene.furniture) m.statics.push_back(m.solid(s));
   for (const Solid& s : scene.objects) m.objects.push_back(m.solid(s));
@@ -247,6 +294,21 @@ const cv::Mat& SceneRenderer::render(const CameraPose3D& p, double jitter_x_px, 
   // Objects and furniture first: the early depth test then skips the wall and floor fragments they hide.
   for (const Drawable& d : m.objects) draw(d);
   for (auto it = m.statics.rbegin(); it != m.statics.rend(); ++it) draw(*it);
+  if (!m.panes.empty()) {
+    // Glass last, farthest first so a near pane is blended over a far one; it writes no depth, so what is
+    // behind it stays visible and nothing drawn later could be hidden by it.
+    auto& order = m.pane_order;
+    order.clear();
+    for (std::size_t i = 0; i < m.panes.size(); ++i)
+      order.emplace_back(-std::hypot(m.panes[i].pose.x - p.x, m.panes[i].pose.y - p.y), i);
+    std::sort(order.begin(), order.end());
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    for (const auto& [key, i] : order) draw(m.panes[i]);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
   glFinish();
   return m.colour;
 }

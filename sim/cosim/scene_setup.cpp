@@ -49,6 +49,8 @@ camera::Scene scene_from_scenario(const scenario::Scenario& s) {
       cw.height = w.height_m;
       cw.thickness = w.thickness_m;
       cw.texture = w.material == "brick" ? camera::TextureSpec::named("wall_brick") : camera::TextureSpec::named("wall_paint");
+      // Glass keeps its radio loss (radio_setup) and is see-through for the camera.
+      cw.glass = w.material == "glass";
       scene.walls.push_back(std::move(cw));
     }
   }

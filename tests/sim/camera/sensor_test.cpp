@@ -14,7 +14,11 @@ namespace {
 
 Scene office_corner() {
   Scene s;
-  s.walls.push_back({{4, -3}, {4, 3}, 2.5, 0.1, 1.0, TextureSpec::named("wall_brick")});
+  Wall wall;
+  wall.a = {4, -3};
+  wall.b = {4, 3};
+  wall.texture = TextureSpec::named("wall_brick");
+  s.walls.push_back(wall);
   Solid mug;
   mug.shape = Shape::kCylinder;
   mug.pose = {2.0, 0.2, 0.0};
