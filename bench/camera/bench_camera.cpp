@@ -40,8 +40,20 @@ Scene flat_paint_office() {
   return s;
 }
 
-void run_case(const char* label, int max_subframes, double omega, int frames, bool flat_paint = false) {
-  const Scene scene = flat_paint ? flat_paint_office() : smartobj::bench::camera::office_scene();
+// The office with the inner wall and the long south wall glass: blended panes drawn after the rest.
+Scene glass_office() {
+  Scene s = smartobj::bench::camera::office_scene();
+  s.walls[0].glass = true;
+  s.walls[4].glass = true;
+  return s;
+}
+
+enum class Look { kTextured, kFlatPaint, kGlass };
+
+void run_case(const char* label, int max_subframes, double omega, int frames, Look look = Look::kTextured) {
+  const Scene scene = look == Look::kFlatPaint ? flat_paint_office()
+                      : look == Look::kGlass   ? glass_office()
+                                               : smartobj::bench::camera::office_scene();
   CameraConfig config;
   config.blur.max_subframes = max_subframes;
   config.exposure.mode = ExposurePolicy::Mode::kFixed;
@@ -105,7 +117,9 @@ int main(int argc, char** argv) {
   run_case("sharp (still robot)", 16, 0.0, frames);
   run_case("8 sub-frames (turning)", 8, 3.0, frames);
   run_case("16 sub-frames (turning)", 16, 3.0, frames);
-  run_case("sharp, flat paint", 16, 0.0, frames, true);
-  run_case("8 sub-frames, flat paint", 8, 3.0, frames, true);
+  run_case("sharp, flat paint", 16, 0.0, frames, Look::kFlatPaint);
+  run_case("8 sub-frames, flat paint", 8, 3.0, frames, Look::kFlatPaint);
+  run_case("sharp, 2 glass walls", 16, 0.0, frames, Look::kGlass);
+  run_case("8 sub-frames, 2 glass walls", 8, 3.0, frames, Look::kGlass);
   return 0;
 }
