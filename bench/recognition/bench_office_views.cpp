@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", vp.scenario, "scenario file");
   app.add_option("--seed", vp.seed, "viewpoint and noise seed");
   app.add_option("--views", views, "viewpoints per target");
+  app.add_option("--min-distance", vp.min_distance_m, "nearest viewpoint, robot centre to the target's axis (m)");
+  app.add_option("--max-distance", vp.max_distance_m, "farthest viewpoint (m)");
   app.add_flag("--quick", quick, "4 viewpoints per target, still frames only");
   app.add_flag("--no-blur", no_blur, "still frames only");
   app.add_flag("--detail", detail, "per-view CSV on stderr");

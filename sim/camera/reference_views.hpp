@@ -27,7 +27,20 @@ struct ReferenceViewConfig {
   // so its reference view was cut in half. A taller sensor keeps every pixel where the robot's camera
   // would put it (same perspective, same off-axis stretch) and adds the part it would cut.
   int extend_below_px = 0;
+  // A view in which the object's larger side would span fewer pixels than this is rendered magnified, as
+  // a crop about the object of a finer sensor at the same place (same perspective, same off-axis rays),
+  // at most `max_zoom` times: a small object 1-2 m away covers 30-60 px and gives a handful of features,
+  // while the frames that must match it see it at other scales and from other distances. 0: off.
+  double min_object_px = 0.0;
+  double max_zoom = 4.0;
+  // render_ring keeps each plain view beside its magnified one: frames 1-2 m away see a small object at
+  // the plain views' scale, and magnified views alone (scales of 0.3-0.5 m) lost the office's objects.
+  bool with_plain_views = true;
 };
+
+// What descriptor clouds are built with (sim/cosim/descriptor_store.cpp): bench_office_views, photo
+// cylinders and built-in ones of 0.10-0.25 m at 0.8-2 m (bench/recognition/README.md).
+inline constexpr double kCloudMinObjectPx = 160.0;
 
 struct ReferenceView {
   double distance_m = 0.0;   // camera to the object's axis, horizontally
@@ -35,6 +48,9 @@ struct ReferenceView {
   // what the cloud stores with each descriptor (the recogniser's distance is this, scaled).
   double depth_m = 0.0;
   double bearing_rad = 0.0;  // direction from the object to the camera, in the object's frame
+  // Magnification of the view (ReferenceViewConfig::min_object_px); the robot's camera sees the object
+  // at this view's image scale from depth_m / zoom.
+  double zoom = 1.0;
   CameraPose3D camera;
   cv::Mat image;             // BGR CV_8UC3, sharp and noise-free, at the camera config's resolution
 };
@@ -47,12 +63,13 @@ class ReferenceViewRenderer {
   // The camera stands at `distance_m` from the object's axis at `bearing_rad`, at the mount height,
   // facing the object.
   ReferenceView render(double distance_m, double bearing_rad);
-  // Every step_deg degrees around, at each distance.
+  // Every step_deg degrees around, at each distance (a view magnified by min_object_px after its plain one).
   std::vector<ReferenceView> render_ring(const std::vector<double>& distances_m, double step_deg);
 
   const core::ports::CameraIntrinsics& intrinsics() const { return k_; }
 
  private:
+  ReferenceView render_at(double distance_m, double bearing_rad, bool magnify);
   Solid object_;
   CameraConfig config_;
   ReferenceViewConfig options_;

@@ -324,6 +324,13 @@ void SceneRenderer::set_fast_sampling(bool on) {
   m.fast_sampling = on;
 }
 
+void SceneRenderer::set_intrinsics(const core::ports::CameraIntrinsics& k) {
+  Impl& m = *impl_;
+  if (k.width != m.k.width || k.height != m.k.height) throw std::invalid_argument("SceneRenderer: intrinsics of another resolution");
+  m.k = k;
+  m.projection_set = false;  // the next render loads the new frustum
+}
+
 void SceneRenderer::set_object_pose(std::size_t index, const core::common::Pose2D& pose) {
   impl_->objects.at(index).pose = pose;
 }

@@ -30,6 +30,10 @@ class SceneRenderer {
   // by a fraction of a pixel (the sub-frames of a blurred frame use it to anti-alias their mean).
   const cv::Mat& render(const CameraPose3D& pose, double jitter_x_px = 0.0, double jitter_y_px = 0.0);
 
+  // Another pinhole projection of the same resolution (a zoomed or shifted crop of a finer sensor, as the
+  // reference views of small objects use); throws std::invalid_argument for another resolution.
+  void set_intrinsics(const core::ports::CameraIntrinsics& k);
+
   // Point-sampled minification (nearest texel of the nearest mip level, ~9 % cheaper): for the
   // sub-frames of a blurred frame, whose mean hides the sampling pattern. Magnification stays bilinear.
   void set_fast_sampling(bool on);

@@ -82,6 +82,43 @@ TEST(ReferenceViews, DepthIsAlongTheOpticalAxisAndSetsTheImageScale) {
   EXPECT_NEAR(pitched.render(1.2, 0.0).depth_m, std::cos(-0.3) * 1.2 + std::sin(-0.3) * (centre_z - 0.75), 1e-12);
 }
 
+// A small object's view is magnified to min_object_px, centred, and its image scale still says where the
+// robot's camera would see it that size: at depth / zoom, the scale a 1 m view has at 1 / zoom m.
+TEST(ReferenceViews, SmallObjectsAreMagnifiedAtTheSameScaleLaw) {
+  CameraConfig c;
+  c.mount.height = 1.0;
+  c.mount.pitch = -0.17;
+  Solid small = mug();
+  small.size_x = small.size_y = 0.1;
+  small.size_z = 0.12;
+  small.base_z = 0.75;
+  ReferenceViewConfig o;
+  o.min_object_px = 160;
+  o.max_zoom = 16;  // 0.12 m at 2 m is 19 px: zoom 8.3
+  ReferenceViewRenderer zoomed(small, c, o);
+  ReferenceViewRenderer plain(small, c, ReferenceViewConfig{});
+  const ReferenceView z = zoomed.render(2.0, 0.0), p = plain.render(2.0, 0.0);
+  const double fx = plain.intrinsics().fx;
+  EXPECT_NEAR(z.zoom, 160.0 / (fx * 0.12 / z.depth_m), 1e-9);
+  EXPECT_DOUBLE_EQ(p.zoom, 1.0);
+  EXPECT_DOUBLE_EQ(z.depth_m, p.depth_m);
+  const cv::Rect zb = object_box(z.image, o.background_bgr), pb = object_box(p.image, o.background_bgr);
+  EXPECT_NEAR(zb.width, fx * 0.1 / (z.depth_m / z.zoom), 3.0);
+  EXPECT_NEAR(zb.width, z.zoom * pb.width, 0.1 * zb.width);
+  EXPECT_NEAR(zb.x + 0.5 * zb.width, 0.5 * c.width, 2.0);
+  EXPECT_NEAR(zb.y + 0.5 * zb.height, 0.5 * c.height, 8.0);
+  // The ring keeps each plain view before its magnified one.
+  const auto ring = zoomed.render_ring({2.0}, 180.0);
+  ASSERT_EQ(ring.size(), 4u);
+  EXPECT_DOUBLE_EQ(ring[0].zoom, 1.0);
+  EXPECT_GT(ring[1].zoom, 1.0);
+  EXPECT_EQ(cv::norm(ring[0].image, p.image, cv::NORM_INF), 0.0);
+  // A view already large enough is not magnified; max_zoom caps the rest.
+  EXPECT_DOUBLE_EQ(zoomed.render(0.2, 0.0).zoom, 1.0);
+  o.max_zoom = 2.0;
+  EXPECT_DOUBLE_EQ(ReferenceViewRenderer(small, c, o).render(2.0, 0.0).zoom, 2.0);
+}
+
 TEST(FrameOutput, PngErrorsNameThePathAndVideoIsWritten) {
   const cv::Mat img(48, 64, CV_8UC3, cv::Scalar(10, 200, 30));
   try {
