@@ -148,7 +148,6 @@ std::vector<cv::Mat> OfficeViewsSource::reference_images(int target) const {
     if (s.name == name) {
       cam::ReferenceViewConfig o;
       o.supersample = params_.ref_supersample;
-      o.min_object_px = cam::kCloudMinObjectPx;  // as the clouds are built
       cam::ReferenceViewRenderer r(s, camera_->config(), o);
       for (const auto& v : r.render_ring(settings_.distances_m, settings_.step_rad * 180.0 / kPi)) out.push_back(v.image);
     }

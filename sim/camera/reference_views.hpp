@@ -29,18 +29,13 @@ struct ReferenceViewConfig {
   int extend_below_px = 0;
   // A view in which the object's larger side would span fewer pixels than this is rendered magnified, as
   // a crop about the object of a finer sensor at the same place (same perspective, same off-axis rays),
-  // at most `max_zoom` times: a small object 1-2 m away covers 30-60 px and gives a handful of features,
-  // while the frames that must match it see it at other scales and from other distances. 0: off.
+  // at most `max_zoom` times. 0: off, as descriptor clouds are built: on small cylinders it did not raise
+  // recognition and it cost the office's objects (bench/recognition/README.md); kept for diagnosis.
   double min_object_px = 0.0;
   double max_zoom = 4.0;
-  // render_ring keeps each plain view beside its magnified one: frames 1-2 m away see a small object at
-  // the plain views' scale, and magnified views alone (scales of 0.3-0.5 m) lost the office's objects.
+  // render_ring keeps each plain view beside its magnified one.
   bool with_plain_views = true;
 };
-
-// What descriptor clouds are built with (sim/cosim/descriptor_store.cpp): bench_office_views, photo
-// cylinders and built-in ones of 0.10-0.25 m at 0.8-2 m (bench/recognition/README.md).
-inline constexpr double kCloudMinObjectPx = 160.0;
 
 struct ReferenceView {
   double distance_m = 0.0;   // camera to the object's axis, horizontally

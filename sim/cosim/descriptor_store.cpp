@@ -138,12 +138,10 @@ std::string descriptor_key(const camera::Solid& o, const camera::CameraConfig& c
 StoredBlocks build_descriptor_blocks(const camera::Solid& object, const camera::CameraConfig& camera,
                                      const scenario::DescriptorConfig& settings) {
   camera::ReferenceViewConfig options;
-  options.min_object_px = camera::kCloudMinObjectPx;
   camera::ReferenceViewRenderer renderer(object, camera, options);
   std::vector<core::vision::ReferenceView> views;
-  // A magnified view is stored at the depth the robot's camera sees the object at that scale.
   for (const auto& v : renderer.render_ring(settings.distances_m, settings.step_rad * 180.0 / 3.14159265358979323846))
-    views.push_back({v.image, object_mask(v.image, options.background_bgr), v.depth_m / v.zoom, v.bearing_rad});
+    views.push_back({v.image, object_mask(v.image, options.background_bgr), v.depth_m, v.bearing_rad});
   core::vision::CloudConfig params;
   params.byte_budget = settings.budget_bytes;
   const auto extractor = core::vision::make_extractor(settings.method);

@@ -25,8 +25,7 @@ namespace smartobj::sim::cosim {
 // 2: MoBIF reference views are described without the whole-image contrast stretch (it clipped small objects).
 // 3: each descriptor carries its view's depth of the object's centre along the optical axis, not the
 //    horizontal distance (they differ by 12 % for an object on the floor 1 m from a pitched camera).
-// 5: views of small objects are also rendered magnified (camera::kCloudMinObjectPx).
-inline constexpr int kAlgorithmVersion = 5;
+inline constexpr int kAlgorithmVersion = 3;
 
 struct StoredBlocks {
   std::vector<core::mote::DescriptorBlock> blocks;
