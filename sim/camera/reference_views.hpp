@@ -27,6 +27,14 @@ struct ReferenceViewConfig {
   // so its reference view was cut in half. A taller sensor keeps every pixel where the robot's camera
   // would put it (same perspective, same off-axis stretch) and adds the part it would cut.
   int extend_below_px = 0;
+  // A view in which the object's larger side would span fewer pixels than this is rendered magnified, as
+  // a crop about the object of a finer sensor at the same place (same perspective, same off-axis rays),
+  // at most `max_zoom` times. 0: off, as descriptor clouds are built: on small cylinders it did not raise
+  // recognition and it cost the office's objects (bench/recognition/README.md); kept for diagnosis.
+  double min_object_px = 0.0;
+  double max_zoom = 4.0;
+  // render_ring keeps each plain view beside its magnified one.
+  bool with_plain_views = true;
 };
 
 struct ReferenceView {
@@ -35,6 +43,9 @@ struct ReferenceView {
   // what the cloud stores with each descriptor (the recogniser's distance is this, scaled).
   double depth_m = 0.0;
   double bearing_rad = 0.0;  // direction from the object to the camera, in the object's frame
+  // Magnification of the view (ReferenceViewConfig::min_object_px); the robot's camera sees the object
+  // at this view's image scale from depth_m / zoom.
+  double zoom = 1.0;
   CameraPose3D camera;
   cv::Mat image;             // BGR CV_8UC3, sharp and noise-free, at the camera config's resolution
 };
@@ -47,12 +58,13 @@ class ReferenceViewRenderer {
   // The camera stands at `distance_m` from the object's axis at `bearing_rad`, at the mount height,
   // facing the object.
   ReferenceView render(double distance_m, double bearing_rad);
-  // Every step_deg degrees around, at each distance.
+  // Every step_deg degrees around, at each distance (a view magnified by min_object_px after its plain one).
   std::vector<ReferenceView> render_ring(const std::vector<double>& distances_m, double step_deg);
 
   const core::ports::CameraIntrinsics& intrinsics() const { return k_; }
 
  private:
+  ReferenceView render_at(double distance_m, double bearing_rad, bool magnify);
   Solid object_;
   CameraConfig config_;
   ReferenceViewConfig options_;
