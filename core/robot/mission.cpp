@@ -40,8 +40,16 @@ MissionConfig with_route(MissionConfig c) {
   }
   std::optional<GridPlanner> planner;
   if (c.floor_plan) planner.emplace(plan, c.planner);
-  c.explore.route.waypoints =
-      coverage_route(plan, c.coverage_lane_spacing_m, c.coverage_margin_m, planner ? &*planner : nullptr);
+  auto route = coverage_route(plan, c.coverage_lane_spacing_m, c.coverage_margin_m, planner ? &*planner : nullptr);
+  // The sweep's first point is wherever its lanes begin: reach it by a planned path, not straight through walls.
+  if (planner && !route.empty()) {
+    const Pose2D s = c.explore.start;
+    if (auto lead = planner->plan({s.x, s.y}, route.front())) {
+      lead->pop_back();  // the (snapped) first point itself
+      route.insert(route.begin(), lead->begin(), lead->end());
+    }
+  }
+  c.explore.route.waypoints = std::move(route);
   return c;
 }
 
