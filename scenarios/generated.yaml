@@ -3,10 +3,7 @@
 # the same building as a plain file. Sweep buildings with
 #   smartobj mc scenarios/generated.yaml --runs 2 --vary generator.seed=1..30
 # The sections below are laid over the generated scenario key by key: run keeps its generated duration and
-# takes this seed; slam is this file's own.
+# takes this seed.
 generator: {seed: 7, width_m: 14, height_m: 9, rooms: 5, objects: 8, dummies: 12, lighting: normal}
 
 run: {seed: 1}
-
-# The robot's filter is told the walls and their materials' losses, as in the office.
-slam: {wall_losses: true}

@@ -34,8 +34,7 @@ TEST(GeneratorSection, TheExampleLoadsAsTheBuildingItsSettingsGenerate) {
   }
   EXPECT_EQ(s.robot.start.x, plain.robot.start.x);
   EXPECT_EQ(s.run.duration_s, plain.run.duration_s);  // the file's run: gives only the seed
-  EXPECT_TRUE(s.slam.wall_losses);                     // the file's own section
-  EXPECT_FALSE(plain.slam.wall_losses);
+  EXPECT_EQ(s.run.seed, 1U);
   EXPECT_TRUE(s.mission.has_value());
 }
 
