@@ -5,7 +5,7 @@
 # (bench/mission/generalisation_table.py). Batches resume: run it again to finish an interrupted one.
 #   bench/mission/generalisation.sh [OUT]     (OUT default runs/generalisation)
 # Knobs: BUILDINGS (30), DIM_BUILDINGS (10), SEEDS (2), JOBS (nproc), SMARTOBJ (the program).
-set -euo pipefail
+set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 bin=${SMARTOBJ:-build/release/sim/cli/smartobj}
 out=${1:-runs/generalisation}
@@ -14,13 +14,14 @@ dim_buildings=${DIM_BUILDINGS:-10}
 seeds=${SEEDS:-2}
 jobs=${JOBS:-$(nproc)}
 
-"$bin" mc scenarios/generated.yaml --runs "$seeds" --jobs "$jobs" --out "$out/generated" \
-  --vary "generator.seed=1..$buildings"
-"$bin" mc scenarios/generated.yaml --runs "$seeds" --jobs "$jobs" --out "$out/generated-dim" \
+# A batch with a failed run still has its other runs counted; the failure is reported, the script goes on.
+batch() { "$bin" mc "$@" || echo "generalisation: a run of 'mc $*' failed (see its logs/)" >&2; }
+batch scenarios/generated.yaml --runs "$seeds" --jobs "$jobs" --out "$out/generated" --vary "generator.seed=1..$buildings"
+batch scenarios/generated.yaml --runs "$seeds" --jobs "$jobs" --out "$out/generated-dim" \
   --vary "generator.seed=1001..$((1000 + dim_buildings))" --vary generator.lighting=dim
 for f in scenarios/*.yaml; do
   name=$(basename "$f" .yaml)
   [[ "$name" == generated ]] && continue
-  "$bin" mc "$f" --runs "$seeds" --jobs "$jobs" --out "$out/family/$name"
+  batch "$f" --runs "$seeds" --jobs "$jobs" --out "$out/family/$name"
 done
 python3 bench/mission/generalisation_table.py "$out"

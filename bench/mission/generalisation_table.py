@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 OUTCOMES = ["found", "misplaced", "wrong_object", "never_discovered", "radio_off", "unreachable",
-            "not_recognised", "no_descriptors", "timed_out"]
+            "not_recognised", "no_descriptors", "timed_out", "not_a_target"]
 
 
 def number(row, key):

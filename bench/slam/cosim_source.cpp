@@ -45,6 +45,9 @@ CoSimSource::CoSimSource(std::string name, const std::string& scenario_path, boo
   } else {
     keep_freed_memory();
   }
+  // The route is driven by dead reckoning, not by the filter's own pose: two filter settings compared on the same
+  // seed then see the same path and the same packets.
+  scenario_->s.route.localisation = core::robot::Localisation::kDeadReckoning;
   scenario_->s.run.outputs = {};
   scenario_->s.run.outputs.map_png = false;
   scenario_->s.run.outputs.events = false;

@@ -12,6 +12,7 @@ struct FloorPlan {
   struct Wall {
     common::Point2D a, b;
     double thickness_m = 0.1;
+    bool transparent = false;  // glass: blocks the robot, not the camera
   };
   struct Box {
     common::Pose2D centre;

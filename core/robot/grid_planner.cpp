@@ -192,6 +192,12 @@ bool GridPlanner::walls_clear(Point2D a, Point2D b) const {
                       [&](const FloorPlan::Wall& w) { return segments_intersect(a, b, w.a, w.b); });
 }
 
+bool GridPlanner::sight_clear(Point2D a, Point2D b) const {
+  return std::none_of(plan_.walls.begin(), plan_.walls.end(), [&](const FloorPlan::Wall& w) {
+    return !w.transparent && segments_intersect(a, b, w.a, w.b);
+  });
+}
+
 std::optional<int> GridPlanner::nearest_free_cell(Point2D p, double max_radius_m, bool visible_only) const {
   const double res = config_.resolution_m;
   const int x0 = std::max(0, static_cast<int>(std::floor((p.x - max_radius_m - plan_.min.x) / res)));

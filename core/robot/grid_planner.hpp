@@ -40,6 +40,8 @@ class GridPlanner {
   // True when the straight segment a-b crosses no wall (thickness ignored; furniture ignored because objects
   // stand on it): used to decide whether the camera can see a point.
   bool walls_clear(common::Point2D a, common::Point2D b) const;
+  // As walls_clear, but a transparent (glass) wall does not block: whether the camera at a sees b.
+  bool sight_clear(common::Point2D a, common::Point2D b) const;
 
   // Distance from p to the nearest wall surface or box (negative inside one); large when there is none.
   double obstacle_distance(common::Point2D p) const;

@@ -125,6 +125,8 @@ void Mission::ExplorerRelay::on_transfer(const TransferStatus& s) {
 void Mission::set_phase(MissionPhase p) {
   phase_ = p;
   phase_start_ = timer_.now();
+  // A travel or approach phase gets the allowance of the leg it starts with; replans along the way keep it.
+  if (p == MissionPhase::kTravel || p == MissionPhase::kApproach) leg_allowance_ = last_leg_allowance_;
   camera_.set_streaming(p == MissionPhase::kScan || p == MissionPhase::kRefine);
 }
 

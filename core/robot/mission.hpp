@@ -177,7 +177,8 @@ class Mission {
   int frames_described_ = 0;
   common::Time phase_start_;
   common::Time explore_allowance_;  // explore_timeout, or longer for a long route
-  common::Time leg_allowance_;      // phase_timeout, or longer for a long leg
+  common::Time leg_allowance_;      // this travel or approach phase's: phase_timeout, or longer for a long leg
+  common::Time last_leg_allowance_;  // of the leg started last (a replan does not extend a running phase)
   std::unique_ptr<Target> target_;
   TargetQueue queue_;
   std::vector<ObjectLabel> labels_;

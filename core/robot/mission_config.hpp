@@ -128,7 +128,7 @@ struct MissionConfig {
     v.field(c.targets, {"targets", "", {}, "names of the objects to find; empty: every smart object discovered"});
     v.field(c.localisation, {"localisation", "", {}, "the pose the mission steers by and labels from: dead_reckoning or slam"});
     v.field(c.fuse_camera, {"fuse_camera", "", {}, "with localisation slam: refined camera fixes go into the SLAM map, labels from it"});
-    v.field(c.explore_timeout, {"explore_timeout_s", "s", Range::between(1, 1e6), "exploration ends after this, or after twice the route at cruise speed if longer"});
+    v.field(c.explore_timeout, {"explore_timeout_s", "s", Range::between(1, 1e6), "exploration ends after this, or (a route that does not loop) after twice the route at cruise speed if longer"});
     v.field(c.phase_timeout, {"phase_timeout_s", "s", Range::between(1, 1e5), "travel, transfer, scan and approach each give up after this (a leg: or twice its path at cruise speed)"});
     v.field(c.sleep, {"sleep_s", "s", Range::between(0, 3600), "SLEEP sent to the other motes in Discovery Mode (covers the transfer)"});
     v.field(c.search_radius_m, {"search_radius_m", "m", Range::between(0.5, 10), "scan from this far from the mote's radio estimate"});

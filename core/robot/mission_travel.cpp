@@ -51,7 +51,7 @@ bool Mission::drive_to(Point2D goal) {
 void Mission::start_leg(std::vector<Point2D> path) {
   WaypointFollowerConfig leg = config_.explore.route;
   const Pose2D here = pose();
-  leg_allowance_ = drive_allowance(config_.phase_timeout, {here.x, here.y}, path, leg.cruise_speed_mps);
+  last_leg_allowance_ = drive_allowance(config_.phase_timeout, {here.x, here.y}, path, leg.cruise_speed_mps);
   leg.waypoints = std::move(path);
   leg.loop = false;
   leg_.emplace(std::move(leg));

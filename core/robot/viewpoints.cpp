@@ -27,7 +27,7 @@ std::optional<Viewpoint> nearest(const GridPlanner* planner, Point2D robot, Poin
       if (!is_new(bearing, p)) continue;
       Viewpoint c{p, bearing, {p}, 0.0};
       if (planner) {
-        if (!planner->free(p) || !planner->walls_clear(p, e)) continue;
+        if (!planner->free(p) || !planner->sight_clear(p, e)) continue;
         auto path = planner->plan(robot, p);
         if (!path) continue;
         c.cost_m = GridPlanner::path_length(robot, *path);

@@ -83,7 +83,7 @@ struct RangeOnlySlamConfig {
   // rho = 0.82 at 2 m, so the independent-packet filter believed ~10x more information than it had; its
   // particle filters converged on their first few metres of correlated error (measured in the office:
   // joins within 20 s, mote errors of 1.5-3 m, robot NEES 25).
-  double shadowing_decorrelation_m = 0.0;
+  double shadowing_decorrelation_m = 0.0;  // a simulated building's default is 2 m, tracked (sim/scenario/scenario.hpp)
   // Track each mote's shadowing as a state (correlated_shadowing.hpp), dB domain with particle-filter
   // initialisation: the particles carry it and the EKF holds it ([x_m, y_m, s_m] per mote), so each
   // packet is used with the exact AR(1) likelihood (shadowing sigma_db, correlation from

@@ -156,8 +156,9 @@ bool parse_integer(const std::string& text, long long& out) {
 }
 
 void append_value(const std::string& flag_text, const std::string& v, std::vector<std::string>& values) {
+  // A relative path (../x.csv) or a YAML list or map holding ".." is one value, not a range.
   const std::size_t dots = v.find("..");
-  if (dots == std::string::npos || v.front() == '[' || v.front() == '{') {
+  if (dots == std::string::npos || v.front() == '[' || v.front() == '{' || v.find('/') != std::string::npos) {
     values.push_back(v);
     return;
   }

@@ -14,7 +14,7 @@ core::robot::FloorPlan floor_plan(const scenario::Scenario& s) {
   for (const auto& w : s.walls) {
     const std::size_t n = w.closed ? w.points.size() : w.points.size() - 1;
     for (std::size_t k = 0; k < n; ++k)
-      plan.walls.push_back({w.points[k], w.points[(k + 1) % w.points.size()], w.thickness_m});
+      plan.walls.push_back({w.points[k], w.points[(k + 1) % w.points.size()], w.thickness_m, w.material == "glass"});
   }
   for (const auto& f : s.furniture) plan.boxes.push_back({f.pose, f.size_x_m, f.size_y_m});
   return plan;

@@ -15,6 +15,7 @@ const char* to_string(ObjectOutcome o) {
     case ObjectOutcome::kNotRecognised: return "not_recognised";
     case ObjectOutcome::kNoDescriptors: return "no_descriptors";
     case ObjectOutcome::kTimedOut: return "timed_out";
+    case ObjectOutcome::kNotATarget: return "not_a_target";
   }
   return "?";
 }
@@ -24,6 +25,7 @@ ObjectOutcome object_outcome(const scenario::SceneObject& object, const ObjectFa
     if (!facts.correct) return ObjectOutcome::kWrongObject;
     return facts.placed_right ? ObjectOutcome::kFound : ObjectOutcome::kMisplaced;
   }
+  if (!facts.targeted) return ObjectOutcome::kNotATarget;
   if (!facts.discovered) return ObjectOutcome::kNeverDiscovered;
   if (!facts.given_up) return ObjectOutcome::kTimedOut;
   const auto& g = *facts.given_up;

@@ -26,14 +26,17 @@ enum class ObjectOutcome {
   kNotRecognised,    // given up: searched from its viewpoints, not recognised
   kNoDescriptors,    // given up: its descriptors could not be had
   kTimedOut,         // discovered, but the run ended before the mission labelled it or gave it up
+  kNotATarget,       // not among mission.targets: the mission was not after it
 };
 const char* to_string(ObjectOutcome o);
 inline constexpr ObjectOutcome kAllOutcomes[] = {
     ObjectOutcome::kFound,         ObjectOutcome::kMisplaced,     ObjectOutcome::kWrongObject,
     ObjectOutcome::kNeverDiscovered, ObjectOutcome::kRadioOff,    ObjectOutcome::kUnreachable,
-    ObjectOutcome::kNotRecognised, ObjectOutcome::kNoDescriptors, ObjectOutcome::kTimedOut};
+    ObjectOutcome::kNotRecognised, ObjectOutcome::kNoDescriptors, ObjectOutcome::kTimedOut,
+    ObjectOutcome::kNotATarget};
 
 struct ObjectFacts {
+  bool targeted = true;     // mission.targets is empty or names it
   bool discovered = false;  // its mote replied
   bool labelled = false;
   bool correct = false;       // LabelVerdict::correct

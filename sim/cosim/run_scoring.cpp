@@ -26,6 +26,10 @@ void RunScoring::add_outcomes(const core::robot::Mission& mission, const std::ve
     ObjectFacts facts;
     const auto mote = motes.find(id);
     facts.discovered = mote != motes.end() && mote->second.replied;
+    // The mission picks its targets by the name the mote replies with.
+    const auto& targets = mission.config().targets;
+    const std::string& name = facts.discovered ? mote->second.name : object->name;
+    facts.targeted = targets.empty() || std::find(targets.begin(), targets.end(), name) != targets.end();
     facts.labelled = std::any_of(labels.begin(), labels.end(), [&](const auto& l) { return l.mote_id == id; });
     facts.correct = j["correct"].get<bool>();
     facts.placed_right = j["placed_right"].get<bool>();

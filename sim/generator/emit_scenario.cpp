@@ -76,8 +76,6 @@ std::string emit_scenario(const Building& b, const GeneratorConfig& c, const std
   }
   const long theta_deg = std::lround(b.start_theta * 180.0 / std::numbers::pi);
   out << "\nrobot:\n  start: {x: " << number(b.start.x) << ", y: " << number(b.start.y) << ", theta_deg: " << theta_deg << "}\n";
-  out << "  # On a mast, as in the office: from 0.45 m the 0.75 m desks hide what stands on them.\n";
-  out << "  camera_mount: {x_m: 0.15, y_m: 0, z_m: 1, pitch_deg: -10}\n";
   out << "\n# No route: the mission explores the floor with its coverage pattern, then visits every mote it found.\n";
   out << "mission: {}\n\nrun: {duration_s: " << number(duration_s(c)) << ", seed: 1}\n";
   return out.str();

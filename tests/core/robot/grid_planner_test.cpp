@@ -118,6 +118,32 @@ TEST(GridPlanner, EnclosedGoalHasNoPath) {
   EXPECT_FALSE(planner.plan({1.0, 2.0}, {4.9, 2.0}).has_value());
 }
 
+// Glass keeps the robot out but not the camera: a path around it, a line of sight through it.
+TEST(GridPlanner, AGlassWallBlocksThePathNotTheSight) {
+  FloorPlan plan = room_with_door();
+  plan.walls.push_back({{4, 1}, {5.8, 1}, 0.1});
+  plan.walls.push_back({{5.8, 1}, {5.8, 3}, 0.1});
+  plan.walls.push_back({{5.8, 3}, {4, 3}, 0.1});
+  plan.walls.push_back({{4, 3}, {4, 1}, 0.1, true});
+  const GridPlanner planner(plan);
+  const Point2D outside{3.3, 2.0}, inside{4.9, 2.0};
+  EXPECT_FALSE(planner.walls_clear(outside, inside));
+  EXPECT_TRUE(planner.sight_clear(outside, inside));
+  EXPECT_FALSE(planner.plan(outside, inside).has_value()) << "the glass cell has no door";
+  EXPECT_FALSE(planner.sight_clear({4.9, 0.5}, inside)) << "the drywall side still hides it";
+}
+
+// A pose estimate outside the building (drift through the outer wall) plans from the nearest free cell inside
+// instead of finding no path at all; a goal out there still has none.
+TEST(GridPlanner, AStartOutsideTheWallsPlansFromTheNearestFreeCell) {
+  const GridPlanner planner(room_with_door());
+  const Point2D lost{2.0, -1.2}, goal{2.0, 2.0};
+  const auto path = planner.plan(lost, goal);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_TRUE(planner.free(path->front())) << "the first waypoint is the free cell it starts from";
+  EXPECT_FALSE(planner.plan(goal, lost).has_value());
+}
+
 TEST(GridPlanner, BlockedStartAndGoalSnap) {
   const GridPlanner planner(room_with_door());
   const Point2D from{2.85, 1.0};  // 0.1 m from the drywall: blocked

@@ -45,6 +45,8 @@ TEST(Vary, IntegerRangesExpandInOrderBesideListedValues) {
   EXPECT_EQ(parse_vary("generator.seed=1..10000").values.size(), 10000u);
   // A list value keeps its dots: it is one value, not a range.
   EXPECT_EQ(parse_vary("robot.start=[1..2]").values, (std::vector<std::string>{"[1..2]"}));
+  EXPECT_EQ(parse_vary("slam.calibration_file=../bench/radio/calibration_default.csv").values,
+            (std::vector<std::string>{"../bench/radio/calibration_default.csv"}));
 }
 
 TEST(Vary, RejectsBackwardNonIntegerAndHugeRanges) {
