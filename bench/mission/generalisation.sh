@@ -17,8 +17,10 @@ jobs=${JOBS:-$(nproc)}
 # A batch with a failed run still has its other runs counted; the failure is reported, the script goes on.
 batch() { "$bin" mc "$@" || echo "generalisation: a run of 'mc $*' failed (see its logs/)" >&2; }
 batch scenarios/generated.yaml --runs "$seeds" --jobs "$jobs" --out "$out/generated" --vary "generator.seed=1..$buildings"
-batch scenarios/generated.yaml --runs "$seeds" --jobs "$jobs" --out "$out/generated-dim" \
-  --vary "generator.seed=1001..$((1000 + dim_buildings))" --vary generator.lighting=dim
+if ((dim_buildings > 0)); then
+  batch scenarios/generated.yaml --runs "$seeds" --jobs "$jobs" --out "$out/generated-dim" \
+    --vary "generator.seed=1001..$((1000 + dim_buildings))" --vary generator.lighting=dim
+fi
 for f in scenarios/*.yaml; do
   name=$(basename "$f" .yaml)
   [[ "$name" == generated ]] && continue

@@ -118,6 +118,8 @@ struct MissionConfig {
   double learned_obstacle_ahead_m = 0.1;
   // Side of that square learned obstacle [m].
   double learned_obstacle_size_m = 0.3;
+  // The planner keeps the body's half diagonal plus this off walls and furniture (the host sets the clearance) [m].
+  double clearance_margin_m = 0.03;
 
   static constexpr const char* kDefinedIn = "core/robot/mission_config.hpp";
   // Not listed, as the host derives them from the scenario: explore (route, discovery and SLAM sections),
@@ -165,6 +167,7 @@ struct MissionConfig {
     v.field(c.exclusion_min_failed_sweeps, {"exclusion_min_failed_sweeps", "", Range::between(1, 100), "failed sweeps (one per viewpoint) before a search excludes its place"});
     v.field(c.learned_obstacle_ahead_m, {"learned_obstacle_ahead_m", "m", Range::between(0, 10), "a stall's learned obstacle is centred this far beyond the planner's clearance ahead"});
     v.field(c.learned_obstacle_size_m, {"learned_obstacle_size_m", "m", Range::between(0.01, 10), "side of that square learned obstacle"});
+    v.field(c.clearance_margin_m, {"clearance_margin_m", "m", Range::between(0, 1), "the planner keeps the body's half diagonal plus this off walls and furniture"});
   }
 };
 

@@ -26,8 +26,8 @@ core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   core::robot::MissionConfig c = m;
   c.explore = explorer_config(s);
   if (m.floor_plan) c.floor_plan = floor_plan(s);
-  // The planner keeps the body's half diagonal plus a margin for dead-reckoning drift off the walls.
-  c.planner.clearance_m = std::hypot(s.robot.body_length_m, s.robot.body_width_m) / 2 + 0.03;
+  // The planner keeps the body's half diagonal plus a margin for the pose's error off the walls.
+  c.planner.clearance_m = std::hypot(s.robot.body_length_m, s.robot.body_width_m) / 2 + m.clearance_margin_m;
   c.planner.preferred_clearance_m = c.planner.clearance_m + 0.35;
   c.camera_mount = {s.robot.camera_mount.x_m, s.robot.camera_mount.y_m, s.robot.camera_mount.yaw,
                     s.robot.camera_mount.pitch, s.robot.camera_mount.z_m};
