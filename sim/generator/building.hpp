@@ -60,6 +60,7 @@ struct Item {  // a smart (mote_id > 0) or dummy object
   double base_z_m = 0;
   double height_m = 0.3;
   std::string texture;
+  int texture_variant = 0;  // past the 12 smart designs, a variant of one (scenario key texture_variant)
 };
 
 struct Building {

@@ -72,7 +72,9 @@ std::string emit_scenario(const Building& b, const GeneratorConfig& c, const std
     if (o.base_z_m > 0) out << ", base_z_m: " << number(o.base_z_m);
     if (o.cylinder) out << ", shape: cylinder, diameter_m: " << number(o.footprint.width());
     else out << ", shape: box, size_m: [" << number(o.footprint.width()) << ", " << number(o.footprint.depth()) << "]";
-    out << ", height_m: " << number(o.height_m) << ", texture: " << o.texture << "}\n";
+    out << ", height_m: " << number(o.height_m) << ", texture: " << o.texture;
+    if (o.texture_variant > 0) out << ", texture_variant: " << o.texture_variant;
+    out << "}\n";
   }
   const long theta_deg = std::lround(b.start_theta * 180.0 / std::numbers::pi);
   out << "\nrobot:\n  start: {x: " << number(b.start.x) << ", y: " << number(b.start.y) << ", theta_deg: " << theta_deg << "}\n";

@@ -16,7 +16,7 @@ struct GeneratorConfig {
   double width_m = 14.0;
   double height_m = 9.0;
   int rooms = 4;
-  int objects = 8;  // smart objects, one per built-in smart texture: at most 12
+  int objects = 8;  // smart objects: the 12 built-in smart designs, then variants of them
   int dummies = 12;
   LightingLevel lighting = LightingLevel::kNormal;
 
@@ -28,7 +28,7 @@ struct GeneratorConfig {
     v.field(c.width_m, {"width_m", "m", Range::between(6, 40), "outer width of the building (x)"});
     v.field(c.height_m, {"height_m", "m", Range::between(5, 40), "outer depth of the building (y)"});
     v.field(c.rooms, {"rooms", "", Range::between(1, 16), "rooms of the recursive partition, each at least 2.4 m wide, joined by 1.2 m doors"});
-    v.field(c.objects, {"objects", "", Range::between(1, 12), "smart objects (mote ids 1..N), each a distinct built-in smart texture"});
+    v.field(c.objects, {"objects", "", Range::between(1, 60), "smart objects (mote ids 1..N): the 12 built-in smart designs, then variants of them"});
     v.field(c.dummies, {"dummies", "", Range::between(0, 40), "dummy objects without a mote, some look-alikes of the smart ones"});
     v.field(c.lighting, {"lighting", "", {}, "normal: the default ceiling lights; dim: weaker lights, a darker scene"});
   }

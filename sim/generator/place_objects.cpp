@@ -97,25 +97,28 @@ bool place(Building& b, Item item, const Shape& s, double top_share, const std::
 
 bool place_objects(Building& b, int smart, int dummies, core::common::Rng& rng) {
   const std::vector<Rect> zones = door_zones(b.doors);
-  // A seeded shuffle of the smart textures: the first `smart` are used, each once.
+  // A seeded shuffle of the smart textures, used in that order; past the twelfth, variants of them (the same
+  // design with other glyphs, which the recogniser tells apart).
   std::array<int, kSmartTextures> order{};
   for (int i = 0; i < kSmartTextures; ++i) order[i] = i;
   for (int i = kSmartTextures - 1; i > 0; --i) std::swap(order[i], order[rng.uniform_int(static_cast<std::uint64_t>(i) + 1)]);
   for (int m = 0; m < smart; ++m) {
-    const Shape& s = kSmart[order[m]];
+    const Shape& s = kSmart[order[m % kSmartTextures]];
     Item item;
-    item.name = s.texture;
+    item.texture_variant = m / kSmartTextures;
+    item.name = item.texture_variant ? std::string(s.texture) + "_" + std::to_string(item.texture_variant) : s.texture;
     item.mote_id = m + 1;
     if (!place(b, item, s, 0.6, zones, rng)) return false;
   }
   // About one look-alike per three smart objects (the office has two for eight): the recogniser's hard negatives.
   const int lookalikes = std::min(dummies, std::max(1, smart / 3));
   for (int k = 0; k < lookalikes; ++k) {
-    Shape s = kSmart[order[k]];
+    Shape s = kSmart[order[k % kSmartTextures]];
     const std::string texture = std::string(s.texture) + "_lookalike";
     s.texture = texture.c_str();
     Item item;
-    item.name = texture;
+    item.texture_variant = k / kSmartTextures;
+    item.name = item.texture_variant ? texture + "_" + std::to_string(item.texture_variant) : texture;
     if (!place(b, item, s, 0.5, zones, rng)) return false;
   }
   std::map<std::string, int> counts;

@@ -53,14 +53,14 @@ TEST(GenerateCli, BadFlagsAreUsageErrorsThatWriteNothing) {
   const fs::path out = fs::temp_directory_path() / "smartobj-generate-bad.yaml";
   fs::remove(out);
   const std::string to = " --out " + out.string();
-  for (const std::string& flags : {"--seed 1 --rooms 0", "--seed 1 --objects 13", "--seed 1 --size 14", "--seed 1 --size 3x9",
-                                   "--seed 1 --lighting dark", "--seed -1", "--rooms 3", "--seed 1 --size 6x5 --rooms 8"}) {
-    const Result r = smartobj("generate " + flags + to);
+  for (const char* flags : {"--seed 1 --rooms 0", "--seed 1 --objects 61", "--seed 1 --size 14", "--seed 1 --size 3x9",
+                            "--seed 1 --lighting dark", "--seed -1", "--rooms 3", "--seed 1 --size 6x5 --rooms 8"}) {
+    const Result r = smartobj(std::string("generate ") + flags + to);
     EXPECT_EQ(r.exit_code, 1) << flags << "\n" << r.output;
     EXPECT_FALSE(fs::exists(out)) << flags;
   }
-  const Result range = smartobj("generate --seed 1 --objects 13" + to);
-  EXPECT_NE(range.output.find("objects: expected an integer in [1, 12], got 13"), std::string::npos) << range.output;
+  const Result range = smartobj("generate --seed 1 --objects 61" + to);
+  EXPECT_NE(range.output.find("objects: expected an integer in [1, 60], got 61"), std::string::npos) << range.output;
   const Result size = smartobj("generate --seed 1 --size 14" + to);
   EXPECT_NE(size.output.find("--size 14: expected WIDTHxHEIGHT"), std::string::npos) << size.output;
   EXPECT_EQ(smartobj("generate --seed 1 --out /no/such/dir/x.yaml").exit_code, 3);

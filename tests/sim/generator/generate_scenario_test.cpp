@@ -115,13 +115,34 @@ TEST(GenerateScenario, RunTimeGrowsWithTheFloor) {
   EXPECT_LT(load(generate_scenario(small)).run.duration_s, load(generate_scenario(large)).run.duration_s);
 }
 
+// Past the 12 smart designs the generator takes their variants: a large floor of 30 smart objects, every
+// one of a look no other smart object has.
+TEST(GenerateScenario, MoreSmartObjectsThanDesignsTakeVariantsAndStayDistinct) {
+  GeneratorConfig c;
+  c.seed = 4;
+  c.width_m = 40;
+  c.height_m = 20;
+  c.rooms = 10;
+  c.objects = 30;
+  c.dummies = 10;
+  const scenario::Scenario s = scenario::load_scenario_from_string(generate_scenario(c), "large.yaml");
+  std::set<std::pair<std::string, int>> looks;
+  int smart = 0;
+  for (const auto& o : s.objects) {
+    if (!o.is_smart()) continue;
+    ++smart;
+    EXPECT_TRUE(looks.insert({o.texture, o.texture_variant}).second) << o.name;
+  }
+  EXPECT_EQ(smart, 30);
+}
+
 TEST(GenerateScenario, OutOfRangeSettingsAreNamedWithTheirRange) {
   GeneratorConfig c;
   c.rooms = 0;
   EXPECT_EQ(error_of(c), "rooms: expected an integer in [1, 16], got 0");
   c = {};
-  c.objects = 13;
-  EXPECT_EQ(error_of(c), "objects: expected an integer in [1, 12], got 13");
+  c.objects = 61;
+  EXPECT_EQ(error_of(c), "objects: expected an integer in [1, 60], got 61");
   c = {};
   c.width_m = 3;
   EXPECT_EQ(error_of(c), "width_m: expected a number in [6, 40], got 3");
