@@ -2,6 +2,7 @@
 // workers, resume after an interruption (stale temporary folder, kill -9), shards merged = unsharded.
 #include <gtest/gtest.h>
 
+#include "tests/support/run_smartobj.hpp"
 #include "tests/support/slurp.hpp"
 
 #include <algorithm>
@@ -18,24 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
+using smartobj::test::Result;
+using smartobj::test::smartobj;
 
-std::string exe() {
-  const char* build = std::getenv("SMARTOBJ_BUILD_DIR");
-  return std::string(build ? build : "build/release") + "/sim/cli/smartobj";
-}
-
-Result smartobj(const std::string& args) {
-  FILE* pipe = ::popen((exe() + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+std::string exe() { return smartobj::test::smartobj_exe(); }
 
 using smartobj::test::slurp;
 

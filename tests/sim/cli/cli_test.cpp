@@ -15,25 +15,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_smartobj.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-Result smartobj(const std::string& args) {
-  const char* build = std::getenv("SMARTOBJ_BUILD_DIR");
-  const std::string exe = std::string(build ? build : "build/release") + "/sim/cli/smartobj";
-  FILE* pipe = ::popen((exe + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using smartobj::test::Result;
+using smartobj::test::smartobj;
 
 TEST(Cli, VersionAndHelpExitZero) {
   const Result v = smartobj("--version");

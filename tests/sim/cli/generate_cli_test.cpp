@@ -7,27 +7,15 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "tests/support/run_smartobj.hpp"
 #include "tests/support/slurp.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-Result smartobj(const std::string& args) {
-  const char* build = std::getenv("SMARTOBJ_BUILD_DIR");
-  const std::string exe = std::string(build ? build : "build/release") + "/sim/cli/smartobj";
-  FILE* pipe = ::popen((exe + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using smartobj::test::Result;
+using smartobj::test::smartobj;
 
 TEST(GenerateCli, WritesAFileThatValidatesAndTheSameFlagsWriteTheSameBytes) {
   const fs::path dir = fs::temp_directory_path() / "smartobj-generate-cli";
