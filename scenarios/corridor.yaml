@@ -74,7 +74,6 @@ robot:
   start: {x: 1.0, y: 5.0, theta_deg: 0}
 
 run:
-  duration_s: 2000
   seed: 1
 
 # Every mission setting is the default: the robot explores by itself and visits each mote it hears.

@@ -58,7 +58,6 @@ robot:
   start: {x: 0.8, y: 0.8, theta_deg: 45}
 
 run:
-  duration_s: 1500
   seed: 1
 
 # Every mission setting is the default: the robot explores the hall by itself and visits each mote it hears.

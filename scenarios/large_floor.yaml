@@ -119,7 +119,6 @@ robot:
   start: {x: 1.0, y: 1.0, theta_deg: 0}
 
 run:
-  duration_s: 3600
   seed: 1
 
 # Every mission setting is the default: the robot explores the floor by itself and visits each mote it hears.

@@ -84,7 +84,8 @@ Mission::Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odo
       timer_(timer),
       camera_(camera),
       explorer_(config_.explore, drive, odometry, radio, timer, std::move(slam_rng)),
-      extractor_(frame_extractor(config_.method, config_.frame_max_features)) {
+      extractor_(frame_extractor(config_.method, config_.frame_max_features)),
+      recovery_(StallRecoveryConfig{.wheel_base_m = config_.explore.route.wheel_base_m}) {
   assert(config_.max_learned_detour_m >= 0);
   if (config_.floor_plan) planner_.emplace(*config_.floor_plan, config_.planner);
   queue_ = TargetQueue(config_.retry_moved_m);
@@ -137,6 +138,8 @@ void Mission::command(double v, double omega) {
 
 void Mission::tick() {
   const Time now = timer_.now();
+  // The path for a stall's retrace, also while exploring, scanning or facing an object.
+  recovery_.observe(explorer_.driver().odometry_estimate().pose());
   const bool driving = phase_ == MissionPhase::kTravel || phase_ == MissionPhase::kApproach;
   const bool timed_out = now - phase_start_ > (driving ? leg_allowance_ : config_.phase_timeout);
   switch (phase_) {

@@ -42,9 +42,9 @@ const char* to_string(MissionPhase p);
 struct ObjectLabel {
   std::uint16_t mote_id = 0;
   std::string name;               // the mote's HELLO name
-  // Camera-refined, map frame. A label whose camera fix was fused into the SLAM map is that mote's map
-  // estimate, which moves on with the map (in_map, Mission::labels()); otherwise the camera's fix placed
-  // at the robot's pose.
+  // Camera-refined, map frame. A label in the map (in_map: fuse_camera with label_from_map) is that mote's
+  // map estimate, which moves on with the map (Mission::labels()); otherwise the camera's fix placed at the
+  // robot's pose.
   common::Point2D position;
   bool in_map = false;
   common::Point2D coarse;         // the radio-only estimate when the camera search began

@@ -177,8 +177,8 @@ void Mission::label(bool refined) {
   }
   if (config_.localisation == Localisation::kSlam && config_.fuse_camera && l.refined) {
     // Camera observations fused into the SLAM filter (the paper's future work): the fix ties the mote to
-    // the robot, corrects both, and the label is the fused estimate. The robot has stood still since the
-    // frames, so the fix holds for its current pose.
+    // the robot and corrects both; with label_from_map the label is the fused estimate (mission_config.hpp).
+    // The robot has stood still since the frames, so the fix holds for its current pose.
     slam::CameraFix fix;
     fix.time = timer_.now();
     fix.mote_id = t.id;
@@ -186,7 +186,7 @@ void Mission::label(bool refined) {
     fix.bearing_rad = std::atan2(l.relative.y, l.relative.x);
     fix.sigma_range_m = std::max(config_.camera_range_sigma_min_m, config_.camera_range_sigma_fraction * fix.range_m);
     fix.sigma_bearing_rad = config_.camera_bearing_sigma_rad;
-    if (explorer_.observe_camera_fix(fix)) {
+    if (explorer_.observe_camera_fix(fix) && config_.label_from_map) {
       const auto est = explorer_.slam().mote(t.id);
       l.position = {est->mean.x(), est->mean.y()};
       l.in_map = true;

@@ -32,9 +32,12 @@ struct MissionConfig {
   GridPlannerConfig planner;
   CameraMount2D camera_mount;
   Localisation localisation = Localisation::kSlam;
-  // With kSlam: fuse each refined camera fix into the SLAM map and label from the fused mote estimate
-  // (else the label is the camera's fix placed at the robot's pose).
+  // With kSlam: fuse each refined camera fix into the SLAM map; with label_from_map too, the label is the
+  // fused mote estimate as the map has it at the end, else the camera's fix placed at the robot's pose
+  // (better by 0.020 m [0.009, 0.031] over 20 office seeds and 0.011 m over 20 generated buildings: the
+  // fused estimate leans on the radio estimate more than its error warrants).
   bool fuse_camera = true;
+  bool label_from_map = false;
   // The camera fix's noise for that fusion: the recogniser's distance comes from the apparent size (about
   // 15 % at 1-2 m, bench/mission), its bearing from pixels plus the mount's calibration.
   double camera_range_sigma_fraction = 0.15;
@@ -129,7 +132,8 @@ struct MissionConfig {
     using config::Range;
     v.field(c.targets, {"targets", "", {}, "names of the objects to find; empty: every smart object discovered"});
     v.field(c.localisation, {"localisation", "", {}, "the pose the mission steers by and labels from: dead_reckoning or slam"});
-    v.field(c.fuse_camera, {"fuse_camera", "", {}, "with localisation slam: refined camera fixes go into the SLAM map, labels from it"});
+    v.field(c.fuse_camera, {"fuse_camera", "", {}, "with localisation slam: refined camera fixes go into the SLAM map"});
+    v.field(c.label_from_map, {"label_from_map", "", {}, "with fuse_camera: a label is its mote's map estimate at the end, not the camera's fix at the robot's pose"});
     v.field(c.explore_timeout, {"explore_timeout_s", "s", Range::between(1, 1e6), "exploration ends after this, or (a route that does not loop) after twice the route at cruise speed if longer"});
     v.field(c.phase_timeout, {"phase_timeout_s", "s", Range::between(1, 1e5), "travel, transfer, scan and approach each give up after this (a leg: or twice its path at cruise speed)"});
     v.field(c.sleep, {"sleep_s", "s", Range::between(0, 3600), "SLEEP sent to the other motes in Discovery Mode (covers the transfer)"});

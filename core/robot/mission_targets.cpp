@@ -85,7 +85,9 @@ std::vector<ObjectLabel> Mission::labels() const {
   std::vector<ObjectLabel> out = labels_;
   for (auto& l : out) {
     if (!l.in_map) continue;
-    if (const auto est = explorer_.slam().mote(l.mote_id)) l.position = {est->mean.x(), est->mean.y()};
+    // A mote that left the map since (re-initialised) keeps the label where it was.
+    const auto est = explorer_.slam().mote(l.mote_id);
+    if (est && est->initialised) l.position = {est->mean.x(), est->mean.y()};
   }
   return out;
 }

@@ -4,16 +4,29 @@ namespace smartobj::core::robot {
 
 RouteDriver::RouteDriver(ports::Drive& drive, ports::Timer& timer, WaypointFollowerConfig config,
                          common::Pose2D start, common::Time control_period)
-    : drive_(drive), timer_(timer), dead_reckoning_(start), follower_(std::move(config)), period_(control_period) {}
+    : drive_(drive),
+      timer_(timer),
+      dead_reckoning_(start),
+      follower_(std::move(config)),
+      stall_recovery_(StallRecoveryConfig{.wheel_base_m = follower_.config().wheel_base_m}),
+      period_(control_period) {}
 
 void RouteDriver::start() { tick(); }
 
 void RouteDriver::tick() {
+  const std::size_t target = follower_.target_index();
   WheelSpeeds speeds = follower_.update(steering_pose());
+  if (follower_.target_index() != target) stalls_on_target_ = 0;
   // Stalls are read from the odometry whatever the steering pose: a blocked base's wheels stop turning,
   // while another estimate may still move (StallRecovery).
+  const int recoveries = stall_recovery_.recoveries();
   if (const auto recovery = stall_recovery_.override_command(timer_.now(), dead_reckoning_.pose(), speeds))
     speeds = *recovery;
+  // A waypoint behind clutter the route was not drawn around is given up, not pushed at for the whole run.
+  if (stall_recovery_.recoveries() != recoveries && ++stalls_on_target_ >= follower_.config().max_stalls_per_waypoint) {
+    follower_.skip();
+    stalls_on_target_ = 0;
+  }
   drive_.set_wheel_speeds(speeds.left_mps, speeds.right_mps);
   tick_timer_ = follower_.finished() ? ports::TimerHandle{} : timer_.call_in(period_, [this] { tick(); });
 }

@@ -1,8 +1,8 @@
 #pragma once
 // Drives a route: dead-reckons from the odometry increments it is given and steers the waypoint follower
-// at a fixed controller rate, backing off when the base stalls. It does not subscribe to the Odometry
-// port itself, so the robot application can feed the same increments to SLAM as well. It steers by its
-// dead reckoning unless given another pose to steer by (the SLAM pose: Explorer, route.localisation).
+// at a fixed controller rate, escaping when the base stalls and skipping a waypoint it keeps stalling on.
+// It does not subscribe to the Odometry port itself, so the robot application can feed the same increments
+// to SLAM as well. It steers by its dead reckoning unless given another pose to steer by (the SLAM pose: Explorer, route.localisation).
 #include <functional>
 
 #include "core/ports/drive.hpp"
@@ -40,6 +40,7 @@ class RouteDriver {
   DeadReckoning dead_reckoning_;
   WaypointFollower follower_;
   StallRecovery stall_recovery_;
+  int stalls_on_target_ = 0;  // stalls since the follower's target last changed
   common::Time period_;
   ports::TimerHandle tick_timer_;
   std::function<common::Pose2D()> steer_pose_;

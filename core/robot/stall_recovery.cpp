@@ -1,11 +1,98 @@
 #include "core/robot/stall_recovery.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace smartobj::core::robot {
 
+using common::distance;
+
+void StallRecovery::observe(const common::Pose2D& pose) {
+  if (phase_ != Phase::kWatching) return;
+  const common::Point2D here{pose.x, pose.y};
+  // A jump no base can drive (a pose reset): the remembered path no longer leads here.
+  if (!trail_.empty() && distance(trail_.back(), here) > 1.0) {
+    trail_.clear();
+    trail_m_ = 0;
+  }
+  if (!trail_.empty() && distance(trail_.back(), here) < config_.trail_spacing_m) return;
+  // Back on an earlier point of the path: the loop since then is erased, so a retrace takes the short way.
+  for (std::size_t i = 0; i + 1 < trail_.size(); ++i) {
+    if (distance(trail_[i], here) >= 0.8 * config_.trail_spacing_m) continue;
+    while (trail_.size() > i + 1) {
+      trail_m_ -= distance(trail_[trail_.size() - 2], trail_.back());
+      trail_.pop_back();
+    }
+    return;
+  }
+  if (!trail_.empty()) trail_m_ += distance(trail_.back(), here);
+  trail_.push_back(here);
+  while (trail_m_ > config_.trail_length_m && trail_.size() > 1) {
+    trail_m_ -= distance(trail_[0], trail_[1]);
+    trail_.pop_front();
+  }
+}
+
+void StallRecovery::restart_window(common::Time now, const common::Pose2D& pose) {
+  window_start_ = now;
+  window_pose_ = pose;
+}
+
+bool StallRecovery::no_motion_for_window(common::Time now, const common::Pose2D& pose) {
+  const double moved = std::hypot(pose.x - window_pose_.x, pose.y - window_pose_.y);
+  const double turned = std::abs(common::wrap_angle(pose.theta - window_pose_.theta));
+  if (moved >= config_.min_progress_m || turned >= config_.min_rotation_rad) {
+    restart_window(now, pose);
+    return false;
+  }
+  return now - window_start_ >= config_.window;
+}
+
+void StallRecovery::start_fallback(common::Time now) {
+  ++fallbacks_;
+  phase_ = Phase::kReversing;
+  phase_start_ = now;
+}
+
+std::optional<WheelSpeeds> StallRecovery::retrace_step(const common::Pose2D& pose) {
+  const common::Point2D here{pose.x, pose.y};
+  const double arrived = 0.6 * config_.trail_spacing_m;
+  while (!trail_.empty() && distance(here, trail_.back()) < arrived) {
+    retraced_m_ += distance(retraced_to_, trail_.back());
+    retraced_to_ = trail_.back();
+    if (trail_.size() > 1) trail_m_ -= distance(trail_[trail_.size() - 2], trail_.back());
+    trail_.pop_back();
+    if (retraced_m_ >= config_.retrace_m) return std::nullopt;
+  }
+  if (trail_.empty()) return std::nullopt;
+  // Towards the next point back, reversing unless it lies well ahead (a path remembered from before a turn).
+  const common::Point2D q = trail_.back();
+  const double dx = q.x - pose.x, dy = q.y - pose.y;
+  const double ahead = std::cos(pose.theta) * dx + std::sin(pose.theta) * dy;
+  const double left = -std::sin(pose.theta) * dx + std::cos(pose.theta) * dy;
+  const bool forwards = ahead > 0.5 * std::hypot(dx, dy);
+  const double bearing = std::atan2(left, ahead);
+  const double error = forwards ? bearing : common::wrap_angle(bearing - std::numbers::pi);
+  const double rate = config_.retrace_turn_rate_rad_s;
+  const double omega = std::clamp(2.0 * error, -rate, rate);
+  const double v = std::abs(error) > 0.4 ? 0.0 : (forwards ? 1.0 : -1.0) * config_.retrace_speed_mps * std::cos(error);
+  const double half_base = config_.wheel_base_m / 2;
+  return WheelSpeeds{v - omega * half_base, v + omega * half_base};
+}
+
 std::optional<WheelSpeeds> StallRecovery::override_command(common::Time now, const common::Pose2D& pose,
                                                            const WheelSpeeds& wanted) {
+  if (phase_ == Phase::kRetracing) {
+    if (now - phase_start_ > config_.retrace_time || no_motion_for_window(now, pose)) {
+      start_fallback(now);
+    } else if (const auto w = retrace_step(pose)) {
+      return w;
+    } else {
+      phase_ = Phase::kWatching;
+      window_open_ = false;
+    }
+  }
   if (phase_ == Phase::kReversing) {
     if (now - phase_start_ < config_.reverse_time) return WheelSpeeds{-config_.reverse_speed_mps, -config_.reverse_speed_mps};
     phase_ = Phase::kTurning;
@@ -13,29 +100,30 @@ std::optional<WheelSpeeds> StallRecovery::override_command(common::Time now, con
   }
   if (phase_ == Phase::kTurning) {
     // Alternate the turn direction: if one escape fails, the next one tries the other side.
-    const double s = (recoveries_ % 2 == 1) ? 1.0 : -1.0;
+    const double s = (fallbacks_ % 2 == 1) ? 1.0 : -1.0;
     if (now - phase_start_ < config_.turn_time) return WheelSpeeds{-s * config_.turn_speed_mps, s * config_.turn_speed_mps};
     phase_ = Phase::kWatching;
     window_open_ = false;
   }
+  observe(pose);
   const bool commanded = std::abs(wanted.left_mps) + std::abs(wanted.right_mps) > 2 * config_.min_command_mps;
   if (!commanded || !window_open_) {
     window_open_ = commanded;
-    window_start_ = now;
-    window_pose_ = pose;
+    restart_window(now, pose);
     return std::nullopt;
   }
-  const double moved = std::hypot(pose.x - window_pose_.x, pose.y - window_pose_.y);
-  const double turned = std::abs(common::wrap_angle(pose.theta - window_pose_.theta));
-  if (moved >= config_.min_progress_m || turned >= config_.min_rotation_rad) {
-    window_start_ = now;
-    window_pose_ = pose;
-    return std::nullopt;
-  }
-  if (now - window_start_ < config_.window) return std::nullopt;
+  if (!no_motion_for_window(now, pose)) return std::nullopt;
   ++recoveries_;
-  phase_ = Phase::kReversing;
   phase_start_ = now;
+  if (!trail_.empty()) {
+    phase_ = Phase::kRetracing;
+    ++retraces_;
+    retraced_m_ = 0;
+    retraced_to_ = {pose.x, pose.y};
+    restart_window(now, pose);
+    if (const auto w = retrace_step(pose)) return w;
+  }
+  start_fallback(now);
   return WheelSpeeds{-config_.reverse_speed_mps, -config_.reverse_speed_mps};
 }
 

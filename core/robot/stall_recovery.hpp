@@ -1,7 +1,13 @@
 #pragma once
 // Bump-and-recover for a robot that has no bumper: when the wheels are commanded to move but odometry
-// shows no motion for a while (the body is pressed against an obstacle), back off and turn away, then
-// hand control back. Odometry alone reveals the stall because a blocked base's wheels stop turning.
+// shows no motion for a while (the body is pressed against an obstacle), escape, then hand control back.
+// Odometry alone reveals the stall because a blocked base's wheels stop turning.
+//
+// The escape retraces the path the robot came by, backwards, for retrace_m: that path was free a moment
+// ago, whereas backing off straight and turning on the spot can ratchet a robot deeper into a pocket
+// between furniture and a wall (each manoeuvre shifting it a few centimetres further in). Only with no
+// remembered path, or when the retrace itself stalls, does it back off straight and turn.
+#include <deque>
 #include <optional>
 
 #include "core/common/pose2d.hpp"
@@ -15,6 +21,16 @@ struct StallRecoveryConfig {
   double min_progress_m = 0.02;                  // less travel than this in the window is a stall...
   double min_rotation_rad = 0.03;                // ...unless it turned at least this much
   double min_command_mps = 0.05;                 // commands below this are not expected to move
+  double wheel_base_m = 0.33;                    // nominal, to turn the retrace's (v, omega) into wheel speeds
+  // The retrace: back along the remembered path (a point every trail_spacing_m, trail_length_m of it, loops
+  // erased), at most retrace_time.
+  double retrace_m = 0.4;
+  double trail_spacing_m = 0.05;
+  double trail_length_m = 3.0;
+  double retrace_speed_mps = 0.15;
+  double retrace_turn_rate_rad_s = 0.8;
+  common::Time retrace_time = common::Time::s(8);
+  // The fallback: straight back, then a turn on the spot (alternating sides).
   common::Time reverse_time = common::Time::ms(1200);
   double reverse_speed_mps = 0.15;
   common::Time turn_time = common::Time::ms(1000);
@@ -28,11 +44,25 @@ class StallRecovery {
   // Called every control tick with the odometry pose and the command the controller wants; returns the
   // command to send instead while recovering.
   std::optional<WheelSpeeds> override_command(common::Time now, const common::Pose2D& pose, const WheelSpeeds& wanted);
+  // Remembers the path while something else drives (a scan, a turn to face an object); override_command
+  // does it too.
+  void observe(const common::Pose2D& pose);
   int recoveries() const { return recoveries_; }
+  // Escapes that retraced the path (the others backed off straight).
+  int retraces() const { return retraces_; }
   bool recovering() const { return phase_ != Phase::kWatching; }
+  const std::deque<common::Point2D>& trail() const { return trail_; }
 
  private:
-  enum class Phase { kWatching, kReversing, kTurning };
+  enum class Phase { kWatching, kRetracing, kReversing, kTurning };
+  // Starts the no-motion window again at `pose`.
+  void restart_window(common::Time now, const common::Pose2D& pose);
+  // Whether the window shows no motion for its whole length; it restarts whenever the pose moves.
+  bool no_motion_for_window(common::Time now, const common::Pose2D& pose);
+  void start_fallback(common::Time now);
+  // The command that drives back along the trail, or none once retrace_m is done (or the trail is).
+  std::optional<WheelSpeeds> retrace_step(const common::Pose2D& pose);
+
   StallRecoveryConfig config_;
   Phase phase_ = Phase::kWatching;
   common::Time phase_start_;
@@ -40,6 +70,12 @@ class StallRecovery {
   common::Pose2D window_pose_;
   bool window_open_ = false;
   int recoveries_ = 0;
+  int retraces_ = 0;
+  int fallbacks_ = 0;
+  std::deque<common::Point2D> trail_;  // oldest first; the last point is within trail_spacing_m of the robot
+  double trail_m_ = 0;                 // the trail's path length
+  double retraced_m_ = 0;              // path driven back in the current retrace
+  common::Point2D retraced_to_{0, 0};  // the last trail point the current retrace reached
 };
 
 }  // namespace smartobj::core::robot

@@ -21,6 +21,20 @@ WheelSpeeds WaypointFollower::command(double v, double omega) const {
   return {left, right};
 }
 
+bool WaypointFollower::advance() {
+  if (++index_ < config_.waypoints.size()) return true;
+  index_ = 0;
+  ++laps_;
+  finished_ = !config_.loop;
+  return !finished_;
+}
+
+void WaypointFollower::skip() {
+  if (finished_) return;
+  ++skipped_;
+  advance();
+}
+
 WheelSpeeds WaypointFollower::update(const common::Pose2D& pose) {
   if (finished_) return {};
   const auto& wps = config_.waypoints;
@@ -28,14 +42,7 @@ WheelSpeeds WaypointFollower::update(const common::Pose2D& pose) {
   for (;;) {
     const common::Point2D goal = wps[index_];
     if (std::hypot(goal.x - pose.x, goal.y - pose.y) > config_.goal_tolerance_m) break;
-    if (++index_ == wps.size()) {
-      index_ = 0;
-      ++laps_;
-      if (!config_.loop) {
-        finished_ = true;
-        return {};
-      }
-    }
+    if (!advance()) return {};
   }
   const common::Point2D goal = wps[index_];
   const double dx = goal.x - pose.x, dy = goal.y - pose.y;

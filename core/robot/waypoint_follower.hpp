@@ -24,6 +24,7 @@ struct WaypointFollowerConfig {
   double heading_gain = 2.0;         // rad/s of turn rate per rad of heading error
   double turn_in_place_rad = 0.8;    // above this heading error, rotate without advancing
   double slow_down_radius_m = 0.5;   // approach speed ramps down inside this distance (last waypoint only)
+  int max_stalls_per_waypoint = 3;   // a waypoint stalled on this often is given up (RouteDriver)
 
   static constexpr const char* kDefinedIn = "core/robot/waypoint_follower.hpp";
   // waypoints are the route itself; wheel_base_m and max_wheel_speed_mps are the robot's (robot.*).
@@ -36,6 +37,7 @@ struct WaypointFollowerConfig {
     v.field(c.heading_gain, {"heading_gain", "1/s", Range::between(0.01, 100), "turn rate per radian of heading error"});
     v.field(c.turn_in_place_rad, {"turn_in_place", "rad", Range::between(0.01, 3.1416), "above this heading error the robot turns without advancing"});
     v.field(c.slow_down_radius_m, {"slow_down_radius_m", "m", Range::between(0, 10), "the approach to the last waypoint slows down inside this"});
+    v.field(c.max_stalls_per_waypoint, {"max_stalls_per_waypoint", "", Range::between(1, 1000), "stalls on the way to one waypoint before it is skipped (clutter the route was not drawn around)"});
   }
 };
 
@@ -45,16 +47,23 @@ class WaypointFollower {
 
   // Wheel set points for the current pose estimate; advances to the next waypoint when close enough.
   WheelSpeeds update(const common::Pose2D& pose);
+  // Gives the current waypoint up (it cannot be reached) and heads for the next.
+  void skip();
   bool finished() const { return finished_; }
   std::size_t target_index() const { return index_; }
   std::size_t laps() const { return laps_; }
+  std::size_t skipped() const { return skipped_; }
+  const WaypointFollowerConfig& config() const { return config_; }
 
  private:
   WheelSpeeds command(double v, double omega) const;
+  // On to the next waypoint; false when the route has ended.
+  bool advance();
 
   WaypointFollowerConfig config_;
   std::size_t index_ = 0;
   std::size_t laps_ = 0;
+  std::size_t skipped_ = 0;
   bool finished_ = false;
 };
 

@@ -27,8 +27,11 @@ void RunRecorder::sample(core::common::Time now, const core::common::Pose2D& tru
   // every sample for as long as a mission goes on after its exploration.)
   const std::size_t target = follower.finished() ? route_size : follower.target_index();
   if (target != last_target_) {
-    ++waypoints_reached_;
-    record_.events.add(now, "waypoint_reached", {{"index", last_target_}, {"lap", follower.laps()}});
+    const bool skipped = follower.skipped() != waypoints_skipped_;
+    waypoints_skipped_ = follower.skipped();
+    if (!skipped) ++waypoints_reached_;
+    record_.events.add(now, skipped ? "waypoint_skipped" : "waypoint_reached",
+                       {{"index", last_target_}, {"lap", follower.laps()}});
     last_target_ = target;
   }
 }

@@ -47,6 +47,7 @@ class RunRecorder {
   std::uint64_t contacts_seen_ = 0;
   std::size_t last_target_ = 0;
   std::size_t waypoints_reached_ = 0;
+  std::size_t waypoints_skipped_ = 0;
 };
 
 }  // namespace smartobj::sim::cosim

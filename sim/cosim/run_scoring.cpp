@@ -65,6 +65,7 @@ void RunScoring::write_metrics(nlohmann::ordered_json& m, const RunRig& rig, con
   m["odometry_final_error_m"] = std::hypot(truth.x - odom.x, truth.y - odom.y);
   m["odometry_final_heading_error_rad"] = std::abs(core::common::wrap_angle(truth.theta - odom.theta));
   m["waypoints_reached"] = recorder.waypoints_reached();
+  m["waypoints_skipped"] = driver.follower().skipped();
   m["laps"] = driver.follower().laps();
   m["route_finished"] = driver.follower().finished();
   m["collisions"] = rig.world.contact_count();

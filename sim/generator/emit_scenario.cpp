@@ -13,12 +13,6 @@ std::string point(Point2D p) { return "[" + number(p.x) + ", " + number(p.y) + "
 
 std::string pose(Point2D c) { return "{x: " + number(c.x) + ", y: " + number(c.y) + "}"; }
 
-// Run time: exploring the floor (about 3 s per square metre) and about a minute per target, plus a margin.
-double duration_s(const GeneratorConfig& c) {
-  const double s = 240.0 + 3.0 * c.width_m * c.height_m + 60.0 * c.objects;
-  return 60.0 * std::ceil(s / 60.0);
-}
-
 // Dim: ceiling lights on a grid of about 4 m (at most 8, the renderer's limit) at under half the default
 // intensity, little ambient light and 0.15 of the photometric scale (longer exposures, more gain, more noise).
 void dim_lighting(std::ostringstream& out, const Building& b) {
@@ -79,7 +73,8 @@ std::string emit_scenario(const Building& b, const GeneratorConfig& c, const std
   const long theta_deg = std::lround(b.start_theta * 180.0 / std::numbers::pi);
   out << "\nrobot:\n  start: {x: " << number(b.start.x) << ", y: " << number(b.start.y) << ", theta_deg: " << theta_deg << "}\n";
   out << "\n# No route: the mission explores the floor with its coverage pattern, then visits every mote it found.\n";
-  out << "mission: {}\n\nrun: {duration_s: " << number(duration_s(c)) << ", seed: 1}\n";
+  // No run.duration_s: the loader's default for a mission scales with the floor and the objects.
+  out << "mission: {}\n\nrun: {seed: 1}\n";
   return out.str();
 }
 

@@ -1,5 +1,6 @@
 #include "sim/scenario/load_scenario.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -27,6 +28,8 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   if (const YAML::Node camera = top.child("camera")) parse_camera(camera, ctx, s.camera);
   if (top.has("mission")) parse_mission(top.child("mission"), ctx, s.mission.emplace());
   top.finish();
+  const YAML::Node run = root["run"];
+  if (s.mission && !(run && run.IsMap() && run["duration_s"])) s.run.duration_s = mission_duration_s(s);
   check_consistency(s, ctx);
   return s;
 }
@@ -43,6 +46,14 @@ Scenario load_text(const std::string& yaml, const std::string& file, const LoadC
 }
 
 }  // namespace
+
+double mission_duration_s(const Scenario& s) {
+  int smart = 0;
+  for (const auto& o : s.objects) smart += o.is_smart() ? 1 : 0;
+  const auto& b = s.bounds;
+  const double seconds = 240.0 + 3.0 * (b.max.x - b.min.x) * (b.max.y - b.min.y) + 60.0 * smart;
+  return 60.0 * std::ceil(seconds / 60.0);
+}
 
 Scenario load_scenario(const std::string& path, const LoadConfig& options) {
   std::error_code ec;

@@ -134,7 +134,9 @@ struct Outputs {
 };
 
 struct Run {
-  double duration_s = 3600.0;  // a cap: a run ends when its mission is done (or its route, without one)
+  // A cap: a run ends when its mission is done (or its route, without one). Not given, with a mission: long
+  // enough for that mission in that building (mission_duration_s).
+  double duration_s = 3600.0;
   double physics_step_s = 0.01;
   double odometry_rate_hz = 50.0;
   double controller_rate_hz = 20.0;
@@ -219,5 +221,9 @@ struct Scenario {
   camera::CameraConfig camera;  // the mount is robot.camera_mount
   std::optional<Mission> mission;  // absent: the robot only explores (drives the route and maps the motes)
 };
+
+// The default cap of a run with a mission: exploring the floor (about 3 s per square metre of the bounds),
+// about a minute per smart object and a 240 s margin, in whole minutes.
+double mission_duration_s(const Scenario& s);
 
 }  // namespace smartobj::sim::scenario

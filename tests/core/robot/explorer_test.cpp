@@ -233,10 +233,12 @@ TEST(Explorer, RecoversFromAStallWhenTheBaseStopsMoving) {
   EXPECT_TRUE(reversed);
   EXPECT_LT(least_x, 2.0 - 0.1) << "backed off the wall";
   EXPECT_FALSE(explorer.driver().follower().finished());
-  // Against a wall that stays, it keeps trying, a recovery every few seconds, never claiming the goal.
-  rig.timer.advance(Time::s(20));
-  EXPECT_GE(explorer.driver().stall_recovery().recoveries(), 3);
-  EXPECT_FALSE(explorer.driver().follower().finished());
+  // Against a wall that stays, it tries again a few times, then gives the waypoint up (skipped, not reached)
+  // instead of pushing at it for the rest of the run.
+  rig.timer.advance(Time::s(30));
+  EXPECT_EQ(explorer.driver().stall_recovery().recoveries(), config.route.max_stalls_per_waypoint);
+  EXPECT_TRUE(explorer.driver().follower().finished());
+  EXPECT_EQ(explorer.driver().follower().skipped(), 1u);
   EXPECT_LE(rig.base.pose().x, 2.0);
 }
 

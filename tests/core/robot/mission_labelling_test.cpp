@@ -193,10 +193,11 @@ TEST(Mission, FailedSweepsFromTwoViewpointsExcludeTheSearchedPlace) {
 
 // With SLAM localisation and camera fusion the refined fix goes into the map, and the label is the mote's map
 // estimate, now and as the map moves on.
-TEST(Mission, AFusedLabelIsTheMotesMapEstimate) {
+TEST(Mission, AFusedLabelIsTheMotesMapEstimateWithLabelFromMap) {
   MissionConfig config = basic_config();
   config.localisation = Localisation::kSlam;
   config.fuse_camera = true;
+  config.label_from_map = true;
   const Point2D object{4.5, 2.5};
   World w(config, {ScriptedMote{5, "poster", object, poster_blocks()}}, poster_scene(object, config.camera_mount));
   w.start_with_known_motes();
@@ -214,6 +215,27 @@ TEST(Mission, AFusedLabelIsTheMotesMapEstimate) {
   ASSERT_TRUE(map);
   EXPECT_DOUBLE_EQ(labels[0].position.x, map->mean.x());
   EXPECT_DOUBLE_EQ(labels[0].position.y, map->mean.y());
+  EXPECT_LT(std::hypot(labels[0].position.x - object.x, labels[0].position.y - object.y), 0.25);
+}
+
+// By default the fix still goes into the map, but the label is where the camera placed the object: the
+// detections' mean, not the mote's map estimate.
+TEST(Mission, AFusedLabelIsTheCamerasFixByDefault) {
+  MissionConfig config = basic_config();
+  config.localisation = Localisation::kSlam;
+  config.fuse_camera = true;
+  const Point2D object{4.5, 2.5};
+  World w(config, {ScriptedMote{5, "poster", object, poster_blocks()}}, poster_scene(object, config.camera_mount));
+  w.start_with_known_motes();
+  w.run();
+  ASSERT_TRUE(w.mission->done()) << w.heard->story();
+  ASSERT_FALSE(w.heard->camera_fixes.empty()) << "the fix was not fused";
+  const auto labels = w.mission->labels();
+  ASSERT_EQ(labels.size(), 1U);
+  EXPECT_FALSE(labels[0].in_map);
+  const auto map = w.mission->explorer().slam().mote(5);
+  ASSERT_TRUE(map);
+  EXPECT_NE(labels[0].position.x, map->mean.x());
   EXPECT_LT(std::hypot(labels[0].position.x - object.x, labels[0].position.y - object.y), 0.25);
 }
 

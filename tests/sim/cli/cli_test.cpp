@@ -76,7 +76,9 @@ using smartobj::test::slurp;
 TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
   const fs::path dir = fs::temp_directory_path() / "smartobj-cli-replay-fused";
   fs::remove_all(dir);
-  ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 3 --duration 130 --out " + (dir / "run").string()).exit_code, 0);
+  ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 3 --duration 130 --set mission.label_from_map=true --out " +
+                     (dir / "run").string()).exit_code,
+            0);
   ASSERT_NE(slurp(dir / "run" / "scenario.yaml").find("\n  fuse_camera: true\n"), std::string::npos)
       << "the office mission no longer fuses camera fixes: give this test a scenario that does";
   const std::string log = slurp(dir / "run" / "replay.csv");
@@ -85,8 +87,8 @@ TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
   const Result r = smartobj("replay " + (dir / "run" / "replay.csv").string() + " --out " + (dir / "replay").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(slurp(dir / "run" / "motes.csv"), slurp(dir / "replay" / "motes.csv"));
-  // A fused label is the mote in the map: its error is the mote's final error, not the one it had when
-  // it was labelled.
+  // A label from the map is the mote in the map: its error is the mote's final error, not the one it had
+  // when it was labelled.
   const auto metrics = nlohmann::json::parse(slurp(dir / "run" / "metrics.json"));
   int in_map = 0;
   for (const auto& o : metrics["objects"]) {
