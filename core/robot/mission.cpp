@@ -128,6 +128,7 @@ void Mission::set_phase(MissionPhase p) {
   phase_start_ = timer_.now();
   // A travel or approach phase gets the allowance of the leg it starts with; replans along the way keep it.
   if (p == MissionPhase::kTravel || p == MissionPhase::kApproach) leg_allowance_ = last_leg_allowance_;
+  else recovery_.cancel();  // an escape belongs to the leg it interrupted
   camera_.set_streaming(p == MissionPhase::kScan || p == MissionPhase::kRefine);
 }
 

@@ -92,7 +92,8 @@ class Mission {
 
   const Explorer& explorer() const { return explorer_; }
   Explorer& explorer() { return explorer_; }
-  // The labels as the map has them now: a fused label's position is its mote's current estimate.
+  // The labels; one from the map (label_from_map) is at its mote's current estimate, or where it was if the
+  // mote has left the map since.
   std::vector<ObjectLabel> labels() const;
   // By mote: the last time each target was given up (a later label does not remove it).
   const std::map<std::uint16_t, GiveUp>& given_up() const { return given_up_; }

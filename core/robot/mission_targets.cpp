@@ -78,9 +78,8 @@ std::vector<Candidate> Mission::candidates() const {
   return out;
 }
 
-// A fused label is the mote in the map: later packets, fixes of other objects and the robot's own
-// corrections go on improving it (over 20 office seeds the final map estimates of the labelled motes were
-// 0.45 m off where the labels at labelling time were 0.52 m off).
+// A label from the map (label_from_map) is the mote in the map: later packets, fixes of other objects and the
+// robot's own corrections move it on.
 std::vector<ObjectLabel> Mission::labels() const {
   std::vector<ObjectLabel> out = labels_;
   for (auto& l : out) {

@@ -110,7 +110,7 @@ void Mission::learn_obstacle() {
 
 Pose2D Mission::steering_pose() const { return probe_.steering(pose()); }
 
-// A leg that "finished" while the robot was backing off a stall, or before the replan that follows one, ended
+// A leg that "finished" while the robot was escaping a stall, or before the replan that follows one, ended
 // where the manoeuvre (or a new probe shift) put the steering pose, not at its goal.
 bool Mission::mid_recovery() const { return replan_pending_ || recovery_.recovering(); }
 

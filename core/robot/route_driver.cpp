@@ -14,9 +14,9 @@ RouteDriver::RouteDriver(ports::Drive& drive, ports::Timer& timer, WaypointFollo
 void RouteDriver::start() { tick(); }
 
 void RouteDriver::tick() {
-  const std::size_t target = follower_.target_index();
+  const std::size_t advances = follower_.reached() + follower_.skipped();
   WheelSpeeds speeds = follower_.update(steering_pose());
-  if (follower_.target_index() != target) stalls_on_target_ = 0;
+  if (follower_.reached() + follower_.skipped() != advances) stalls_on_target_ = 0;
   // Stalls are read from the odometry whatever the steering pose: a blocked base's wheels stop turning,
   // while another estimate may still move (StallRecovery).
   const int recoveries = stall_recovery_.recoveries();
@@ -26,6 +26,7 @@ void RouteDriver::tick() {
   if (stall_recovery_.recoveries() != recoveries && ++stalls_on_target_ >= follower_.config().max_stalls_per_waypoint) {
     follower_.skip();
     stalls_on_target_ = 0;
+    if (follower_.finished()) speeds = {};  // no tick follows to stop an escape under way
   }
   drive_.set_wheel_speeds(speeds.left_mps, speeds.right_mps);
   tick_timer_ = follower_.finished() ? ports::TimerHandle{} : timer_.call_in(period_, [this] { tick(); });

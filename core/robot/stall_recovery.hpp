@@ -47,11 +47,15 @@ class StallRecovery {
   // Remembers the path while something else drives (a scan, a turn to face an object); override_command
   // does it too.
   void observe(const common::Pose2D& pose);
+  // Ends an escape under way (the leg it served is over); the remembered path is kept.
+  void cancel();
   int recoveries() const { return recoveries_; }
-  // Escapes that retraced the path (the others backed off straight).
+  // Escapes that retraced the path, and those that backed off straight (no path, or the retrace stalled).
   int retraces() const { return retraces_; }
+  int fallbacks() const { return fallbacks_; }
   bool recovering() const { return phase_ != Phase::kWatching; }
-  const std::deque<common::Point2D>& trail() const { return trail_; }
+  // The remembered path, oldest first, each point with the heading the robot had there.
+  const std::deque<common::Pose2D>& trail() const { return trail_; }
 
  private:
   enum class Phase { kWatching, kRetracing, kReversing, kTurning };
@@ -60,8 +64,10 @@ class StallRecovery {
   // Whether the window shows no motion for its whole length; it restarts whenever the pose moves.
   bool no_motion_for_window(common::Time now, const common::Pose2D& pose);
   void start_fallback(common::Time now);
-  // The command that drives back along the trail, or none once retrace_m is done (or the trail is).
+  // The command that drives back along the trail, or none once retrace_m is done, the trail is, or the
+  // next point is not behind the robot.
   std::optional<WheelSpeeds> retrace_step(const common::Pose2D& pose);
+  void pop_trail();
 
   StallRecoveryConfig config_;
   Phase phase_ = Phase::kWatching;
@@ -72,7 +78,7 @@ class StallRecovery {
   int recoveries_ = 0;
   int retraces_ = 0;
   int fallbacks_ = 0;
-  std::deque<common::Point2D> trail_;  // oldest first; the last point is within trail_spacing_m of the robot
+  std::deque<common::Pose2D> trail_;   // oldest first; the last point is within trail_spacing_m of the robot
   double trail_m_ = 0;                 // the trail's path length
   double retraced_m_ = 0;              // path driven back in the current retrace
   common::Point2D retraced_to_{0, 0};  // the last trail point the current retrace reached

@@ -42,6 +42,7 @@ WheelSpeeds WaypointFollower::update(const common::Pose2D& pose) {
   for (;;) {
     const common::Point2D goal = wps[index_];
     if (std::hypot(goal.x - pose.x, goal.y - pose.y) > config_.goal_tolerance_m) break;
+    ++reached_;
     if (!advance()) return {};
   }
   const common::Point2D goal = wps[index_];

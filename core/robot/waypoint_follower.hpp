@@ -52,6 +52,8 @@ class WaypointFollower {
   bool finished() const { return finished_; }
   std::size_t target_index() const { return index_; }
   std::size_t laps() const { return laps_; }
+  // Waypoints reached, and given up (skip).
+  std::size_t reached() const { return reached_; }
   std::size_t skipped() const { return skipped_; }
   const WaypointFollowerConfig& config() const { return config_; }
 
@@ -63,6 +65,7 @@ class WaypointFollower {
   WaypointFollowerConfig config_;
   std::size_t index_ = 0;
   std::size_t laps_ = 0;
+  std::size_t reached_ = 0;
   std::size_t skipped_ = 0;
   bool finished_ = false;
 };

@@ -1,5 +1,6 @@
 #include "sim/cosim/run_recorder.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "core/slam/mote_table.hpp"
@@ -22,18 +23,13 @@ void RunRecorder::sample(core::common::Time now, const core::common::Pose2D& tru
   replay_.truth_poses.push_back({now, truth});
   record_.odometry.push_back({now, odometry});
   slam_path_.push_back({now, slam});
-  // The follower's target moves on when a waypoint is reached; a finished route's target is past its end.
-  // (Comparing the follower's last index with that past-the-end value would count the final waypoint again at
-  // every sample for as long as a mission goes on after its exploration.)
-  const std::size_t target = follower.finished() ? route_size : follower.target_index();
-  if (target != last_target_) {
-    const bool skipped = follower.skipped() != waypoints_skipped_;
-    waypoints_skipped_ = follower.skipped();
-    if (!skipped) ++waypoints_reached_;
-    record_.events.add(now, skipped ? "waypoint_skipped" : "waypoint_reached",
-                       {{"index", last_target_}, {"lap", follower.laps()}});
-    last_target_ = target;
-  }
+  // One event per waypoint left behind since the last sample (a skip and a reach can fall in one), by the
+  // follower's counts, the skips first: a skip gives up the target the follower had.
+  const std::size_t laps_of = std::max<std::size_t>(route_size, 1);
+  for (; waypoints_skipped_ < follower.skipped(); ++waypoints_skipped_, ++next_index_)
+    record_.events.add(now, "waypoint_skipped", {{"index", next_index_ % laps_of}, {"lap", follower.laps()}});
+  for (; waypoints_reached_ < follower.reached(); ++waypoints_reached_, ++next_index_)
+    record_.events.add(now, "waypoint_reached", {{"index", next_index_ % laps_of}, {"lap", follower.laps()}});
 }
 
 void RunRecorder::count_contacts(core::common::Time now, std::uint64_t contact_count, const core::common::Pose2D& pose) {

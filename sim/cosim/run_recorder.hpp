@@ -45,7 +45,7 @@ class RunRecorder {
   core::io::Trajectory slam_path_;
   core::slam::ReplayLog replay_;
   std::uint64_t contacts_seen_ = 0;
-  std::size_t last_target_ = 0;
+  std::size_t next_index_ = 0;  // the route index of the next waypoint to be left behind
   std::size_t waypoints_reached_ = 0;
   std::size_t waypoints_skipped_ = 0;
 };

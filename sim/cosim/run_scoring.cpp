@@ -70,6 +70,7 @@ void RunScoring::write_metrics(nlohmann::ordered_json& m, const RunRig& rig, con
   m["route_finished"] = driver.follower().finished();
   m["collisions"] = rig.world.contact_count();
   m["stall_recoveries"] = driver.stall_recovery().recoveries();
+  m["stall_retraces"] = driver.stall_recovery().retraces();
   m["events_dispatched"] = rig.sim.dispatched_count();
   m["slam"] = motes_.summary_json(explorer.slam(), truth);
   const auto bounds = motes_.slam_bounds(recorder.replay());

@@ -52,7 +52,7 @@ double mission_duration_s(const Scenario& s) {
   for (const auto& o : s.objects) smart += o.is_smart() ? 1 : 0;
   const auto& b = s.bounds;
   const double seconds = 240.0 + 3.0 * (b.max.x - b.min.x) * (b.max.y - b.min.y) + 60.0 * smart;
-  return 60.0 * std::ceil(seconds / 60.0);
+  return 60.0 * std::ceil(seconds / 60.0 - 1e-9);  // a whole minute stays one whatever the rounding of the area
 }
 
 Scenario load_scenario(const std::string& path, const LoadConfig& options) {

@@ -240,6 +240,8 @@ TEST(Explorer, RecoversFromAStallWhenTheBaseStopsMoving) {
   EXPECT_TRUE(explorer.driver().follower().finished());
   EXPECT_EQ(explorer.driver().follower().skipped(), 1u);
   EXPECT_LE(rig.base.pose().x, 2.0);
+  EXPECT_EQ(rig.base.left_command(), 0.0) << "the route ended with its wheels still turning";
+  EXPECT_EQ(rig.base.right_command(), 0.0);
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ class FakeBase final : public core::ports::Drive, public core::ports::Odometry {
   double travelled_m() const { return travelled_m_; }
   // Steps in which the wheels were commanded but the body could not move.
   int blocked_steps() const { return blocked_steps_; }
-  // Steps with both wheels commanded backwards (the core drives forwards only, except to back off a stall).
+  // Steps with both wheels commanded backwards (the core drives forwards only, except to escape a stall).
   int reversing_steps() const { return reversing_steps_; }
   // The times at which a run of reversing steps began.
   const std::vector<Time>& reversals() const { return reversals_; }

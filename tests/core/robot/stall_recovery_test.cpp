@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "core/robot/route_driver.hpp"
@@ -78,13 +79,26 @@ WaypointFollowerConfig route(std::vector<Point2D> waypoints) {
   return c;
 }
 
+TEST(StallRecovery, KeepsThePathItDrivesBackOver) {
+  StallRecovery r;
+  // East 1 m, then back west over the same line: the way back is the way just driven, not a loop.
+  for (int i = 0; i <= 100; ++i) r.observe({0.01 * i, 0, 0});
+  for (int i = 0; i <= 50; ++i) r.observe({1.0 - 0.01 * i, 0, std::numbers::pi});
+  ASSERT_FALSE(r.trail().empty());
+  EXPECT_NEAR(r.trail().back().x, 0.5, 0.05);
+  EXPECT_NEAR(r.trail().back().theta, std::numbers::pi, 1e-9);
+  EXPECT_GT(r.trail().size(), 25u);
+}
+
 TEST(StallRecovery, ForgetsTheLoopsOfItsPath) {
   StallRecovery r;
-  // East 1 m, a loop back to 0.5 m, then on east: the remembered path is the straight one.
+  // East 1 m, a loop back to 0.5 m (north, west, then south, turning east as it meets the line), then on
+  // east: the remembered path is the straight one.
+  const double pi = std::numbers::pi;
   for (int i = 0; i <= 100; ++i) r.observe({0.01 * i, 0, 0});
-  for (int i = 0; i <= 50; ++i) r.observe({1.0, 0.01 * i, 0});
-  for (int i = 0; i <= 50; ++i) r.observe({1.0 - 0.01 * i, 0.5, 0});
-  for (int i = 0; i <= 50; ++i) r.observe({0.5, 0.5 - 0.01 * i, 0});
+  for (int i = 0; i <= 50; ++i) r.observe({1.0, 0.01 * i, pi / 2});
+  for (int i = 0; i <= 50; ++i) r.observe({1.0 - 0.01 * i, 0.5, pi});
+  for (int i = 0; i <= 50; ++i) r.observe({0.5, 0.5 - 0.01 * i, i < 40 ? -pi / 2 : -pi / 4});
   for (int i = 0; i <= 100; ++i) r.observe({0.5 + 0.01 * i, 0, 0});
   ASSERT_FALSE(r.trail().empty());
   for (const auto& q : r.trail()) EXPECT_NEAR(q.y, 0.0, 1e-9) << "at x " << q.x;
@@ -108,8 +122,12 @@ TEST(StallRecovery, RetracesThePathItCameByWhenItStalls) {
     timer.advance(Time::ms(50));
     farthest_back = std::max(farthest_back, std::hypot(base.pose().x - stalled.x, base.pose().y - stalled.y));
     EXPECT_LT(base.pose().x, stalled.x + 0.02) << "pushed further in at t " << timer.now().seconds();
+    if (base.pose().x < stalled.x - 0.1) {
+      EXPECT_NEAR(base.pose().y, 2.0, 0.05) << "off the way in";
+    }
   }
   EXPECT_GT(farthest_back, 0.3);
+  EXPECT_EQ(driver.stall_recovery().fallbacks(), 0);
 }
 
 TEST(RouteDriver, SkipsAWaypointItKeepsStallingOnAndDrivesOn) {
