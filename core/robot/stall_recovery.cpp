@@ -13,7 +13,7 @@ double distance(const common::Pose2D& a, const common::Pose2D& b) { return std::
 }  // namespace
 
 void StallRecovery::observe(const common::Pose2D& pose) {
-  if (phase_ != Phase::kWatching) return;
+  if (phase_ != Phase::kWatching) return;  // escaping drives back over the trail: nothing is added
   // A jump no base can drive (a pose reset): the remembered path no longer leads here.
   if (!trail_.empty() && distance(trail_.back(), pose) > 1.0) {
     trail_.clear();
@@ -24,6 +24,7 @@ void StallRecovery::observe(const common::Pose2D& pose) {
   // takes the short way. Driving back over the path the other way (out of a dead end) is not a loop: there
   // the way back is the way just driven.
   for (std::size_t i = 0; i + 1 < trail_.size(); ++i) {
+    // Nearer than the spacing: the robot is at that point again (points are at least the spacing apart).
     if (distance(trail_[i], pose) >= 0.8 * config_.trail_spacing_m) continue;
     if (std::abs(common::wrap_angle(trail_[i].theta - pose.theta)) > std::numbers::pi / 2) continue;
     while (trail_.size() > i + 1) pop_trail();
@@ -70,7 +71,7 @@ void StallRecovery::start_fallback(common::Time now) {
 }
 
 std::optional<WheelSpeeds> StallRecovery::retrace_step(const common::Pose2D& pose) {
-  const double arrived = 0.6 * config_.trail_spacing_m;
+  const double arrived = 0.6 * config_.trail_spacing_m;  // about half way to the next point: on to that one
   while (!trail_.empty() && distance(pose, trail_.back()) < arrived) {
     retraced_m_ += common::distance(retraced_to_, xy(trail_.back()));
     retraced_to_ = xy(trail_.back());
@@ -84,7 +85,8 @@ std::optional<WheelSpeeds> StallRecovery::retrace_step(const common::Pose2D& pos
   const double dx = q.x - pose.x, dy = q.y - pose.y;
   const double ahead = std::cos(pose.theta) * dx + std::sin(pose.theta) * dy;
   const double left = -std::sin(pose.theta) * dx + std::cos(pose.theta) * dy;
-  if (ahead > 0.5 * std::hypot(dx, dy)) return std::nullopt;
+  if (ahead > 0.5 * std::hypot(dx, dy)) return std::nullopt;  // within 60 degrees of straight ahead
+  // The point's bearing from the robot's rear; above 0.4 rad, turn on the spot until the rear faces it.
   const double error = common::wrap_angle(std::atan2(left, ahead) - std::numbers::pi);
   const double rate = config_.retrace_turn_rate_rad_s;
   const double omega = std::clamp(2.0 * error, -rate, rate);
@@ -101,7 +103,7 @@ std::optional<WheelSpeeds> StallRecovery::override_command(common::Time now, con
     } else if (const auto w = retrace_step(pose)) {
       return w;
     } else if (retraced_m_ < config_.retrace_m / 2) {
-      // The path ran out (or turned ahead) after a few centimetres: not enough to clear the obstacle.
+      // The path ran out (or turned ahead) before half of retrace_m: too little to clear the obstacle.
       start_fallback(now);
     } else {
       phase_ = Phase::kWatching;

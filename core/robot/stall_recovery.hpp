@@ -5,8 +5,8 @@
 //
 // The escape retraces the path the robot came by, backwards, for retrace_m: that path was free a moment
 // ago, whereas backing off straight and turning on the spot can ratchet a robot deeper into a pocket
-// between furniture and a wall (each manoeuvre shifting it a few centimetres further in). Only with no
-// remembered path, or when the retrace itself stalls, does it back off straight and turn.
+// between furniture and a wall (each manoeuvre shifting it a few centimetres further in). It backs off
+// straight and turns when there is no path, or the retrace stalls, times out or ends before half of retrace_m.
 #include <deque>
 #include <optional>
 
@@ -50,7 +50,7 @@ class StallRecovery {
   // Ends an escape under way (the leg it served is over); the remembered path is kept.
   void cancel();
   int recoveries() const { return recoveries_; }
-  // Escapes that retraced the path, and those that backed off straight (no path, or the retrace stalled).
+  // Escapes that retraced the path, and those that backed off straight (a retrace that fell back counts in both).
   int retraces() const { return retraces_; }
   int fallbacks() const { return fallbacks_; }
   bool recovering() const { return phase_ != Phase::kWatching; }
@@ -74,7 +74,7 @@ class StallRecovery {
   common::Time phase_start_;
   common::Time window_start_;
   common::Pose2D window_pose_;
-  bool window_open_ = false;
+  bool window_open_ = false;  // the last tick commanded motion, so the no-motion window is timing
   int recoveries_ = 0;
   int retraces_ = 0;
   int fallbacks_ = 0;

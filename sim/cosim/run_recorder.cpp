@@ -24,12 +24,13 @@ void RunRecorder::sample(core::common::Time now, const core::common::Pose2D& tru
   record_.odometry.push_back({now, odometry});
   slam_path_.push_back({now, slam});
   // One event per waypoint left behind since the last sample (a skip and a reach can fall in one), by the
-  // follower's counts, the skips first: a skip gives up the target the follower had.
-  const std::size_t laps_of = std::max<std::size_t>(route_size, 1);
+  // follower's counts, the skips first: a skip gives up the target the follower had (with
+  // max_stalls_per_waypoint 1 a reach can come first; the indices are then swapped).
+  const std::size_t route_length = std::max<std::size_t>(route_size, 1);
   for (; waypoints_skipped_ < follower.skipped(); ++waypoints_skipped_, ++next_index_)
-    record_.events.add(now, "waypoint_skipped", {{"index", next_index_ % laps_of}, {"lap", follower.laps()}});
+    record_.events.add(now, "waypoint_skipped", {{"index", next_index_ % route_length}, {"lap", follower.laps()}});
   for (; waypoints_reached_ < follower.reached(); ++waypoints_reached_, ++next_index_)
-    record_.events.add(now, "waypoint_reached", {{"index", next_index_ % laps_of}, {"lap", follower.laps()}});
+    record_.events.add(now, "waypoint_reached", {{"index", next_index_ % route_length}, {"lap", follower.laps()}});
 }
 
 void RunRecorder::count_contacts(core::common::Time now, std::uint64_t contact_count, const core::common::Pose2D& pose) {

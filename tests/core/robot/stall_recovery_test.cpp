@@ -1,6 +1,7 @@
 // StallRecovery's escape retraces the path the robot came by; RouteDriver skips a waypoint it keeps
-// stalling on. Both on the kinematic FakeBase with a rectangular body, in a pocket like one a generated
-// building had: a desk below, a wall to the right, a box on the floor in front, too tight to turn in.
+// stalling on. The escape tests run on the kinematic FakeBase with a rectangular body, in a pocket like the
+// one of generated building 16: a desk below, a wall to the right, a box on the floor in front, too tight to
+// turn in; the trail tests feed poses.
 #include "core/robot/stall_recovery.hpp"
 
 #include <gtest/gtest.h>
@@ -92,8 +93,8 @@ TEST(StallRecovery, KeepsThePathItDrivesBackOver) {
 
 TEST(StallRecovery, ForgetsTheLoopsOfItsPath) {
   StallRecovery r;
-  // East 1 m, a loop back to 0.5 m (north, west, then south, turning east as it meets the line), then on
-  // east: the remembered path is the straight one.
+  // East 1 m, a loop back to 0.5 m (north, west, then south, turning east as it meets the line: within 90
+  // degrees of the path's heading there, so a loop), then on east: the remembered path is the straight one.
   const double pi = std::numbers::pi;
   for (int i = 0; i <= 100; ++i) r.observe({0.01 * i, 0, 0});
   for (int i = 0; i <= 50; ++i) r.observe({1.0, 0.01 * i, pi / 2});
@@ -111,6 +112,7 @@ TEST(StallRecovery, RetracesThePathItCameByWhenItStalls) {
   RouteDriver driver(base, timer, route({{9.43, 2.0}, {9.6, 3.2}}), base.pose(), Time::ms(50));
   base.set_handler([&](const ports::OdometryIncrement& inc) { driver.on_odometry(inc); });
   driver.start();
+  // It reaches the first waypoint, then stalls turning towards the second (beyond the box and the wall).
   while (driver.stall_recovery().recoveries() == 0 && timer.now() < Time::s(30)) timer.advance(Time::ms(50));
   ASSERT_EQ(driver.stall_recovery().recoveries(), 1) << "never stalled in the pocket";
   EXPECT_EQ(driver.stall_recovery().retraces(), 1);
