@@ -3,6 +3,9 @@
 // boot at another clock reading.
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <vector>
+
 #include "tests/core/robot/mission_world.hpp"
 
 namespace smartobj::core::robot {
@@ -191,27 +194,34 @@ TEST(Mission, FailedSweepsFromTwoViewpointsExcludeTheSearchedPlace) {
   EXPECT_EQ(e.time, w.heard->first("gave_up")->time);
 }
 
+// The poster's mission steered by SLAM with its camera fixes fused, run to its end.
+std::unique_ptr<World> fused_poster_mission(MissionConfig config, Point2D object) {
+  config.localisation = Localisation::kSlam;
+  config.fuse_camera = true;
+  auto w = std::make_unique<World>(config, std::vector<ScriptedMote>{ScriptedMote{5, "poster", object, poster_blocks()}},
+                                   poster_scene(object, config.camera_mount));
+  w->start_with_known_motes();
+  w->run();
+  return w;
+}
+
 // With SLAM localisation and camera fusion the refined fix goes into the map, and the label is the mote's map
 // estimate, now and as the map moves on.
 TEST(Mission, AFusedLabelIsTheMotesMapEstimateWithLabelFromMap) {
   MissionConfig config = basic_config();
-  config.localisation = Localisation::kSlam;
-  config.fuse_camera = true;
   config.label_from_map = true;
   const Point2D object{4.5, 2.5};
-  World w(config, {ScriptedMote{5, "poster", object, poster_blocks()}}, poster_scene(object, config.camera_mount));
-  w.start_with_known_motes();
-  w.run();
-  ASSERT_TRUE(w.mission->done()) << w.heard->story();
-  ASSERT_FALSE(w.heard->camera_fixes.empty());
-  const auto& fix = w.heard->camera_fixes.back();
+  const auto w = fused_poster_mission(config, object);
+  ASSERT_TRUE(w->mission->done()) << w->heard->story();
+  ASSERT_FALSE(w->heard->camera_fixes.empty());
+  const auto& fix = w->heard->camera_fixes.back();
   EXPECT_EQ(fix.mote_id, 5);
-  EXPECT_EQ(fix.time, w.heard->first("labelled")->time);
+  EXPECT_EQ(fix.time, w->heard->first("labelled")->time);
   EXPECT_NEAR(fix.range_m, config.standoff_m, 0.3);
-  const auto labels = w.mission->labels();
+  const auto labels = w->mission->labels();
   ASSERT_EQ(labels.size(), 1U);
   EXPECT_TRUE(labels[0].in_map);
-  const auto map = w.mission->explorer().slam().mote(5);
+  const auto map = w->mission->explorer().slam().mote(5);
   ASSERT_TRUE(map);
   EXPECT_DOUBLE_EQ(labels[0].position.x, map->mean.x());
   EXPECT_DOUBLE_EQ(labels[0].position.y, map->mean.y());
@@ -221,19 +231,14 @@ TEST(Mission, AFusedLabelIsTheMotesMapEstimateWithLabelFromMap) {
 // By default the fix still goes into the map, but the label is where the camera placed the object: the
 // detections' mean, not the mote's map estimate.
 TEST(Mission, AFusedLabelIsTheCamerasFixByDefault) {
-  MissionConfig config = basic_config();
-  config.localisation = Localisation::kSlam;
-  config.fuse_camera = true;
   const Point2D object{4.5, 2.5};
-  World w(config, {ScriptedMote{5, "poster", object, poster_blocks()}}, poster_scene(object, config.camera_mount));
-  w.start_with_known_motes();
-  w.run();
-  ASSERT_TRUE(w.mission->done()) << w.heard->story();
-  ASSERT_FALSE(w.heard->camera_fixes.empty()) << "the fix was not fused";
-  const auto labels = w.mission->labels();
+  const auto w = fused_poster_mission(basic_config(), object);
+  ASSERT_TRUE(w->mission->done()) << w->heard->story();
+  ASSERT_FALSE(w->heard->camera_fixes.empty()) << "the fix was not fused";
+  const auto labels = w->mission->labels();
   ASSERT_EQ(labels.size(), 1U);
   EXPECT_FALSE(labels[0].in_map);
-  const auto map = w.mission->explorer().slam().mote(5);
+  const auto map = w->mission->explorer().slam().mote(5);
   ASSERT_TRUE(map);
   EXPECT_NE(labels[0].position.x, map->mean.x());
   EXPECT_LT(std::hypot(labels[0].position.x - object.x, labels[0].position.y - object.y), 0.25);

@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/run_smartobj.hpp"
+#include "tests/support/scenario_files.hpp"
 
 namespace {
 
@@ -32,13 +33,7 @@ namespace fs = std::filesystem;
 using smartobj::test::Result;
 using smartobj::test::smartobj;
 
-std::vector<std::string> scenario_files() {
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator("scenarios"))
-    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
+using smartobj::test::scenario_files;
 
 constexpr double kShortDurationS = 30.0;
 

@@ -13,19 +13,14 @@
 #include <vector>
 
 #include "sim/scenario/load_scenario.hpp"
+#include "tests/support/scenario_files.hpp"
 
 namespace smartobj::sim::scenario {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> scenario_files() {
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator("scenarios"))
-    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
+using test::scenario_files;
 
 // Known defects of files whose figures are benchmarked (bench/, tests/regression): fixing them moves those
 // figures, so it is their owners' change to make. office.yaml's toolbox stands on the floor inside ne_desk.
