@@ -96,12 +96,32 @@ void shoe_box(cv::Mat& m, Rng& rng, const Palette& p) {
   draw_barcode(m, rng, {250, 410, 230, 80});
 }
 
+// A printed label all the way round between two metal rims. A can is 0.12-0.16 m across, about 60 px wide
+// in a frame from 1.5 m, and shows half its label at a time: each quarter carries its own bold motif, in
+// ink or red on the cream label. The first design (one cream oval with a grey title on one side, plain
+// bands elsewhere) gave 6-27 features per reference view and was recognised in no frame (bench/mission).
 void tin_can(cv::Mat& m, Rng& rng, const Palette& p) {
-  draw_stripes(m, {0, 0, S, S}, 128, 30, p.primary, false);
-  cv::ellipse(m, {S / 2, S / 2}, {180, 110}, 0, 0, 360, p.secondary, cv::FILLED, cv::LINE_AA);
-  draw_title(m, rng, {S / 2 - 160, S / 2 - 60, 320, 80}, p.base, 5);
-  draw_text_block(m, rng, {S / 2 - 120, S / 2 + 25, 240, 40}, p.ink, 0.45);
-  draw_barcode(m, rng, {20, S - 100, 160, 70});
+  cv::rectangle(m, {0, 56, S, S - 112}, p.secondary, cv::FILLED);  // the label; the base shows as rims
+  for (int q = 0; q < 4; ++q) {
+    const int x0 = q * S / 4, w = S / 4;
+    switch (q) {
+      case 0:
+        draw_title(m, rng, {x0 + 8, 80, w - 16, 110}, p.primary, 3);
+        draw_text_block(m, rng, {x0 + 8, 220, w - 16, 200}, p.ink, 0.7, 2);
+        break;
+      case 1:
+        draw_logo(m, rng, {x0 + w / 2, 180}, 54, p);
+        draw_stripes(m, {x0, 300, w, 120}, 40, 16, p.accent, true);
+        break;
+      case 2:
+        draw_blobs(m, rng, {x0 + 4, 70, w - 8, 220}, 9, 12, 30, p);
+        draw_title(m, rng, {x0 + 8, 320, w - 16, 100}, p.ink, 3);
+        break;
+      default:
+        draw_barcode(m, rng, {x0 + 14, 90, w - 28, 150});
+        draw_text_block(m, rng, {x0 + 8, 270, w - 16, 150}, p.primary, 0.7, 2);
+    }
+  }
 }
 
 void board_game(cv::Mat& m, Rng& rng, const Palette& p) {
