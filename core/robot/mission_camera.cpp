@@ -98,17 +98,21 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   const vision::Recognition r = target_->recogniser->recognise(frame, extractor, &prior);
   ++frames_described_;
   relay_.on_recognition(frame, r, target_->id);
-  const bool seen = plausible_sighting(r, frame.intrinsics);
+  const Pose2D at = track_.at(mid_exposure(frame));
+  const bool plausible = plausible_sighting(r, frame.intrinsics);
+  const Point2D p = sighted_position(at, config_.camera_mount, r, frame.intrinsics);
+  const bool seen = plausible && (!planner_ || in_sight_on_plan(*planner_, camera_pose(at, config_.camera_mount), p,
+                                                               config_.sighting_depth_slack));
   if (r.present && !seen)
-    emit(Event::kImplausible, target_->id, std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
+    emit(Event::kImplausible, target_->id,
+         std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m" +
+             (plausible ? ", at " + xy(p) + ": behind a wall or outside the building" : ""));
   if (phase_ == MissionPhase::kScan) {
     if (seen) on_sighting(frame, r);
     return;
   }
   ++target_->refine_frames_seen;
-  const Pose2D at = track_.at(mid_exposure(frame));
   if (seen) {
-    const Point2D p = sighted_position(at, config_.camera_mount, r, frame.intrinsics);
     target_->refined.push_back(p);
     target_->refined_relative.push_back(in_robot_frame(at, p));
     target_->last_seen = mid_exposure(frame);

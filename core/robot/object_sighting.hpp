@@ -50,4 +50,16 @@ inline bool plausible_sighting(const vision::Recognition& r, const ports::Camera
   return true;
 }
 
+// Whether the floor plan lets the camera at `camera` see an object at `seen`: the point brought `slack` of
+// its range nearer the camera (MissionConfig::sighting_depth_slack) lies inside the building, with no
+// opaque wall between (glass lets the camera through).
+inline bool in_sight_on_plan(const GridPlanner& planner, const common::Pose2D& camera, common::Point2D seen,
+                             double slack) {
+  const double keep = 1.0 - slack;
+  const common::Point2D nearer{camera.x + (seen.x - camera.x) * keep, camera.y + (seen.y - camera.y) * keep};
+  const FloorPlan& plan = planner.floor_plan();
+  if (nearer.x < plan.min.x || nearer.x > plan.max.x || nearer.y < plan.min.y || nearer.y > plan.max.y) return false;
+  return planner.sight_clear({camera.x, camera.y}, nearer);
+}
+
 }  // namespace smartobj::core::robot

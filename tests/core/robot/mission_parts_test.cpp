@@ -1,5 +1,5 @@
 // The mission's small parts: where a frame's robot pose is taken from, where a sighting puts the object,
-// and which recognitions the mission refuses to act on.
+// and which recognitions the mission refuses to act on (for their shape, or for where the floor plan puts them).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +7,7 @@
 
 #include "core/robot/object_sighting.hpp"
 #include "core/robot/pose_track.hpp"
+#include "tests/core/robot/floor_plans.hpp"
 
 namespace smartobj::core::robot {
 namespace {
@@ -111,6 +112,24 @@ TEST(ObjectSighting, RefusesHugeCloseOrScatteredRecognitions) {
   r = good_recognition();
   r.inlier_points.push_back({600, 20});  // far outside the box
   EXPECT_FALSE(plausible_sighting(r, k));
+}
+
+// room_with_door: a wall at x = 3 with its door between y = 1.5 and 2.5, the building 6 x 4 m.
+TEST(ObjectSighting, RefusesWhatIsClearlyBehindAnOpaqueWallOrOutsideTheBuilding) {
+  FloorPlan plan = test::room_with_door();
+  const GridPlanner planner(plan);
+  const Pose2D camera{1.0, 2.0, 0.0};
+  const double slack = 0.35;
+  EXPECT_TRUE(in_sight_on_plan(planner, camera, {4.5, 2.0}, slack));   // through the door
+  EXPECT_FALSE(in_sight_on_plan(planner, camera, {4.5, 0.8}, slack));  // through the wall
+  // Just past the wall: within the depth's error, an object standing against it.
+  EXPECT_TRUE(in_sight_on_plan(planner, camera, {3.3, 1.0}, slack));
+  EXPECT_FALSE(in_sight_on_plan(planner, camera, {3.3, 1.0}, 0.0));
+  EXPECT_FALSE(in_sight_on_plan(planner, camera, {12.0, 2.0}, slack));  // outside, through the door
+  EXPECT_TRUE(in_sight_on_plan(planner, camera, {7.0, 2.0}, slack));    // brought inside by the slack
+  // Glass lets the camera through.
+  plan.walls[4].transparent = true;
+  EXPECT_TRUE(in_sight_on_plan(GridPlanner(plan), camera, {4.5, 0.8}, slack));
 }
 
 }  // namespace
