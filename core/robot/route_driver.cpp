@@ -26,6 +26,14 @@ void RouteDriver::tick() {
   if (stall_recovery_.recoveries() != recoveries && ++stalls_on_target_ >= follower_.config().max_stalls_per_waypoint) {
     follower_.skip();
     stalls_on_target_ = 0;
+    if (straight_clear_) {
+      const common::Pose2D at = steering_pose();
+      const auto& route = follower_.config().waypoints;
+      for (std::size_t n = 0; n < route.size() && !follower_.finished() &&
+                              !straight_clear_({at.x, at.y}, route[follower_.target_index()]);
+           ++n)
+        follower_.skip();
+    }
     if (follower_.finished()) speeds = {};  // no tick follows to stop an escape under way
   }
   drive_.set_wheel_speeds(speeds.left_mps, speeds.right_mps);

@@ -1,5 +1,6 @@
 // RouteDriver steers by its dead reckoning unless it is given another pose to steer by (the SLAM pose,
-// route.localisation: slam); dead reckoning goes on either way.
+// route.localisation: slam); dead reckoning goes on either way. A waypoint it keeps stalling on is skipped,
+// and so are those after it that a wall cuts off from where it stands.
 #include "core/robot/route_driver.hpp"
 
 #include <gtest/gtest.h>
@@ -62,6 +63,26 @@ TEST(RouteDriver, DetectsAStallFromTheOdometryWhileTheSteeringPoseJitters) {
   EXPECT_EQ(driver.stall_recovery().recoveries(), 1);
   EXPECT_LT(drive.left, 0.0);  // backing off
   EXPECT_LT(drive.right, 0.0);
+}
+
+// A base that never moves: every waypoint stalls. The first skip, of (5, 0), lands on one behind a wall.
+std::size_t target_after_first_skip(bool with_straight_check) {
+  RecordingDrive drive;
+  testing::FakeTimer timer;
+  WaypointFollowerConfig c;
+  c.waypoints = {{5.0, 0.0}, {5.0, 5.0}, {0.0, 2.0}};
+  RouteDriver driver(drive, timer, c, {0, 0, 0}, Time::ms(50));
+  if (with_straight_check)
+    driver.set_straight_check([](common::Point2D, common::Point2D to) { return !(to.x == 5.0 && to.y == 5.0); });
+  driver.start();
+  for (int i = 0; i < 4000 && driver.follower().skipped() == 0; ++i) timer.advance(Time::ms(50));
+  EXPECT_FALSE(driver.follower().finished());
+  return driver.follower().target_index();
+}
+
+TEST(RouteDriver, AfterASkipGoesOnToTheFirstWaypointNoWallCutsOff) {
+  EXPECT_EQ(target_after_first_skip(false), 1U);
+  EXPECT_EQ(target_after_first_skip(true), 2U);
 }
 
 }  // namespace
