@@ -101,8 +101,9 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   const Pose2D at = track_.at(mid_exposure(frame));
   const bool plausible = plausible_sighting(r, frame.intrinsics);
   const Point2D p = sighted_position(at, config_.camera_mount, r, frame.intrinsics);
-  const bool seen = plausible && (!planner_ || in_sight_on_plan(*planner_, camera_pose(at, config_.camera_mount), p,
-                                                               config_.sighting_depth_slack));
+  const bool seen =
+      plausible && (!planner_ || in_sight_on_plan(*planner_, at, camera_pose(at, config_.camera_mount), p,
+                                                  config_.sighting_depth_slack));
   if (r.present && !seen)
     emit(Event::kImplausible, target_->id,
          std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m" +

@@ -85,11 +85,11 @@ struct MissionConfig {
   // desks), and there a stall means the pose is off by a few decimetres, not that the passage is shut. The
   // robot then tries the passage again (the stall still counts against max_bumps_per_leg). 0 = always learn; >= 0.
   double max_learned_detour_m = 5.0;
-  // A sighting behind an opaque wall of the floor plan, or outside the building, is refused: the
-  // recogniser's depth from apparent size was wrong (seen: a box on a cabinet by the outer wall read at
-  // twice its distance, 2.4 m outside the building, and labelled there). The depth is about 15 % off and
-  // objects stand against walls, so the check is made on the point brought this fraction of its range
-  // nearer the camera: only a sighting clearly behind a wall is refused. 0 = the sighted point itself.
+  // A sighting behind an opaque wall of the floor plan, or outside the plan's bounds, is refused: the
+  // recogniser's depth from apparent size was wrong (a box by an outer wall can read at twice its
+  // distance). That depth is about 15 % off and objects stand against walls, so the check is made on the
+  // point brought this fraction of its range nearer the camera: only a sighting clearly behind a wall is
+  // refused. 0 = the sighted point itself.
   double sighting_depth_slack = 0.35;
   int refine_frames = 3;            // detections averaged at the stand-off
   int refine_attempts = 10;         // frames tried there before settling for what was seen
@@ -153,7 +153,7 @@ struct MissionConfig {
     v.field(c.not_seen_radius_m, {"not_seen_radius_m", "m", Range::between(0, 100), "after a failed search, SLAM is told the mote is not this near where it looked; 0: off"});
     v.field(c.max_bumps_per_leg, {"max_bumps_per_leg", "", Range::between(1, 100), "stalls on the way to one viewpoint before trying the next"});
     v.field(c.max_learned_detour_m, {"max_learned_detour_m", "m", Range::between(0, 1000), "a stall's obstacle that would lengthen the path more than this is not learned; 0: always learned"});
-    v.field(c.sighting_depth_slack, {"sighting_depth_slack", "", Range::between(0, 0.9), "a sighting still behind a wall or outside the building when brought this fraction of its range nearer is refused"});
+    v.field(c.sighting_depth_slack, {"sighting_depth_slack", "", Range::between(0, 0.9), "a sighting still behind a wall or outside the plan's bounds when brought this fraction of its range nearer is refused"});
     v.field(c.refine_frames, {"refine_frames", "", Range::between(1, 50), "still frames averaged for the refined position"});
     v.field(c.refine_attempts, {"refine_attempts", "", Range::between(1, 500), "frames tried at the stand-off before settling for what was seen"});
     v.field(c.settle_time, {"settle_time_s", "s", Range::between(0, 60), "after stopping, before trusting still frames"});

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/common/pose2d.hpp"
+#include "core/robot/grid_planner.hpp"
 #include "core/robot/mission_config.hpp"
 #include "core/vision/recogniser.hpp"
 
@@ -50,11 +51,13 @@ inline bool plausible_sighting(const vision::Recognition& r, const ports::Camera
   return true;
 }
 
-// Whether the floor plan lets the camera at `camera` see an object at `seen`: the point brought `slack` of
-// its range nearer the camera (MissionConfig::sighting_depth_slack) lies inside the building, with no
-// opaque wall between (glass lets the camera through).
-inline bool in_sight_on_plan(const GridPlanner& planner, const common::Pose2D& camera, common::Point2D seen,
-                             double slack) {
+// Whether the floor plan lets the camera at `camera`, on a robot at `robot`, see an object at `seen`: the
+// point brought `slack` of its range nearer the camera (MissionConfig::sighting_depth_slack) lies inside the
+// plan's bounds, with no opaque wall between (glass lets the camera through). A robot pose estimate off the
+// free space (through a wall, outside) cannot judge that: every sighting is then allowed.
+inline bool in_sight_on_plan(const GridPlanner& planner, const common::Pose2D& robot, const common::Pose2D& camera,
+                             common::Point2D seen, double slack) {
+  if (!planner.free({robot.x, robot.y})) return true;
   const double keep = 1.0 - slack;
   const common::Point2D nearer{camera.x + (seen.x - camera.x) * keep, camera.y + (seen.y - camera.y) * keep};
   const FloorPlan& plan = planner.floor_plan();

@@ -39,6 +39,8 @@ class RouteDriver {
 
  private:
   void tick();
+  // After a skip: on to the first waypoint no wall cuts off from the robot (set_straight_check).
+  void skip_cut_off();
   common::Pose2D steering_pose() const { return steer_pose_ ? steer_pose_() : dead_reckoning_.pose(); }
 
   ports::Drive& drive_;

@@ -96,10 +96,10 @@ void shoe_box(cv::Mat& m, Rng& rng, const Palette& p) {
   draw_barcode(m, rng, {250, 410, 230, 80});
 }
 
-// A printed label all the way round between two metal rims. A can is 0.12-0.16 m across, about 60 px wide
-// in a frame from 1.5 m, and shows half its label at a time: each quarter carries its own bold motif, in
-// ink or red on the cream label. The first design (one cream oval with a grey title on one side, plain
-// bands elsewhere) gave 6-27 features per reference view and was recognised in no frame (bench/mission).
+// A printed label all the way round between two metal rims. A can 0.12-0.16 m across is 30-40 px wide in
+// the default camera's frames from the 1.5 m search radius and shows half its label at a time, from any
+// side: each quarter carries its own bold, high-contrast motif on the cream label (a label on one side
+// only is unrecognisable from the others; bench/recognition/README.md, "Every design at one size").
 void tin_can(cv::Mat& m, Rng& rng, const Palette& p) {
   cv::rectangle(m, {0, 56, S, S - 112}, p.secondary, cv::FILLED);  // the label; the base shows as rims
   for (int q = 0; q < 4; ++q) {

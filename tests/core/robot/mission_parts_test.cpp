@@ -118,18 +118,29 @@ TEST(ObjectSighting, RefusesHugeCloseOrScatteredRecognitions) {
 TEST(ObjectSighting, RefusesWhatIsClearlyBehindAnOpaqueWallOrOutsideTheBuilding) {
   FloorPlan plan = test::room_with_door();
   const GridPlanner planner(plan);
-  const Pose2D camera{1.0, 2.0, 0.0};
+  const Pose2D robot{0.85, 2.0, 0.0}, camera{1.0, 2.0, 0.0};
   const double slack = 0.35;
-  EXPECT_TRUE(in_sight_on_plan(planner, camera, {4.5, 2.0}, slack));   // through the door
-  EXPECT_FALSE(in_sight_on_plan(planner, camera, {4.5, 0.8}, slack));  // through the wall
+  EXPECT_TRUE(in_sight_on_plan(planner, robot, camera, {4.5, 2.0}, slack));   // through the door
+  EXPECT_FALSE(in_sight_on_plan(planner, robot, camera, {4.5, 0.8}, slack));  // through the wall
   // Just past the wall: within the depth's error, an object standing against it.
-  EXPECT_TRUE(in_sight_on_plan(planner, camera, {3.3, 1.0}, slack));
-  EXPECT_FALSE(in_sight_on_plan(planner, camera, {3.3, 1.0}, 0.0));
-  EXPECT_FALSE(in_sight_on_plan(planner, camera, {12.0, 2.0}, slack));  // outside, through the door
-  EXPECT_TRUE(in_sight_on_plan(planner, camera, {7.0, 2.0}, slack));    // brought inside by the slack
+  EXPECT_TRUE(in_sight_on_plan(planner, robot, camera, {3.3, 1.0}, slack));
+  EXPECT_FALSE(in_sight_on_plan(planner, robot, camera, {3.3, 1.0}, 0.0));
+  EXPECT_TRUE(in_sight_on_plan(planner, robot, camera, {7.0, 2.0}, slack));  // brought inside by the slack
   // Glass lets the camera through.
   plan.walls[4].transparent = true;
-  EXPECT_TRUE(in_sight_on_plan(GridPlanner(plan), camera, {4.5, 0.8}, slack));
+  EXPECT_TRUE(in_sight_on_plan(GridPlanner(plan), robot, camera, {4.5, 0.8}, slack));
+  // A robot pose estimate inside the wall cannot judge: everything is allowed.
+  EXPECT_TRUE(in_sight_on_plan(planner, {3.0, 0.8, 0.0}, {3.15, 0.8, 0.0}, {4.5, 0.8}, slack));
+}
+
+TEST(ObjectSighting, RefusesWhatIsOutsideThePlansBoundsWithNoWallInTheWay) {
+  FloorPlan open;  // bounds only, no walls
+  open.min = {0, 0};
+  open.max = {6, 4};
+  const GridPlanner planner(open);
+  const Pose2D robot{0.85, 2.0, 0.0}, camera{1.0, 2.0, 0.0};
+  EXPECT_TRUE(in_sight_on_plan(planner, robot, camera, {5.5, 2.0}, 0.35));
+  EXPECT_FALSE(in_sight_on_plan(planner, robot, camera, {12.0, 2.0}, 0.35));
 }
 
 }  // namespace
