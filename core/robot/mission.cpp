@@ -87,10 +87,7 @@ Mission::Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odo
       extractor_(frame_extractor(config_.method, config_.frame_max_features)),
       recovery_(StallRecoveryConfig{.wheel_base_m = config_.explore.route.wheel_base_m}) {
   assert(config_.max_learned_detour_m >= 0);
-  if (config_.floor_plan) {
-    planner_.emplace(*config_.floor_plan, config_.planner);
-    explorer_.driver().set_straight_check([this](Point2D a, Point2D b) { return planner_->walls_clear(a, b); });
-  }
+  if (config_.floor_plan) planner_.emplace(*config_.floor_plan, config_.planner);
   queue_ = TargetQueue(config_.retry_moved_m);
   // A looping route never ends by itself: its timeout is all there is.
   const Pose2D start = config_.explore.start;

@@ -26,34 +26,10 @@ void RouteDriver::tick() {
   if (stall_recovery_.recoveries() != recoveries && ++stalls_on_target_ >= follower_.config().max_stalls_per_waypoint) {
     follower_.skip();
     stalls_on_target_ = 0;
-    if (straight_clear_ && !follower_.finished()) skip_cut_off();
     if (follower_.finished()) speeds = {};  // no tick follows to stop an escape under way
   }
   drive_.set_wheel_speeds(speeds.left_mps, speeds.right_mps);
   tick_timer_ = follower_.finished() ? ports::TimerHandle{} : timer_.call_in(period_, [this] { tick(); });
-}
-
-void RouteDriver::skip_cut_off() {
-  const common::Pose2D at = steering_pose();
-  const auto& route = follower_.config().waypoints;
-  const bool loop = follower_.config().loop;
-  const std::size_t n = route.size(), first = follower_.target_index();
-  // The first waypoint from here on that a straight line reaches; a looping route looks at most once round
-  // (the one just given up excepted) and keeps its next waypoint if every one is cut off, a route that ends
-  // is over.
-  std::size_t skips = loop ? 0 : n - first;
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    std::size_t i = first + k;
-    if (i >= n) {
-      if (!loop) break;
-      i -= n;
-    }
-    if (straight_clear_({at.x, at.y}, route[i])) {
-      skips = k;
-      break;
-    }
-  }
-  for (std::size_t k = 0; k < skips && !follower_.finished(); ++k) follower_.skip();
 }
 
 void RouteDriver::stop() {

@@ -27,20 +27,12 @@ class RouteDriver {
   // Steer by this pose instead of dead reckoning. Dead reckoning goes on, and stalls are still detected
   // from it.
   void steer_by(std::function<common::Pose2D()> pose) { steer_pose_ = std::move(pose); }
-  // Whether the robot can drive straight from a to b (no wall between; the mission's floor plan). After a
-  // waypoint is skipped, the waypoints it cannot drive straight to are skipped too: a route planned round a
-  // wall runs through a door, and with the door's waypoint given up (an unmapped obstacle before it) the
-  // straight line to the next one runs into the wall, where the robot would grind along it for the rest of
-  // the run. Unset: no waypoint is skipped for that.
-  void set_straight_check(std::function<bool(common::Point2D, common::Point2D)> clear) { straight_clear_ = std::move(clear); }
   const DeadReckoning& odometry_estimate() const { return dead_reckoning_; }
   const WaypointFollower& follower() const { return follower_; }
   const StallRecovery& stall_recovery() const { return stall_recovery_; }
 
  private:
   void tick();
-  // After a skip: on to the first waypoint no wall cuts off from the robot (set_straight_check).
-  void skip_cut_off();
   common::Pose2D steering_pose() const { return steer_pose_ ? steer_pose_() : dead_reckoning_.pose(); }
 
   ports::Drive& drive_;
@@ -52,7 +44,6 @@ class RouteDriver {
   common::Time period_;
   ports::TimerHandle tick_timer_;
   std::function<common::Pose2D()> steer_pose_;
-  std::function<bool(common::Point2D, common::Point2D)> straight_clear_;
 };
 
 }  // namespace smartobj::core::robot
