@@ -27,6 +27,8 @@ class GridPlanner {
 
   // Inside the bounds and at least clearance_m away from every wall and box.
   bool free(common::Point2D p) const;
+  // Inside the floor plan's bounds (walls and boxes aside).
+  bool inside(common::Point2D p) const;
   // Nearest free point (cell centre) within max_radius_m of p, nearest first (ties: lower cell index), or nullopt.
   std::optional<common::Point2D> nearest_free(common::Point2D p, double max_radius_m = 1.5) const;
   // 8-connected A* with octile heuristic and a cost term for cells inside preferred_clearance_m; start and goal
@@ -75,7 +77,6 @@ class GridPlanner {
   common::Point2D centre(int idx) const;
   // The cell holding p, or -1 outside the grid.
   int cell_of(common::Point2D p) const;
-  bool inside(common::Point2D p) const;
   // Cell to start from / end at for p: its own cell when free, else the nearest free one in view within 1.5 m,
   // else (a start only) the nearest within 4 m.
   std::optional<int> snap_cell(common::Point2D p, bool is_start) const;

@@ -131,7 +131,8 @@ class Mission {
   // Whether a scan frame at this heading is to be described (MissionConfig::scan_frame_spacing_rad); if so it
   // is recorded as described.
   bool new_scan_heading(double heading);
-  void on_sighting(const ports::CameraFrame& frame, const vision::Recognition& r);
+  // A scan's sighting at `seen`, from a robot at `at` at `time` (mid-exposure).
+  void on_sighting(const vision::Recognition& r, const common::Pose2D& at, common::Point2D seen, common::Time time);
   // The floor compass (MissionConfig::floor_compass): the frame's heading reading into SLAM.
   void read_compass(const ports::CameraFrame& frame);
   // Outside scanning and refining, the camera streams only for the compass's next frame.

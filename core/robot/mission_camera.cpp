@@ -107,9 +107,9 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   if (r.present && !seen)
     emit(Event::kImplausible, target_->id,
          std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m" +
-             (plausible ? ", at " + xy(p) + ": behind a wall or outside the building" : ""));
+             (plausible ? ", at " + xy(p) + ": behind a wall or outside the plan's bounds" : ""));
   if (phase_ == MissionPhase::kScan) {
-    if (seen) on_sighting(frame, r);
+    if (seen) on_sighting(r, at, p, mid_exposure(frame));
     return;
   }
   ++target_->refine_frames_seen;
@@ -122,13 +122,11 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   else if (target_->refine_frames_seen >= config_.refine_attempts) label(!target_->refined.empty());
 }
 
-void Mission::on_sighting(const ports::CameraFrame& frame, const vision::Recognition& r) {
+void Mission::on_sighting(const vision::Recognition& r, const Pose2D& at, Point2D seen, Time time) {
   Target& t = *target_;
-  const Pose2D at = track_.at(mid_exposure(frame));
-  const Point2D seen = sighted_position(at, config_.camera_mount, r, frame.intrinsics);
   t.sighting = seen;
   t.sighting_relative = in_robot_frame(at, seen);
-  t.sighting_time = mid_exposure(frame);
+  t.sighting_time = time;
   t.facing = seen;
   emit(Event::kSighted, t.id,
        "at " + xy(seen) + ", " + std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");

@@ -60,9 +60,7 @@ inline bool in_sight_on_plan(const GridPlanner& planner, const common::Pose2D& r
   if (!planner.free({robot.x, robot.y})) return true;
   const double keep = 1.0 - slack;
   const common::Point2D nearer{camera.x + (seen.x - camera.x) * keep, camera.y + (seen.y - camera.y) * keep};
-  const FloorPlan& plan = planner.floor_plan();
-  if (nearer.x < plan.min.x || nearer.x > plan.max.x || nearer.y < plan.min.y || nearer.y > plan.max.y) return false;
-  return planner.sight_clear({camera.x, camera.y}, nearer);
+  return planner.inside(nearer) && planner.sight_clear({camera.x, camera.y}, nearer);
 }
 
 }  // namespace smartobj::core::robot
