@@ -28,6 +28,7 @@ include(cmake/SmartobjTargets.cmake)
 
 add_subdirectory(core)
 add_subdirectory(sim)
+include(cmake/SmartobjInstall.cmake)
 
 if(SMARTOBJ_BUILD_TESTS)
   enable_testing()

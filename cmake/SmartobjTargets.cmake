@@ -1,5 +1,8 @@
 # Shared build conventions: warnings, include root, and helpers that give every module
 # the same shape (one folder, one target, one namespaced alias).
+include(GNUInstallDirs)
+# Where installed headers go; "core/..." below it, as in the source tree.
+set(SMARTOBJ_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/smartobj)
 
 add_library(smartobj_warnings INTERFACE)
 target_compile_options(smartobj_warnings INTERFACE -Wall -Wextra -Wpedantic
@@ -10,13 +13,17 @@ target_compile_options(smartobj_warnings INTERFACE -Wall -Wextra -Wpedantic
 
 # smartobj_module(<name> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
 # Creates library target <name> with alias smartobj::<name>; sources are listed explicitly.
-# Headers are included as "core/slam/ekf_slam.hpp" from the project root.
+# Headers are included as "core/slam/ekf_slam.hpp": from the project root in the build tree, from
+# <prefix>/include/smartobj once installed (cmake/SmartobjInstall.cmake). The warning flags are the
+# build's own, so they are not part of what an installed target passes on.
 function(smartobj_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
   add_library(smartobj::${name} ALIAS ${name})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE smartobj_warnings ${ARG_PRIVATE_LIBS})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:${SMARTOBJ_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS}
+                        PRIVATE $<BUILD_INTERFACE:smartobj_warnings> ${ARG_PRIVATE_LIBS})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 

@@ -32,3 +32,10 @@ add_subdirectory(fuzz)
 if(SMARTOBJ_BUILD_BENCH)
   add_subdirectory(bench/slam)  # the benchmarks' own helpers
 endif()
+
+# The installed package works for a project outside the tree (tests/package/consume_installed.cmake).
+add_test(NAME package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/package-consumer "-DGENERATOR=${CMAKE_GENERATOR}"
+                 -P ${PROJECT_SOURCE_DIR}/tests/package/consume_installed.cmake)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
