@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One-command set-up for smartobj on Debian 12 (run as root, or with sudo available).
-#   bash .ci/setup.sh run    install missing packages, build (Release), run scenarios/office.yaml
+#   bash .ci/setup.sh run    install missing packages, build the program (Release), run scenarios/office.yaml
 #   bash .ci/setup.sh test   install missing packages, build (Release), run the whole test suite (ctest)
 #   bash .ci/setup.sh fuzz   build the libFuzzer targets with clang and run them for a short, fixed count
 # Idempotent: packages already present are not reinstalled, and an unchanged tree rebuilds nothing.
@@ -35,11 +35,19 @@ for p in "${packages[@]}"; do
   [[ "$status" == "install ok installed" ]] || missing+=("$p")
 done
 if ((${#missing[@]})); then
-  echo "smartobj setup: installing ${missing[*]}"
+  # apt's own output (a thousand lines on a fresh machine) goes to a log; one line says what happened.
   sudo=""
   [[ $(id -u) -eq 0 ]] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  apt_log=$(mktemp -t smartobj-apt.XXXXXX.log)
+  apt_start=$SECONDS
+  echo "smartobj setup: installing ${#missing[@]} packages and their dependencies (log: $apt_log) ..."
+  if ! { $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
+         $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"; } >"$apt_log" 2>&1; then
+    tail -n 20 "$apt_log" >&2
+    echo "smartobj setup: installing packages failed; the whole output is in $apt_log" >&2
+    exit 1
+  fi
+  echo "smartobj setup: installed ${missing[*]} in $((SECONDS - apt_start)) s"
 fi
 
 jobs=${SMARTOBJ_JOBS:-$(nproc)}
@@ -58,7 +66,10 @@ fi
 
 build_dir=${SMARTOBJ_BUILD_DIR:-build/release}
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "${werror_flag[@]}" >/dev/null
-cmake --build "$build_dir" -j "$jobs"
+# `run` needs the program only; the tests and benchmarks (about half the build) are built by `test` and `build`.
+targets=()
+[[ "$mode" == run ]] && targets=(--target smartobj)
+cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
 
 case "$mode" in
   run)

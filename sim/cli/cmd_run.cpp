@@ -1,9 +1,11 @@
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
+#include "sim/cli/run_headline.hpp"
 #include "sim/cli/scenario_loading.hpp"
 #include "sim/cli/version.hpp"
 #include "sim/cosim/co_simulation.hpp"
@@ -33,17 +35,20 @@ int run_one(const RunArgs& args, const std::vector<batch::Setting>& settings, co
   const auto loaded = load_or_report(path, settings, "--set");
   if (!loaded) return kExitScenario;
   try {
-    cosim::CoSimulation cosim(*loaded, {args.seed, args.duration_s, program_version()});
+    // Slow set-up work (descriptor clouds built on a first run) is reported as it happens unless quiet.
+    cosim::CoSimulation cosim(*loaded, {args.seed, args.duration_s, program_version(), args.quiet ? nullptr : &std::cerr});
     const std::string out = run_directory_for(args, cosim.scenario(), batch);
     // The simulator reports no progress while it runs: verbose says what starts, so a long batch shows where it is.
     if (args.verbose)
       std::cerr << path << ": running " << cosim.scenario().name << ", seed " << cosim.scenario().run.seed << ", "
                 << cosim.scenario().run.duration_s << " s simulated\n";
     const output::RunRecord record = cosim.run();
+    const auto write_start = std::chrono::steady_clock::now();
     output::write_run(record, out);
+    const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
     if (!args.quiet)
-      std::cout << path << ": simulated " << record.metrics.value("sim_time_s", 0.0) << " s in " << record.wall_time_s
-                << " s wall; outputs in " << std::filesystem::absolute(out).lexically_normal().string() << "\n";
+      std::cout << path << ": " << run_headline(record, write_s) << "; outputs in "
+                << std::filesystem::absolute(out).lexically_normal().string() << "\n";
     return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << path << ": error: " << e.what() << "\n";

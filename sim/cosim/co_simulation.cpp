@@ -45,7 +45,7 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
   Impl(const scenario::Scenario& s, RunConfig o)
       : scenario(resolve(s, o)),
         options(std::move(o)),
-        rig(scenario),
+        rig(scenario, options.progress),
         recorder(scenario, options.program_version),
         scoring(scenario),
         snapshots(rig, recorder, scoring.motes()) {
@@ -128,8 +128,12 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
   }
 };
 
-CoSimulation::CoSimulation(const scenario::Scenario& scenario, RunConfig options)
-    : impl_(std::make_unique<Impl>(scenario, std::move(options))) {}
+CoSimulation::CoSimulation(const scenario::Scenario& scenario, RunConfig options) {
+  const auto start = std::chrono::steady_clock::now();
+  impl_ = std::make_unique<Impl>(scenario, std::move(options));
+  impl_->recorder.record().setup_wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 CoSimulation::~CoSimulation() = default;
 output::RunRecord CoSimulation::run() { return impl_->run(); }
 const scenario::Scenario& CoSimulation::scenario() const { return impl_->scenario; }

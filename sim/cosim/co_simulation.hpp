@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <string>
 
 #include "sim/output/run_record.hpp"
@@ -15,6 +16,7 @@ struct RunConfig {
   std::optional<std::uint64_t> seed;        // overrides run.seed
   std::optional<double> duration_s;         // overrides run.duration_s
   std::string program_version = "smartobj";
+  std::ostream* progress = nullptr;         // told about slow set-up work (descriptor clouds built); may be null
 };
 
 // The scenario with the options applied: what actually runs, and what scenario.yaml records.

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/cosim/cloud_progress.hpp"
 #include "sim/cosim/descriptor_store.hpp"
 #include "sim/cosim/mission_setup.hpp"
 #include "sim/cosim/robot_setup.hpp"
@@ -15,24 +16,32 @@ namespace {
 
 // The blocks every smart object's mote holds: none when no mission will ask for them.
 std::function<std::vector<core::mote::DescriptorBlock>(const scenario::SceneObject&)> blocks_source(
-    const scenario::Scenario& s, const camera::Scene* scene) {
+    const scenario::Scenario& s, const camera::Scene* scene, CloudProgress& progress) {
   if (!s.mission || !scene) return [](const scenario::SceneObject&) { return std::vector<core::mote::DescriptorBlock>{}; };
   const camera::CameraConfig config = camera_config(s);
   const auto settings = s.mission->descriptors;
   const auto cache = default_cache_dir();
-  return [scene, config, settings, cache](const scenario::SceneObject& o) {
+  return [scene, config, settings, cache, &progress](const scenario::SceneObject& o) {
     scenario::DescriptorConfig own = settings;
     if (o.descriptor_method) own.method = *o.descriptor_method;
     for (const auto& solid : scene->objects)
-      if (solid.name == o.name) return descriptor_blocks(solid, config, own, cache).blocks;
+      if (solid.name == o.name)
+        return progress.fetch(o.name, [&] { return descriptor_blocks(solid, config, own, cache); }).blocks;
     throw std::logic_error("no scene solid for object " + o.name);
   };
 }
 
+std::size_t smart_objects(const scenario::Scenario& s) {
+  std::size_t n = 0;
+  for (const auto& o : s.objects) n += o.is_smart() ? 1 : 0;
+  return n;
+}
+
 }  // namespace
 
-RunRig::RunRig(const scenario::Scenario& s)
+RunRig::RunRig(const scenario::Scenario& s, std::ostream* progress)
     : scenario(s),
+      clouds(progress, s.mission ? smart_objects(s) : 0),
       streams(s.run.seed),
       world(s, streams.stream("world.encoders")),
       timer(sim),
@@ -40,7 +49,8 @@ RunRig::RunRig(const scenario::Scenario& s)
       medium(sim, s.radio, streams, radio_walls(s)),
       robot_mote(medium.add_node(kRobotMoteAddress, robot_mote_position(world, s.robot.mote_mount))),
       scene(s.mission ? std::optional<camera::Scene>(scene_from_scenario(s)) : std::nullopt),
-      object_motes(add_object_motes(s, medium, timer, streams, blocks_source(s, scene ? &*scene : nullptr))) {
+      object_motes(add_object_motes(s, medium, timer, streams, blocks_source(s, scene ? &*scene : nullptr, clouds))) {
+  clouds.finish();
   if (s.mission) {
     cam.emplace(*scene, camera_config(s), streams.stream("camera").next_u64());
     camera_port.emplace(sim, *cam, [this](core::common::Time t) { return world.history().pose_at(t); });

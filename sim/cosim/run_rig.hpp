@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <vector>
 
 #include "core/robot/explorer.hpp"
@@ -13,6 +14,7 @@
 #include "sim/camera/camera_port.hpp"
 #include "sim/camera/scene.hpp"
 #include "sim/camera/simulated_camera.hpp"
+#include "sim/cosim/cloud_progress.hpp"
 #include "sim/cosim/radio_setup.hpp"
 #include "sim/kernel/kernel_timer.hpp"
 #include "sim/kernel/random_streams.hpp"
@@ -25,8 +27,9 @@
 namespace smartobj::sim::cosim {
 
 struct RunRig {
-  // `scenario` (resolved: seed and duration applied) must outlive the rig.
-  explicit RunRig(const scenario::Scenario& scenario);
+  // `scenario` (resolved: seed and duration applied) must outlive the rig. `progress` (may be null) is told
+  // about descriptor clouds that have to be built.
+  explicit RunRig(const scenario::Scenario& scenario, std::ostream* progress = nullptr);
   RunRig(const RunRig&) = delete;
   RunRig& operator=(const RunRig&) = delete;
 
@@ -40,6 +43,7 @@ struct RunRig {
   std::size_t route_size() const;
 
   const scenario::Scenario& scenario;
+  CloudProgress clouds;
   kernel::Simulator sim;
   kernel::RandomStreams streams;
   world::World world;

@@ -27,7 +27,8 @@ struct RunRecord {
   // name -> a file already written during the run (camera frames, video): moved into the run directory.
   std::map<std::string, std::filesystem::path> staged_files;
   // Wall-clock figures: the only part of a run allowed to differ between identical runs.
-  double wall_time_s = 0.0;
+  double setup_wall_time_s = 0.0;  // building the run: world, scene, descriptor clouds (built or read)
+  double wall_time_s = 0.0;        // the simulation itself
 };
 
 // Writes the run directory atomically: scenario.yaml, truth.tum, odometry.tum, events.jsonl,

@@ -15,6 +15,7 @@ void write_run(const RunRecord& record, const std::string& out_dir) {
   dir.write_text("events.jsonl", record.events.text());
   dir.write_text("metrics.json", record.metrics.dump(2) + "\n");
   nlohmann::ordered_json timing;
+  timing["setup_wall_time_s"] = record.setup_wall_time_s;
   timing["wall_time_s"] = record.wall_time_s;
   const double sim_time = record.metrics.value("sim_time_s", 0.0);
   if (record.wall_time_s > 0) timing["real_time_factor"] = sim_time / record.wall_time_s;

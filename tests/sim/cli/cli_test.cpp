@@ -300,15 +300,20 @@ TEST(Cli, RunQuietPrintsNothingVerboseSaysWhatStartsAndTheDefaultIsOneLine) {
   EXPECT_EQ(quiet.output, "");
   EXPECT_TRUE(fs::exists(out / "metrics.json"));
   const std::string line = stdout_of(args);
-  EXPECT_EQ(line.rfind("scenarios/mission_small.yaml: simulated 1 s in ", 0), 0u) << line;
-  EXPECT_NE(line.find(" s wall; outputs in " + out.string() + "\n"), std::string::npos) << line;
+  EXPECT_EQ(line.rfind("scenarios/mission_small.yaml: 0 of 2 objects recognised and labelled right, 0 false labels; "
+                       "mean error by radio ", 0),
+            0u)
+      << line;
+  EXPECT_NE(line.find(", by camera none; 1.0 s simulated in "), std::string::npos) << line;
+  EXPECT_NE(line.find(" s wall (set-up "), std::string::npos) << line;
+  EXPECT_NE(line.find(" s); outputs in " + out.string() + "\n"), std::string::npos) << line;
   EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << line;
   const Result verbose = smartobj(args + " --verbose");
   EXPECT_EQ(verbose.exit_code, 0);
   EXPECT_NE(verbose.output.find("scenarios/mission_small.yaml: running mission_small, seed 1, 1 s simulated\n"),
             std::string::npos)
       << verbose.output;
-  EXPECT_EQ(stdout_of(args + " --verbose").rfind("scenarios/mission_small.yaml: simulated 1 s in ", 0), 0u);
+  EXPECT_EQ(stdout_of(args + " --verbose").rfind("scenarios/mission_small.yaml: 0 of 2 objects", 0), 0u);
   // Errors still reach stderr when quiet.
   EXPECT_EQ(smartobj(kSmall + "--quiet --set slam.sigma_db").output,
             "run: error: --set 'slam.sigma_db': expected KEY=VALUE (e.g. slam.sigma_db=5)\n");
