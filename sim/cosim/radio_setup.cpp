@@ -1,5 +1,8 @@
 #include "sim/cosim/radio_setup.hpp"
 
+#include "core/common/utf8.hpp"
+#include "core/protocol/messages.hpp"
+
 namespace smartobj::sim::cosim {
 
 std::vector<radio::RadioWall> radio_walls(const scenario::Scenario& s) {
@@ -24,7 +27,7 @@ std::vector<SmartObjectMote> add_object_motes(
     radio::RadioNode& node = medium.add_node(*o.mote_id, [at] { return at; });
     core::mote::MoteConfig config;
     config.id = *o.mote_id;
-    config.name = o.name.substr(0, 16);
+    config.name = core::common::utf8_prefix(o.name, core::protocol::kMaxNameBytes);
     config.blocks = blocks_for(o);
     config.payload_bytes = s.radio.phy.payload_bytes;
     auto firmware = std::make_unique<core::mote::MoteFirmware>(

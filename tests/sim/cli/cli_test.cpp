@@ -345,3 +345,24 @@ TEST(Cli, VersionNamesTheCommitAndTheResolvedScenarioRecordsTheSameProgram) {
 }
 
 }  // namespace
+
+namespace {
+
+// A smart object's name is cut to the 16 bytes a HELLO reply holds; a cut inside a character made text that
+// the event log refused, and every run with such a name failed.
+TEST(Cli, RunsAScenarioWhoseObjectNameIsLongerThanAHelloAndNotAscii) {
+  std::string text = smartobj::test::slurp("scenarios/mission_small.yaml");
+  const std::string name = "{name: cereal_box,";
+  ASSERT_NE(text.find(name), std::string::npos);
+  text.replace(text.find(name), name.size(), "{name: Kaffeebecher_gr\xC3\xBCn,");
+  const fs::path dir = fs::temp_directory_path() / "smartobj-cli-utf8";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "utf8.yaml") << text;
+  const Result r = smartobj("run " + (dir / "utf8.yaml").string() + " --duration 5 --quiet --out " + (dir / "run").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(smartobj::test::slurp(dir / "run" / "metrics.json").find("Kaffeebecher_gr\xC3\xBCn"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+}  // namespace
