@@ -9,12 +9,15 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/common/utf8.hpp"
 #include "core/mote/mote_config.hpp"
+#include "core/protocol/messages.hpp"
 #include "core/vision/cloud_block.hpp"
 #include "core/vision/descriptor_cloud.hpp"
 #include "sim/camera/reference_views.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
+#include "sim/cli/option_checks.hpp"
 #include "sim/cli/scenario_loading.hpp"
 #include "sim/cosim/descriptor_store.hpp"
 #include "sim/cosim/scene_setup.hpp"
@@ -63,7 +66,7 @@ int run_cloud(const CloudArgs& args) {
     const cosim::StoredBlocks built = cosim::build_descriptor_blocks(*solid, cosim::camera_config(*s), settings);
     core::mote::MoteConfig mote;
     mote.id = 1;
-    mote.name = args.object.substr(0, 16);
+    mote.name = core::common::utf8_prefix(args.object, core::protocol::kMaxNameBytes);
     std::size_t bytes = 0;
     mote.blocks = built.blocks;
     for (const auto& b : mote.blocks) bytes += b.bytes.size();
@@ -99,9 +102,11 @@ void add_cloud_command(CLI::App& app, CommandResult& result) {
   cmd->add_option("--out", args->out, "Output block file (CSV: sid,hex bytes)")->required();
   cmd->add_option("--method", args->method, "mobif (default), sift, orb or akaze");
   cmd->add_option("--distances", args->distances, "Reference distances in metres (default 1,3,5)")
-      ->delimiter(',')->check(CLI::PositiveNumber);
-  cmd->add_option("--step-deg", args->step_deg, "Angle between reference views (default 30)")->check(CLI::Range(5.0, 180.0));
-  cmd->add_option("--budget-bytes", args->budget_bytes, "Byte budget of the cloud (default 65536)");
+      ->delimiter(',')->check(number_in(range_of<scenario::DescriptorConfig>("distances_m")));
+  cmd->add_option("--step-deg", args->step_deg, "Angle between reference views (default 30)")
+      ->check(number_in(core::config::Range::between(5.0, 180.0)));
+  cmd->add_option("--budget-bytes", args->budget_bytes, "Byte budget of the cloud (default 65536)")
+      ->check(integer_in(range_of<scenario::DescriptorConfig>("budget_bytes")));
   cmd->callback([args, &result] { result.exit_code = run_cloud(*args); });
 }
 

@@ -8,6 +8,7 @@
 
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
+#include "sim/cli/option_checks.hpp"
 #include "sim/generator/generate_scenario.hpp"
 #include "sim/scenario/load_scenario.hpp"
 #include "sim/textures/texture_catalog.hpp"
@@ -95,7 +96,7 @@ int run_generate(GenerateArgs& args) {
 void add_generate_command(CLI::App& app, CommandResult& result) {
   auto args = std::make_shared<GenerateArgs>();
   CLI::App* cmd = app.add_subcommand("generate", "Write a seeded building (rooms, doors, furniture, objects) as a scenario file");
-  cmd->add_option("--seed", args->seed, "The building's seed (an integer >= 0)")->required()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", args->seed, "The building's seed (an integer >= 0)")->required()->check(seed_value());
   cmd->add_option("--size", args->size, "WIDTHxHEIGHT in metres (default 14x9)");
   cmd->add_option("--rooms", args->config.rooms, "Rooms (default 4)");
   cmd->add_option("--objects", args->config.objects, "Smart objects, at most 12 (default 8)");

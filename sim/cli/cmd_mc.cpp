@@ -16,6 +16,7 @@
 #include "sim/batch/run_single.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
+#include "sim/cli/option_checks.hpp"
 #include "sim/cli/version.hpp"
 #include "sim/textures/texture_catalog.hpp"
 
@@ -25,6 +26,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace smartobj::sim::batch;
+
+// A batch folder holds one run folder per run; beyond these the plan alone would not fit in memory.
+constexpr double kMaxRunsPerVariant = 1e6;
+constexpr double kMaxRunsPerBatch = 1e7;
 
 struct McArgs {
   std::string scenario;
@@ -84,6 +89,17 @@ int run_mc(const McArgs& a) {
   std::vector<VarySpec> specs;
   for (const std::string& v : a.vary) specs.push_back(parse_vary(v));
   const std::vector<Variant> variants = expand_variants(specs);
+  // Sizes a batch folder cannot hold, refused before anything is planned or loaded.
+  if (static_cast<double>(variants.size()) * static_cast<double>(a.runs) > kMaxRunsPerBatch) {
+    std::cerr << "mc: error: " << variants.size() << " variant(s) x " << a.runs << " runs is more than "
+              << static_cast<long long>(kMaxRunsPerBatch) << " runs in one batch; give fewer seeds or variants\n";
+    return kExitUsage;
+  }
+  if (static_cast<double>(a.seed_base) + static_cast<double>(a.runs) - 1 > scenario::kSeedRange.max) {
+    std::cerr << "mc: error: --seed-base " << a.seed_base << " + " << a.runs << " runs goes past the largest seed, "
+              << static_cast<long long>(scenario::kSeedRange.max) << "\n";
+    return kExitUsage;
+  }
   // Validate every variant before anything runs: errors name file:line:column (or the --vary key).
   const scenario::LoadConfig options = load_options();
   std::string scenario_name;
@@ -184,11 +200,11 @@ void add_mc_command(CLI::App& app, CommandResult& result) {
   CLI::App* cmd = app.add_subcommand("mc", "Monte Carlo batch: N seeds of each variant, in parallel, resumable");
   cmd->add_option("SCENARIO", a->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("--runs", a->runs, "Seeds per variant (seed = seed-base + run index, the same for every variant)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(core::config::Range::between(1, kMaxRunsPerVariant)));
   cmd->add_option("--jobs,-j", a->jobs, "Worker processes")->check(CLI::Range(1, 1024));
   cmd->add_option("--out", a->out, "Batch folder (default runs/mc-NAME); re-running skips finished runs");
   cmd->add_option("--duration", a->duration_s, "Simulated seconds per run (overrides run.duration_s)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_in(scenario::kDurationRange));
   cmd->add_option("--vary", a->vary,
                   "KEY=V1,V2,...: variants setting a scenario key by its dotted path; several --vary give the "
                   "cartesian product")
@@ -196,7 +212,7 @@ void add_mc_command(CLI::App& app, CommandResult& result) {
       ->allow_extra_args(false)  // one value per --vary, so a SCENARIO after it is not taken as a value
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--shard", a->shard, "I/N: only the runs k with k mod N == I (for job arrays; merge afterwards)");
-  cmd->add_option("--seed-base", a->seed_base, "Seed of run index 0 (default 1)");
+  cmd->add_option("--seed-base", a->seed_base, "Seed of run index 0 (default 1)")->check(seed_value());
   cmd->callback([a, &result] { result.exit_code = guarded("mc", [&] { return run_mc(*a); }); });
 
   // One run of a batch, started by mc in a worker process. Not for users: hidden from --help.
@@ -204,9 +220,9 @@ void add_mc_command(CLI::App& app, CommandResult& result) {
   CLI::App* worker = app.add_subcommand("mc-worker", "One run of a batch (internal)");
   worker->group("");
   worker->add_option("SCENARIO", w->scenario)->required();
-  worker->add_option("--seed", w->seed)->required();
+  worker->add_option("--seed", w->seed)->required()->check(seed_value());
   worker->add_option("--out", w->out)->required();
-  worker->add_option("--duration", w->duration_s);
+  worker->add_option("--duration", w->duration_s)->check(number_in(scenario::kDurationRange));
   worker->add_option("--set", w->set)->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   worker->callback([w, &result] { result.exit_code = guarded("mc-worker", [&] { return run_worker(*w); }); });
 }

@@ -7,6 +7,7 @@
 #include "sim/camera/simulated_camera.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
+#include "sim/cli/option_checks.hpp"
 #include "sim/cli/scenario_loading.hpp"
 #include "sim/cosim/scene_setup.hpp"
 
@@ -30,12 +31,13 @@ void add_render_command(CLI::App& app, CommandResult& result) {
   CLI::App* cmd = app.add_subcommand("render", "Render one camera frame of a scenario, sharp or motion-blurred");
   cmd->add_option("SCENARIO", args->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("--pose", args->pose, "Robot pose at mid-exposure: x,y,theta (m, m, rad)")
-      ->required()->delimiter(',')->expected(3);
+      ->required()->delimiter(',')->expected(3)->check(number_in(core::config::Range::any()));
   cmd->add_option("--velocity", args->velocity, "Robot velocity during the exposure: v,omega (m/s, rad/s)")
-      ->delimiter(',')->expected(2);
+      ->delimiter(',')->expected(2)->check(number_in(core::config::Range::any()));
+  // At most a second: a frame's exposure, not a time-lapse (the blur integrates sub-frames over it).
   cmd->add_option("--exposure-ms", args->exposure_ms, "Exposure time (default: the camera's exposure policy)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed, "Sensor-noise seed");
+      ->check(number_in(core::config::Range::between(0.001, 1000.0)));
+  cmd->add_option("--seed", args->seed, "Sensor-noise seed")->check(seed_value());
   cmd->add_option("--out", args->out, "Output PNG file")->required();
   cmd->callback([args, &result] {
     const auto s = load_or_report(args->scenario);

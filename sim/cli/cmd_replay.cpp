@@ -11,6 +11,7 @@
 #include "core/slam/replay_run.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
+#include "sim/cli/option_checks.hpp"
 #include "core/io/run_directory.hpp"
 #include "core/io/trajectory.hpp"
 
@@ -93,7 +94,8 @@ void add_replay_command(CLI::App& app, CommandResult& result) {
   CLI::App* cmd = app.add_subcommand("replay", "Run range-only SLAM on a logged dataset (core/slam/REPLAY_FORMAT.md)");
   cmd->add_option("LOG", args->log, "Replay log (CSV), e.g. replay.csv of a run directory")->required();
   cmd->add_option("--out", args->out, "Output directory")->required();
-  cmd->add_option("--seed", args->seed, "Seed of the filter's random stream (default: the log's meta seed)");
+  cmd->add_option("--seed", args->seed, "Seed of the filter's random stream (default: the log's meta seed)")
+      ->check(seed_value());
   cmd->callback([args, &result] { result.exit_code = run_replay_command(*args); });
 }
 

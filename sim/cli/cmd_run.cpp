@@ -5,6 +5,7 @@
 
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
+#include "sim/cli/option_checks.hpp"
 #include "sim/cli/run_headline.hpp"
 #include "sim/cli/scenario_loading.hpp"
 #include "sim/cli/version.hpp"
@@ -62,9 +63,9 @@ void add_run_command(CLI::App& app, CommandResult& result) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run scenario(s) and write a run directory for each");
   cmd->add_option("SCENARIO", args->scenarios, "Scenario file(s) (YAML); globs allowed")->required();
-  cmd->add_option("--seed", args->seed, "Master seed (overrides run.seed)");
+  cmd->add_option("--seed", args->seed, "Master seed (overrides run.seed)")->check(seed_value());
   cmd->add_option("--duration", args->duration_s, "Simulated seconds (overrides run.duration_s)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_in(scenario::kDurationRange));
   cmd->add_option("--out", args->out,
                   "Run directory (one scenario; default runs/NAME-seedN) or parent folder (several)");
   cmd->add_option("--set", args->set,

@@ -16,12 +16,11 @@ void parse_route(const YAML::Node& node, const ParseContext& ctx, Route& r) {
 
 void parse_run(const YAML::Node& node, const ParseContext& ctx, Run& r) {
   MapReader map(node, "run", ctx.file);
-  r.duration_s = map.number("duration_s", r.duration_s, Range{0.001, 1e7});
+  r.duration_s = map.number("duration_s", r.duration_s, kDurationRange);
   r.physics_step_s = map.number("physics_step_s", r.physics_step_s, Range{1e-4, 0.1});
   r.odometry_rate_hz = map.number("odometry_rate_hz", r.odometry_rate_hz, Range{0.1, 1000.0});
   r.controller_rate_hz = map.number("controller_rate_hz", r.controller_rate_hz, Range{0.1, 1000.0});
-  // The seed is a full 64-bit value in principle, but YAML integers are signed; 0 .. 2^53 is plenty.
-  r.seed = static_cast<std::uint64_t>(map.integer("seed", static_cast<std::int64_t>(r.seed), Range{0, 9.0e15}));
+  r.seed = static_cast<std::uint64_t>(map.integer("seed", static_cast<std::int64_t>(r.seed), kSeedRange));
   if (const YAML::Node o = map.child("outputs")) {
     MapReader out(o, "run.outputs", ctx.file);
     r.outputs.where = out.location();

@@ -133,6 +133,11 @@ struct Outputs {
   SourceLocation where;  // of run.outputs, for errors found later
 };
 
+// What run.duration_s and run.seed accept, in the file and as --duration / --seed. A seed is an integer a YAML
+// file holds exactly (YAML integers are signed; 0 .. 9e15 is plenty); a duration is an int64 count of ns.
+inline constexpr core::config::Range kDurationRange = core::config::Range::between(0.001, 1e7);
+inline constexpr core::config::Range kSeedRange = core::config::Range::between(0, 9.0e15);
+
 struct Run {
   // A cap: a run ends when its mission is done (or its route, without one). Not given, with a mission: long
   // enough for that mission in that building (mission_duration_s).

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "core/common/pose2d.hpp"
 #include "core/common/time.hpp"
@@ -33,6 +36,20 @@ TEST(Pose2D, WrapAngleStaysInHalfOpenInterval) {
   EXPECT_NEAR(wrap_angle(3 * std::numbers::pi), std::numbers::pi, 1e-12);
   EXPECT_NEAR(wrap_angle(-3 * std::numbers::pi), std::numbers::pi, 1e-12);
   EXPECT_NEAR(wrap_angle(2 * std::numbers::pi + 0.1), 0.1, 1e-12);
+}
+
+}  // namespace
+}  // namespace smartobj::core::common
+
+namespace smartobj::core::common {
+namespace {
+
+TEST(TimeFromSeconds, NanAndTimesBeyondTheNanosecondCountThrowInsteadOfWrapping) {
+  EXPECT_EQ(Time::from_seconds(9.0e9).count_ns(), 9'000'000'000'000'000'000);
+  EXPECT_THROW(Time::from_seconds(1e10), std::out_of_range);
+  EXPECT_THROW(Time::from_seconds(-1e300), std::out_of_range);
+  EXPECT_THROW(Time::from_seconds(std::nan("")), std::out_of_range);
+  EXPECT_THROW(Time::from_seconds(std::numeric_limits<double>::infinity()), std::out_of_range);
 }
 
 }  // namespace

@@ -366,3 +366,40 @@ TEST(Cli, RunsAScenarioWhoseObjectNameIsLongerThanAHelloAndNotAscii) {
 }
 
 }  // namespace
+
+namespace {
+
+// Numeric flags are checked like the settings they stand for, before anything runs (exit 1, usage).
+TEST(Cli, NumericFlagsOutsideTheirSettingsRangeOrNotFiniteAreUsageErrorsWithTheRange) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"run scenarios/mission_small.yaml --duration 1e10", "--duration: expected a number in [0.001, 10000000], got 1e+10"},
+      {"run scenarios/mission_small.yaml --duration 1e300", "--duration: expected a number in [0.001, 10000000], got 1e+300"},
+      {"run scenarios/mission_small.yaml --duration nan", "--duration: expected a number in [0.001, 10000000], got 'nan'"},
+      {"run scenarios/mission_small.yaml --seed -1", "--seed: expected an integer in [0, 9e+15], got '-1'"},
+      {"mc scenarios/mission_small.yaml --runs 1000000000", "--runs: expected an integer in [1, 1000000], got '1000000000'"},
+      {"mc scenarios/mission_small.yaml --duration inf", "--duration: expected a number in [0.001, 10000000], got 'inf'"},
+      {"render scenarios/mission_small.yaml --pose nan,0,0 --out /tmp/x.png", "--pose: expected a number, got 'nan'"},
+      {"render scenarios/mission_small.yaml --pose 1,1,0 --velocity inf,0 --out /tmp/x.png", "--velocity: expected a number, got 'inf'"},
+      {"render scenarios/mission_small.yaml --pose 1,1,0 --exposure-ms 1e300 --out /tmp/x.png",
+       "--exposure-ms: expected a number in [0.001, 1000], got 1e+300"},
+      {"cloud scenarios/mission_small.yaml --object cereal_box --budget-bytes -1 --out /tmp/c",
+       "--budget-bytes: expected an integer in [1024, 1048576], got '-1'"},
+      {"cloud scenarios/mission_small.yaml --object cereal_box --budget-bytes 1 --out /tmp/c",
+       "--budget-bytes: expected an integer in [1024, 1048576], got '1'"},
+      {"generate --seed -3 --out /tmp/g.yaml", "--seed: expected an integer in [0, 9e+15], got '-3'"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = smartobj(args);
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_EQ(r.output.rfind(message + "\n", 0), 0u) << args << "\n" << r.output;
+  }
+  const Result seeds = smartobj("mc scenarios/mission_small.yaml --runs 5 --seed-base 8999999999999999 --out /tmp/mc-x");
+  EXPECT_EQ(seeds.exit_code, 1);
+  EXPECT_EQ(seeds.output, "mc: error: --seed-base 8999999999999999 + 5 runs goes past the largest seed, 9000000000000000\n");
+  const Result big = smartobj("mc scenarios/mission_small.yaml --runs 1000000 --vary run.seed=1..20 --out /tmp/mc-x");
+  EXPECT_EQ(big.exit_code, 1);
+  EXPECT_EQ(big.output, "mc: error: 20 variant(s) x 1000000 runs is more than 10000000 runs in one batch; give fewer seeds or variants\n");
+  EXPECT_FALSE(fs::exists("/tmp/mc-x"));
+}
+
+}  // namespace
