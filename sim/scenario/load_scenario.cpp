@@ -11,22 +11,41 @@ namespace smartobj::sim::scenario {
 
 namespace {
 
+// The top-level sections, declared once: what is read, in this order, and so every key an unknown one is
+// compared with ("did you mean"), whichever sections a file happens to give.
+struct Section {
+  const char* key;
+  bool required;
+  void (*parse)(const YAML::Node&, const ParseContext&, Scenario&);
+};
+
+constexpr Section kSections[] = {
+    {"world", true, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_world(n, c, s); }},
+    {"objects", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_objects(n, c, s); }},
+    {"robot", true, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_robot(n, c, s.robot); }},
+    {"route", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_route(n, c, s.route); }},
+    {"run", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_run(n, c, s.run); }},
+    {"radio", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_radio(n, c, s.radio); }},
+    {"discovery", false,
+     [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_discovery(n, c, s.discovery); }},
+    {"slam", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_slam(n, c, s.slam); }},
+    {"camera", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_camera(n, c, s.camera); }},
+    // `mission:` with nothing under it is a mission with every default, so presence is what counts.
+    {"mission", false,
+     [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_mission(n, c, s.mission.emplace()); }},
+};
+
 Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   if (!root || root.IsNull()) throw ScenarioError({ctx.file, 1, 1}, "scenario: the file is empty");
   MapReader top(root, "", ctx.file);
   Scenario s;
   s.source_file = ctx.file;
   s.name = top.string("name", std::filesystem::path(ctx.file).stem().string());
-  parse_world(top.required_child("world"), ctx, s);
-  if (const YAML::Node objects = top.child("objects")) parse_objects(objects, ctx, s);
-  parse_robot(top.required_child("robot"), ctx, s.robot);
-  if (const YAML::Node route = top.child("route")) parse_route(route, ctx, s.route);
-  if (const YAML::Node run = top.child("run")) parse_run(run, ctx, s.run);
-  if (const YAML::Node radio = top.child("radio")) parse_radio(radio, ctx, s.radio);
-  if (const YAML::Node discovery = top.child("discovery")) parse_discovery(discovery, ctx, s.discovery);
-  if (const YAML::Node slam = top.child("slam")) parse_slam(slam, ctx, s.slam);
-  if (const YAML::Node camera = top.child("camera")) parse_camera(camera, ctx, s.camera);
-  if (top.has("mission")) parse_mission(top.child("mission"), ctx, s.mission.emplace());
+  top.child("generator");  // expanded before parsing (expand_generator), still a key of the file
+  for (const Section& section : kSections) {
+    const YAML::Node node = section.required ? top.required_child(section.key) : top.child(section.key);
+    if (node) section.parse(node, ctx, s);
+  }
   top.finish();
   const YAML::Node run = root["run"];
   if (s.mission && !(run && run.IsMap() && run["duration_s"])) s.run.duration_s = mission_duration_s(s);

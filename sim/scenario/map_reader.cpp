@@ -108,7 +108,7 @@ YAML::Node MapReader::child(const std::string& key) {
 
 YAML::Node MapReader::required_child(const std::string& key) {
   YAML::Node n = child(key);
-  if (!n) missing(key);
+  if (!n) missing({key});
   return n;
 }
 
@@ -148,18 +148,27 @@ SourceLocation MapReader::location_of(const std::string& key) const {
   return location();
 }
 
-void MapReader::missing(const std::string& key) const {
+void MapReader::require_one_of(const std::vector<std::string>& keys) const {
+  if (std::none_of(keys.begin(), keys.end(), [&](const std::string& k) { return has(k); })) missing(keys);
+}
+
+void MapReader::missing(const std::vector<std::string>& keys) const {
   const std::string where = path_.empty() ? std::string("scenario") : path_;
+  std::string required = "'" + keys.front() + "'", others;
+  for (std::size_t i = 1; i < keys.size(); ++i) {
+    others += (i > 1 ? " or '" : "'") + keys[i] + "'";
+    required += " or '" + keys[i] + "'";
+  }
   // A required key is most often "missing" because it was misspelled: point at the typo instead.
-  std::vector<std::string> unread;
-  for (const auto& kv : node_)
-    if (kv.first.IsScalar() && std::find(known_.begin(), known_.end(), kv.first.Scalar()) == known_.end())
-      unread.push_back(kv.first.Scalar());
-  for (const auto& candidate : unread)
-    if (core::common::closest_match(candidate, {key}))
-      throw ScenarioError(location_of(candidate), where + ": unknown key '" + candidate + "' (did you mean '" + key +
-                                                      "'?); '" + key + "' is required");
-  throw ScenarioError(location(), where + ": missing required key '" + key + "'");
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar() || std::find(known_.begin(), known_.end(), kv.first.Scalar()) != known_.end()) continue;
+    const std::string& candidate = kv.first.Scalar();
+    if (const auto meant = core::common::closest_match(candidate, keys))
+      throw ScenarioError(location_of(candidate), where + ": unknown key '" + candidate + "' (did you mean '" + *meant +
+                                                      "'?); " + required + " is required");
+  }
+  throw ScenarioError(location(), where + ": missing required key '" + keys.front() + "'" +
+                                      (others.empty() ? "" : " (or " + others + ")"));
 }
 
 void MapReader::finish() const {

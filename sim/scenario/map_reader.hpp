@@ -31,6 +31,8 @@ class MapReader {
   // The child node (marks the key as read); an undefined node when absent.
   YAML::Node child(const std::string& key);
   YAML::Node required_child(const std::string& key);
+  // Throws unless at least one of `keys` is given; a misspelling of one of them is named as the unknown key.
+  void require_one_of(const std::vector<std::string>& keys) const;
 
   std::string path_of(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const std::string& path() const { return path_; }
@@ -42,7 +44,9 @@ class MapReader {
   void finish() const;
 
  private:
-  [[noreturn]] void missing(const std::string& key) const;
+  // A required key (or one of several) is absent: names an unread key that is a likely misspelling of one,
+  // else the missing key.
+  [[noreturn]] void missing(const std::vector<std::string>& keys) const;
 
   YAML::Node node_;
   std::string path_;

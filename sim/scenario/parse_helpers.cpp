@@ -4,10 +4,10 @@
 
 namespace smartobj::sim::scenario {
 
-Point2D parse_point(const YAML::Node& node, const std::string& what, const std::string& file) {
+Point2D parse_point(const YAML::Node& node, const std::string& what, const std::string& file, Range range) {
   if (!node.IsSequence() || node.size() != 2)
     fail_at(node, file, what + ": expected a point [x, y], got " + describe_node(node));
-  return {to_number(node[0], what + "[0]", file), to_number(node[1], what + "[1]", file)};
+  return {to_number(node[0], what + "[0]", file, range), to_number(node[1], what + "[1]", file, range)};
 }
 
 std::vector<Point2D> parse_points(const YAML::Node& node, const std::string& what, const std::string& file,

@@ -10,8 +10,8 @@
 
 namespace smartobj::sim::scenario {
 
-// [x, y]
-Point2D parse_point(const YAML::Node& node, const std::string& what, const std::string& file);
+// [x, y], each coordinate in `range`.
+Point2D parse_point(const YAML::Node& node, const std::string& what, const std::string& file, Range range = {});
 // [[x, y], ...] with at least `min_count` points.
 std::vector<Point2D> parse_points(const YAML::Node& node, const std::string& what, const std::string& file,
                                   std::size_t min_count);

@@ -4,6 +4,7 @@
 #include "core/common/did_you_mean.hpp"
 #include "sim/scenario/parse_helpers.hpp"
 #include "sim/scenario/section_parsers.hpp"
+#include "sim/scenario/size_limits.hpp"
 
 namespace smartobj::sim::scenario {
 
@@ -13,14 +14,17 @@ void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, s
   if (has_name && has_file)
     throw ScenarioError(map.location_of("texture_file"),
                         map.path() + ": give either 'texture' (a built-in name) or 'texture_file', not both");
-  if (required && !has_name && !has_file)
-    throw ScenarioError(map.location(), map.path() + ": missing required key 'texture' (or 'texture_file')");
+  if (required) map.require_one_of({"texture", "texture_file"});
   if (has_name) {
     name = map.string("texture", "");
     const auto& known = ctx.options->known_textures;
     if (!known.empty() && std::find(known.begin(), known.end(), name) == known.end()) {
       std::string message = map.path_of("texture") + ": unknown built-in texture '" + name + "'";
       if (const auto s = core::common::closest_match(name, known)) message += " (did you mean '" + *s + "'?)";
+      else {
+        message += "; expected one of:";
+        for (const auto& k : known) message += " " + k;
+      }
       throw ScenarioError(map.location_of("texture"), message);
     }
   } else {
@@ -66,8 +70,7 @@ SceneObject parse_object(const YAML::Node& node, const std::string& what, const 
   if (shape == "box") {
     o.shape = Shape::kBox;
     const YAML::Node size = map.required_child("size_m");
-    const Point2D s = parse_point(size, what + ".size_m", ctx.file);
-    if (s.x <= 0.0 || s.y <= 0.0) fail_at(size, ctx.file, what + ".size_m: expected two sizes > 0");
+    const Point2D s = parse_point(size, what + ".size_m", ctx.file, kObjectSizeRange);
     o.size_x_m = s.x;
     o.size_y_m = s.y;
     if (map.has("diameter_m"))
@@ -75,7 +78,7 @@ SceneObject parse_object(const YAML::Node& node, const std::string& what, const 
     map.child("diameter_m");
   } else if (shape == "cylinder") {
     o.shape = Shape::kCylinder;
-    o.size_x_m = o.size_y_m = map.required_number("diameter_m", Range::positive());
+    o.size_x_m = o.size_y_m = map.required_number("diameter_m", kObjectSizeRange);
     if (map.has("size_m"))
       throw ScenarioError(map.location_of("size_m"), what + ".size_m: a cylinder takes 'diameter_m', not 'size_m'");
     map.child("size_m");
@@ -95,6 +98,8 @@ SceneObject parse_object(const YAML::Node& node, const std::string& what, const 
                                                                     core::config::enum_choices<core::vision::Method>() +
                                                                     ", got '" + method + "'");
     o.descriptor_method = *m;
+  } else {
+    map.child("descriptor_method");
   }
   map.finish();
   return o;

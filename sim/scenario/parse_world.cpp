@@ -1,7 +1,9 @@
 #include <algorithm>
 
 #include "sim/scenario/parse_helpers.hpp"
+#include "core/common/config_text.hpp"
 #include "sim/scenario/section_parsers.hpp"
+#include "sim/scenario/size_limits.hpp"
 
 namespace smartobj::sim::scenario {
 
@@ -19,11 +21,11 @@ Wall parse_wall(const YAML::Node& node, const std::string& what, const ParseCont
   const bool has_points = map.has("points"), has_polygon = map.has("polygon");
   if (has_points == has_polygon)
     throw ScenarioError(map.location(), what + ": give exactly one of 'points' (a polyline) or 'polygon' (closed)");
-  if (has_points) wall.points = parse_points(map.child("points"), what + ".points", ctx.file, 2);
-  else {
-    wall.points = parse_points(map.child("polygon"), what + ".polygon", ctx.file, 3);
-    wall.closed = true;
-  }
+  const std::string key = has_points ? "points" : "polygon";
+  const YAML::Node points = map.child(key);
+  wall.points = parse_points(points, what + "." + key, ctx.file, has_points ? 2 : 3);
+  wall.closed = has_polygon;
+  check_wall_shape(points, wall.points, wall.closed, what + "." + key, ctx.file);
   map.child(has_points ? "polygon" : "points");  // the other spelling is known too, for suggestions
   wall.material = map.string("material", wall.material);
   wall.thickness_m = map.number("thickness_m", wall.thickness_m, Range{0.01, 2.0});
@@ -39,8 +41,7 @@ Furniture parse_furniture(const YAML::Node& node, const std::string& what, const
   f.name = map.string("name", "");
   f.pose = parse_pose(map.required_child("pose"), what + ".pose", ctx.file);
   const YAML::Node size = map.required_child("size_m");
-  const Point2D s = parse_point(size, what + ".size_m", ctx.file);
-  if (s.x <= 0.0 || s.y <= 0.0) fail_at(size, ctx.file, what + ".size_m: expected two sizes > 0");
+  const Point2D s = parse_point(size, what + ".size_m", ctx.file, kFurnitureSizeRange);
   f.size_x_m = s.x;
   f.size_y_m = s.y;
   f.height_m = map.number("height_m", f.height_m, Range{0.01, 5.0});
@@ -57,11 +58,15 @@ void parse_world(const YAML::Node& node, const ParseContext& ctx, Scenario& out)
   const YAML::Node bounds_node = map.required_child("bounds");
   {
     MapReader bounds(bounds_node, "world.bounds", ctx.file);
-    out.bounds.min = parse_point(bounds.required_child("min"), "world.bounds.min", ctx.file);
-    out.bounds.max = parse_point(bounds.required_child("max"), "world.bounds.max", ctx.file);
+    out.bounds.min = parse_point(bounds.required_child("min"), "world.bounds.min", ctx.file, kCoordinateRange);
+    out.bounds.max = parse_point(bounds.required_child("max"), "world.bounds.max", ctx.file, kCoordinateRange);
     bounds.finish();
-    if (out.bounds.max.x <= out.bounds.min.x || out.bounds.max.y <= out.bounds.min.y)
-      fail_at(bounds_node, ctx.file, "world.bounds: expected max > min on both axes");
+    const Point2D side{out.bounds.max.x - out.bounds.min.x, out.bounds.max.y - out.bounds.min.y};
+    if (side.x <= 0.0 || side.y <= 0.0) fail_at(bounds_node, ctx.file, "world.bounds: expected max > min on both axes");
+    if (side.x > kMaxBoundsSideM || side.y > kMaxBoundsSideM)
+      fail_at(bounds_node, ctx.file, "world.bounds: " + core::config::shortest(side.x) + " m x " +
+                                         core::config::shortest(side.y) + " m, expected at most " +
+                                         core::config::shortest(kMaxBoundsSideM) + " m on each side");
   }
   out.materials = kBuiltinMaterials;
   if (const YAML::Node materials = map.child("materials")) {

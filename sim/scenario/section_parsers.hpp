@@ -39,6 +39,10 @@ void parse_lighting(const YAML::Node& node, const ParseContext& ctx, camera::Lig
 // A file with a generator: section as the generated scenario with the file's other sections laid over it;
 // any other file as it is (sim/scenario/expand_generator.cpp).
 YAML::Node expand_generator(const YAML::Node& root, const ParseContext& ctx);
+// A wall's points (the YAML list `points_node`, for locations) make segments Box2D and the camera can build:
+// no repeated point, and a polygon with an area that does not cross itself.
+void check_wall_shape(const YAML::Node& points_node, const std::vector<Point2D>& points, bool closed,
+                      const std::string& what, const std::string& file);
 // Checks that need the whole scenario: ids, names, things inside the bounds, known materials.
 void check_consistency(const Scenario& scenario, const ParseContext& ctx);
 
