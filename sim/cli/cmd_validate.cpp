@@ -19,11 +19,12 @@ void add_validate_command(CLI::App& app, CommandResult& result) {
         result.exit_code = kExitScenario;
         continue;
       }
+      for (const auto& w : s->warnings) std::cerr << w.to_string() << "\n";
       std::size_t smart = 0;
       for (const auto& o : s->objects) smart += o.is_smart();
       std::cout << path << ": ok (" << s->walls.size() << " walls, " << s->furniture.size() << " furniture, " << smart
                 << " smart and " << s->objects.size() - smart << " dummy objects, " << s->route.waypoints.size()
-                << " waypoints)\n";
+                << " waypoints" << (s->warnings.empty() ? "" : ", " + std::to_string(s->warnings.size()) + " warning" + (s->warnings.size() == 1 ? "" : "s")) << ")\n";
     }
   });
 }

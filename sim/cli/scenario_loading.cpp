@@ -15,6 +15,14 @@ namespace {
 scenario::LoadConfig load_options() {
   scenario::LoadConfig options;
   options.known_textures = textures::builtin_texture_names();
+  options.decodes_image = [](const std::string& path) {
+    try {
+      textures::load_texture_image(path);
+      return true;
+    } catch (const textures::TextureError&) {
+      return false;
+    }
+  };
   return options;
 }
 

@@ -20,18 +20,6 @@ std::string xy(const Point2D& p) {
   return buf;
 }
 
-double distance_to_segment(const Point2D& p, const Point2D& a, const Point2D& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
-
-bool inside_footprint(const Point2D& p, const Pose2D& centre, double sx, double sy, double margin) {
-  const Point2D local = centre.inverse().transform(p);
-  return std::abs(local.x) < sx / 2 + margin && std::abs(local.y) < sy / 2 + margin;
-}
-
 }  // namespace
 
 void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
@@ -74,23 +62,10 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
   const Point2D start{r.start.x, r.start.y};
   const SourceLocation& robot_where = r.where;
   if (!inside(s.bounds, start)) throw ScenarioError(robot_where, "robot.start: " + xy(start) + " is outside world.bounds");
-  const double half_width = r.body_width_m / 2;
-  for (std::size_t i = 0; i < s.walls.size(); ++i) {
-    const auto& pts = s.walls[i].points;
-    const std::size_t n = s.walls[i].closed ? pts.size() : pts.size() - 1;
-    for (std::size_t k = 0; k < n; ++k)
-      if (distance_to_segment(start, pts[k], pts[(k + 1) % pts.size()]) < half_width + s.walls[i].thickness_m / 2)
-        throw ScenarioError(robot_where,
-                            "robot.start: " + xy(start) + " overlaps world.walls[" + std::to_string(i) + "]");
-  }
-  for (std::size_t i = 0; i < s.furniture.size(); ++i) {
-    const Furniture& f = s.furniture[i];
-    if (inside_footprint(start, f.pose, f.size_x_m, f.size_y_m, half_width))
-      throw ScenarioError(robot_where, "robot.start: " + xy(start) + " overlaps world.furniture[" + std::to_string(i) + "]");
-  }
   for (std::size_t i = 0; i < s.route.waypoints.size(); ++i)
     if (!inside(s.bounds, s.route.waypoints[i]))
-      throw ScenarioError(s.route.where, "route.waypoints[" + std::to_string(i) + "]: " + xy(s.route.waypoints[i]) +
+      throw ScenarioError(i < s.route.waypoint_where.size() ? s.route.waypoint_where[i] : s.route.where,
+                          "route.waypoints[" + std::to_string(i) + "]: " + xy(s.route.waypoints[i]) +
                                              " is outside world.bounds");
   if (!s.route.waypoints.empty() && s.route.cruise_speed_mps > r.max_wheel_speed_mps)
     throw ScenarioError(s.route.where, "route.cruise_speed_mps: " + std::to_string(s.route.cruise_speed_mps) +

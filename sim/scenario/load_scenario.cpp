@@ -23,7 +23,11 @@ constexpr Section kSections[] = {
     {"world", true, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_world(n, c, s); }},
     {"objects", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_objects(n, c, s); }},
     {"robot", true, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_robot(n, c, s.robot); }},
-    {"route", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_route(n, c, s.route); }},
+    {"route", false,
+     [](const YAML::Node& n, const ParseContext& c, Scenario& s) {
+       parse_route(n, c, s.route);
+       for (const YAML::Node& p : n["waypoints"]) s.route.waypoint_where.push_back(location_of(p, c.file));
+     }},
     {"run", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_run(n, c, s.run); }},
     {"radio", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_radio(n, c, s.radio); }},
     {"discovery", false,
@@ -50,6 +54,7 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   const YAML::Node run = root["run"];
   if (s.mission && !(run && run.IsMap() && run["duration_s"])) s.run.duration_s = mission_duration_s(s);
   check_consistency(s, ctx);
+  s.warnings = check_geometry(s);
   return s;
 }
 

@@ -12,6 +12,8 @@ namespace smartobj::sim::scenario {
 struct LoadConfig {
   // Names a texture may take besides a texture_file; empty = any name is accepted.
   std::vector<std::string> known_textures;
+  // Whether an image file given as texture_file decodes (the camera's own reader); unset = only that it exists.
+  std::function<bool(const std::string& path)> decodes_image;
 };
 
 Scenario load_scenario(const std::string& path, const LoadConfig& options = {});

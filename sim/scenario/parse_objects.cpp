@@ -37,6 +37,13 @@ void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, s
     if (!std::filesystem::is_regular_file(resolved, ec))
       throw ScenarioError(map.location_of("texture_file"), map.path_of("texture_file") + ": file not found: '" +
                                                                 given + "' (looked for " + resolved.string() + ")");
+    // The camera reads the file only when a mission starts: a file it cannot read would fail that run late.
+    const std::string looked = given == resolved.string() ? "" : " (looked at " + resolved.string() + ")";
+    if (std::filesystem::file_size(resolved, ec) == 0)
+      throw ScenarioError(map.location_of("texture_file"), map.path_of("texture_file") + ": '" + given + "' is empty" + looked);
+    if (ctx.options->decodes_image && !ctx.options->decodes_image(resolved.string()))
+      throw ScenarioError(map.location_of("texture_file"), map.path_of("texture_file") + ": '" + given +
+                                                                "' is not an image the camera can decode (PNG, JPEG, ...)" + looked);
     file = std::filesystem::weakly_canonical(resolved).string();
   } else {
     map.child("texture_file");

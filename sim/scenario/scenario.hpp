@@ -18,6 +18,7 @@
 #include "sim/camera/camera_config.hpp"
 #include "sim/camera/scene.hpp"
 #include "sim/radio/radio_config.hpp"
+#include "sim/scenario/scenario_warning.hpp"
 #include "sim/scenario/source_location.hpp"
 
 namespace smartobj::sim::scenario {
@@ -116,6 +117,7 @@ struct Route : core::robot::WaypointFollowerConfig {
   // The pose the robot follows the route by (core/robot/explorer.hpp).
   core::robot::Localisation localisation = core::robot::Localisation::kSlam;
   SourceLocation where;
+  std::vector<SourceLocation> waypoint_where;  // of each waypoint, for errors found later
 
   static constexpr const char* kDefinedIn = "sim/scenario/scenario.hpp";
   template <class Self, class V>
@@ -220,6 +222,7 @@ struct Scenario {
   Slam slam;
   camera::CameraConfig camera;  // the mount is robot.camera_mount
   std::optional<Mission> mission;  // absent: the robot only explores (drives the route and maps the motes)
+  std::vector<ScenarioWarning> warnings;  // what loads but the model treats unexpectedly (check_geometry.cpp)
 };
 
 // The default cap of a run with a mission: exploring the floor (about 3 s per square metre of the bounds),

@@ -46,6 +46,10 @@ void check_wall_shape(const YAML::Node& points_node, const std::vector<Point2D>&
 // Checks that need the whole scenario: ids, names, things inside the bounds, known materials.
 void check_consistency(const Scenario& scenario, const ParseContext& ctx);
 
+// Whether the scene can stand as written (sim/scenario/check_geometry.cpp): throws for a solid inside another
+// and the robot's start or a waypoint inside one; returns what loads but the model hides (an object under a desk).
+std::vector<ScenarioWarning> check_geometry(const Scenario& scenario);
+
 // Largest `texture_variant`: far more than a building needs, small enough to stay a readable seed.
 inline constexpr double kMaxTextureVariant = 1000;
 

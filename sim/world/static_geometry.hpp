@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/common/pose2d.hpp"
+#include "sim/scenario/footprint.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace smartobj::sim::world {
@@ -35,7 +36,7 @@ struct Obstacle {
 struct StaticGeometryConfig {
   // Objects standing on a surface at or above this height are on a desk or a shelf, above the
   // robot's body, so they are not obstacles for it.
-  double obstacle_max_base_z_m = 0.5;
+  double obstacle_max_base_z_m = scenario::kObstacleMaxBaseZM;
   // The bounds become four walls of this thickness placed just outside them, so the inner faces lie
   // exactly on the bounds.
   double boundary_thickness_m = 0.2;

@@ -32,6 +32,7 @@ TEST(GeneratorSeeds, AThousandBuildingsLoadAndPassEveryCheck) {
     SCOPED_TRACE(generate_command(c));
     const Building generated = generate_building(c);
     const scenario::Scenario s = scenario::load_scenario_from_string(scenario_text(generated, c), "generated.yaml", options);
+    for (const auto& w : s.warnings) ADD_FAILURE() << w.to_string();  // a generated building hides nothing
     Building loaded = testing::building_of(s);
     ASSERT_EQ(loaded.walls.size(), generated.walls.size());
     loaded.rooms = generated.rooms;  // the file has no rooms: the checks take them from the generator

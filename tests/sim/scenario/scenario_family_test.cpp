@@ -1,8 +1,9 @@
 // Every scenario shipped in scenarios/ loads, and its geometry is physically possible: nothing stands inside
 // a wall, no floor object inside furniture, an object lifted off the floor stands on furniture of exactly
-// that height, and the robot starts clear of everything. The loader checks the start against walls and
-// furniture; these are the mistakes a hand-written building makes that it does not catch (an object hidden
-// inside a desk is invisible to the camera and never recognised).
+// that height, and the robot starts clear of everything. The loader checks most of this itself
+// (sim/scenario/check_geometry.cpp); these are checked here again, independently, with the mistakes it does not
+// catch (furniture across a wall, an object lifted onto nothing), and an object under a desk, invisible to the
+// camera and never recognised, is allowed only with the loader's warning.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,10 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 
 using test::scenario_files;
-
-// Known defects of files whose figures are benchmarked (bench/, tests/regression): fixing them moves those
-// figures, so it is their owners' change to make. office.yaml's toolbox stands on the floor inside ne_desk.
-const std::set<std::string> kKnownOverlaps = {"office.yaml:toolbox"};
 
 double distance_to_segment(const Point2D& p, const Point2D& a, const Point2D& b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
@@ -90,9 +87,12 @@ TEST_P(ScenarioFamily, LoadsAndNothingStandsInsideAnythingElse) {
     for (const Furniture& f : s.furniture)
       if (inside(f, c, o.base_z_m > 0 ? 0.0 : footprint_radius(o) - kSlack)) under.push_back(&f);
     if (o.base_z_m == 0.0) {
-      if (!kKnownOverlaps.count(file + ":" + o.name)) {
-        EXPECT_TRUE(under.empty()) << what << " stands on the floor inside furniture " << under.front()->name;
-      }
+      // Under a desk is a sensible place (office.yaml's toolbox), but the desk is a solid block: the loader warns.
+      const bool warned = std::any_of(s.warnings.begin(), s.warnings.end(), [&](const ScenarioWarning& w) {
+        return w.message.find("'" + o.name + "': stands under the top of") != std::string::npos;
+      });
+      EXPECT_TRUE(under.empty() || warned) << what << " stands on the floor inside furniture " << under.front()->name
+                                           << " and the loader does not warn";
     } else {
       const bool on_top = std::any_of(under.begin(), under.end(), [&](const Furniture* f) {
         return std::abs(f->height_m - o.base_z_m) < 1e-9 && inside(*f, c, -inner_radius(o) + kSlack);
