@@ -7,6 +7,15 @@
 
 namespace smartobj::sim::cli {
 
+namespace {
+
+// ", 1 warning", ", 3 warnings", or nothing.
+std::string warning_count(std::size_t n) {
+  return n == 0 ? "" : ", " + std::to_string(n) + (n == 1 ? " warning" : " warnings");
+}
+
+}  // namespace
+
 void add_validate_command(CLI::App& app, CommandResult& result) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand("validate", "Check scenario files without running them");
@@ -24,7 +33,7 @@ void add_validate_command(CLI::App& app, CommandResult& result) {
       for (const auto& o : s->objects) smart += o.is_smart();
       std::cout << path << ": ok (" << s->walls.size() << " walls, " << s->furniture.size() << " furniture, " << smart
                 << " smart and " << s->objects.size() - smart << " dummy objects, " << s->route.waypoints.size()
-                << " waypoints" << (s->warnings.empty() ? "" : ", " + std::to_string(s->warnings.size()) + " warning" + (s->warnings.size() == 1 ? "" : "s")) << ")\n";
+                << " waypoints" << warning_count(s->warnings.size()) << ")\n";
     }
   });
 }

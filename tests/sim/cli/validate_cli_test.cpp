@@ -1,6 +1,7 @@
 // `smartobj validate` refuses what `smartobj run` would fail on, with the same message and its location, and
 // prints the warnings of a scenario that loads.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -19,7 +20,9 @@ using smartobj::test::smartobj;
 class TextureFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("smartobj-validate-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+    // One folder per test and process: ctest runs the tests of this file side by side.
+    dir_ = fs::temp_directory_path() / ("smartobj-validate-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                        "-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::ofstream(dir_ / "text.png") << "not an image\n";
