@@ -7,6 +7,15 @@
 
 namespace smartobj::sim::cli {
 
+namespace {
+
+// ", 1 warning", ", 3 warnings", or nothing.
+std::string warning_count(std::size_t n) {
+  return n == 0 ? "" : ", " + std::to_string(n) + (n == 1 ? " warning" : " warnings");
+}
+
+}  // namespace
+
 void add_validate_command(CLI::App& app, CommandResult& result) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand("validate", "Check scenario files without running them");
@@ -19,11 +28,12 @@ void add_validate_command(CLI::App& app, CommandResult& result) {
         result.exit_code = kExitScenario;
         continue;
       }
+      for (const auto& w : s->warnings) std::cerr << w.to_string() << "\n";
       std::size_t smart = 0;
       for (const auto& o : s->objects) smart += o.is_smart();
       std::cout << path << ": ok (" << s->walls.size() << " walls, " << s->furniture.size() << " furniture, " << smart
                 << " smart and " << s->objects.size() - smart << " dummy objects, " << s->route.waypoints.size()
-                << " waypoints)\n";
+                << " waypoints" << warning_count(s->warnings.size()) << ")\n";
     }
   });
 }

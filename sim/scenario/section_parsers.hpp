@@ -39,8 +39,16 @@ void parse_lighting(const YAML::Node& node, const ParseContext& ctx, camera::Lig
 // A file with a generator: section as the generated scenario with the file's other sections laid over it;
 // any other file as it is (sim/scenario/expand_generator.cpp).
 YAML::Node expand_generator(const YAML::Node& root, const ParseContext& ctx);
+// A wall's points (the YAML list `points_node`, for locations) make segments Box2D and the camera can build:
+// no repeated point, and a polygon with an area that does not cross itself.
+void check_wall_shape(const YAML::Node& points_node, const std::vector<Point2D>& points, bool closed,
+                      const std::string& what, const std::string& file);
 // Checks that need the whole scenario: ids, names, things inside the bounds, known materials.
 void check_consistency(const Scenario& scenario, const ParseContext& ctx);
+
+// Whether the scene can stand as written (sim/scenario/check_geometry.cpp): throws for a solid inside another
+// and the robot's start or a waypoint inside one; returns what loads but the model hides (an object under a desk).
+std::vector<ScenarioWarning> check_geometry(const Scenario& scenario);
 
 // Largest `texture_variant`: far more than a building needs, small enough to stay a readable seed.
 inline constexpr double kMaxTextureVariant = 1000;
