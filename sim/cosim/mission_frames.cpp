@@ -8,6 +8,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sim/output/picture_text.hpp"
+
 namespace smartobj::sim::cosim {
 
 namespace fs = std::filesystem;
@@ -19,8 +21,7 @@ cv::Mat draw_recognition(const cv::Mat& frame, const core::vision::Recognition& 
   const cv::Scalar colour = r.present ? cv::Scalar(40, 220, 40) : cv::Scalar(40, 40, 230);
   for (const auto& p : r.inlier_points) cv::circle(img, p, 4, colour, 1, cv::LINE_AA);
   if (r.present) cv::rectangle(img, r.box, colour, 2, cv::LINE_AA);
-  cv::rectangle(img, cv::Rect(0, 0, img.cols, 24), cv::Scalar(0, 0, 0), cv::FILLED);
-  cv::putText(img, caption, {6, 17}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  output::draw_caption_band(img, caption);
   return img;
 }
 

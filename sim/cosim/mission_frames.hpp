@@ -22,7 +22,8 @@
 
 namespace smartobj::sim::cosim {
 
-// The frame with the recognition drawn on it: inlier keypoints, the object's box and a caption.
+// The frame with the recognition drawn on it: inlier keypoints, the object's box and a caption wrapped to
+// the frame's width.
 cv::Mat draw_recognition(const cv::Mat& frame, const core::vision::Recognition& r, const std::string& caption);
 
 class MissionFrames {

@@ -1,4 +1,5 @@
-# Run outputs (written through core/io): the JSON Lines event log, the map picture.
+# Run outputs (written through core/io): the JSON Lines event log, the map picture and the text fitting it shares
+# with the camera pictures.
 smartobj_module(sim_output
-  SOURCES event_log.cpp map_picture.cpp write_run.cpp
+  SOURCES event_log.cpp map_layout.cpp map_legend.cpp map_picture.cpp picture_text.cpp write_run.cpp
   PUBLIC_LIBS smartobj::core_io smartobj::sim_scenario nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)

@@ -1,124 +1,226 @@
 #include "sim/output/map_picture.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sim/output/map_legend.hpp"
+#include "sim/output/picture_text.hpp"
+
 namespace smartobj::sim::output {
 
 namespace {
 
-constexpr int kMargin = 40;
-constexpr int kLegend = 120;
+using core::common::Point2D;
 
-class Canvas {
+const cv::Scalar kSmartFill(60, 140, 255), kDummyFill(170, 170, 170), kFurnitureFill(190, 215, 235);
+const cv::Scalar kWallColour(60, 60, 60), kMoteColour(200, 0, 200), kParticleColour(200, 120, 200);
+const cv::Scalar kLabelRight(40, 160, 40), kLabelWrong(30, 30, 220), kAxisColour(90, 90, 90);
+constexpr double kArrowLength_m = 0.45;
+
+// Every entry the legend can hold for `content`: the cell width and the legend's height follow from all of
+// them, whether drawn or not, so that a video's frames keep one size.
+std::vector<LegendEntry> possible_entries(const MapContent& c) {
+  std::vector<LegendEntry> all;
+  for (const auto& p : c.paths) all.push_back({p.label, LegendSymbol::kLine, p.color});
+  for (const auto& p : c.poses) all.push_back({p.label, LegendSymbol::kArrow, p.color});
+  all.push_back({"wall", LegendSymbol::kWall, kWallColour});
+  all.push_back({"furniture", LegendSymbol::kBox, kFurnitureFill});
+  all.push_back({"smart object (mote id)", LegendSymbol::kDisc, kSmartFill});
+  all.push_back({"dummy object", LegendSymbol::kDisc, kDummyFill});
+  all.push_back({"particle cloud", LegendSymbol::kDots, kParticleColour});
+  all.push_back({"mote estimate, 3-sigma ellipse", LegendSymbol::kCross, kMoteColour});
+  all.push_back({"label on its mote's object", LegendSymbol::kDiamond, kLabelRight});
+  all.push_back({"label elsewhere", LegendSymbol::kDiamond, kLabelWrong});
+  return all;
+}
+
+class MapPainter {
  public:
-  Canvas(const scenario::Bounds& b, double ppm) : bounds_(b), ppm_(ppm) {
-    const int w = static_cast<int>(std::ceil((b.max.x - b.min.x) * ppm)) + 2 * kMargin;
-    const int h = static_cast<int>(std::ceil((b.max.y - b.min.y) * ppm)) + 2 * kMargin + kLegend;
-    image_ = cv::Mat(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  }
-  // World y grows up; image rows grow down.
-  cv::Point px(double x, double y) const {
-    return {kMargin + static_cast<int>(std::lround((x - bounds_.min.x) * ppm_)),
-            kMargin + static_cast<int>(std::lround((bounds_.max.y - y) * ppm_))};
-  }
-  cv::Point px(const core::common::Point2D& p) const { return px(p.x, p.y); }
-  int length(double metres) const { return std::max(1, static_cast<int>(std::lround(metres * ppm_))); }
-  cv::Mat& image() { return image_; }
-  int legend_top() const { return image_.rows - kLegend + 10; }
+  MapPainter(const MapContent& c, double ppm)
+      : content_(c),
+        catalogue_(possible_entries(c)),
+        layout_(c.view ? *c.view : map_view(c), ppm, static_cast<int>(catalogue_.size()), legend_entry_width(catalogue_)),
+        img_(layout_.image_size(), CV_8UC3, cv::Scalar(255, 255, 255)) {}
 
-  void rotated_rect(const core::common::Pose2D& c, double sx, double sy, const cv::Scalar& fill,
-                    const cv::Scalar& edge) {
-    std::vector<cv::Point> corners;
-    for (const auto& [lx, ly] : {std::pair{-sx / 2, -sy / 2}, {sx / 2, -sy / 2}, {sx / 2, sy / 2}, {-sx / 2, sy / 2}})
-      corners.push_back(px(c.transform({lx, ly})));
-    cv::fillConvexPoly(image_, corners, fill, cv::LINE_AA);
-    cv::polylines(image_, corners, true, edge, 1, cv::LINE_AA);
+  cv::Mat paint(MapPictureInfo* info) {
+    const scenario::Scenario& s = *content_.scenario;
+    cv::rectangle(img_, layout_.px(s.bounds.min.x, s.bounds.max.y), layout_.px(s.bounds.max.x, s.bounds.min.y),
+                  cv::Scalar(246, 246, 246), cv::FILLED);
+    draw_axes();
+    draw_plan(s);
+    draw_estimates();
+    text(content_.title, layout_.title_origin(), 0.5, cv::Scalar(0, 0, 0), whole());
+    const ScaleBar bar = choose_scale_bar(layout_.pixels_per_m(), layout_.plot().width);
+    const cv::Rect bar_px = draw_scale_bar(img_, layout_.scale_bar_cell(), bar);
+    for (std::size_t k = 0; k < drawn_.size(); ++k)
+      draw_legend_entry(img_, layout_.legend_cell(static_cast<int>(k)), drawn_[k]);
+    if (info) {
+      info->legend.clear();
+      for (const auto& e : drawn_) info->legend.push_back(e.text);
+      info->scale_bar = bar;
+      info->scale_bar_px = bar_px;
+      info->text_boxes = text_boxes_;
+      info->plot = layout_.plot();
+    }
+    return img_;
   }
 
  private:
-  scenario::Bounds bounds_;
-  double ppm_;
-  cv::Mat image_;
+  cv::Rect whole() const { return {0, 0, img_.cols, img_.rows}; }
+
+  void text(const std::string& t, cv::Point at, double scale, const cv::Scalar& colour, const cv::Rect& area) {
+    text_boxes_.push_back(draw_text_inside(img_, t, at, scale, colour, area));
+  }
+
+  // The first time a kind is drawn, its legend entry is listed.
+  void drawn(const std::string& entry_text) {
+    for (const auto& e : drawn_)
+      if (e.text == entry_text) return;
+    for (const auto& e : catalogue_)
+      if (e.text == entry_text) return drawn_.push_back(e);
+  }
+
+  void rotated_rect(const core::common::Pose2D& c, double sx, double sy, const cv::Scalar& fill, const cv::Scalar& edge) {
+    std::vector<cv::Point> corners;
+    for (const auto& [lx, ly] : {std::pair{-sx / 2, -sy / 2}, {sx / 2, -sy / 2}, {sx / 2, sy / 2}, {-sx / 2, sy / 2}})
+      corners.push_back(layout_.px(c.transform({lx, ly})));
+    cv::fillConvexPoly(img_, corners, fill, cv::LINE_AA);
+    cv::polylines(img_, corners, true, edge, 1, cv::LINE_AA);
+  }
+
+  void draw_axes() {
+    const cv::Rect plot = layout_.plot();
+    const scenario::Bounds& v = layout_.view();
+    const double step = layout_.tick_step_m();
+    cv::rectangle(img_, plot, kAxisColour, 1);
+    const int bottom = plot.y + plot.height - 1;
+    for (double x = std::ceil(v.min.x / step - 1e-9) * step; x <= v.max.x + 1e-9; x += step) {
+      const int col = layout_.px(x, 0).x;
+      cv::line(img_, {col, bottom}, {col, bottom + 5}, kAxisColour, 1);
+      const std::string t = tick_text(x);
+      text(t, {col - text_box(t, {0, 0}, 0.4).width / 2, bottom + 19}, 0.4, kAxisColour, whole());
+    }
+    for (double y = std::ceil(v.min.y / step - 1e-9) * step; y <= v.max.y + 1e-9; y += step) {
+      const int row = layout_.px(0, y).y;
+      cv::line(img_, {plot.x - 5, row}, {plot.x, row}, kAxisColour, 1);
+      const std::string t = tick_text(y);
+      text(t, {plot.x - 8 - text_box(t, {0, 0}, 0.4).width, row + 5}, 0.4, kAxisColour, whole());
+    }
+    text("x (m)", {plot.x + plot.width - text_box("x (m)", {0, 0}, 0.4).width, bottom + 36}, 0.4, kAxisColour, whole());
+    text("y (m)", {plot.x - 8 - text_box("y (m)", {0, 0}, 0.4).width, plot.y - 6}, 0.4, kAxisColour, whole());
+  }
+
+  static std::string tick_text(double m) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%g", std::abs(m) < 1e-9 ? 0.0 : m);
+    return t;
+  }
+
+  void draw_plan(const scenario::Scenario& s) {
+    for (const auto& f : s.furniture) {
+      rotated_rect(f.pose, f.size_x_m, f.size_y_m, kFurnitureFill, cv::Scalar(120, 150, 180));
+      drawn("furniture");
+    }
+    for (const auto& w : s.walls) {
+      const std::size_t n = w.closed ? w.points.size() : w.points.size() - 1;
+      for (std::size_t k = 0; k < n; ++k)
+        cv::line(img_, layout_.px(w.points[k]), layout_.px(w.points[(k + 1) % w.points.size()]), kWallColour,
+                 layout_.length(w.thickness_m), cv::LINE_AA);
+      drawn("wall");
+    }
+    for (const auto& o : s.objects) {
+      const cv::Scalar fill = o.is_smart() ? kSmartFill : kDummyFill;
+      if (o.shape == scenario::Shape::kCylinder)
+        cv::circle(img_, layout_.px(o.pose.x, o.pose.y), layout_.length(o.size_x_m / 2), fill, cv::FILLED, cv::LINE_AA);
+      else
+        rotated_rect(o.pose, o.size_x_m, o.size_y_m, fill, fill * 0.7);
+      drawn(o.is_smart() ? "smart object (mote id)" : "dummy object");
+      if (o.is_smart())
+        text(std::to_string(*o.mote_id), layout_.px(o.pose.x, o.pose.y) + cv::Point(6, -6), 0.45, cv::Scalar(0, 70, 200),
+             layout_.plot());
+    }
+  }
+
+  void draw_estimates() {
+    for (const auto& cloud : content_.particle_clouds) {
+      for (const auto& p : cloud) cv::circle(img_, layout_.px(p), 1, kParticleColour, cv::FILLED);
+      if (!cloud.empty()) drawn("particle cloud");
+    }
+    for (const auto& layer : content_.paths) {
+      std::vector<cv::Point> pts;
+      pts.reserve(layer.path.size());
+      for (const auto& sp : layer.path) pts.push_back(layout_.px(sp.pose.x, sp.pose.y));
+      if (pts.size() >= 2) cv::polylines(img_, pts, false, layer.color, 2, cv::LINE_AA);
+      if (!pts.empty()) drawn(layer.label);
+    }
+    for (const auto& p : content_.poses) {
+      const cv::Point from = layout_.px(p.pose.x, p.pose.y);
+      const cv::Point to = layout_.px(p.pose.x + kArrowLength_m * std::cos(p.pose.theta),
+                                      p.pose.y + kArrowLength_m * std::sin(p.pose.theta));
+      cv::circle(img_, from, 4, p.color, cv::FILLED, cv::LINE_AA);
+      cv::arrowedLine(img_, from, to, p.color, 2, cv::LINE_AA, 0, 0.35);
+      drawn(p.label);
+    }
+    for (const auto& m : content_.motes) {
+      // 3-sigma ellipse from the covariance's eigen-decomposition.
+      const double tr = m.cov_xx + m.cov_yy, det = m.cov_xx * m.cov_yy - m.cov_xy * m.cov_xy;
+      const double disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
+      const double l1 = tr / 2 + disc, l2 = std::max(0.0, tr / 2 - disc);
+      const double angle = 0.5 * std::atan2(2 * m.cov_xy, m.cov_xx - m.cov_yy);
+      const cv::Size axes(layout_.length(3 * std::sqrt(l1)), layout_.length(3 * std::sqrt(l2)));
+      cv::ellipse(img_, layout_.px(m.mean), axes, -angle * 180.0 / M_PI, 0, 360, kMoteColour, 1, cv::LINE_AA);
+      cv::drawMarker(img_, layout_.px(m.mean), kMoteColour, cv::MARKER_CROSS, 10, 2);
+      text(m.label, layout_.px(m.mean) + cv::Point(6, 14), 0.4, cv::Scalar(150, 0, 150), layout_.plot());
+      drawn("mote estimate, 3-sigma ellipse");
+    }
+    for (const auto& l : content_.labels) {
+      const cv::Scalar colour = l.correct ? kLabelRight : kLabelWrong;
+      cv::drawMarker(img_, layout_.px(l.position), colour, cv::MARKER_DIAMOND, 12, 2, cv::LINE_AA);
+      text(l.label, layout_.px(l.position) + cv::Point(8, -8), 0.42, colour, layout_.plot());
+      drawn(l.correct ? "label on its mote's object" : "label elsewhere");
+    }
+  }
+
+  const MapContent& content_;
+  std::vector<LegendEntry> catalogue_;
+  MapLayout layout_;
+  cv::Mat img_;
+  std::vector<LegendEntry> drawn_;
+  std::vector<cv::Rect> text_boxes_;
 };
 
-void draw_text(cv::Mat& img, const std::string& text, cv::Point at, double scale, const cv::Scalar& color) {
-  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, color, 1, cv::LINE_AA);
+void grow(scenario::Bounds& b, double x, double y) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return;
+  b.min = {std::min(b.min.x, x), std::min(b.min.y, y)};
+  b.max = {std::max(b.max.x, x), std::max(b.max.y, y)};
 }
 
 }  // namespace
 
-cv::Mat draw_map(const MapContent& content, double pixels_per_m) {
+scenario::Bounds map_view(const MapContent& c) {
+  if (!c.scenario) throw std::invalid_argument("map_view: no scenario");
+  scenario::Bounds view = c.scenario->bounds;
+  for (const auto& layer : c.paths)
+    for (const auto& sp : layer.path) grow(view, sp.pose.x, sp.pose.y);
+  for (const auto& p : c.poses) {
+    grow(view, p.pose.x, p.pose.y);
+    grow(view, p.pose.x + kArrowLength_m * std::cos(p.pose.theta), p.pose.y + kArrowLength_m * std::sin(p.pose.theta));
+  }
+  for (const auto& m : c.motes) grow(view, m.mean.x, m.mean.y);
+  for (const auto& cloud : c.particle_clouds)
+    for (const auto& p : cloud) grow(view, p.x, p.y);
+  for (const auto& l : c.labels) grow(view, l.position.x, l.position.y);
+  return view;
+}
+
+cv::Mat draw_map(const MapContent& content, double pixels_per_m, MapPictureInfo* info) {
   if (!content.scenario) throw std::invalid_argument("draw_map: no scenario");
-  const scenario::Scenario& s = *content.scenario;
-  Canvas canvas(s.bounds, pixels_per_m);
-  cv::Mat& img = canvas.image();
-
-  cv::rectangle(img, canvas.px(s.bounds.min.x, s.bounds.max.y), canvas.px(s.bounds.max.x, s.bounds.min.y),
-                cv::Scalar(246, 246, 246), cv::FILLED);
-  for (const auto& f : s.furniture)
-    canvas.rotated_rect(f.pose, f.size_x_m, f.size_y_m, cv::Scalar(190, 215, 235), cv::Scalar(120, 150, 180));
-  for (const auto& w : s.walls) {
-    const std::size_t n = w.closed ? w.points.size() : w.points.size() - 1;
-    for (std::size_t k = 0; k < n; ++k)
-      cv::line(img, canvas.px(w.points[k]), canvas.px(w.points[(k + 1) % w.points.size()]), cv::Scalar(60, 60, 60),
-               canvas.length(w.thickness_m), cv::LINE_AA);
-  }
-  for (const auto& o : s.objects) {
-    const cv::Scalar fill = o.is_smart() ? cv::Scalar(60, 140, 255) : cv::Scalar(170, 170, 170);
-    if (o.shape == scenario::Shape::kCylinder)
-      cv::circle(img, canvas.px(o.pose.x, o.pose.y), canvas.length(o.size_x_m / 2), fill, cv::FILLED, cv::LINE_AA);
-    else
-      canvas.rotated_rect(o.pose, o.size_x_m, o.size_y_m, fill, fill * 0.7);
-    if (o.is_smart())
-      draw_text(img, std::to_string(*o.mote_id), canvas.px(o.pose.x, o.pose.y) + cv::Point(6, -6), 0.45,
-                cv::Scalar(0, 70, 200));
-  }
-  for (const auto& cloud : content.particle_clouds)
-    for (const auto& p : cloud) cv::circle(img, canvas.px(p), 1, cv::Scalar(200, 120, 200), cv::FILLED);
-  for (const auto& layer : content.paths) {
-    std::vector<cv::Point> pts;
-    pts.reserve(layer.path.size());
-    for (const auto& sp : layer.path) pts.push_back(canvas.px(sp.pose.x, sp.pose.y));
-    if (pts.size() >= 2) cv::polylines(img, pts, false, layer.color, 2, cv::LINE_AA);
-  }
-  for (const auto& m : content.motes) {
-    // 3-sigma ellipse from the covariance's eigen-decomposition.
-    const double tr = m.cov_xx + m.cov_yy, det = m.cov_xx * m.cov_yy - m.cov_xy * m.cov_xy;
-    const double disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
-    const double l1 = tr / 2 + disc, l2 = std::max(0.0, tr / 2 - disc);
-    const double angle = 0.5 * std::atan2(2 * m.cov_xy, m.cov_xx - m.cov_yy);
-    const cv::Size axes(canvas.length(3 * std::sqrt(l1)), canvas.length(3 * std::sqrt(l2)));
-    cv::ellipse(img, canvas.px(m.mean), axes, -angle * 180.0 / M_PI, 0, 360, cv::Scalar(200, 0, 200), 1, cv::LINE_AA);
-    cv::drawMarker(img, canvas.px(m.mean), cv::Scalar(200, 0, 200), cv::MARKER_CROSS, 10, 2);
-    draw_text(img, m.label, canvas.px(m.mean) + cv::Point(6, 14), 0.4, cv::Scalar(150, 0, 150));
-  }
-  for (const auto& l : content.labels) {
-    const cv::Scalar colour = l.correct ? cv::Scalar(40, 160, 40) : cv::Scalar(30, 30, 220);
-    cv::drawMarker(img, canvas.px(l.position), colour, cv::MARKER_DIAMOND, 12, 2, cv::LINE_AA);
-    draw_text(img, l.label, canvas.px(l.position) + cv::Point(8, -8), 0.42, colour);
-  }
-
-  int y = canvas.legend_top();
-  draw_text(img, content.title, {kMargin, y}, 0.5, cv::Scalar(0, 0, 0));
-  int x = kMargin;
-  y += 24;
-  for (const auto& layer : content.paths) {
-    cv::line(img, {x, y - 4}, {x + 24, y - 4}, layer.color, 2, cv::LINE_AA);
-    draw_text(img, layer.label, {x + 30, y}, 0.45, cv::Scalar(0, 0, 0));
-    x += 40 + 9 * static_cast<int>(layer.label.size());
-  }
-  y += 22;
-  cv::circle(img, {kMargin + 10, y - 4}, 5, cv::Scalar(60, 140, 255), cv::FILLED);
-  draw_text(img, "smart object (mote id)", {kMargin + 24, y}, 0.45, cv::Scalar(0, 0, 0));
-  cv::circle(img, {kMargin + 230, y - 4}, 5, cv::Scalar(170, 170, 170), cv::FILLED);
-  draw_text(img, "dummy object", {kMargin + 244, y}, 0.45, cv::Scalar(0, 0, 0));
-  cv::drawMarker(img, {kMargin + 380, y - 4}, cv::Scalar(200, 0, 200), cv::MARKER_CROSS, 10, 2);
-  draw_text(img, "mote estimate, 3-sigma", {kMargin + 394, y}, 0.45, cv::Scalar(0, 0, 0));
-  return img;
+  return MapPainter(content, pixels_per_m).paint(info);
 }
 
 void write_map_png(const MapContent& content, const std::string& path) {

@@ -1,12 +1,17 @@
 #pragma once
-// The run's map picture: floor plan, furniture, objects, paths, mote estimates with 3-sigma ellipses and
-// live particle clouds. Drawn with OpenCV primitives only, so equal inputs give equal PNG bytes.
+// The run's map picture: floor plan, furniture, objects, paths, robot poses, mote estimates with 3-sigma
+// ellipses and live particle clouds, with axes in metres, a scale bar and a legend of every kind drawn.
+// The world rectangle shown holds the plan's bounds and everything drawn, so nothing near an edge is cut
+// (only an ellipse wider than that rectangle is). Drawn with OpenCV primitives only, so equal inputs give
+// equal PNG bytes.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
 
 #include "core/io/trajectory.hpp"
+#include "sim/output/map_layout.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace smartobj::sim::output {
@@ -14,6 +19,13 @@ namespace smartobj::sim::output {
 struct PathLayer {
   std::string label;
   core::io::Trajectory path;
+  cv::Scalar color;  // BGR
+};
+
+// The robot's pose (true or estimated) at the picture's moment, drawn as an arrow along its heading.
+struct PoseMark {
+  std::string label;
+  core::common::Pose2D pose;
   cv::Scalar color;  // BGR
 };
 
@@ -33,13 +45,28 @@ struct ObjectLabelMark {
 struct MapContent {
   const scenario::Scenario* scenario = nullptr;
   std::vector<PathLayer> paths;
+  std::vector<PoseMark> poses;
   std::vector<MoteEstimateMark> motes;
   std::vector<std::vector<core::common::Point2D>> particle_clouds;
   std::vector<ObjectLabelMark> labels;
   std::string title;
+  // The world rectangle shown; unset: map_view(). A video's frames share one so they share one size.
+  std::optional<scenario::Bounds> view;
 };
 
-cv::Mat draw_map(const MapContent& content, double pixels_per_m = 80.0);
+// The plan's bounds grown to hold every path, pose, mote estimate, particle and label of `content`.
+scenario::Bounds map_view(const MapContent& content);
+
+// What draw_map put where, for tests and for callers that place things over the picture.
+struct MapPictureInfo {
+  std::vector<std::string> legend;  // the entries' texts, in order
+  ScaleBar scale_bar;
+  cv::Rect scale_bar_px;            // the bar itself
+  std::vector<cv::Rect> text_boxes; // every text drawn on the plot, its axes and the title
+  cv::Rect plot;                    // the world rectangle and its margin
+};
+
+cv::Mat draw_map(const MapContent& content, double pixels_per_m = 80.0, MapPictureInfo* info = nullptr);
 void write_map_png(const MapContent& content, const std::string& path);
 
 }  // namespace smartobj::sim::output
