@@ -1,11 +1,13 @@
 #include "sim/cosim/co_simulation.hpp"
 
 #include <chrono>
+#include <iostream>
 #include <optional>
 #include <string>
 
 #include "core/robot/discovery.hpp"
 #include "core/robot/mission_event.hpp"
+#include "sim/cosim/map_animation.hpp"
 #include "sim/cosim/map_snapshots.hpp"
 #include "sim/cosim/mission_frames.hpp"
 #include "sim/cosim/radio_report.hpp"
@@ -40,6 +42,7 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
   RunRecorder recorder;
   RunScoring scoring;
   MapSnapshots snapshots;
+  std::optional<MapAnimation> animation;
   std::optional<MissionFrames> frames;
 
   Impl(const scenario::Scenario& s, RunConfig o)
@@ -49,6 +52,8 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
         recorder(scenario, options.program_version),
         scoring(scenario),
         snapshots(rig, recorder, scoring.motes()) {
+    if (scenario.run.outputs.map_video)
+      animation.emplace(rig, recorder, snapshots, Time::from_seconds(scenario.run.outputs.map_video_period_s));
     if (rig.mission) {
       frames.emplace(scenario.run.outputs.frames, scenario.run.outputs.video, scenario.camera.frame_rate_hz);
       rig.camera_port->set_truth_sink([this](const camera::CapturedFrame& f) { frames->on_captured(f); });
@@ -100,6 +105,16 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
     recorder.sample(now(), rig.world.pose(), explorer.driver().odometry_estimate().pose(), explorer.slam().pose(),
                     explorer.driver().follower(), rig.route_size());
     snapshots.on_sample();
+    if (animation) animation->on_sample();
+  }
+
+  // Browsers play only H.264: say once, for every video of the run, when another codec had to do.
+  void report_video_codecs() const {
+    std::vector<std::pair<std::string, camera::VideoCodec>> videos;
+    if (frames && frames->video_codec()) videos.push_back({"camera video", *frames->video_codec()});
+    if (animation && animation->video_codec()) videos.push_back({"map video", *animation->video_codec()});
+    if (const std::string notice = camera::codec_fallback_notice(videos); !notice.empty())
+      std::cerr << scenario.name << ": " << notice << "\n";
   }
 
   output::RunRecord run() {
@@ -122,7 +137,9 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
     scoring.write_metrics(record.metrics, rig, recorder);
     record.map = snapshots.current_map();
     recorder.finish(rig.explorer().slam());
+    if (animation) animation->finish(record);
     if (frames) frames->finish(record);
+    report_video_codecs();
     record.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return std::move(record);
   }

@@ -1,5 +1,6 @@
 #include "sim/cosim/map_snapshots.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -19,6 +20,7 @@ using core::common::Time;
 
 constexpr Time kCloudSnapshotPeriod = Time::s(20);
 constexpr int kMaxCloudSnapshots = 12;  // counted with the milestones' pictures before them
+const cv::Scalar kOdometryColour(40, 40, 220), kSlamColour(200, 120, 0), kTruthColour(60, 170, 60);
 
 }  // namespace
 
@@ -26,15 +28,17 @@ MapSnapshots::MapSnapshots(const RunRig& rig, RunRecorder& recorder, const MoteS
     : rig_(rig), recorder_(recorder), scoring_(scoring) {}
 
 output::MapContent MapSnapshots::current_map() const {
+  output::MapContent map = current_estimates();
+  map.paths = paths(recorder_.record().truth.size());
+  return map;
+}
+
+output::MapContent MapSnapshots::current_estimates() const {
   const scenario::Scenario& s = rig_.scenario;
   const auto& slam = rig_.explorer().slam();
-  const output::RunRecord& record = recorder_.record();
   output::MapContent map;
   map.title = s.name + "  seed " + std::to_string(s.run.seed) + "  t = " +
               std::to_string(static_cast<long long>(std::llround(rig_.sim.now().seconds()))) + " s";
-  map.paths.push_back({"odometry", record.odometry, cv::Scalar(40, 40, 220)});
-  map.paths.push_back({"SLAM", recorder_.slam_path(), cv::Scalar(200, 120, 0)});
-  map.paths.push_back({"true path", record.truth, cv::Scalar(60, 170, 60)});
   map.motes = scoring_.map_marks(slam);
   for (const auto& cloud : slam.particle_clouds()) {
     std::vector<core::common::Point2D> pts;
@@ -44,6 +48,16 @@ output::MapContent MapSnapshots::current_map() const {
   }
   if (rig_.mission) map.labels = label_marks(s, rig_.mission->labels());
   return map;
+}
+
+std::vector<output::PathLayer> MapSnapshots::paths(std::size_t samples) const {
+  const output::RunRecord& record = recorder_.record();
+  const auto first = [samples](const core::io::Trajectory& t) {
+    return core::io::Trajectory(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(std::min(samples, t.size())));
+  };
+  return {{"odometry", first(record.odometry), kOdometryColour},
+          {"SLAM", first(recorder_.slam_path()), kSlamColour},
+          {"true path", first(record.truth), kTruthColour}};
 }
 
 void MapSnapshots::take(const std::string& tag) {

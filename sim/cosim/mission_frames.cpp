@@ -1,8 +1,5 @@
 #include "sim/cosim/mission_frames.hpp"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <cstdio>
 
 #include <opencv2/imgcodecs.hpp>
@@ -28,22 +25,6 @@ cv::Mat draw_recognition(const cv::Mat& frame, const core::vision::Recognition& 
 MissionFrames::MissionFrames(bool frames, bool video, double frame_rate_hz)
     : frames_(frames), video_(video), fps_(frame_rate_hz) {}
 
-MissionFrames::~MissionFrames() {
-  std::error_code ec;
-  if (staging_) fs::remove_all(*staging_, ec);
-}
-
-const fs::path& MissionFrames::staging() {
-  if (!staging_) {
-    static std::atomic<int> counter{0};
-    staging_ = fs::temp_directory_path() /
-               ("smartobj-frames-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(*staging_);
-    fs::create_directories(*staging_);
-  }
-  return *staging_;
-}
-
 void MissionFrames::on_recognition(const core::ports::CameraFrame& frame, const core::vision::Recognition& r,
                                    std::uint16_t mote, const std::string& name, const std::string& phase,
                                    output::RunRecord& record) {
@@ -65,12 +46,12 @@ void MissionFrames::on_captured(const camera::CapturedFrame& f) {
   if (frames_) {
     char name[64];
     std::snprintf(name, sizeof name, "frames/%06d_t%010.3f.png", captured_, f.frame.exposure_end.seconds());
-    const fs::path file = staging() / ("frame" + std::to_string(captured_) + ".png");
+    const fs::path file = staging_.path() / ("frame" + std::to_string(captured_) + ".png");
     camera::save_png(file.string(), img);
     staged_[name] = file;
   }
   if (video_) {
-    if (!recorder_) recorder_ = std::make_unique<camera::VideoRecorder>((staging() / "camera.mp4").string(), fps_, img.size());
+    if (!recorder_) recorder_ = std::make_unique<camera::VideoRecorder>((staging_.path() / "camera.mp4").string(), fps_, img.size());
     cv::Mat bgr = img;
     if (img.channels() == 1) cv::cvtColor(img, bgr, cv::COLOR_GRAY2BGR);
     recorder_->write(bgr);
@@ -81,6 +62,7 @@ void MissionFrames::on_captured(const camera::CapturedFrame& f) {
 void MissionFrames::finish(output::RunRecord& record) {
   if (recorder_) {
     const fs::path path = recorder_->path();
+    codec_ = recorder_->codec();
     recorder_.reset();  // closes the file
     record.staged_files[path.filename().string()] = path;
   }

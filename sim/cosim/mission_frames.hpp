@@ -18,6 +18,7 @@
 #include "core/vision/recogniser.hpp"
 #include "sim/camera/frame_output.hpp"
 #include "sim/camera/simulated_camera.hpp"
+#include "sim/cosim/staging_folder.hpp"
 #include "sim/output/run_record.hpp"
 
 namespace smartobj::sim::cosim {
@@ -29,9 +30,6 @@ cv::Mat draw_recognition(const cv::Mat& frame, const core::vision::Recognition& 
 class MissionFrames {
  public:
   MissionFrames(bool frames, bool video, double frame_rate_hz);
-  ~MissionFrames();  // removes the staging folder and whatever was not moved out of it
-  MissionFrames(const MissionFrames&) = delete;
-  MissionFrames& operator=(const MissionFrames&) = delete;
 
   // A frame the recogniser examined while looking for `mote` in `phase` ("scan", "refine").
   void on_recognition(const core::ports::CameraFrame& frame, const core::vision::Recognition& r, std::uint16_t mote,
@@ -40,18 +38,19 @@ class MissionFrames {
   void on_captured(const camera::CapturedFrame& f);
   // Hands the staged frames and video to the record.
   void finish(output::RunRecord& record);
+  // The video's codec, once finish() has closed it (none without a video).
+  std::optional<camera::VideoCodec> video_codec() const { return codec_; }
 
  private:
-  const std::filesystem::path& staging();
-
   bool frames_;
   bool video_;
   double fps_;
-  std::optional<std::filesystem::path> staging_;
+  StagingFolder staging_;  // removed with whatever was not moved out of it
   std::unique_ptr<camera::VideoRecorder> recorder_;
   std::map<std::string, std::filesystem::path> staged_;
   std::set<std::string> drawn_;  // "mote/phase" already saved
   int captured_ = 0;
+  std::optional<camera::VideoCodec> codec_;
 };
 
 }  // namespace smartobj::sim::cosim

@@ -45,15 +45,18 @@ class MapPainter {
       : content_(c),
         catalogue_(possible_entries(c)),
         layout_(c.view ? *c.view : map_view(c), ppm, static_cast<int>(catalogue_.size()), legend_entry_width(catalogue_)),
-        img_(layout_.image_size(), CV_8UC3, cv::Scalar(255, 255, 255)) {}
+        img_(layout_.image_size(), CV_8UC3, cv::Scalar(255, 255, 255)),
+        plot_(img_(layout_.plot())),
+        plot_area_(0, 0, plot_.cols, plot_.rows) {}
 
   cv::Mat paint(MapPictureInfo* info) {
     const scenario::Scenario& s = *content_.scenario;
-    cv::rectangle(img_, layout_.px(s.bounds.min.x, s.bounds.max.y), layout_.px(s.bounds.max.x, s.bounds.min.y),
-                  cv::Scalar(246, 246, 246), cv::FILLED);
+    cv::rectangle(plot_, px(s.bounds.min.x, s.bounds.max.y), px(s.bounds.max.x, s.bounds.min.y), cv::Scalar(246, 246, 246),
+                  cv::FILLED);
     draw_axes();
     draw_plan(s);
     draw_estimates();
+    cv::rectangle(img_, layout_.plot(), kAxisColour, 1);  // last: over whatever reaches the plot's edge
     text(content_.title, layout_.title_origin(), 0.5, cv::Scalar(0, 0, 0), whole());
     const ScaleBar bar = choose_scale_bar(layout_.pixels_per_m(), layout_.plot().width);
     const cv::Rect bar_px = draw_scale_bar(img_, layout_.scale_bar_cell(), bar);
@@ -73,8 +76,16 @@ class MapPainter {
  private:
   cv::Rect whole() const { return {0, 0, img_.cols, img_.rows}; }
 
+  // A point of the world on the plot's sub-image.
+  cv::Point px(double x, double y) const { return layout_.px(x, y) - layout_.plot().tl(); }
+  cv::Point px(const core::common::Point2D& p) const { return px(p.x, p.y); }
+
   void text(const std::string& t, cv::Point at, double scale, const cv::Scalar& colour, const cv::Rect& area) {
     text_boxes_.push_back(draw_text_inside(img_, t, at, scale, colour, area));
+  }
+  // A label beside a world point, kept on the plot.
+  void plot_text(const std::string& t, cv::Point at, double scale, const cv::Scalar& colour) {
+    text_boxes_.push_back(draw_text_inside(plot_, t, at, scale, colour, plot_area_) + layout_.plot().tl());
   }
 
   // The first time a kind is drawn, its legend entry is listed.
@@ -88,16 +99,15 @@ class MapPainter {
   void rotated_rect(const core::common::Pose2D& c, double sx, double sy, const cv::Scalar& fill, const cv::Scalar& edge) {
     std::vector<cv::Point> corners;
     for (const auto& [lx, ly] : {std::pair{-sx / 2, -sy / 2}, {sx / 2, -sy / 2}, {sx / 2, sy / 2}, {-sx / 2, sy / 2}})
-      corners.push_back(layout_.px(c.transform({lx, ly})));
-    cv::fillConvexPoly(img_, corners, fill, cv::LINE_AA);
-    cv::polylines(img_, corners, true, edge, 1, cv::LINE_AA);
+      corners.push_back(px(c.transform({lx, ly})));
+    cv::fillConvexPoly(plot_, corners, fill, cv::LINE_AA);
+    cv::polylines(plot_, corners, true, edge, 1, cv::LINE_AA);
   }
 
   void draw_axes() {
     const cv::Rect plot = layout_.plot();
     const scenario::Bounds& v = layout_.view();
     const double step = layout_.tick_step_m();
-    cv::rectangle(img_, plot, kAxisColour, 1);
     const int bottom = plot.y + plot.height - 1;
     for (double x = std::ceil(v.min.x / step - 1e-9) * step; x <= v.max.x + 1e-9; x += step) {
       const int col = layout_.px(x, 0).x;
@@ -129,41 +139,46 @@ class MapPainter {
     for (const auto& w : s.walls) {
       const std::size_t n = w.closed ? w.points.size() : w.points.size() - 1;
       for (std::size_t k = 0; k < n; ++k)
-        cv::line(img_, layout_.px(w.points[k]), layout_.px(w.points[(k + 1) % w.points.size()]), kWallColour,
+        cv::line(plot_, px(w.points[k]), px(w.points[(k + 1) % w.points.size()]), kWallColour,
                  layout_.length(w.thickness_m), cv::LINE_AA);
       drawn("wall");
     }
     for (const auto& o : s.objects) {
       const cv::Scalar fill = o.is_smart() ? kSmartFill : kDummyFill;
       if (o.shape == scenario::Shape::kCylinder)
-        cv::circle(img_, layout_.px(o.pose.x, o.pose.y), layout_.length(o.size_x_m / 2), fill, cv::FILLED, cv::LINE_AA);
+        cv::circle(plot_, px(o.pose.x, o.pose.y), layout_.length(o.size_x_m / 2), fill, cv::FILLED, cv::LINE_AA);
       else
         rotated_rect(o.pose, o.size_x_m, o.size_y_m, fill, fill * 0.7);
       drawn(o.is_smart() ? "smart object (mote id)" : "dummy object");
       if (o.is_smart())
-        text(std::to_string(*o.mote_id), layout_.px(o.pose.x, o.pose.y) + cv::Point(6, -6), 0.45, cv::Scalar(0, 70, 200),
-             layout_.plot());
+        plot_text(std::to_string(*o.mote_id), px(o.pose.x, o.pose.y) + cv::Point(6, -6), 0.45, cv::Scalar(0, 70, 200));
     }
   }
 
   void draw_estimates() {
     for (const auto& cloud : content_.particle_clouds) {
-      for (const auto& p : cloud) cv::circle(img_, layout_.px(p), 1, kParticleColour, cv::FILLED);
-      if (!cloud.empty()) drawn("particle cloud");
+      bool any = false;
+      for (const auto& p : cloud) {
+        const cv::Point at = px(p);
+        if (!plot_area_.contains(at)) continue;  // outside the view (particles do not widen it)
+        cv::circle(plot_, at, 1, kParticleColour, cv::FILLED);
+        any = true;
+      }
+      if (any) drawn("particle cloud");
     }
     for (const auto& layer : content_.paths) {
       std::vector<cv::Point> pts;
       pts.reserve(layer.path.size());
-      for (const auto& sp : layer.path) pts.push_back(layout_.px(sp.pose.x, sp.pose.y));
-      if (pts.size() >= 2) cv::polylines(img_, pts, false, layer.color, 2, cv::LINE_AA);
+      for (const auto& sp : layer.path) pts.push_back(px(sp.pose.x, sp.pose.y));
+      if (pts.size() >= 2) cv::polylines(plot_, pts, false, layer.color, 2, cv::LINE_AA);
       if (!pts.empty()) drawn(layer.label);
     }
     for (const auto& p : content_.poses) {
-      const cv::Point from = layout_.px(p.pose.x, p.pose.y);
-      const cv::Point to = layout_.px(p.pose.x + kArrowLength_m * std::cos(p.pose.theta),
+      const cv::Point from = px(p.pose.x, p.pose.y);
+      const cv::Point to = px(p.pose.x + kArrowLength_m * std::cos(p.pose.theta),
                                       p.pose.y + kArrowLength_m * std::sin(p.pose.theta));
-      cv::circle(img_, from, 4, p.color, cv::FILLED, cv::LINE_AA);
-      cv::arrowedLine(img_, from, to, p.color, 2, cv::LINE_AA, 0, 0.35);
+      cv::circle(plot_, from, 4, p.color, cv::FILLED, cv::LINE_AA);
+      cv::arrowedLine(plot_, from, to, p.color, 2, cv::LINE_AA, 0, 0.35);
       drawn(p.label);
     }
     for (const auto& m : content_.motes) {
@@ -173,15 +188,15 @@ class MapPainter {
       const double l1 = tr / 2 + disc, l2 = std::max(0.0, tr / 2 - disc);
       const double angle = 0.5 * std::atan2(2 * m.cov_xy, m.cov_xx - m.cov_yy);
       const cv::Size axes(layout_.length(3 * std::sqrt(l1)), layout_.length(3 * std::sqrt(l2)));
-      cv::ellipse(img_, layout_.px(m.mean), axes, -angle * 180.0 / M_PI, 0, 360, kMoteColour, 1, cv::LINE_AA);
-      cv::drawMarker(img_, layout_.px(m.mean), kMoteColour, cv::MARKER_CROSS, 10, 2);
-      text(m.label, layout_.px(m.mean) + cv::Point(6, 14), 0.4, cv::Scalar(150, 0, 150), layout_.plot());
+      cv::ellipse(plot_, px(m.mean), axes, -angle * 180.0 / M_PI, 0, 360, kMoteColour, 1, cv::LINE_AA);
+      cv::drawMarker(plot_, px(m.mean), kMoteColour, cv::MARKER_CROSS, 10, 2);
+      plot_text(m.label, px(m.mean) + cv::Point(6, 14), 0.4, cv::Scalar(150, 0, 150));
       drawn("mote estimate, 3-sigma ellipse");
     }
     for (const auto& l : content_.labels) {
       const cv::Scalar colour = l.correct ? kLabelRight : kLabelWrong;
-      cv::drawMarker(img_, layout_.px(l.position), colour, cv::MARKER_DIAMOND, 12, 2, cv::LINE_AA);
-      text(l.label, layout_.px(l.position) + cv::Point(8, -8), 0.42, colour, layout_.plot());
+      cv::drawMarker(plot_, px(l.position), colour, cv::MARKER_DIAMOND, 12, 2, cv::LINE_AA);
+      plot_text(l.label, px(l.position) + cv::Point(8, -8), 0.42, colour);
       drawn(l.correct ? "label on its mote's object" : "label elsewhere");
     }
   }
@@ -190,6 +205,8 @@ class MapPainter {
   std::vector<LegendEntry> catalogue_;
   MapLayout layout_;
   cv::Mat img_;
+  cv::Mat plot_;  // the plot's part of img_: world drawings are clipped to it
+  cv::Rect plot_area_;
   std::vector<LegendEntry> drawn_;
   std::vector<cv::Rect> text_boxes_;
 };
@@ -212,8 +229,6 @@ scenario::Bounds map_view(const MapContent& c) {
     grow(view, p.pose.x + kArrowLength_m * std::cos(p.pose.theta), p.pose.y + kArrowLength_m * std::sin(p.pose.theta));
   }
   for (const auto& m : c.motes) grow(view, m.mean.x, m.mean.y);
-  for (const auto& cloud : c.particle_clouds)
-    for (const auto& p : cloud) grow(view, p.x, p.y);
   for (const auto& l : c.labels) grow(view, l.position.x, l.position.y);
   return view;
 }

@@ -1,9 +1,9 @@
 #pragma once
 // The run's map picture: floor plan, furniture, objects, paths, robot poses, mote estimates with 3-sigma
 // ellipses and live particle clouds, with axes in metres, a scale bar and a legend of every kind drawn.
-// The world rectangle shown holds the plan's bounds and everything drawn, so nothing near an edge is cut
-// (only an ellipse wider than that rectangle is). Drawn with OpenCV primitives only, so equal inputs give
-// equal PNG bytes.
+// The world rectangle shown holds the plan's bounds, the paths, poses, mote estimates and labels, so none of
+// them is cut at an edge; particles (a prior may spread far) and ellipses are clipped to it. Drawn with OpenCV
+// primitives only, so equal inputs give equal PNG bytes.
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,7 +54,7 @@ struct MapContent {
   std::optional<scenario::Bounds> view;
 };
 
-// The plan's bounds grown to hold every path, pose, mote estimate, particle and label of `content`.
+// The plan's bounds grown to hold every path, pose, mote estimate and label of `content`.
 scenario::Bounds map_view(const MapContent& content);
 
 // What draw_map put where, for tests and for callers that place things over the picture.

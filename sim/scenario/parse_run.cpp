@@ -29,6 +29,7 @@ void parse_run(const YAML::Node& node, const ParseContext& ctx, Run& r) {
     r.outputs.events = out.boolean("events", r.outputs.events);
     r.outputs.frames = out.boolean("frames", r.outputs.frames);
     r.outputs.video = out.boolean("video", r.outputs.video);
+    read_fields(out, r.outputs);
     out.finish();
   }
   map.finish();

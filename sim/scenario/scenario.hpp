@@ -130,7 +130,20 @@ struct Outputs {
   bool events = true;
   bool frames = false;  // PNG dump of camera frames
   bool video = false;   // camera.mp4 (or .avi) of every frame the mission's camera took
+  // A top-down video of the map over the run (sim/cosim/map_animation.hpp).
+  bool map_video = false;
+  double map_video_period_s = 1.0;
   SourceLocation where;  // of run.outputs, for errors found later
+
+  // The keys above map_video are read in parse_run.cpp; the listed ones by the field list.
+  static constexpr const char* kDefinedIn = "sim/scenario/scenario.hpp";
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    v.field(c.map_video, {"map_video", "", {},
+                          "map.mp4 beside map.png: the map over the run, a frame every map_video_period_s, 10 a second"});
+    v.field(c.map_video_period_s, {"map_video_period_s", "s", core::config::Range::between(0.1, 3600.0),
+                                   "simulated time between the map video's frames (taken at the 100 ms trajectory samples)"});
+  }
 };
 
 struct Run {

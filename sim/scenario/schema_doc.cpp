@@ -55,6 +55,8 @@ std::string scenario_keys_markdown() {
   out += "\n### `mission:`\n\n" + table("mission.", mission);
   const generator::GeneratorConfig generator;
   out += "\n### `generator:`\n\n" + table("generator.", generator);
+  const Outputs outputs;
+  out += "\n### `run.outputs:` (besides `map_png`, `events`, `frames`, `video`)\n\n" + table("run.outputs.", outputs);
   return out + "\n";
 }
 

@@ -196,6 +196,7 @@ void write_run(YAML::Emitter& out, const Run& r, std::uint64_t seed) {
   kv(out, "events", r.outputs.events);
   kv(out, "frames", r.outputs.frames);
   kv(out, "video", r.outputs.video);
+  write_fields(out, r.outputs);
   out << YAML::EndMap;
   out << YAML::EndMap;
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace smartobj::sim::output {
 namespace {
@@ -85,6 +86,27 @@ TEST(MapPicture, ViewGrowsToHoldAnEstimateOutsideTheBounds) {
   const cv::Mat img = draw_map(c, 80.0, &info);
   for (const cv::Rect& box : info.text_boxes) EXPECT_EQ(box & cv::Rect(0, 0, img.cols, img.rows), box);
   EXPECT_TRUE(border_is_white(img));
+}
+
+TEST(MapPicture, FarParticlesAndWideEllipsesAreClippedToThePlot) {
+  const scenario::Scenario s = small_plan();
+  const MapContent plain = full_content(s);
+  MapContent spread = plain;
+  spread.particle_clouds.push_back({{60.0, 60.0}, {-40.0, 2.0}});      // a wide prior's outliers
+  spread.motes.push_back({"vague", {2.5, 2.0}, 400.0, 0.0, 400.0});   // a 60 m ellipse
+  EXPECT_EQ(map_view(spread).min.x, map_view(plain).min.x);
+  EXPECT_EQ(map_view(spread).max.y, map_view(plain).max.y);
+  MapPictureInfo info;
+  const cv::Mat a = draw_map(plain, 80.0, &info), b = draw_map(spread);
+  ASSERT_EQ(a.size(), b.size());
+  // Outside the plot (axes, title, legend) the two pictures are the same.
+  cv::Mat outside(a.size(), CV_8UC1, cv::Scalar(255));
+  outside(info.plot).setTo(0);
+  cv::Mat diff;
+  cv::absdiff(a, b, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  diff.setTo(0, outside == 0);
+  EXPECT_EQ(cv::countNonZero(diff), 0);
 }
 
 TEST(MapPicture, LegendListsEveryKindDrawnAndNoOther) {

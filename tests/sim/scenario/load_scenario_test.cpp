@@ -42,6 +42,7 @@ TEST(LoadScenario, MinimalScenarioTakesEveryDefault) {
   EXPECT_EQ(s.run.seed, 1u);
   EXPECT_TRUE(s.run.outputs.map_png);
   EXPECT_FALSE(s.run.outputs.frames);
+  EXPECT_FALSE(s.run.outputs.map_video);  // off unless asked for
   // Where robot.start was written, for errors found later.
   EXPECT_EQ(s.robot.where.line, 5);
   EXPECT_EQ(s.robot.where.column, 10);
@@ -131,6 +132,8 @@ TEST(LoadScenario, ExplicitValuesOverrideDefaults) {
   EXPECT_FALSE(s.run.outputs.map_png);
   EXPECT_FALSE(s.run.outputs.frames);
   EXPECT_FALSE(s.run.outputs.events);
+  EXPECT_TRUE(s.run.outputs.map_video);
+  EXPECT_EQ(s.run.outputs.map_video_period_s, 2.5);
 }
 
 TEST(LoadScenario, TextureVariantDefaultsToTheDesignAndIsReadForObjectsAndFurniture) {

@@ -37,6 +37,7 @@ const Expected kCases[] = {
     {"negative_wheel_base.yaml", 5, 17, "robot.wheel_base_m: expected a number in [0.05, 2], got -0.33"},
     {"physics_step_too_big.yaml", 7, 19, "run.physics_step_s: expected a number in [0.0001, 0.1], got 0.5"},
     {"seed_negative.yaml", 6, 9, "run.seed: expected an integer in [0, 9e+15], got -7"},
+    {"map_video_period_zero.yaml", 7, 50, "run.outputs.map_video_period_s: expected a number in [0.1, 3600], got 0"},
     {"slam_negative_ambiguity_margin.yaml", 7, 23, "slam.particle_filter.ambiguity_margin: expected a number in [0, 1000], got -1"},
     {"slam_negative_rival_margin.yaml", 6, 17, "slam.rival_margin: expected a number in [0, 1000], got -2"},
     {"slam_zero_independent_noise.yaml", 7, 25, "slam.independent_noise_db: expected a number in [0.1, 30], got 0"},

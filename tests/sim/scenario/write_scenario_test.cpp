@@ -125,6 +125,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.run.outputs.events, b.run.outputs.events);
   EXPECT_EQ(a.run.outputs.frames, b.run.outputs.frames);
   EXPECT_EQ(a.run.outputs.video, b.run.outputs.video);
+  expect_same_fields(a.run.outputs, b.run.outputs, "run.outputs.");
   const radio::RadioConfig &x = a.radio, &y = b.radio;
   EXPECT_EQ(x.channel.reference_power_dbm, y.channel.reference_power_dbm);
   EXPECT_EQ(x.channel.reference_distance_m, y.channel.reference_distance_m);

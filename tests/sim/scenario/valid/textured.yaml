@@ -30,7 +30,7 @@ run:
   duration_s: 12.5
   physics_step_s: 0.005
   seed: 424242
-  outputs: {events: false, map_png: false}
+  outputs: {events: false, map_png: false, map_video: true, map_video_period_s: 2.5}
 radio:
   channel: {path_loss_exponent: 2.7, fading_rayleigh: true}
   mac: {max_be: 6}

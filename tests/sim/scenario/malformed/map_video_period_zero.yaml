@@ -1,0 +1,7 @@
+world:
+  bounds: {min: [0, 0], max: [10, 8]}
+robot:
+  start: {x: 1, y: 1}
+run:
+  duration_s: 60
+  outputs: {map_video: true, map_video_period_s: 0}
