@@ -68,6 +68,7 @@ void MapAnimation::finish(output::RunRecord& record) {
     f.content.scenario = &s;
     grow(view, output::map_view(f.content));
   }
+  // The plot takes about 0.8 of a picture's width, the axis labels and margins the rest.
   const double ppm = std::min(kPixelsPerMetre, kMaxWidthPx * 0.8 / std::max(1e-9, view.max.x - view.min.x));
   std::optional<camera::VideoRecorder> video;
   for (auto& f : frames_) {
