@@ -23,6 +23,10 @@ void leaves(const json& j, const std::string& prefix, std::vector<std::pair<std:
     for (std::size_t i = 0; i < j.size(); ++i) leaves(j[i], join(prefix, std::to_string(i)), out);
 }
 
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
 bool is_item_list(const json& j) {
   if (!j.is_array() || j.empty()) return false;
   for (const auto& e : j)
@@ -62,6 +66,7 @@ void walk(const json& j, const std::string& prefix, RunData& out) {
           if (fk != "id") leaves(fv, fk, fl);
         for (const auto& [field, value] : fl) {
           out.items.push_back({key, id, field, value});
+          if (!is_measurement(field)) continue;
           auto [it, fresh] = sums.try_emplace(field, 0.0, 0);
           if (fresh) fields.push_back(field);
           if (value) {
@@ -94,6 +99,11 @@ void walk(const json& j, const std::string& prefix, RunData& out) {
 }
 
 }  // namespace
+
+bool is_measurement(const std::string& field) {
+  const std::string head = field.substr(0, field.find('.'));
+  return head != "id" && !ends_with(head, "_id") && !ends_with(head, "_xy");
+}
 
 RunData flatten_metrics(const nlohmann::json& metrics, std::uint64_t seed) {
   RunData r;

@@ -5,6 +5,8 @@
 // A list of objects ("motes", "objects") becomes per-item values keyed by the item's "id" (or "name", or
 // its position): motes.3.error_m; and each of its numeric fields also gets a per-run mean over the items,
 // "motes[*].error_m", which is summarised like any other metric (e.g. objects[*].recognised is a rate).
+// An item's identifiers and positions (mote_id, true_xy, est_xy) are kept per item (the regression suite
+// checks them) but get no per-run mean, and the summary does not average them (is_measurement).
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -44,6 +46,9 @@ struct VariantData {
 };
 
 RunData flatten_metrics(const nlohmann::json& metrics, std::uint64_t seed);
+// False for a field that names an item ("mote_id") or places it ("true_xy.0", "est_xy"): its mean over the
+// items of a run, or over runs, has no meaning (Table 1 reads the positions itself).
+bool is_measurement(const std::string& field);
 // All variants of DIR (sorted by index, name) with their finished runs (sorted by seed). Throws
 // std::runtime_error naming the file when a metrics.json is not valid JSON.
 std::vector<VariantData> collect(const std::filesystem::path& dir);

@@ -90,19 +90,16 @@ double student_t_quantile(double p, double dof) {
   return 0.5 * (lo + hi);
 }
 
-Stats describe(const std::vector<double>& x) {
+Stats describe(const std::vector<double>& x, Support support) {
   Stats s;
   s.n = x.size();
   s.mean = mean(x);
   s.sd = sample_sd(x);
   s.median = median(x);
-  if (s.n >= 2) {
-    const double half = student_t_quantile(0.975, static_cast<double>(s.n - 1)) * s.sd / std::sqrt(static_cast<double>(s.n));
-    s.ci_low = s.mean - half;
-    s.ci_high = s.mean + half;
-  } else {
-    s.ci_low = s.ci_high = kNaN;
-  }
+  const MeanInterval ci = mean_interval(x, support);
+  s.ci_low = ci.low;
+  s.ci_high = ci.high;
+  s.ci_kind = ci.kind;
   return s;
 }
 

@@ -1,9 +1,11 @@
 #pragma once
 // Descriptive statistics for Monte Carlo summaries: mean, sample standard deviation, median and the
-// Student-t 95 % confidence interval of the mean. The t quantile is computed here (no Boost): the
+// 95 % confidence interval of the mean (mean_interval.hpp). The t quantile is computed here (no Boost): the
 // regularised incomplete beta function by its continued fraction, inverted by bisection.
 #include <cstddef>
 #include <vector>
+
+#include "sim/batch/mean_interval.hpp"
 
 namespace smartobj::sim::batch {
 
@@ -21,8 +23,9 @@ double student_t_quantile(double p, double dof);
 struct Stats {
   std::size_t n = 0;
   double mean = 0, sd = 0, median = 0;
-  double ci_low = 0, ci_high = 0;  // 95 % Student-t interval of the mean; NaN when n < 2
+  double ci_low = 0, ci_high = 0;  // 95 % interval of the mean (mean_interval.hpp); NaN when n < 2
+  IntervalKind ci_kind = IntervalKind::none;
 };
-Stats describe(const std::vector<double>& x);
+Stats describe(const std::vector<double>& x, Support support = Support::sample);
 
 }  // namespace smartobj::sim::batch

@@ -84,7 +84,7 @@ std::string ci_text(const Stats& st) {
 
 std::string csv_stats(const Stats& st) {
   return std::to_string(st.n) + "," + format_number(st.mean, true) + "," + format_number(st.sd, true) + "," +
-         format_number(st.median, true) + "," + format_number(st.ci_low, true) + "," + format_number(st.ci_high, true);
+         format_number(st.median, true) + "," + format_number(st.ci_low, true) + "," + format_number(st.ci_high, true) + "," + interval_name(st.ci_kind);
 }
 
 void mote_table(std::ostringstream& out, const Summary& s, const std::string& variant) {
@@ -148,6 +148,7 @@ Summary summarise(const std::vector<VariantData>& data) {
       for (const ItemValue& iv : r.items) first.emplace(item_id(iv), &iv);
     for (const std::string& id : items) {
       const ItemValue& iv = *first[id];
+      if (!is_measurement(iv.field)) continue;
       const std::vector<double>& x = item_values[id];
       s.items.push_back({d.variant.name, iv.list, iv.item, iv.field, d.runs.size() - x.size(), describe(x)});
     }
@@ -173,7 +174,8 @@ Summary summarise(const std::vector<VariantData>& data) {
           if (bv == bm.end() || ov == o->second.end() || !bv->second || !ov->second) continue;
           diffs.push_back(*ov->second - *bv->second);
         }
-        if (!diffs.empty()) s.diffs.push_back({data[k].variant.name, base.variant.name, key, describe(diffs)});
+        if (!diffs.empty())
+          s.diffs.push_back({data[k].variant.name, base.variant.name, key, describe(diffs, Support::real)});
       }
     }
   }
@@ -184,7 +186,11 @@ std::string to_markdown(const Summary& s) {
   std::ostringstream out;
   out << "# Monte Carlo summary\n\n"
       << "Computed from the run directories under runs/ (variants in order, runs by seed). "
-         "95 % CI: Student t interval of the mean. Missing: runs where the metric is null or absent.\n\n"
+         "Missing: runs where the metric is null or absent.\n\n"
+         "95 % CI: the Student t interval of the mean, cut at 0 where no value is negative (errors, times, "
+         "counts: their mean cannot be negative, so the cut drops only impossible values and keeps the "
+         "coverage); whole for paired differences and metrics with a negative value; \"-\" below 2 values. "
+         "summary.csv names each row's interval (ci95_kind: t_cut_at_0 or t).\n\n"
       << "## Variants\n\n| variant | settings | runs |\n|---|---|---|\n";
   for (const VariantInfo& v : s.variants)
     out << "| " << md_cell(v.variant.name) << " | " << md_cell(settings_text(v.variant)) << " | " << v.runs << " |\n";
@@ -224,7 +230,7 @@ std::string to_markdown(const Summary& s) {
 
 std::string to_csv(const Summary& s) {
   std::ostringstream out;
-  out << "kind,variant,list,item,metric,missing,n,mean,sd,median,ci95_low,ci95_high\n";
+  out << "kind,variant,list,item,metric,missing,n,mean,sd,median,ci95_low,ci95_high,ci95_kind\n";
   for (const MetricRow& m : s.metrics)
     out << "metric," << csv_cell(m.variant) << ",,," << csv_cell(m.metric) << "," << m.missing << "," << csv_stats(m.stats)
         << "\n";

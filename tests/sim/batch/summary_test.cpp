@@ -42,6 +42,38 @@ TEST(Flatten, NumericLeavesDottedNullsMissingListsPerItemWithMeans) {
   EXPECT_TRUE(found);
 }
 
+// Ids and positions name or place an item: averaged over motes or runs they mean nothing, so they get no per-run
+// mean and no row in the summary; they stay per item for the regression goldens, and Table 1 reads the positions.
+TEST(Flatten, IdsAndPositionsAreKeptPerItemButNotAveraged) {
+  EXPECT_FALSE(is_measurement("mote_id"));
+  EXPECT_FALSE(is_measurement("true_xy.0"));
+  EXPECT_FALSE(is_measurement("est_xy"));
+  EXPECT_TRUE(is_measurement("error_m"));
+  EXPECT_TRUE(is_measurement("radio.energy_j.0"));
+  json j = metrics_of(7.5, 1.0, true);
+  j["objects"] = json::parse(R"([{"name": "mug", "mote_id": 4, "recognised": true, "pose_xy": [1, 2]}])");
+  const RunData r = flatten_metrics(j, 3);
+  for (const auto& [key, value] : r.scalars) {
+    EXPECT_EQ(key.find("_xy"), std::string::npos) << key;
+    EXPECT_EQ(key.find("_id"), std::string::npos) << key;
+  }
+  std::map<std::string, Value> m(r.scalars.begin(), r.scalars.end());
+  EXPECT_DOUBLE_EQ(*m.at("objects[*].recognised"), 1.0);
+  bool mote_id_kept = false;
+  for (const ItemValue& iv : r.items) mote_id_kept = mote_id_kept || (iv.list == "objects" && iv.field == "mote_id");
+  EXPECT_TRUE(mote_id_kept);
+  std::vector<VariantData> d(1);
+  d[0].variant = {"base", {}, 0};
+  d[0].runs = {r, flatten_metrics(j, 4)};
+  const Summary s = summarise(d);
+  ASSERT_FALSE(s.items.empty());
+  for (const ItemRow& row : s.items) EXPECT_TRUE(is_measurement(row.field)) << row.list << " " << row.field;
+  for (const MetricRow& row : s.metrics) EXPECT_TRUE(row.metric.find("_xy") == std::string::npos) << row.metric;
+  const std::string md = to_markdown(s);
+  EXPECT_EQ(md.find("true_xy"), std::string::npos);
+  EXPECT_EQ(md.find("mote_id"), std::string::npos);
+}
+
 std::vector<VariantData> two_variants() {
   std::vector<VariantData> d(2);
   d[0].variant = {"base", {}, 0};
@@ -97,8 +129,11 @@ TEST(Summary, TextIsDeterministicAndHasTheTables) {
   EXPECT_NE(md.find("## Paired differences"), std::string::npos);
   EXPECT_NE(md.find("| 2 | 2 / 3 |"), std::string::npos) << md;
   const std::string csv = to_csv(summarise(two_variants()));
-  EXPECT_EQ(csv.rfind("kind,variant,list,item,metric,missing,n,mean,sd,median,ci95_low,ci95_high\n", 0), 0u);
-  EXPECT_NE(csv.find("metric,base,,,distance_m,0,3,12,1,12,"), std::string::npos) << csv;
+  EXPECT_EQ(csv.rfind("kind,variant,list,item,metric,missing,n,mean,sd,median,ci95_low,ci95_high,ci95_kind\n", 0), 0u);
+  EXPECT_NE(csv.find("metric,base,,,distance_m,0,3,12,1,12,9.51586,14.4841,t_cut_at_0\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("paired_difference,k=2 - base,,,distance_m,0,3,2,0,2,2,2,t\n"), std::string::npos) << csv;
+  EXPECT_NE(md.find("95 % CI: the Student t interval of the mean, cut at 0 where no value is negative"),
+            std::string::npos);
   EXPECT_EQ(format_number(-0.0, false), "0");
   EXPECT_EQ(format_number(std::nan(""), true), "");
 }
@@ -123,15 +158,14 @@ TEST(RunsTable, OneRowPerRunWithTheUnionOfScalarColumnsAndEmptyCellsForMissingVa
   // A metric only one run has: its column is added where it first appears, empty in the other runs.
   data[1].runs[2].scalars.emplace_back("only_here", 0.1);
   EXPECT_EQ(runs_csv(data),
-            "variant,seed,distance_m,motes[*].error_m,motes[*].est_xy.0,motes[*].est_xy.1,motes[*].init_time_s,"
-            "motes[*].true_xy.0,motes[*].true_xy.1,radio.lost,radio.sent,route_finished,sim_time_s,motes[*].est_xy,"
-            "only_here\n"
-            "base,1,11,0.75,2.55,1.75,3,2.5,1,,10,1,5,,\n"
-            "base,2,12,0.5,1.2,2.5,3,2.5,1,,10,1,5,,\n"
-            "base,3,13,0.75,2.65,1.75,3,2.5,1,,10,1,5,,\n"
-            "k=2,1,13,0.75,2.5,1.75,3,2.5,1,,10,1,5,,\n"
-            "k=2,2,14,0.75,2.5,1.75,3,2.5,1,,10,1,5,,\n"
-            "k=2,3,15,0.75,2.5,1.75,3,2.5,1,,10,1,5,,0.1\n");
+            "variant,seed,distance_m,motes[*].error_m,motes[*].init_time_s,radio.lost,radio.sent,route_finished,"
+            "sim_time_s,only_here\n"
+            "base,1,11,0.75,3,,10,1,5,\n"
+            "base,2,12,0.5,3,,10,1,5,\n"
+            "base,3,13,0.75,3,,10,1,5,\n"
+            "k=2,1,13,0.75,3,,10,1,5,\n"
+            "k=2,2,14,0.75,3,,10,1,5,\n"
+            "k=2,3,15,0.75,3,,10,1,5,0.1\n");
 }
 
 }  // namespace
