@@ -29,8 +29,8 @@ if cdf and any(cdf["series"].values()):
         ys = [(i + 1) / len(xs) for i in range(len(xs))]
         ax.step(xs, ys, where="post", label=label)
     ax.set_xlabel(cdf["metric"])
-    ax.set_ylabel("fraction of runs")
-    ax.set_title("Error CDF per variant")
+    ax.set_ylabel(cdf["fraction_of"])
+    ax.set_title(cdf["title"], fontsize=9)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7)
     save(fig, "error_cdf.png")

@@ -1,7 +1,5 @@
 #include "sim/batch/plots.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -116,7 +114,17 @@ std::string plot_data_json(const std::vector<VariantData>& data, const Summary& 
       }
       series[d.variant.name] = values;
     }
-    j["cdf"] = {{"metric", any_motes ? "mote localisation error (m)" : odo + " (m)"}, {"series", series}};
+    // Mote errors pool every localised mote of every run: the curve's fractions are of (mote, run) pairs.
+    if (any_motes)
+      j["cdf"] = {{"metric", "mote localisation error (m)"},
+                  {"fraction_of", "fraction of localised (mote, run) pairs"},
+                  {"title", "Mote error CDF per variant: every localised mote of every run"},
+                  {"series", series}};
+    else
+      j["cdf"] = {{"metric", odo + " (m)"},
+                  {"fraction_of", "fraction of runs"},
+                  {"title", "CDF per variant of " + odo + ", one value per run"},
+                  {"series", series}};
   }
   // Variants need not have localised the same motes: each bar carries the slot of its mote among all of them,
   // so it stands above its own tick label whatever the variant's list holds.
@@ -141,11 +149,11 @@ std::string plot_data_json(const std::vector<VariantData>& data, const Summary& 
 }
 
 int make_plots(const fs::path& dir, const std::vector<VariantData>& data, const Summary& summary, std::ostream& warn,
-               const std::string& python) {
+               const PythonChoice& python) {
   const fs::path plots = dir / "plots";
   try {
-    if (::access(python.c_str(), X_OK) != 0) {
-      warn << "warning: " << python << " not found; no plots (install python3-matplotlib)\n";
+    if (python.path.empty()) {
+      warn << "warning: no plots: " << python.problem << " (set SMARTOBJ_PYTHON to a Python with matplotlib)\n";
       return 0;
     }
     fs::create_directories(plots);
@@ -155,10 +163,11 @@ int make_plots(const fs::path& dir, const std::vector<VariantData>& data, const 
     write_file_atomic(plots / "make_plots.py", kPlotScript);
     const fs::path log = plots / "make_plots.log";
     int code = -1;
-    run_tasks({{{python, (plots / "make_plots.py").string()}, log.string()}}, 1,
+    run_tasks({{{python.path, (plots / "make_plots.py").string()}, log.string()}}, 1,
               [&](const TaskResult& r) { code = r.exit_code; });
     if (code != 0) {
-      warn << "warning: plotting failed (python3-matplotlib missing?); see " << log.string() << "; no plots\n";
+      warn << "warning: no plots: " << python.path << " could not draw them (no matplotlib? set SMARTOBJ_PYTHON "
+           << "to a Python that has it); see " << log.string() << "\n";
       return 0;
     }
     int pngs = 0;

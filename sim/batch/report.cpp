@@ -12,7 +12,7 @@ void summarise_folder(const std::filesystem::path& dir, std::ostream& out, std::
   const Summary summary = summarise(data);
   write_summary(dir, summary);
   write_runs_table(dir, data);
-  const int pngs = make_plots(dir, data, summary, warnings);
+  const int pngs = make_plots(dir, data, summary, warnings, choose_python_from_environment());
   out << console_text(summary) << "\nSummary: " << (dir / "summary.md").string() << ", "
       << (dir / "summary.csv").string() << ", "
       << (dir / "runs.csv").string();

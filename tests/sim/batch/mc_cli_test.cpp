@@ -166,4 +166,43 @@ TEST(Mc, AnotherDurationIntoTheSameFolderIsRefused) {
   EXPECT_NE(r.output.find("--duration"), std::string::npos) << r.output;
 }
 
+// The plots' Python: $SMARTOBJ_PYTHON when set, else python3 on PATH; a stand-in python3 that notes it ran.
+TEST(Mc, PlotsUseSmartobjPythonElsePython3OnPathAndWarnWhenNeitherWorks) {
+  const fs::path dir = fresh("python");
+  ASSERT_EQ(smartobj("mc scenarios/office.yaml --runs 1 --duration 1 --out " + dir.string()).exit_code, 0);
+  const fs::path on_path = dir / "on-path", chosen = dir / "chosen";
+  for (const fs::path& bin : {on_path, chosen}) {
+    fs::create_directories(bin);
+    std::ofstream(bin / "python3") << "#!/bin/sh\necho \"$@\" > " << (bin / "ran").string() << "\n";
+    fs::permissions(bin / "python3", fs::perms::owner_all);
+  }
+  const auto again = [&](const std::string& env) {
+    const std::string cmd = "env " + env + " " + exe() + " mc scenarios/office.yaml --runs 1 --duration 1 --out " +
+                            dir.string() + " 2>&1";
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+    EXPECT_EQ(::pclose(pipe), 0) << out;  // plotting never fails the batch
+    return out;
+  };
+  const std::string path = "PATH=" + on_path.string() + ":/usr/bin:/bin";
+  again("-u SMARTOBJ_PYTHON " + path);
+  EXPECT_NE(slurp(on_path / "ran").find("make_plots.py"), std::string::npos);
+  fs::remove(on_path / "ran");
+  again("SMARTOBJ_PYTHON=" + (chosen / "python3").string() + " " + path);
+  EXPECT_NE(slurp(chosen / "ran").find("make_plots.py"), std::string::npos);
+  EXPECT_FALSE(fs::exists(on_path / "ran"));
+  std::string out = again("SMARTOBJ_PYTHON=/no/such/python " + path);
+  EXPECT_NE(out.find("warning: no plots: SMARTOBJ_PYTHON=/no/such/python is not an executable file"), std::string::npos)
+      << out;
+  out = again("-u SMARTOBJ_PYTHON PATH=" + (dir / "empty").string());
+  EXPECT_NE(out.find("warning: no plots: no python3 on PATH and SMARTOBJ_PYTHON is not set"), std::string::npos) << out;
+  // A Python that cannot draw (here: exits 1) names itself and where its log is.
+  std::ofstream(chosen / "python3") << "#!/bin/sh\nexit 1\n";
+  out = again("SMARTOBJ_PYTHON=" + (chosen / "python3").string());
+  EXPECT_NE(out.find("warning: no plots: " + (chosen / "python3").string() + " could not draw them"), std::string::npos)
+      << out;
+}
+
 }  // namespace
