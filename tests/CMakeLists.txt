@@ -27,6 +27,7 @@ add_subdirectory(core/ranging)
 add_subdirectory(core/slam)
 add_subdirectory(sim/scoring)
 add_subdirectory(sim/batch)
+add_subdirectory(bench/batch)  # scripts: nothing to build
 add_subdirectory(regression)
 add_subdirectory(fuzz)
 if(SMARTOBJ_BUILD_BENCH)

@@ -7,12 +7,13 @@
 #
 # Variants and other mc flags go after the script name (sbatch passes them on):
 #   sbatch --array=0-15 bench/batch/slurm_array.sh --vary radio.channel.shadowing_sigma_db=2,4,6
-# Re-submitting the same array (or single failed tasks, --array=3,7) resumes: finished runs are skipped,
-# interrupted ones (a pre-empted or timed-out task) left only hidden temporary folders that are cleaned.
+# Re-submitting the same array resumes: finished runs are skipped, interrupted ones (a pre-empted or timed-out
+# task) left only hidden temporary folders that are cleaned. Single tasks of it need the number of shards,
+# which their own array no longer shows: sbatch --array=3,7 --export=ALL,SHARDS=16 bench/batch/slurm_array.sh
 # Without Slurm (SLURM_ARRAY_TASK_ID unset) it runs every shard one after another and merges: a local check.
 #
-# Environment: SMARTOBJ (binary), SCENARIO, RUNS (seeds per variant), OUT (parent folder), SHARDS (must
-# equal the array size; Slurm's SLURM_ARRAY_TASK_COUNT is used when set).
+# Environment: SMARTOBJ (binary), SCENARIO, RUNS (seeds per variant), OUT (parent folder), SHARDS (number of
+# shards; default: the array's size when it is a whole 0-N array, else 16 without Slurm).
 #SBATCH --job-name=smartobj-mc
 #SBATCH --array=0-15
 #SBATCH --cpus-per-task=2
@@ -24,7 +25,17 @@ SMARTOBJ=${SMARTOBJ:-build/release/sim/cli/smartobj}
 SCENARIO=${SCENARIO:-scenarios/office.yaml}
 RUNS=${RUNS:-200}
 OUT=${OUT:-mc-office}
-SHARDS=${SLURM_ARRAY_TASK_COUNT:-${SHARDS:-16}}
+if [[ -z ${SHARDS:-} && -n ${SLURM_ARRAY_TASK_ID:-} ]]; then
+  # Only a whole 0-N array tells the batch's size; a resubmitted part of it (--array=3,7) does not.
+  if [[ $SLURM_ARRAY_TASK_MIN == 0 && $SLURM_ARRAY_TASK_COUNT == $((SLURM_ARRAY_TASK_MAX + 1)) ]]; then
+    SHARDS=$SLURM_ARRAY_TASK_COUNT
+  else
+    echo "slurm_array.sh: array ${SLURM_ARRAY_TASK_MIN}..${SLURM_ARRAY_TASK_MAX} is not a whole 0-N array: set SHARDS" \
+      "(sbatch --export=ALL,SHARDS=16 ...) to the number of shards of the batch" >&2
+    exit 1
+  fi
+fi
+SHARDS=${SHARDS:-16}
 JOBS=${SLURM_CPUS_PER_TASK:-1}
 
 run_shard() {

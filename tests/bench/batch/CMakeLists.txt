@@ -1,0 +1,11 @@
+# The batch examples of bench/batch, run as a user would from the project root.
+set(batch_env "SMARTOBJ_CACHE_DIR=${PROJECT_BINARY_DIR}/descriptor-cache")
+
+# A real single-node Slurm (about 30 s): skipped (77) where slurmctld or root is missing, as on CI. It uses
+# both cores and fixed TCP ports, so it runs alone.
+add_test(NAME bench_batch_slurm_check
+         COMMAND bash ${PROJECT_SOURCE_DIR}/bench/batch/slurm_check.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench_batch_slurm_check PROPERTIES SKIP_RETURN_CODE 77 LABELS slurm RUN_SERIAL TRUE
+                     ENVIRONMENT "${batch_env};SMARTOBJ=$<TARGET_FILE:smartobj>"
+                     FIXTURES_REQUIRED descriptor_cache TIMEOUT 900)
