@@ -3,9 +3,8 @@
 // be negative, yet the Student t interval of two such values reaches far below zero; a sample with no
 // negative value is taken as such a quantity and its t interval is cut at 0. The true mean is >= 0 then, so
 // the cut drops only impossible values and keeps the t interval's coverage.
-// Not used, measured on exponential errors (mean 1): a percentile bootstrap covers the mean 46 % of the time
-// at n = 2; Cox's log-scale interval assumes log-normal errors, and at n = 2000 it lay wholly above the mean
-// (from 1.19 up, sample mean 1.01).
+// Not used (bench/batch/interval_coverage.py, exponential errors): a percentile bootstrap covers the mean 46 %
+// of the time at n = 2; Cox's log-scale interval assumes log-normal errors and misses the mean of large samples.
 #include <string>
 #include <vector>
 
