@@ -1,5 +1,6 @@
 #pragma once
-// Which Python draws a batch's plots: $SMARTOBJ_PYTHON when it is set, else the first python3 on $PATH.
+// Which Python draws a batch's plots: $SMARTOBJ_PYTHON when it is set (a path, or a name looked up on $PATH),
+// else the first python3 on $PATH.
 // A Python without matplotlib is only found out when the script runs (plots.cpp says so then).
 #include <string>
 

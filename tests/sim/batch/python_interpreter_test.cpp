@@ -34,6 +34,13 @@ TEST(PythonChoice, SmartobjPythonWinsOverPath) {
   EXPECT_EQ(c.problem, "");
 }
 
+TEST(PythonChoice, ABareSmartobjPythonNameIsLookedUpOnPath) {
+  const Pythons p;
+  const std::string path = p.plain.string() + ":" + p.good.string();
+  EXPECT_EQ(choose_python("python3", path.c_str()).path, (p.good / "python3").string());
+  EXPECT_EQ(choose_python("python9", path.c_str()).problem, "SMARTOBJ_PYTHON=python9 is not an executable file");
+}
+
 TEST(PythonChoice, ASmartobjPythonThatIsNotExecutableIsNamedNotSkipped) {
   const Pythons p;
   const std::string not_executable = (p.plain / "python3").string();
