@@ -58,6 +58,34 @@ TEST(PythonChoice, WithoutSmartobjPythonTheFirstExecutablePython3OnPath) {
   EXPECT_EQ(choose_python("", path.c_str()).path, (p.good / "python3").string());  // set but empty: unset
 }
 
+TEST(PythonChoice, WithoutSmartobjPythonTheFirstPython3OnPathThatCanDrawElseTheFirst) {
+  const Pythons p;
+  const fs::path second = p.root / "second";
+  fs::create_directories(second);
+  std::ofstream(second / "python3") << "#!/bin/sh\n";
+  fs::permissions(second / "python3", fs::perms::owner_all);
+  const std::string path = p.good.string() + ":" + second.string();
+  const auto only_second = [&](const std::string& python) { return python == (second / "python3").string(); };
+  EXPECT_EQ(choose_python(nullptr, path.c_str(), only_second).path, (second / "python3").string());
+  const auto none = [](const std::string&) { return false; };
+  EXPECT_EQ(choose_python(nullptr, path.c_str(), none).path, (p.good / "python3").string());
+  // SMARTOBJ_PYTHON is taken as given, whether or not it can draw.
+  const std::string chosen = (p.good / "python3").string();
+  EXPECT_EQ(choose_python(chosen.c_str(), path.c_str(), none).path, chosen);
+}
+
+TEST(PythonChoice, ImportsMatplotlibRunsThePython) {
+  const Pythons p;
+  // A stand-in that exits 0 for any arguments, and one that exits 1.
+  std::ofstream(p.good / "python3") << "#!/bin/sh\nexit 0\n";
+  const fs::path failing = p.root / "failing";
+  std::ofstream(failing) << "#!/bin/sh\nexit 1\n";
+  fs::permissions(failing, fs::perms::owner_all);
+  EXPECT_TRUE(imports_matplotlib((p.good / "python3").string()));
+  EXPECT_FALSE(imports_matplotlib(failing.string()));
+  EXPECT_FALSE(imports_matplotlib((p.root / "no-such-python").string()));
+}
+
 TEST(PythonChoice, NeitherSaysSo) {
   const Pythons p;
   const std::string path = p.empty.string() + ":" + p.plain.string();
