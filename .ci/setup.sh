@@ -20,7 +20,7 @@ cd "$root"
 packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev libopencv-dev libbox2d-dev libosmesa6-dev libyaml-cpp-dev
-  libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   python3 python3-matplotlib
   # Its sample photographs (public domain / CC0, credited in assets/README.md) are the texture_file of some
   # objects in scenarios/, by absolute path under /usr/lib/python3/dist-packages/skimage/data/.

@@ -50,7 +50,7 @@ CoSimSource::CoSimSource(std::string name, const std::string& scenario_path, boo
   scenario_->s.route.localisation = core::robot::Localisation::kDeadReckoning;
   scenario_->s.run.outputs = {};
   scenario_->s.run.outputs.map_png = false;
-  scenario_->s.run.outputs.events = false;
+  scenario_->s.run.outputs.events = sim::scenario::EventSelection::none();
 }
 
 CoSimSource::~CoSimSource() = default;

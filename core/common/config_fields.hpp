@@ -16,6 +16,7 @@
 // mapping, a dotted key) and base(b) for the fields of a base class (at the same level).
 #include <algorithm>
 #include <array>
+#include <concepts>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -89,6 +90,15 @@ std::string enum_choices() {
   }
   return out;
 }
+
+// A setting with a text form of its own (a set of names, say): T::parse(text, out) sets `out` or says what was
+// expected, text() is the form that parses back to the same value, T::accepted() what the key tables list.
+template <class T>
+concept TextSetting = requires(const T& t, std::string_view text, T& out) {
+  { t.text() } -> std::convertible_to<std::string>;
+  { T::parse(text, out) } -> std::same_as<std::optional<std::string>>;
+  { T::accepted() } -> std::convertible_to<std::string>;
+};
 
 // A type with a field list.
 template <class C>

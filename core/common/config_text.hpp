@@ -28,6 +28,10 @@ template <NamedEnum E>
 std::string to_text(E v) {
   return enum_name(v);
 }
+template <TextSetting T>
+std::string to_text(const T& v) {
+  return v.text();
+}
 
 // Each parses `text` into `out` and checks `f.range`; on failure returns what was expected ("a number in
 // [0.1, 30], got 'x'") and leaves `out` untouched.
@@ -47,6 +51,10 @@ std::optional<std::string> from_text(std::string_view text, const Field&, E& out
     return std::nullopt;
   }
   return "expected " + enum_choices<E>() + ", got '" + std::string(text) + "'";
+}
+template <TextSetting T>
+std::optional<std::string> from_text(std::string_view text, const Field&, T& out) {
+  return T::parse(text, out);
 }
 
 // Sets the setting named `key` (dotted below sections, as in the replay meta rows) of `config` from `text`:

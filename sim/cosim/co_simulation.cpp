@@ -16,6 +16,7 @@
 namespace smartobj::sim::cosim {
 
 using core::common::Time;
+using Category = scenario::EventCategory;
 
 scenario::Scenario resolve(scenario::Scenario s, const RunConfig& options) {
   if (options.seed) s.run.seed = *options.seed;
@@ -67,17 +68,21 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
   void on_range_observation(const core::slam::RangeObservation& obs) override {
     recorder.slam_input(obs);
     scoring.record_measurement(obs.mote_id, rig.robot_mote.position());
-    recorder.events().add(now(), "range_observation", {{"mote", obs.mote_id}, {"rssi_dbm", obs.rssi_dbm}});
+    if (recorder.events().wants(Category::kSlam))
+      recorder.events().add(now(), Category::kSlam, "range_observation", {{"mote", obs.mote_id}, {"rssi_dbm", obs.rssi_dbm}});
   }
 
   void on_mote_discovered(const core::robot::DiscoveredMote& m) override {
-    recorder.events().add(now(), "mote_discovered", {{"mote", m.id}, {"name", m.name}, {"blocks", m.block_count}});
+    if (recorder.events().wants(Category::kDiscovery))
+      recorder.events().add(now(), Category::kDiscovery, "mote_discovered",
+                            {{"mote", m.id}, {"name", m.name}, {"blocks", m.block_count}});
   }
 
   void on_mission_event(const core::robot::MissionEvent& e) override {
     using Type = core::robot::MissionEventType;
     const std::string type = core::robot::to_string(e.type);
-    recorder.events().add(now(), "mission_" + type, {{"mote", e.mote_id}, {"detail", e.detail}});
+    if (recorder.events().wants(Category::kMission))
+      recorder.events().add(now(), Category::kMission, "mission_" + type, {{"mote", e.mote_id}, {"detail", e.detail}});
     if (e.type == Type::kExplored || e.type == Type::kLabelled)
       snapshots.take(type + (e.mote_id ? "_mote" + std::to_string(e.mote_id) : ""));
     if (e.type == Type::kComplete) scoring.mission_complete(now());
@@ -107,7 +112,8 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
     const Time end = Time::from_seconds(scenario.run.duration_s);
     const Time step = Time::from_seconds(scenario.run.physics_step_s);
     kernel::Simulator& sim = rig.sim;
-    recorder.events().add(now(), "run_start", {{"scenario", scenario.name}, {"seed", scenario.run.seed}});
+    if (recorder.events().wants(Category::kRun))
+      recorder.events().add(now(), Category::kRun, "run_start", {{"scenario", scenario.name}, {"seed", scenario.run.seed}});
     sim.schedule_periodic(step, step, [this] { on_physics_step(); });
     // Odometry is published after the physics step of the same instant (FIFO at equal times).
     sim.schedule_periodic(step, period_of_rate(scenario.run.odometry_rate_hz), [this] { rig.odometry.publish(now()); });
@@ -115,9 +121,12 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
     rig.start_core();
     sim.run_until(end, [this] { return rig.finished(); });
     on_sample();
-    nlohmann::ordered_json end_fields{{"route_finished", rig.explorer().driver().follower().finished()}};
-    if (rig.mission) end_fields["mission_done"] = rig.mission->done();
-    recorder.events().add(now(), "run_end", std::move(end_fields));
+    if (recorder.events().wants(Category::kRun)) {
+      nlohmann::ordered_json end_fields{{"route_finished", rig.explorer().driver().follower().finished()}};
+      if (rig.mission) end_fields["mission_done"] = rig.mission->done();
+      recorder.events().add(now(), Category::kRun, "run_end", end_fields);
+    }
+    recorder.events().finish();
     output::RunRecord& record = recorder.record();
     scoring.write_metrics(record.metrics, rig, recorder);
     record.map = snapshots.current_map();

@@ -5,7 +5,8 @@
 namespace smartobj::sim::cosim {
 
 void log_radio_event(output::EventLog& log, const radio::RadioEvent& e) {
-  if (!log.enabled()) return;
+  constexpr auto kRadio = scenario::EventCategory::kRadio;
+  if (!log.wants(kRadio)) return;
   nlohmann::ordered_json f;
   f["frame"] = e.frame_id;
   f["src"] = e.source;
@@ -16,21 +17,21 @@ void log_radio_event(output::EventLog& log, const radio::RadioEvent& e) {
       f["bytes"] = e.payload_bytes;
       f["tx_dbm"] = e.tx_power_dbm;
       f["airtime_us"] = e.airtime.count_ns() / 1000;
-      log.add(e.time, "radio_tx", std::move(f));
+      log.add(e.time, kRadio, "radio_tx", std::move(f));
       break;
     case radio::RadioEventKind::kReception:
       f["rx"] = e.receiver;
       f["power_dbm"] = e.power_dbm;
       f["sinr_db"] = e.sinr_db;
       f["rssi_register"] = e.rssi_register;
-      log.add(e.time, "radio_rx", std::move(f));
+      log.add(e.time, kRadio, "radio_rx", std::move(f));
       break;
     case radio::RadioEventKind::kLoss:
       f["rx"] = e.receiver;
       f["reason"] = std::string(radio::to_string(e.reason));
       f["power_dbm"] = e.power_dbm;
       f["sinr_db"] = e.sinr_db;
-      log.add(e.time, "radio_loss", std::move(f));
+      log.add(e.time, kRadio, "radio_loss", std::move(f));
       break;
   }
 }

@@ -1,6 +1,10 @@
 #include "sim/cosim/run_recorder.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
+#include <filesystem>
 #include <sstream>
 
 #include "core/slam/mote_table.hpp"
@@ -8,10 +12,21 @@
 
 namespace smartobj::sim::cosim {
 
+using Category = scenario::EventCategory;
+
+namespace {
+// Outside the run directory, which does not exist yet: write_run() moves the file in.
+std::filesystem::path staging_file_for_events() {
+  static std::atomic<int> counter{0};
+  return std::filesystem::temp_directory_path() /
+         ("smartobj-events-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+}
+}  // namespace
+
 RunRecorder::RunRecorder(const scenario::Scenario& s, std::string program_version) : scenario_(s) {
   record_.scenario = &s;
   record_.program_version = std::move(program_version);
-  record_.events = output::EventLog(s.run.outputs.events);
+  record_.events = output::EventLog(s.run.outputs.events, s.run.outputs.events_compression, staging_file_for_events());
   for (const auto& o : s.objects)
     if (o.is_smart()) replay_.truth_motes[*o.mote_id] = {o.pose.x, o.pose.y};
 }
@@ -27,16 +42,22 @@ void RunRecorder::sample(core::common::Time now, const core::common::Pose2D& tru
   // follower's counts, the skips first: a skip gives up the target the follower had (with
   // max_stalls_per_waypoint 1 a reach can come first; the indices are then swapped).
   const std::size_t route_length = std::max<std::size_t>(route_size, 1);
+  const bool logged = record_.events.wants(Category::kRobot);
   for (; waypoints_skipped_ < follower.skipped(); ++waypoints_skipped_, ++next_index_)
-    record_.events.add(now, "waypoint_skipped", {{"index", next_index_ % route_length}, {"lap", follower.laps()}});
+    if (logged)
+      record_.events.add(now, Category::kRobot, "waypoint_skipped",
+                         {{"index", next_index_ % route_length}, {"lap", follower.laps()}});
   for (; waypoints_reached_ < follower.reached(); ++waypoints_reached_, ++next_index_)
-    record_.events.add(now, "waypoint_reached", {{"index", next_index_ % route_length}, {"lap", follower.laps()}});
+    if (logged)
+      record_.events.add(now, Category::kRobot, "waypoint_reached",
+                         {{"index", next_index_ % route_length}, {"lap", follower.laps()}});
 }
 
 void RunRecorder::count_contacts(core::common::Time now, std::uint64_t contact_count, const core::common::Pose2D& pose) {
   if (contact_count == contacts_seen_) return;
   contacts_seen_ = contact_count;
-  record_.events.add(now, "collision", {{"x", pose.x}, {"y", pose.y}});
+  if (record_.events.wants(Category::kRobot))
+    record_.events.add(now, Category::kRobot, "collision", {{"x", pose.x}, {"y", pose.y}});
 }
 
 void RunRecorder::finish(const core::slam::RangeOnlySlam& slam) {

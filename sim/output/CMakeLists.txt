@@ -1,4 +1,5 @@
-# Run outputs (written through core/io): the JSON Lines event log, the map picture.
+# Run outputs (written through core/io): the JSON Lines event log (plain or gzip, zlib), the map picture.
 smartobj_module(sim_output
-  SOURCES event_log.cpp map_picture.cpp write_run.cpp
-  PUBLIC_LIBS smartobj::core_io smartobj::sim_scenario nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
+  SOURCES event_log.cpp file_writer.cpp map_picture.cpp write_run.cpp
+  PUBLIC_LIBS smartobj::core_io smartobj::sim_scenario nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs
+  PRIVATE_LIBS ZLIB::ZLIB)

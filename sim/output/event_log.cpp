@@ -1,16 +1,92 @@
 #include "sim/output/event_log.hpp"
 
+#include <cassert>
+#include <system_error>
+#include <utility>
+
 namespace smartobj::sim::output {
 
-void EventLog::add(core::common::Time time, const std::string& type, nlohmann::ordered_json fields) {
-  if (!enabled_) return;
-  nlohmann::ordered_json line;
-  line["t"] = time.seconds();
-  line["type"] = type;
-  for (auto& [key, value] : fields.items()) line[key] = std::move(value);
-  text_ += line.dump();
-  text_ += '\n';
+namespace {
+// Big enough that the file is written in a few dozen pieces for a mission's 50 MB, small beside a run's memory.
+constexpr std::size_t kBufferBytes = 1 << 20;
+}  // namespace
+
+EventLog::EventLog(scenario::EventSelection selection, scenario::EventCompression compression,
+                   std::filesystem::path file)
+    : selection_(selection), compression_(compression) {
+  if (selection_.empty()) return;
+  writer_ = std::make_unique<FileWriter>(file, compression);
+  file_ = std::move(file);
+  buffer_.reserve(kBufferBytes + 4096);
+}
+
+EventLog::~EventLog() { discard(); }
+
+EventLog::EventLog(EventLog&& other) noexcept
+    : selection_(other.selection_),
+      compression_(other.compression_),
+      writer_(std::move(other.writer_)),
+      file_(std::exchange(other.file_, std::nullopt)),
+      buffer_(std::move(other.buffer_)),
+      count_(other.count_) {}
+
+EventLog& EventLog::operator=(EventLog&& other) noexcept {
+  if (this == &other) return *this;
+  discard();
+  selection_ = other.selection_;
+  compression_ = other.compression_;
+  writer_ = std::move(other.writer_);
+  file_ = std::exchange(other.file_, std::nullopt);
+  buffer_ = std::move(other.buffer_);
+  count_ = other.count_;
+  return *this;
+}
+
+void EventLog::discard() {
+  writer_.reset();
+  if (file_) {
+    std::error_code ec;  // gone already when the run directory took it
+    std::filesystem::remove(*file_, ec);
+  }
+  file_.reset();
+}
+
+void EventLog::add(core::common::Time time, scenario::EventCategory category, std::string_view type,
+                   const nlohmann::ordered_json& fields) {
+  if (!wants(category)) return;
+  assert(writer_ && "add() after finish()");
+  assert(fields.is_object() && !fields.contains("t") && !fields.contains("type"));
+  buffer_ += "{\"t\":";
+  buffer_ += nlohmann::ordered_json(time.seconds()).dump();
+  buffer_ += ",\"type\":\"";
+  buffer_ += type;  // the types are identifiers of this program's own: nothing to escape
+  buffer_ += '"';
+  if (!fields.empty()) {
+    const std::string rest = fields.dump();
+    buffer_ += ',';
+    buffer_.append(rest, 1, std::string::npos);  // without its '{'
+  } else {
+    buffer_ += '}';
+  }
+  buffer_ += '\n';
   ++count_;
+  if (buffer_.size() >= kBufferBytes) flush();
+}
+
+void EventLog::flush() {
+  writer_->write(buffer_);
+  buffer_.clear();
+}
+
+void EventLog::finish() {
+  if (!writer_) return;
+  flush();
+  writer_->close();
+  writer_.reset();
+}
+
+std::string EventLog::file_name() const {
+  return compression_ == scenario::EventCompression::kGzip ? "events.jsonl.gz" : "events.jsonl";
 }
 
 }  // namespace smartobj::sim::output

@@ -1,26 +1,56 @@
 #pragma once
-// The run's event log (JSON Lines): one object per event, fields in insertion order, time first.
+// The run's event log (JSON Lines, sim/output/EVENTS.md): one object per event, "t" (seconds) and "type" first,
+// then its fields in insertion order. Only the categories the scenario selects are logged, and a caller asks
+// wants() before it builds an event's fields, so an event not logged costs a bit test. The lines go to a file
+// as the run goes, through a buffer (the radio's packets alone are 40+ MB for a mission): the file is a
+// staging file outside the run directory, which takes it in when the run is written (write_run()).
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
 #include "core/common/time.hpp"
+#include "sim/output/file_writer.hpp"
+#include "sim/scenario/event_selection.hpp"
 
 namespace smartobj::sim::output {
 
 class EventLog {
  public:
-  explicit EventLog(bool enabled = true) : enabled_(enabled) {}
-  // `fields` is an object; "t" (seconds) and "type" are put first.
-  void add(core::common::Time time, const std::string& type, nlohmann::ordered_json fields = nlohmann::ordered_json::object());
-  bool enabled() const { return enabled_; }
-  std::size_t size() const { return count_; }
-  const std::string& text() const { return text_; }
+  EventLog() = default;  // logs nothing and has no file
+  // Logs `selection` into `file` (created now, gzip-compressed if asked); nothing and no file when the
+  // selection is empty. The file is removed with the log unless it was moved away before.
+  EventLog(scenario::EventSelection selection, scenario::EventCompression compression, std::filesystem::path file);
+  ~EventLog();
+  EventLog(EventLog&& other) noexcept;
+  EventLog& operator=(EventLog&& other) noexcept;
+
+  bool wants(scenario::EventCategory category) const { return selection_.has(category); }
+  // One line, unless `category` is not logged.
+  void add(core::common::Time time, scenario::EventCategory category, std::string_view type,
+           const nlohmann::ordered_json& fields = nlohmann::ordered_json::object());
+  // Writes the last lines and closes the file: it is complete from then on. No add() after it.
+  void finish();
+
+  std::size_t size() const { return count_; }  // lines logged
+  // The log's file, if it has one, and the name it takes in a run directory.
+  const std::optional<std::filesystem::path>& file() const { return file_; }
+  std::string file_name() const;
 
  private:
-  bool enabled_;
+  void flush();
+  void discard();
+
+  scenario::EventSelection selection_ = scenario::EventSelection::none();
+  scenario::EventCompression compression_ = scenario::EventCompression::kNone;
+  std::unique_ptr<FileWriter> writer_;
+  std::optional<std::filesystem::path> file_;
+  std::string buffer_;
   std::size_t count_ = 0;
-  std::string text_;
 };
 
 }  // namespace smartobj::sim::output

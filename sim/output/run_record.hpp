@@ -20,7 +20,7 @@ struct RunRecord {
   std::string program_version;
   core::io::Trajectory truth;
   core::io::Trajectory odometry;
-  EventLog events;
+  EventLog events;  // finished: its file (if any) is complete, outside any run directory until write_run()
   nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
   MapContent map;                               // paths, motes, particle clouds (scenario filled in by the writer)
   std::map<std::string, std::string> extra_files;  // name -> content (CSV tables, logs, PNGs), deterministic
@@ -30,8 +30,8 @@ struct RunRecord {
   double wall_time_s = 0.0;
 };
 
-// Writes the run directory atomically: scenario.yaml, truth.tum, odometry.tum, events.jsonl,
-// metrics.json, timing.json, map.png and the extra files.
+// Writes the run directory atomically: scenario.yaml, truth.tum, odometry.tum, metrics.json, timing.json,
+// map.png and the extra files; the event log's file and the staged files are moved in.
 void write_run(const RunRecord& record, const std::string& out_dir);
 
 }  // namespace smartobj::sim::output

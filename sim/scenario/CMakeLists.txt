@@ -1,6 +1,6 @@
 # Scenario files: YAML -> validated, typed Scenario (errors name file:line:column).
 smartobj_module(sim_scenario
-  SOURCES map_reader.cpp field_yaml.cpp parse_helpers.cpp parse_world.cpp parse_objects.cpp
+  SOURCES map_reader.cpp field_yaml.cpp event_selection.cpp parse_helpers.cpp parse_world.cpp parse_objects.cpp
           parse_robot.cpp parse_run.cpp parse_radio.cpp parse_slam.cpp parse_camera.cpp parse_mission.cpp check_consistency.cpp load_scenario.cpp
           expand_generator.cpp
           write_scenario.cpp schema_doc.cpp

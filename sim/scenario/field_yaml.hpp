@@ -38,6 +38,26 @@ class YamlFieldReader {
       throw ScenarioError(map_.location_of(f.key), map_.path_of(f.key) + ": expected " + core::config::enum_choices<E>() +
                                                        ", got '" + text + "'");
   }
+  // A text setting as a scalar, or as a sequence of scalars read as their comma-separated list (an item that
+  // does not parse on its own is the error's location).
+  template <core::config::TextSetting T>
+  void field(T& v, const core::config::Field& f) {
+    const YAML::Node node = map_.child(f.key);
+    if (!node) return;
+    const std::string what = map_.path_of(f.key);
+    std::string text;
+    if (node.IsSequence()) {
+      for (const auto& item : node) {
+        const std::string one = to_string(item, what, map_.file());
+        T probe = v;
+        if (const auto error = T::parse(one, probe)) fail_at(item, map_.file(), what + ": " + *error);
+        text += (text.empty() ? "" : ",") + one;
+      }
+    } else {
+      text = to_string(node, what, map_.file());
+    }
+    if (const auto error = T::parse(text, v)) throw ScenarioError(map_.location_of(f.key), what + ": " + *error);
+  }
   template <core::config::Configurable C>
   void section(const char* key, C& sub) {
     const YAML::Node node = map_.child(key);
@@ -79,6 +99,10 @@ class YamlFieldWriter {
   template <core::config::NamedEnum E>
   void field(const E& v, const core::config::Field& f) {
     out_ << YAML::Key << f.key << YAML::Value << core::config::enum_name(v);
+  }
+  template <core::config::TextSetting T>
+  void field(const T& v, const core::config::Field& f) {
+    out_ << YAML::Key << f.key << YAML::Value << v.text();
   }
   template <core::config::Configurable C>
   void section(const char* key, const C& sub) {

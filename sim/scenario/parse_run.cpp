@@ -25,10 +25,7 @@ void parse_run(const YAML::Node& node, const ParseContext& ctx, Run& r) {
   if (const YAML::Node o = map.child("outputs")) {
     MapReader out(o, "run.outputs", ctx.file);
     r.outputs.where = out.location();
-    r.outputs.map_png = out.boolean("map_png", r.outputs.map_png);
-    r.outputs.events = out.boolean("events", r.outputs.events);
-    r.outputs.frames = out.boolean("frames", r.outputs.frames);
-    r.outputs.video = out.boolean("video", r.outputs.video);
+    read_fields(out, r.outputs);
     out.finish();
   }
   map.finish();

@@ -18,6 +18,7 @@
 #include "sim/camera/camera_config.hpp"
 #include "sim/camera/scene.hpp"
 #include "sim/radio/radio_config.hpp"
+#include "sim/scenario/event_selection.hpp"
 #include "sim/scenario/source_location.hpp"
 
 namespace smartobj::sim::scenario {
@@ -125,12 +126,24 @@ struct Route : core::robot::WaypointFollowerConfig {
   }
 };
 
+// The run directory's optional files (README.md's "A run directory").
 struct Outputs {
   bool map_png = true;
-  bool events = true;
+  EventSelection events = EventSelection::standard();
+  EventCompression events_compression = EventCompression::kNone;
   bool frames = false;  // PNG dump of camera frames
   bool video = false;   // camera.mp4 (or .avi) of every frame the mission's camera took
   SourceLocation where;  // of run.outputs, for errors found later
+
+  static constexpr const char* kDefinedIn = "sim/scenario/scenario.hpp";
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    v.field(c.map_png, {"map_png", "", {}, "map.png: the floor plan with the paths and the map"});
+    v.field(c.events, {"events", "", {}, "what events.jsonl logs (sim/output/EVENTS.md); `none`: no file"});
+    v.field(c.events_compression, {"events_compression", "", {}, "gzip: the log is written as events.jsonl.gz"});
+    v.field(c.frames, {"frames", "", {}, "frames/: every camera frame the mission took, as PNG"});
+    v.field(c.video, {"video", "", {}, "camera.mp4 (or .avi): every camera frame the mission took"});
+  }
 };
 
 struct Run {

@@ -35,6 +35,7 @@ std::string table(const std::string& section, const C& defaults) {
     std::string accepted = range_text(f, is_integral_setting<T>);
     if constexpr (std::is_same_v<T, bool>) accepted = "true, false";
     if constexpr (core::config::NamedEnum<T>) accepted = core::config::enum_choices<T>();
+    if constexpr (core::config::TextSetting<T>) accepted = T::accepted();
     out += "| `" + section + key + "` | " + shown + " | " + unit + " | " + accepted + " | " + f.doc + " | [" +
            defined_in + "](../" + defined_in + ") |\n";
   });
@@ -49,10 +50,12 @@ std::string scenario_keys_markdown() {
   const core::robot::DiscoveryConfig discovery;
   const Slam slam;
   const Mission mission;
+  const Outputs outputs;
   out += "\n### `route:` (besides `waypoints`)\n\n" + table("route.", route);
   out += "\n### `discovery:`\n\n" + table("discovery.", discovery);
   out += "\n### `slam:`\n\n" + table("slam.", slam);
   out += "\n### `mission:`\n\n" + table("mission.", mission);
+  out += "\n### `run.outputs:`\n\n" + table("run.outputs.", outputs);
   const generator::GeneratorConfig generator;
   out += "\n### `generator:`\n\n" + table("generator.", generator);
   return out + "\n";

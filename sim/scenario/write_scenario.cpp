@@ -192,10 +192,7 @@ void write_run(YAML::Emitter& out, const Run& r, std::uint64_t seed) {
   kv(out, "controller_rate_hz", r.controller_rate_hz);
   out << YAML::Key << "seed" << YAML::Value << std::to_string(seed);
   out << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap;
-  kv(out, "map_png", r.outputs.map_png);
-  kv(out, "events", r.outputs.events);
-  kv(out, "frames", r.outputs.frames);
-  kv(out, "video", r.outputs.video);
+  write_fields(out, r.outputs);
   out << YAML::EndMap;
   out << YAML::EndMap;
 }

@@ -65,6 +65,29 @@ TEST(Cli, RunWritesTheRunDirectoryAndABadScenarioWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// run.outputs.events from the command line: a category alone logs only its types (and the resolved scenario
+// says so); a misspelt one is an invalid scenario that lists the valid names.
+TEST(Cli, SetSelectsTheEventCategoriesAndRefusesAnUnknownOne) {
+  const fs::path out = fs::temp_directory_path() / "smartobj-cli-events";
+  fs::remove_all(out);
+  const Result r = smartobj("run scenarios/office.yaml --duration 3 --set run.outputs.events=radio --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream lines(smartobj::test::slurp(out / "events.jsonl"));
+  int radio = 0;
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_EQ(line.find(",\"type\":\"radio_"), line.find(',')) << line;
+    ++radio;
+  }
+  EXPECT_GT(radio, 10);
+  EXPECT_NE(smartobj::test::slurp(out / "scenario.yaml").find("\n    events: radio\n"), std::string::npos);
+  fs::remove_all(out);
+  const Result bad = smartobj("run scenarios/office.yaml --duration 3 --set run.outputs.events=radios --out " + out.string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("got 'radios' (did you mean 'radio'?)"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("'none', 'default', 'all'"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 
 namespace {

@@ -67,11 +67,13 @@ namespace {
 // The radio stack's acceptance, on the office: every mote answers HELLO, its packets become range observations,
 // and losses are logged with their reason.
 TEST(CoSimulation, OfficeRunDiscoversEveryMoteAndLogsRangesAndLossesWithReasons) {
-  const scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
+  scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
+  s.run.outputs.events = scenario::EventSelection::all();
   CoSimulation cosim(s, {1, 60.0, "smartobj test"});
   const output::RunRecord r = cosim.run();
   EXPECT_EQ(r.metrics.at("discovery").at("motes_discovered").get<int>(), 8);
-  const std::string& log = r.events.text();
+  ASSERT_TRUE(r.events.file());
+  const std::string log = smartobj::test::slurp(*r.events.file());
   std::size_t discovered = 0, ranges = 0, losses_with_reason = 0;
   for (std::size_t at = 0; (at = log.find("\"type\":\"mote_discovered\"", at)) != std::string::npos; ++at) ++discovered;
   for (std::size_t at = 0; (at = log.find("\"type\":\"range_observation\"", at)) != std::string::npos; ++at) ++ranges;

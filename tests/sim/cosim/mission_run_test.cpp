@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 using smartobj::test::slurp;
 
 fs::path run_small(const scenario::Scenario& s, const std::string& tag) {
+  EXPECT_TRUE(s.run.outputs.events.has(scenario::EventCategory::kMission)) << "these tests read the mission's events";
   CoSimulation cosim(s, {1, std::nullopt, "smartobj test"});
   const output::RunRecord record = cosim.run();
   const fs::path out = fs::temp_directory_path() / ("smartobj-mission-test-" + tag);

@@ -130,7 +130,7 @@ TEST(LoadScenario, ExplicitValuesOverrideDefaults) {
   EXPECT_EQ(s.run.physics_step_s, 0.005);
   EXPECT_FALSE(s.run.outputs.map_png);
   EXPECT_FALSE(s.run.outputs.frames);
-  EXPECT_FALSE(s.run.outputs.events);
+  EXPECT_TRUE(s.run.outputs.events.empty());
 }
 
 TEST(LoadScenario, TextureVariantDefaultsToTheDesignAndIsReadForObjectsAndFurniture) {

@@ -1,0 +1,64 @@
+// A file written in pieces reads back as the bytes given, plain or through gzip, and the gzip bytes depend on
+// the content only (no name or time in the header), as a run's outputs must.
+#include "sim/output/file_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/gunzip.hpp"
+#include "tests/support/slurp.hpp"
+
+namespace smartobj::sim::output {
+namespace {
+
+namespace fs = std::filesystem;
+using scenario::EventCompression;
+
+// Lines of varied length and more than one zlib chunk in all, written in uneven pieces.
+std::string sample_text() {
+  std::string text;
+  for (int i = 0; i < 20000; ++i) text += "{\"t\":" + std::to_string(i * 0.01) + ",\"n\":" + std::to_string(i * i % 9973) + "}\n";
+  return text;
+}
+
+void write_in_pieces(const fs::path& path, EventCompression compression, const std::string& text) {
+  FileWriter w(path, compression);
+  for (std::size_t at = 0, piece = 1; at < text.size(); at += piece, piece = piece * 7 % 100003 + 1)
+    w.write(std::string_view(text).substr(at, piece));
+  w.close();
+}
+
+TEST(FileWriter, PlainAndGzipReadBackAsTheBytesWritten) {
+  const std::string text = sample_text();
+  const fs::path plain = fs::temp_directory_path() / "smartobj-file-writer-plain";
+  const fs::path gz = fs::temp_directory_path() / "smartobj-file-writer.gz";
+  write_in_pieces(plain, EventCompression::kNone, text);
+  write_in_pieces(gz, EventCompression::kGzip, text);
+  EXPECT_EQ(test::slurp(plain), text);
+  EXPECT_EQ(test::gunzip(gz), text);
+  EXPECT_LT(fs::file_size(gz), text.size() / 3);
+  const std::string first = test::slurp(gz);
+  write_in_pieces(gz, EventCompression::kGzip, text);
+  EXPECT_EQ(test::slurp(gz), first) << "the same content gives the same gzip bytes";
+  fs::remove(plain);
+  fs::remove(gz);
+}
+
+TEST(FileWriter, AnEmptyGzipFileIsAValidStream) {
+  const fs::path gz = fs::temp_directory_path() / "smartobj-file-writer-empty.gz";
+  write_in_pieces(gz, EventCompression::kGzip, "");
+  EXPECT_GT(fs::file_size(gz), 0u);
+  EXPECT_EQ(test::gunzip(gz), "");
+  fs::remove(gz);
+}
+
+TEST(FileWriter, AFileThatCannotBeCreatedIsNamed) {
+  try {
+    FileWriter w("/nonexistent-folder/events.jsonl", EventCompression::kNone);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-folder/events.jsonl"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace smartobj::sim::output

@@ -1,0 +1,8 @@
+world:
+  bounds: {min: [0, 0], max: [10, 8]}
+robot:
+  start: {x: 1, y: 1}
+run:
+  duration_s: 60
+  outputs:
+    events: [mission, radios]
