@@ -22,6 +22,8 @@ function(smartobj_module name)
   add_library(smartobj::${name} ALIAS ${name})
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                             $<INSTALL_INTERFACE:${SMARTOBJ_INSTALL_INCLUDEDIR}>)
+  # The headers use C++20 (concepts, <span>): a project that links a module compiles as C++20 too.
+  target_compile_features(${name} PUBLIC cxx_std_20)
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS}
                         PRIVATE $<BUILD_INTERFACE:smartobj_warnings> ${ARG_PRIVATE_LIBS})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)

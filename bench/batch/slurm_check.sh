@@ -30,7 +30,7 @@ BATCH_ARGS=(--duration "$DURATION" --vary radio.channel.shadowing_sigma_db=2,6)
 skip() { echo "SKIP: $*"; exit "$SKIP"; }
 fail() { echo "FAIL: $*"; exit 1; }
 
-for tool in munged slurmctld slurmd sbatch squeue scontrol; do
+for tool in munged slurmctld slurmd sbatch squeue scontrol sinfo; do
   command -v "$tool" >/dev/null || skip "$tool not found (Debian: apt-get install -y slurm-wlm munge)"
 done
 [[ $(id -u) == 0 ]] || skip "must run as root (the daemons run as root with SlurmUser=root)"

@@ -49,7 +49,7 @@ std::optional<std::string> integer_from_text(std::string_view text, const Field&
 // Bounds in the stream's default format (6 significant digits): they are round numbers. Whole bounds are
 // printed whole, so an integer's range reads exactly.
 static std::string bound(double v) {
-  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  if (v == std::floor(v) && std::abs(v) < 1e16) return std::to_string(static_cast<long long>(v));
   std::ostringstream os;
   os << v;
   return os.str();

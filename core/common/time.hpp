@@ -19,7 +19,7 @@ class Time {
   static constexpr Time ms(std::int64_t v) { return Time(v * 1'000'000); }
   static constexpr Time s(std::int64_t v) { return Time(v * 1'000'000'000); }
   // Rounds to the nearest nanosecond; the only place a double becomes a time. NaN and values beyond the
-  // int64 count (about 292 years) throw: rounding them is undefined and once gave a 0 s run.
+  // int64 count (about 292 years) throw: rounding them is undefined behaviour (llround overflows).
   static Time from_seconds(double seconds) {
     if (!(std::fabs(seconds) < kMaxSeconds)) throw std::out_of_range("time of " + std::to_string(seconds) + " s is not representable");
     return Time(static_cast<std::int64_t>(std::llround(seconds * 1e9)));

@@ -7,3 +7,4 @@ add_library(smartobj::core_ports ALIAS core_ports)
 target_include_directories(core_ports INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                 $<INSTALL_INTERFACE:${SMARTOBJ_INSTALL_INCLUDEDIR}>)
 target_link_libraries(core_ports INTERFACE smartobj::core_common)
+target_compile_features(core_ports INTERFACE cxx_std_20)

@@ -11,6 +11,8 @@
 #include <variant>
 #include <vector>
 
+#include "core/common/utf8.hpp"
+
 namespace smartobj::core::protocol {
 
 // TinyOS Active Message types of the protocol.
@@ -29,6 +31,9 @@ inline constexpr std::size_t kMaxFragmentsPerBlock = 7;
 inline constexpr std::size_t kDefaultFragmentDataBytes = kDefaultPayloadBytes - kSidBytes;  // 26
 inline constexpr std::size_t kMaxBlockBytes = kMaxFragmentsPerBlock * kDefaultFragmentDataBytes;  // 182
 inline constexpr std::size_t kMaxNameBytes = 16;
+
+// The name a mote replies with: its object's name cut to kMaxNameBytes at a character boundary.
+inline std::string hello_name(std::string_view object_name) { return common::utf8_prefix(object_name, kMaxNameBytes); }
 
 struct Hello {
   std::uint16_t sequence = 0;

@@ -40,11 +40,11 @@ std::string on_path(const std::string& name, const char* path) {
 PythonChoice choose_python(const char* smartobj_python, const char* path, const PythonCheck& can_draw) {
   if (smartobj_python && *smartobj_python) {
     // A bare name (python3.11) is looked up on PATH, as the shell would.
-    const std::string chosen = std::string(smartobj_python).find('/') == std::string::npos
-                                   ? on_path(smartobj_python, path)
-                                   : std::string(smartobj_python);
+    const bool bare = std::string(smartobj_python).find('/') == std::string::npos;
+    const std::string chosen = bare ? on_path(smartobj_python, path) : std::string(smartobj_python);
     if (!chosen.empty() && executable_file(chosen)) return {chosen, ""};
-    return {"", std::string("SMARTOBJ_PYTHON=") + smartobj_python + " is not an executable file"};
+    return {"", std::string("SMARTOBJ_PYTHON=") + smartobj_python +
+                    (bare ? " is not found on PATH" : " is not an executable file")};
   }
   const std::vector<std::string> found = all_on_path("python3", path);
   for (const std::string& python : found)

@@ -3,6 +3,7 @@
 // (the paper's robot camera: 640 x 480, 90 degree horizontal field of view).
 #include <cstdint>
 
+#include "core/common/config_fields.hpp"
 #include "core/common/pose2d.hpp"
 #include "core/common/time.hpp"
 #include "core/ports/camera.hpp"
@@ -24,6 +25,9 @@ struct SensorConfig {
   double reference_exposure_ms = 8.0;
   bool noise = true;             // off only for geometry tests
 };
+
+// The exposure times a scenario and `render --exposure-ms` accept: a frame's, not a time-lapse's.
+inline constexpr core::config::Range kExposureRangeMs = core::config::Range::between(0.01, 1000.0);
 
 // Trades exposure time (motion blur) against gain (noise) when the light is dim.
 struct ExposurePolicy {

@@ -9,7 +9,6 @@
 
 #include <opencv2/core.hpp>
 
-#include "core/common/utf8.hpp"
 #include "core/mote/mote_config.hpp"
 #include "core/protocol/messages.hpp"
 #include "core/vision/cloud_block.hpp"
@@ -66,7 +65,7 @@ int run_cloud(const CloudArgs& args) {
     const cosim::StoredBlocks built = cosim::build_descriptor_blocks(*solid, cosim::camera_config(*s), settings);
     core::mote::MoteConfig mote;
     mote.id = 1;
-    mote.name = core::common::utf8_prefix(args.object, core::protocol::kMaxNameBytes);
+    mote.name = core::protocol::hello_name(args.object);
     std::size_t bytes = 0;
     mote.blocks = built.blocks;
     for (const auto& b : mote.blocks) bytes += b.bytes.size();

@@ -11,7 +11,7 @@
 #include "sim/cli/option_checks.hpp"
 #include "sim/generator/generate_scenario.hpp"
 #include "sim/scenario/load_scenario.hpp"
-#include "sim/textures/texture_catalog.hpp"
+#include "sim/cli/scenario_loading.hpp"
 
 namespace smartobj::sim::cli {
 
@@ -79,9 +79,7 @@ int run_generate(GenerateArgs& args) {
     return kExitUsage;
   }
   try {
-    scenario::LoadConfig options;
-    options.known_textures = textures::builtin_texture_names();
-    scenario::load_scenario_from_string(text, args.out, options);
+    scenario::load_scenario_from_string(text, args.out, load_options());
   } catch (const std::exception& e) {
     std::cerr << "generate: internal error: the generated scenario does not load (nothing written): " << e.what() << "\n";
     return kExitRun;

@@ -18,7 +18,7 @@
 #include "sim/cli/exit_codes.hpp"
 #include "sim/cli/option_checks.hpp"
 #include "sim/cli/version.hpp"
-#include "sim/textures/texture_catalog.hpp"
+#include "sim/cli/scenario_loading.hpp"
 
 namespace smartobj::sim::cli {
 
@@ -48,12 +48,6 @@ struct WorkerArgs {
   std::optional<double> duration_s;
   std::vector<std::string> set;
 };
-
-scenario::LoadConfig load_options() {
-  scenario::LoadConfig o;
-  o.known_textures = textures::builtin_texture_names();
-  return o;
-}
 
 std::string read_all(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

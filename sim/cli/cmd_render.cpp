@@ -34,9 +34,8 @@ void add_render_command(CLI::App& app, CommandResult& result) {
       ->required()->delimiter(',')->expected(3)->check(number_in(core::config::Range::any()));
   cmd->add_option("--velocity", args->velocity, "Robot velocity during the exposure: v,omega (m/s, rad/s)")
       ->delimiter(',')->expected(2)->check(number_in(core::config::Range::any()));
-  // At most a second: a frame's exposure, not a time-lapse (the blur integrates sub-frames over it).
   cmd->add_option("--exposure-ms", args->exposure_ms, "Exposure time (default: the camera's exposure policy)")
-      ->check(number_in(core::config::Range::between(0.001, 1000.0)));
+      ->check(number_in(camera::kExposureRangeMs));
   cmd->add_option("--seed", args->seed, "Sensor-noise seed")->check(seed_value());
   cmd->add_option("--out", args->out, "Output PNG file")->required();
   cmd->callback([args, &result] {

@@ -25,7 +25,7 @@ std::string achieved(const nlohmann::ordered_json& m) {
   if (m.contains("mission") && m["mission"].is_object()) {
     const auto& mission = m["mission"];
     return std::to_string(count(mission, "correct")) + " of " + std::to_string(count(mission, "objects")) +
-           " objects recognised and labelled right, " + std::to_string(count(mission, "false_labels")) +
+           " objects recognised on their own motes, " + std::to_string(count(mission, "false_labels")) +
            (count(mission, "false_labels") == 1 ? " false label" : " false labels") + "; mean error by radio " + metres(mission.value("mean_coarse_error_m", nlohmann::ordered_json())) +
            ", by camera " + metres(mission.value("mean_refined_error_m", nlohmann::ordered_json()));
   }

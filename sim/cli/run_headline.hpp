@@ -1,6 +1,6 @@
 #pragma once
-// The one line `smartobj run` ends a run with: what the run achieved (objects found and labelled right,
-// or motes mapped), how far off its estimates are, and where its wall time went.
+// The one line `smartobj run` ends a run with: what the run achieved (objects recognised on their own motes,
+// metrics.json's `correct`, or motes mapped), how far off its estimates are, and where its wall time went.
 #include <string>
 
 #include "sim/output/run_record.hpp"

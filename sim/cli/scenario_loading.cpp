@@ -10,8 +10,6 @@
 
 namespace smartobj::sim::cli {
 
-namespace {
-
 scenario::LoadConfig load_options() {
   scenario::LoadConfig options;
   options.known_textures = textures::builtin_texture_names();
@@ -25,8 +23,6 @@ scenario::LoadConfig load_options() {
   };
   return options;
 }
-
-}  // namespace
 
 std::optional<scenario::Scenario> load_or_report(const std::string& path) {
   try {

@@ -6,9 +6,14 @@
 #include <vector>
 
 #include "sim/batch/variant.hpp"
+#include "sim/scenario/load_scenario.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace smartobj::sim::cli {
+
+// The loader's settings every subcommand uses: the built-in texture names, and texture files decoded as the
+// camera will decode them.
+scenario::LoadConfig load_options();
 
 std::optional<scenario::Scenario> load_or_report(const std::string& path);
 // The same with settings applied to the file's YAML text first (mc's mechanism, batch/load_variant.hpp);

@@ -118,8 +118,8 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
     std::vector<std::pair<std::string, camera::VideoCodec>> videos;
     if (frames && frames->video_codec()) videos.push_back({"camera video", *frames->video_codec()});
     if (animation && animation->video_codec()) videos.push_back({"map video", *animation->video_codec()});
-    if (const std::string notice = camera::codec_fallback_notice(videos); !notice.empty())
-      std::cerr << scenario.name << ": " << notice << "\n";
+    if (const std::string notice = camera::codec_fallback_notice(videos); !notice.empty() && options.progress)
+      *options.progress << scenario.name << ": " << notice << "\n";
   }
 
   output::RunRecord run() {

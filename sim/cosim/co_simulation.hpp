@@ -16,7 +16,8 @@ struct RunConfig {
   std::optional<std::uint64_t> seed;        // overrides run.seed
   std::optional<double> duration_s;         // overrides run.duration_s
   std::string program_version = "smartobj";
-  std::ostream* progress = nullptr;         // told about slow set-up work (descriptor clouds built); may be null
+  // Told about slow set-up work (descriptor clouds built) and a video codec fallback; may be null.
+  std::ostream* progress = nullptr;
 };
 
 // The scenario with the options applied: what actually runs, and what scenario.yaml records.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/protocol/messages.hpp"
 #include "sim/cosim/robot_setup.hpp"
 
 namespace smartobj::sim::cosim {
@@ -32,6 +33,8 @@ core::robot::MissionConfig mission_config(const scenario::Scenario& s) {
   c.camera_mount = {s.robot.camera_mount.x_m, s.robot.camera_mount.y_m, s.robot.camera_mount.yaw,
                     s.robot.camera_mount.pitch, s.robot.camera_mount.z_m};
   c.method = m.descriptors.method;
+  // The robot knows its targets by the names their motes reply with.
+  for (std::string& t : c.targets) t = core::protocol::hello_name(t);
   return c;
 }
 

@@ -1,6 +1,5 @@
 #include "sim/cosim/radio_setup.hpp"
 
-#include "core/common/utf8.hpp"
 #include "core/protocol/messages.hpp"
 
 namespace smartobj::sim::cosim {
@@ -27,7 +26,7 @@ std::vector<SmartObjectMote> add_object_motes(
     radio::RadioNode& node = medium.add_node(*o.mote_id, [at] { return at; });
     core::mote::MoteConfig config;
     config.id = *o.mote_id;
-    config.name = core::common::utf8_prefix(o.name, core::protocol::kMaxNameBytes);
+    config.name = core::protocol::hello_name(o.name);
     config.blocks = blocks_for(o);
     config.payload_bytes = s.radio.phy.payload_bytes;
     auto firmware = std::make_unique<core::mote::MoteFirmware>(

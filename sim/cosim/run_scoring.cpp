@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/protocol/messages.hpp"
 #include "sim/cosim/object_outcome.hpp"
 #include "sim/cosim/radio_report.hpp"
 #include "sim/cosim/run_recorder.hpp"
@@ -28,7 +29,7 @@ void RunScoring::add_outcomes(const core::robot::Mission& mission, const std::ve
     facts.discovered = mote != motes.end() && mote->second.replied;
     // The mission picks its targets by the name the mote replies with.
     const auto& targets = mission.config().targets;
-    const std::string& name = facts.discovered ? mote->second.name : object->name;
+    const std::string name = facts.discovered ? mote->second.name : core::protocol::hello_name(object->name);
     facts.targeted = targets.empty() || std::find(targets.begin(), targets.end(), name) != targets.end();
     facts.labelled = std::any_of(labels.begin(), labels.end(), [&](const auto& l) { return l.mote_id == id; });
     facts.correct = j["correct"].get<bool>();

@@ -7,6 +7,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "sim/output/picture_text.hpp"
+
 namespace smartobj::sim::output {
 
 namespace {
@@ -16,11 +18,6 @@ constexpr int kRightMargin = 12;
 constexpr int kAxisHeight = 40;    // tick labels and the axis title below the plot
 constexpr int kMinTickSpacingPx = 60;
 constexpr double kTickScale = 0.4;
-
-int text_width(const std::string& text, double scale) {
-  int baseline = 0;
-  return cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width;
-}
 
 std::string metres_text(double m) {
   char text[32];

@@ -14,12 +14,12 @@ constexpr double kCaptionScale = 0.5;
 constexpr double kSmallestCaptionScale = 0.3;
 constexpr int kCaptionPad = 6;
 
+}  // namespace
+
 int text_width(const std::string& text, double scale) {
   int baseline = 0;
   return cv::getTextSize(text, kFont, scale, 1, &baseline).width;
 }
-
-}  // namespace
 
 cv::Rect text_box(const std::string& text, cv::Point origin, double scale) {
   int baseline = 0;

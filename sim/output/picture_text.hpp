@@ -8,6 +8,9 @@
 
 namespace smartobj::sim::output {
 
+// How wide `text` is at `scale`, in the font of every picture's text, in pixels.
+int text_width(const std::string& text, double scale);
+
 // The box `text` covers when drawn with its baseline's left end at `origin` (descenders included).
 cv::Rect text_box(const std::string& text, cv::Point origin, double scale);
 

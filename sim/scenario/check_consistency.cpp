@@ -3,7 +3,9 @@
 #include <map>
 
 #include "core/common/did_you_mean.hpp"
+#include "core/protocol/messages.hpp"
 #include "sim/scenario/section_parsers.hpp"
+#include "sim/scenario/point_text.hpp"
 
 namespace smartobj::sim::scenario {
 
@@ -14,11 +16,6 @@ bool inside(const Bounds& b, const Point2D& p) {
   return p.x >= b.min.x - kSlack && p.x <= b.max.x + kSlack && p.y >= b.min.y - kSlack && p.y <= b.max.y + kSlack;
 }
 
-std::string xy(const Point2D& p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%g, %g)", p.x, p.y);
-  return buf;
-}
 
 }  // namespace
 
@@ -35,7 +32,7 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
       throw ScenarioError(w.where, message);
     }
     for (const Point2D& p : w.points)
-      if (!inside(s.bounds, p)) throw ScenarioError(w.where, what + ": point " + xy(p) + " is outside world.bounds");
+      if (!inside(s.bounds, p)) throw ScenarioError(w.where, what + ": point " + point_text(p) + " is outside world.bounds");
   }
   for (std::size_t i = 0; i < s.furniture.size(); ++i)
     if (!inside(s.bounds, {s.furniture[i].pose.x, s.furniture[i].pose.y}))
@@ -47,7 +44,7 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
     const SceneObject& o = s.objects[i];
     const std::string what = "objects[" + std::to_string(i) + "]";
     if (!inside(s.bounds, {o.pose.x, o.pose.y}))
-      throw ScenarioError(o.where, what + ": position " + xy({o.pose.x, o.pose.y}) + " is outside world.bounds");
+      throw ScenarioError(o.where, what + ": position " + point_text({o.pose.x, o.pose.y}) + " is outside world.bounds");
     if (auto [it, fresh] = names.emplace(o.name, i); !fresh)
       throw ScenarioError(o.where, what + ".name: '" + o.name + "' is already used by objects[" +
                                        std::to_string(it->second) + "]");
@@ -61,11 +58,11 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
   const Robot& r = s.robot;
   const Point2D start{r.start.x, r.start.y};
   const SourceLocation& robot_where = r.where;
-  if (!inside(s.bounds, start)) throw ScenarioError(robot_where, "robot.start: " + xy(start) + " is outside world.bounds");
+  if (!inside(s.bounds, start)) throw ScenarioError(robot_where, "robot.start: " + point_text(start) + " is outside world.bounds");
   for (std::size_t i = 0; i < s.route.waypoints.size(); ++i)
     if (!inside(s.bounds, s.route.waypoints[i]))
       throw ScenarioError(i < s.route.waypoint_where.size() ? s.route.waypoint_where[i] : s.route.where,
-                          "route.waypoints[" + std::to_string(i) + "]: " + xy(s.route.waypoints[i]) +
+                          "route.waypoints[" + std::to_string(i) + "]: " + point_text(s.route.waypoints[i]) +
                                              " is outside world.bounds");
   if (!s.route.waypoints.empty() && s.route.cruise_speed_mps > r.max_wheel_speed_mps)
     throw ScenarioError(s.route.where, "route.cruise_speed_mps: " + std::to_string(s.route.cruise_speed_mps) +
@@ -77,6 +74,16 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
     if (on && !s.mission)
       throw ScenarioError(s.run.outputs.where, std::string("run.outputs.") + key +
                                                    ": the camera runs only during a mission; add a mission: section");
+  // A mote replies with its object's name cut to a HELLO's bytes: two that share them are one to the robot.
+  for (std::size_t i = 0; i < s.objects.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (s.objects[i].is_smart() && s.objects[j].is_smart() &&
+          core::protocol::hello_name(s.objects[i].name) == core::protocol::hello_name(s.objects[j].name))
+        throw ScenarioError(s.objects[i].where,
+                            "objects[" + std::to_string(i) + "].name: '" + s.objects[i].name + "' and '" +
+                                s.objects[j].name + "' begin with the same " +
+                                std::to_string(core::protocol::kMaxNameBytes) +
+                                " bytes, the name a mote replies with; the robot could not tell them apart");
   if (s.mission) {
     std::vector<std::string> smart_names;
     for (const auto& o : s.objects)

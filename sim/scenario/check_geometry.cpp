@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "sim/scenario/footprint.hpp"
+#include "sim/scenario/point_text.hpp"
 #include "sim/scenario/section_parsers.hpp"
 
 namespace smartobj::sim::scenario {
@@ -16,12 +17,6 @@ namespace {
 // Objects may touch a wall, furniture or each other (a box against a wall); a centimetre into it is a mistake.
 constexpr double kTouchM = 0.01;
 constexpr double kHeightSlackM = 1e-9;
-
-std::string xy(double x, double y) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%g, %g)", x, y);
-  return buf;
-}
 
 std::string metres(double v) {
   char buf[32];
@@ -71,7 +66,7 @@ void check_objects(const Scenario& s, std::vector<ScenarioWarning>& warnings) {
 // As the physics checks it before the first step (sim/world/world.cpp), so validate refuses what run would.
 void check_robot_start(const Scenario& s) {
   const Footprint body = robot_footprint(s.robot);
-  const std::string at = "robot.start: " + xy(s.robot.start.x, s.robot.start.y);
+  const std::string at = "robot.start: " + point_text(s.robot.start.x, s.robot.start.y);
   for (const Footprint& side : boundary_footprints(s.bounds))
     if (overlap_depth(body, side) > 0.0) throw ScenarioError(s.robot.where, at + ": the robot's body reaches outside world.bounds");
   for (std::size_t w = 0; w < s.walls.size(); ++w)
@@ -91,7 +86,7 @@ void check_waypoints(const Scenario& s) {
     const Point2D& p = s.route.waypoints[k];
     const Footprint point = Footprint::circle(p, 0.0);
     const SourceLocation& where = k < s.route.waypoint_where.size() ? s.route.waypoint_where[k] : s.route.where;
-    const std::string at = "route.waypoints[" + std::to_string(k) + "]: " + xy(p.x, p.y) + " is inside ";
+    const std::string at = "route.waypoints[" + std::to_string(k) + "]: " + point_text(p.x, p.y) + " is inside ";
     for (std::size_t w = 0; w < s.walls.size(); ++w)
       for (const Footprint& segment : wall_footprints(s.walls[w]))
         if (overlap_depth(point, segment) > 0.0) throw ScenarioError(where, at + wall_name(w));

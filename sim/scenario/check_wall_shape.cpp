@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "sim/scenario/section_parsers.hpp"
+#include "sim/scenario/point_text.hpp"
 
 namespace smartobj::sim::scenario {
 
@@ -14,12 +15,6 @@ namespace {
 constexpr double kMinSegmentM = 1e-3;
 // Below this area (m^2), a polygon's points lie on one line.
 constexpr double kMinAreaM2 = 1e-6;
-
-std::string xy(const Point2D& p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%g, %g)", p.x, p.y);
-  return buf;
-}
 
 double cross(const Point2D& o, const Point2D& a, const Point2D& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -45,10 +40,10 @@ void check_wall_shape(const YAML::Node& points_node, const std::vector<Point2D>&
   const std::size_t n = p.size();
   for (std::size_t i = 1; i < n; ++i)
     if (std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y) < kMinSegmentM)
-      fail_at(points_node[i], file, what + index(i) + ": " + xy(p[i]) + " repeats the point before it (a segment needs a length)");
+      fail_at(points_node[i], file, what + index(i) + ": " + point_text(p[i]) + " repeats the point before it (a segment needs a length)");
   if (!closed) return;
   if (std::hypot(p[0].x - p[n - 1].x, p[0].y - p[n - 1].y) < kMinSegmentM)
-    fail_at(points_node[n - 1], file, what + index(n - 1) + ": " + xy(p[n - 1]) +
+    fail_at(points_node[n - 1], file, what + index(n - 1) + ": " + point_text(p[n - 1]) +
                                           " repeats the first point (a polygon closes itself: leave it out)");
   // Every pair of edges that do not share a corner (an outline folding back on itself meets one too); polygons
   // of walls have a handful of points.

@@ -14,7 +14,7 @@ struct Level {
   const char* name;
   EventSelection selection;
 };
-// `true` and `false` are what the key took before it named categories: the default level, and nothing.
+// `true` and `false` keep boolean files loading: the default level, and nothing.
 constexpr std::array<Level, 5> kLevels{{{"none", EventSelection::none()},
                                         {"default", EventSelection::standard()},
                                         {"all", EventSelection::all()},

@@ -21,9 +21,9 @@ void parse_camera(const YAML::Node& node, const ParseContext& ctx, camera::Camer
     if (mode == "auto") c.exposure.mode = camera::ExposurePolicy::Mode::kAuto;
     else if (mode == "fixed") c.exposure.mode = camera::ExposurePolicy::Mode::kFixed;
     else throw ScenarioError(ex.location_of("mode"), "camera.exposure.mode: expected 'auto' or 'fixed', got '" + mode + "'");
-    c.exposure.fixed_exposure_ms = ex.number("exposure_ms", c.exposure.fixed_exposure_ms, Range{0.01, 1000.0});
+    c.exposure.fixed_exposure_ms = ex.number("exposure_ms", c.exposure.fixed_exposure_ms, camera::kExposureRangeMs);
     c.exposure.fixed_gain = ex.number("gain", c.exposure.fixed_gain, Range{0.1, 64.0});
-    c.exposure.max_exposure_ms = ex.number("max_exposure_ms", c.exposure.max_exposure_ms, Range{0.01, 1000.0});
+    c.exposure.max_exposure_ms = ex.number("max_exposure_ms", c.exposure.max_exposure_ms, camera::kExposureRangeMs);
     c.exposure.max_gain = ex.number("max_gain", c.exposure.max_gain, Range{1.0, 64.0});
     ex.finish();
   }

@@ -2,8 +2,7 @@
 # namespaced targets, nothing else (tests/package/consume_installed.cmake builds and runs it).
 cmake_minimum_required(VERSION 3.25)
 project(smartobj_consumer LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# No C++ standard is set here: the targets ask for the one their headers need.
 
 # OFF: the core component only, which must configure and link with OpenCV hidden.
 option(CONSUMER_WITH_VISION "Use the vision component too" ON)

@@ -38,7 +38,7 @@ TEST(PythonChoice, ABareSmartobjPythonNameIsLookedUpOnPath) {
   const Pythons p;
   const std::string path = p.plain.string() + ":" + p.good.string();
   EXPECT_EQ(choose_python("python3", path.c_str()).path, (p.good / "python3").string());
-  EXPECT_EQ(choose_python("python9", path.c_str()).problem, "SMARTOBJ_PYTHON=python9 is not an executable file");
+  EXPECT_EQ(choose_python("python9", path.c_str()).problem, "SMARTOBJ_PYTHON=python9 is not found on PATH");
 }
 
 TEST(PythonChoice, ASmartobjPythonThatIsNotExecutableIsNamedNotSkipped) {

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/run_smartobj.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace {
 
@@ -323,7 +324,7 @@ TEST(Cli, RunQuietPrintsNothingVerboseSaysWhatStartsAndTheDefaultIsOneLine) {
   EXPECT_EQ(quiet.output, "");
   EXPECT_TRUE(fs::exists(out / "metrics.json"));
   const std::string line = stdout_of(args);
-  EXPECT_EQ(line.rfind("scenarios/mission_small.yaml: 0 of 2 objects recognised and labelled right, 0 false labels; "
+  EXPECT_EQ(line.rfind("scenarios/mission_small.yaml: 0 of 2 objects recognised on their own motes, 0 false labels; "
                        "mean error by radio ", 0),
             0u)
       << line;
@@ -378,14 +379,11 @@ TEST(Cli, RunsAScenarioWhoseObjectNameIsLongerThanAHelloAndNotAscii) {
   const std::string name = "{name: cereal_box,";
   ASSERT_NE(text.find(name), std::string::npos);
   text.replace(text.find(name), name.size(), "{name: Kaffeebecher_gr\xC3\xBCn,");
-  const fs::path dir = fs::temp_directory_path() / "smartobj-cli-utf8";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const smartobj::test::ScratchDir dir;
   std::ofstream(dir / "utf8.yaml") << text;
-  const Result r = smartobj("run " + (dir / "utf8.yaml").string() + " --duration 5 --quiet --out " + (dir / "run").string());
+  const Result r = smartobj("run " + (dir / "utf8.yaml") + " --duration 5 --quiet --out " + (dir / "run"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(smartobj::test::slurp(dir / "run" / "metrics.json").find("Kaffeebecher_gr\xC3\xBCn"), std::string::npos);
-  fs::remove_all(dir);
+  EXPECT_NE(smartobj::test::slurp(dir.path() / "run" / "metrics.json").find("Kaffeebecher_gr\xC3\xBCn"), std::string::npos);
 }
 
 }  // namespace
@@ -394,35 +392,37 @@ namespace {
 
 // Numeric flags are checked like the settings they stand for, before anything runs (exit 1, usage).
 TEST(Cli, NumericFlagsOutsideTheirSettingsRangeOrNotFiniteAreUsageErrorsWithTheRange) {
+  const smartobj::test::ScratchDir dir;
+  const std::string png = dir / "x.png", cloud = dir / "c", generated = dir / "g.yaml", batch = dir / "mc";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"run scenarios/mission_small.yaml --duration 1e10", "--duration: expected a number in [0.001, 10000000], got 1e+10"},
       {"run scenarios/mission_small.yaml --duration 1e300", "--duration: expected a number in [0.001, 10000000], got 1e+300"},
       {"run scenarios/mission_small.yaml --duration nan", "--duration: expected a number in [0.001, 10000000], got 'nan'"},
-      {"run scenarios/mission_small.yaml --seed -1", "--seed: expected an integer in [0, 9e+15], got '-1'"},
+      {"run scenarios/mission_small.yaml --seed -1", "--seed: expected an integer in [0, 9000000000000000], got '-1'"},
       {"mc scenarios/mission_small.yaml --runs 1000000000", "--runs: expected an integer in [1, 1000000], got '1000000000'"},
       {"mc scenarios/mission_small.yaml --duration inf", "--duration: expected a number in [0.001, 10000000], got 'inf'"},
-      {"render scenarios/mission_small.yaml --pose nan,0,0 --out /tmp/x.png", "--pose: expected a number, got 'nan'"},
-      {"render scenarios/mission_small.yaml --pose 1,1,0 --velocity inf,0 --out /tmp/x.png", "--velocity: expected a number, got 'inf'"},
-      {"render scenarios/mission_small.yaml --pose 1,1,0 --exposure-ms 1e300 --out /tmp/x.png",
-       "--exposure-ms: expected a number in [0.001, 1000], got 1e+300"},
-      {"cloud scenarios/mission_small.yaml --object cereal_box --budget-bytes -1 --out /tmp/c",
+      {"render scenarios/mission_small.yaml --pose nan,0,0 --out " + png, "--pose: expected a number, got 'nan'"},
+      {"render scenarios/mission_small.yaml --pose 1,1,0 --velocity inf,0 --out " + png, "--velocity: expected a number, got 'inf'"},
+      {"render scenarios/mission_small.yaml --pose 1,1,0 --exposure-ms 1e300 --out " + png,
+       "--exposure-ms: expected a number in [0.01, 1000], got 1e+300"},
+      {"cloud scenarios/mission_small.yaml --object cereal_box --budget-bytes -1 --out " + cloud,
        "--budget-bytes: expected an integer in [1024, 1048576], got '-1'"},
-      {"cloud scenarios/mission_small.yaml --object cereal_box --budget-bytes 1 --out /tmp/c",
+      {"cloud scenarios/mission_small.yaml --object cereal_box --budget-bytes 1 --out " + cloud,
        "--budget-bytes: expected an integer in [1024, 1048576], got '1'"},
-      {"generate --seed -3 --out /tmp/g.yaml", "--seed: expected an integer in [0, 9e+15], got '-3'"},
+      {"generate --seed -3 --out " + generated, "--seed: expected an integer in [0, 9000000000000000], got '-3'"},
   };
   for (const auto& [args, message] : cases) {
     const Result r = smartobj(args);
     EXPECT_EQ(r.exit_code, 1) << args;
     EXPECT_EQ(r.output.rfind(message + "\n", 0), 0u) << args << "\n" << r.output;
   }
-  const Result seeds = smartobj("mc scenarios/mission_small.yaml --runs 5 --seed-base 8999999999999999 --out /tmp/mc-x");
+  const Result seeds = smartobj("mc scenarios/mission_small.yaml --runs 5 --seed-base 8999999999999999 --out " + batch);
   EXPECT_EQ(seeds.exit_code, 1);
   EXPECT_EQ(seeds.output, "mc: error: --seed-base 8999999999999999 + 5 runs goes past the largest seed, 9000000000000000\n");
-  const Result big = smartobj("mc scenarios/mission_small.yaml --runs 1000000 --vary run.seed=1..20 --out /tmp/mc-x");
+  const Result big = smartobj("mc scenarios/mission_small.yaml --runs 1000000 --vary run.seed=1..20 --out " + batch);
   EXPECT_EQ(big.exit_code, 1);
   EXPECT_EQ(big.output, "mc: error: 20 variant(s) x 1000000 runs is more than 10000000 runs in one batch; give fewer seeds or variants\n");
-  EXPECT_FALSE(fs::exists("/tmp/mc-x"));
+  EXPECT_FALSE(fs::exists(batch));
 }
 
 }  // namespace

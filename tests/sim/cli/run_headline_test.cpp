@@ -19,7 +19,7 @@ TEST(RunHeadline, AMissionSaysObjectsLabelledRightFalseLabelsErrorsAndWhereTheWa
                                {{"objects", 8}, {"correct", 7}, {"false_labels", 1},
                                 {"mean_coarse_error_m", 0.4049}, {"mean_refined_error_m", 0.1}}}});
   EXPECT_EQ(run_headline(r, 0.46),
-            "7 of 8 objects recognised and labelled right, 1 false label; mean error by radio 0.40 m, by camera "
+            "7 of 8 objects recognised on their own motes, 1 false label; mean error by radio 0.40 m, by camera "
             "0.10 m; 338.2 s simulated in 14.0 s wall (set-up 2.0 s, simulation 11.5 s, writing 0.5 s)");
 }
 

@@ -36,7 +36,7 @@ const Expected kCases[] = {
     // Out of range.
     {"negative_wheel_base.yaml", 5, 17, "robot.wheel_base_m: expected a number in [0.05, 2], got -0.33"},
     {"physics_step_too_big.yaml", 7, 19, "run.physics_step_s: expected a number in [0.0001, 0.1], got 0.5"},
-    {"seed_negative.yaml", 6, 9, "run.seed: expected an integer in [0, 9e+15], got -7"},
+    {"seed_negative.yaml", 6, 9, "run.seed: expected an integer in [0, 9000000000000000], got -7"},
     {"map_video_period_zero.yaml", 7, 50, "run.outputs.map_video_period_s: expected a number in [0.1, 3600], got 0"},
     {"slam_negative_ambiguity_margin.yaml", 7, 23, "slam.particle_filter.ambiguity_margin: expected a number in [0, 1000], got -1"},
     {"slam_negative_rival_margin.yaml", 6, 17, "slam.rival_margin: expected a number in [0, 1000], got -2"},
@@ -67,6 +67,7 @@ const Expected kCases[] = {
     {"slam_renamed_key.yaml", 6, 3, "slam: unknown key 'particles' (it is now 'slam.particle_filter.particles')"},
     // Whole-scenario consistency.
     {"duplicate_mote_id.yaml", 5, 5, "objects[1].mote_id: 4 is already used by objects[0]"},
+    {"hello_names_collide.yaml", 8, 5, "objects[1].name: 'coffee_mug_kitchen_b' and 'coffee_mug_kitchen_a' begin with the same 16 bytes, the name a mote replies with"},
     {"duplicate_object_name.yaml", 5, 5, "objects[1].name: 'crate' is already used by objects[0]"},
     {"unknown_material.yaml", 4, 7, "world.walls[0].material: unknown material 'plasterboard'; define it under world.materials"},
     {"unknown_material_typo.yaml", 4, 7, "world.walls[0].material: unknown material 'drywal' (did you mean 'drywall'?)"},
