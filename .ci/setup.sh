@@ -17,15 +17,16 @@ esac
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
+# What the program needs to build and run scenarios/office.yaml: all that `run` installs.
 packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev libopencv-dev libbox2d-dev libosmesa6-dev libyaml-cpp-dev
-  libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
-  python3 python3-matplotlib
-  # Its sample photographs (public domain / CC0, credited in assets/README.md) are the texture_file of some
-  # objects in scenarios/, by absolute path under /usr/lib/python3/dist-packages/skimage/data/.
-  python3-skimage
+  libcli11-dev nlohmann-json3-dev zlib1g-dev
 )
+# The tests and benchmarks, the batch plots, and the photographs some scenarios wear (python3-skimage's sample
+# images, public domain / CC0, credited in assets/README.md, by absolute path under
+# /usr/lib/python3/dist-packages/skimage/data/): with scipy and matplotlib, most of a fresh machine's download.
+[[ "$mode" != run ]] && packages+=(libgtest-dev libgmock-dev libbenchmark-dev python3 python3-matplotlib python3-skimage)
 # libFuzzer is clang's; only the fuzz mode needs it.
 [[ "$mode" == fuzz ]] && packages+=(clang-14 libclang-rt-14-dev)
 
@@ -65,8 +66,12 @@ if [[ "$mode" == fuzz ]]; then
 fi
 
 build_dir=${SMARTOBJ_BUILD_DIR:-build/release}
-cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "${werror_flag[@]}" >/dev/null
-# `run` needs the program only; the tests and benchmarks (about half the build) are built by `test` and `build`.
+# `run` needs the program only; the tests and benchmarks (about half the build) are configured and built by
+# `test` and `build`. Each mode sets both options, so one build folder serves them all in any order.
+with_tests=ON
+[[ "$mode" == run ]] && with_tests=OFF
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "${werror_flag[@]}" \
+      -DSMARTOBJ_BUILD_TESTS=$with_tests -DSMARTOBJ_BUILD_BENCH=$with_tests >/dev/null
 targets=()
 [[ "$mode" == run ]] && targets=(--target smartobj)
 cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
