@@ -1,13 +1,13 @@
 // `smartobj validate` refuses what `smartobj run` would fail on, with the same message and its location, and
 // prints the warnings of a scenario that loads.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "tests/support/run_smartobj.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace {
 
@@ -20,15 +20,9 @@ using smartobj::test::smartobj;
 class TextureFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    // One folder per test and process: ctest runs the tests of this file side by side.
-    dir_ = fs::temp_directory_path() / ("smartobj-validate-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                                        "-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     std::ofstream(dir_ / "text.png") << "not an image\n";
     std::ofstream(dir_ / "empty.png");
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::string scenario(const std::string& texture_file) {
     const fs::path path = dir_ / "room.yaml";
@@ -48,7 +42,9 @@ class TextureFiles : public ::testing::Test {
     return v.output;
   }
 
-  fs::path dir_;
+  // One folder per test and process: ctest runs the tests of this file side by side.
+  const smartobj::test::ScratchDir scratch_;
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(TextureFiles, ATextFileNamedPngIsNotAnImage) {
