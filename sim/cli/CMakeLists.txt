@@ -1,5 +1,5 @@
 # The smartobj command-line program.
-add_executable(smartobj main.cpp cmd_run.cpp cmd_validate.cpp cmd_render.cpp cmd_replay.cpp cmd_cloud.cpp cmd_schema.cpp cmd_generate.cpp scenario_loading.cpp run_headline.cpp option_checks.cpp cmd_mc.cpp cmd_merge.cpp)
+add_executable(smartobj main.cpp cmd_run.cpp cmd_validate.cpp cmd_render.cpp cmd_replay.cpp cmd_cloud.cpp cmd_schema.cpp cmd_generate.cpp scenario_loading.cpp option_checks.cpp cmd_mc.cpp cmd_merge.cpp)
 # The commit the program was configured from, for --version and the resolved scenario's header; empty outside a
 # git checkout or without git. Read at configure time: re-run cmake after committing to refresh it.
 find_package(Git QUIET)

@@ -6,10 +6,10 @@
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
 #include "sim/cli/option_checks.hpp"
-#include "sim/cli/run_headline.hpp"
 #include "sim/cli/scenario_loading.hpp"
 #include "sim/cli/version.hpp"
 #include "sim/cosim/co_simulation.hpp"
+#include "sim/output/run_headline.hpp"
 
 namespace smartobj::sim::cli {
 
@@ -48,7 +48,7 @@ int run_one(const RunArgs& args, const std::vector<batch::Setting>& settings, co
     output::write_run(record, out);
     const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
     if (!args.quiet)
-      std::cout << path << ": " << run_headline(record, write_s) << "; outputs in "
+      std::cout << path << ": " << output::run_headline(record, write_s) << "; outputs in "
                 << std::filesystem::absolute(out).lexically_normal().string() << "\n";
     return kExitOk;
   } catch (const std::exception& e) {

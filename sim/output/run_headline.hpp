@@ -5,9 +5,9 @@
 
 #include "sim/output/run_record.hpp"
 
-namespace smartobj::sim::cli {
+namespace smartobj::sim::output {
 
 // `write_s`: the wall time spent writing the run directory.
 std::string run_headline(const output::RunRecord& record, double write_s);
 
-}  // namespace smartobj::sim::cli
+}  // namespace smartobj::sim::output

@@ -1,8 +1,8 @@
-#include "sim/cli/run_headline.hpp"
+#include "sim/output/run_headline.hpp"
 
 #include <gtest/gtest.h>
 
-namespace smartobj::sim::cli {
+namespace smartobj::sim::output {
 namespace {
 
 output::RunRecord record_with(nlohmann::ordered_json metrics) {
@@ -32,4 +32,4 @@ TEST(RunHeadline, ARunWithoutAMissionSaysMotesMappedAndNullErrorsAreNone) {
 }
 
 }  // namespace
-}  // namespace smartobj::sim::cli
+}  // namespace smartobj::sim::output

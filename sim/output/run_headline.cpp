@@ -1,8 +1,8 @@
-#include "sim/cli/run_headline.hpp"
+#include "sim/output/run_headline.hpp"
 
 #include <cstdio>
 
-namespace smartobj::sim::cli {
+namespace smartobj::sim::output {
 
 namespace {
 
@@ -44,4 +44,4 @@ std::string run_headline(const output::RunRecord& record, double write_s) {
          format("writing %.1f s)", write_s);
 }
 
-}  // namespace smartobj::sim::cli
+}  // namespace smartobj::sim::output
