@@ -7,6 +7,7 @@
 
 #include "core/ranging/calibration_table.hpp"
 #include "core/slam/mote_table.hpp"
+#include "core/slam/replay_assumptions.hpp"
 #include "core/slam/replay_meta.hpp"
 #include "core/slam/replay_run.hpp"
 #include "sim/cli/commands.hpp"
@@ -14,6 +15,7 @@
 #include "sim/cli/option_checks.hpp"
 #include "core/io/run_directory.hpp"
 #include "core/io/trajectory.hpp"
+#include "sim/output/trajectory_errors_json.hpp"
 
 namespace smartobj::sim::cli {
 
@@ -48,9 +50,11 @@ int run_replay_command(const ReplayArgs& args) {
   core::slam::ReplayLog log;
   core::slam::RangeOnlySlamConfig config;
   std::uint64_t seed = 1;
+  core::slam::ReplayAssumptions assumed;
   try {
     log = core::slam::read_replay_log_file(args.log);
     if (const auto given = core::slam::apply_replay_meta(log, config)) seed = *given;
+    assumed = core::slam::complete_replay_config(log, config);
   } catch (const core::slam::ReplayLogError& e) {
     // Its message starts with "<file>:<line>: ", as a scenario error's location does.
     std::cerr << "error: " << e.what() << "\n";
@@ -60,6 +64,10 @@ int run_replay_command(const ReplayArgs& args) {
     return kExitScenario;
   }
   if (args.seed) seed = *args.seed;
+  for (const std::string& line : core::slam::describe_assumptions(assumed, config)) {
+    if (line.starts_with("warning: ")) std::cerr << args.log << ": " << line << "\n";
+    else std::cout << args.log << ": " << line << "\n";
+  }
   try {
     const core::slam::ReplayResult result = core::slam::run_replay(log, config, seed);
     core::io::RunDirectory dir(args.out);
@@ -71,10 +79,15 @@ int run_replay_command(const ReplayArgs& args) {
     m["log"] = std::filesystem::path(args.log).filename().string();
     m["seed"] = seed;
     m["events"] = log.events.size();
+    m["bounds_m"] = {config.bounds.min_x, config.bounds.min_y, config.bounds.max_x, config.bounds.max_y};
+    m["bounds_inferred"] = assumed.bounds_inferred;
     m["motes"] = mote_metrics(log, result);
     if (!log.truth_poses.empty()) {
       const auto& t = log.truth_poses.back().pose;
       m["robot_final_error_m"] = std::hypot(result.final_pose.x - t.x, result.final_pose.y - t.y);
+      core::io::Trajectory truth;
+      for (const auto& p : log.truth_poses) truth.push_back({p.time, p.pose});
+      m["trajectory_errors"] = {{"slam", output::trajectory_errors_json(path, truth)}};
     }
     dir.write_text("metrics.json", m.dump(2) + "\n");
     dir.commit();

@@ -8,6 +8,7 @@
 #include "sim/cosim/radio_report.hpp"
 #include "sim/cosim/run_recorder.hpp"
 #include "sim/cosim/run_rig.hpp"
+#include "sim/output/trajectory_errors_json.hpp"
 
 namespace smartobj::sim::cosim {
 
@@ -74,6 +75,8 @@ void RunScoring::write_metrics(nlohmann::ordered_json& m, const RunRig& rig, con
   m["stall_retraces"] = driver.stall_recovery().retraces();
   m["events_dispatched"] = rig.sim.dispatched_count();
   m["slam"] = motes_.summary_json(explorer.slam(), truth);
+  m["trajectory_errors"] = {{"slam", output::trajectory_errors_json(recorder.slam_path(), recorder.record().truth)},
+                            {"odometry", output::trajectory_errors_json(recorder.record().odometry, recorder.record().truth)}};
   const auto bounds = motes_.slam_bounds(recorder.replay());
   m["motes"] = motes_.motes_json(explorer.slam(), bounds);
   m["radio"] = radio_metrics(rig.medium);

@@ -4,6 +4,7 @@
 #include "tests/support/slurp.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -195,6 +196,40 @@ TEST(Cli, ReplayRejectsAMisspelledMetaKeyNamingItsLineAndTheNearestKey) {
   EXPECT_NE(r.output.find(log.string() + ":3: meta sigma_dB: unknown key (did you mean 'sigma_db'?)"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A log that gives no environment box: the replay infers one from the data, says so, and records it; a
+// mote it has not mapped has no coordinates in motes.csv; the trajectory is scored against the truth.
+TEST(Cli, ReplayWithoutBoundsInfersThemWarnsAndScoresTheTrajectory) {
+  const fs::path log = fs::temp_directory_path() / "smartobj-unbounded-replay.csv";
+  const fs::path out = fs::temp_directory_path() / "smartobj-unbounded-replay-out";
+  fs::remove_all(out);
+  {
+    std::ofstream f(log);
+    f << "smartobj-replay,2\ntruth_pose,0,0,0,0\n";
+    for (int i = 1; i <= 50; ++i) {
+      const double x = 0.1 * i;
+      f << "odom," << i * 100000000LL << ",0.1,0\ntruth_pose," << i * 100000000LL << "," << x << ",0,0\n";
+      if (i % 5 == 0) f << "range," << i * 100000000LL << ",4," << std::hypot(30.0 - x, 25.0) << "\n";
+    }
+  }
+  const Result r = smartobj("replay " + log.string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: no meta bounds_m: the motes' box is inferred from the data as"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("map frame: origin at (0.00, 0.00) m, heading 0.000 rad, from the first truth_pose"),
+            std::string::npos) << r.output;
+  const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
+  EXPECT_TRUE(m["bounds_inferred"].get<bool>());
+  const auto box = m["bounds_m"];
+  EXPECT_LT(box[0].get<double>(), 0.0);
+  EXPECT_GT(box[3].get<double>(), 25.0) << "the only mote, 25 m from a straight path, must be inside the box";
+  EXPECT_NEAR(m["trajectory_errors"]["slam"]["ate"]["translation_m"]["max"].get<double>(), 0.0, 1e-3);
+  // Ten ranges along a straight line cannot place the mote: it is reported as not mapped, without coordinates.
+  const std::string motes = slurp(out / "motes.csv");
+  EXPECT_NE(motes.find("\n4,initialising,,,,,,,"), std::string::npos) << motes;
+  fs::remove_all(out);
+  fs::remove(log);
 }
 
 TEST(Cli, RenderWritesAFrameAndBlurNeedsMoreSubframes) {

@@ -1,0 +1,57 @@
+#include "core/slam/inferred_bounds.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace smartobj::core::slam {
+
+namespace {
+
+constexpr double kDriftMarginM = 1.0;
+constexpr double kShadowingSigmas = 3.0;
+
+struct Nearest {
+  double range_m;
+  double x, y;  // the dead-reckoned robot position it was measured at
+};
+
+}  // namespace
+
+std::optional<EnvironmentBounds> infer_bounds(const ReplayLog& log, const RangeOnlySlamConfig& config) {
+  double x = config.initial_pose.x, y = config.initial_pose.y, theta = config.initial_pose.theta;
+  double min_x = x, min_y = y, max_x = x, max_y = y;
+  bool any = false;
+  std::map<std::uint16_t, Nearest> nearest;
+  auto heard = [&](std::uint16_t id, double range_m) {
+    any = true;
+    const auto it = nearest.find(id);
+    if (it == nearest.end() || range_m < it->second.range_m) nearest[id] = {range_m, x, y};
+  };
+  for (const ReplayEvent& e : log.events) {
+    if (const auto* u = std::get_if<ports::OdometryIncrement>(&e)) {
+      // Midpoint integration, as the motion model does.
+      theta += u->delta_theta_rad / 2;
+      x += u->delta_distance_m * std::cos(theta);
+      y += u->delta_distance_m * std::sin(theta);
+      theta += u->delta_theta_rad / 2;
+      min_x = std::min(min_x, x), max_x = std::max(max_x, x);
+      min_y = std::min(min_y, y), max_y = std::max(max_y, y);
+      any = true;
+    } else if (const auto* o = std::get_if<RangeObservation>(&e)) {
+      heard(o->mote_id, config.path_loss.range_from_dbm(o->rssi_dbm));
+    } else if (const auto* r = std::get_if<RangeRecord>(&e)) {
+      heard(r->mote_id, r->range_m);
+    }
+  }
+  if (!any) return std::nullopt;
+  const double factor = std::exp(kShadowingSigmas * config.sigma_db * std::log(10.0) / (10.0 * config.path_loss.n_p));
+  for (const auto& [id, n] : nearest) {
+    const double reach = n.range_m * factor;
+    min_x = std::min(min_x, n.x - reach), max_x = std::max(max_x, n.x + reach);
+    min_y = std::min(min_y, n.y - reach), max_y = std::max(max_y, n.y + reach);
+  }
+  return EnvironmentBounds(min_x - kDriftMarginM, min_y - kDriftMarginM, max_x + kDriftMarginM, max_y + kDriftMarginM);
+}
+
+}  // namespace smartobj::core::slam
