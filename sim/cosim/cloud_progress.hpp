@@ -3,6 +3,7 @@
 // is done, then a total, so the wait of a first run, before its cache is filled, is visible and timed.
 #include <chrono>
 #include <cstddef>
+#include <mutex>
 #include <ostream>
 #include <string>
 
@@ -15,14 +16,16 @@ class CloudProgress {
   // `out` null: silent. `clouds`: how many the run needs (its smart objects, when it has a mission).
   CloudProgress(std::ostream* out, std::size_t clouds) : out_(out), clouds_(clouds) {}
 
-  // Times one cloud's fetch; reports it when it was built rather than read from the cache.
+  // Times one cloud's fetch; reports it when it was built rather than read from the cache. Safe to call from
+  // several threads at once (the clouds are fetched in parallel).
   template <class Fetch>
   StoredBlocks fetch(const std::string& object, Fetch&& get) {
     const auto start = std::chrono::steady_clock::now();
     StoredBlocks got = get();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
-    if (!got.from_cache) report_built(object, got, seconds);
+    if (!got.from_cache) report_built(object, got, seconds, start);
     return got;
   }
 
@@ -30,13 +33,16 @@ class CloudProgress {
   void finish() const;
 
  private:
-  void report_built(const std::string& object, const StoredBlocks& got, double seconds);
+  void report_built(const std::string& object, const StoredBlocks& got, double seconds,
+                    std::chrono::steady_clock::time_point start);
 
+  std::mutex mutex_;
   std::ostream* out_;
   std::size_t clouds_;
   std::size_t done_ = 0;
   std::size_t built_ = 0;
-  double built_seconds_ = 0.0;
+  // From the first built cloud's start to the last one's end: the wall time the builds took together.
+  std::chrono::steady_clock::time_point first_start_, last_end_;
   std::string cache_file_;
 };
 

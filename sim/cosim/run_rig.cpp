@@ -1,9 +1,12 @@
 #include "sim/cosim/run_rig.hpp"
 
 #include <functional>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "sim/cosim/cloud_prefetch.hpp"
 #include "sim/cosim/cloud_progress.hpp"
 #include "sim/cosim/descriptor_store.hpp"
 #include "sim/cosim/mission_setup.hpp"
@@ -14,20 +17,17 @@ namespace smartobj::sim::cosim {
 
 namespace {
 
-// The blocks every smart object's mote holds: none when no mission will ask for them.
+// The blocks every smart object's mote holds: none when no mission will ask for them. All clouds are fetched
+// at once (in parallel) on the first call.
 std::function<std::vector<core::mote::DescriptorBlock>(const scenario::SceneObject&)> blocks_source(
     const scenario::Scenario& s, const camera::Scene* scene, CloudProgress& progress) {
   if (!s.mission || !scene) return [](const scenario::SceneObject&) { return std::vector<core::mote::DescriptorBlock>{}; };
-  const camera::CameraConfig config = camera_config(s);
-  const auto settings = s.mission->descriptors;
-  const auto cache = default_cache_dir();
-  return [scene, config, settings, cache, &progress](const scenario::SceneObject& o) {
-    scenario::DescriptorConfig own = settings;
-    if (o.descriptor_method) own.method = *o.descriptor_method;
-    for (const auto& solid : scene->objects)
-      if (solid.name == o.name)
-        return progress.fetch(o.name, [&] { return descriptor_blocks(solid, config, own, cache); }).blocks;
-    throw std::logic_error("no scene solid for object " + o.name);
+  auto clouds = std::make_shared<std::optional<CloudsByObject>>();
+  return [&s, scene, clouds, &progress](const scenario::SceneObject& o) {
+    if (!*clouds) *clouds = fetch_clouds(s, *scene, camera_config(s), default_cache_dir(), progress);
+    const auto it = (*clouds)->find(o.name);
+    if (it == (*clouds)->end()) throw std::logic_error("no descriptor cloud for object " + o.name);
+    return it->second;
   };
 }
 
