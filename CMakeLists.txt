@@ -13,6 +13,10 @@ endif()
 option(SMARTOBJ_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(SMARTOBJ_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SMARTOBJ_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# Each library's sources compiled in batches of 8 (CMake's unity build): the heavy headers (OpenCV, Eigen, JSON,
+# the scenario) are parsed once a batch instead of once a file, which halves the build's CPU time. Tests and
+# benchmarks are compiled file by file either way. Turn it off for quicker rebuilds of a single edited file.
+option(SMARTOBJ_UNITY_BUILD "Compile the libraries and the program in batches (unity build)" ON)
 
 # Every dependency is a Debian 12 package found by find_package; none is vendored.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -26,7 +26,7 @@ function(smartobj_module name)
   target_compile_features(${name} PUBLIC cxx_std_20)
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS}
                         PRIVATE $<BUILD_INTERFACE:smartobj_warnings> ${ARG_PRIVATE_LIBS})
-  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD ${SMARTOBJ_UNITY_BUILD})
 endfunction()
 
 # smartobj_test(<name> SOURCES ... LIBS ...): one GoogleTest executable, tests discovered by ctest.

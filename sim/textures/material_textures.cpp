@@ -8,15 +8,14 @@
 namespace smartobj::sim::textures {
 namespace {
 
-constexpr int S = kMaterialTextureSize;
-cv::Scalar bgr(int r, int g, int b) { return cv::Scalar(b, g, r); }
-cv::Mat fill(const cv::Scalar& c) { return cv::Mat(S, S, CV_8UC3, c); }
+constexpr int kSize = kMaterialTextureSize;
+cv::Mat fill(const cv::Scalar& c) { return cv::Mat(kSize, kSize, CV_8UC3, c); }
 
 cv::Mat cardboard(Rng& rng) {
   cv::Mat m = fill(bgr(185, 145, 95));
   add_mottle(m, rng, 6, 0.08);
-  draw_scribbles(m, rng, {0, 0, S, S}, 40, 60, bgr(165, 125, 80));
-  draw_stripes(m, {0, S / 2 - 4, S, 8}, S, 8, bgr(200, 180, 130), false);  // packing tape
+  draw_scribbles(m, rng, {0, 0, kSize, kSize}, 40, 60, bgr(165, 125, 80));
+  draw_stripes(m, {0, kSize / 2 - 4, kSize, 8}, kSize, 8, bgr(200, 180, 130), false);  // packing tape
   add_grain(m, rng, 6.0);
   return m;
 }
@@ -25,9 +24,9 @@ cv::Mat wood(Rng& rng) {
   cv::Mat m = fill(bgr(150, 100, 55));
   // Grain: wavy darker lines along x.
   for (int i = 0; i < 28; ++i) {
-    const double y0 = rng.uniform(0.0, S), amp = rng.uniform(2.0, 8.0), freq = rng.uniform(0.01, 0.04);
+    const double y0 = rng.uniform(0.0, kSize), amp = rng.uniform(2.0, 8.0), freq = rng.uniform(0.01, 0.04);
     std::vector<cv::Point> line;
-    for (int x = 0; x <= S; x += 8)
+    for (int x = 0; x <= kSize; x += 8)
       line.emplace_back(x, static_cast<int>(std::lround(y0 + amp * std::sin(freq * x + i))));
     cv::polylines(m, line, false, bgr(115, 72, 38), 1 + static_cast<int>(rng.uniform_int(2)), cv::LINE_AA);
   }
@@ -46,8 +45,8 @@ cv::Mat plain_plastic(Rng& rng) {
 
 cv::Mat fabric(Rng& rng) {
   cv::Mat m = fill(bgr(90, 95, 120));
-  draw_stripes(m, {0, 0, S, S}, 4, 1, bgr(75, 80, 105), true);  // weave
-  draw_stripes(m, {0, 0, S, S}, 4, 1, bgr(105, 110, 135), false);
+  draw_stripes(m, {0, 0, kSize, kSize}, 4, 1, bgr(75, 80, 105), true);  // weave
+  draw_stripes(m, {0, 0, kSize, kSize}, 4, 1, bgr(105, 110, 135), false);
   add_mottle(m, rng, 5, 0.07);
   add_grain(m, rng, 5.0);
   return m;
@@ -55,15 +54,15 @@ cv::Mat fabric(Rng& rng) {
 
 cv::Mat paper_stack(Rng& rng) {
   cv::Mat m = fill(bgr(238, 236, 228));
-  for (int y = 2; y < S; y += 3 + static_cast<int>(rng.uniform_int(3)))  // sheet edges
-    cv::line(m, {0, y}, {S, y + static_cast<int>(rng.uniform_int(3)) - 1}, bgr(200, 198, 190), 1, cv::LINE_AA);
+  for (int y = 2; y < kSize; y += 3 + static_cast<int>(rng.uniform_int(3)))  // sheet edges
+    cv::line(m, {0, y}, {kSize, y + static_cast<int>(rng.uniform_int(3)) - 1}, bgr(200, 198, 190), 1, cv::LINE_AA);
   add_grain(m, rng, 3.0);
   return m;
 }
 
 cv::Mat metal(Rng& rng) {
   cv::Mat m = fill(bgr(165, 170, 175));
-  draw_scribbles(m, rng, {0, 0, S, S}, 300, 40, bgr(185, 190, 195));  // brushing
+  draw_scribbles(m, rng, {0, 0, kSize, kSize}, 300, 40, bgr(185, 190, 195));  // brushing
   add_mottle(m, rng, 3, 0.05);
   add_grain(m, rng, 3.0);
   return m;
@@ -78,20 +77,20 @@ cv::Mat floor_carpet(Rng& rng) {
 
 cv::Mat floor_wood(Rng& rng) {
   cv::Mat m = wood(rng);
-  for (int y = 0; y < S; y += S / 4) cv::line(m, {0, y}, {S, y}, bgr(70, 45, 25), 2);  // planks
+  for (int y = 0; y < kSize; y += kSize / 4) cv::line(m, {0, y}, {kSize, y}, bgr(70, 45, 25), 2);  // planks
   for (int r = 0; r < 4; ++r) {
-    const int x = static_cast<int>(rng.uniform_int(S));
-    cv::line(m, {x, r * S / 4}, {x, (r + 1) * S / 4}, bgr(70, 45, 25), 2);
+    const int x = static_cast<int>(rng.uniform_int(kSize));
+    cv::line(m, {x, r * kSize / 4}, {x, (r + 1) * kSize / 4}, bgr(70, 45, 25), 2);
   }
   return m;
 }
 
 cv::Mat floor_tiles(Rng& rng) {
   cv::Mat m = fill(bgr(200, 200, 195));
-  draw_checker(m, {0, 0, S, S}, S / 4, bgr(175, 172, 165), bgr(205, 203, 198));
+  draw_checker(m, {0, 0, kSize, kSize}, kSize / 4, bgr(175, 172, 165), bgr(205, 203, 198));
   add_mottle(m, rng, 8, 0.05);
-  draw_stripes(m, {0, 0, S, S}, S / 4, 2, bgr(120, 120, 115), true);  // grout
-  draw_stripes(m, {0, 0, S, S}, S / 4, 2, bgr(120, 120, 115), false);
+  draw_stripes(m, {0, 0, kSize, kSize}, kSize / 4, 2, bgr(120, 120, 115), true);  // grout
+  draw_stripes(m, {0, 0, kSize, kSize}, kSize / 4, 2, bgr(120, 120, 115), false);
   add_grain(m, rng, 3.0);
   return m;
 }
@@ -105,7 +104,7 @@ cv::Mat wall_paint(Rng& rng) {
 
 cv::Mat wall_brick(Rng& rng) {
   cv::Mat m = fill(bgr(200, 195, 185));  // mortar
-  const int bh = S / 8, bw = S / 4;
+  const int bh = kSize / 8, bw = kSize / 4;
   for (int r = 0; r < 8; ++r)
     for (int c = -1; c < 5; ++c) {
       const cv::Rect b(c * bw + (r % 2) * bw / 2 + 2, r * bh + 2, bw - 4, bh - 4);

@@ -11,7 +11,6 @@ namespace {
 constexpr int S = kSmartTextureSize;
 using Recipe = void (*)(cv::Mat&, Rng&, const Palette&);
 
-cv::Scalar bgr(int r, int g, int b) { return cv::Scalar(b, g, r); }
 
 void mug(cv::Mat& m, Rng& rng, const Palette& p) {
   draw_stripes(m, {0, 0, S, S}, 96, 18, p.primary, false);

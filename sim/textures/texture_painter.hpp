@@ -18,6 +18,9 @@ struct Palette {
   cv::Scalar ink;
 };
 
+// A colour given as people write it (red, green, blue) in OpenCV's BGR order.
+inline cv::Scalar bgr(int r, int g, int b) { return cv::Scalar(b, g, r); }
+
 cv::Scalar jitter(const cv::Scalar& c, Rng& rng, double amount);
 cv::Scalar pick(const Palette& p, Rng& rng);  // one of primary/secondary/accent/ink
 
