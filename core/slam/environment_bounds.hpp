@@ -14,6 +14,10 @@ struct ExcludedDisc {
   }
 };
 
+// The largest coordinate a box may have, in metres: 1,000 km, beyond any building or campus a robot maps, and
+// far below where doubles lose the centimetres the filter works in.
+inline constexpr double kMaxBoundsCoordinateM = 1e6;
+
 struct EnvironmentBounds {
   EnvironmentBounds() = default;
   EnvironmentBounds(double min_x_, double min_y_, double max_x_, double max_y_)

@@ -1,5 +1,6 @@
 #include "core/slam/replay_assumptions.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/common/config_text.hpp"
@@ -21,8 +22,17 @@ ReplayAssumptions complete_replay_config(const ReplayLog& log, RangeOnlySlamConf
   ReplayAssumptions a;
   if (!log.find_meta("bounds_m")) {
     a.bounds_inferred = true;
-    if (const auto inferred = infer_bounds(log, config)) config.bounds = *inferred;
-    else a.bounds_unknown = true;
+    if (const auto inferred = infer_bounds(log, config)) {
+      const auto& b = *inferred;
+      for (double v : {b.min_x, b.min_y, b.max_x, b.max_y})
+        if (std::abs(v) > kMaxBoundsCoordinateM)
+          throw ReplayLogError(log.source + ": the motes' box inferred from the data reaches " + format("%.3g", v) +
+                               " m, beyond the largest supported coordinate (" + format("%.0f", kMaxBoundsCoordinateM) +
+                               " m): give meta bounds_m");
+      config.bounds = b;
+    } else {
+      a.bounds_unknown = true;
+    }
   }
   if (log.find_meta("start_pose")) a.start = StartPoseSource::kLog;
   else a.start = log.truth_poses.empty() ? StartPoseSource::kOrigin : StartPoseSource::kFirstTruthPose;

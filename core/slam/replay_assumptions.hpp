@@ -25,6 +25,7 @@ struct ReplayAssumptions {
 };
 
 // After apply_replay_meta: fills config.bounds from the data when the log gives none, and says what was assumed.
+// Throws ReplayLogError when the inferred box is beyond kMaxBoundsCoordinateM (ranges of absurd length).
 ReplayAssumptions complete_replay_config(const ReplayLog& log, RangeOnlySlamConfig& config);
 
 // Lines for the user: the sensor model, the start pose, the settings; warnings (an inferred box) start "warning: ".

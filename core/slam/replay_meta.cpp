@@ -90,6 +90,10 @@ void apply_data(RangeOnlySlamConfig& config, const std::string& key, const std::
     const auto n = numbers(err, value, ',', "'min_x,min_y,max_x,max_y'");
     if (n.size() != 4 || !(n[2] > n[0]) || !(n[3] > n[1]))
       err.fail("expected 'min_x,min_y,max_x,max_y' with max > min, got '" + value + "'");
+    for (double v : n)
+      if (std::abs(v) > kMaxBoundsCoordinateM)
+        err.fail("a coordinate of " + shortest(v) + " m is beyond the largest supported, " +
+                 shortest(kMaxBoundsCoordinateM) + " m");
     config.bounds = {n[0], n[1], n[2], n[3]};
   } else if (key == "start_pose") {
     const auto p = numbers(err, value, ',', "'x,y,theta'");

@@ -57,6 +57,20 @@ TEST(InferredBounds, HoldEveryMoteOfTheLog) {
   EXPECT_TRUE(box->in_box(30, 20));
 }
 
+TEST(ReplayAssumptions, AnAbsurdRangeMakesTheInferredBoxAnErrorNotAHugePrior) {
+  ReplayLog log = l_shaped_log({{7, {10, 5}}});
+  log.source = "far.csv";
+  log.events.emplace_back(RangeRecord{Time::s(999), 9, 1e300});  // a mote heard only at an absurd range
+  RangeOnlySlamConfig config;
+  (void)apply_replay_meta(log, config);
+  try {
+    (void)complete_replay_config(log, config);
+    ADD_FAILURE() << "no error";
+  } catch (const ReplayLogError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("far.csv: the motes' box inferred from the data reaches", 0), 0u) << e.what();
+  }
+}
+
 TEST(InferredBounds, NeedSomethingToInferFrom) {
   ReplayLog empty;
   EXPECT_FALSE(infer_bounds(empty, RangeOnlySlamConfig{}));

@@ -88,6 +88,13 @@ TEST(ReplayMeta, AMalformedValueNamesItsKeyAndWhatWasExpected) {
   }
 }
 
+TEST(ReplayMeta, ABoxBeyondTheLargestSupportedCoordinateIsRefused) {
+  const std::string e = error_of(log_with({{"bounds_m", "-1e300,-1e300,1e300,1e300", 4}}));
+  EXPECT_NE(e.find("test.csv:4: meta bounds_m: a coordinate of -1e+300 m is beyond the largest supported, 1e+06 m"),
+            std::string::npos) << e;
+  EXPECT_EQ(error_of(log_with({{"bounds_m", "-5e5,-10,5e5,10", 4}})), "");
+}
+
 TEST(ReplayMeta, AKeyGivenTwiceIsAnError) {
   const std::string e = error_of(log_with({{"sigma_db", "4", 2}, {"sigma_db", "6", 5}}));
   EXPECT_NE(e.find("test.csv:5: meta sigma_db: duplicate key"), std::string::npos) << e;
