@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "sim/scenario/section_parsers.hpp"
 
@@ -62,7 +63,12 @@ Scenario load_text(const std::string& yaml, const std::string& file, const LoadC
   ParseContext ctx{file, std::filesystem::absolute(std::filesystem::path(file)).parent_path(), &options};
   YAML::Node root;
   try {
-    root = YAML::Load(yaml);
+    // One scenario per file: a second document (after '---') would otherwise be ignored without a word.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml);
+    if (documents.size() > 1)
+      throw ScenarioError({file, documents[1].Mark().line + 1, documents[1].Mark().column + 1},
+                          "a second YAML document: a scenario file holds one (remove the '---' and what follows)");
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::ParserException& e) {
     throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
   }

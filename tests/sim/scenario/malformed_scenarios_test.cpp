@@ -79,6 +79,8 @@ const Expected kCases[] = {
     {"missing_texture_file.yaml", 4, 76, "objects[0].texture_file: file not found: 'no_such_texture.png'"},
     {"invalid_yaml.yaml", 3, 1, "invalid YAML: end of map flow not found"},
     {"empty.yaml", 1, 1, "scenario: the file is empty"},
+    {"two_documents.yaml", 5, 1, "a second YAML document: a scenario file holds one (remove the '---' and what follows)"},
+    {"start_just_outside_bounds.yaml", 3, 16, "robot.start: (10.00001, 1) is outside world.bounds"},
     // Contradictory or malformed shapes.
     {"texture_and_texture_file.yaml", 4, 88, "objects[0]: give either 'texture' (a built-in name) or 'texture_file', not both"},
     {"texture_variant_with_file.yaml", 4, 119,
