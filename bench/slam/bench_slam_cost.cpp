@@ -1,8 +1,15 @@
 // Cost of the range-only SLAM filters: one EKF scalar update for 8..1024 motes (expected O(n^2):
 // the Joseph update touches the live n x n covariance once), one EKF prediction (O(n)), and one particle
 // filter update against the particle count (expected O(N)). Google Benchmark's Complexity() fits and
-// prints the growth rate.
+// prints the growth rate; for the EKF, the exponent between consecutive sizes is printed at the end.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <map>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -99,6 +106,46 @@ void BM_JoinedMoteEvidence(benchmark::State& state) {
 }
 BENCHMARK(BM_JoinedMoteEvidence)->ArgsProduct({{512, 2048, 8192}, {0, 1}});
 
+// The console report, then the growth exponent of each EKF benchmark between consecutive sizes:
+// log(t2 / t1) / log(n2 / n1) on the median CPU time of its repetitions, 2 for O(n^2).
+class ExponentReporter : public benchmark::ConsoleReporter {
+ public:
+  ExponentReporter() : ConsoleReporter(OO_Tabular) {}
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      const std::string& name = r.run_name.function_name;
+      if (r.run_type != Run::RT_Iteration || r.error_occurred || name.rfind("BM_Ekf", 0) != 0) continue;
+      times_[name][std::stod(r.run_name.args)].push_back(r.GetAdjustedCPUTime());
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    for (auto& [name, by_size] : times_) {
+      double n1 = 0.0, t1 = 0.0;
+      for (auto& [n, t] : by_size) {
+        std::sort(t.begin(), t.end());
+        const double median = t[t.size() / 2];
+        if (n1 > 0.0)
+          std::printf("%s %g -> %g motes: %.2fx the CPU time, exponent %.2f\n", name.c_str(), n1, n, median / t1,
+                      std::log(median / t1) / std::log(n / n1));
+        n1 = n;
+        t1 = median;
+      }
+    }
+  }
+
+ private:
+  std::map<std::string, std::map<double, std::vector<double>>> times_;
+};
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  ExponentReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -3,8 +3,57 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace smartobj::core::slam {
+
+namespace {
+
+// A covariance this large no longer fits in cache, and the update is bound by memory traffic: computing the
+// upper triangle and mirroring it (bit-identical, P being exactly symmetric) reads half the matrix, and the
+// mirrored half is written with streaming stores that skip reading it. In cache, the plain loop is faster.
+constexpr Eigen::Index kMirrorFrom = 1448;  // 16 MB of covariance
+constexpr Eigen::Index kTile = 32;          // a tile and its mirror stay in L1 while the mirror is written
+
+// Out of line: inlined, it changed the code of the small-map loop beside it (8 motes: 240 -> 300 ns).
+template <class Block>
+[[gnu::noinline]] void joseph_upper_mirrored(Block p, const Eigen::VectorXd& k, const Eigen::VectorXd& v, const Eigen::VectorXd& w) {
+  const Eigen::Index n = p.rows();
+  for (Eigen::Index c0 = 0; c0 < n; c0 += kTile) {
+    const Eigen::Index c1 = std::min(c0 + kTile, n);
+    for (Eigen::Index r0 = 0; r0 <= c0; r0 += kTile) {
+      const Eigen::Index r1 = std::min(r0 + kTile, n);
+      const bool diagonal = r0 == c0;
+      for (Eigen::Index c = c0; c < c1; ++c) {
+        const double kc = k(c), vc = v(c), wc = w(c);
+        for (Eigen::Index r = r0, end = diagonal ? c + 1 : r1; r < end; ++r) p(r, c) += w(r) * wc - (k(r) * vc + v(r) * kc);
+      }
+      for (Eigen::Index r = r0; r < r1; ++r) {
+        double* col = &p(0, r);
+        Eigen::Index c = diagonal ? r + 1 : c0;
+#if defined(__SSE2__)
+        if (!diagonal) {
+          if (reinterpret_cast<std::uintptr_t>(col + c) % 16 != 0) {
+            col[c] = p(r, c);
+            ++c;
+          }
+          for (; c + 1 < c1; c += 2) _mm_stream_pd(col + c, _mm_set_pd(p(r, c + 1), p(r, c)));
+        }
+#endif
+        for (; c < c1; ++c) col[c] = p(r, c);
+      }
+    }
+  }
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
+
+}  // namespace
 
 EkfSlam::EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& initial_cov, MotionNoise noise,
                  OdometryBiasPrior bias_prior, double shadowing_sigma_db)
@@ -177,9 +226,13 @@ UpdateOutcome EkfSlam::apply_scalar(const Eigen::VectorXd& v, double s, double i
   // Joseph form, scalar case: P <- P + w w^T - (k v^T + v k^T), w = sqrt(s) k. Entry (r, c) and (c, r)
   // are the same products summed in swapped order, so the result is bit-exactly symmetric.
   const Eigen::VectorXd w = std::sqrt(s) * k;
-  for (Eigen::Index c = 0; c < n; ++c) {
-    const double kc = k(c), vc = v(c), wc = w(c);
-    for (Eigen::Index r = 0; r < n; ++r) p(r, c) += w(r) * wc - (k(r) * vc + v(r) * kc);
+  if (n >= kMirrorFrom) {
+    joseph_upper_mirrored(p, k, v, w);
+  } else {
+    for (Eigen::Index c = 0; c < n; ++c) {
+      const double kc = k(c), vc = v(c), wc = w(c);
+      for (Eigen::Index r = 0; r < n; ++r) p(r, c) += w(r) * wc - (k(r) * vc + v(r) * kc);
+    }
   }
   out.applied = true;
   return out;
