@@ -23,7 +23,9 @@ constexpr std::size_t kBottomCompactAt = 256;
 
 constexpr std::uint64_t kMaxTime = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
 
-bool time_before(const QueueEntry& a, const QueueEntry& b) { return a.time_ns < b.time_ns; }
+// Function objects rather than function pointers, so the sort and the searches inline the comparison.
+constexpr auto kBefore = [](const QueueEntry& a, const QueueEntry& b) { return before(a, b); };
+constexpr auto kTimeBefore = [](const QueueEntry& a, const QueueEntry& b) { return a.time_ns < b.time_ns; };
 }  // namespace
 
 void LadderQueue::push(const QueueEntry& e) {
@@ -54,14 +56,14 @@ void LadderQueue::push(const QueueEntry& e) {
 
 void LadderQueue::insert_into_bottom(const QueueEntry& e) {
   const auto first = bottom_.begin() + static_cast<std::ptrdiff_t>(bottom_head_);
-  const auto pos = std::upper_bound(first, bottom_.end(), e, before);
+  const auto pos = std::upper_bound(first, bottom_.end(), e, kBefore);
   moves_ += static_cast<std::uint64_t>(bottom_.end() - pos);
   bottom_.insert(pos, e);
   if (bottom_.size() - bottom_head_ <= kBottomTailLimit) return;
   // Entries at the front's time never shift (a new entry cannot precede them: its time is >= now, which
   // is their time once the first of them ran), so only the tail after them is bounded.
   const auto lead_begin = bottom_.begin() + static_cast<std::ptrdiff_t>(bottom_head_);
-  const auto lead_end = std::upper_bound(lead_begin, bottom_.end(), *lead_begin, time_before);
+  const auto lead_end = std::upper_bound(lead_begin, bottom_.end(), *lead_begin, kTimeBefore);
   const auto tail = static_cast<std::size_t>(bottom_.end() - lead_end);
   if (tail <= kBottomTailLimit) return;
   // The bottom holds exactly the times below the finest rung's unconsumed range (or below the top).
@@ -135,7 +137,7 @@ bool LadderQueue::refill(std::int64_t end_ns) {
     // Copied, not swapped: both vectors keep their capacity, so steady state allocates nothing.
     bottom_.assign(bucket.begin(), bucket.end());
     bucket.clear();
-    std::sort(bottom_.begin(), bottom_.end(), before);
+    std::sort(bottom_.begin(), bottom_.end(), kBefore);
     moves_ += bottom_.size();
   }
 }

@@ -7,10 +7,11 @@
 namespace smartobj::sim::kernel {
 
 namespace {
-// step() prefetches the slot of the event after the one it dispatches (0 = the next one): that slot was
-// last touched when its event was scheduled, usually long ago, so with many pending events it would be a
-// cache miss; one callback's run is enough lead time, and a larger distance misses more batch starts.
-constexpr std::size_t kPrefetchAhead = 0;
+// step() prefetches the slot of the event this many places after the one it dispatches: that slot was last
+// touched when its event was scheduled, usually long ago, so with many pending events it is a miss to memory,
+// longer than one callback's run. Hold model (bench/kernel/README.md), 10^6 pending: 0 -> 199 ns an event,
+// 2 -> 170, 4 -> 167, 8 -> ~200 (more of each sorted batch's first events go unprefetched).
+constexpr std::size_t kPrefetchAhead = 4;
 }  // namespace
 
 std::uint32_t Simulator::allocate_slot() {
