@@ -162,5 +162,42 @@ TEST(EkfSlam, RemovingAMoteMarginalisesItOut) {
   EXPECT_EQ(ekf.mote_pose_cross_cov(12), cross);
 }
 
+// A map too large for the caches takes another path through the update (upper triangle, mirrored): its
+// covariance must be what the Joseph form gives entry by entry, to the bit, and stay exactly symmetric.
+TEST(EkfSlam, LargeMapUpdateIsTheJosephFormToTheBit) {
+  constexpr int kMotes = 760;  // 1523 states: past the size where the update mirrors its upper triangle
+  EkfSlam ekf({0, 0, 0}, Eigen::Matrix3d::Identity() * 1e-4, MotionNoise{});
+  common::Rng rng(5);
+  for (int i = 0; i < kMotes; ++i) {
+    ekf.add_mote(static_cast<std::uint16_t>(i), {rng.uniform(-50, 50), rng.uniform(-50, 50)},
+                 Eigen::Matrix2d::Identity() * 0.5);
+    ekf.predict({Time::ms(i), 0.01, 0.001});
+  }
+  const std::uint16_t id = 321;
+  const Eigen::Index j = 3 + 2 * id;  // robot x, y, theta, then two states per mote in the order added
+  ASSERT_EQ(ekf.mote_mean(id), ekf.mean().segment<2>(j));
+  const Eigen::MatrixXd p = ekf.covariance();
+  const auto pred = predict_db(ekf.robot_xy(), ekf.mote_mean(id), ranging::PathLossModel{});
+  const ScalarMeasurement m{0.5, 16.0, pred.d_robot, pred.d_mote};
+  ASSERT_TRUE(ekf.update(id, m, 0.0).applied);
+
+  // The update's own arithmetic, in its order: v = P H^T, s = H P H^T + R, k = v / s, w = sqrt(s) k.
+  const double hx = m.d_robot(0), hy = m.d_robot(1), hmx = m.d_mote(0), hmy = m.d_mote(1), ht = m.d_theta;
+  const Eigen::VectorXd v = p.col(0) * hx + p.col(1) * hy + p.col(j) * hmx + p.col(j + 1) * hmy;
+  const double s = hx * v(0) + hy * v(1) + ht * v(2) + hmx * v(j) + hmy * v(j + 1) + m.variance;
+  const Eigen::VectorXd k = v / s;
+  const Eigen::VectorXd w = std::sqrt(s) * k;
+  const Eigen::Ref<const Eigen::MatrixXd> after = ekf.covariance();
+  const Eigen::Index n = p.rows();
+  Eigen::Index mismatches = 0, asymmetric = 0;
+  for (Eigen::Index c = 0; c < n; ++c)
+    for (Eigen::Index r = 0; r < n; ++r) {
+      mismatches += after(r, c) != p(r, c) + (w(r) * w(c) - (k(r) * v(c) + v(r) * k(c))) ? 1 : 0;
+      asymmetric += after(r, c) != after(c, r) ? 1 : 0;
+    }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(asymmetric, 0);
+}
+
 }  // namespace
 }  // namespace smartobj::core::slam
