@@ -13,7 +13,10 @@ Explorer::Explorer(ExplorerConfig config, ports::Drive& drive, ports::Odometry& 
   if (config.steer_by_slam) driver_.steer_by([this] { return slam_.pose(); });
   odometry.set_handler([this](const ports::OdometryIncrement& inc) {
     driver_.on_odometry(inc);
-    slam_.predict(inc);
+    {
+      const common::WorkScope scope(meter_, common::CoreWork::kSlam);
+      slam_.predict(inc);
+    }
     relay_.on_odometry(inc);
   });
   discovery_.set_observer(&relay_);
@@ -21,7 +24,10 @@ Explorer::Explorer(ExplorerConfig config, ports::Drive& drive, ports::Odometry& 
 
 void Explorer::DiscoveryRelay::on_rssi(const RssiObservation& o) {
   const slam::RangeObservation obs{o.time, o.mote_id, o.rssi_dbm};
-  explorer.slam_.observe(obs);
+  {
+    const common::WorkScope scope(explorer.meter_, common::CoreWork::kSlam);
+    explorer.slam_.observe(obs);
+  }
   on_range_observation(obs);
 }
 

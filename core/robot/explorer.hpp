@@ -4,6 +4,7 @@
 // both dead reckoning and the SLAM prediction; every packet's RSSI becomes a SLAM update. The route is
 // steered by dead reckoning, or by the SLAM pose (ExplorerConfig::steer_by_slam).
 #include "core/common/rng.hpp"
+#include "core/common/work_meter.hpp"
 #include "core/ports/drive.hpp"
 #include "core/ports/odometry.hpp"
 #include "core/ports/radio.hpp"
@@ -36,6 +37,9 @@ class Explorer {
   // fixes, headings and exclusions included, discoveries, blocks and transfers. Discovery's RSSI readings
   // arrive as the range observations SLAM took from them. Null: reports nobody.
   void set_observer(RobotObserver* observer) { relay_.set_next(observer); }
+  // Told where SLAM's work begins and ends (the host's cost breakdown); null: nobody.
+  void set_work_meter(common::WorkMeter* meter) { meter_ = meter; }
+  common::WorkMeter* work_meter() const { return meter_; }
 
   const RouteDriver& driver() const { return driver_; }
   RouteDriver& driver() { return driver_; }
@@ -44,19 +48,31 @@ class Explorer {
   const slam::RangeOnlySlam& slam() const { return slam_; }
   // A camera fix into SLAM (RangeOnlySlam::observe_fix), then to the observer.
   bool observe_camera_fix(const slam::CameraFix& fix) {
-    const bool used = slam_.observe_fix(fix);
+    bool used = false;
+    {
+      const common::WorkScope scope(meter_, common::CoreWork::kSlam);
+      used = slam_.observe_fix(fix);
+    }
     relay_.on_camera_fix(fix);
     return used;
   }
   // A heading fix into SLAM (RangeOnlySlam::observe_heading), then to the observer.
   bool observe_heading_fix(const slam::HeadingFix& fix) {
-    const bool used = slam_.observe_heading(fix);
+    bool used = false;
+    {
+      const common::WorkScope scope(meter_, common::CoreWork::kSlam);
+      used = slam_.observe_heading(fix);
+    }
     relay_.on_heading_fix(fix);
     return used;
   }
   // A mote exclusion into SLAM (RangeOnlySlam::exclude), then to the observer.
   bool observe_exclusion(const slam::MoteExclusion& e) {
-    const bool used = slam_.exclude(e);
+    bool used = false;
+    {
+      const common::WorkScope scope(meter_, common::CoreWork::kSlam);
+      used = slam_.exclude(e);
+    }
     relay_.on_exclusion(e);
     return used;
   }
@@ -74,6 +90,7 @@ class Explorer {
   RouteDriver driver_;
   Discovery discovery_;
   slam::RangeOnlySlam slam_;
+  common::WorkMeter* meter_ = nullptr;
 };
 
 }  // namespace smartobj::core::robot

@@ -42,8 +42,11 @@ void Mission::read_compass(const ports::CameraFrame& frame) {
   }
   if (std::abs(track_.yaw_rate(frame.exposure_start, frame.exposure_end)) > config_.compass_max_yaw_rate) return;
   const CameraMount2D& m = config_.camera_mount;
-  const auto reading = vision::read_floor_compass(frame.image, frame.intrinsics, {m.x_m, m.y_m, m.z_m, m.yaw_rad, m.pitch_rad},
-                                                  config_.compass);
+  const auto reading = [&] {
+    const common::WorkScope scope(explorer_.work_meter(), common::CoreWork::kFloorCompass);
+    return vision::read_floor_compass(frame.image, frame.intrinsics, {m.x_m, m.y_m, m.z_m, m.yaw_rad, m.pitch_rad},
+                                      config_.compass);
+  }();
   if (!reading) return;
   // The grid gives the heading modulo 90 degrees: the value nearest the estimate at mid-exposure, carried to
   // the latest pose by the turn the track has seen since.
@@ -95,7 +98,16 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   const double yaw_rate = track_.yaw_rate(frame.exposure_start, frame.exposure_end);
   const vision::BlurPrior prior = vision::blur_prior_from_motion(frame.intrinsics, exposure_s, yaw_rate);
   const vision::FeatureExtractor& extractor = target_->extractor ? *target_->extractor : *extractor_;
-  const vision::Recognition r = target_->recogniser->recognise(frame, extractor, &prior);
+  // Extraction and matching apart (Recogniser::recognise(frame, ...) does both), so the host can time each.
+  common::WorkMeter* meter = explorer_.work_meter();
+  const vision::FeatureSet features = [&] {
+    const common::WorkScope scope(meter, common::CoreWork::kFeatureExtraction);
+    return extractor.extract(frame.image, cv::Mat(), &prior);
+  }();
+  const vision::Recognition r = [&] {
+    const common::WorkScope scope(meter, common::CoreWork::kMatching);
+    return target_->recogniser->recognise(features, frame.intrinsics);
+  }();
   ++frames_described_;
   relay_.on_recognition(frame, r, target_->id);
   const Pose2D at = track_.at(mid_exposure(frame));

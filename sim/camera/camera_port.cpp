@@ -27,8 +27,14 @@ void CameraPort::set_streaming(bool on) {
 void CameraPort::on_exposure_end() {
   // Rendered now, at the end of its exposure, from poses the world has already recorded: causal.
   const CapturedFrame f = camera_.capture(history_, sim_.now());
-  if (truth_) truth_(f);
-  if (handler_) handler_(f.frame);
+  if (truth_) {
+    const kernel::CostMeter::Scope scope(sim_.cost_meter(), kernel::Cost::kOutput);
+    truth_(f);
+  }
+  if (handler_) {
+    const kernel::CostMeter::Scope scope(sim_.cost_meter(), kernel::Cost::kMissionLogic);
+    handler_(f.frame);
+  }
 }
 
 }  // namespace smartobj::sim::camera

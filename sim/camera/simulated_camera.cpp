@@ -12,6 +12,8 @@ namespace smartobj::sim::camera {
 
 using core::common::Pose2D;
 using core::common::Time;
+using kernel::Cost;
+using Scope = kernel::CostMeter::Scope;
 
 namespace {
 
@@ -79,8 +81,16 @@ CapturedFrame SimulatedCamera::capture(const PoseHistory& history, Time exposure
   for (int i = 0; i < out.subframes; ++i) {
     const Time t = start + Time::ns((duration_ns * (2 * i + 1)) / (2 * out.subframes));
     const auto [jx, jy] = subpixel_jitter(i, out.subframes);
-    sensor_.add(renderer_.render(camera_pose(history(t), config_.mount), jx, jy));
+    const cv::Mat& subframe = [&]() -> const cv::Mat& {
+      const Scope scope(costs_, Cost::kRendering);
+      return renderer_.render(camera_pose(history(t), config_.mount), jx, jy);
+    }();
+    const Scope scope(costs_, Cost::kSensorModel);
+    sensor_.add(subframe);
   }
+  ++frames_rendered_;
+  subframes_rendered_ += static_cast<std::uint64_t>(out.subframes);
+  const Scope scope(costs_, Cost::kSensorModel);
   if (distortion_.enabled()) {
     distortion_.apply(sensor_.accumulator(), distorted_acc_);
     distorted_acc_.copyTo(sensor_.accumulator());

@@ -13,6 +13,7 @@
 #include "sim/camera/scene.hpp"
 #include "sim/camera/scene_renderer.hpp"
 #include "sim/camera/sensor_model.hpp"
+#include "sim/kernel/cost_meter.hpp"
 
 namespace smartobj::sim::camera {
 
@@ -46,6 +47,11 @@ class SimulatedCamera {
   double expected_motion_px(const PoseHistory& history, core::common::Time start, core::common::Time end) const;
   int subframes_for(double motion_px) const;
 
+  // Rendering and the sensor model are charged to `costs` (the run's cost breakdown); null: not measured.
+  void set_cost_meter(kernel::CostMeter* costs) { costs_ = costs; }
+  std::uint64_t frames_rendered() const { return frames_rendered_; }
+  std::uint64_t subframes_rendered() const { return subframes_rendered_; }
+
   SceneRenderer& renderer() { return renderer_; }
   const CameraConfig& config() const { return config_; }
   const core::ports::CameraIntrinsics& intrinsics() const { return k_; }
@@ -58,6 +64,9 @@ class SimulatedCamera {
   SensorModel sensor_;
   std::uint64_t noise_seed_;
   cv::Mat distorted_acc_;
+  kernel::CostMeter* costs_ = nullptr;
+  std::uint64_t frames_rendered_ = 0;
+  std::uint64_t subframes_rendered_ = 0;
 };
 
 // History of a robot moving with constant (v, omega) that is at `pose` at time `at`.

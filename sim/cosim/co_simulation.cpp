@@ -101,11 +101,15 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
   }
 
   void on_physics_step() {
-    rig.world.step(scenario.run.physics_step_s);
+    {
+      const kernel::CostMeter::Scope scope(&rig.costs, kernel::Cost::kPhysics);
+      rig.world.step(scenario.run.physics_step_s);
+    }
     recorder.count_contacts(now(), rig.world.contact_count(), rig.world.pose());
   }
 
   void on_sample() {
+    const kernel::CostMeter::Scope scope(&rig.costs, kernel::Cost::kOutput);
     const auto& explorer = rig.explorer();
     recorder.sample(now(), rig.world.pose(), explorer.driver().odometry_estimate().pose(), explorer.slam().pose(),
                     explorer.driver().follower(), rig.route_size());
@@ -123,7 +127,7 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
   }
 
   output::RunRecord run() {
-    const auto wall_start = std::chrono::steady_clock::now();
+    rig.costs.start();
     const Time end = Time::from_seconds(scenario.run.duration_s);
     const Time step = Time::from_seconds(scenario.run.physics_step_s);
     kernel::Simulator& sim = rig.sim;
@@ -131,10 +135,26 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
       recorder.events().add(now(), Category::kRun, "run_start", {{"scenario", scenario.name}, {"seed", scenario.run.seed}});
     sim.schedule_periodic(step, step, [this] { on_physics_step(); });
     // Odometry is published after the physics step of the same instant (FIFO at equal times).
-    sim.schedule_periodic(step, period_of_rate(scenario.run.odometry_rate_hz), [this] { rig.odometry.publish(now()); });
+    sim.schedule_periodic(step, period_of_rate(scenario.run.odometry_rate_hz), [this] {
+      const kernel::CostMeter::Scope scope(&rig.costs, kernel::Cost::kMissionLogic);
+      rig.odometry.publish(now());
+    });
     sim.schedule_periodic(Time::zero(), kTrajectorySamplePeriod, [this] { on_sample(); });
     rig.start_core();
     sim.run_until(end, [this] { return rig.finished(); });
+    output::RunRecord& record = recorder.record();
+    {
+      const kernel::CostMeter::Scope scope(&rig.costs, kernel::Cost::kOutput);
+      finish(record);
+    }
+    rig.costs.stop();
+    record.wall_time_s = rig.costs.total_wall_s();
+    record.costs = cost_breakdown();
+    return std::move(record);
+  }
+
+  // The run's last sample and events, its metrics, map, replay log, videos and frames.
+  void finish(output::RunRecord& record) {
     on_sample();
     if (recorder.events().wants(Category::kRun)) {
       nlohmann::ordered_json end_fields{{"route_finished", rig.explorer().driver().follower().finished()}};
@@ -142,15 +162,29 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
       recorder.events().add(now(), Category::kRun, "run_end", end_fields);
     }
     recorder.events().finish();
-    output::RunRecord& record = recorder.record();
     scoring.write_metrics(record.metrics, rig, recorder);
     record.map = snapshots.current_map();
     recorder.finish(rig.explorer().slam());
     if (animation) animation->finish(record);
     if (frames) frames->finish(record);
     report_video_codecs();
-    record.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return std::move(record);
+  }
+
+  output::CostBreakdown cost_breakdown() const {
+    output::CostBreakdown out;
+    const kernel::CostMeter& m = rig.costs;
+    for (std::size_t i = 0; i < kernel::kCostCount; ++i) {
+      const auto c = static_cast<kernel::Cost>(i);
+      out.components.push_back({std::string(kernel::to_string(c)), m.wall_s(c), m.cpu_s(c)});
+    }
+    out.cpu_time_s = m.total_cpu_s();
+    out.counts = {{"events_dispatched", rig.sim.dispatched_count()},
+                  {"packets_sent", rig.medium.stats().transmissions},
+                  {"packets_received", rig.medium.stats().receptions},
+                  {"frames_rendered", rig.cam ? rig.cam->frames_rendered() : 0},
+                  {"subframes_rendered", rig.cam ? rig.cam->subframes_rendered() : 0},
+                  {"frames_described", rig.mission ? static_cast<std::uint64_t>(rig.mission->frames_described()) : 0}};
+    return out;
   }
 };
 

@@ -44,15 +44,19 @@ RunRig::RunRig(const scenario::Scenario& s, std::ostream* progress)
       clouds(progress, s.mission ? smart_objects(s) : 0),
       streams(s.run.seed),
       world(s, streams.stream("world.encoders")),
-      timer(sim),
+      timer(sim, kernel::Cost::kMissionLogic),
+      mote_timer(sim, kernel::Cost::kRadio),
       odometry(world),
       medium(sim, s.radio, streams, radio_walls(s)),
       robot_mote(medium.add_node(kRobotMoteAddress, robot_mote_position(world, s.robot.mote_mount))),
       scene(s.mission ? std::optional<camera::Scene>(scene_from_scenario(s)) : std::nullopt),
-      object_motes(add_object_motes(s, medium, timer, streams, blocks_source(s, scene ? &*scene : nullptr, clouds))) {
+      object_motes(add_object_motes(s, medium, mote_timer, streams, blocks_source(s, scene ? &*scene : nullptr, clouds))) {
   clouds.finish();
+  sim.set_cost_meter(&costs);
+  robot_mote.set_handler_cost(kernel::Cost::kMissionLogic);
   if (s.mission) {
     cam.emplace(*scene, camera_config(s), streams.stream("camera").next_u64());
+    cam->set_cost_meter(&costs);
     camera_port.emplace(sim, *cam, [this](core::common::Time t) { return world.history().pose_at(t); });
     mission = std::make_unique<core::robot::Mission>(mission_config(s), world, odometry, robot_mote, timer,
                                                      *camera_port, streams.stream("slam"));
@@ -62,6 +66,7 @@ RunRig::RunRig(const scenario::Scenario& s, std::ostream* progress)
                                                             streams.stream("slam"));
     explorer_ptr = explorer_only.get();
   }
+  explorer_ptr->set_work_meter(&costs);
 }
 
 // The mission takes its explorer's reports first (Mission::set_observer).

@@ -16,6 +16,7 @@
 #include "sim/camera/simulated_camera.hpp"
 #include "sim/cosim/cloud_progress.hpp"
 #include "sim/cosim/radio_setup.hpp"
+#include "sim/kernel/cost_meter.hpp"
 #include "sim/kernel/kernel_timer.hpp"
 #include "sim/kernel/random_streams.hpp"
 #include "sim/kernel/simulator.hpp"
@@ -44,10 +45,12 @@ struct RunRig {
 
   const scenario::Scenario& scenario;
   CloudProgress clouds;
+  kernel::CostMeter costs;  // the run's cost breakdown; the kernel and the parts below report to it
   kernel::Simulator sim;
   kernel::RandomStreams streams;
   world::World world;
-  kernel::KernelTimer timer;
+  kernel::KernelTimer timer;       // the robot's: its callbacks are the robot's logic
+  kernel::KernelTimer mote_timer;  // the smart objects' firmware: part of the radio network
   world::OdometryPort odometry;
   radio::Medium medium;
   radio::RadioNode& robot_mote;

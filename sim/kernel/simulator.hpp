@@ -11,6 +11,8 @@
 
 namespace smartobj::sim::kernel {
 
+class CostMeter;
+
 class Simulator {
  public:
   using Callback = std::function<void()>;
@@ -36,6 +38,10 @@ class Simulator {
   void run();
   // Called from inside an event: the current run_* call returns after this event.
   void stop() { stop_requested_ = true; }
+
+  // The run's cost breakdown, reached through the kernel by the models that schedule on it; null: not measured.
+  void set_cost_meter(CostMeter* meter) { cost_meter_ = meter; }
+  CostMeter* cost_meter() const { return cost_meter_; }
 
   std::size_t pending_count() const { return live_events_; }
   std::uint64_t dispatched_count() const { return dispatched_; }
@@ -73,6 +79,7 @@ class Simulator {
   std::uint64_t dispatched_ = 0;
   std::size_t live_events_ = 0;
   bool stop_requested_ = false;
+  CostMeter* cost_meter_ = nullptr;
 };
 
 }  // namespace smartobj::sim::kernel

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/output/cost_breakdown.hpp"
 #include "sim/output/event_log.hpp"
 #include "sim/output/map_picture.hpp"
 #include "core/io/trajectory.hpp"
@@ -29,6 +30,7 @@ struct RunRecord {
   // Wall-clock figures: the only part of a run allowed to differ between identical runs.
   double setup_wall_time_s = 0.0;  // building the run: world, scene, descriptor clouds (built or read)
   double wall_time_s = 0.0;        // the simulation itself
+  CostBreakdown costs;             // where wall_time_s went
 };
 
 // Writes the run directory atomically: scenario.yaml, truth.tum, odometry.tum, metrics.json, timing.json,

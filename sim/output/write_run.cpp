@@ -20,6 +20,16 @@ void write_run(const RunRecord& record, const std::string& out_dir) {
   const double sim_time = record.metrics.value("sim_time_s", 0.0);
   if (record.wall_time_s > 0) timing["real_time_factor"] = sim_time / record.wall_time_s;
   else timing["real_time_factor"] = nullptr;
+  timing["cpu_time_s"] = record.costs.cpu_time_s;
+  nlohmann::ordered_json components = nlohmann::ordered_json::object();
+  for (const ComponentCost& c : record.costs.components)
+    components[c.name] = {{"wall_s", c.wall_s},
+                          {"cpu_s", c.cpu_s},
+                          {"share", record.wall_time_s > 0 ? c.wall_s / record.wall_time_s : 0.0}};
+  timing["components"] = components;
+  nlohmann::ordered_json counts = nlohmann::ordered_json::object();
+  for (const auto& [name, n] : record.costs.counts) counts[name] = n;
+  timing["counts"] = counts;
   dir.write_text("timing.json", timing.dump(2) + "\n");
   for (const auto& [name, content] : record.extra_files) dir.write_text(name, content);
   for (const auto& [name, source] : record.staged_files) dir.move_in(name, source);

@@ -141,7 +141,10 @@ void Medium::begin_transmission(RadioNode& sender, const core::ports::RadioFrame
   const std::uint64_t id = tx.id;
   const Time end = tx.end;
   on_air_.push_back(std::move(tx));
-  sim_.schedule_at(end, [this, id] { end_transmission(id); });
+  sim_.schedule_at(end, [this, id] {
+    const kernel::CostMeter::Scope scope(sim_.cost_meter(), kernel::Cost::kRadio);
+    end_transmission(id);
+  });
 }
 
 void Medium::abort_reception(std::uint32_t index, LossReason reason) {

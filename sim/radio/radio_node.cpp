@@ -10,6 +10,8 @@
 namespace smartobj::sim::radio {
 
 using core::ports::SendStatus;
+using kernel::Cost;
+using kernel::CostMeter;
 
 RadioNode::RadioNode(Medium& medium, std::uint32_t index, std::uint16_t address, PositionProvider position,
                      double tx_power_dbm)
@@ -70,7 +72,10 @@ void RadioNode::schedule_backoff() {
   const auto slots = static_cast<std::int64_t>(csma_rng_.uniform_int(std::uint64_t{1} << be_));
   mac_event_ = medium_.sim_.schedule_in(kUnitBackoff * slots, [this] {
     mac_ = Mac::kCca;
-    mac_event_ = medium_.sim_.schedule_in(kCcaDuration, [this] { on_cca_done(); });
+    mac_event_ = medium_.sim_.schedule_in(kCcaDuration, [this] {
+      const CostMeter::Scope scope(cost_meter(), Cost::kRadio);
+      on_cca_done();
+    });
   });
 }
 
@@ -80,7 +85,10 @@ void RadioNode::on_cca_done() {
     medium_.abort_reception(index_, LossReason::kReceiverTransmitting);
     mac_ = Mac::kTurnaroundTx;
     set_state(RadioState::kIdle);
-    mac_event_ = medium_.sim_.schedule_in(kTurnaround, [this] { on_tx_start(); });
+    mac_event_ = medium_.sim_.schedule_in(kTurnaround, [this] {
+      const CostMeter::Scope scope(cost_meter(), Cost::kRadio);
+      on_tx_start();
+    });
     return;
   }
   ++nb_;
@@ -127,12 +135,14 @@ void RadioNode::finish_current(SendStatus status) {
 void RadioNode::post_send_done(SendStatus status) {
   // Never call back into the core from inside send() or a medium loop: deliver as a separate event.
   medium_.sim_.schedule_in(Time::zero(), [this, status] {
+    const CostMeter::Scope scope(cost_meter(), handler_cost_);
     if (on_send_done_) on_send_done_(status);
   });
 }
 
 void RadioNode::deliver(const core::ports::ReceivedFrame& frame) {
   medium_.sim_.schedule_in(Time::zero(), [this, frame] {
+    const CostMeter::Scope scope(cost_meter(), handler_cost_);
     if (on_ && on_receive_) on_receive_(frame);
   });
 }
@@ -181,6 +191,8 @@ void RadioNode::set_state(RadioState s) {
     case RadioState::kCount: break;
   }
 }
+
+CostMeter* RadioNode::cost_meter() const { return medium_.sim_.cost_meter(); }
 
 NodeEnergy RadioNode::energy(Time now) const {
   NodeEnergy out = energy_;

@@ -10,6 +10,7 @@
 #include "core/common/pose2d.hpp"
 #include "core/common/rng.hpp"
 #include "core/ports/radio.hpp"
+#include "sim/kernel/cost_meter.hpp"
 #include "sim/kernel/event_id.hpp"
 #include "sim/radio/radio_events.hpp"
 
@@ -40,6 +41,9 @@ class RadioNode final : public core::ports::Radio {
   std::size_t queued() const { return queue_.size(); }
   // Energy so far (time and joules per state), integrated up to `now`.
   NodeEnergy energy(Time now) const;
+  // The component the owner's handlers (receive, send done) are charged to in the run's cost breakdown:
+  // the radio by default (a smart object's firmware), the robot's logic for the robot's mote.
+  void set_handler_cost(kernel::Cost cost) { handler_cost_ = cost; }
 
  private:
   friend class Medium;
@@ -56,6 +60,7 @@ class RadioNode final : public core::ports::Radio {
   bool can_receive() const { return on_ && (mac_ == Mac::kIdle || mac_ == Mac::kBackoff || mac_ == Mac::kCca); }
   void set_state(RadioState s);
   RadioState state_now() const;
+  kernel::CostMeter* cost_meter() const;
 
   Medium& medium_;
   std::uint32_t index_;
@@ -74,6 +79,7 @@ class RadioNode final : public core::ports::Radio {
   std::deque<core::ports::RadioFrame> queue_;  // front() is the frame in service
   std::function<void(const core::ports::ReceivedFrame&)> on_receive_;
   std::function<void(core::ports::SendStatus)> on_send_done_;
+  kernel::Cost handler_cost_ = kernel::Cost::kRadio;
 
   // Energy bookkeeping: the state since `state_since_`, and the totals before it.
   RadioState state_ = RadioState::kRx;

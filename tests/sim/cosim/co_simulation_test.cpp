@@ -5,6 +5,8 @@
 #include "tests/support/slurp.hpp"
 
 #include <filesystem>
+#include <map>
+#include <string>
 #include <fstream>
 #include <sstream>
 
@@ -48,6 +50,30 @@ TEST(CoSimulation, MetricsDescribeTheRun) {
   EXPECT_GE(r.metrics.at("odometry_final_error_m").get<double>(), 0.0);
   EXPECT_EQ(r.truth.size(), r.odometry.size());
   EXPECT_EQ(r.truth.size(), 202u);  // 10 Hz for 20 s, plus the samples at 0 and at the end
+}
+
+TEST(CoSimulation, CostBreakdownAddsUpToTheWallTimeAndCountsTheWork) {
+  const scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
+  CoSimulation cosim(s, {3, 20.0, "smartobj test"});
+  const output::RunRecord r = cosim.run();
+  double wall = 0.0, cpu = 0.0;
+  std::map<std::string, double> by_name;
+  for (const auto& c : r.costs.components) {
+    wall += c.wall_s;
+    cpu += c.cpu_s;
+    by_name[c.name] = c.wall_s;
+  }
+  EXPECT_NEAR(wall, r.wall_time_s, 1e-9 + 1e-9 * r.wall_time_s);
+  EXPECT_NEAR(cpu, r.costs.cpu_time_s, 1e-9 + 1e-9 * r.costs.cpu_time_s);
+  // 20 s of the office mission: the robot drives (physics), listens (radio) and maps (SLAM).
+  for (const char* name : {"physics", "radio", "slam", "mission_logic", "output", "other"}) EXPECT_GT(by_name.at(name), 0.0) << name;
+  std::map<std::string, std::uint64_t> counts(r.costs.counts.begin(), r.costs.counts.end());
+  EXPECT_GE(counts.at("events_dispatched"), 2000u + 1000u);  // 100 Hz physics and 50 Hz odometry for 20 s
+  EXPECT_GT(counts.at("packets_sent"), 0u);
+  EXPECT_GT(counts.at("packets_received"), 0u);
+  EXPECT_GE(counts.at("subframes_rendered"), counts.at("frames_rendered"));
+  EXPECT_GE(counts.at("frames_rendered"), counts.at("frames_described"));
+  EXPECT_EQ(by_name.at("rendering") > 0.0, counts.at("frames_rendered") > 0);
 }
 
 TEST(CoSimulation, OptionsOverrideSeedAndDuration) {
