@@ -162,7 +162,7 @@ void Mission::tick() {
       break;
     case MissionPhase::kTransfer:
       command(0, 0);
-      if (timed_out) give_up("descriptor transfer timed out");
+      if (timed_out) give_up_for_now(GiveUpKind::kTransfer, "descriptor transfer timed out");
       break;
     case MissionPhase::kScan: {
       Target& t = *target_;
@@ -172,7 +172,12 @@ void Mission::tick() {
         ++t.scan_step;
         error = common::wrap_angle(t.scan_headings[t.scan_step] - pose().theta);
       }
-      if ((std::abs(error) < tolerance && t.scan_step + 1 == t.scan_headings.size()) || timed_out) {
+      if (((std::abs(error) < tolerance && t.scan_step + 1 == t.scan_headings.size()) || timed_out) &&
+          t.scan_frames == 0) {
+        // A sweep without a single frame says nothing of where the object is: the camera is out.
+        emit(Event::kCameraSilent, t.id, "no camera frame arrived during the sweep");
+        give_up_for_now(GiveUpKind::kCamera, "camera delivered no frame");
+      } else if ((std::abs(error) < tolerance && t.scan_step + 1 == t.scan_headings.size()) || timed_out) {
         emit(Event::kNotSeen, t.id, "sweep of +-" + fixed(config_.scan_half_width_rad * 180 / std::numbers::pi, 0) +
                                         " deg around the estimate without the object");
         ++t.failed_sweeps;

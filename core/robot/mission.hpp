@@ -62,6 +62,7 @@ enum class GiveUpKind {
   kUnreachable,  // no viewpoint of its estimate could be reached
   kNotSeen,      // swept from its viewpoints without recognising the object
   kTransfer,     // its descriptors could not be had (transfer timed out, none held, request refused)
+  kCamera,       // no camera frame arrived during a sweep: the camera, not the search, failed
 };
 
 struct GiveUp {
@@ -143,6 +144,10 @@ class Mission {
   // could be reached), which a later estimate may change, or, when no sweep was made at all, a later way
   // there (TargetQueue::unreached); the other give-ups are final.
   void give_up(const std::string& reason, bool search_failed = false);
+  // A give-up for now, on a failure of the mote or the camera rather than of the search: a failed transfer is
+  // tried once more at the end if the mote is heard again (TargetQueue::transfer_failed), a camera that gave no
+  // frame once more at the end whatever (TargetQueue::unreached). Nothing is told to SLAM.
+  void give_up_for_now(GiveUpKind kind, const std::string& reason);
   // A search that ended on failed sweeps: SLAM learns where the mote is not (MissionConfig::not_seen_radius_m).
   void exclude_searched_place(const Target& t);
   // Every mote the mission may visit (replied, wanted), with its radio estimate now.

@@ -70,6 +70,7 @@ void Mission::start_scan() {
   // Each step under 180 degrees, so turning the short way to it is turning the intended way.
   t.scan_headings = {facing, common::wrap_angle(facing + half), facing, common::wrap_angle(facing - half)};
   t.scan_step = 0;
+  t.scan_frames = 0;
   t.described_headings.clear();
   set_phase(MissionPhase::kScan);
   emit(Event::kScan, t.id, std::to_string(t.cloud_size) + " descriptors");
@@ -86,6 +87,7 @@ bool Mission::new_scan_heading(double heading) {
 
 void Mission::on_frame(const ports::CameraFrame& frame) {
   if (config_.floor_compass) read_compass(frame);
+  if (target_ && phase_ == MissionPhase::kScan && frame.exposure_start >= phase_start_) ++target_->scan_frames;
   if (!target_ || !target_->recogniser) return;
   if (phase_ != MissionPhase::kScan && phase_ != MissionPhase::kRefine) return;
   if (frame.exposure_start < phase_start_) return;  // exposed before this phase began

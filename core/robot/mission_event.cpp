@@ -18,6 +18,7 @@ const char* to_string(MissionEventType t) {
     case MissionEventType::kScan: return "scan";
     case MissionEventType::kImplausible: return "implausible";
     case MissionEventType::kNotSeen: return "not_seen";
+    case MissionEventType::kCameraSilent: return "camera_silent";
     case MissionEventType::kExcluded: return "excluded";
     case MissionEventType::kSighted: return "sighted";
     case MissionEventType::kApproach: return "approach";

@@ -23,6 +23,7 @@ enum class MissionEventType {
   kScan,
   kImplausible,       // a recognition rejected by plausible_sighting
   kNotSeen,           // a sweep ended without the object
+  kCameraSilent,      // a sweep ended without a single camera frame
   kExcluded,          // SLAM told where the mote is not
   kSighted,
   kApproach,

@@ -41,6 +41,7 @@ struct Mission::Target {
   std::size_t cloud_size = 0;
   std::vector<double> scan_headings;       // robot headings the sweep turns to, in order
   std::size_t scan_step = 0;
+  int scan_frames = 0;                     // frames the camera delivered during this sweep
   std::optional<Point2D> sighting;         // where the scan saw it
   std::optional<Point2D> facing;           // what the robot turns to face before refining
   std::vector<Point2D> refined;            // stand-off detections

@@ -56,6 +56,8 @@ void Mission::choose_target() {
     emit(Event::kRetry, best,
          "its estimate moved " + fixed(std::hypot(best_estimate.x - before->x, best_estimate.y - before->y)) +
              " m since the search at " + xy(*before));
+  else if (const auto failed = next->transfer_failed_at)
+    emit(Event::kRetry, best, "its mote is heard again since its transfer failed at " + fixed(failed->seconds(), 1) + " s");
   else if (next->retry)
     emit(Event::kRetry, best, "no viewpoint was reached before; from " + xy({here.x, here.y}) + " now");
   emit(Event::kTargetChosen, target_->id, target_->name + " near " + xy(best_estimate));
@@ -73,7 +75,7 @@ std::vector<Candidate> Mission::candidates() const {
     if (!config_.targets.empty() &&
         std::find(config_.targets.begin(), config_.targets.end(), m.name) == config_.targets.end())
       continue;
-    if (const auto est = explorer_.slam().mote(id)) out.push_back({id, clamped_to_bounds(*est)});
+    if (const auto est = explorer_.slam().mote(id)) out.push_back({id, clamped_to_bounds(*est), m.last_heard});
   }
   return out;
 }
@@ -117,6 +119,16 @@ void Mission::give_up(const std::string& reason, bool search_failed) {
                                                           : GiveUpKind::kNotSeen;
     given_up_[id] = {kind, reason, target_->coarse};
   }
+  emit(Event::kGaveUp, id, reason);
+  command(0, 0);
+  choose_target();
+}
+
+void Mission::give_up_for_now(GiveUpKind kind, const std::string& reason) {
+  const std::uint16_t id = target_->id;
+  if (kind == GiveUpKind::kTransfer) queue_.transfer_failed(id, timer_.now());
+  else queue_.unreached(id);
+  given_up_[id] = {kind, reason, target_->coarse};
   emit(Event::kGaveUp, id, reason);
   command(0, 0);
   choose_target();

@@ -41,7 +41,7 @@ void Mission::on_transfer(const TransferStatus& s) {
        std::to_string(s.blocks_received) + "/" + std::to_string(s.block_count) + " blocks in " +
            std::to_string(s.rounds) + " requests, " + std::to_string(decoded.rejected.size()) + " rejected");
   if (decoded.cloud.size() < config_.min_blocks) {
-    give_up(blocks.empty() ? "mote silent: no descriptor arrived" : "too few valid descriptors");
+    give_up_for_now(GiveUpKind::kTransfer, blocks.empty() ? "mote silent: no descriptor arrived" : "too few valid descriptors");
     return;
   }
   if (decoded.cloud.method != config_.method) {

@@ -25,6 +25,7 @@ void CameraPort::set_streaming(bool on) {
 }
 
 void CameraPort::on_exposure_end() {
+  if (outage_) return;
   // Rendered now, at the end of its exposure, from poses the world has already recorded: causal.
   const CapturedFrame f = camera_.capture(history_, sim_.now());
   if (truth_) truth_(f);

@@ -26,6 +26,9 @@ class CameraPort : public core::ports::Camera {
   // Sim side: every captured frame with its true camera pose (scoring, PNG/video dumps).
   void set_truth_sink(TruthSink sink) { truth_ = std::move(sink); }
   bool streaming() const { return streaming_; }
+  // A camera outage (sim/faults): exposures keep their times, but no frame is rendered or delivered.
+  void set_outage(bool out) { outage_ = out; }
+  bool in_outage() const { return outage_; }
 
  private:
   void on_exposure_end();
@@ -37,6 +40,7 @@ class CameraPort : public core::ports::Camera {
   TruthSink truth_;
   kernel::PeriodicId periodic_{};
   bool streaming_ = false;
+  bool outage_ = false;
 };
 
 }  // namespace smartobj::sim::camera

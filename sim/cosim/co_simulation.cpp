@@ -7,6 +7,7 @@
 
 #include "core/robot/discovery.hpp"
 #include "core/robot/mission_event.hpp"
+#include "sim/cosim/fault_setup.hpp"
 #include "sim/cosim/map_animation.hpp"
 #include "sim/cosim/map_snapshots.hpp"
 #include "sim/cosim/mission_frames.hpp"
@@ -45,6 +46,7 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
   MapSnapshots snapshots;
   std::optional<MapAnimation> animation;
   std::optional<MissionFrames> frames;
+  std::unique_ptr<faults::FaultInjector> faults;  // null without a `faults:` schedule
 
   Impl(const scenario::Scenario& s, RunConfig o)
       : scenario(resolve(s, o)),
@@ -61,6 +63,7 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
     }
     rig.medium.set_event_callback([this](const radio::RadioEvent& e) { log_radio_event(recorder.events(), e); });
     rig.observe_core(this);
+    faults = make_fault_injector(rig, recorder.events());
   }
 
   Time now() const { return rig.sim.now(); }
@@ -134,6 +137,7 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
     sim.schedule_periodic(step, period_of_rate(scenario.run.odometry_rate_hz), [this] { rig.odometry.publish(now()); });
     sim.schedule_periodic(Time::zero(), kTrajectorySamplePeriod, [this] { on_sample(); });
     rig.start_core();
+    if (faults) faults->start();
     sim.run_until(end, [this] { return rig.finished(); });
     on_sample();
     if (recorder.events().wants(Category::kRun)) {
@@ -144,6 +148,7 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
     recorder.events().finish();
     output::RunRecord& record = recorder.record();
     scoring.write_metrics(record.metrics, rig, recorder);
+    if (faults) record.metrics["faults"] = faults->metrics();
     record.map = snapshots.current_map();
     recorder.finish(rig.explorer().slam());
     if (animation) animation->finish(record);

@@ -30,6 +30,7 @@ ObjectOutcome object_outcome(const scenario::SceneObject& object, const ObjectFa
   if (!facts.given_up) return ObjectOutcome::kTimedOut;
   const auto& g = *facts.given_up;
   if (g.kind == core::robot::GiveUpKind::kTransfer) return ObjectOutcome::kNoDescriptors;
+  if (g.kind == core::robot::GiveUpKind::kCamera) return ObjectOutcome::kNotRecognised;  // looked, saw nothing
   if (std::hypot(g.coarse.x - object.pose.x, g.coarse.y - object.pose.y) > kRadioOffM) return ObjectOutcome::kRadioOff;
   return g.kind == core::robot::GiveUpKind::kUnreachable ? ObjectOutcome::kUnreachable : ObjectOutcome::kNotRecognised;
 }

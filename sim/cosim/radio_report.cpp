@@ -43,7 +43,9 @@ nlohmann::ordered_json radio_metrics(const radio::Medium& medium) {
   m["received"] = st.receptions;
   nlohmann::ordered_json lost;
   for (std::size_t r = 0; r < static_cast<std::size_t>(radio::LossReason::kCount); ++r)
-    lost[std::string(radio::to_string(static_cast<radio::LossReason>(r)))] = st.losses[r];
+    // Only a run with a burst of interference has that reason: the others' metrics stay as they were.
+    if (r != static_cast<std::size_t>(radio::LossReason::kInterference) || medium.has_injected_loss())
+      lost[std::string(radio::to_string(static_cast<radio::LossReason>(r)))] = st.losses[r];
   m["lost"] = std::move(lost);
   m["lost_total"] = st.lost_total();
   m["queue_full"] = st.queue_full;

@@ -22,8 +22,8 @@ std::vector<SmartObjectMote> add_object_motes(
   std::vector<SmartObjectMote> motes;
   for (const auto& o : s.objects) {
     if (!o.is_smart()) continue;
-    const core::common::Point2D at{o.pose.x, o.pose.y};
-    radio::RadioNode& node = medium.add_node(*o.mote_id, [at] { return at; });
+    auto at = std::make_shared<core::common::Point2D>(core::common::Point2D{o.pose.x, o.pose.y});
+    radio::RadioNode& node = medium.add_node(*o.mote_id, [at] { return *at; });
     core::mote::MoteConfig config;
     config.id = *o.mote_id;
     config.name = core::protocol::hello_name(o.name);
@@ -31,7 +31,7 @@ std::vector<SmartObjectMote> add_object_motes(
     config.payload_bytes = s.radio.phy.payload_bytes;
     auto firmware = std::make_unique<core::mote::MoteFirmware>(
         std::move(config), node, timer, streams.stream("mote." + std::to_string(*o.mote_id)));
-    motes.push_back({&o, &node, std::move(firmware)});
+    motes.push_back({&o, &node, std::move(firmware), std::move(at)});
   }
   return motes;
 }

@@ -20,6 +20,7 @@ struct SmartObjectMote {
   const scenario::SceneObject* object = nullptr;
   radio::RadioNode* node = nullptr;
   std::unique_ptr<core::mote::MoteFirmware> firmware;
+  std::shared_ptr<core::common::Point2D> position;  // what the radio reads: moved with its object (sim/faults)
 };
 
 // Adds one node per smart object at its floor position (the channel model is planar) and starts its

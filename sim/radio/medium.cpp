@@ -207,6 +207,10 @@ void Medium::finish_reception(std::uint32_t index, const Transmission& tx) {
                 u >= std::exp(log_success_noise) ? LossReason::kBitErrors : LossReason::kCollision);
     return;
   }
+  if (injected_loss_ && injected_loss_(nodes_[index]->address(), nodes_[index]->position())) {
+    report_loss(tx, index, rec.signal_dbm, min_sinr_db, LossReason::kInterference);
+    return;
+  }
   const double rssi_mw =
       rec.signal_mw + noise_mw_ + rssi_interference_mw_ns / static_cast<double>(kCcaDuration.count_ns());
   core::ports::ReceivedFrame rf;

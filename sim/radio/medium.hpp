@@ -44,6 +44,12 @@ class Medium {
   std::size_t node_count() const { return nodes_.size(); }
 
   void set_event_callback(std::function<void(const RadioEvent&)> callback) { on_event_ = std::move(callback); }
+  // Losses a fault injects (sim/faults): asked, after the frame's own reception draw, of each frame a node
+  // would receive; true loses it as LossReason::kInterference. Unset: never asked, so a run without faults
+  // draws exactly what it drew before.
+  using InjectedLoss = std::function<bool(std::uint16_t receiver, core::common::Point2D at)>;
+  void set_injected_loss(InjectedLoss loss) { injected_loss_ = std::move(loss); }
+  bool has_injected_loss() const { return static_cast<bool>(injected_loss_); }
   const RadioStats& stats() const { return stats_; }
   std::vector<NodeEnergy> energy() const;  // every node, up to now, in order of creation
 
@@ -105,6 +111,7 @@ class Medium {
   std::uint64_t next_tx_id_ = 1;
   RadioStats stats_;
   std::function<void(const RadioEvent&)> on_event_;
+  InjectedLoss injected_loss_;
 };
 
 }  // namespace smartobj::sim::radio

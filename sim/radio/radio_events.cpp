@@ -10,6 +10,7 @@ std::string_view to_string(LossReason r) {
     case LossReason::kChannelAccessFailure: return "channel_access_failure";
     case LossReason::kReceiverAsleep: return "receiver_asleep";
     case LossReason::kReceiverTransmitting: return "receiver_transmitting";
+    case LossReason::kInterference: return "interference";
     case LossReason::kCount: break;
   }
   return "?";

@@ -18,6 +18,7 @@ enum class LossReason : std::size_t {
   kChannelAccessFailure,  // CSMA/CA gave up after macMaxCSMABackoffs busy CCAs (reported at the sender)
   kReceiverAsleep,        // radio off at the frame's start, or switched off during it
   kReceiverTransmitting,  // half duplex: transmitting or in turnaround at the start, or started to transmit during it
+  kInterference,          // a fault's burst of interference (Medium::set_injected_loss) took a frame that would have arrived
   kCount
 };
 std::string_view to_string(LossReason r);

@@ -65,19 +65,7 @@ void check_objects(const Scenario& s, std::vector<ScenarioWarning>& warnings) {
 
 // As the physics checks it before the first step (sim/world/world.cpp), so validate refuses what run would.
 void check_robot_start(const Scenario& s) {
-  const Footprint body = robot_footprint(s.robot);
-  const std::string at = "robot.start: " + point_text(s.robot.start.x, s.robot.start.y);
-  for (const Footprint& side : boundary_footprints(s.bounds))
-    if (overlap_depth(body, side) > 0.0) throw ScenarioError(s.robot.where, at + ": the robot's body reaches outside world.bounds");
-  for (std::size_t w = 0; w < s.walls.size(); ++w)
-    for (const Footprint& segment : wall_footprints(s.walls[w]))
-      if (overlap_depth(body, segment) > 0.0) throw ScenarioError(s.robot.where, at + " overlaps " + wall_name(w));
-  for (std::size_t f = 0; f < s.furniture.size(); ++f)
-    if (overlap_depth(body, footprint_of(s.furniture[f])) > 0.0)
-      throw ScenarioError(s.robot.where, at + " overlaps " + furniture_name(s, f));
-  for (std::size_t i = 0; i < s.objects.size(); ++i)
-    if (s.objects[i].base_z_m < kObstacleMaxBaseZM && overlap_depth(body, footprint_of(s.objects[i])) > 0.0)
-      throw ScenarioError(s.robot.where, at + " overlaps " + object_name(s, i));
+  check_body_clear(s, s.robot.start, s.robot.where, "robot.start: " + point_text(s.robot.start.x, s.robot.start.y));
 }
 
 // A waypoint inside a solid cannot be reached: the robot would push against it until the route gives it up.
@@ -99,6 +87,23 @@ void check_waypoints(const Scenario& s) {
 }
 
 }  // namespace
+
+void check_body_clear(const Scenario& s, const Pose2D& pose, const SourceLocation& where, const std::string& at) {
+  Robot placed = s.robot;
+  placed.start = pose;
+  const Footprint body = robot_footprint(placed);
+  for (const Footprint& side : boundary_footprints(s.bounds))
+    if (overlap_depth(body, side) > 0.0) throw ScenarioError(where, at + ": the robot's body reaches outside world.bounds");
+  for (std::size_t w = 0; w < s.walls.size(); ++w)
+    for (const Footprint& segment : wall_footprints(s.walls[w]))
+      if (overlap_depth(body, segment) > 0.0) throw ScenarioError(where, at + " overlaps " + wall_name(w));
+  for (std::size_t f = 0; f < s.furniture.size(); ++f)
+    if (overlap_depth(body, footprint_of(s.furniture[f])) > 0.0)
+      throw ScenarioError(where, at + " overlaps " + furniture_name(s, f));
+  for (std::size_t i = 0; i < s.objects.size(); ++i)
+    if (s.objects[i].base_z_m < kObstacleMaxBaseZM && overlap_depth(body, footprint_of(s.objects[i])) > 0.0)
+      throw ScenarioError(where, at + " overlaps " + object_name(s, i));
+}
 
 std::vector<ScenarioWarning> check_geometry(const Scenario& s) {
   std::vector<ScenarioWarning> warnings;

@@ -18,6 +18,7 @@ enum class EventCategory : std::uint8_t {
   kSlam,       // every range observation SLAM takes (replay.csv has them too)
   kRadio,      // every radio transmission, reception and loss: most of the log's size
   kMission,    // the mission's steps, searches and labels
+  kFault,      // the scenario's faults beginning and ending (sim/faults)
   kCount,
 };
 
@@ -56,12 +57,13 @@ enum class EventCompression { kNone, kGzip };
 template <>
 struct smartobj::core::config::EnumNames<smartobj::sim::scenario::EventCategory> {
   using C = smartobj::sim::scenario::EventCategory;
-  static constexpr std::array<std::pair<C, const char*>, 6> values{{{C::kRun, "run"},
+  static constexpr std::array<std::pair<C, const char*>, 7> values{{{C::kRun, "run"},
                                                                     {C::kRobot, "robot"},
                                                                     {C::kDiscovery, "discovery"},
                                                                     {C::kSlam, "slam"},
                                                                     {C::kRadio, "radio"},
-                                                                    {C::kMission, "mission"}}};
+                                                                    {C::kMission, "mission"},
+                                                                    {C::kFault, "fault"}}};
 };
 
 template <>

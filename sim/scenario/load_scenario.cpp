@@ -37,6 +37,7 @@ constexpr Section kSections[] = {
     // `mission:` with nothing under it is a mission with every default, so presence is what counts.
     {"mission", false,
      [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_mission(n, c, s.mission.emplace()); }},
+    {"faults", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_faults(n, c, s); }},
 };
 
 Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
@@ -46,6 +47,7 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   s.source_file = ctx.file;
   s.name = top.string("name", std::filesystem::path(ctx.file).stem().string());
   top.child("generator");  // expanded before parsing (expand_generator), still a key of the file
+  top.child("base");       // likewise (expand_base)
   for (const Section& section : kSections) {
     const YAML::Node node = section.required ? top.required_child(section.key) : top.child(section.key);
     if (node) section.parse(node, ctx, s);
@@ -55,6 +57,7 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   if (s.mission && !(run && run.IsMap() && run["duration_s"])) s.run.duration_s = mission_duration_s(s);
   check_consistency(s, ctx);
   s.warnings = check_geometry(s);
+  check_faults(s);
   return s;
 }
 
@@ -66,7 +69,7 @@ Scenario load_text(const std::string& yaml, const std::string& file, const LoadC
   } catch (const YAML::ParserException& e) {
     throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
   }
-  return parse_document(expand_generator(root, ctx), ctx);
+  return parse_document(expand_base(root, ctx), ctx);
 }
 
 }  // namespace

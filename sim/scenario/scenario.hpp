@@ -19,6 +19,7 @@
 #include "sim/camera/scene.hpp"
 #include "sim/radio/radio_config.hpp"
 #include "sim/scenario/event_selection.hpp"
+#include "sim/scenario/fault_schedule.hpp"
 #include "sim/scenario/scenario_warning.hpp"
 #include "sim/scenario/source_location.hpp"
 
@@ -247,6 +248,7 @@ struct Scenario {
   Slam slam;
   camera::CameraConfig camera;  // the mount is robot.camera_mount
   std::optional<Mission> mission;  // absent: the robot only explores (drives the route and maps the motes)
+  std::vector<Fault> faults;       // the fault schedule (sim/scenario/fault_schedule.hpp); empty: none
   std::vector<ScenarioWarning> warnings;  // what loads but the model treats unexpectedly (check_geometry.cpp)
 };
 

@@ -42,6 +42,26 @@ std::string table(const std::string& section, const C& defaults) {
   return out;
 }
 
+// One row per fault kind (fault_schedule.hpp's table) and one per key a kind can take.
+std::string fault_table() {
+  std::string out = "| kind | keys (besides `kind`, `at_s`) | meaning |\n|---|---|---|\n";
+  for (const auto& k : fault_kinds()) {
+    std::string keys;
+    for (FaultKey r : k.required) keys += (keys.empty() ? "`" : ", `") + std::string(fault_key_name(r)) + "`";
+    for (FaultKey o : k.optional) keys += (keys.empty() ? "" : ", ") + std::string("`") + fault_key_name(o) + "` (optional)";
+    if (k.has_end) keys += (keys.empty() ? "" : ", ") + std::string("`until_s` or `duration_s` (optional)");
+    out += "| `" + std::string(k.name) + "` | " + (keys.empty() ? "(none)" : keys) + " | " + k.doc + " |\n";
+  }
+  out += "\n| key | accepted |\n|---|---|\n| `at_s` | s, in [0, run.duration_s) |\n"
+         "| `until_s` | s, after `at_s`, at most run.duration_s; absent: to the end of the run |\n"
+         "| `duration_s` | s, > 0: `until_s` = `at_s` + `duration_s` |\n";
+  for (int k = 0; k <= static_cast<int>(FaultKey::kCapacityJ); ++k) {
+    const auto key = static_cast<FaultKey>(k);
+    out += "| `" + std::string(fault_key_name(key)) + "` | " + fault_key_doc(key) + " |\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string scenario_keys_markdown() {
@@ -58,6 +78,8 @@ std::string scenario_keys_markdown() {
   out += "\n### `run.outputs:`\n\n" + table("run.outputs.", outputs);
   const generator::GeneratorConfig generator;
   out += "\n### `generator:`\n\n" + table("generator.", generator);
+  out += "\n### `faults:` (a list; declared in [sim/scenario/fault_schedule.cpp](../sim/scenario/fault_schedule.cpp))\n\n" +
+         fault_table();
   return out + "\n";
 }
 

@@ -35,10 +35,14 @@ void parse_slam(const YAML::Node& node, const ParseContext& ctx, Slam& out);
 void parse_discovery(const YAML::Node& node, const ParseContext& ctx, core::robot::DiscoveryConfig& out);
 void parse_camera(const YAML::Node& node, const ParseContext& ctx, camera::CameraConfig& out);
 void parse_mission(const YAML::Node& node, const ParseContext& ctx, Mission& out);
+void parse_faults(const YAML::Node& node, const ParseContext& ctx, Scenario& out);
 void parse_lighting(const YAML::Node& node, const ParseContext& ctx, camera::Lighting& out);
 // A file with a generator: section as the generated scenario with the file's other sections laid over it;
 // any other file as it is (sim/scenario/expand_generator.cpp).
 YAML::Node expand_generator(const YAML::Node& root, const ParseContext& ctx);
+// A file with a base: key as that file (expanded) with this file's sections laid over it, then its generator
+// expanded (sim/scenario/expand_base.cpp); any other file as expand_generator makes it.
+YAML::Node expand_base(const YAML::Node& root, const ParseContext& ctx);
 // A wall's points (the YAML list `points_node`, for locations) make segments Box2D and the camera can build:
 // no repeated point, and a polygon with an area that does not cross itself.
 void check_wall_shape(const YAML::Node& points_node, const std::vector<Point2D>& points, bool closed,
@@ -46,9 +50,16 @@ void check_wall_shape(const YAML::Node& points_node, const std::vector<Point2D>&
 // Checks that need the whole scenario: ids, names, things inside the bounds, known materials.
 void check_consistency(const Scenario& scenario, const ParseContext& ctx);
 
+// The fault schedule against the rest of the scenario: names that exist, areas and poses inside the bounds (a
+// pose clear of solids), times inside run.duration_s (sim/scenario/check_faults.cpp).
+void check_faults(const Scenario& scenario);
+
 // Whether the scene can stand as written (sim/scenario/check_geometry.cpp): throws for a solid inside another
 // and the robot's start or a waypoint inside one; returns what loads but the model hides (an object under a desk).
 std::vector<ScenarioWarning> check_geometry(const Scenario& scenario);
+// The robot's body at `pose` is inside the bounds and clear of every solid, else a ScenarioError at `where`
+// beginning with `at` (the start, a kidnapping's destination).
+void check_body_clear(const Scenario& s, const Pose2D& pose, const SourceLocation& where, const std::string& at);
 
 // Largest `texture_variant`: far more than a building needs, small enough to stay a readable seed.
 inline constexpr double kMaxTextureVariant = 1000;

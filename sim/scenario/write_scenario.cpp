@@ -281,6 +281,45 @@ void write_mission(YAML::Emitter& out, const Mission& m) {
   out << YAML::EndMap;
 }
 
+// Only the keys each kind takes, so the resolved file loads back as the same schedule.
+void write_faults(YAML::Emitter& out, const std::vector<Fault>& faults) {
+  out << YAML::Key << "faults" << YAML::Value << YAML::BeginSeq;
+  for (const Fault& f : faults) {
+    const FaultKindInfo& info = fault_kind_info(f.kind);
+    out << YAML::BeginMap;
+    out << YAML::Key << "kind" << YAML::Value << info.name;
+    kv(out, "at_s", f.at_s);
+    if (f.until_s) kv(out, "until_s", *f.until_s);
+    auto keys = info.required;
+    for (FaultKey k : info.optional)
+      if (k != FaultKey::kArea || f.area) keys.push_back(k);
+    for (FaultKey k : keys) {
+      const char* name = fault_key_name(k);
+      switch (k) {
+        case FaultKey::kMote: kv(out, name, f.mote); break;
+        case FaultKey::kObject: kv(out, name, f.object); break;
+        case FaultKey::kTxPowerDbm: kv(out, name, f.tx_power_dbm); break;
+        case FaultKey::kLossRate: kv(out, name, f.loss_rate); break;
+        case FaultKey::kSlip: kv(out, name, f.slip); break;
+        case FaultKey::kCapacityJ: kv(out, name, f.capacity_j); break;
+        case FaultKey::kTo:
+          out << YAML::Key << name << YAML::Value;
+          pose(out, f.to);
+          break;
+        case FaultKey::kArea:
+          out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "min" << YAML::Value;
+          point(out, f.area->min);
+          out << YAML::Key << "max" << YAML::Value;
+          point(out, f.area->max);
+          out << YAML::EndMap;
+          break;
+      }
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
 }  // namespace
 
 std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
@@ -304,6 +343,7 @@ std::string write_scenario_yaml(const Scenario& s, const WriteInfo& info) {
   write_slam(out, s.slam);
   write_camera(out, s.camera);
   if (s.mission) write_mission(out, *s.mission);
+  if (!s.faults.empty()) write_faults(out, s.faults);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -14,8 +14,9 @@ namespace smartobj::sim::world {
 namespace {
 
 constexpr double kGravity = 9.81;  // only for the traction force: the simulation itself is top-down
-// Fixture user data: obstacle index + 1, so 0 marks the robot.
+// Fixture user data: obstacle index + 1, so 0 marks the robot; a fault's blockage is outside the list.
 constexpr std::uintptr_t kRobotTag = 0;
+constexpr std::uintptr_t kBlockageTag = ~std::uintptr_t{0};
 
 double positive(double v, const std::string& name) {
   if (!(v > 0.0) || !std::isfinite(v)) {
@@ -77,7 +78,7 @@ class AllHits final : public b2RayCastCallback {
   explicit AllHits(std::vector<RayHit>& out) : out_(out) {}
   float ReportFixture(b2Fixture* fixture, const b2Vec2& point, const b2Vec2&, float fraction) override {
     const std::uintptr_t tag = fixture->GetUserData().pointer;
-    if (tag == kRobotTag) return -1.0f;  // filter the robot out, keep the ray's length
+    if (tag == kRobotTag || tag == kBlockageTag) return -1.0f;  // filter out, keep the ray's length
     out_.push_back({{point.x, point.y}, fraction, static_cast<std::size_t>(tag - 1)});
     return 1.0f;
   }
@@ -124,6 +125,22 @@ struct World::Impl final : b2ContactListener {
   int touching = 0;
   b2Vec2 last_position;
   double last_dt = 0.0;
+  b2Body* ground = nullptr;
+  struct SlipPatch {
+    Point2D min, max;
+    double slip;
+    bool active;
+  };
+  std::vector<SlipPatch> slip_patches;
+  std::vector<b2Fixture*> blockages;  // null once removed
+  double slip_here() const {
+    const b2Vec2 p = robot->GetPosition();
+    double slip = 0.0;
+    for (const auto& patch : slip_patches)
+      if (patch.active && p.x >= patch.min.x && p.x <= patch.max.x && p.y >= patch.min.y && p.y <= patch.max.y)
+        slip = std::max(slip, patch.slip);
+    return slip;
+  }
 };
 
 World::Impl::Impl(const scenario::Scenario& s, core::common::Rng rng, WorldConfig opt)
@@ -149,7 +166,7 @@ World::Impl::Impl(const scenario::Scenario& s, core::common::Rng rng, WorldConfi
   }
 
   b2BodyDef ground_def;  // static by default
-  b2Body* ground = world.CreateBody(&ground_def);
+  ground = world.CreateBody(&ground_def);
   for (std::size_t i = 0; i < obstacles.size(); ++i) add_obstacle_fixture(ground, obstacles[i], i);
 
   b2BodyDef body_def;
@@ -220,8 +237,15 @@ void World::step(double dt_s) {
   }
   Impl& m = *impl_;
   m.motors.update(dt_s);
-  const double ground_left = m.motors.left_mps() * m.left_scale;
-  const double ground_right = m.motors.right_mps() * m.right_scale;
+  // On a slippery patch the tyres roll (1 - slip) of the wheels' turning over the floor; off one, exactly as before.
+  const double slip = m.slip_patches.empty() ? 0.0 : m.slip_here();
+  const double grip = 1.0 - slip;
+  double ground_left = m.motors.left_mps() * m.left_scale;
+  double ground_right = m.motors.right_mps() * m.right_scale;
+  if (slip > 0.0) {
+    ground_left *= grip;
+    ground_right *= grip;
+  }
   m.apply_traction((ground_left + ground_right) / 2.0, (ground_right - ground_left) / m.true_base_m, dt_s);
   m.world.Step(static_cast<float>(dt_s), m.options.velocity_iterations, m.options.position_iterations);
 
@@ -229,7 +253,8 @@ void World::step(double dt_s) {
   m.last_dt = dt_s;
   const double v = m.forward_speed();
   const double half_turn = m.robot->GetAngularVelocity() * m.true_base_m / 2.0;
-  m.encoders.add_travel((v - half_turn) * dt_s, (v + half_turn) * dt_s);
+  if (slip > 0.0) m.encoders.add_travel((v - half_turn) * dt_s / grip, (v + half_turn) * dt_s / grip);
+  else m.encoders.add_travel((v - half_turn) * dt_s, (v + half_turn) * dt_s);
 
   const b2Vec2 p = m.robot->GetPosition();
   m.distance_m += std::hypot(static_cast<double>(p.x) - m.last_position.x, static_cast<double>(p.y) - m.last_position.y);
@@ -252,6 +277,60 @@ const PoseHistory& World::history() const { return impl_->history; }
 core::ports::OdometryIncrement World::take_odometry(Time now) { return impl_->encoders.take_odometry(now); }
 WheelTicks World::encoder_ticks() const { return impl_->encoders.ticks(); }
 const std::vector<Obstacle>& World::obstacles() const { return impl_->obstacles; }
+
+void World::teleport(const Pose2D& pose) {
+  Impl& m = *impl_;
+  m.robot->SetTransform(vec(pose.x, pose.y), static_cast<float>(pose.theta));
+  m.robot->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  m.robot->SetAngularVelocity(0.0f);
+  m.last_position = m.robot->GetPosition();  // carried, not driven: no distance travelled
+  m.history.push(m.now, m.pose());
+}
+
+std::size_t World::add_slip_patch(Point2D min, Point2D max, double slip) {
+  if (!(slip > 0.0 && slip < 1.0)) throw std::invalid_argument("slip must be in (0, 1), got " + std::to_string(slip));
+  impl_->slip_patches.push_back({min, max, slip, true});
+  return impl_->slip_patches.size() - 1;
+}
+
+void World::remove_slip_patch(std::size_t id) { impl_->slip_patches.at(id).active = false; }
+
+std::size_t World::add_blockage(Point2D min, Point2D max) {
+  Impl& m = *impl_;
+  b2PolygonShape box;
+  box.SetAsBox(static_cast<float>((max.x - min.x) / 2), static_cast<float>((max.y - min.y) / 2),
+               vec((min.x + max.x) / 2, (min.y + max.y) / 2), 0.0f);
+  b2FixtureDef fd;
+  fd.friction = 0.5f;
+  fd.shape = &box;
+  fd.userData.pointer = kBlockageTag;
+  m.blockages.push_back(m.ground->CreateFixture(&fd));
+  return m.blockages.size() - 1;
+}
+
+void World::remove_blockage(std::size_t id) {
+  Impl& m = *impl_;
+  if (b2Fixture*& f = m.blockages.at(id)) {
+    m.ground->DestroyFixture(f);
+    f = nullptr;
+  }
+}
+
+void World::move_object(std::size_t object_index, const Pose2D& pose) {
+  Impl& m = *impl_;
+  for (std::size_t i = 0; i < m.obstacles.size(); ++i) {
+    Obstacle& o = m.obstacles[i];
+    if (o.kind != ObstacleKind::kObject || o.source_index != object_index) continue;
+    for (b2Fixture* f = m.ground->GetFixtureList(); f != nullptr; f = f->GetNext())
+      if (f->GetUserData().pointer == static_cast<std::uintptr_t>(i) + 1) {
+        m.ground->DestroyFixture(f);
+        break;
+      }
+    o.pose = pose;
+    add_obstacle_fixture(m.ground, o, i);
+    return;
+  }
+}
 
 std::vector<RayHit> World::ray_cast(Point2D a, Point2D b) const {
   std::vector<RayHit> hits;

@@ -85,6 +85,19 @@ class World final : public core::ports::Drive {
   core::ports::OdometryIncrement take_odometry(Time now);
   WheelTicks encoder_ticks() const;
 
+  // Faults (sim/faults). The robot carried to `pose`, at rest; the encoders count nothing of it.
+  void teleport(const Pose2D& pose);
+  // A floor patch where the body moves (1 - slip) of what the wheels roll, the encoders counting all of it.
+  // Returns its id; patches are axis-aligned rectangles, the robot's centre decides.
+  std::size_t add_slip_patch(Point2D min, Point2D max, double slip);
+  void remove_slip_patch(std::size_t id);
+  // A solid box the robot collides with but nothing else knows of (not in obstacles(), nor ray_cast): a
+  // person or a closed door. Returns its id.
+  std::size_t add_blockage(Point2D min, Point2D max);
+  void remove_blockage(std::size_t id);
+  // The obstacle of scenario object `object_index` (if it is one) moved to `pose`.
+  void move_object(std::size_t object_index, const Pose2D& pose);
+
   // Static obstacles, for drawing and queries.
   const std::vector<Obstacle>& obstacles() const;
   // Static obstacles the segment a -> b enters, nearest first (the robot is ignored). A ray starting

@@ -87,5 +87,35 @@ TEST(TargetQueue, WithoutARetryDistanceAFailedSearchIsFinal) {
   EXPECT_FALSE(q.next({0, 0}, {{2, {4, 4}}}));
 }
 
+TEST(TargetQueue, AMoteWhoseTransferFailedIsRetriedLastOnceOnlyAfterItIsHeardAgain) {
+  using common::Time;
+  TargetQueue q(1.0);
+  q.transfer_failed(2, Time::s(50));
+  std::vector<Candidate> c = {{1, {5, 0}, Time::s(40)}, {2, {1, 0}, Time::s(49)}};
+  // Mote 1 still to do comes first, though mote 2 is nearer.
+  EXPECT_EQ(q.next({0, 0}, c)->id, 1);
+  q.done(1);
+  // Silent since its transfer failed: not visited again for nothing.
+  EXPECT_FALSE(q.next({0, 0}, c));
+  // Heard again (rebooted, or the interference is over): one more visit, and only one.
+  c[1].last_heard = Time::s(80);
+  const auto n = q.next({0, 0}, c);
+  ASSERT_TRUE(n);
+  EXPECT_EQ(n->id, 2);
+  EXPECT_TRUE(n->retry);
+  ASSERT_TRUE(n->transfer_failed_at);
+  EXPECT_EQ(*n->transfer_failed_at, Time::s(50));
+  q.transfer_failed(2, Time::s(90));
+  c[1].last_heard = Time::s(120);
+  EXPECT_FALSE(q.next({0, 0}, c));
+}
+
+TEST(TargetQueue, WithoutRetriesAFailedTransferIsNotTriedAgain) {
+  using common::Time;
+  TargetQueue q;  // retry_moved_m = 0: retries off
+  q.transfer_failed(2, Time::s(50));
+  EXPECT_FALSE(q.next({0, 0}, {{2, {1, 0}, Time::s(80)}}));
+}
+
 }  // namespace
 }  // namespace smartobj::core::robot
