@@ -34,7 +34,7 @@ def found(metrics, name=None):
     return sum(1 for o in objs if o.get("outcome") == "found" and (name is None or o.get("name") == name))
 
 
-def hit_object(fault, metrics):
+def hit_object(fault):
     """The object a fault is about: its mote's, the one moved, or for an interference area the smart objects inside."""
     if fault.get("mote"):
         return [fault["mote"]]
@@ -60,12 +60,10 @@ def recovery(metrics, events):
         return f.get("pose_recovered_after_s"), "pose back"
     if kind == "blocked_passage":
         return None, "collisions"
-    since = f.get("until_s") if f.get("until_s") is not None and kind != "camera_outage" else f.get("began_s")
-    if kind == "camera_outage" and f.get("until_s") is not None:
-        since = f["until_s"]
+    since = f["until_s"] if f.get("until_s") is not None else f.get("began_s")
     if since is None:
         return None, "label after"
-    names = hit_object(f, metrics)
+    names = hit_object(f)
     times = [t for t in label_time(events, metrics, names) if t >= since]
     return (times[0] - since if times else None), "label after"
 
@@ -111,7 +109,7 @@ def main(out):
             sched = m.get("faults", {}).get("schedule", [])
             if sched:
                 kind = ", ".join(sorted({f["kind"] for f in sched}))
-                names = hit_object(sched[0], m)
+                names = hit_object(sched[0])
                 if names:
                     own.append(1 if all(found(m, n) for n in names) else 0)
                 r, what = recovery(m, ev)

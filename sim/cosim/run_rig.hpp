@@ -3,6 +3,7 @@
 // motes, the camera (missions only) and the robot's core on those ports, a Mission or, when the scenario
 // has none, an Explorer alone. Built from a scenario in one go; the parts hold references to one another.
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -58,6 +59,8 @@ struct RunRig {
   std::unique_ptr<core::robot::Mission> mission;
   std::unique_ptr<core::robot::Explorer> explorer_only;
   core::robot::Explorer* explorer_ptr = nullptr;
+  // Objects a fault moved (sim/faults), by index in scenario.objects: where they are now, for the scoring.
+  std::map<std::size_t, core::common::Pose2D> moved_objects;
 };
 
 }  // namespace smartobj::sim::cosim

@@ -1,5 +1,7 @@
 #include "sim/cosim/run_scoring.hpp"
 
+#include <optional>
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,7 +16,7 @@ namespace smartobj::sim::cosim {
 RunScoring::RunScoring(const scenario::Scenario& s) : scenario_(s), motes_(s) {}
 
 // Each object's outcome (object_outcome.hpp) beside its figures, and their counts in the mission summary.
-void RunScoring::add_outcomes(const core::robot::Mission& mission, const std::vector<core::robot::ObjectLabel>& labels,
+void RunScoring::add_outcomes(const scenario::Scenario& now, const core::robot::Mission& mission, const std::vector<core::robot::ObjectLabel>& labels,
                               nlohmann::ordered_json& objects, nlohmann::ordered_json& summary) const {
   std::map<std::string, int> counts;
   for (ObjectOutcome o : kAllOutcomes) counts[to_string(o)] = 0;
@@ -22,7 +24,7 @@ void RunScoring::add_outcomes(const core::robot::Mission& mission, const std::ve
   for (auto& j : objects) {
     const auto id = j["mote_id"].get<std::uint16_t>();
     const scenario::SceneObject* object = nullptr;
-    for (const auto& o : scenario_.objects)
+    for (const auto& o : now.objects)
       if (o.mote_id == id) object = &o;
     ObjectFacts facts;
     const auto mote = motes.find(id);
@@ -82,15 +84,22 @@ void RunScoring::write_metrics(nlohmann::ordered_json& m, const RunRig& rig, con
                     {"observations", ds.observations}, {"malformed", ds.malformed},
                     {"descriptor_requests", ds.requests_sent}, {"sleeps_sent", ds.sleeps_sent}, {"blocks", ds.blocks}};
   if (const auto* mission = rig.mission.get()) {
+    // Objects are scored where they stand at the end: a fault may have moved one since the start.
+    std::optional<scenario::Scenario> moved;
+    if (!rig.moved_objects.empty()) {
+      moved = scenario_;
+      for (const auto& [i, pose] : rig.moved_objects) moved->objects[i].pose = pose;
+    }
+    const scenario::Scenario& now = moved ? *moved : scenario_;
     const auto labels = mission->labels();
-    m["objects"] = objects_json(scenario_, labels, explorer.slam(), sightings_, bounds);
-    const LabelCounts counts = count_labels(scenario_, labels, sightings_);
+    m["objects"] = objects_json(now, labels, explorer.slam(), sightings_, bounds);
+    const LabelCounts counts = count_labels(now, labels, sightings_);
     m["false_labels"] = counts.false_labels;
     m["misplaced_labels"] = counts.misplaced_labels;
     m["mission"] = mission_summary_json(m["objects"], counts, mission->done(),
                                         (mission_end_ ? *mission_end_ : rig.sim.now()).seconds());
     m["mission"]["frames_described"] = mission->frames_described();
-    add_outcomes(*mission, labels, m["objects"], m["mission"]);
+    add_outcomes(now, *mission, labels, m["objects"], m["mission"]);
   }
 }
 

@@ -37,7 +37,9 @@ class RunScoring {
   void write_metrics(nlohmann::ordered_json& m, const RunRig& rig, const RunRecorder& recorder) const;
 
  private:
-  void add_outcomes(const core::robot::Mission& mission, const std::vector<core::robot::ObjectLabel>& labels,
+  // `now`: the scenario with its objects where they stand at the end.
+  void add_outcomes(const scenario::Scenario& now, const core::robot::Mission& mission,
+                    const std::vector<core::robot::ObjectLabel>& labels,
                     nlohmann::ordered_json& objects, nlohmann::ordered_json& summary) const;
 
   const scenario::Scenario& scenario_;

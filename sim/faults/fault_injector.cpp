@@ -130,6 +130,7 @@ void FaultInjector::begin(std::size_t i) {
   }
   s.began = true;
   s.began_s = t_.sim.now().seconds();
+  if (s.recovery && t_.estimate) sample_pose();  // the error the fault starts from, before it acts
   nlohmann::ordered_json fields = nlohmann::ordered_json::object();
   switch (f.kind) {
     case FaultKind::kMoteOff:
@@ -176,6 +177,7 @@ void FaultInjector::begin(std::size_t i) {
         for (auto& m : t_.motes)
           if (m.name == o.name) *m.position = {f.to.x, f.to.y};
         fields["from"] = xy({o.pose.x, o.pose.y});
+        if (t_.on_object_moved) t_.on_object_moved(k, f.to);
       }
       fields["object"] = f.object;
       fields["to"] = xy({f.to.x, f.to.y});

@@ -41,6 +41,8 @@ struct FaultTargets {
   output::EventLog& events;
   // The robot's own estimate of its pose (SLAM's): how far a fault throws it off, and for how long.
   std::function<core::common::Pose2D()> estimate;
+  // Told of every object moved (its index in scenario.objects, its new pose), for the scoring; may be empty.
+  std::function<void(std::size_t, const core::common::Pose2D&)> on_object_moved;
 };
 
 }  // namespace smartobj::sim::faults

@@ -60,6 +60,8 @@ void check_faults(const Scenario& s) {
     if (f.area && !(inside(s.bounds, f.area->min) && inside(s.bounds, f.area->max)))
       throw ScenarioError(f.where_of("area"), what + ".area: " + point_text(f.area->min) + " .. " +
                                                   point_text(f.area->max) + " reaches outside world.bounds");
+    if (f.kind == FaultKind::kKidnap && !inside(s.bounds, {f.to.x, f.to.y}))
+      throw ScenarioError(f.where_of("to"), what + ".to: " + point_text(f.to.x, f.to.y) + " is outside world.bounds");
     if (f.kind == FaultKind::kKidnap)
       check_body_clear(s, f.to, f.where_of("to"), what + ".to: " + point_text(f.to.x, f.to.y));
     if (f.kind == FaultKind::kObjectMoved) {

@@ -75,6 +75,8 @@ Fault parse_fault(const YAML::Node& node, const std::string& what, const std::st
     } else if (map.has("duration_s")) {
       f.until_s = f.at_s + map.number("duration_s", 0.0, Range::between(1e-3, 1e7));
     }
+    map.child("until_s");  // keys of this kind whether given or not, for the unknown-key message
+    map.child("duration_s");
   }
   for (FaultKey k : info->required) read_key(map, k, f, what, file);
   for (FaultKey k : info->optional)

@@ -9,7 +9,7 @@ namespace {
 
 TEST(TargetQueue, NearestFirstAndDoneMotesAreNotVisitedAgain) {
   TargetQueue q;
-  const std::vector<Candidate> c = {{1, {5, 0}}, {2, {1, 0}}, {3, {3, 0}}};
+  const std::vector<Candidate> c = {{1, {5, 0}, {}}, {2, {1, 0}, {}}, {3, {3, 0}, {}}};
   auto n = q.next({0, 0}, c);
   ASSERT_TRUE(n);
   EXPECT_EQ(n->id, 2);
@@ -25,7 +25,7 @@ TEST(TargetQueue, AFailedSearchIsRetriedLastOnceAndOnlyIfTheEstimateMoved) {
   TargetQueue q(1.0);
   q.search_failed(2, {1, 0});
   // Mote 1 still to do: it comes first even though mote 2 is nearer.
-  std::vector<Candidate> c = {{1, {5, 0}}, {2, {1, 3}}};
+  std::vector<Candidate> c = {{1, {5, 0}, {}}, {2, {1, 3}, {}}};
   EXPECT_EQ(q.next({0, 0}, c)->id, 1);
   q.done(1);
   // Moved 0.5 m: the same place, no retry.
@@ -48,7 +48,7 @@ TEST(TargetQueue, AFailedSearchIsRetriedLastOnceAndOnlyIfTheEstimateMoved) {
 TEST(TargetQueue, AnUnreachedMoteIsRetriedLastOnceWhereverItsEstimateIs) {
   TargetQueue q(1.0);
   q.unreached(2);
-  std::vector<Candidate> c = {{1, {5, 0}}, {2, {1, 0}}};
+  std::vector<Candidate> c = {{1, {5, 0}, {}}, {2, {1, 0}, {}}};
   const auto first = q.next({0, 0}, c);
   ASSERT_TRUE(first);
   EXPECT_EQ(first->id, 1);
@@ -78,13 +78,13 @@ TEST(TargetQueue, AnUnreachedMoteIsRetriedLastOnceWhereverItsEstimateIs) {
 TEST(TargetQueue, WithoutRetriesAnUnreachedMoteIsFinal) {
   TargetQueue q;
   q.unreached(2);
-  EXPECT_FALSE(q.next({0, 0}, {{2, {1, 0}}}));
+  EXPECT_FALSE(q.next({0, 0}, {{2, {1, 0}, {}}}));
 }
 
 TEST(TargetQueue, WithoutARetryDistanceAFailedSearchIsFinal) {
   TargetQueue q;
   q.search_failed(2, {1, 0});
-  EXPECT_FALSE(q.next({0, 0}, {{2, {4, 4}}}));
+  EXPECT_FALSE(q.next({0, 0}, {{2, {4, 4}, {}}}));
 }
 
 TEST(TargetQueue, AMoteWhoseTransferFailedIsRetriedLastOnceOnlyAfterItIsHeardAgain) {

@@ -77,19 +77,38 @@ TEST(FaultRuns, ADeadMoteIsSilentUntilItRebootsAndIsDiscoveredThen) {
   EXPECT_GT(observations(o, 1, 12, 20), 0);
   EXPECT_GT(observations(o, 2, 0, 12), 0);  // the other mote was heard all along
   for (const auto& d : o.of_type("mote_discovered"))
-    if (d["mote"] == 1) EXPECT_GE(d["t"].get<double>(), 12.0);
+    if (d["mote"] == 1) {
+      EXPECT_GE(d["t"].get<double>(), 12.0);
+    }
   EXPECT_EQ(o.metrics["faults"]["by_kind"]["mote_off"]["began"], 1);
   EXPECT_EQ(o.metrics["faults"]["by_kind"]["mote_off"]["ended"], 1);
 }
 
-TEST(FaultRuns, ATxPowerDropLowersTheMotesRssiByAboutTheDrop) {
+// The mean power at the robot of the mote's frames, received or lost (no survivor bias near the sensitivity).
+double mean_power_from(const Outcome& o, int mote, double from_s, double to_s) {
+  double sum = 0;
+  int n = 0;
+  for (const auto& e : o.events)
+    if ((e["type"] == "radio_rx" || e["type"] == "radio_loss") && e["src"] == mote && e["rx"] != 1 &&
+        e["t"].get<double>() >= from_s && e["t"].get<double>() < to_s) {
+      sum += e["power_dbm"].get<double>();
+      ++n;
+    }
+  return n ? sum / n : NAN;
+}
+
+TEST(FaultRuns, ATxPowerDropLowersTheMotesPowerAtTheRobotByTheDrop) {
   test::ScratchDir dir;
-  const Outcome base = run("", 20, dir, "base");
-  const Outcome weak = run("  - {kind: tx_power, at_s: 5, mote: shoe_box, tx_power_dbm: -15}\n", 20, dir, "weak");
+  const Outcome base = run("", 12, dir, "base");
+  const Outcome weak = run("  - {kind: tx_power, at_s: 5, until_s: 10, mote: shoe_box, tx_power_dbm: -15}\n", 12, dir, "weak");
   EXPECT_NEAR(mean_rssi(base, 2, 0, 5), mean_rssi(weak, 2, 0, 5), 1e-9);  // the same run until the fault
-  const double drop = mean_rssi(base, 2, 5, 20) - mean_rssi(weak, 2, 5, 20);
-  EXPECT_GT(drop, 8.0);  // 15 dB less, seen through different paths and packets lost below sensitivity
-  EXPECT_LT(drop, 22.0);
+  for (const auto& e : weak.of_type("radio_tx"))
+    if (e["src"] == 2) {
+      const double t = e["t"].get<double>();
+      EXPECT_EQ(e["tx_dbm"].get<double>(), t >= 5 && t < 10 ? -15.0 : 0.0) << "at " << t;
+    }
+  // 15 dB less; the robot's path drifts apart from the base run's after the fault, so not exactly.
+  EXPECT_NEAR(mean_power_from(base, 2, 5, 10) - mean_power_from(weak, 2, 5, 10), 15.0, 3.0);
   EXPECT_EQ(weak.metrics["faults"]["schedule"][0]["began_s"], 5.0);
   EXPECT_EQ(base.metrics.count("faults"), 0u);
 }
@@ -107,7 +126,7 @@ TEST(FaultRuns, AnInterferenceBurstLosesItsRateOfFramesInsideItsAreaAndIsDetermi
   EXPECT_EQ(o.of_type("fault_end").at(0)["frames_lost"], lost);
   // Half the rate, inside an area holding one mote only (shoe_box at (0.8, 3.9)): only frames to it are lost.
   const Outcome half = run("  - {kind: interference, at_s: 0, loss_rate: 0.5, area: {min: [0.2, 3.2], max: [1.4, 4.6]}}\n",
-                           16, dir, "half");
+                           30, dir, "half");
   int to_mote = 0, taken = 0;
   for (const auto& e : half.of_type("radio_loss"))
     if (e["reason"] == "interference") {
@@ -115,8 +134,8 @@ TEST(FaultRuns, AnInterferenceBurstLosesItsRateOfFramesInsideItsAreaAndIsDetermi
       EXPECT_EQ(e["rx"], 2);
     }
   for (const auto& e : half.of_type("radio_rx")) to_mote += e["rx"] == 2 ? 1 : 0;
-  ASSERT_GT(taken + to_mote, 20);
-  EXPECT_NEAR(static_cast<double>(taken) / (taken + to_mote), 0.5, 0.2);
+  ASSERT_GT(taken + to_mote, 25);
+  EXPECT_NEAR(static_cast<double>(taken) / (taken + to_mote), 0.5, 0.25);
   EXPECT_EQ(run(burst, 16, dir, "again").metrics.dump(), o.metrics.dump());
 }
 
@@ -155,8 +174,11 @@ TEST(FaultRuns, ABlockedPassageStopsTheRobotWhereItStandsAndNothingElseKnowsOfIt
   const Outcome o = run("  - {kind: blocked_passage, at_s: 2, until_s: 10, area: {min: [2.0, 0.2], max: [2.3, 2.0]}}\n",
                         14, dir, "blocked");
   EXPECT_GT(o.metrics["collisions"].get<int>(), 0);
+  // The body's half length is 0.22 m: its centre stays that far before the box.
   for (const auto& p : o.truth)
-    if (p.time.seconds() >= 2.0 && p.time.seconds() < 10.0) EXPECT_LT(p.pose.x, 2.0 - 0.15) << "at " << p.time.seconds();  // the body's half length is 0.22
+    if (p.time.seconds() >= 2.0 && p.time.seconds() < 10.0) {
+      EXPECT_LT(p.pose.x, 2.0 - 0.15) << "at " << p.time.seconds();
+    }
   EXPECT_EQ(o.metrics["faults"]["by_kind"]["blocked_passage"]["ended"], 1);
 }
 

@@ -3,6 +3,9 @@
 // say what was expected; the resolved scenario writes the schedule back as it loaded.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <set>
+
 #include "sim/scenario/load_scenario.hpp"
 #include "sim/scenario/write_scenario.hpp"
 #include "tests/support/load_error.hpp"
@@ -62,47 +65,64 @@ TEST(FaultSchedule, AScenarioWithoutFaultsWritesNoFaultsKey) {
 
 TEST(FaultSchedule, BadEntriesAreErrorsThatSayWhereAndWhat) {
   EXPECT_EQ(load_error(room_faults("  - {kind: mote_of, at_s: 1, mote: lamp}\n")),
-            "test.yaml:11:5: error: faults[0].kind: unknown fault kind 'mote_of' (did you mean 'mote_off'?); expected one "
+            "test.yaml:12:6: error: faults[0].kind: unknown fault kind 'mote_of' (did you mean 'mote_off'?); expected one "
             "of: mote_off tx_power interference camera_outage kidnap slippery_floor blocked_passage object_moved battery");
+  // A key of another kind is unknown here, and the message lists this kind's keys.
   EXPECT_EQ(load_error(room_faults("  - {kind: mote_off, at_s: 1, mote: lamp, loss_rate: 0.5}\n")),
-            "test.yaml:11:44: error: faults[0]: unknown key 'loss_rate'; expected one of: kind at_s until_s duration_s mote");
+            "test.yaml:12:43: error: faults[0]: unknown key 'loss_rate'; expected one of: kind at_s until_s duration_s mote");
+  EXPECT_EQ(load_error(room_faults("  - {kind: kidnap, at_s: 10, until_s: 20, to: {x: 1, y: 4}}\n")),
+            "test.yaml:12:30: error: faults[0]: unknown key 'until_s'; expected one of: kind at_s to");
   EXPECT_EQ(load_error(room_faults("  - {kind: mote_off, at_s: 1}\n")),
-            "test.yaml:11:5: error: faults[0]: missing required key 'mote'");
+            "test.yaml:12:5: error: faults[0]: missing required key 'mote'");
   EXPECT_EQ(load_error(room_faults("  - {kind: mote_off, at_s: 1, mote: lamb}\n")),
-            "test.yaml:11:37: error: faults[0].mote: 'lamb' is not the name of a smart object (one with a mote_id) "
+            "test.yaml:12:31: error: faults[0].mote: 'lamb' is not the name of a smart object (one with a mote_id) "
             "(did you mean 'lamp'?)");
   EXPECT_EQ(load_error(room_faults("  - {kind: mote_off, at_s: 1, mote: crate}\n")),
-            "test.yaml:11:37: error: faults[0].mote: 'crate' is not the name of a smart object (one with a mote_id)");
+            "test.yaml:12:31: error: faults[0].mote: 'crate' is not the name of a smart object (one with a mote_id)");
   EXPECT_EQ(load_error(room_faults("  - {kind: object_moved, at_s: 1, object: box, to: {x: 1, y: 4}}\n")),
-            "test.yaml:11:43: error: faults[0].object: 'box' is not the name of an object");
+            "test.yaml:12:35: error: faults[0].object: 'box' is not the name of an object");
   EXPECT_EQ(load_error(room_faults("  - {kind: camera_outage, at_s: 100}\n")),
-            "test.yaml:11:32: error: faults[0].at_s: 100 s is not before the run's end (run.duration_s 100 s)");
+            "test.yaml:12:27: error: faults[0].at_s: 100 s is not before the run's end (run.duration_s 100 s)");
   EXPECT_EQ(load_error(room_faults("  - {kind: camera_outage, at_s: -1}\n")),
-            "test.yaml:11:32: error: faults[0].at_s: expected a number in [0, 1e+07], got -1");
+            "test.yaml:12:33: error: faults[0].at_s: expected a number in [0, 10000000], got -1");
   EXPECT_EQ(load_error(room_faults("  - {kind: camera_outage, at_s: 10, until_s: 5}\n")),
-            "test.yaml:11:46: error: faults[0].until_s: must be later than at_s (10.000000 s)");
+            "test.yaml:12:37: error: faults[0].until_s: must be later than at_s (10.000000 s)");
   EXPECT_EQ(load_error(room_faults("  - {kind: camera_outage, at_s: 10, until_s: 150}\n")),
-            "test.yaml:11:46: error: faults[0].until_s: the fault would end at 150 s, after the run's end (run.duration_s "
+            "test.yaml:12:37: error: faults[0].until_s: the fault would end at 150 s, after the run's end (run.duration_s "
             "100 s); leave the end out for a fault that lasts to the end");
   EXPECT_EQ(load_error(room_faults("  - {kind: camera_outage, at_s: 10, until_s: 20, duration_s: 5}\n")),
-            "test.yaml:11:61: error: faults[0]: give either until_s or duration_s, not both");
-  EXPECT_EQ(load_error(room_faults("  - {kind: kidnap, at_s: 10, until_s: 20, to: {x: 1, y: 4}}\n")),
-            "test.yaml:11:34: error: faults[0]: unknown key 'until_s'; expected one of: kind at_s to");
+            "test.yaml:12:50: error: faults[0]: give either until_s or duration_s, not both");
   EXPECT_EQ(load_error(room_faults("  - {kind: interference, at_s: 1, loss_rate: 0.5, area: {min: [4, 4], max: [7, 6]}}\n")),
-            "test.yaml:11:56: error: faults[0].area: (4.00, 4.00) .. (7.00, 6.00) reaches outside world.bounds");
+            "test.yaml:12:51: error: faults[0].area: (4, 4) .. (7, 6) reaches outside world.bounds");
   EXPECT_EQ(load_error(room_faults("  - {kind: interference, at_s: 1, loss_rate: 1.5}\n")),
-            "test.yaml:11:46: error: faults[0].loss_rate: expected a number in [0, 1], got 1.5");
+            "test.yaml:12:46: error: faults[0].loss_rate: expected a number in [0, 1], got 1.5");
   EXPECT_EQ(load_error(room_faults("  - {kind: slippery_floor, at_s: 1, slip: 0.3, area: {min: [2, 2], max: [1, 3]}}\n")),
-            "test.yaml:11:54: error: faults[0].area: max must exceed min in x and in y");
+            "test.yaml:12:54: error: faults[0].area: max must exceed min in x and in y");
   EXPECT_EQ(load_error(room_faults("  - {kind: tx_power, at_s: 1, mote: lamp, tx_power_dbm: -12}\n")),
-            "test.yaml:11:57: error: faults[0].tx_power_dbm: not a CC2420 power level (0, -1, -3, -5, -7, -10, -15, -25)");
+            "test.yaml:12:43: error: faults[0].tx_power_dbm: not a CC2420 power level (0, -1, -3, -5, -7, -10, -15, -25)");
   EXPECT_EQ(load_error(room_faults("  - {kind: kidnap, at_s: 1, to: {x: 3, y: 1}}\n")),
-            "test.yaml:11:33: error: faults[0].to: (3.00, 1.00) overlaps world.walls[0]");
+            "test.yaml:12:29: error: faults[0].to: (3, 1) overlaps world.walls[0]");
   EXPECT_EQ(load_error(room_faults("  - {kind: kidnap, at_s: 1, to: {x: 9, y: 1}}\n")),
-            "test.yaml:11:33: error: faults[0].to: (9.00, 1.00): the robot's body reaches outside world.bounds");
+            "test.yaml:12:29: error: faults[0].to: (9, 1) is outside world.bounds");
+  EXPECT_EQ(load_error(room_faults("  - {kind: kidnap, at_s: 1, to: {x: 5.9, y: 1}}\n")),
+            "test.yaml:12:29: error: faults[0].to: (5.9, 1): the robot's body reaches outside world.bounds");
   EXPECT_EQ(load_error(room_faults("  - {kind: object_moved, at_s: 1, object: crate, to: {x: 3, y: 1}}\n")),
-            "test.yaml:11:54: error: faults[0].to: (3.00, 1.00) puts 'crate' inside world.walls[0]");
-  EXPECT_EQ(load_error(room_faults("  kind: mote_off\n")), "test.yaml:11:3: error: faults: expected a list, got a map");
+            "test.yaml:12:50: error: faults[0].to: (3, 1) puts 'crate' inside world.walls[0]");
+  EXPECT_EQ(load_error(room_faults("  kind: mote_off\n")), "test.yaml:12:3: error: faults: expected a list, got a mapping");
+}
+
+// scenarios/faults/ holds the office with one fault each (base: ../office.yaml): every kind has one, each loads.
+TEST(FaultSchedule, EveryKindHasAnOfficeScenarioInScenariosFaults) {
+  std::set<FaultKind> covered;
+  for (const auto& e : std::filesystem::directory_iterator("scenarios/faults")) {
+    if (e.path().extension() != ".yaml") continue;
+    const Scenario s = load_scenario(e.path().string());
+    EXPECT_EQ(s.name, e.path().stem().string());
+    EXPECT_EQ(s.objects.size(), load_scenario("scenarios/office.yaml").objects.size()) << e.path();
+    ASSERT_FALSE(s.faults.empty()) << e.path();
+    for (const Fault& f : s.faults) covered.insert(f.kind);
+  }
+  for (const auto& k : fault_kinds()) EXPECT_TRUE(covered.count(k.kind)) << k.name << " has no scenario in scenarios/faults";
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // sim/output/EVENTS.md is the event log's schema: every type a run emits, and every field of it, is on the
 // page with its category; a run at the default level logs exactly the lines of a run with `all` whose
 // documented category the level holds; a gzip log holds the same lines. The runs are short (the office's
-// first 90 s, the small mission whole), with every category.
+// first 90 s, the small mission whole, and once more with one fault of every kind), with every category.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -141,6 +141,24 @@ TEST(EventsDoc, EveryEmittedTypeAndFieldIsDocumentedAndEachLevelLogsItsDocumente
   const std::string mission = run_log(small, std::nullopt, EventSelection::all(), EventCompression::kNone, "mission");
   expect_documented(page, mission, "mission_small");
   EXPECT_NE(mission.find("\"type\":\"mission_complete\""), std::string::npos);
+  // Every kind of fault at once, the camera out from the start: each logs what its kind has.
+  const scenario::Scenario faulty = scenario::load_scenario_from_string(
+      "base: scenarios/mission_small.yaml\n"
+      "faults:\n"
+      "  - {kind: mote_off, at_s: 2, until_s: 6, mote: shoe_box}\n"
+      "  - {kind: tx_power, at_s: 1, until_s: 8, mote: cereal_box, tx_power_dbm: -10}\n"
+      "  - {kind: interference, at_s: 3, until_s: 5, loss_rate: 0.3, area: {min: [0, 0], max: [6, 5]}}\n"
+      "  - {kind: camera_outage, at_s: 0}\n"
+      "  - {kind: kidnap, at_s: 10, to: {x: 3, y: 2.5}}\n"
+      "  - {kind: slippery_floor, at_s: 0, until_s: 20, area: {min: [0.5, 0.5], max: [1.5, 1.5]}, slip: 0.1}\n"
+      "  - {kind: blocked_passage, at_s: 12, until_s: 14, area: {min: [5, 4.2], max: [5.5, 4.7]}}\n"
+      "  - {kind: object_moved, at_s: 15, object: carton, to: {x: 2.6, y: 0.5}}\n"
+      "  - {kind: battery, at_s: 0, mote: cereal_box, capacity_j: 0.5}\n",
+      "faults.yaml");
+  const std::string faults = run_log(faulty, std::nullopt, EventSelection::all(), EventCompression::kNone, "faults");
+  expect_documented(page, faults, "mission_small with faults");
+  for (const char* type : {"fault_start", "fault_end", "mission_camera_silent"})
+    EXPECT_NE(faults.find(std::string("\"type\":\"") + type + "\""), std::string::npos) << type;
 
   // The default level is the lines of `all` whose documented category it holds, in the same order.
   std::string expected;

@@ -90,7 +90,7 @@ const Expected kCases[] = {
     {"frames_without_mission.yaml", 7, 12, "run.outputs.frames: the camera runs only during a mission"},
     {"unknown_event_category.yaml", 8, 23,
      "run.outputs.events: expected 'none', 'default', 'all', or categories: 'run', 'robot', 'discovery', 'slam', "
-     "'radio' or 'mission' (a list: their union), got 'radios' (did you mean 'radio'?)"},
+     "'radio', 'mission' or 'fault' (a list: their union), got 'radios' (did you mean 'radio'?)"},
     {"mission_target_typo.yaml", 8, 3, "mission.targets: 'mugg' is not the name of a smart object (did you mean 'mug'?)"},
     {"mission_bad_method.yaml", 10, 5, "mission.descriptors.method: expected 'mobif', 'sift', 'orb' or 'akaze', got 'surf'"},
     {"mission_negative_learned_detour.yaml", 6, 25, "mission.max_learned_detour_m: expected a number in [0, 1000], got -2"},

@@ -22,8 +22,8 @@ const char* const kObject = "  - {name: a, pose: {x: 2, y: 4}, size_m: [0.2, 0.2
 TEST(UnknownKeys, AMisspelledSectionAbsentFromTheFileIsStillSuggested) {
   EXPECT_EQ(load_error(room_with("misson: {}\n")), "test.yaml:7:1: error: scenario: unknown key 'misson' (did you mean 'mission'?)");
   EXPECT_EQ(load_error(room_with("zzzz: 1\n")),
-            "test.yaml:7:1: error: scenario: unknown key 'zzzz'; expected one of: name generator world objects robot "
-            "route run radio discovery slam camera mission");
+            "test.yaml:7:1: error: scenario: unknown key 'zzzz'; expected one of: name generator base world objects "
+            "robot route run radio discovery slam camera mission faults");
 }
 
 TEST(UnknownKeys, AMisspelledAlternativeOfARequiredKeyIsTheUnknownKey) {
