@@ -125,5 +125,18 @@ TEST(FaultSchedule, EveryKindHasAnOfficeScenarioInScenariosFaults) {
   for (const auto& k : fault_kinds()) EXPECT_TRUE(covered.count(k.kind)) << k.name << " has no scenario in scenarios/faults";
 }
 
+// `base:` (the scenarios of scenarios/faults are built on the office): the file's keys over the base's, its own name.
+TEST(FaultSchedule, ABaseScenarioIsLaidUnderTheFileAndABadOneIsAnError) {
+  const Scenario s = load_scenario_from_string("base: scenarios/mission_small.yaml\nrun: {duration_s: 50}\n", "small_50.yaml");
+  EXPECT_EQ(s.name, "small_50");
+  EXPECT_EQ(s.run.duration_s, 50.0);
+  EXPECT_EQ(s.objects.size(), load_scenario("scenarios/mission_small.yaml").objects.size());
+  EXPECT_TRUE(s.mission);
+  const std::string missing = load_error("base: no_such.yaml\n");
+  EXPECT_EQ(missing.rfind("test.yaml:1:7: error: base: file not found: 'no_such.yaml' (looked for ", 0), 0u) << missing;
+  EXPECT_EQ(load_error("base: scenarios/mission_small.yaml\nfaults:\n  - {kind: mote_off, at_s: 1, mote: mug}\n"),
+            "test.yaml:3:31: error: faults[0].mote: 'mug' is not the name of a smart object (one with a mote_id)");
+}
+
 }  // namespace
 }  // namespace smartobj::sim::scenario
