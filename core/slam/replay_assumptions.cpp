@@ -25,7 +25,7 @@ ReplayAssumptions complete_replay_config(const ReplayLog& log, RangeOnlySlamConf
     if (const auto inferred = infer_bounds(log, config)) {
       const auto& b = *inferred;
       for (double v : {b.min_x, b.min_y, b.max_x, b.max_y})
-        if (std::abs(v) > kMaxBoundsCoordinateM)
+        if (!(std::abs(v) <= kMaxBoundsCoordinateM))  // NaN included
           throw ReplayLogError(log.source + ": the motes' box inferred from the data reaches " + format("%.3g", v) +
                                " m, beyond the largest supported coordinate (" + format("%.0f", kMaxBoundsCoordinateM) +
                                " m): give meta bounds_m");

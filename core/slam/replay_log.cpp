@@ -18,7 +18,7 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::vector<std::string_view> split(std::string_view s) {
+std::vector<std::string_view> split_fields(std::string_view s) {
   std::vector<std::string_view> out;
   std::size_t start = 0;
   while (true) {
@@ -98,7 +98,7 @@ ReplayLog read_replay_log_text(const std::string& text, const std::string& sourc
     const std::string_view line = trim(raw);
     if (line.empty() || line.front() == '#') continue;
     const LineParser p(source_name, line_no);
-    const auto f = split(line);
+    const auto f = split_fields(line);
     if (!header) {
       if (f.size() != 2 || f[0] != "smartobj-replay")
         p.fail("expected header 'smartobj-replay," + std::to_string(kReplayFormatVersion) + "'");

@@ -14,9 +14,9 @@ namespace smartobj::sim::batch {
 
 namespace {
 
-using json = nlohmann::ordered_json;
+using plot_json = nlohmann::ordered_json;
 
-json number_or_null(double v) { return std::isnan(v) ? json(nullptr) : json(v); }
+plot_json number_or_null(double v) { return std::isnan(v) ? plot_json(nullptr) : plot_json(v); }
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -43,9 +43,9 @@ std::string pick_metric(const Summary& s, const std::vector<std::string>& candid
 }
 
 // Mean of `metric` against the numeric value of a varied key matched by `matches`; series by the other settings.
-json curve(const Summary& s, bool (*matches)(const std::string&), const std::string& metric) {
+plot_json curve(const Summary& s, bool (*matches)(const std::string&), const std::string& metric) {
   if (metric.empty()) return nullptr;
-  json series = json::object();
+  plot_json series = plot_json::object();
   std::string key;
   std::size_t points = 0;
   for (const VariantInfo& v : s.variants) {
@@ -94,15 +94,15 @@ bool is_blur(const std::string& k) { return k.find("blur") != std::string::npos 
 }  // namespace
 
 std::string plot_data_json(const std::vector<VariantData>& data, const Summary& summary) {
-  json j = json::object();
+  plot_json j = plot_json::object();
   bool any_motes = false;
   for (const VariantData& d : data)
     for (const RunData& r : d.runs) any_motes = any_motes || !r.motes.empty();
   const std::string odo = pick_metric(summary, {"odometry_final_error_m"});
   if (any_motes || !odo.empty()) {
-    json series = json::object();
+    plot_json series = plot_json::object();
     for (const VariantData& d : data) {
-      json values = json::array();
+      plot_json values = plot_json::array();
       for (const RunData& r : d.runs) {
         if (any_motes) {
           for (const MotePosition& m : r.motes)
@@ -129,7 +129,7 @@ std::string plot_data_json(const std::vector<VariantData>& data, const Summary& 
   // Variants need not have localised the same motes: each bar carries the slot of its mote among all of them,
   // so it stands above its own tick label whatever the variant's list holds.
   const std::vector<std::string> ids = plotted_mote_ids(summary);
-  json motes = json::object();
+  plot_json motes = plot_json::object();
   for (const MoteRow& m : summary.motes)
     if (plotted(m))
       motes[m.variant].push_back({{"id", m.id},
@@ -141,9 +141,9 @@ std::string plot_data_json(const std::vector<VariantData>& data, const Summary& 
     j["mote_ids"] = ids;
     j["motes"] = motes;
   }
-  const json sigma = curve(summary, is_sigma, pick_metric(summary, {"motes[*].error_m", "odometry_final_error_m"}));
+  const plot_json sigma = curve(summary, is_sigma, pick_metric(summary, {"motes[*].error_m", "odometry_final_error_m"}));
   if (!sigma.is_null()) j["sigma"] = sigma;
-  const json blur = curve(summary, is_blur, pick_metric(summary, {"objects[*].recognised", "recognition_rate"}));
+  const plot_json blur = curve(summary, is_blur, pick_metric(summary, {"objects[*].recognised", "recognition_rate"}));
   if (!blur.is_null()) j["blur"] = blur;
   return j.dump(1) + "\n";
 }

@@ -45,6 +45,7 @@ CloudsByObject fetch_clouds(const scenario::Scenario& s, const camera::Scene& sc
     jobs.push_back({key, o.name, &*solid, own, {}, nullptr});
   }
 
+  progress.set_clouds(jobs.size());
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();) {

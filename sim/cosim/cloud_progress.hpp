@@ -29,6 +29,12 @@ class CloudProgress {
     return got;
   }
 
+  // How many clouds the run needs after all (objects that share a cloud are fetched once).
+  void set_clouds(std::size_t clouds) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    clouds_ = clouds;
+  }
+
   // The total, when anything was built.
   void finish() const;
 

@@ -4,7 +4,7 @@ namespace smartobj::sim::cosim {
 
 std::unique_ptr<faults::FaultInjector> make_fault_injector(RunRig& rig, output::EventLog& events) {
   if (rig.scenario.faults.empty()) return nullptr;
-  faults::FaultTargets t{rig.sim, rig.streams, rig.timer, rig.world, rig.medium,
+  faults::FaultTargets t{rig.sim, rig.streams, rig.mote_timer, rig.world, rig.medium,
                          rig.camera_port ? &*rig.camera_port : nullptr, rig.cam ? &*rig.cam : nullptr,
                          {}, {}, events, [&rig] { return rig.explorer().slam().pose(); }, {}};
   if (rig.scene)

@@ -11,7 +11,7 @@ namespace smartobj::sim::scenario {
 
 namespace {
 
-bool inside(const Bounds& b, Point2D p) { return p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y; }
+bool within_bounds(const Bounds& b, Point2D p) { return p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y; }
 
 std::string seconds(double v) {
   char buf[32];
@@ -56,16 +56,29 @@ void check_faults(const Scenario& s) {
       return false;
     };
     if (takes(FaultKey::kMote)) check_name(f, what, "mote", f.mote, smart, "a smart object (one with a mote_id)");
+    if (f.kind == FaultKind::kCameraOutage && !s.mission)
+      throw ScenarioError(f.where_of("kind"), what + ": camera_outage needs a mission (only a mission has a camera)");
+    // A mote's power is switched by one fault at a time: a reboot under another outage or a battery's death
+    // would have to guess which state wins.
+    if (f.kind == FaultKind::kMoteOff || f.kind == FaultKind::kBattery)
+      for (std::size_t j = 0; j < i; ++j) {
+        const Fault& g = s.faults[j];
+        if ((g.kind != FaultKind::kMoteOff && g.kind != FaultKind::kBattery) || g.mote != f.mote) continue;
+        const double f_end = f.until_s.value_or(end_s), g_end = g.until_s.value_or(end_s);
+        if (f.at_s < g_end && g.at_s < f_end)
+          throw ScenarioError(f.where_of("at_s"), what + ": overlaps faults[" + std::to_string(j) + "] on mote '" + f.mote +
+                                                      "' (mote_off and battery faults of one mote must not overlap in time)");
+      }
     if (takes(FaultKey::kObject)) check_name(f, what, "object", f.object, all, "an object");
-    if (f.area && !(inside(s.bounds, f.area->min) && inside(s.bounds, f.area->max)))
+    if (f.area && !(within_bounds(s.bounds, f.area->min) && within_bounds(s.bounds, f.area->max)))
       throw ScenarioError(f.where_of("area"), what + ".area: " + point_text(f.area->min) + " .. " +
                                                   point_text(f.area->max) + " reaches outside world.bounds");
-    if (f.kind == FaultKind::kKidnap && !inside(s.bounds, {f.to.x, f.to.y}))
+    if (f.kind == FaultKind::kKidnap && !within_bounds(s.bounds, {f.to.x, f.to.y}))
       throw ScenarioError(f.where_of("to"), what + ".to: " + point_text(f.to.x, f.to.y) + " is outside world.bounds");
     if (f.kind == FaultKind::kKidnap)
       check_body_clear(s, f.to, f.where_of("to"), what + ".to: " + point_text(f.to.x, f.to.y));
     if (f.kind == FaultKind::kObjectMoved) {
-      if (!inside(s.bounds, {f.to.x, f.to.y}))
+      if (!within_bounds(s.bounds, {f.to.x, f.to.y}))
         throw ScenarioError(f.where_of("to"), what + ".to: " + point_text(f.to.x, f.to.y) + " is outside world.bounds");
       for (const auto& o : s.objects)
         if (o.name == f.object) {

@@ -14,16 +14,6 @@ namespace {
 
 constexpr int kMaxBaseDepth = 8;
 
-void fill_from(YAML::Node file, const YAML::Node& base) {
-  for (const auto& kv : base) {
-    const std::string key = kv.first.Scalar();
-    const YAML::Node& const_file = file;
-    const YAML::Node mine = const_file[key];
-    if (!mine.IsDefined()) file[key] = kv.second;
-    else if (mine.IsMap() && kv.second.IsMap()) fill_from(file[key], kv.second);
-  }
-}
-
 YAML::Node expand(const YAML::Node& root, const ParseContext& ctx, int depth) {
   if (!root.IsMap() || !root["base"].IsDefined()) return expand_generator(root, ctx);
   const YAML::Node key = root["base"];
@@ -37,18 +27,13 @@ YAML::Node expand(const YAML::Node& root, const ParseContext& ctx, int depth) {
   std::ostringstream text;
   text << in.rdbuf();
   const ParseContext base_ctx{path.string(), std::filesystem::absolute(path).parent_path(), ctx.options};
-  YAML::Node base;
-  try {
-    base = YAML::Load(text.str());
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError({path.string(), e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
-  }
+  YAML::Node base = load_single_document(text.str(), path.string());
   if (!base.IsMap()) fail_at(key, ctx.file, "base: '" + given + "' is not a scenario (a YAML mapping)");
   base = expand(base, base_ctx, depth + 1);
   base.remove("name");  // the scenario is named after its own file
   YAML::Node out = root;
   out.remove("base");
-  fill_from(out, base);
+  overlay(out, base);
   return expand_generator(out, ctx);
 }
 

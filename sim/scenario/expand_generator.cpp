@@ -10,18 +10,17 @@ namespace smartobj::sim::scenario {
 
 namespace {
 
-// Adds to `file` (the user's nodes, which keep their locations for messages) what `generated` has and it lacks.
-void fill_from(YAML::Node file, const YAML::Node& generated) {
-  for (const auto& kv : generated) {
+}  // namespace
+
+void overlay(YAML::Node file, const YAML::Node& under) {
+  for (const auto& kv : under) {
     const std::string key = kv.first.Scalar();
     const YAML::Node& const_file = file;
     const YAML::Node mine = const_file[key];
     if (!mine.IsDefined()) file[key] = kv.second;
-    else if (mine.IsMap() && kv.second.IsMap()) fill_from(file[key], kv.second);
+    else if (mine.IsMap() && kv.second.IsMap()) overlay(file[key], kv.second);
   }
 }
-
-}  // namespace
 
 YAML::Node expand_generator(const YAML::Node& root, const ParseContext& ctx) {
   if (!root.IsMap()) return root;
@@ -51,7 +50,7 @@ YAML::Node expand_generator(const YAML::Node& root, const ParseContext& ctx) {
   // The file's own tree (a handle to it: its nodes keep their locations), without the section.
   YAML::Node out = root;
   out.remove("generator");
-  fill_from(out, generated);
+  overlay(out, generated);
   return out;
 }
 

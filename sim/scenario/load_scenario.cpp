@@ -64,21 +64,24 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
 
 Scenario load_text(const std::string& yaml, const std::string& file, const LoadConfig& options) {
   ParseContext ctx{file, std::filesystem::absolute(std::filesystem::path(file)).parent_path(), &options};
-  YAML::Node root;
-  try {
-    // One scenario per file: a second document (after '---') would otherwise be ignored without a word.
-    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml);
-    if (documents.size() > 1)
-      throw ScenarioError({file, documents[1].Mark().line + 1, documents[1].Mark().column + 1},
-                          "a second YAML document: a scenario file holds one (remove the '---' and what follows)");
-    if (!documents.empty()) root = documents.front();
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = load_single_document(yaml, file);
   return parse_document(expand_base(root, ctx), ctx);
 }
 
 }  // namespace
+
+YAML::Node load_single_document(const std::string& text, const std::string& file) {
+  try {
+    // One scenario per file: a second document (after '---') would otherwise be ignored without a word.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw ScenarioError({file, documents[1].Mark().line + 1, documents[1].Mark().column + 1},
+                          "a second YAML document: a scenario file holds one (remove the '---' and what follows)");
+    return documents.empty() ? YAML::Node() : documents.front();
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+  }
+}
 
 double mission_duration_s(const Scenario& s) {
   int smart = 0;

@@ -40,6 +40,12 @@ void parse_lighting(const YAML::Node& node, const ParseContext& ctx, camera::Lig
 // A file with a generator: section as the generated scenario with the file's other sections laid over it;
 // any other file as it is (sim/scenario/expand_generator.cpp).
 YAML::Node expand_generator(const YAML::Node& root, const ParseContext& ctx);
+// Adds to `file` (the user's nodes, which keep their locations for messages) what `under` has and it lacks:
+// a key of the file wins, nested mappings merge, lists are taken whole (a generated building, a base: file).
+void overlay(YAML::Node file, const YAML::Node& under);
+// The one YAML document of a scenario file's text; a syntax error or a second document (after '---') is a
+// ScenarioError at its line in `file`.
+YAML::Node load_single_document(const std::string& text, const std::string& file);
 // A file with a base: key as that file (expanded) with this file's sections laid over it, then its generator
 // expanded (sim/scenario/expand_base.cpp); any other file as expand_generator makes it.
 YAML::Node expand_base(const YAML::Node& root, const ParseContext& ctx);

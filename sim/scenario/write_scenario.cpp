@@ -14,7 +14,7 @@ namespace {
 
 // Shortest decimal that parses back to exactly `v` (std::to_chars' guarantee); yaml-cpp's own
 // double output uses a fixed precision, which is either lossy or noisy ("0.10000000000000001").
-std::string number(double v) {
+std::string yaml_number(double v) {
   if (v == 0.0) return "0";  // also folds -0 into 0, which the loader cannot tell apart anyway
   char buf[64];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
@@ -23,7 +23,7 @@ std::string number(double v) {
 }
 
 void point(YAML::Emitter& out, const Point2D& p) {
-  out << YAML::Flow << YAML::BeginSeq << number(p.x) << number(p.y) << YAML::EndSeq;
+  out << YAML::Flow << YAML::BeginSeq << yaml_number(p.x) << yaml_number(p.y) << YAML::EndSeq;
 }
 
 void points(YAML::Emitter& out, const std::vector<Point2D>& ps) {
@@ -33,11 +33,11 @@ void points(YAML::Emitter& out, const std::vector<Point2D>& ps) {
 }
 
 void pose(YAML::Emitter& out, const Pose2D& p) {
-  out << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << number(p.x) << YAML::Key << "y"
-      << YAML::Value << number(p.y) << YAML::Key << "theta" << YAML::Value << number(p.theta) << YAML::EndMap;
+  out << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << yaml_number(p.x) << YAML::Key << "y"
+      << YAML::Value << yaml_number(p.y) << YAML::Key << "theta" << YAML::Value << yaml_number(p.theta) << YAML::EndMap;
 }
 
-void kv(YAML::Emitter& out, const char* key, double v) { out << YAML::Key << key << YAML::Value << number(v); }
+void kv(YAML::Emitter& out, const char* key, double v) { out << YAML::Key << key << YAML::Value << yaml_number(v); }
 void kv(YAML::Emitter& out, const char* key, bool v) {
   out << YAML::Key << key << YAML::Value << YAML::TrueFalseBool << YAML::LowerCase << v;
 }
@@ -75,8 +75,8 @@ void write_world(YAML::Emitter& out, const Scenario& s) {
     for (const auto& l : s.lighting.lights) {
       out << YAML::Flow << YAML::BeginMap;
       kv(out, "type", std::string(l.type == camera::Light::Type::kPoint ? "point" : "directional"));
-      out << YAML::Key << "position" << YAML::Value << YAML::Flow << YAML::BeginSeq << number(l.x) << number(l.y)
-          << number(l.z) << YAML::EndSeq;
+      out << YAML::Key << "position" << YAML::Value << YAML::Flow << YAML::BeginSeq << yaml_number(l.x) << yaml_number(l.y)
+          << yaml_number(l.z) << YAML::EndSeq;
       kv(out, "intensity", l.intensity);
       out << YAML::EndMap;
     }

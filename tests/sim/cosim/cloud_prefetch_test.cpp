@@ -47,6 +47,7 @@ TEST(CloudPrefetch, ParallelFetchGivesTheOneThreadBlocksAndBuildsAlikeObjectsOnc
   EXPECT_EQ(files, 2u);
   const std::string report = log.str();
   EXPECT_EQ(std::count(report.begin(), report.end(), '\n'), 2) << report;  // two clouds built, no total (not finished)
+  EXPECT_NE(report.find("descriptor cloud 2/2 ("), std::string::npos) << report;  // counted by cloud, not by object
 
   CloudProgress silent(nullptr, 3);
   const CloudsByObject one_thread = fetch_clouds(s, scene, camera, std::nullopt, silent, 1);

@@ -37,7 +37,8 @@ TEST(FaultSchedule, EveryKindLoadsWithTheKeysItTakes) {
                                                    "  - {kind: slippery_floor, at_s: 0, area: {min: [1, 1], max: [2, 3]}, slip: 0.4}\n"
                                                    "  - {kind: blocked_passage, at_s: 20, until_s: 60, area: {min: [3, 3.2], max: [3.5, 5]}}\n"
                                                    "  - {kind: object_moved, at_s: 70, object: crate, to: {x: 4.5, y: 1}}\n"
-                                                   "  - {kind: battery, at_s: 0, mote: lamp, capacity_j: 2.5}\n"),
+                                                   "  - {kind: battery, at_s: 25, mote: lamp, capacity_j: 2.5}\n"
+                                                   "mission: {}\n"),  // a camera outage needs the mission's camera
                                                "test.yaml");
   ASSERT_EQ(s.faults.size(), 9u);
   EXPECT_EQ(s.faults[0].kind, FaultKind::kMoteOff);
@@ -55,6 +56,18 @@ TEST(FaultSchedule, EveryKindLoadsWithTheKeysItTakes) {
   const Scenario again = load_scenario_from_string(written, "resolved.yaml");
   ASSERT_EQ(again.faults.size(), s.faults.size());
   EXPECT_EQ(write_scenario_yaml(again, {"test", 1}), written);
+}
+
+TEST(FaultSchedule, PowerFaultsOfOneMoteMustNotOverlapAndACameraOutageNeedsAMission) {
+  EXPECT_EQ(load_error(room_faults("  - {kind: mote_off, at_s: 10, until_s: 50, mote: lamp}\n"
+                                   "  - {kind: battery, at_s: 20, capacity_j: 1, mote: lamp}\n")),
+            "test.yaml:13:21: error: faults[1]: overlaps faults[0] on mote 'lamp' (mote_off and battery faults of one mote "
+            "must not overlap in time)");
+  EXPECT_EQ(load_error(room_faults("  - {kind: mote_off, at_s: 10, until_s: 20, mote: lamp}\n"
+                                   "  - {kind: mote_off, at_s: 20, until_s: 30, mote: lamp}\n")),
+            "");
+  EXPECT_EQ(load_error(room_faults("  - {kind: camera_outage, at_s: 10, until_s: 20}\n")),
+            "test.yaml:12:5: error: faults[0]: camera_outage needs a mission (only a mission has a camera)");
 }
 
 TEST(FaultSchedule, AScenarioWithoutFaultsWritesNoFaultsKey) {
