@@ -9,7 +9,10 @@ target_compile_options(smartobj_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${SMARTOBJ_WERROR}>:-Werror>
                        # gcc 12 reports false -Wrestrict errors inside std::string's operator+ at -O2/-O3
                        # (GCC bug 105651); the warning is noise there, so it is off for gcc 12 only.
-                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>
+                       # In a unity build every .cpp is #included, so gcc takes a class a .cpp defines with an
+                       # anonymous-namespace member for one defined in a header and warns; it is not one.
+                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<BOOL:${SMARTOBJ_UNITY_BUILD}>>:-Wno-subobject-linkage>)
 
 # smartobj_module(<name> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
 # Creates library target <name> with alias smartobj::<name>; sources are listed explicitly.
