@@ -11,11 +11,7 @@ namespace {
 using core::common::Pose2D;
 
 // a^-1 b: b in a's frame.
-Pose2D between(const Pose2D& a, const Pose2D& b) {
-  const double c = std::cos(a.theta), s = std::sin(a.theta);
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return {c * dx + s * dy, -s * dx + c * dy, core::common::wrap_angle(b.theta - a.theta)};
-}
+Pose2D between(const Pose2D& a, const Pose2D& b) { return a.inverse().compose(b); }
 
 }  // namespace
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include "core/slam/motion_model.hpp"
+
 namespace smartobj::core::slam {
 
 namespace {
@@ -19,24 +21,20 @@ struct Nearest {
 }  // namespace
 
 std::optional<EnvironmentBounds> infer_bounds(const ReplayLog& log, const RangeOnlySlamConfig& config) {
-  double x = config.initial_pose.x, y = config.initial_pose.y, theta = config.initial_pose.theta;
-  double min_x = x, min_y = y, max_x = x, max_y = y;
+  common::Pose2D pose = config.initial_pose;
+  double min_x = pose.x, min_y = pose.y, max_x = pose.x, max_y = pose.y;
   bool any = false;
   std::map<std::uint16_t, Nearest> nearest;
   auto heard = [&](std::uint16_t id, double range_m) {
     any = true;
     const auto it = nearest.find(id);
-    if (it == nearest.end() || range_m < it->second.range_m) nearest[id] = {range_m, x, y};
+    if (it == nearest.end() || range_m < it->second.range_m) nearest[id] = {range_m, pose.x, pose.y};
   };
   for (const ReplayEvent& e : log.events) {
     if (const auto* u = std::get_if<ports::OdometryIncrement>(&e)) {
-      // Midpoint integration, as the motion model does.
-      theta += u->delta_theta_rad / 2;
-      x += u->delta_distance_m * std::cos(theta);
-      y += u->delta_distance_m * std::sin(theta);
-      theta += u->delta_theta_rad / 2;
-      min_x = std::min(min_x, x), max_x = std::max(max_x, x);
-      min_y = std::min(min_y, y), max_y = std::max(max_y, y);
+      pose = apply_odometry(pose, u->delta_distance_m, u->delta_theta_rad);
+      min_x = std::min(min_x, pose.x), max_x = std::max(max_x, pose.x);
+      min_y = std::min(min_y, pose.y), max_y = std::max(max_y, pose.y);
       any = true;
     } else if (const auto* o = std::get_if<RangeObservation>(&e)) {
       heard(o->mote_id, config.path_loss.range_from_dbm(o->rssi_dbm));
