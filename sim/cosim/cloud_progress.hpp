@@ -16,8 +16,9 @@ class CloudProgress {
   // `out` null: silent. `clouds`: how many the run needs (its smart objects, when it has a mission).
   CloudProgress(std::ostream* out, std::size_t clouds) : out_(out), clouds_(clouds) {}
 
-  // Times one cloud's fetch; reports it when it was built rather than read from the cache. Safe to call from
-  // several threads at once (the clouds are fetched in parallel).
+  // Times one cloud's fetch; reports it when it was built rather than read from the cache, and what was wrong
+  // with its cache file when it had to be rebuilt. Safe to call from several threads at once (the clouds are
+  // fetched in parallel).
   template <class Fetch>
   StoredBlocks fetch(const std::string& object, Fetch&& get) {
     const auto start = std::chrono::steady_clock::now();
@@ -25,6 +26,8 @@ class CloudProgress {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
+    // A damaged cache file is never used without a word: the user learns which file and why.
+    if (out_ && !got.cache_note.empty()) *out_ << got.cache_note << "\n" << std::flush;
     if (!got.from_cache) report_built(object, got, seconds, start);
     return got;
   }

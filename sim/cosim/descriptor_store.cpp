@@ -1,6 +1,9 @@
 #include "sim/cosim/descriptor_store.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <cctype>
 #include <cmath>
@@ -12,8 +15,10 @@
 #include <opencv2/core.hpp>
 
 #include "core/vision/cloud_block.hpp"
+#include "core/vision/features.hpp"
 #include "core/vision/descriptor_cloud.hpp"
 #include "sim/camera/reference_views.hpp"
+#include "sim/cosim/block_file.hpp"
 #include "sim/textures/texture_catalog.hpp"
 
 namespace smartobj::sim::cosim {
@@ -63,21 +68,48 @@ cv::Mat object_mask(const cv::Mat& image, const cv::Scalar& background) {
   return (ch[0] > 8) | (ch[1] > 8) | (ch[2] > 8);
 }
 
-std::string hex_bytes(const std::vector<std::uint8_t>& bytes) {
-  static const char* digits = "0123456789abcdef";
-  std::string s;
-  s.reserve(bytes.size() * 2);
-  for (std::uint8_t b : bytes) {
-    s += digits[b >> 4];
-    s += digits[b & 15];
+// Removes the temporary files ("<name>.partial-<pid>") of builders that died before renaming theirs (kill -9,
+// a crash): a live process's file is left alone, so concurrent runs never delete each other's writes.
+void remove_orphaned_partials(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (auto it = std::filesystem::directory_iterator(dir, ec); !ec && it != std::filesystem::directory_iterator();
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const auto at = name.rfind(".partial-");
+    if (at == std::string::npos) continue;
+    const std::string digits = name.substr(at + 9);
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    const auto pid = static_cast<pid_t>(std::stol(digits));
+    if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) std::filesystem::remove(it->path(), ec);
   }
-  return s;
 }
 
-int hex_digit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  return -1;
+// Written to a name unique to this process, then renamed: concurrent builders each write their own file, and a
+// reader never sees half of one. On failure nothing is left behind and `why` says what failed.
+bool store_atomically(const std::filesystem::path& file, const std::string& text, std::string& why) {
+  const std::filesystem::path temp =
+      file.string() + ".partial-" + std::to_string(static_cast<unsigned long long>(::getpid()));
+  std::error_code ec;
+  {
+    std::ofstream f(temp, std::ios::binary);
+    f << text;
+    f.flush();
+    if (!f) {
+      why = "cannot write " + temp.string();
+      f.close();
+      std::filesystem::remove(temp, ec);
+      return false;
+    }
+  }
+  std::filesystem::rename(temp, file, ec);
+  if (ec) {
+    why = "cannot rename " + temp.string() + " to it: " + ec.message();
+    std::filesystem::remove(temp, ec);
+    return false;
+  }
+  return true;
 }
 
 std::string safe_name(const std::string& name) {
@@ -152,79 +184,45 @@ StoredBlocks build_descriptor_blocks(const camera::Solid& object, const camera::
   return out;
 }
 
-std::string format_block_file(const std::vector<core::mote::DescriptorBlock>& blocks, const std::string& comment) {
-  std::ostringstream out;
-  out << "# smartobj descriptor blocks: sid,hex bytes (core/vision/cloud_block.hpp, format v"
-      << static_cast<int>(core::vision::kBlockVersion) << ")\n";
-  if (!comment.empty()) out << "# " << comment << "\n";
-  out << "sid,data\n";
-  for (const auto& b : blocks) out << b.sid << "," << hex_bytes(b.bytes) << "\n";
-  return out.str();
-}
-
-std::optional<std::vector<core::mote::DescriptorBlock>> parse_block_file(const std::string& text) {
-  std::istringstream in(text);
-  std::string line;
-  bool header = false;
-  std::vector<core::mote::DescriptorBlock> blocks;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      if (line != "sid,data") return std::nullopt;
-      header = true;
-      continue;
-    }
-    const auto comma = line.find(',');
-    if (comma == std::string::npos || comma == 0 || comma > 5) return std::nullopt;
-    unsigned long sid = 0;
-    for (std::size_t i = 0; i < comma; ++i) {
-      if (!std::isdigit(static_cast<unsigned char>(line[i]))) return std::nullopt;
-      sid = sid * 10 + static_cast<unsigned long>(line[i] - '0');
-    }
-    const std::string hex = line.substr(comma + 1);
-    if (sid > 65535 || hex.empty() || hex.size() % 2 != 0) return std::nullopt;
-    core::mote::DescriptorBlock b;
-    b.sid = static_cast<std::uint16_t>(sid);
-    for (std::size_t i = 0; i < hex.size(); i += 2) {
-      const int hi = hex_digit(hex[i]), lo = hex_digit(hex[i + 1]);
-      if (hi < 0 || lo < 0) return std::nullopt;
-      b.bytes.push_back(static_cast<std::uint8_t>(hi * 16 + lo));
-    }
-    blocks.push_back(std::move(b));
-  }
-  if (!header) return std::nullopt;
-  return blocks;
-}
-
 StoredBlocks descriptor_blocks(const camera::Solid& object, const camera::CameraConfig& camera,
                                const scenario::DescriptorConfig& settings,
                                const std::optional<std::filesystem::path>& cache_dir) {
   if (!cache_dir) return build_descriptor_blocks(object, camera, settings);
   const std::filesystem::path file =
       *cache_dir / (safe_name(object.name) + "-" + descriptor_key(object, camera, settings) + ".blocks");
+  std::string problem;
   std::error_code ec;
-  if (std::filesystem::is_regular_file(file, ec)) {
-    if (auto blocks = parse_block_file(read_file(file))) {
+  const auto status = std::filesystem::status(file, ec);
+  if (std::filesystem::is_regular_file(status)) {
+    const BlockFile cached = parse_block_file(read_file(file));
+    problem = cached ? check_cloud_blocks(cached.blocks) : cached.error;
+    if (problem.empty() && !cached.blocks.empty() &&
+        core::vision::decode_block(cached.blocks.front().bytes).method != settings.method)
+      problem = "its blocks are of another descriptor method than the scenario's";
+    if (problem.empty()) {
       StoredBlocks out;
-      out.blocks = std::move(*blocks);
+      out.blocks = cached.blocks;
       out.from_cache = true;
       out.cache_file = file.string();
       return out;
     }
+  } else if (std::filesystem::exists(status)) {
+    problem = "not a regular file";
   }
   StoredBlocks out = build_descriptor_blocks(object, camera, settings);
+  if (!problem.empty()) out.cache_note = "descriptor cache " + file.string() + ": " + problem + "; rebuilt";
   std::filesystem::create_directories(*cache_dir, ec);
   if (ec) return out;  // no cache folder: still correct, only slower next time
-  // A name unique to this process: concurrent builders each write their own file and rename it.
-  const std::filesystem::path temp =
-      file.string() + ".partial-" + std::to_string(static_cast<unsigned long long>(::getpid()));
-  {
-    std::ofstream f(temp, std::ios::binary);
-    f << format_block_file(out.blocks, "object " + object.name + ", " + std::to_string(out.views) + " views");
-    if (!f) return out;
+  remove_orphaned_partials(*cache_dir);
+  std::string why_not;
+  if (store_atomically(file, format_block_file(out.blocks, "object " + object.name + ", " +
+                                                                std::to_string(out.views) + " views"),
+                       why_not)) {
+    out.cache_file = file.string();
+  } else {
+    out.cache_note += (out.cache_note.empty() ? "descriptor cache " + file.string() + ": " : ", and ") +
+                      "not stored (" + why_not + "); the cloud is used from memory";
   }
-  std::filesystem::rename(temp, file, ec);
-  if (!ec) out.cache_file = file.string();
   return out;
 }
 

@@ -8,7 +8,10 @@
 //
 // Cache folder: $SMARTOBJ_CACHE_DIR, else $XDG_CACHE_HOME/smartobj, else $HOME/.cache/smartobj; when none can
 // be created the blocks are built in memory every time. Files are written to a temporary name and renamed,
-// so concurrent runs (smartobj mc workers) never read a half-written cloud; a damaged file is rebuilt.
+// so concurrent runs (smartobj mc workers) never read a half-written cloud. A file is used only when it is
+// whole and every block checks (sim/cosim/block_file.hpp: closing count, SID order, CRCs, one method, the
+// scenario's method); otherwise the cloud is rebuilt and StoredBlocks::cache_note names the file and the reason.
+// Temporary files of builders that were killed are removed by the next build.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -17,6 +20,7 @@
 #include "core/mote/mote_config.hpp"
 #include "sim/camera/camera_config.hpp"
 #include "sim/camera/scene.hpp"
+#include "sim/cosim/block_file.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace smartobj::sim::cosim {
@@ -32,6 +36,7 @@ struct StoredBlocks {
   std::size_t views = 0;     // reference views the cloud was built from (0 when read from the cache)
   bool from_cache = false;
   std::string cache_file;    // empty when not cached
+  std::string cache_note;    // what was wrong with the cache file (named), when it could not be used or written
 };
 
 // The cache folder from the environment, or nullopt.
@@ -49,10 +54,5 @@ StoredBlocks build_descriptor_blocks(const camera::Solid& object, const camera::
 StoredBlocks descriptor_blocks(const camera::Solid& object, const camera::CameraConfig& camera,
                                const scenario::DescriptorConfig& settings,
                                const std::optional<std::filesystem::path>& cache_dir);
-
-// The block file format shared with `smartobj cloud`: "# comments", a "sid,data" header, then one
-// "sid,hex bytes" line per block. read_block_file returns nullopt on any malformed line.
-std::string format_block_file(const std::vector<core::mote::DescriptorBlock>& blocks, const std::string& comment);
-std::optional<std::vector<core::mote::DescriptorBlock>> parse_block_file(const std::string& text);
 
 }  // namespace smartobj::sim::cosim

@@ -55,5 +55,18 @@ TEST(CloudProgress, AllFromTheCacheOrNoStreamIsSilentAndAnUncachedBuildSaysHowTo
             "descriptor clouds: 1 of 1 built in T s (no cache folder: set SMARTOBJ_CACHE_DIR or HOME to keep them)\n");
 }
 
+// A damaged cache file is reported before the cloud rebuilt in its place.
+TEST(CloudProgress, SaysWhichCacheFileWasDamagedAndWhy) {
+  std::ostringstream out;
+  CloudProgress progress(&out, 1);
+  progress.fetch("mug", [] {
+    StoredBlocks b = blocks(false, 3, "/c/aa.blocks");
+    b.cache_note = "descriptor cache /c/aa.blocks: line 9: no closing 'end,count' line (the file was cut short); rebuilt";
+    return b;
+  });
+  EXPECT_EQ(without_seconds(out.str()).substr(0, out.str().find('\n') + 1),
+            "descriptor cache /c/aa.blocks: line 9: no closing 'end,count' line (the file was cut short); rebuilt\n");
+}
+
 }  // namespace
 }  // namespace smartobj::sim::cosim

@@ -14,17 +14,35 @@ TEST(DescriptorStore, BlockFileRoundTrips) {
   const std::vector<core::mote::DescriptorBlock> blocks{{0, {1, 2, 255}}, {1, {0}}, {2, {}}};
   std::vector<core::mote::DescriptorBlock> with_bytes(blocks.begin(), blocks.begin() + 2);
   const auto parsed = parse_block_file(format_block_file(with_bytes, "test"));
-  ASSERT_TRUE(parsed);
-  ASSERT_EQ(parsed->size(), 2u);
-  EXPECT_EQ((*parsed)[0].sid, 0);
-  EXPECT_EQ((*parsed)[0].bytes, (std::vector<std::uint8_t>{1, 2, 255}));
-  EXPECT_EQ((*parsed)[1].bytes, (std::vector<std::uint8_t>{0}));
+  ASSERT_TRUE(parsed) << parsed.error;
+  ASSERT_EQ(parsed.blocks.size(), 2u);
+  EXPECT_EQ(parsed.blocks[0].sid, 0);
+  EXPECT_EQ(parsed.blocks[0].bytes, (std::vector<std::uint8_t>{1, 2, 255}));
+  EXPECT_EQ(parsed.blocks[1].bytes, (std::vector<std::uint8_t>{0}));
+  EXPECT_TRUE(parse_block_file(format_block_file({}, "")));  // an empty cloud is still a whole file
 }
 
-TEST(DescriptorStore, DamagedFilesAreRejected) {
-  for (const char* text : {"", "# only a comment\n", "sid,data\n1,0g\n", "sid,data\n1,abc\n", "sid,data\n70000,00\n",
-                           "sid,data\nx,00\n", "sid,data\n1\n", "sid,data\n,00\n", "id,data\n1,00\n"})
-    EXPECT_FALSE(parse_block_file(text)) << text;
+TEST(DescriptorStore, DamagedFilesAreRejectedWithTheirLine) {
+  for (const char* text : {"", "# only a comment\n", "sid,data\n1,0g\nend,1\n", "sid,data\n1,abc\nend,1\n",
+                           "sid,data\n70000,00\nend,1\n", "sid,data\nx,00\nend,1\n", "sid,data\n1\nend,1\n",
+                           "sid,data\n,00\nend,1\n", "id,data\n1,00\nend,1\n", "sid,data\n0,00\nend,x\n",
+                           "sid,data\n0,00\nend,1\n1,00\n"}) {
+    const BlockFile f = parse_block_file(text);
+    EXPECT_FALSE(f) << text;
+    EXPECT_EQ(f.error.rfind("line ", 0), 0u) << f.error;
+  }
+}
+
+// Cut at a line boundary, a file still parses line by line: only the closing count can tell.
+TEST(DescriptorStore, AFileCutShortIsRejected) {
+  const std::string whole = format_block_file({{0, {1}}, {1, {2}}, {2, {3}}}, "");
+  ASSERT_TRUE(parse_block_file(whole));
+  const std::string no_end = whole.substr(0, whole.rfind("end,"));
+  EXPECT_NE(parse_block_file(no_end).error.find("cut short"), std::string::npos) << parse_block_file(no_end).error;
+  std::string fewer = whole;
+  fewer.erase(fewer.find("2,03\n"), 5);
+  EXPECT_NE(parse_block_file(fewer).error.find("says 3 blocks and holds 2"), std::string::npos)
+      << parse_block_file(fewer).error;
 }
 
 TEST(DescriptorStore, KeyChangesWithEveryInput) {
