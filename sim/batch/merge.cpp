@@ -16,6 +16,28 @@ struct Source {
   FinishedRun run;
 };
 
+// A JSON object from `file`, or a MergeInputError naming the file and what is wrong with it.
+nlohmann::json read_json_object(const fs::path& file) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(file));
+  } catch (const nlohmann::json::exception& e) {
+    throw MergeInputError(file.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  if (!j.is_object()) throw MergeInputError(file.string() + ": expected a JSON object, got " + j.type_name());
+  return j;
+}
+
+// The batch identity a batch.json holds: its scenario text's hash and duration (see plan.hpp).
+std::string batch_identity(const fs::path& file) {
+  const nlohmann::json j = read_json_object(file);
+  const auto hash = j.find("scenario_fnv1a");
+  if (hash == j.end() || !hash->is_string())
+    throw MergeInputError(file.string() + ": expected a string 'scenario_fnv1a', the hash of the batch's scenario");
+  const auto duration = j.find("duration_s");
+  return hash->get<std::string>() + " " + (duration == j.end() ? nlohmann::json() : *duration).dump();
+}
+
 bool same_settings(const Variant& a, const Variant& b) {
   if (a.settings.size() != b.settings.size()) return false;
   for (std::size_t i = 0; i < a.settings.size(); ++i)
@@ -26,7 +48,8 @@ bool same_settings(const Variant& a, const Variant& b) {
 }  // namespace
 
 MergeReport merge_dirs(const std::vector<fs::path>& inputs, const fs::path& out) {
-  // Pass 1: gather and check everything, so a conflict leaves `out` untouched.
+  // Pass 1: gather and check everything (every manifest and every metrics.json the summary will read), so a
+  // conflict or a damaged input leaves `out` untouched.
   std::map<std::string, Variant> variants;
   std::map<std::pair<std::string, std::uint64_t>, fs::path> chosen;  // run -> the copy to use
   std::vector<Source> to_copy;
@@ -37,12 +60,19 @@ MergeReport merge_dirs(const std::vector<fs::path>& inputs, const fs::path& out)
     const fs::path& dir = all[i];
     std::error_code ec;
     if (i > 0 && !fs::is_directory(runs_root(dir), ec))
-      throw std::runtime_error(dir.string() + ": not a batch folder (no runs/ inside)");
-    for (const Variant& v : read_variants(dir)) {
+      throw MergeInputError(dir.string() + ": not a batch folder (no runs/ inside)");
+    std::vector<Variant> found;
+    try {
+      found = read_variants(dir);
+    } catch (const std::runtime_error& e) {
+      throw MergeInputError(e.what());  // names the variant.json
+    }
+    for (const Variant& v : found) {
       const auto [it, fresh] = variants.emplace(v.name, v);
       if (!fresh && !same_settings(it->second, v))
         throw MergeConflict("variant " + v.name + " has different settings in " + dir.string());
       for (const FinishedRun& r : finished_runs(dir, v.name)) {
+        read_json_object(r.path / "metrics.json");
         const auto key = std::pair{v.name, r.seed};
         const auto [c, first] = chosen.emplace(key, r.path);
         if (first) {
@@ -62,8 +92,7 @@ MergeReport merge_dirs(const std::vector<fs::path>& inputs, const fs::path& out)
   fs::path manifest_from;
   for (const fs::path& dir : all) {
     if (!fs::exists(dir / "batch.json")) continue;
-    const nlohmann::json j = nlohmann::json::parse(read_file(dir / "batch.json"));
-    const std::string identity = j.value("scenario_fnv1a", "") + " " + j.value("duration_s", nlohmann::json()).dump();
+    const std::string identity = batch_identity(dir / "batch.json");
     if (manifest.empty()) {
       manifest = identity;
       manifest_from = dir;

@@ -1,7 +1,8 @@
 #pragma once
 // Merges batch folders (shards run separately, e.g. by a Slurm job array) into one: every finished run
 // directory is copied atomically; a run present in several inputs must be byte-identical in its
-// metrics.json, otherwise nothing is copied and a MergeConflict names both copies.
+// metrics.json, otherwise nothing is copied and a MergeConflict names both copies. Every input's files are
+// checked before anything is copied: a damaged one is a MergeInputError naming it, and `out` is left as it was.
 #include <filesystem>
 #include <stdexcept>
 #include <vector>
@@ -9,6 +10,13 @@
 namespace smartobj::sim::batch {
 
 class MergeConflict : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A batch folder's file (batch.json, variant.json, metrics.json) that cannot be read as what it should be; the
+// message names the file.
+class MergeInputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

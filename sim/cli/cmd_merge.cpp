@@ -34,6 +34,9 @@ int run_merge(const MergeArgs& a) {
   } catch (const UsageError& e) {
     std::cerr << "merge: error: " << e.what() << "\n";
     return kExitUsage;
+  } catch (const MergeInputError& e) {
+    std::cerr << "merge: error: " << e.what() << "\n";
+    return kExitScenario;
   } catch (const MergeConflict& e) {
     std::cerr << "merge: error: " << e.what() << "\n";
     return kExitScenario;
