@@ -6,6 +6,7 @@
 #include "core/protocol/messages.hpp"
 #include "sim/scenario/section_parsers.hpp"
 #include "sim/scenario/point_text.hpp"
+#include "sim/scenario/size_limits.hpp"
 
 namespace smartobj::sim::scenario {
 
@@ -40,6 +41,7 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
 
   std::map<std::string, std::size_t> names;
   std::map<std::uint16_t, std::size_t> motes;
+  std::size_t smart = 0;
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     const SceneObject& o = s.objects[i];
     const std::string what = "objects[" + std::to_string(i) + "]";
@@ -48,6 +50,10 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
     if (auto [it, fresh] = names.emplace(o.name, i); !fresh)
       throw ScenarioError(o.where, what + ".name: '" + o.name + "' is already used by objects[" +
                                        std::to_string(it->second) + "]");
+    if (o.mote_id && ++smart > kMaxMotes)
+      throw ScenarioError(o.where, what + ": more than " + std::to_string(kMaxMotes) +
+                                       " smart objects (motes); a run of more would not end in useful time (the cost "
+                                       "grows faster than the mote count: see sim/scenario/size_limits.hpp)");
     if (o.mote_id) {
       if (auto [it, fresh] = motes.emplace(*o.mote_id, i); !fresh)
         throw ScenarioError(o.where, what + ".mote_id: " + std::to_string(*o.mote_id) + " is already used by objects[" +

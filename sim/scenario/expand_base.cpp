@@ -20,9 +20,12 @@ YAML::Node expand(const YAML::Node& root, const ParseContext& ctx, int depth) {
   const std::string given = to_string(key, "base", ctx.file);
   if (depth >= kMaxBaseDepth) fail_at(key, ctx.file, "base: more than " + std::to_string(kMaxBaseDepth) + " files deep (a cycle?)");
   const std::filesystem::path path = std::filesystem::path(given).is_absolute() ? std::filesystem::path(given) : ctx.base_dir / given;
-  std::ifstream in(path, std::ios::binary);
+  // Checked before opening: opening a FIFO or a device would block or never end.
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec) || !in)
+  const bool regular = std::filesystem::is_regular_file(path, ec);
+  std::ifstream in;
+  if (regular) in.open(path, std::ios::binary);
+  if (!regular || !in)
     fail_at(key, ctx.file, "base: file not found: '" + given + "' (looked for " + path.string() + ")");
   std::ostringstream text;
   text << in.rdbuf();

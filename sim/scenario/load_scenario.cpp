@@ -6,6 +6,8 @@
 #include <sstream>
 #include <vector>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "sim/scenario/section_parsers.hpp"
 
 namespace smartobj::sim::scenario {
@@ -78,6 +80,11 @@ YAML::Node load_single_document(const std::string& text, const std::string& file
       throw ScenarioError({file, documents[1].Mark().line + 1, documents[1].Mark().column + 1},
                           "a second YAML document: a scenario file holds one (remove the '---' and what follows)");
     return documents.empty() ? YAML::Node() : documents.front();
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for this is "bad file", which says neither what nor why.
+    throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1},
+                        "invalid YAML: nested too deeply (the parser stops at depth " + std::to_string(e.depth()) +
+                            "; a scenario needs a few levels)");
   } catch (const YAML::ParserException& e) {
     throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
   }

@@ -4,6 +4,7 @@
 #include "sim/camera/scene.hpp"
 #include "sim/scenario/parse_helpers.hpp"
 #include "sim/scenario/section_parsers.hpp"
+#include "sim/scenario/size_limits.hpp"
 
 namespace smartobj::sim::scenario {
 
@@ -11,6 +12,13 @@ void parse_camera(const YAML::Node& node, const ParseContext& ctx, camera::Camer
   MapReader map(node, "camera", ctx.file);
   c.width = static_cast<int>(map.integer("width", c.width, Range{16, 4096}));
   c.height = static_cast<int>(map.integer("height", c.height, Range{16, 4096}));
+  if (static_cast<long>(c.width) * c.height > kMaxCameraPixels)
+    throw ScenarioError(map.has("width") ? map.location_of("width") : map.location_of("height"),
+                        "camera: " + std::to_string(c.width) + " x " + std::to_string(c.height) + " = " +
+                            std::to_string(static_cast<long>(c.width) * c.height) + " pixels, more than the " +
+                            std::to_string(kMaxCameraPixels) +
+                            " (1920 x 1080) a run can render and describe in useful time: every reference view and "
+                            "mission frame is rendered in software at this size");
   c.hfov_deg = map.number("hfov_deg", c.hfov_deg, Range{10.0, 170.0});
   c.k1 = map.number("k1", c.k1, Range{-1.0, 1.0});
   c.k2 = map.number("k2", c.k2, Range{-1.0, 1.0});

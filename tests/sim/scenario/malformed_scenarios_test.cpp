@@ -156,3 +156,28 @@ TEST(MalformedScenarioTable, MissingScenarioFileNamesTheFile) {
 
 }  // namespace
 }  // namespace smartobj::sim::scenario
+
+namespace smartobj::sim::scenario {
+namespace {
+
+// Nesting 1000 deep, in flow and in block style: yaml-cpp gives up with "bad file"; the error must still
+// name the file, the place and why.
+TEST(MalformedScenarioText, NestingTooDeepSaysSoAtItsPlace) {
+  std::string block = "name: deep\nworld:\n";
+  for (int i = 1; i < 1000; ++i) block += std::string(2 * static_cast<std::size_t>(i), ' ') + "k" + std::to_string(i) + ":\n";
+  const std::string flow = "name: deep\nworld: {a: " + std::string(1000, '[') + std::string(1000, ']') + "}\n";
+  for (const std::string& text : {flow, block}) {
+    try {
+      load_scenario_from_string(text, "deep.yaml");
+      FAIL() << "a 1000-deep file loaded";
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(e.where().file, "deep.yaml");
+      EXPECT_GE(e.where().line, 2);
+      EXPECT_NE(e.message().find("invalid YAML: nested too deeply"), std::string::npos) << e.what();
+      EXPECT_EQ(e.message().find("bad file"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace smartobj::sim::scenario
