@@ -80,10 +80,11 @@ CapturedFrame SimulatedCamera::capture(const PoseHistory& history, Time exposure
   const std::int64_t duration_ns = exposure.duration.count_ns();
   for (int i = 0; i < out.subframes; ++i) {
     const Time t = start + Time::ns((duration_ns * (2 * i + 1)) / (2 * out.subframes));
-    const auto [jx, jy] = subpixel_jitter(i, out.subframes);
+    // Not a structured binding: clang 14 (the fuzz build's compiler) cannot capture one in the lambda below.
+    const std::pair<double, double> jitter = subpixel_jitter(i, out.subframes);
     const cv::Mat& subframe = [&]() -> const cv::Mat& {
       const Scope scope(costs_, Cost::kRendering);
-      return renderer_.render(camera_pose(history(t), config_.mount), jx, jy);
+      return renderer_.render(camera_pose(history(t), config_.mount), jitter.first, jitter.second);
     }();
     const Scope scope(costs_, Cost::kSensorModel);
     sensor_.add(subframe);

@@ -6,8 +6,6 @@
 #include <sstream>
 #include <vector>
 
-#include <yaml-cpp/depthguard.h>
-
 #include "sim/scenario/section_parsers.hpp"
 
 namespace smartobj::sim::scenario {
@@ -71,24 +69,6 @@ Scenario load_text(const std::string& yaml, const std::string& file, const LoadC
 }
 
 }  // namespace
-
-YAML::Node load_single_document(const std::string& text, const std::string& file) {
-  try {
-    // One scenario per file: a second document (after '---') would otherwise be ignored without a word.
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1)
-      throw ScenarioError({file, documents[1].Mark().line + 1, documents[1].Mark().column + 1},
-                          "a second YAML document: a scenario file holds one (remove the '---' and what follows)");
-    return documents.empty() ? YAML::Node() : documents.front();
-  } catch (const YAML::DeepRecursion& e) {
-    // yaml-cpp's own message for this is "bad file", which says neither what nor why.
-    throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1},
-                        "invalid YAML: nested too deeply (the parser stops at depth " + std::to_string(e.depth()) +
-                            "; a scenario needs a few levels)");
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
-  }
-}
 
 double mission_duration_s(const Scenario& s) {
   int smart = 0;

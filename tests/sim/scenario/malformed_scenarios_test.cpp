@@ -179,5 +179,32 @@ TEST(MalformedScenarioText, NestingTooDeepSaysSoAtItsPlace) {
   }
 }
 
+// A ',' outside brackets made yaml-cpp's LoadAll loop for ever (found by tests/fuzz/scenario_fuzz.cpp); it is an
+// error at the comma, before or after a document, and a real second document is still reported as one.
+TEST(MalformedScenarioText, AStrayCommaIsAnErrorAtTheComma) {
+  const struct {
+    const char* text;
+    int line, column;
+  } cases[] = {{",", 1, 1}, {", y", 1, 1}, {"# comment\n, y", 2, 1}, {"[1]\n,", 2, 1}};
+  for (const auto& c : cases) {
+    try {
+      load_scenario_from_string(c.text, "comma.yaml");
+      FAIL() << c.text << " loaded";
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(e.message().find("invalid YAML: unexpected ',' outside a [ ] or { } collection"), std::string::npos)
+          << c.text << ": " << e.what();
+      EXPECT_EQ(e.where().line, c.line) << c.text;
+      EXPECT_EQ(e.where().column, c.column) << c.text;
+    }
+  }
+  try {
+    load_scenario_from_string("world: {}\n---\nrobot: {}\n---\nx: 1\n", "three.yaml");
+    FAIL() << "three documents loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(e.message().find("a second YAML document"), std::string::npos) << e.what();
+    EXPECT_EQ(e.where().line, 3);
+  }
+}
+
 }  // namespace
 }  // namespace smartobj::sim::scenario
