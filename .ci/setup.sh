@@ -58,9 +58,10 @@ werror_flag=()
 [[ -n "${SMARTOBJ_WERROR:-}" ]] && werror_flag=(-DSMARTOBJ_WERROR="$SMARTOBJ_WERROR")
 
 if [[ "$mode" == fuzz ]]; then
-  # A separate clang build holding only the fuzzers (tests/fuzz); each runs a seeded, fixed number of inputs.
+  # A separate clang build holding only the fuzzers (tests/fuzz); each runs a seeded, fixed number of inputs
+  # (the long runs are bench/fuzz/run.sh).
   CC=clang-14 CXX=clang++-14 cmake -S . -B build/fuzz -G Ninja -DSMARTOBJ_BUILD_BENCH=OFF >/dev/null
-  cmake --build build/fuzz -j "$jobs" --target protocol_fuzz cloud_fuzz
+  cmake --build build/fuzz -j "$jobs" --target fuzzers
   ctest --test-dir build/fuzz -L fuzz --output-on-failure
   exit 0
 fi

@@ -4,7 +4,8 @@
 # The descriptor clouds are seeded from the Release build's cache when it has one (clouds are keyed by their
 # inputs, not by the build); the clouds the tests build themselves are still built under the sanitizers.
 #   bench/sanitize/run.sh [ctest options...]      e.g. -R Scenario to run a subset
-# Knobs: BUILD (build/asan), JOBS (2), CACHE_FROM (build/release/descriptor-cache). Writes BUILD/ctest.log and
+# Knobs: BUILD (build/asan), JOBS (2), CACHE_FROM (build/release/descriptor-cache), TARGETS (default: everything;
+# e.g. "smartobj sim_scenario_tests" builds and so runs only those test programs). Writes BUILD/ctest.log and
 # prints ctest's summary.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
@@ -15,7 +16,8 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fr
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
       -DSMARTOBJ_BUILD_BENCH=OFF -DSMARTOBJ_WERROR=OFF >/dev/null
-cmake --build "$build" -j "$jobs"
+read -r -a targets <<< "${TARGETS:-all}"
+cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 if [[ -d "$cache_from" && ! -d "$build/descriptor-cache" ]]; then cp -r "$cache_from" "$build/descriptor-cache"; fi
 # detect_leaks: a leak is a finding too. The program's own child processes (mc workers, the CLI tests) inherit these.
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
