@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
@@ -16,57 +17,116 @@ double wrap_half_turn(double a) {
   return a < 0 ? a + kPi : a;
 }
 
-// Normalised autocorrelation, along rows, of the second derivative along rows of `r`.
-// For an image blurred by a box of length L along x, d2 = (D box) * (D sharp): two impulses L apart
-// acting on a nearly white signal, so the autocorrelation has a dip of about -0.5 at lag L.
-std::vector<double> second_derivative_autocorrelation(const cv::Mat& r, int max_lag) {
-  const int w = r.cols, h = r.rows;
-  cv::Mat d2(h, w - 2, CV_32F);
-  for (int y = 0; y < h; ++y) {
-    const float* s = r.ptr<float>(y);
-    float* d = d2.ptr<float>(y);
-    for (int x = 1; x < w - 1; ++x) d[x - 1] = s[x + 1] - 2.0f * s[x] + s[x - 1];
-  }
-  std::vector<double> acf(static_cast<std::size_t>(max_lag) + 1, 0.0);
-  const int n = d2.cols;
-  for (int k = 0; k <= max_lag && k < n; ++k) {
-    double sum = 0.0;
-    for (int y = 0; y < h; ++y) {
-      const float* d = d2.ptr<float>(y);
-      for (int x = 0; x + k < n; ++x) sum += static_cast<double>(d[x]) * d[x + k];
-    }
-    acf[static_cast<std::size_t>(k)] = sum / (static_cast<double>(h) * (n - k));
-  }
-  const double zero = acf[0] > 1e-12 ? acf[0] : 1.0;
-  for (double& v : acf) v /= zero;
-  return acf;
+double axial_gap(double a, double b) {
+  const double d = std::abs(wrap_half_turn(a) - wrap_half_turn(b));
+  return std::min(d, kPi - d);
 }
 
-// The central `side` x `side` square of `region`, resampled so that direction `angle` becomes +x.
-cv::Mat rotated_crop(const cv::Mat& region, double angle, int side) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  const double cx = (region.cols - 1) * 0.5, cy = (region.rows - 1) * 0.5;
-  const double h = (side - 1) * 0.5;
-  cv::Mat m = (cv::Mat_<double>(2, 3) << c, -s, cx - (c * h - s * h), s, c, cy - (s * h + c * h));
-  cv::Mat out;
-  cv::warpAffine(region, out, m, cv::Size(side, side), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_REFLECT);
+// Gradient energy along an axis over that across it, from the image's structure tensor.
+struct StructureTensor {
+  double xx = 0, xy = 0, yy = 0;
+  double along_over_across(double a) const {
+    const double c = std::cos(a), s = std::sin(a);
+    const double along = c * c * xx + 2 * c * s * xy + s * s * yy;
+    const double across = s * s * xx - 2 * c * s * xy + c * c * yy;
+    return along / std::max(across, 1e-12);
+  }
+};
+
+StructureTensor structure_tensor(const cv::Mat& img32) {
+  cv::Mat gx, gy;
+  cv::Sobel(img32, gx, CV_32F, 1, 0, 3);
+  cv::Sobel(img32, gy, CV_32F, 0, 1, 3);
+  return {cv::mean(gx.mul(gx))[0], cv::mean(gx.mul(gy))[0], cv::mean(gy.mul(gy))[0]};
+}
+
+// A score above its threshold as a confidence in [0, 1): 0 at the threshold, 0.5 at twice it.
+double confidence_of(double score, double threshold) { return score > threshold ? 1.0 - threshold / score : 0.0; }
+
+struct Candidate {
+  LinearPsf line, disc;
+  double line_score = 0, ring_score = 0;
+};
+
+// One analysis scale: the cepstrum of `img32` downsampled by `ds`, lengths back in full-resolution px.
+Candidate read_scale(const cv::Mat& img32, int ds, int max_length_px, const PsfConfig& p, const StructureTensor& st) {
+  cv::Mat small = img32;
+  if (ds > 1) cv::resize(img32, small, cv::Size(img32.cols / ds, img32.rows / ds), 0, 0, cv::INTER_AREA);
+  CepstrumConfig c;
+  c.min_texture = p.min_texture;
+  // Full resolution: windows side by side (its short blurs need no overlap to be seen, and it keeps
+  // the cost at half resolution's).
+  c.stride_px = ds == 1 ? c.window_px : c.window_px / 2;
+  c.max_radius = std::min(c.window_px / 2 - 4, max_length_px / ds);
+  c.min_radius = ds == 1 ? 4 : 3;
+  Candidate out;
+  int windows = 0;
+  const cv::Mat power = mean_power_spectrum(small, c, windows);
+  if (windows == 0) return out;
+  std::vector<bool> axes(static_cast<std::size_t>(c.angles));
+  for (int a = 0; a < c.angles; ++a)
+    axes[static_cast<std::size_t>(a)] = st.along_over_across(std::numbers::pi * a / c.angles) <= p.max_anisotropy;
+  const CepstrumReading r = read_cepstrum(polar_cepstrum(power, c), c, axes);
+  out.line_score = std::max(0.0, r.line_score);
+  out.line = {r.line_angle, r.line_radius * ds, confidence_of(out.line_score, p.min_line_score), PsfShape::kLinear};
+  out.ring_score = r.ring_score;
+  // The ring sits at the disc's diameter, which is the PSF's extent.
+  out.disc = {0.0, r.ring_radius * ds, confidence_of(r.ring_score, p.min_ring_score), PsfShape::kDisc};
   return out;
 }
 
-cv::Vec2d doubled(const LinearPsf& p) {
-  return {p.length_px * std::cos(2 * p.angle_rad), p.length_px * std::sin(2 * p.angle_rad)};
-}
-
-LinearPsf from_doubled(const cv::Vec2d& v, double confidence) {
-  LinearPsf p;
-  p.length_px = std::hypot(v[0], v[1]);
-  p.angle_rad = p.length_px > 1e-9 ? wrap_half_turn(0.5 * std::atan2(v[1], v[0])) : 0.0;
-  p.confidence = confidence;
-  return p;
+// The image's own reading of its blur (no prior): a line, a disc, or zero with confidence 0.
+LinearPsf image_psf(const cv::Mat& gray, const PsfConfig& p) {
+  cv::Mat img32;
+  gray.convertTo(img32, CV_32F);
+  const StructureTensor st = structure_tensor(img32);
+  const Candidate fine = read_scale(img32, 1, std::min(p.fine_max_length_px, p.max_length_px), p, st);
+  const Candidate coarse = read_scale(img32, 2, p.max_length_px, p, st);
+  std::optional<LinearPsf> line;
+  for (const Candidate* c : {&fine, &coarse}) {
+    if (c->line.confidence <= 0) continue;
+    // The scale with the clearer peak wins, except that a peak at twice the other's length on the same
+    // axis is that blur's second harmonic.
+    if (!line || c->line.confidence > line->confidence) {
+      const bool harmonic = line && axial_gap(line->angle_rad, c->line.angle_rad) < 0.2 &&
+                            std::abs(c->line.length_px - 2 * line->length_px) < 0.2 * c->line.length_px;
+      if (!harmonic) line = c->line;
+    }
+  }
+  std::optional<LinearPsf> disc;
+  for (const Candidate* c : {&fine, &coarse})
+    if (c->disc.confidence > 0 && (!disc || c->disc.confidence > disc->confidence)) disc = c->disc;
+  // A short motion blur also dents the ring profile a little; a defocus leaves no line: the disc must
+  // clearly outscore the line.
+  if (disc && (!line || disc->confidence > line->confidence + 0.25)) return *disc;
+  if (line) return *line;
+  return {};
 }
 
 }  // namespace
+
+LinearPsf fuse_axial(const LinearPsf& a, const LinearPsf& b, double max_gap_rad) {
+  const double wa = std::max(0.0, a.confidence), wb = std::max(0.0, b.confidence);
+  if (wa + wb <= 0) return a.length_px >= b.length_px ? a : b;
+  const LinearPsf& heavy = wa >= wb ? a : b;
+  if (wa <= 0 || wb <= 0) return heavy;
+  const bool both_lines = a.shape == PsfShape::kLinear && b.shape == PsfShape::kLinear;
+  const double lo = std::min(a.length_px, b.length_px), hi = std::max(a.length_px, b.length_px);
+  // Odometry predicts motion, never defocus: a disc the image reads above its threshold stands.
+  if (a.shape != b.shape) return a.shape == PsfShape::kDisc ? a : b;
+  if (hi > 2 * lo || (both_lines && axial_gap(a.angle_rad, b.angle_rad) > max_gap_rad))
+    return heavy;
+  LinearPsf out = heavy;
+  out.length_px = (wa * a.length_px + wb * b.length_px) / (wa + wb);
+  if (both_lines) {
+    // Mean axis: angles doubled so that theta and theta + pi are one point.
+    const double c = wa * std::cos(2 * a.angle_rad) + wb * std::cos(2 * b.angle_rad);
+    const double s = wa * std::sin(2 * a.angle_rad) + wb * std::sin(2 * b.angle_rad);
+    out.angle_rad = wrap_half_turn(0.5 * std::atan2(s, c));
+  }
+  out.confidence = std::max(wa, wb);
+  return out;
+}
 
 const LinearPsf& PsfMap::at(int x, int y) const {
   static const LinearPsf kNone{};  // immutable: a zero PSF for maps without patches
@@ -78,101 +138,12 @@ const LinearPsf& PsfMap::at(int x, int y) const {
 }
 
 LinearPsf PsfMap::dominant() const {
-  LinearPsf best;
-  for (const auto& c : clusters)
-    if (c.confidence > best.confidence) best = c;
-  return best;
+  if (clusters.empty()) return {};
+  std::vector<int> count(clusters.size(), 0);
+  for (const auto& p : patches)
+    if (p.cluster >= 0) ++count[static_cast<std::size_t>(p.cluster)];
+  return clusters[static_cast<std::size_t>(std::max_element(count.begin(), count.end()) - count.begin())];
 }
-
-std::vector<float> patch_signature(const cv::Mat& region, int directions, int max_lag, double min_texture) {
-  CV_Assert(region.type() == CV_32F);
-  const int side = static_cast<int>(std::min(region.cols, region.rows) / 1.45);
-  if (side < 12) return {};
-  double energy = 0;
-  const int x0 = (region.cols - side) / 2, y0 = (region.rows - side) / 2;
-  for (int y = y0 + 1; y < y0 + side - 1; ++y) {
-    const float* p = region.ptr<float>(y);
-    const float* pu = region.ptr<float>(y - 1);
-    const float* pd = region.ptr<float>(y + 1);
-    for (int x = x0 + 1; x < x0 + side - 1; ++x) {
-      const double gx = 0.5 * (p[x + 1] - p[x - 1]), gy = 0.5 * (pd[x] - pu[x]);
-      energy += gx * gx + gy * gy;
-    }
-  }
-  if (energy / ((side - 2.0) * (side - 2.0)) < min_texture) return {};
-  const int lags = std::min(max_lag, side - 4);
-  std::vector<float> sig(static_cast<std::size_t>(directions) * (max_lag + 1), 0.0f);
-  for (int d = 0; d < directions; ++d) {
-    const auto acf = second_derivative_autocorrelation(rotated_crop(region, kPi * d / directions, side), lags);
-    for (int k = 0; k <= lags; ++k) sig[static_cast<std::size_t>(d * (max_lag + 1) + k)] = static_cast<float>(acf[static_cast<std::size_t>(k)]);
-  }
-  return sig;
-}
-
-LinearPsf psf_from_signature(const std::vector<float>& sig, int directions, int max_lag, double min_dip) {
-  LinearPsf out;
-  if (sig.empty()) return out;
-  const int stride = max_lag + 1;
-  double best = 0;
-  int best_d = 0, best_k = 0;
-  // Lags 1-2 are dominated by the derivative filter itself; a blur that short is harmless anyway.
-  // The dip is measured against the median over directions at the same lag: the derivative filter and
-  // resampling leave a small isotropic negative lobe at short lags that is no blur; a blur is a dip
-  // in one direction only.
-  std::vector<double> median_at(static_cast<std::size_t>(stride), 0.0), col(static_cast<std::size_t>(directions));
-  for (int k = 0; k <= max_lag; ++k) {
-    for (int d = 0; d < directions; ++d) col[static_cast<std::size_t>(d)] = sig[static_cast<std::size_t>(d * stride + k)];
-    std::nth_element(col.begin(), col.begin() + directions / 2, col.end());
-    median_at[static_cast<std::size_t>(k)] = col[static_cast<std::size_t>(directions / 2)];
-  }
-  for (int d = 0; d < directions; ++d)
-    for (int k = 3; k <= max_lag; ++k) {
-      const double v = median_at[static_cast<std::size_t>(k)] - sig[static_cast<std::size_t>(d * stride + k)];
-      if (v > best) {
-        best = v;
-        best_d = d;
-        best_k = k;
-      }
-    }
-  out.confidence = best;
-  if (best < min_dip) return out;  // textured but sharp: length 0
-  double len = best_k;
-  if (best_k < max_lag) {
-    const double l = sig[static_cast<std::size_t>(best_d * stride + best_k - 1)];
-    const double m = sig[static_cast<std::size_t>(best_d * stride + best_k)];
-    const double r = sig[static_cast<std::size_t>(best_d * stride + best_k + 1)];
-    const double den = l - 2 * m + r;
-    if (den > 1e-9) len += 0.5 * (l - r) / den;  // parabolic refinement of the dip position
-  }
-  out.angle_rad = kPi * best_d / directions;
-  out.length_px = len;
-  return out;
-}
-
-namespace {
-
-std::vector<float> mean_signature(const std::vector<std::vector<float>>& sigs, const std::vector<std::size_t>& idx) {
-  std::vector<float> m;
-  for (std::size_t i : idx) {
-    if (m.empty()) m.assign(sigs[i].size(), 0.0f);
-    for (std::size_t j = 0; j < m.size(); ++j) m[j] += sigs[i][j];
-  }
-  for (float& v : m) v /= static_cast<float>(std::max<std::size_t>(1, idx.size()));
-  return m;
-}
-
-// How strongly a patch's signature shows the dip of `psf` (negative = shows it).
-double fit(const std::vector<float>& sig, const LinearPsf& psf, int directions, int max_lag, int ds) {
-  if (psf.length_px <= 0) return 0.0;
-  const int d = static_cast<int>(std::lround(wrap_half_turn(psf.angle_rad) / kPi * directions)) % directions;
-  const int k = static_cast<int>(std::lround(psf.length_px / ds));
-  double v = 0;
-  for (int kk = std::max(3, k - 1); kk <= std::min(max_lag, k + 1); ++kk)
-    v = std::min(v, static_cast<double>(sig[static_cast<std::size_t>(d * (max_lag + 1) + kk)]));
-  return v;
-}
-
-}  // namespace
 
 BlurPrior blur_prior_from_motion(const ports::CameraIntrinsics& k, double exposure_s, double yaw_rate_rad_s,
                                  double forward_speed_m_s, double depth_m) {
@@ -221,7 +192,8 @@ PsfMap estimate_psf_map(const cv::Mat& gray, const PsfConfig& params, const Blur
       const LinearPsf q = has_prior ? prior_at(p) : LinearPsf{0, 0, 1};
       int k = -1;
       for (std::size_t i = 0; i < map.clusters.size(); ++i)
-        if (cv::norm(doubled(map.clusters[i]) - doubled(q)) < 0.5) k = static_cast<int>(i);
+        if (std::abs(map.clusters[i].length_px - q.length_px) < 0.5 && axial_gap(map.clusters[i].angle_rad, q.angle_rad) < 0.02)
+          k = static_cast<int>(i);
       if (k < 0) {
         map.clusters.push_back(q);
         k = static_cast<int>(map.clusters.size()) - 1;
@@ -232,99 +204,31 @@ PsfMap estimate_psf_map(const cv::Mat& gray, const PsfConfig& params, const Blur
     return map;
   }
 
-  const int ds = std::max(1, params.analysis_downscale);
-  const int max_lag = params.max_length_px / ds;
-  cv::Mat small;
-  cv::resize(gray, small, cv::Size(gray.cols / ds, gray.rows / ds), 0, 0, cv::INTER_AREA);
-  small.convertTo(small, CV_32F);
-  std::vector<std::vector<float>> sigs(map.patches.size());
-  std::vector<std::size_t> informative;
-  for (std::size_t i = 0; i < map.patches.size(); ++i) {
-    PsfPatch& p = map.patches[i];
-    const int side = params.tile_px / ds;
-    const int ext = static_cast<int>(side * 1.45) + 1;
-    const int cx = (p.roi.x + p.roi.width / 2) / ds, cy = (p.roi.y + p.roi.height / 2) / ds;
-    const cv::Rect reg = cv::Rect(cx - ext / 2, cy - ext / 2, ext, ext) & cv::Rect(0, 0, small.cols, small.rows);
-    sigs[i] = patch_signature(small(reg), params.directions, max_lag, params.min_texture);
-    if (sigs[i].empty()) continue;
-    p.estimate = psf_from_signature(sigs[i], params.directions, max_lag, params.min_dip);
-    p.estimate.length_px *= ds;
-    informative.push_back(i);
-  }
-
-  // Clusters by consensus rather than per patch: a true motion blur puts its dip at the same
-  // (direction, lag) in every patch it covers, so it survives averaging; the dips that a sharp
-  // texture's own spacing produces are scattered and average away. The most common PSF is found from
-  // the mean signature of all patches; patches that show a deep dip of their own but not that one
-  // form the residual, whose mean signature gives the next cluster.
-  std::vector<std::size_t> pending = informative;
-  std::vector<std::vector<std::size_t>> members;
-  while (!pending.empty() && static_cast<int>(map.clusters.size()) < params.max_clusters) {
-    LinearPsf psf = psf_from_signature(mean_signature(sigs, pending), params.directions, max_lag, params.min_dip);
-    psf.length_px *= ds;
-    if (!map.clusters.empty() && psf.length_px <= 0) {
-      // The leftover patches agree on nothing: they stay with the clusters found so far.
-      break;
-    }
-    std::vector<std::size_t> mine, rest;
-    for (std::size_t i : pending) {
-      const double own = -map.patches[i].estimate.confidence;  // the patch's own deepest dip (negative)
-      const double here = fit(sigs[i], psf, params.directions, max_lag, ds);
-      const bool unexplained = own < -2 * params.min_dip && here > 0.5 * own;
-      (unexplained ? rest : mine).push_back(i);
-    }
-    psf.confidence = static_cast<double>(mine.size());
-    map.clusters.push_back(psf);
-    members.push_back(mine);
-    if (rest.size() < std::max<std::size_t>(3, static_cast<std::size_t>(params.residual_fraction * informative.size()))) {
-      members.back().insert(members.back().end(), rest.begin(), rest.end());
-      break;
-    }
-    pending = rest;
-  }
-  for (std::size_t k = 0; k < members.size(); ++k)
-    for (std::size_t i : members[k]) map.patches[i].cluster = static_cast<int>(k);
-  // Leftover patches join the cluster whose dip they show best (the first cluster if none).
-  for (std::size_t i : informative) {
-    if (map.patches[i].cluster >= 0) continue;
-    int best = 0;
-    double best_fit = 0;
-    for (std::size_t k = 0; k < map.clusters.size(); ++k) {
-      const double f = fit(sigs[i], map.clusters[k], params.directions, max_lag, ds);
-      if (f < best_fit) {
-        best_fit = f;
-        best = static_cast<int>(k);
-      }
-    }
-    map.patches[i].cluster = best;
-  }
-  if (map.clusters.empty()) map.clusters.push_back(LinearPsf{});
-
-  // Odometry prior: fills in where the image says nothing (weak dip) and pulls a cluster towards it.
+  // One PSF per frame: the zero lines are read from the mean spectrum of all textured windows, which a
+  // single 64 px patch is too noisy to show (a sharp poster's own spacing gives false dips).
+  LinearPsf psf = image_psf(gray, params);
   if (has_prior) {
-    for (std::size_t k = 0; k < map.clusters.size(); ++k) {
-      cv::Vec2d sum(0, 0);
-      int n = 0;
-      for (const auto& p : map.patches)
-        if (p.cluster == static_cast<int>(k) || (k == 0 && p.cluster < 0)) {
-          sum += doubled(prior_at(p));
-          ++n;
-        }
-      if (n == 0) continue;
-      LinearPsf& c = map.clusters[k];
-      const double wc = c.length_px > 0 ? 1.0 : 0.0;
-      const cv::Vec2d v = (doubled(c) * wc + sum / n * params.prior_weight) / (wc + params.prior_weight);
-      c = from_doubled(v, c.confidence);
+    // The prior over the frame as one axis: mean doubled angle weighted by length, mean length.
+    double c = 0, s = 0, len = 0;
+    for (const auto& p : map.patches) {
+      const LinearPsf q = prior_at(p);
+      c += q.length_px * std::cos(2 * q.angle_rad);
+      s += q.length_px * std::sin(2 * q.angle_rad);
+      len += q.length_px;
     }
+    LinearPsf q;
+    q.length_px = len / static_cast<double>(map.patches.size());
+    q.angle_rad = wrap_half_turn(0.5 * std::atan2(s, c));
+    q.confidence = params.prior_weight;
+    psf = fuse_axial(psf, q, params.max_fusion_gap_rad);
   }
-  // Flat patches take the dominant cluster: they hold no features, but their pixels must be filtered
-  // consistently with their neighbours.
-  int dom = 0;
-  for (std::size_t k = 0; k < map.clusters.size(); ++k)
-    if (map.clusters[k].confidence > map.clusters[static_cast<std::size_t>(dom)].confidence) dom = static_cast<int>(k);
-  for (auto& p : map.patches)
-    if (p.cluster < 0) p.cluster = dom;
+  map.clusters.push_back(psf);
+  for (auto& p : map.patches) {
+    p.estimate = psf;
+    p.cluster = 0;
+  }
   return map;
 }
 
 }  // namespace smartobj::core::vision
+

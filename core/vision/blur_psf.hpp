@@ -1,38 +1,57 @@
 #pragma once
-// Per-patch estimation of a linear motion-blur point spread function (PSF) and clustering of the
-// patches into regions of one PSF each: the published idea of MoBIF (see MOBIF.md for the reasons).
+// Estimation of a frame's blur point spread function (PSF): a motion blur's length and axis, or a
+// defocus disc's radius, from the cepstrum of the frame's mean power spectrum (blur_cepstrum.hpp), with
+// a confidence, fused with the odometry prior as an axis (see MOBIF.md for the reasons).
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "core/ports/camera.hpp"
+#include "core/vision/blur_cepstrum.hpp"
 #include "core/vision/features.hpp"
 
 namespace smartobj::core::vision {
 
-// A box PSF of `length_px` (full-resolution pixels) along `angle_rad` (in [0, pi): a PSF is symmetric).
+enum class PsfShape {
+  kLinear,  // box along angle_rad: motion blur
+  kDisc,    // uniform disc: defocus (isotropic; angle_rad unused)
+};
+
+// A blur PSF. `length_px` is its extent in full-resolution pixels: the box's length, or the disc's
+// diameter (twice the defocus radius), so thresholds on "how much blur" read the same for both.
 struct LinearPsf {
-  double angle_rad = 0.0;
+  double angle_rad = 0.0;  // axis in [0, pi): theta and theta + pi are the same blur
   double length_px = 0.0;
-  double confidence = 0.0;  // 0 = no information (flat patch); up to ~1 for a clean box-blur signature
+  // 0 = no information (flat image, or no reading above the score threshold); towards 1 the cepstral
+  // peak stands far above its noise. Weighs the estimate against the odometry prior.
+  double confidence = 0.0;
+  PsfShape shape = PsfShape::kLinear;
+  double radius_px() const { return 0.5 * length_px; }
 };
 
 struct PsfConfig {
-  int tile_px = 64;              // patch side at full resolution
-  int analysis_downscale = 2;    // estimation runs at 1/2 resolution: 4x cheaper, blur < 6 px is harmless
+  int tile_px = 64;              // patch side of the map (full resolution)
   int max_length_px = 48;        // longest blur searched (full-resolution px)
-  double min_texture = 4.0;      // mean squared gradient (grey levels^2, analysis resolution) for a usable patch
-  double min_dip = 0.12;         // normalised autocorrelation dip that counts as a box-blur signature
-  int directions = 12;           // directions searched over [0, pi): 15 deg steps
-  int max_clusters = 3;          // distinct PSFs per image (e.g. background vs a nearby object under rotation)
-  double residual_fraction = 0.15;  // patches unexplained by the clusters so far needed to open a new one
-  double cluster_tol_px = 3.0;   // leader clustering radius in the (L cos 2a, L sin 2a) plane, plus 20 % of L
-  double prior_weight = 0.5;     // weight of the odometry prior against a patch estimate of confidence 1
+  // Two analysis scales: full resolution reads 4-16 px, half resolution 6-48 px (a 64 px window holds
+  // at least two zero lines of the longest blur at each).
+  int fine_max_length_px = 16;
+  double min_texture = 4.0;      // mean squared gradient (grey levels^2) for a window to count
+  double min_line_score = 8.0;   // cepstral line depth (robust sigmas) that counts as a motion blur
+  // Cepstral ring depth (sigmas of the profile's tail) for a defocus: a sharp poster on flat grey
+  // reaches 13, a disc of radius 5 px 8-21 depending on the texture.
+  double min_ring_score = 16.0;
+  // A motion blur along d removes gradient energy along d: the image's gradient energy along d over that
+  // across d must be below this, or the cepstral line is the texture's (staggered bricks) and not a blur.
+  double max_anisotropy = 0.85;
+  double prior_weight = 0.5;     // weight of the odometry prior against an estimate of confidence 1
+  // Axes further apart than this (or lengths in a ratio above 2) are not averaged: one of the two is
+  // wrong, and their mean would be wrong for both. The heavier one is kept.
+  double max_fusion_gap_rad = 0.5;
 };
 
 struct PsfPatch {
   cv::Rect roi;        // full-resolution pixels
-  LinearPsf estimate;  // from the patch alone (fused with the prior where one was given)
+  LinearPsf estimate;  // the PSF of its cluster (fused with the prior where one was given)
   int cluster = -1;    // index into PsfMap::clusters
 };
 
@@ -40,21 +59,16 @@ struct PsfMap {
   int tile_px = 64;
   int cols = 0, rows = 0;
   std::vector<PsfPatch> patches;   // row-major, cols x rows
-  std::vector<LinearPsf> clusters; // one PSF per cluster; confidence = summed patch confidence
+  std::vector<LinearPsf> clusters; // one PSF per cluster
   // The PSF of the cluster that owns pixel (x, y).
   const LinearPsf& at(int x, int y) const;
-  // Largest cluster by summed confidence (the image's dominant blur), or a zero PSF if none.
+  // The image's dominant blur: the cluster owning most patches, or a zero PSF if none.
   LinearPsf dominant() const;
 };
 
-// Directional autocorrelation signature of one patch: for each of `directions` directions, the
-// normalised autocorrelation (lags 0..max_lag) of the second derivative along that direction. Empty if
-// the patch is too flat. `region` is CV_32F, about 1.45 x the patch side (room for rotation).
-std::vector<float> patch_signature(const cv::Mat& region, int directions, int max_lag, double min_texture);
-
-// The PSF whose signature dip is deepest in a (mean) signature; zero length if no dip reaches min_dip.
-// Lengths are in the signature's pixels.
-LinearPsf psf_from_signature(const std::vector<float>& sig, int directions, int max_lag, double min_dip);
+// Fuses two estimates of one blur as axes (angles doubled), weighted by their confidence; see
+// PsfConfig::max_fusion_gap_rad for estimates that disagree. The result's confidence is the larger one.
+LinearPsf fuse_axial(const LinearPsf& a, const LinearPsf& b, double max_gap_rad);
 
 // Odometry's prediction of the blur of a frame: first-order image motion of a pinhole camera over the
 // exposure for a yaw rate (rotation about the camera's vertical axis, rad/s) and a forward speed (m/s)
@@ -62,6 +76,8 @@ LinearPsf psf_from_signature(const std::vector<float>& sig, int directions, int 
 BlurPrior blur_prior_from_motion(const ports::CameraIntrinsics& k, double exposure_s, double yaw_rate_rad_s,
                                  double forward_speed_m_s = 0.0, double depth_m = 2.0);
 
+// The frame's PSF map. Below the score thresholds the estimate is zero (sharp) with confidence 0, and
+// a prior, if given, is used alone.
 PsfMap estimate_psf_map(const cv::Mat& gray, const PsfConfig& params = {}, const BlurPrior* prior = nullptr);
 
 }  // namespace smartobj::core::vision

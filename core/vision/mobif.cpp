@@ -77,6 +77,24 @@ cv::Mat line_kernel(double angle_rad, double length_px) {
   return k;
 }
 
+cv::Mat disc_kernel(double radius_px) {
+  const int half = static_cast<int>(std::ceil(radius_px)) + 1;
+  cv::Mat k = cv::Mat::zeros(2 * half + 1, 2 * half + 1, CV_32F);
+  constexpr int kSub = 4;  // 4 x 4 samples per pixel: the rim is anti-aliased
+  for (int y = -half; y <= half; ++y)
+    for (int x = -half; x <= half; ++x) {
+      int in = 0;
+      for (int a = 0; a < kSub; ++a)
+        for (int b = 0; b < kSub; ++b) {
+          const double dx = x - 0.5 + (a + 0.5) / kSub, dy = y - 0.5 + (b + 0.5) / kSub;
+          in += dx * dx + dy * dy <= radius_px * radius_px ? 1 : 0;
+        }
+      k.at<float>(y + half, x + half) = static_cast<float>(in);
+    }
+  k /= cv::sum(k)[0];
+  return k;
+}
+
 cv::Mat MobifExtractor::compensated(const cv::Mat& gray, const PsfMap& psf, double& scale) const {
   cv::Mat img = params_.normalise_contrast ? normalise_contrast(gray, cv::Mat(), params_.target_stddev)
                                            : cv::Mat();
@@ -101,7 +119,11 @@ cv::Mat MobifExtractor::compensated(const cv::Mat& gray, const PsfMap& psf, doub
     cv::resize(ind, wmap, img.size(), 0, 0, cv::INTER_LINEAR);
     const double len = c.length_px * scale;
     cv::Mat filtered;
-    if (params_.compensation == BlurCompensation::kIsotropise) {
+    if (c.shape == PsfShape::kDisc) {
+      // A defocus is isotropic already: isotropising leaves it as it is.
+      if (params_.compensation == BlurCompensation::kIsotropise) continue;
+      filtered = wiener_deconvolve(img, disc_kernel(0.5 * len), params_.wiener_nsr);
+    } else if (params_.compensation == BlurCompensation::kIsotropise) {
       cv::filter2D(img, filtered, CV_32F, line_kernel(c.angle_rad + std::numbers::pi / 2, len), cv::Point(-1, -1), 0,
                    cv::BORDER_REFLECT);
     } else {

@@ -60,5 +60,7 @@ class MobifExtractor final : public FeatureExtractor {
 
 // Box PSF of `length_px` along `angle_rad`, CV_32F, sums to 1, odd square size (anti-aliased ends).
 cv::Mat line_kernel(double angle_rad, double length_px);
+// Uniform disc PSF (defocus) of `radius_px`, CV_32F, sums to 1, anti-aliased rim.
+cv::Mat disc_kernel(double radius_px);
 
 }  // namespace smartobj::core::vision
