@@ -1,5 +1,5 @@
 # bench_recognition: MoBIF vs OpenCV baselines on synthetic frames (see README.md for commands/figures).
-add_executable(bench_recognition bench_recognition.cpp synthetic_source.cpp rendered_source.cpp)
+add_executable(bench_recognition bench_recognition.cpp synthetic_source.cpp rendered_source.cpp photo_source.cpp)
 target_link_libraries(bench_recognition PRIVATE smartobj::core_vision smartobj::sim_camera smartobj::sim_textures opencv_imgcodecs CLI11::CLI11
                       smartobj_warnings)
 

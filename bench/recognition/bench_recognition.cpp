@@ -3,6 +3,7 @@
 //   method,blur_px,recognition_rate,false_positive_rate,correct_matches,extract_ms,match_ms
 // --block-loss writes recognition against the fraction of cloud blocks lost instead, --merge-stats
 // the descriptor-distance statistics that set the cloud merge threshold. See README.md.
+#include <cmath>
 #include <ctime>
 #include <cstdio>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "bench/recognition/photo_source.hpp"
 #include "bench/recognition/rendered_source.hpp"
 #include "bench/recognition/synthetic_source.hpp"
 #include "core/common/rng.hpp"
@@ -36,10 +38,12 @@ struct MethodSpec {
   MobifConfig mobif;
   bool use_prior = false;
   RecogniserConfig rec;
+  int sift_features = 0;  // SIFT's cap (0 = all)
 };
 
 std::unique_ptr<FeatureExtractor> extractor_for(const MethodSpec& m) {
   if (m.method == Method::kMobif) return std::make_unique<MobifExtractor>(m.mobif);
+  if (m.method == Method::kSift) return std::make_unique<SiftExtractor>(m.sift_features);
   return make_extractor(m.method);
 }
 
@@ -49,6 +53,12 @@ std::vector<MethodSpec> method_specs_all(bool variants) {
     out.push_back({std::string(method_name(m)), m, {}, false, {}});
   if (!variants) return out;
   MethodSpec s{"mobif+prior", Method::kMobif, {}, true, {}};
+  out.push_back(s);
+  s = {"sift-budget", Method::kSift, {}, false, {}};
+  s.sift_features = MobifConfig{}.max_features;  // SIFT with MoBIF's budget, strongest first
+  out.push_back(s);
+  s = {"mobif-nogrid", Method::kMobif, {}, false, {}};
+  s.mobif.spatial_grid = 1;
   out.push_back(s);
   s = {"mobif-iso", Method::kMobif, {}, false, {}};
   s.mobif.compensation = BlurCompensation::kIsotropise;
@@ -150,6 +160,14 @@ void score(const MethodSpec& spec, const FeatureExtractor& ex, const std::vector
   }
 }
 
+// Wilson score interval (95 %) of k successes in n trials.
+std::pair<double, double> wilson(int k, int n) {
+  if (n == 0) return {0.0, 0.0};
+  const double z = 1.96, p = static_cast<double>(k) / n, d = 1 + z * z / n;
+  const double c = (p + z * z / (2.0 * n)) / d, h = z * std::sqrt(p * (1 - p) / n + z * z / (4.0 * n * n)) / d;
+  return {std::max(0.0, c - h), std::min(1.0, c + h)};
+}
+
 int run_main(const FrameSource& src, const std::vector<MethodSpec>& specs, const std::vector<double>& blurs, int frames,
              const CloudConfig& cp) {
   std::vector<std::unique_ptr<FeatureExtractor>> ex;
@@ -171,7 +189,11 @@ int run_main(const FrameSource& src, const std::vector<MethodSpec>& specs, const
     clouds.emplace_back();
     for (const auto& obj : src.objects()) clouds.back().push_back(build_cloud(obj.views, *ex.back(), cp));
   }
-  std::printf("method,blur_px,recognition_rate,false_positive_rate,correct_matches,extract_ms,match_ms\n");
+  std::printf("method,blur_px,recognition_rate,false_positive_rate,correct_matches,extract_ms,match_ms,rate_lo,rate_hi,fp_hi,"
+              "extract_vs_sift\n");
+  std::size_t sift = specs.size();
+  for (std::size_t m = 0; m < specs.size(); ++m)
+    if (specs[m].label == "sift") sift = m;
   for (double blur : blurs) {
     std::vector<Tally> tallies(specs.size());
     for (int f = 0; f < frames; ++f) {
@@ -180,10 +202,15 @@ int run_main(const FrameSource& src, const std::vector<MethodSpec>& specs, const
     }
     for (std::size_t m = 0; m < specs.size(); ++m) {
       const Tally& t = tallies[m];
-      std::printf("%s,%g,%.3f,%.4f,%.1f,%.1f,%.2f\n", specs[m].label.c_str(), blur,
+      const auto [lo, hi] = wilson(t.hit, t.pos);
+      const double ms = t.extract_ms / std::max(1, t.frames);
+      // CPU time against SIFT's on the same frames in this run (NaN when SIFT is not run).
+      const double vs = sift < specs.size() ? ms / std::max(1e-9, tallies[sift].extract_ms / std::max(1, tallies[sift].frames))
+                                            : std::nan("");
+      std::printf("%s,%g,%.3f,%.4f,%.1f,%.1f,%.2f,%.3f,%.3f,%.4f,%.2f\n", specs[m].label.c_str(), blur,
                   t.pos ? static_cast<double>(t.hit) / t.pos : 0.0, t.neg ? static_cast<double>(t.fp) / t.neg : 0.0,
-                  t.pos ? t.correct_matches / t.pos : 0.0, t.extract_ms / std::max(1, t.frames),
-                  t.match_ms / std::max(1, t.match_calls));
+                  t.pos ? t.correct_matches / t.pos : 0.0, ms, t.match_ms / std::max(1, t.match_calls), lo, hi,
+                  wilson(t.fp, t.neg).second, vs);
       std::fflush(stdout);
     }
   }
@@ -302,8 +329,14 @@ int main(int argc, char** argv) {
   std::string source_name = "synthetic";
   std::string dump_dir;
   app.add_option("--dump-frames", dump_dir, "write --frames frames (first --blur) with their true outline as PNGs here");
-  app.add_option("--source", source_name, "frame source: synthetic (default) or rendered (sim/camera, OSMesa)")
-      ->check(CLI::IsMember({"synthetic", "rendered"}));
+  app.add_option("--source", source_name,
+                 "frame source: synthetic (default), rendered (sim/camera, OSMesa) or photos (scikit-image photographs)")
+      ->check(CLI::IsMember({"synthetic", "rendered", "photos"}));
+  bool defocus = false;
+  std::string prior_quality = "noisy";
+  app.add_flag("--defocus", defocus, "photos: a defocus disc of radius --blur px instead of motion blur");
+  app.add_option("--prior", prior_quality, "photos: the odometry prior of mobif+prior: true, noisy or wrong")
+      ->check(CLI::IsMember({"true", "noisy", "wrong"}));
   app.add_option("--methods", only, "method labels to run (default: mobif sift orb akaze)");
   app.add_flag("--quick", quick, "small run, under a minute");
   app.add_flag("--variants", variants, "also run MoBIF/SIFT ablations (prior, compensation, geometry, FLANN)");
@@ -318,7 +351,16 @@ int main(int argc, char** argv) {
   cv::setNumThreads(1);
   std::unique_ptr<FrameSource> source;
   try {
-    if (source_name == "rendered") {
+    if (source_name == "photos") {
+      bench::recognition::PhotoConfig pp;
+      pp.seed = seed;
+      pp.blur = defocus ? bench::recognition::PhotoBlur::kDefocus : bench::recognition::PhotoBlur::kMotion;
+      pp.prior = prior_quality == "true"    ? bench::recognition::PriorQuality::kTrue
+                 : prior_quality == "wrong" ? bench::recognition::PriorQuality::kWrong
+                                            : bench::recognition::PriorQuality::kNoisy;
+      if (quick) pp.objects = 3;
+      source = std::make_unique<bench::recognition::PhotoFrameSource>(pp);
+    } else if (source_name == "rendered") {
       bench::recognition::RenderedConfig rp;
       rp.seed = seed;
       if (quick) rp.objects = 3;
@@ -344,8 +386,8 @@ int main(int argc, char** argv) {
       if (!poly.empty()) cv::polylines(img, std::vector<std::vector<cv::Point>>{poly}, true, cv::Scalar(0, 0, 255), 2);
       const PsfMap psf = estimate_psf_map(to_gray(tf.frame.image));
       for (const auto& c : psf.clusters)
-        std::fprintf(stderr, "frame %d psf cluster: angle %.2f rad, length %.1f px, patches %.0f\n", f, c.angle_rad,
-                     c.length_px, c.confidence);
+        std::fprintf(stderr, "frame %d psf: %s, angle %.2f rad, length %.1f px, confidence %.2f\n", f,
+                     c.shape == PsfShape::kDisc ? "disc" : "line", c.angle_rad, c.length_px, c.confidence);
       const std::string path = dump_dir + "/frame" + std::to_string(f) + ".png";
       if (!cv::imwrite(path, img)) {
         std::fprintf(stderr, "bench_recognition: cannot write %s\n", path.c_str());

@@ -136,7 +136,68 @@ cv::Mat MobifExtractor::compensated(const cv::Mat& gray, const PsfMap& psf, doub
   return out;
 }
 
-FeatureSet MobifExtractor::describe(const cv::Mat& img, const cv::Mat& mask, double scale) const {
+int feature_budget(cv::Size size, int per_vga) {
+  return std::max(1, static_cast<int>(std::lround(per_vga * (static_cast<double>(size.area()) / (640.0 * 480.0)))));
+}
+
+std::vector<std::size_t> spread_selection(const std::vector<cv::KeyPoint>& kps, cv::Size size, int budget, int grid) {
+  std::vector<std::size_t> order(kps.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  // Strongest first; ties by position, so the choice does not depend on OpenCV's order.
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (kps[a].response != kps[b].response) return kps[a].response > kps[b].response;
+    if (kps[a].pt.y != kps[b].pt.y) return kps[a].pt.y < kps[b].pt.y;
+    return kps[a].pt.x < kps[b].pt.x;
+  });
+  if (static_cast<int>(order.size()) <= budget) return order;
+  grid = std::max(1, grid);
+  const int share = budget / (grid * grid);
+  std::vector<int> used(static_cast<std::size_t>(grid * grid), 0);
+  std::vector<bool> taken(kps.size(), false);
+  std::vector<std::size_t> out;
+  auto cell = [&](const cv::KeyPoint& k) {
+    const int cx = std::clamp(static_cast<int>(k.pt.x * grid / std::max(1, size.width)), 0, grid - 1);
+    const int cy = std::clamp(static_cast<int>(k.pt.y * grid / std::max(1, size.height)), 0, grid - 1);
+    return static_cast<std::size_t>(cy * grid + cx);
+  };
+  if (grid > 1)
+    for (std::size_t i : order)
+      if (int& u = used[cell(kps[i])]; u < share) {
+        ++u;
+        taken[i] = true;
+        out.push_back(i);
+      }
+  for (std::size_t i : order) {
+    if (static_cast<int>(out.size()) >= budget) break;
+    if (!taken[i]) out.push_back(i);
+  }
+  std::vector<std::size_t> rank(kps.size());
+  for (std::size_t r = 0; r < order.size(); ++r) rank[order[r]] = r;
+  std::sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
+  return out;
+}
+
+cv::Mat normalise_reference(const cv::Mat& gray, const cv::Mat& mask, double target_std) {
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(gray, mean, stddev, mask);
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(gray, &lo, &hi, nullptr, nullptr, mask);
+  cv::Mat out;
+  // The gain that brings the spread to target_std, and the largest that keeps [lo, hi] inside 0..255
+  // about the new mean 128 (a clipped object is described as another image: see MOBIF.md).
+  // Only a dim view (no pixel of the object in the upper half of the range): a plain object in good
+  // light has a small spread too, and stretching those changed the office's clouds (MOBIF.md).
+  const double reach = std::max({mean[0] - lo, hi - mean[0], 1.0});
+  const double g = std::min(target_std / std::max(stddev[0], 1.0), 127.5 / reach);
+  if (hi >= 128 || g <= 1.0) {
+    gray.convertTo(out, CV_32F);
+    return out;
+  }
+  gray.convertTo(out, CV_32F, g, 127.5 - g * mean[0]);
+  return out;
+}
+
+FeatureSet MobifExtractor::describe(const cv::Mat& img, const cv::Mat& mask, double scale, int budget, bool spread) const {
   cv::Mat img8;
   img.convertTo(img8, CV_8U);
   // The mask is checked to be the input's size; only a reduced resolution of the same image resizes it.
@@ -148,7 +209,20 @@ FeatureSet MobifExtractor::describe(const cv::Mat& img, const cv::Mat& mask, dou
   FeatureSet fs;
   fs.method = Method::kMobif;
   cv::Mat desc;
-  cv::SIFT::create(params_.max_features, 3, params_.contrast_threshold)->detectAndCompute(img8, m, fs.keypoints, desc);
+  if (!spread || params_.spatial_grid <= 1) {
+    cv::SIFT::create(budget, 3, params_.contrast_threshold)->detectAndCompute(img8, m, fs.keypoints, desc);
+  } else {
+    std::vector<cv::KeyPoint> kps;
+    cv::Mat all;
+    cv::SIFT::create(budget * std::max(1, params_.candidate_factor), 3, params_.contrast_threshold)
+        ->detectAndCompute(img8, m, kps, all);
+    const auto keep = spread_selection(kps, img8.size(), budget, params_.spatial_grid);
+    desc = cv::Mat(static_cast<int>(keep.size()), all.cols, all.type());
+    for (std::size_t r = 0; r < keep.size(); ++r) {
+      fs.keypoints.push_back(kps[keep[r]]);
+      all.row(static_cast<int>(keep[r])).copyTo(desc.row(static_cast<int>(r)));
+    }
+  }
   fs.descriptors = sift_descriptors_to_u8(desc);
   if (scale < 1.0) {
     for (auto& kp : fs.keypoints) {
@@ -163,17 +237,22 @@ FeatureSet MobifExtractor::extract_checked(const cv::Mat& gray, const cv::Mat& m
   const PsfMap psf = estimate_psf_map(gray, params_.psf, prior);
   double scale = 1.0;
   const cv::Mat img = compensated(gray, psf, scale);
-  return describe(img, mask, scale);
+  return describe(img, mask, scale, feature_budget(gray.size(), params_.max_features), true);
 }
 
 std::vector<FeatureSet> MobifExtractor::extract_reference_checked(const cv::Mat& gray, const cv::Mat& mask) const {
-  // Reference views are sharp, noise-free and well lit: no PSF and no contrast stretch. The stretch
-  // is measured over the whole image, and a small object on a flat grey background has a tiny spread,
-  // so it was amplified 3-5x and clipped to 8 bits on describing: descriptors of a saturated object
-  // that no frame matched (bench_office_views: 0.22 -> see bench/recognition/README.md).
-  cv::Mat base;
-  gray.convertTo(base, CV_32F);
-  std::vector<FeatureSet> out{describe(base, mask, 1.0)};
+  // Reference views are sharp: no PSF. A dim view is stretched like a frame, but measured on the
+  // object and never clipped: the frames' whole-image stretch, on a small object on flat grey (a tiny
+  // spread), amplified it 3-5x and clipped it to 8 bits, descriptors of a saturated object that no
+  // frame matched (bench/recognition/README.md).
+  const cv::Mat base = params_.normalise_contrast ? normalise_reference(gray, mask, params_.target_stddev) : [&] {
+    cv::Mat f;
+    gray.convertTo(f, CV_32F);
+    return f;
+  }();
+  // A fixed budget: a reference view is mostly background, its size says nothing of the object's detail.
+  const int budget = params_.max_features;
+  std::vector<FeatureSet> out{describe(base, mask, 1.0, budget, false)};
   for (double level : params_.reference_blur_levels_px) {
     // What the compensation makes of a frame blurred by `level` px in any direction: an L x L box.
     const double scale = (params_.always_half_res || level >= params_.half_res_blur_px) ? 0.5 : 1.0;
@@ -182,7 +261,7 @@ std::vector<FeatureSet> MobifExtractor::extract_reference_checked(const cv::Mat&
     const double len = level * scale;
     cv::filter2D(img, img, CV_32F, line_kernel(0.0, len), cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
     cv::filter2D(img, img, CV_32F, line_kernel(std::numbers::pi / 2, len), cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
-    out.push_back(describe(img, mask, scale));
+    out.push_back(describe(img, mask, scale, budget, false));
   }
   return out;
 }

@@ -32,7 +32,15 @@ struct MobifConfig {
   double quarter_res_blur_px = 1e9;      // dominant blur above this: quarter resolution (off by default)
   bool normalise_contrast = true;        // dim frames: stretch to a fixed grey-level spread
   double target_stddev = 50.0;           // grey levels after normalisation
-  int max_features = 500;                // strongest DoG responses kept
+  // Feature budget of a frame: this many for 640 x 480, in proportion to the area for other sizes
+  // (a reference view keeps this many whatever its size: it is mostly background).
+  int max_features = 500;
+  // Frames: the budget is shared over a spatial_grid x spatial_grid grid first (each cell keeps its
+  // strongest responses up to an equal share), the rest goes to the strongest left anywhere, so a
+  // cluttered corner cannot take the whole budget from the object. 1 = plain strongest-first.
+  // Reference views (the object alone on a plain background) keep the strongest first.
+  int spatial_grid = 4;
+  int candidate_factor = 2;              // DoG responses described per budgeted feature before the grid choice
   double contrast_threshold = 0.04;      // DoG threshold on the normalised image (SIFT default)
   double wiener_nsr = 0.02;              // noise-to-signal ratio of the Wiener filter
   // Reference views are also described after an isotropic L x L box blur for each L here (px), so the
@@ -54,12 +62,23 @@ class MobifExtractor final : public FeatureExtractor {
   std::vector<FeatureSet> extract_reference_checked(const cv::Mat& gray, const cv::Mat& mask) const override;
   // DoG detection + 128-byte description of a CV_32F image at `scale` of the input; keypoints are
   // returned in input coordinates.
-  FeatureSet describe(const cv::Mat& img, const cv::Mat& mask, double scale) const;
+  // `budget`: features kept; `spread`: choose them by the spatial grid (frames) or strongest first.
+  FeatureSet describe(const cv::Mat& img, const cv::Mat& mask, double scale, int budget, bool spread) const;
   MobifConfig params_;
 };
 
 // Box PSF of `length_px` along `angle_rad`, CV_32F, sums to 1, odd square size (anti-aliased ends).
 cv::Mat line_kernel(double angle_rad, double length_px);
+// The feature budget of an image of `size` for `per_vga` features at 640 x 480 (at least 1).
+int feature_budget(cv::Size size, int per_vga);
+// Indices of at most `budget` keypoints: each of the grid x grid cells of `size` first keeps its
+// strongest up to budget / grid^2, then the strongest of the rest anywhere; sorted strongest first.
+std::vector<std::size_t> spread_selection(const std::vector<cv::KeyPoint>& kps, cv::Size size, int budget, int grid);
+// A reference view's grey image, normalised like a frame (normalise_contrast) but measured on the
+// object (mask) and never clipped: when no pixel of the object reaches 128 (a dim view), the gain that
+// brings its grey-level spread to `target_std`, capped so that its darkest and brightest pixels stay
+// within 0..255; otherwise the view as it is.
+cv::Mat normalise_reference(const cv::Mat& gray, const cv::Mat& mask, double target_std);
 // Uniform disc PSF (defocus) of `radius_px`, CV_32F, sums to 1, anti-aliased rim.
 cv::Mat disc_kernel(double radius_px);
 

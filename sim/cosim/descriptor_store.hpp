@@ -25,7 +25,8 @@ namespace smartobj::sim::cosim {
 // 2: MoBIF reference views are described without the whole-image contrast stretch (it clipped small objects).
 // 3: each descriptor carries its view's depth of the object's centre along the optical axis, not the
 //    horizontal distance (they differ by 12 % for an object on the floor 1 m from a pitched camera).
-inline constexpr int kAlgorithmVersion = 3;
+// 4: a dim MoBIF reference view (no object pixel above 127) is stretched on the object, never clipped.
+inline constexpr int kAlgorithmVersion = 4;
 
 struct StoredBlocks {
   std::vector<core::mote::DescriptorBlock> blocks;

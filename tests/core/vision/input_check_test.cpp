@@ -184,9 +184,15 @@ FeatureSet unchecked_mobif(const MobifExtractor& ex, const cv::Mat& gray, const 
   if (!mask.empty()) cv::resize(mask, m, img8.size(), 0, 0, cv::INTER_NEAREST);
   FeatureSet fs;
   fs.method = Method::kMobif;
-  cv::Mat desc;
-  cv::SIFT::create(ex.params().max_features, 3, ex.params().contrast_threshold)
-      ->detectAndCompute(img8, m, fs.keypoints, desc);
+  cv::Mat all, desc;
+  std::vector<cv::KeyPoint> kps;
+  const int budget = feature_budget(gray.size(), ex.params().max_features);
+  cv::SIFT::create(budget * ex.params().candidate_factor, 3, ex.params().contrast_threshold)
+      ->detectAndCompute(img8, m, kps, all);
+  for (std::size_t i : spread_selection(kps, img8.size(), budget, ex.params().spatial_grid)) {
+    fs.keypoints.push_back(kps[i]);
+    desc.push_back(all.row(static_cast<int>(i)));
+  }
   fs.descriptors = sift_descriptors_to_u8(desc);
   for (auto& kp : fs.keypoints) {
     kp.pt *= 1.0 / scale;
