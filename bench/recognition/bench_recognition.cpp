@@ -55,7 +55,10 @@ std::vector<MethodSpec> method_specs_all(bool variants) {
   MethodSpec s{"mobif+prior", Method::kMobif, {}, true, {}};
   out.push_back(s);
   s = {"sift-budget", Method::kSift, {}, false, {}};
-  s.sift_features = MobifConfig{}.max_features;  // SIFT with MoBIF's budget, strongest first
+  s.sift_features = MobifConfig{}.max_features;  // SIFT with MoBIF's frame budget, strongest first
+  out.push_back(s);
+  s = {"mobif-500", Method::kMobif, {}, false, {}};
+  s.mobif.max_features = 500;
   out.push_back(s);
   s = {"mobif-nogrid", Method::kMobif, {}, false, {}};
   s.mobif.spatial_grid = 1;

@@ -251,7 +251,7 @@ std::vector<FeatureSet> MobifExtractor::extract_reference_checked(const cv::Mat&
     return f;
   }();
   // A fixed budget: a reference view is mostly background, its size says nothing of the object's detail.
-  const int budget = params_.max_features;
+  const int budget = params_.reference_max_features;
   std::vector<FeatureSet> out{describe(base, mask, 1.0, budget, false)};
   for (double level : params_.reference_blur_levels_px) {
     // What the compensation makes of a frame blurred by `level` px in any direction: an L x L box.

@@ -32,9 +32,12 @@ struct MobifConfig {
   double quarter_res_blur_px = 1e9;      // dominant blur above this: quarter resolution (off by default)
   bool normalise_contrast = true;        // dim frames: stretch to a fixed grey-level spread
   double target_stddev = 50.0;           // grey levels after normalisation
-  // Feature budget of a frame: this many for 640 x 480, in proportion to the area for other sizes
-  // (a reference view keeps this many whatever its size: it is mostly background).
-  int max_features = 500;
+  // Feature budget of a frame: this many for 640 x 480, in proportion to the area for other sizes.
+  // 1000: on the photographs 0.97 of sharp objects against 0.86 at 500 (SIFT, unbounded: 1.00).
+  int max_features = 1000;
+  // Features kept per reference view, whatever its size (it is mostly background); the cloud keeps
+  // CloudConfig::max_features_per_view of them.
+  int reference_max_features = 500;
   // Frames: the budget is shared over a spatial_grid x spatial_grid grid first (each cell keeps its
   // strongest responses up to an equal share), the rest goes to the strongest left anywhere, so a
   // cluttered corner cannot take the whole budget from the object. 1 = plain strongest-first.
