@@ -9,7 +9,10 @@ target_compile_options(smartobj_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${SMARTOBJ_WERROR}>:-Werror>
                        # gcc 12 reports false -Wrestrict errors inside std::string's operator+ at -O2/-O3
                        # (GCC bug 105651); the warning is noise there, so it is off for gcc 12 only.
-                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>
+                       # In a unity build every .cpp is #included, so gcc takes a class a .cpp defines with an
+                       # anonymous-namespace member for one defined in a header and warns; it is not one.
+                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<BOOL:${SMARTOBJ_UNITY_BUILD}>>:-Wno-subobject-linkage>)
 
 # smartobj_module(<name> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
 # Creates library target <name> with alias smartobj::<name>; sources are listed explicitly.
@@ -26,7 +29,7 @@ function(smartobj_module name)
   target_compile_features(${name} PUBLIC cxx_std_20)
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS}
                         PRIVATE $<BUILD_INTERFACE:smartobj_warnings> ${ARG_PRIVATE_LIBS})
-  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD ${SMARTOBJ_UNITY_BUILD})
 endfunction()
 
 # smartobj_test(<name> SOURCES ... LIBS ...): one GoogleTest executable, tests discovered by ctest.

@@ -1,9 +1,12 @@
 #include "sim/cosim/run_rig.hpp"
 
 #include <functional>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "sim/cosim/cloud_prefetch.hpp"
 #include "sim/cosim/cloud_progress.hpp"
 #include "sim/cosim/descriptor_store.hpp"
 #include "sim/cosim/mission_setup.hpp"
@@ -14,20 +17,17 @@ namespace smartobj::sim::cosim {
 
 namespace {
 
-// The blocks every smart object's mote holds: none when no mission will ask for them.
+// The blocks every smart object's mote holds: none when no mission will ask for them. All clouds are fetched
+// at once (in parallel) on the first call.
 std::function<std::vector<core::mote::DescriptorBlock>(const scenario::SceneObject&)> blocks_source(
     const scenario::Scenario& s, const camera::Scene* scene, CloudProgress& progress) {
   if (!s.mission || !scene) return [](const scenario::SceneObject&) { return std::vector<core::mote::DescriptorBlock>{}; };
-  const camera::CameraConfig config = camera_config(s);
-  const auto settings = s.mission->descriptors;
-  const auto cache = default_cache_dir();
-  return [scene, config, settings, cache, &progress](const scenario::SceneObject& o) {
-    scenario::DescriptorConfig own = settings;
-    if (o.descriptor_method) own.method = *o.descriptor_method;
-    for (const auto& solid : scene->objects)
-      if (solid.name == o.name)
-        return progress.fetch(o.name, [&] { return descriptor_blocks(solid, config, own, cache); }).blocks;
-    throw std::logic_error("no scene solid for object " + o.name);
+  auto clouds = std::make_shared<std::optional<CloudsByObject>>();
+  return [&s, scene, clouds, &progress](const scenario::SceneObject& o) {
+    if (!*clouds) *clouds = fetch_clouds(s, *scene, camera_config(s), default_cache_dir(), progress);
+    const auto it = (*clouds)->find(o.name);
+    if (it == (*clouds)->end()) throw std::logic_error("no descriptor cloud for object " + o.name);
+    return it->second;
   };
 }
 
@@ -44,15 +44,19 @@ RunRig::RunRig(const scenario::Scenario& s, std::ostream* progress)
       clouds(progress, s.mission ? smart_objects(s) : 0),
       streams(s.run.seed),
       world(s, streams.stream("world.encoders")),
-      timer(sim),
+      timer(sim, kernel::Cost::kMissionLogic),
+      mote_timer(sim, kernel::Cost::kRadio),
       odometry(world),
       medium(sim, s.radio, streams, radio_walls(s)),
       robot_mote(medium.add_node(kRobotMoteAddress, robot_mote_position(world, s.robot.mote_mount))),
       scene(s.mission ? std::optional<camera::Scene>(scene_from_scenario(s)) : std::nullopt),
-      object_motes(add_object_motes(s, medium, timer, streams, blocks_source(s, scene ? &*scene : nullptr, clouds))) {
+      object_motes(add_object_motes(s, medium, mote_timer, streams, blocks_source(s, scene ? &*scene : nullptr, clouds))) {
   clouds.finish();
+  sim.set_cost_meter(&costs);
+  robot_mote.set_handler_cost(kernel::Cost::kMissionLogic);
   if (s.mission) {
     cam.emplace(*scene, camera_config(s), streams.stream("camera").next_u64());
+    cam->set_cost_meter(&costs);
     camera_port.emplace(sim, *cam, [this](core::common::Time t) { return world.history().pose_at(t); });
     mission = std::make_unique<core::robot::Mission>(mission_config(s), world, odometry, robot_mote, timer,
                                                      *camera_port, streams.stream("slam"));
@@ -62,6 +66,7 @@ RunRig::RunRig(const scenario::Scenario& s, std::ostream* progress)
                                                             streams.stream("slam"));
     explorer_ptr = explorer_only.get();
   }
+  explorer_ptr->set_work_meter(&costs);
 }
 
 // The mission takes its explorer's reports first (Mission::set_observer).

@@ -3,6 +3,7 @@
 // motes, the camera (missions only) and the robot's core on those ports, a Mission or, when the scenario
 // has none, an Explorer alone. Built from a scenario in one go; the parts hold references to one another.
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -16,6 +17,7 @@
 #include "sim/camera/simulated_camera.hpp"
 #include "sim/cosim/cloud_progress.hpp"
 #include "sim/cosim/radio_setup.hpp"
+#include "sim/kernel/cost_meter.hpp"
 #include "sim/kernel/kernel_timer.hpp"
 #include "sim/kernel/random_streams.hpp"
 #include "sim/kernel/simulator.hpp"
@@ -44,10 +46,12 @@ struct RunRig {
 
   const scenario::Scenario& scenario;
   CloudProgress clouds;
+  kernel::CostMeter costs;  // the run's cost breakdown; the kernel and the parts below report to it
   kernel::Simulator sim;
   kernel::RandomStreams streams;
   world::World world;
-  kernel::KernelTimer timer;
+  kernel::KernelTimer timer;       // the robot's: its callbacks are the robot's logic
+  kernel::KernelTimer mote_timer;  // the smart objects' firmware: part of the radio network
   world::OdometryPort odometry;
   radio::Medium medium;
   radio::RadioNode& robot_mote;
@@ -58,6 +62,8 @@ struct RunRig {
   std::unique_ptr<core::robot::Mission> mission;
   std::unique_ptr<core::robot::Explorer> explorer_only;
   core::robot::Explorer* explorer_ptr = nullptr;
+  // Objects a fault moved (sim/faults), by index in scenario.objects: where they are now, for the scoring.
+  std::map<std::size_t, core::common::Pose2D> moved_objects;
 };
 
 }  // namespace smartobj::sim::cosim

@@ -141,7 +141,10 @@ void Medium::begin_transmission(RadioNode& sender, const core::ports::RadioFrame
   const std::uint64_t id = tx.id;
   const Time end = tx.end;
   on_air_.push_back(std::move(tx));
-  sim_.schedule_at(end, [this, id] { end_transmission(id); });
+  sim_.schedule_at(end, [this, id] {
+    const kernel::CostMeter::Scope scope(sim_.cost_meter(), kernel::Cost::kRadio);
+    end_transmission(id);
+  });
 }
 
 void Medium::abort_reception(std::uint32_t index, LossReason reason) {
@@ -205,6 +208,10 @@ void Medium::finish_reception(std::uint32_t index, const Transmission& tx) {
   if (u >= std::exp(log_success)) {
     report_loss(tx, index, rec.signal_dbm, min_sinr_db,
                 u >= std::exp(log_success_noise) ? LossReason::kBitErrors : LossReason::kCollision);
+    return;
+  }
+  if (injected_loss_ && injected_loss_(nodes_[index]->address(), nodes_[index]->position())) {
+    report_loss(tx, index, rec.signal_dbm, min_sinr_db, LossReason::kInterference);
     return;
   }
   const double rssi_mw =

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "sim/scenario/section_parsers.hpp"
 
@@ -37,6 +38,7 @@ constexpr Section kSections[] = {
     // `mission:` with nothing under it is a mission with every default, so presence is what counts.
     {"mission", false,
      [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_mission(n, c, s.mission.emplace()); }},
+    {"faults", false, [](const YAML::Node& n, const ParseContext& c, Scenario& s) { parse_faults(n, c, s); }},
 };
 
 Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
@@ -46,6 +48,7 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   s.source_file = ctx.file;
   s.name = top.string("name", std::filesystem::path(ctx.file).stem().string());
   top.child("generator");  // expanded before parsing (expand_generator), still a key of the file
+  top.child("base");       // likewise (expand_base)
   for (const Section& section : kSections) {
     const YAML::Node node = section.required ? top.required_child(section.key) : top.child(section.key);
     if (node) section.parse(node, ctx, s);
@@ -55,21 +58,30 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
   if (s.mission && !(run && run.IsMap() && run["duration_s"])) s.run.duration_s = mission_duration_s(s);
   check_consistency(s, ctx);
   s.warnings = check_geometry(s);
+  check_faults(s);
   return s;
 }
 
 Scenario load_text(const std::string& yaml, const std::string& file, const LoadConfig& options) {
   ParseContext ctx{file, std::filesystem::absolute(std::filesystem::path(file)).parent_path(), &options};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
-  }
-  return parse_document(expand_generator(root, ctx), ctx);
+  const YAML::Node root = load_single_document(yaml, file);
+  return parse_document(expand_base(root, ctx), ctx);
 }
 
 }  // namespace
+
+YAML::Node load_single_document(const std::string& text, const std::string& file) {
+  try {
+    // One scenario per file: a second document (after '---') would otherwise be ignored without a word.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw ScenarioError({file, documents[1].Mark().line + 1, documents[1].Mark().column + 1},
+                          "a second YAML document: a scenario file holds one (remove the '---' and what follows)");
+    return documents.empty() ? YAML::Node() : documents.front();
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+  }
+}
 
 double mission_duration_s(const Scenario& s) {
   int smart = 0;

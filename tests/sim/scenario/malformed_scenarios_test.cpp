@@ -79,6 +79,8 @@ const Expected kCases[] = {
     {"missing_texture_file.yaml", 4, 76, "objects[0].texture_file: file not found: 'no_such_texture.png'"},
     {"invalid_yaml.yaml", 3, 1, "invalid YAML: end of map flow not found"},
     {"empty.yaml", 1, 1, "scenario: the file is empty"},
+    {"two_documents.yaml", 5, 1, "a second YAML document: a scenario file holds one (remove the '---' and what follows)"},
+    {"start_just_outside_bounds.yaml", 3, 16, "robot.start: (10.00001, 1) is outside world.bounds"},
     // Contradictory or malformed shapes.
     {"texture_and_texture_file.yaml", 4, 88, "objects[0]: give either 'texture' (a built-in name) or 'texture_file', not both"},
     {"texture_variant_with_file.yaml", 4, 119,
@@ -90,7 +92,7 @@ const Expected kCases[] = {
     {"frames_without_mission.yaml", 7, 12, "run.outputs.frames: the camera runs only during a mission"},
     {"unknown_event_category.yaml", 8, 23,
      "run.outputs.events: expected 'none', 'default', 'all', or categories: 'run', 'robot', 'discovery', 'slam', "
-     "'radio' or 'mission' (a list: their union), got 'radios' (did you mean 'radio'?)"},
+     "'radio', 'mission' or 'fault' (a list: their union), got 'radios' (did you mean 'radio'?)"},
     {"mission_target_typo.yaml", 8, 3, "mission.targets: 'mugg' is not the name of a smart object (did you mean 'mug'?)"},
     {"mission_bad_method.yaml", 10, 5, "mission.descriptors.method: expected 'mobif', 'sift', 'orb' or 'akaze', got 'surf'"},
     {"mission_negative_learned_detour.yaml", 6, 25, "mission.max_learned_detour_m: expected a number in [0, 1000], got -2"},
