@@ -9,7 +9,6 @@
 namespace smartobj::core::vision {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -28,7 +27,7 @@ cv::Mat hann(int n) {
   cv::Mat w(n, n, CV_32F);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x)
-      w.at<float>(y, x) = static_cast<float>(0.25 * (1 - std::cos(2 * kPi * (x + 0.5) / n)) * (1 - std::cos(2 * kPi * (y + 0.5) / n)));
+      w.at<float>(y, x) = static_cast<float>(0.25 * (1 - std::cos(2 * std::numbers::pi * (x + 0.5) / n)) * (1 - std::cos(2 * std::numbers::pi * (y + 0.5) / n)));
   return w;
 }
 
@@ -77,7 +76,7 @@ cv::Mat polar_cepstrum(const cv::Mat& power, const CepstrumConfig& c) {
   cv::Mat polar(c.max_radius + 1, c.angles, CV_32F);
   for (int r = 0; r <= c.max_radius; ++r)
     for (int a = 0; a < c.angles; ++a) {
-      const double th = kPi * a / c.angles;
+      const double th = std::numbers::pi * a / c.angles;
       const double x = r * std::cos(th), y = r * std::sin(th);
       const int xi = static_cast<int>(std::floor(x)), yi = static_cast<int>(std::floor(y));
       const double fx = x - xi, fy = y - yi;
@@ -133,7 +132,7 @@ CepstrumReading read_cepstrum(const cv::Mat& polar, const CepstrumConfig& c, con
   const double dr = best_r + 1 < rows ? parabolic(-z(best_r - 1, best_a), -z(best_r, best_a), -z(best_r + 1, best_a)) : 0.0;
   const double da = parabolic(-z(best_r, best_a - 1), -z(best_r, best_a), -z(best_r, best_a + 1));
   out.line_radius = best_r + dr;
-  out.line_angle = std::fmod(kPi * (best_a + da) / na + kPi, kPi);
+  out.line_angle = std::fmod(std::numbers::pi * (best_a + da) / na + std::numbers::pi, std::numbers::pi);
 
   // A ring lowers the median over directions (a single line does not): its local minimum.
   const double tail = [&] {

@@ -10,16 +10,15 @@
 namespace smartobj::core::vision {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 double wrap_half_turn(double a) {
-  a = std::fmod(a, kPi);
-  return a < 0 ? a + kPi : a;
+  a = std::fmod(a, std::numbers::pi);
+  return a < 0 ? a + std::numbers::pi : a;
 }
 
 double axial_gap(double a, double b) {
   const double d = std::abs(wrap_half_turn(a) - wrap_half_turn(b));
-  return std::min(d, kPi - d);
+  return std::min(d, std::numbers::pi - d);
 }
 
 // Gradient energy along an axis over that across it, from the image's structure tensor.
