@@ -37,11 +37,11 @@ TEST(CostMeter, NestedComponentsAreExclusiveAndAddUpToTheTotal) {
     busy_for(2ms);
   }
   m.stop();
+  // The parts add up to the total, so the SLAM time is not also counted in the logic that called it (a
+  // comparison of the two wall times would fail whenever the machine preempts the logic's few milliseconds).
   EXPECT_NEAR(sum_of_walls(m), m.total_wall_s(), 1e-9);
-  // The SLAM time is not also counted in the logic that called it.
   EXPECT_GE(m.wall_s(Cost::kSlam), 0.006);
   EXPECT_GE(m.wall_s(Cost::kMissionLogic), 0.004);
-  EXPECT_LT(m.wall_s(Cost::kMissionLogic), m.wall_s(Cost::kSlam));
   EXPECT_GE(m.wall_s(Cost::kOther), 0.002);
   EXPECT_EQ(m.wall_s(Cost::kRendering), 0.0);
 }
