@@ -98,8 +98,8 @@ TEST(MissionRun, AnObjectDescribedWithAnotherMethodIsSearchedWithThatMethod) {
   }
 }
 
-// office.yaml, seed 3: at 144.8 s the robot stalls in the door from the west room to the north-east one, its
-// pose 0.2-0.3 m off. With max_learned_detour_m (the office sets 5 m) the door stays open in its plan and the
+// office.yaml, seed 7: at 158.6 s the robot stalls in the door from the west room to the south-east one, on
+// its way to the laptop, its pose off by a few tenths of a metre. With max_learned_detour_m (the office sets 5 m) the door stays open in its plan and the
 // leg is retried with the steering shifted across it; at 0 the stall becomes an obstacle in the door. Until
 // that stall the two runs are the same.
 TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
@@ -118,7 +118,7 @@ TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
   s.slam.shadowing_decorrelation_m = 1.0;
   s.slam.pending_from_grid = false;  // the grid's mode for motes still initialising steers the robot elsewhere
   const auto run = [&](const std::string& tag) {
-    CoSimulation cosim(s, {3, 146.0, "smartobj test"});
+    CoSimulation cosim(s, {7, 160.0, "smartobj test"});
     const fs::path out = fs::temp_directory_path() / ("smartobj-mission-test-" + tag);
     output::write_run(cosim.run(), out.string());
     const std::string events = slurp(out / "events.jsonl");
@@ -136,7 +136,7 @@ TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
   const auto stall_line = retried.rfind('\n', veto) + 1;
   EXPECT_EQ(retried.substr(0, stall_line), learned.substr(0, stall_line));
   const std::string same_stall =
-      R"json("t":144.8,"type":"mission_bump","mote":4,"detail":"obstacle learned at (4.00, 6.59)")json";
+      R"json("t":158.6,"type":"mission_bump","mote":5,"detail":"obstacle learned at (3.83, 3.24)")json";
   EXPECT_NE(learned.find(same_stall, stall_line), std::string::npos);
 }
 
