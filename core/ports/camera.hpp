@@ -14,12 +14,24 @@ struct CameraIntrinsics {
   int width = 0, height = 0;
 };
 
+// A frame's pixels may be developed on demand: a host that renders leaves `image` empty and sets `develop`,
+// so a frame the core passes over (a heading already described, a turn too fast for the compass) costs no
+// rendering. The core reads pixels() only; `develop` is valid only during the handler call delivering it.
 struct CameraFrame {
   core::common::Time exposure_start;
   core::common::Time exposure_end;  // the frame's time stamp
   double gain = 1.0;
-  cv::Mat image;                    // CV_8UC3 (BGR) or CV_8UC1
+  mutable cv::Mat image;            // CV_8UC3 (BGR) or CV_8UC1; caches what develop() gave
   CameraIntrinsics intrinsics;
+  mutable std::function<cv::Mat()> develop;
+
+  const cv::Mat& pixels() const {
+    if (develop) {
+      image = develop();
+      develop = nullptr;
+    }
+    return image;
+  }
 };
 
 class Camera {

@@ -44,7 +44,7 @@ void Mission::read_compass(const ports::CameraFrame& frame) {
   const CameraMount2D& m = config_.camera_mount;
   const auto reading = [&] {
     const common::WorkScope scope(explorer_.work_meter(), common::CoreWork::kFloorCompass);
-    return vision::read_floor_compass(frame.image, frame.intrinsics, {m.x_m, m.y_m, m.z_m, m.yaw_rad, m.pitch_rad},
+    return vision::read_floor_compass(frame.pixels(), frame.intrinsics, {m.x_m, m.y_m, m.z_m, m.yaw_rad, m.pitch_rad},
                                       config_.compass);
   }();
   if (!reading) return;
@@ -104,7 +104,7 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
   common::WorkMeter* meter = explorer_.work_meter();
   const vision::FeatureSet features = [&] {
     const common::WorkScope scope(meter, common::CoreWork::kFeatureExtraction);
-    return extractor.extract(frame.image, cv::Mat(), &prior);
+    return extractor.extract(frame.pixels(), cv::Mat(), &prior);
   }();
   const vision::Recognition r = [&] {
     const common::WorkScope scope(meter, common::CoreWork::kMatching);

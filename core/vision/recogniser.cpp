@@ -68,7 +68,7 @@ Recognition Recogniser::recognise(const FeatureSet& frame, const ports::CameraIn
 
 Recognition Recogniser::recognise(const ports::CameraFrame& frame, const FeatureExtractor& extractor,
                                   const BlurPrior* prior) const {
-  return recognise(extractor.extract(frame.image, cv::Mat(), prior), frame.intrinsics);
+  return recognise(extractor.extract(frame.pixels(), cv::Mat(), prior), frame.intrinsics);
 }
 
 }  // namespace smartobj::core::vision

@@ -26,8 +26,9 @@ void CameraPort::set_streaming(bool on) {
 
 void CameraPort::on_exposure_end() {
   if (outage_) return;
-  // Rendered now, at the end of its exposure, from poses the world has already recorded: causal.
-  const CapturedFrame f = camera_.capture(history_, sim_.now());
+  // Rendered now, at the end of its exposure, from poses the world has already recorded (causal), and only
+  // if the truth sink or the core asks for its pixels.
+  const CapturedFrame f = camera_.capture_on_demand(history_, sim_.now());
   if (truth_) {
     const kernel::CostMeter::Scope scope(sim_.cost_meter(), kernel::Cost::kOutput);
     truth_(f);

@@ -1,7 +1,7 @@
 #pragma once
 // The Camera port of the core, played by the simulator: while streaming, a frame's exposure ends every
-// 1 / frame_rate_hz; at that instant (an event) the frame is rendered from the pose history, handed to
-// the core, and its truth to the sim side.
+// 1 / frame_rate_hz; at that instant (an event) the frame is handed to the core and its truth to the sim
+// side, and rendered from the pose history if either asks for its pixels.
 #include <functional>
 
 #include "core/ports/camera.hpp"

@@ -69,18 +69,37 @@ int SimulatedCamera::subframes_for(double motion_px) const {
 }
 
 CapturedFrame SimulatedCamera::capture(const PoseHistory& history, Time exposure_end, const Exposure& exposure) {
+  CapturedFrame out = capture_on_demand(history, exposure_end, exposure);
+  out.frame.pixels();
+  return out;
+}
+
+CapturedFrame SimulatedCamera::capture_on_demand(const PoseHistory& history, Time exposure_end, const Exposure& exposure) {
   CapturedFrame out;
   const Time start = exposure_end - exposure.duration;
   out.expected_motion_px = expected_motion_px(history, start, exposure_end);
   out.subframes = subframes_for(out.expected_motion_px);
+  out.frame.exposure_start = start;
+  out.frame.exposure_end = exposure_end;
+  out.frame.gain = exposure.gain;
+  out.frame.intrinsics = k_;
+  out.frame.develop = [this, history, start, exposure, subframes = out.subframes] {
+    return develop(history, start, exposure, subframes);
+  };
+  out.camera_pose_end = camera_pose(history(exposure_end), config_.mount);
+  out.camera_pose_mid = camera_pose(history(start + Time::ns(exposure.duration.count_ns() / 2)), config_.mount);
+  return out;
+}
+
+cv::Mat SimulatedCamera::develop(const PoseHistory& history, Time start, const Exposure& exposure, int subframes) {
   // Sub-frames at the midpoints of N equal slices of the exposure: each stands for T/N of light.
-  sensor_.begin({k_.width, k_.height}, out.subframes);
+  sensor_.begin({k_.width, k_.height}, subframes);
   const int fast_from = config_.blur.fast_sampling_from;
-  renderer_.set_fast_sampling(fast_from > 0 && out.subframes >= fast_from);
+  renderer_.set_fast_sampling(fast_from > 0 && subframes >= fast_from);
   const std::int64_t duration_ns = exposure.duration.count_ns();
-  for (int i = 0; i < out.subframes; ++i) {
-    const Time t = start + Time::ns((duration_ns * (2 * i + 1)) / (2 * out.subframes));
-    const auto [jx, jy] = subpixel_jitter(i, out.subframes);
+  for (int i = 0; i < subframes; ++i) {
+    const Time t = start + Time::ns((duration_ns * (2 * i + 1)) / (2 * subframes));
+    const auto [jx, jy] = subpixel_jitter(i, subframes);
     const cv::Mat& subframe = [&]() -> const cv::Mat& {
       const Scope scope(costs_, Cost::kRendering);
       return renderer_.render(camera_pose(history(t), config_.mount), jx, jy);
@@ -89,7 +108,7 @@ CapturedFrame SimulatedCamera::capture(const PoseHistory& history, Time exposure
     sensor_.add(subframe);
   }
   ++frames_rendered_;
-  subframes_rendered_ += static_cast<std::uint64_t>(out.subframes);
+  subframes_rendered_ += static_cast<std::uint64_t>(subframes);
   const Scope scope(costs_, Cost::kSensorModel);
   if (distortion_.enabled()) {
     distortion_.apply(sensor_.accumulator(), distorted_acc_);
@@ -97,16 +116,13 @@ CapturedFrame SimulatedCamera::capture(const PoseHistory& history, Time exposure
   }
   const double exposure_scale =
       renderer_.brightness() * exposure.duration.milliseconds() / config_.sensor.reference_exposure_ms;
-  std::uint64_t mix = noise_seed_ ^ static_cast<std::uint64_t>(exposure_end.count_ns());
+  // The noise is a function of the seed and the exposure's end alone, so a frame developed or not leaves
+  // every other frame's pixels as they were.
+  std::uint64_t mix = noise_seed_ ^ static_cast<std::uint64_t>((start + exposure.duration).count_ns());
   const std::uint64_t frame_seed = core::common::splitmix64(mix);
-  sensor_.develop(exposure_scale, exposure.gain, frame_seed, out.frame.image);
-  out.frame.exposure_start = start;
-  out.frame.exposure_end = exposure_end;
-  out.frame.gain = exposure.gain;
-  out.frame.intrinsics = k_;
-  out.camera_pose_end = camera_pose(history(exposure_end), config_.mount);
-  out.camera_pose_mid = camera_pose(history(start + Time::ns(duration_ns / 2)), config_.mount);
-  return out;
+  cv::Mat image;
+  sensor_.develop(exposure_scale, exposure.gain, frame_seed, image);
+  return image;
 }
 
 PoseHistory constant_twist_history(const Pose2D& pose, Time at, double v, double omega) {

@@ -38,6 +38,12 @@ class SimulatedCamera {
   Exposure exposure() const;
   // Renders the frame whose exposure ends at `exposure_end`; call it at that time (causal).
   CapturedFrame capture(const PoseHistory& history, core::common::Time exposure_end, const Exposure& exposure);
+  // The same frame with its pixels rendered when first asked for (CameraFrame::pixels()), which must be
+  // before the world moves on: `history` must still answer for the exposure.
+  CapturedFrame capture_on_demand(const PoseHistory& history, core::common::Time exposure_end, const Exposure& exposure);
+  CapturedFrame capture_on_demand(const PoseHistory& history, core::common::Time exposure_end) {
+    return capture_on_demand(history, exposure_end, exposure());
+  }
   CapturedFrame capture(const PoseHistory& history, core::common::Time exposure_end) {
     return capture(history, exposure_end, exposure());
   }
@@ -49,7 +55,7 @@ class SimulatedCamera {
 
   // Rendering and the sensor model are charged to `costs` (the run's cost breakdown); null: not measured.
   void set_cost_meter(kernel::CostMeter* costs) { costs_ = costs; }
-  std::uint64_t frames_rendered() const { return frames_rendered_; }
+  std::uint64_t frames_rendered() const { return frames_rendered_; }  // developed frames
   std::uint64_t subframes_rendered() const { return subframes_rendered_; }
 
   SceneRenderer& renderer() { return renderer_; }
@@ -57,6 +63,8 @@ class SimulatedCamera {
   const core::ports::CameraIntrinsics& intrinsics() const { return k_; }
 
  private:
+  cv::Mat develop(const PoseHistory& history, core::common::Time start, const Exposure& exposure, int subframes);
+
   CameraConfig config_;
   core::ports::CameraIntrinsics k_;
   DistortionRemap distortion_;

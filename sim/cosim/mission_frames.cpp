@@ -36,13 +36,13 @@ void MissionFrames::on_recognition(const core::ports::CameraFrame& frame, const 
                 frame.exposure_end.seconds(), static_cast<unsigned>(mote), name.c_str(), phase.c_str(), r.inliers,
                 r.correspondences, r.distance_m, r.bearing_rad * 180.0 / 3.14159265358979);
   std::vector<std::uint8_t> png;
-  cv::imencode(".png", draw_recognition(frame.image, r, caption), png);
+  cv::imencode(".png", draw_recognition(frame.pixels(), r, caption), png);
   record.extra_files["recognitions/" + key + ".png"] = std::string(png.begin(), png.end());
 }
 
 void MissionFrames::on_captured(const camera::CapturedFrame& f) {
   if (!frames_ && !video_) return;
-  const cv::Mat& img = f.frame.image;
+  const cv::Mat& img = f.frame.pixels();
   if (frames_) {
     char name[64];
     std::snprintf(name, sizeof name, "frames/%06d_t%010.3f.png", captured_, f.frame.exposure_end.seconds());

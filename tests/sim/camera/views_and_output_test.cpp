@@ -155,7 +155,7 @@ TEST(CameraPort, FramesEndOnThePeriodAndCarryTheirTruth) {
   std::vector<double> truth_x;
   port.set_frame_handler([&](const core::ports::CameraFrame& f) {
     stamps.push_back(f.exposure_end);
-    EXPECT_EQ(f.image.size(), cv::Size(160, 120));
+    EXPECT_EQ(f.pixels().size(), cv::Size(160, 120));
   });
   port.set_truth_sink([&](const CapturedFrame& f) { truth_x.push_back(f.camera_pose_end.x); });
   port.set_streaming(true);
@@ -165,6 +165,35 @@ TEST(CameraPort, FramesEndOnThePeriodAndCarryTheirTruth) {
   ASSERT_EQ(stamps, (std::vector<core::common::Time>{100_ms, 200_ms, 300_ms}));
   ASSERT_EQ(truth_x.size(), 3u);
   EXPECT_NEAR(truth_x[2], 0.5 * 0.3 + c.mount.x, 1e-9);  // robot at 0.5 m/s, camera ahead of its centre
+}
+
+// A frame is rendered only when its pixels are asked for, and then exactly as if it had been rendered at
+// once: its noise depends on its own exposure alone, not on the frames skipped before it.
+TEST(CameraPort, OnlyFramesWhosePixelsAreAskedForAreRenderedAndTheyAreTheSame) {
+  kernel::Simulator sim;
+  Scene scene = testing::void_scene();
+  scene.objects.push_back(mug());
+  scene.objects.back().pose = {2.0, 0.0, 0.0};
+  CameraConfig c;
+  c.width = 160;
+  c.height = 120;
+  c.frame_rate_hz = 10.0;
+  const PoseHistory history = constant_twist_history({}, core::common::Time::zero(), 0.5, 0.3);
+  SimulatedCamera camera(scene, c, 3);
+  CameraPort port(sim, camera, history);
+  int delivered = 0;
+  cv::Mat third;
+  port.set_frame_handler([&](const core::ports::CameraFrame& f) {
+    if (++delivered == 3) third = f.pixels().clone();
+  });
+  port.set_streaming(true);
+  sim.run_until(450_ms);
+  EXPECT_EQ(delivered, 4);
+  EXPECT_EQ(camera.frames_rendered(), 1u);
+  SimulatedCamera eager(scene, c, 3);
+  const cv::Mat expected = eager.capture(history, 300_ms).frame.image;
+  ASSERT_EQ(third.size(), expected.size());
+  EXPECT_EQ(cv::norm(third, expected, cv::NORM_INF), 0.0);
 }
 
 }  // namespace
