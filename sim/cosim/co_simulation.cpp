@@ -63,7 +63,8 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
     }
     rig.medium.set_event_callback([this](const radio::RadioEvent& e) { log_radio_event(recorder.events(), e); });
     rig.observe_core(this);
-    faults = make_fault_injector(rig, recorder.events());
+    faults = make_fault_injector(rig, recorder.events(),
+                                 [this](std::size_t i, const core::common::Pose2D& p) { scoring.object_moved(i, p); });
   }
 
   Time now() const { return rig.sim.now(); }

@@ -24,6 +24,14 @@ void MoteScoring::record_measurement(std::uint16_t mote_id, const core::common::
   if (auto it = truth_.find(mote_id); it != truth_.end()) it->second.measured_from.push_back(robot_mote_truth);
 }
 
+void MoteScoring::move_mote(std::uint16_t mote_id, const core::common::Point2D& xy) {
+  const auto it = truth_.find(mote_id);
+  if (it == truth_.end()) return;
+  it->second.xy = xy;
+  it->second.measured_from.clear();
+  it->second.moved = true;
+}
+
 namespace {
 nlohmann::ordered_json xy(double x, double y) { return nlohmann::ordered_json::array({x, y}); }
 nlohmann::ordered_json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
@@ -35,7 +43,10 @@ std::map<std::uint16_t, double> MoteScoring::slam_bounds(const core::slam::Repla
   model.sigma_db = sigma_db_;
   model.n_p = n_p_;
   model.decorrelation_m = decorrelation_m_;
-  return scoring::slam_crlb_rms(log, model);
+  std::map<std::uint16_t, double> bounds = scoring::slam_crlb_rms(log, model);
+  for (const auto& [id, t] : truth_)
+    if (t.moved) bounds.erase(id);
+  return bounds;
 }
 
 nlohmann::ordered_json MoteScoring::motes_json(const core::slam::RangeOnlySlam& slam,

@@ -26,12 +26,15 @@ class MoteScoring {
 
   // The true position of the robot's mote when a packet of `mote_id` was received.
   void record_measurement(std::uint16_t mote_id, const core::common::Point2D& robot_mote_truth);
+  // A fault carried the mote to `xy`: it is scored there; its range bound counts the packets heard from there
+  // on, and its path-unknown bound (computed from the whole run for one place) is not given.
+  void move_mote(std::uint16_t mote_id, const core::common::Point2D& xy);
 
   // The bound on each heard mote's map position with the robot path unknown too (scoring/slam_crlb.hpp),
   // from the run's SLAM input with truth: the encoders' true random walk (their calibration scales taken
   // as known), the channel's true shadowing and its correlation, and the camera fixes the run fused.
   // Everything the bound leaves out (calibration errors, fading, the camera's real errors) only makes the
-  // problem harder, so no estimator with these sensors does better.
+  // problem harder, so no estimator with these sensors does better. None for a mote a fault moved.
   std::map<std::uint16_t, double> slam_bounds(const core::slam::ReplayLog& log) const;
 
   // `motes`: [{id, name, true_xy, est_xy, error_m, init_time_s, crlb_m, crlb_slam_m, observations, nees}] for
@@ -47,6 +50,7 @@ class MoteScoring {
     std::string name;
     core::common::Point2D xy;
     std::vector<core::common::Point2D> measured_from;
+    bool moved = false;
   };
   std::map<std::uint16_t, Truth> truth_;
   double sigma_db_;

@@ -62,8 +62,6 @@ struct RunRig {
   std::unique_ptr<core::robot::Mission> mission;
   std::unique_ptr<core::robot::Explorer> explorer_only;
   core::robot::Explorer* explorer_ptr = nullptr;
-  // Objects a fault moved (sim/faults), by index in scenario.objects: where they are now, for the scoring.
-  std::map<std::size_t, core::common::Pose2D> moved_objects;
 };
 
 }  // namespace smartobj::sim::cosim

@@ -47,6 +47,11 @@ void RunScoring::add_outcomes(const scenario::Scenario& now, const core::robot::
   summary["outcomes"] = std::move(out);
 }
 
+void RunScoring::object_moved(std::size_t index, const core::common::Pose2D& pose) {
+  moved_objects_[index] = pose;
+  if (const auto& mote = scenario_.objects.at(index).mote_id) motes_.move_mote(*mote, {pose.x, pose.y});
+}
+
 void RunScoring::score_camera(const core::robot::ObjectLabel& l, core::common::Time now, const world::World& world,
                               const core::io::Trajectory& truth) {
   // A recent fix (the refine frames) from the physics pose history, which spans the last seconds: the
@@ -89,9 +94,9 @@ void RunScoring::write_metrics(nlohmann::ordered_json& m, const RunRig& rig, con
   if (const auto* mission = rig.mission.get()) {
     // Objects are scored where they stand at the end: a fault may have moved one since the start.
     std::optional<scenario::Scenario> moved;
-    if (!rig.moved_objects.empty()) {
+    if (!moved_objects_.empty()) {
       moved = scenario_;
-      for (const auto& [i, pose] : rig.moved_objects) moved->objects[i].pose = pose;
+      for (const auto& [i, pose] : moved_objects_) moved->objects[i].pose = pose;
     }
     const scenario::Scenario& now = moved ? *moved : scenario_;
     const auto labels = mission->labels();

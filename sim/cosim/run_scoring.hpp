@@ -2,6 +2,7 @@
 // The run scored against the truth only the simulator sees (metrics.json): the robot's final pose against
 // dead reckoning, the mote map (MoteScoring), the radio and discovery counts, and the mission's labels, each
 // judged with the camera's own measurement placed at the robot's true pose (object_scoring.hpp).
+#include <map>
 #include <optional>
 
 #include "core/common/time.hpp"
@@ -32,6 +33,8 @@ class RunScoring {
   void score_camera(const core::robot::ObjectLabel& label, core::common::Time now, const world::World& world,
                     const core::io::Trajectory& truth);
   void mission_complete(core::common::Time now) { mission_end_ = now; }
+  // A fault moved object `index` of the scenario (its mote with it): it is scored where it stands at the end.
+  void object_moved(std::size_t index, const core::common::Pose2D& pose);
 
   // Every figure of metrics.json, at the end of the run.
   void write_metrics(nlohmann::ordered_json& m, const RunRig& rig, const RunRecorder& recorder) const;
@@ -46,6 +49,7 @@ class RunScoring {
   MoteScoring motes_;
   SightingsInTruth sightings_;  // by mote: see score_camera
   std::optional<core::common::Time> mission_end_;
+  std::map<std::size_t, core::common::Pose2D> moved_objects_;  // by index in scenario.objects
 };
 
 }  // namespace smartobj::sim::cosim

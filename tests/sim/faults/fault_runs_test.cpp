@@ -196,5 +196,25 @@ TEST(FaultRuns, AMoteWhoseBatteryIsSpentStopsForGood) {
   EXPECT_EQ(o.metrics["faults"]["schedule"][0]["began_s"], empty_at);
 }
 
+// The cereal box (mote 1) carried across the room at 5 s: its mote is scored where it now stands, its range
+// bound counts only what was heard from there, and no path-unknown bound is given for two places.
+TEST(FaultRuns, AMovedObjectsMoteIsScoredWhereItNowStands) {
+  test::ScratchDir dir;
+  const Outcome o = run("  - {kind: object_moved, at_s: 5, object: cereal_box, to: {x: 1.5, y: 4.2}}\n", 30, dir, "moved");
+  const Outcome still = run("", 30, dir, "still");
+  const auto mote = [](const Outcome& r, int id) {
+    for (const auto& m : r.metrics["motes"])
+      if (m["id"] == id) return m;
+    ADD_FAILURE() << "mote " << id << " not scored";
+    return json();
+  };
+  const json moved = mote(o, 1), other = mote(o, 2);
+  EXPECT_EQ(moved["true_xy"], json::array({1.5, 4.2}));
+  EXPECT_TRUE(moved["crlb_slam_m"].is_null());
+  EXPECT_FALSE(other["crlb_slam_m"].is_null()) << "the mote not moved keeps its bound";
+  EXPECT_EQ(mote(still, 1)["true_xy"], json::array({5.4, 1.0}));
+  EXPECT_FALSE(mote(still, 1)["crlb_slam_m"].is_null());
+}
+
 }  // namespace
 }  // namespace smartobj::sim::faults
