@@ -3,6 +3,7 @@
 // robot's gateway mote and by every smart object's mote alike. Payload bytes are untrusted input.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "core/common/time.hpp"
@@ -23,6 +24,9 @@ struct ReceivedFrame {
   core::common::Time time;   // end of reception
   std::int8_t rssi_register = 0;  // CC2420 RSSI_VAL: P[dBm] = RSSI_VAL + RSSI_OFFSET (about -45)
   std::uint8_t lqi = 0;
+  // A ranging radio's measured distance to the sender (UWB two-way ranging, time of flight); none for the
+  // CC2420, which measures power only.
+  std::optional<double> range_m = std::nullopt;
 };
 
 enum class SendStatus { kSent, kChannelAccessFailure, kRadioOff, kQueueFull };

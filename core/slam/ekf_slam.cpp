@@ -56,7 +56,7 @@ template <class Block>
 }  // namespace
 
 EkfSlam::EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& initial_cov, MotionNoise noise,
-                 OdometryBiasPrior bias_prior, double shadowing_sigma_db)
+                 OdometryBiasPrior bias_prior, double shadowing_sigma_db, std::array<double, 2> calibration_sigma)
     : noise_(noise) {
   if (shadowing_sigma_db > 0.0) {
     block_ = 3;
@@ -64,6 +64,8 @@ EkfSlam::EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& init
   }
   if (bias_prior.curvature_sigma_rad_per_m > 0.0) curvature_index_ = robot_dim_++;
   if (bias_prior.turn_scale_sigma > 0.0) turn_scale_index_ = robot_dim_++;
+  for (int c = 0; c < 2; ++c)
+    if (calibration_sigma[c] > 0.0) calibration_index_[c] = robot_dim_++;
   dim_ = static_cast<std::size_t>(robot_dim_);
   reserve(dim_ + static_cast<std::size_t>(block_) * 8);
   mu_.head<3>() << initial_pose.x, initial_pose.y, common::wrap_angle(initial_pose.theta);
@@ -73,6 +75,8 @@ EkfSlam::EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& init
     P_(curvature_index_, curvature_index_) = bias_prior.curvature_sigma_rad_per_m * bias_prior.curvature_sigma_rad_per_m;
   if (turn_scale_index_ >= 0)
     P_(turn_scale_index_, turn_scale_index_) = bias_prior.turn_scale_sigma * bias_prior.turn_scale_sigma;
+  for (int c = 0; c < 2; ++c)
+    if (calibration_index_[c] >= 0) P_(calibration_index_[c], calibration_index_[c]) = calibration_sigma[c] * calibration_sigma[c];
 }
 
 void EkfSlam::reserve(std::size_t dim) {
@@ -93,12 +97,12 @@ void EkfSlam::reserve(std::size_t dim) {
 }
 
 void EkfSlam::predict(const ports::OdometryIncrement& u) {
-  using RobotMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 5, 5>;
+  using RobotMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 7, 7>;
   const BiasedMotion bm = biased_motion(pose(), u.delta_distance_m, u.delta_theta_rad, bias_mean());
   const Eigen::Matrix2d q = odometry_noise(noise_, u.delta_distance_m, u.delta_theta_rad);
   mu_.head<3>() << bm.after.x, bm.after.y, bm.after.theta;
 
-  // F = [f_pose f_bias; 0 I] on the robot block; the bias itself is constant.
+  // F = [f_pose f_bias 0; 0 I] on the robot block; the bias and the calibration are constant.
   const Eigen::Index r = robot_dim_;
   RobotMatrix f = RobotMatrix::Identity(r, r);
   f.topLeftCorner<3, 3>() = bm.f_pose;
@@ -122,6 +126,13 @@ OdometryBias EkfSlam::bias_mean() const {
   if (curvature_index_ >= 0) b.curvature_rad_per_m = mu_(curvature_index_);
   if (turn_scale_index_ >= 0) b.turn_scale = mu_(turn_scale_index_);
   return b;
+}
+
+SensorCalibrationEstimate EkfSlam::calibration() const {
+  SensorCalibrationEstimate e;
+  if (const Eigen::Index i = calibration_index_[0]; i >= 0) e.first = mu_(i), e.first_sigma = std::sqrt(P_(i, i));
+  if (const Eigen::Index i = calibration_index_[1]; i >= 0) e.second = mu_(i), e.second_sigma = std::sqrt(P_(i, i));
+  return e;
 }
 
 OdometryBiasEstimate EkfSlam::odometry_bias() const {
@@ -188,20 +199,31 @@ UpdateOutcome EkfSlam::update(std::uint16_t id, const ScalarMeasurement& meas, d
     v += p.col(j + 2) * meas.d_shadowing;
     hph = hx * v(0) + hy * v(1) + ht * v(2) + hmx * v(j) + hmy * v(j + 1) + meas.d_shadowing * v(j + 2);
   }
+  if (estimates_calibration()) {
+    // v gains the calibration columns; H P H^T is then read through the whole of v's support.
+    for (int c = 0; c < 2; ++c)
+      if (calibration_index_[c] >= 0 && meas.d_calibration[c] != 0.0) v += p.col(calibration_index_[c]) * meas.d_calibration[c];
+    hph = hx * v(0) + hy * v(1) + ht * v(2) + hmx * v(j) + hmy * v(j + 1);
+    if (meas.d_shadowing != 0.0 && block_ == 3) hph += meas.d_shadowing * v(j + 2);
+    for (int c = 0; c < 2; ++c)
+      if (calibration_index_[c] >= 0) hph += meas.d_calibration[c] * v(calibration_index_[c]);
+  }
   const double s = hph + meas.variance;
   return apply_scalar(v, s, meas.innovation, gate_nis);
 }
 
 double EkfSlam::predicted_variance(std::uint16_t id, const ScalarMeasurement& meas) const {
   const Eigen::Index j = offset_of(id);
-  Eigen::Matrix<double, 6, 1> h = Eigen::Matrix<double, 6, 1>::Zero();
-  Eigen::Matrix<Eigen::Index, 6, 1> at;
-  at << 0, 1, 2, j, j + 1, block_ == 3 ? j + 2 : j;
+  Eigen::Matrix<double, 8, 1> h = Eigen::Matrix<double, 8, 1>::Zero();
+  Eigen::Matrix<Eigen::Index, 8, 1> at;
+  at << 0, 1, 2, j, j + 1, block_ == 3 ? j + 2 : j, std::max<Eigen::Index>(calibration_index_[0], 0),
+      std::max<Eigen::Index>(calibration_index_[1], 0);
   h << meas.d_robot(0), meas.d_robot(1), meas.d_theta, meas.d_mote(0), meas.d_mote(1),
-      block_ == 3 ? meas.d_shadowing : 0.0;
+      block_ == 3 ? meas.d_shadowing : 0.0, calibration_index_[0] >= 0 ? meas.d_calibration[0] : 0.0,
+      calibration_index_[1] >= 0 ? meas.d_calibration[1] : 0.0;
   double hph = 0.0;
-  for (int a = 0; a < 6; ++a)
-    for (int b = 0; b < 6; ++b) hph += h(a) * P_(at(a), at(b)) * h(b);
+  for (int a = 0; a < 8; ++a)
+    for (int b = 0; b < 8; ++b) hph += h(a) * P_(at(a), at(b)) * h(b);
   return hph;
 }
 

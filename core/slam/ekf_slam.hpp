@@ -4,7 +4,9 @@
 // current shadowing of its link in dB (not the turn scale error s of the robot block), an AR(1) state along the robot's travel (correlated_shadowing.hpp).
 // With an OdometryBiasPrior the robot block also holds the odometry's bias (odometry_bias.hpp):
 // [x, y, theta, (b), (s), x_m1, y_m1, ...]. No measurement depends on it directly (H is zero there); the
-// prediction does, and updates move it through its correlation with the pose.
+// prediction does, and updates move it through its correlation with the pose. With calibration states
+// (sensor_calibration.hpp) the robot block ends with them: [..., (c1), (c2), x_m1, ...], constant in the
+// prediction, and every range or RSSI update's H has a term on them.
 //
 // Cost model (why the code looks the way it does):
 //  - predict touches the robot rows/columns only: O(n) (F is identity on the motes);
@@ -17,6 +19,7 @@
 // measurement: P - K v^T - v K^T + s K K^T with v = P H^T, s = H P H^T + R. Each entry is computed by
 // an expression symmetric in (i, j), so P stays bit-exactly symmetric; Joseph keeps it PSD under
 // rounding and under a suboptimal gain.
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -28,6 +31,7 @@
 #include "core/ports/odometry.hpp"
 #include "core/slam/motion_model.hpp"
 #include "core/slam/odometry_bias.hpp"
+#include "core/slam/sensor_calibration.hpp"
 
 namespace smartobj::core::slam {
 
@@ -39,6 +43,8 @@ struct ScalarMeasurement {
   Eigen::Vector2d d_mote;       // d h / d (mote x, y)
   double d_theta = 0.0;         // d h / d (robot heading): 0 for a range, -1 for a bearing
   double d_shadowing = 0.0;     // d h / d (the mote's shadowing state): 1 for a tracked RSSI, else 0
+  // d h / d (the sensor's two calibration states, sensor_calibration.hpp); ignored where not estimated.
+  std::array<double, 2> d_calibration{0.0, 0.0};
 };
 
 // A joining mote's shadowing state: its mean, variance and covariance with the mote's offset from the robot.
@@ -63,9 +69,11 @@ struct UpdateOutcome {
 
 class EkfSlam {
  public:
-  // shadowing_sigma_db > 0 gives every mote a shadowing state with that prior sigma.
+  // shadowing_sigma_db > 0 gives every mote a shadowing state with that prior sigma; calibration_sigma's
+  // entries > 0 give the sensor's two calibration quantities a state each, with that prior sigma about 0.
   EkfSlam(const common::Pose2D& initial_pose, const Eigen::Matrix3d& initial_cov, MotionNoise noise,
-          OdometryBiasPrior bias_prior = {}, double shadowing_sigma_db = 0.0);
+          OdometryBiasPrior bias_prior = {}, double shadowing_sigma_db = 0.0,
+          std::array<double, 2> calibration_sigma = {0.0, 0.0});
 
   void predict(const ports::OdometryIncrement& u);
 
@@ -101,6 +109,8 @@ class EkfSlam {
   Eigen::Vector2d robot_xy() const { return mu_.head<2>(); }
   Eigen::Matrix3d pose_cov() const { return P_.topLeftCorner<3, 3>(); }
   OdometryBiasEstimate odometry_bias() const;
+  SensorCalibrationEstimate calibration() const;
+  bool estimates_calibration() const { return calibration_index_[0] >= 0 || calibration_index_[1] >= 0; }
   // Size of the robot block: 3, plus one per estimated bias state. Motes start at this index.
   std::size_t robot_dimension() const { return static_cast<std::size_t>(robot_dim_); }
   Eigen::Vector2d mote_mean(std::uint16_t id) const;
@@ -128,6 +138,7 @@ class EkfSlam {
   Eigen::MatrixXd P_;      // capacity x capacity; the live block is the top-left dim_ x dim_
   Eigen::Index curvature_index_ = -1;  // where b lives in the state; -1: not estimated
   Eigen::Index turn_scale_index_ = -1;  // where s lives; -1: not estimated
+  std::array<Eigen::Index, 2> calibration_index_{-1, -1};  // where the calibration states live; -1: not estimated
   Eigen::Index robot_dim_ = 3;
   Eigen::Index block_ = 2;          // state entries per mote: 2, or 3 with a shadowing state
   double shadowing_prior_var_ = 0.0;

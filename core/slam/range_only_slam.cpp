@@ -1,5 +1,8 @@
 #include "core/slam/range_only_slam.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cassert>
 #include <cmath>
 #include <utility>
 
@@ -9,20 +12,40 @@ const char* to_string(InitMethod m) { return m == InitMethod::kParticleFilter ? 
 
 namespace {
 ranging::CalibrationTable table_for(const RangeOnlySlamConfig& c) {
+  using ranging::RangeSensorKind;
+  if (c.sensor.kind == RangeSensorKind::kGaussianRange) return c.sensor.gaussian_table();
+  // A table sensor without its table is refused at the boundary (validate_sensor_setup).
+  assert(c.sensor.kind != RangeSensorKind::kTable || c.calibration);
   return c.calibration ? *c.calibration : ranging::CalibrationTable::analytic(c.path_loss, c.sigma_db);
 }
 
 bool tracks_shadowing(const RangeOnlySlamConfig& c) {
-  return c.track_shadowing && c.domain == MeasurementDomain::kDb && c.init == InitMethod::kParticleFilter;
+  return c.track_shadowing && c.domain == MeasurementDomain::kDb && c.init == InitMethod::kParticleFilter &&
+         !c.sensor.measures_range();
+}
+
+// The prior sigmas of the calibration states this sensor kind has (0: none); A and n_p in the dB domain only,
+// where the update is on the dBm itself.
+std::array<double, 2> calibration_sigmas(const RangeOnlySlamConfig& c) {
+  const SensorCalibrationPrior& p = c.self_calibration;
+  if (c.sensor.measures_range()) return {p.range_scale_sigma, p.range_bias_sigma_m};
+  if (c.domain == MeasurementDomain::kDb) return {p.a_dbm_sigma, p.n_p_sigma};
+  return {0.0, 0.0};
 }
 }  // namespace
+
+std::optional<std::string> sensor_setup_problem(const RangeOnlySlamConfig& c) {
+  if (c.sensor.kind == ranging::RangeSensorKind::kTable && !c.calibration)
+    return "sensor.kind table reads its range sigma from a calibration table, and none is given";
+  return std::nullopt;
+}
 
 RangeOnlySlam::RangeOnlySlam(RangeOnlySlamConfig config, common::Rng rng)
     : config_(std::move(config)),
       table_(table_for(config_)),
       rng_(rng),
       ekf_(config_.initial_pose, config_.initial_pose_cov, config_.motion, config_.odometry_bias,
-           tracks_shadowing(config_) ? config_.sigma_db : 0.0),
+           tracks_shadowing(config_) ? config_.sigma_db : 0.0, calibration_sigmas(config_)),
       median_(config_.median_window) {}
 
 void RangeOnlySlam::predict(const ports::OdometryIncrement& u) {
@@ -48,7 +71,8 @@ void RangeOnlySlam::join(std::uint16_t id, const Eigen::Vector2d& mean, const Ei
   //    domain: 966 re-initialisations, mean error 1.80 -> 3.26 m);
   //  - range-domain innovations are biased by construction (inverting eq. (1) overestimates ranges by
   //    ~27 % at 6 dB), so the monitor flags good motes (6 dB: 546 re-initialisations, 17 -> 89 diverged).
-  if (config_.init == InitMethod::kParticleFilter && config_.domain == MeasurementDomain::kDb)
+  //  - a range sensor's innovations are unbiased (the sensor's own ranges, its calibration estimated).
+  if (config_.init == InitMethod::kParticleFilter && (config_.domain == MeasurementDomain::kDb || ranges()))
     book.monitor.emplace(config_.reinitialisation);
   book.recent = InformationWindow<RingMeasurement>(config_.reinitialisation.window_packets);
   book.evidence.reset();
@@ -61,7 +85,8 @@ void RangeOnlySlam::join(std::uint16_t id, const Eigen::Vector2d& mean, const Ei
 double RangeOnlySlam::range_sigma(double distance_m) const { return table_.sigma_at(distance_m); }
 
 std::optional<RangeOnlySlam::Decorrelation> RangeOnlySlam::decorrelation(Book& book) {
-  if (config_.shadowing_decorrelation_m <= 0.0) return Decorrelation{};
+  // Shadowing is RSSI's: a range sensor's errors are taken as independent from reading to reading.
+  if (config_.shadowing_decorrelation_m <= 0.0 || ranges()) return Decorrelation{};
   Decorrelation d;
   if (book.travelled_at_last_use_m) {
     d.rho = std::exp(-(travelled_m_ - *book.travelled_at_last_use_m) / config_.shadowing_decorrelation_m);
@@ -72,8 +97,28 @@ std::optional<RangeOnlySlam::Decorrelation> RangeOnlySlam::decorrelation(Book& b
   return d;
 }
 
+ranging::SensorCalibration RangeOnlySlam::calibration() const {
+  const SensorCalibrationEstimate e = ekf_.calibration();
+  ranging::SensorCalibration c;
+  if (ranges()) {
+    c.range_scale = e.first;
+    c.range_bias_m = e.second;
+  } else {
+    c.a_offset_db = e.first;
+    c.n_p_offset = e.second;
+  }
+  return c;
+}
+
+double RangeOnlySlam::calibrated_range(double z) const {
+  const ranging::SensorCalibration c = calibration();
+  return (z - config_.sensor.bias_m - c.range_bias_m) / (1.0 + config_.sensor.scale + c.range_scale);
+}
+
 void RangeOnlySlam::observe(const RangeObservation& obs) {
-  const double p = median_.push(obs.mote_id, obs.rssi_dbm);
+  // A range sensor's filter has nothing to read in a packet without a range (a mote heard by power alone).
+  if (ranges() && !obs.range_m) return;
+  const double p = median_.push(obs.mote_id, ranges() ? *obs.range_m : obs.rssi_dbm);
   Book& book = book_[obs.mote_id];
   ++book.observations;
   const std::optional<Decorrelation> d = decorrelation(book);
@@ -85,11 +130,16 @@ void RangeOnlySlam::observe(const RangeObservation& obs) {
   }
 }
 
-RingMeasurement RangeOnlySlam::ring_measurement(double rssi_dbm, const Decorrelation& d) const {
+RingMeasurement RangeOnlySlam::ring_measurement(double z, const Decorrelation& d) const {
   RingMeasurement m;
   m.robot_xy = ekf_.robot_xy();
   m.robot_xy_cov = ekf_.pose_cov().topLeftCorner<2, 2>();
-  m.rssi_dbm = rssi_dbm;
+  if (ranges()) {
+    // The particle filter sees the range with the calibration estimated so far divided out.
+    m.range_m = calibrated_range(z);
+  } else {
+    m.rssi_dbm = z;
+  }
   m.noise_variance_scale = d.inflation;
   m.shadowing_rho = d.rho;
   return m;
@@ -104,8 +154,14 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   // First, so that a packet skipped below still decays the state: decorrelation() has moved the travel
   // mark, and the next packet's rho is counted from here.
   ekf_.predict_shadowing(id, d.rho);
-  const MeasurementPrediction pred =
-      predict_measurement(config_.domain, ekf_.robot_xy(), ekf_.mote_mean(id), config_.path_loss);
+  // Eq. (1) as calibrated so far (the nominal model, to the bit, without calibration states).
+  ranging::PathLossModel path_loss = config_.path_loss;
+  const ranging::SensorCalibration cal = calibration();
+  if (!ranges()) {
+    path_loss.a_dbm += cal.a_offset_db;
+    path_loss.n_p += cal.n_p_offset;
+  }
+  const MeasurementPrediction pred = predict_measurement(domain(), ekf_.robot_xy(), ekf_.mote_mean(id), path_loss);
   // On top of the mote the range Jacobian is undefined and the dB model explodes: skip, as a real
   // robot would (it is then close enough to see the object anyway).
   if (pred.distance_m < kMinLinearisableDistanceM) return;
@@ -114,12 +170,14 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   m.d_mote = pred.d_mote;
   SecondOrderTerms so;
   if (config_.second_order)
-    so = second_order_terms(config_.domain, ekf_.mote_mean(id) - ekf_.robot_xy(), ekf_.relative_cov(id),
-                            config_.path_loss);
-  // The walls between the estimates: an offset on h (dB) or power given back before eq. (1) (range).
-  const double wall_db = config_.walls.loss_db(ekf_.robot_xy(), ekf_.mote_mean(id));
+    so = second_order_terms(domain(), ekf_.mote_mean(id) - ekf_.robot_xy(), ekf_.relative_cov(id), path_loss);
   double independent_variance = 0.0;  // the packet's variance were it not correlated with the last one
-  if (config_.domain == MeasurementDomain::kRange) {
+  // The walls between the estimates: an offset on h (dB) or power given back before eq. (1) (range); a
+  // range sensor's reading is taken as it is.
+  const double wall_db = ranges() ? 0.0 : config_.walls.loss_db(ekf_.robot_xy(), ekf_.mote_mean(id));
+  if (ranges()) {
+    fill_range_update(m, rssi_dbm, pred, so, independent_variance);
+  } else if (config_.domain == MeasurementDomain::kRange) {
     // Sigma at the predicted distance, not the measured one: a short (loud) reading would otherwise get
     // a small sigma and pull the estimate in, a systematic bias towards the robot.
     const double s = range_sigma(pred.distance_m);
@@ -130,6 +188,7 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
     m.innovation = rssi_dbm - (pred.h - wall_db + so.mean);
     m.variance = config_.sigma_db * config_.sigma_db * inflation + so.variance;
     independent_variance = config_.sigma_db * config_.sigma_db + so.variance;
+    if (ekf_.estimates_calibration()) m.d_calibration = config_.sensor.calibration_gradient(std::max(pred.distance_m, kMinLinearisableDistanceM), config_.path_loss);
   }
   // The monitor's view: the innovation against the map alone, with the inflated variance it is built for.
   const double monitor_innovation = m.innovation, monitor_variance = m.variance;
@@ -161,6 +220,22 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   const bool outexplained = config_.reinitialisation.enabled && config_.rival_margin > 0.0 && book.evidence &&
                             book.evidence->rival_margin_at(mote) > config_.rival_margin;
   if (book.monitor->inconsistent() || left_environment || outexplained) reinitialise(id, time);
+}
+
+void RangeOnlySlam::fill_range_update(ScalarMeasurement& m, double z, const MeasurementPrediction& pred,
+                                      const SecondOrderTerms& so, double& independent_variance) const {
+  // h = (1 + s) d + b: the geometry's Jacobian scaled by 1 + s, and d, 1 on the calibration states. Sigma at
+  // the predicted distance, as in the range domain.
+  const ranging::SensorCalibration cal = calibration();
+  const double d = std::max(pred.distance_m, kMinLinearisableDistanceM);
+  const double slope = config_.sensor.slope(d, config_.path_loss, cal);
+  m.d_robot = pred.d_robot * slope;
+  m.d_mote = pred.d_mote * slope;
+  m.d_calibration = config_.sensor.calibration_gradient(d, config_.path_loss);
+  m.innovation = z - (config_.sensor.expected(d, config_.path_loss, cal) + slope * so.mean);
+  const double s = range_sigma(d);
+  m.variance = s * s + slope * slope * so.variance;
+  independent_variance = m.variance;
 }
 
 void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
@@ -198,8 +273,14 @@ void RangeOnlySlam::feed_initialiser(std::uint16_t id, const RingMeasurement& m,
       RingParticleFilterConfig pf = config_.particle_filter;
       pf.track_shadowing = tracks_shadowing(config_);
       pf.independent_noise_db = config_.independent_noise_db;
-      pend.pf = std::make_unique<RingParticleFilter>(pf, bounds_of(id), config_.domain, config_.path_loss, table_,
-                                                     config_.sigma_db, config_.walls);
+      pf.ranges_measured = ranges();
+      if (ranges()) pf.outlier_probability = config_.sensor.outlier_probability;
+      // Eq. (1) as calibrated so far (A's offset; n_p's enters the EKF only).
+      ranging::PathLossModel path_loss = config_.path_loss;
+      if (!ranges()) path_loss.a_dbm += calibration().a_offset_db;
+      pend.pf = std::make_unique<RingParticleFilter>(pf, bounds_of(id), domain(), path_loss, table_,
+                                                     config_.sigma_db,
+                                                     ranges() ? ranging::WallLossModel{} : config_.walls);
     }
     pend.pf->update(m, rng_);
     if (!pend.pf->converged()) return;
@@ -210,7 +291,7 @@ void RangeOnlySlam::feed_initialiser(std::uint16_t id, const RingMeasurement& m,
     join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross});
   } else {
     if (!pend.tri) pend.tri = std::make_unique<TrilaterationInitialiser>(config_.trilateration);
-    const double r = config_.path_loss.range_from_dbm(m.rssi_dbm);
+    const double r = ranges() ? m.range_m : config_.path_loss.range_from_dbm(m.rssi_dbm);
     pend.tri->add(m.robot_xy, r, range_sigma(r) * std::sqrt(m.noise_variance_scale));
     if (!pend.tri->ready()) return;
     const auto fix = pend.tri->solve();

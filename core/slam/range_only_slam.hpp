@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,6 +24,7 @@
 #include "core/ports/odometry.hpp"
 #include "core/ranging/calibration_table.hpp"
 #include "core/ranging/path_loss.hpp"
+#include "core/ranging/range_sensor_model.hpp"
 #include "core/ranging/wall_loss_model.hpp"
 #include "core/slam/camera_fix.hpp"
 #include "core/slam/ekf_slam.hpp"
@@ -35,6 +37,7 @@
 #include "core/slam/range_observation.hpp"
 #include "core/slam/ring_particle_filter.hpp"
 #include "core/slam/rssi_median_filter.hpp"
+#include "core/slam/sensor_calibration.hpp"
 #include "core/slam/trilateration.hpp"
 
 namespace smartobj::core::slam {
@@ -57,6 +60,13 @@ struct smartobj::core::config::EnumNames<smartobj::core::slam::MeasurementDomain
 namespace smartobj::core::slam {
 
 struct RangeOnlySlamConfig {
+  // What a packet measures (range_sensor_model.hpp). rssi: everything below as the paper has it. The range
+  // kinds read RangeObservation::range_m and use it as it is: the EKF and the particle filter work on ranges
+  // with the sensor's sigma (domain, sigma_db, the walls and the shadowing settings are RSSI's and do not
+  // apply), and the innovation monitor watches them (their innovations are unbiased, unlike eq. (1)'s).
+  ranging::RangeSensorModel sensor;
+  // The sensor's calibration states (sensor_calibration.hpp): estimated with these prior sigmas where > 0.
+  SensorCalibrationPrior self_calibration;
   ranging::PathLossModel path_loss;      // eq. (1), the paper's constants
   double sigma_db = 4.0;                 // shadowing sigma: dB-domain noise and the analytic table
   // Range sigma vs distance; empty = analytic table from sigma_db (CalibrationTable::analytic).
@@ -145,6 +155,8 @@ struct RangeOnlySlamConfig {
     v.field(c.rival_margin, {"rival_margin", "", Range::between(0, 1000), "a joined mote is initialised again when a place away from it explains its packets better by this log-likelihood (0: off)"});
     v.field(c.pending_from_grid, {"pending_from_grid", "", {}, "a mote still initialising is reported at its likelihood grid's posterior mode, not its cloud's cluster"});
     v.field(c.left_environment_margin_m, {"left_environment_margin_m", "m", Range::between(0, 1000), "a joined mote estimated farther than this outside the environment's box is initialised again"});
+    v.section("sensor", c.sensor);
+    v.section("self_calibration", c.self_calibration);
     v.section("path_loss", c.path_loss);
     v.section("motion_noise", c.motion);
     v.section("odometry_bias", c.odometry_bias);
@@ -155,6 +167,10 @@ struct RangeOnlySlamConfig {
 };
 
 inline constexpr double kMaxShadowingCorrelation = 0.98;
+
+// What is wrong with the sensor's setup as a whole, for a boundary to report (a key alone is checked by its
+// range): a table sensor with no calibration table. nullopt when it is sound.
+std::optional<std::string> sensor_setup_problem(const RangeOnlySlamConfig& c);
 
 struct MoteEstimate {
   std::uint16_t id = 0;
@@ -209,6 +225,9 @@ class RangeOnlySlam {
   common::Pose2D pose() const { return ekf_.pose(); }
   Eigen::Matrix3d pose_cov() const { return ekf_.pose_cov(); }
   OdometryBiasEstimate odometry_bias() const { return ekf_.odometry_bias(); }
+  // The sensor's calibration as estimated so far (all 0 where not estimated), and the raw states with sigmas.
+  ranging::SensorCalibration calibration() const;
+  SensorCalibrationEstimate calibration_estimate() const { return ekf_.calibration(); }
   // Every mote heard so far, by increasing id.
   std::vector<MoteEstimate> motes() const;
   std::optional<MoteEstimate> mote(std::uint16_t id) const;
@@ -250,8 +269,15 @@ class RangeOnlySlam {
             const ShadowingJoin& shadowing = {});
   void ekf_update(std::uint16_t id, double rssi_dbm, const Decorrelation& d, common::Time time);
   void reinitialise(std::uint16_t id, common::Time time);
-  RingMeasurement ring_measurement(double rssi_dbm, const Decorrelation& d) const;
+  // `z`: the packet's dBm (rssi) or range in metres (range kinds).
+  RingMeasurement ring_measurement(double z, const Decorrelation& d) const;
   double range_sigma(double distance_m) const;
+  // Range kinds: a reading with the current calibration divided out, z = (1 + s) d + b -> d.
+  double calibrated_range(double z) const;
+  void fill_range_update(ScalarMeasurement& m, double z, const MeasurementPrediction& pred, const SecondOrderTerms& so,
+                         double& independent_variance) const;
+  bool ranges() const { return config_.sensor.measures_range(); }
+  MeasurementDomain domain() const { return ranges() ? MeasurementDomain::kRange : config_.domain; }
 
   RangeOnlySlamConfig config_;
   ranging::CalibrationTable table_;

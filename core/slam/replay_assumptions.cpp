@@ -44,9 +44,23 @@ ReplayAssumptions complete_replay_config(const ReplayLog& log, RangeOnlySlamConf
 
 std::vector<std::string> describe_assumptions(const ReplayAssumptions& a, const RangeOnlySlamConfig& c) {
   std::vector<std::string> lines;
-  lines.push_back(format("sensor: RSSI, log-normal shadowing (eq. 1: A %.1f dBm at d0 %.3f m, n_p %.2f, sigma %.1f dB)",
-                         c.path_loss.a_dbm, c.path_loss.d0_m, c.path_loss.n_p, c.sigma_db) +
-                  (c.calibration ? "; range sigma from the log's calibration table" : ""));
+  const SensorCalibrationPrior& p = c.self_calibration;
+  auto estimated = [](const char* what, double sigma) {
+    return sigma > 0.0 ? std::string("; ") + what + format(" estimated (prior sigma %g)", sigma) : std::string();
+  };
+  if (c.sensor.kind == ranging::RangeSensorKind::kRssi)
+    lines.push_back(format("sensor: RSSI, log-normal shadowing (eq. 1: A %.1f dBm at d0 %.3f m, n_p %.2f, sigma %.1f dB)",
+                           c.path_loss.a_dbm, c.path_loss.d0_m, c.path_loss.n_p, c.sigma_db) +
+                    (c.calibration ? "; range sigma from the log's calibration table" : "") +
+                    (c.domain == MeasurementDomain::kDb ? estimated("A", p.a_dbm_sigma) + estimated("n_p", p.n_p_sigma) : ""));
+  else
+    lines.push_back((c.sensor.kind == ranging::RangeSensorKind::kTable
+                         ? std::string("sensor: range in metres, sigma from the log's calibration table")
+                         : format("sensor: range in metres, Gaussian sigma %.3f m + %.4f per m", c.sensor.sigma_m,
+                                  c.sensor.sigma_per_m)) +
+                    format(", outliers %.0f %%, nominal scale %+.4f, bias %+.3f m", 100.0 * c.sensor.outlier_probability,
+                           c.sensor.scale, c.sensor.bias_m) +
+                    estimated("scale", p.range_scale_sigma) + estimated("bias", p.range_bias_sigma_m));
   const char* start = a.start == StartPoseSource::kLog              ? "the log's start_pose"
                       : a.start == StartPoseSource::kFirstTruthPose ? "the first truth_pose (no start_pose)"
                                                                     : "(0, 0, 0) (no start_pose, no truth_pose)";

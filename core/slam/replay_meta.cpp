@@ -202,6 +202,11 @@ std::optional<std::uint64_t> apply_replay_meta(const ReplayLog& log, RangeOnlySl
     err.fail(message);
   }
   if (!start_given && !log.truth_poses.empty()) config.initial_pose = log.truth_poses.front().pose;
+  if (const auto problem = sensor_setup_problem(config)) {
+    const auto kind = std::find_if(log.meta.begin(), log.meta.end(), [](const MetaRow& r) { return r.key == "sensor.kind"; });
+    throw ReplayLogError(log.source + ":" + std::to_string(kind == log.meta.end() ? 0 : kind->line) + ": meta sensor.kind: " +
+                         *problem + " (add a 'calibration' row: distance_m:sigma_m;...)");
+  }
   return seed;
 }
 

@@ -41,7 +41,7 @@ RingParticleFilter::RingParticleFilter(const RingParticleFilterConfig& config, c
 
 RingParticleFilter::Sigma RingParticleFilter::measurement(const RingMeasurement& m) const {
   if (domain_ == MeasurementDomain::kRange) {
-    const double r = model_.range_from_dbm(m.rssi_dbm);
+    const double r = config_.ranges_measured ? m.range_m : model_.range_from_dbm(m.rssi_dbm);
     const double s = table_.sigma_at(r);
     return {r, s * s * m.noise_variance_scale};
   }

@@ -110,9 +110,13 @@ struct RingParticleFilterConfig {
   // RangeOnlySlam sets both from RangeOnlySlamConfig::track_shadowing / independent_noise_db.
   bool track_shadowing = false;
   double independent_noise_db = 2.0;
+  // Range domain: the packets are ranges measured as such (RingMeasurement::range_m, a range sensor's),
+  // not eq. (1)'s inverse of their dBm. RangeOnlySlam sets it from its sensor's kind.
+  bool ranges_measured = false;
 
   static constexpr const char* kDefinedIn = "core/slam/ring_particle_filter.hpp";
-  // track_shadowing and independent_noise_db are not listed: RangeOnlySlam sets them from its own settings.
+  // track_shadowing, independent_noise_db and ranges_measured are not listed: RangeOnlySlam sets them from its
+  // own settings.
   template <class Self, class V>
   static void fields(Self& c, V& v) {
     using config::Range;
@@ -139,6 +143,7 @@ struct RingMeasurement {
   Eigen::Vector2d robot_xy;
   Eigen::Matrix2d robot_xy_cov = Eigen::Matrix2d::Zero();
   double rssi_dbm = 0.0;
+  double range_m = 0.0;               // with RingParticleFilterConfig::ranges_measured: the range, calibrated
   double noise_variance_scale = 1.0;  // > 1 for a packet whose shadowing is correlated with earlier ones
   double shadowing_rho = 0.0;         // that correlation with the mote's previous packet (0: independent)
 };
