@@ -220,7 +220,7 @@ void Discovery::on_receive(const core::ports::ReceivedFrame& rf) {
 
   const double rssi_dbm = rf.rssi_register + config_.rssi_offset_dbm;
   ++stats_.observations;
-  if (observer_) observer_->on_rssi(RssiObservation{rf.time, f.source, rssi_dbm});
+  if (observer_) observer_->on_rssi(RssiObservation{rf.time, f.source, rssi_dbm, rf.range_m});
 
   auto [it, inserted] = motes_.try_emplace(f.source);
   DiscoveredMote& m = it->second;

@@ -28,11 +28,13 @@ namespace smartobj::core::robot {
 
 using core::common::Time;
 
-// One RSSI reading of a mote: what SLAM's RangeObservation{time, mote_id, rssi_dbm} is made from.
+// One RSSI reading of a mote (and a ranging radio's range, if the gateway has one): what SLAM's
+// RangeObservation is made from.
 struct RssiObservation {
   Time time;
   std::uint16_t mote_id = 0;
   double rssi_dbm = 0.0;
+  std::optional<double> range_m = std::nullopt;
 };
 
 struct DiscoveredMote {

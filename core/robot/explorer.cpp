@@ -23,7 +23,7 @@ Explorer::Explorer(ExplorerConfig config, ports::Drive& drive, ports::Odometry& 
 }
 
 void Explorer::DiscoveryRelay::on_rssi(const RssiObservation& o) {
-  const slam::RangeObservation obs{o.time, o.mote_id, o.rssi_dbm};
+  const slam::RangeObservation obs{o.time, o.mote_id, o.rssi_dbm, o.range_m};
   {
     const common::WorkScope scope(explorer.meter_, common::CoreWork::kSlam);
     explorer.slam_.observe(obs);

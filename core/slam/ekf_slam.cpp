@@ -144,7 +144,7 @@ OdometryBiasEstimate EkfSlam::odometry_bias() const {
 }
 
 bool EkfSlam::add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
-                       const ShadowingJoin& shadowing) {
+                       const ShadowingJoin& shadowing, const Eigen::Matrix2d& calibration_jacobian) {
   if (index_.count(id) != 0) return false;
   reserve(dim_ + static_cast<std::size_t>(block_));
   const auto n = static_cast<Eigen::Index>(dim_);
@@ -154,6 +154,20 @@ bool EkfSlam::add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eige
   P_.block(0, n, n, 2) = P_.block(0, 0, n, 2);
   const Eigen::Matrix2d sym = 0.5 * (offset_cov + offset_cov.transpose());
   P_.block<2, 2>(n, n) = P_.topLeftCorner<2, 2>() + sym;
+  bool calibrated = false;
+  for (int c = 0; c < 2; ++c) calibrated = calibrated || (calibration_index_[c] >= 0 && !calibration_jacobian.col(c).isZero());
+  if (calibrated) {
+    // Rows of m = rows of p + J rows of c: A P with A = E_p + J E_c; P_mm = A P A^T + offset_cov.
+    Eigen::MatrixXd rows = P_.block(0, 0, 2, n);
+    for (int c = 0; c < 2; ++c)
+      if (calibration_index_[c] >= 0) rows += calibration_jacobian.col(c) * P_.block(calibration_index_[c], 0, 1, n);
+    Eigen::Matrix2d mm = rows.leftCols<2>();
+    for (int c = 0; c < 2; ++c)
+      if (calibration_index_[c] >= 0) mm += rows.col(calibration_index_[c]) * calibration_jacobian.col(c).transpose();
+    P_.block(n, 0, 2, n) = rows;
+    P_.block(0, n, n, 2) = rows.transpose();
+    P_.block<2, 2>(n, n) = 0.5 * (mm + mm.transpose()) + sym;
+  }
   if (block_ == 3) {
     // The shadowing is independent of the robot; it is correlated with the offset only (the initialiser's
     // places and shadowing means were estimated together).

@@ -81,8 +81,15 @@ class EkfSlam {
   // independent of the state: P_mm = P_pp + offset_cov, P_m,* = P_p,*. This carries the cross-covariance
   // with the robot pose (and through it with every mote) that the initialiser's estimate has because it
   // was measured from the robot. Returns false if `id` is already in the state.
+  // With calibration states, `calibration_jacobian` (d mean / d (c1, c2), columns of states not estimated
+  // ignored) says how the initialiser's estimate depends on the calibration it used: the mote then joins as
+  // m = p_robot + J (c - c_hat) + delta, correlated with the calibration as it was measured. Why: a mote
+  // placed from ranges that over-read by 5 % is placed 5 % too far; joined as independent of the scale, the
+  // EKF holds the too-large map against the scale, and the scale estimate stops halfway (measured in the hall
+  // with a 5 % scale error: 0.024 +- 0.0013).
   bool add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
-                const ShadowingJoin& shadowing = {});
+                const ShadowingJoin& shadowing = {},
+                const Eigen::Matrix2d& calibration_jacobian = Eigen::Matrix2d::Zero());
   // Before a tracked packet: the mote's shadowing state decays by rho (its correlation with the last
   // packet) towards the prior, s <- rho s + sqrt(1 - rho^2) sigma w. O(n). No-op without shadowing states.
   void predict_shadowing(std::uint16_t id, double rho);

@@ -60,9 +60,31 @@ bool RangeOnlySlam::add_known_mote(std::uint16_t id, const Eigen::Vector2d& mean
   return true;
 }
 
+Eigen::Matrix2d RangeOnlySlam::calibration_jacobian(const Eigen::Vector2d& mean, const Eigen::Vector2d& heard_from) const {
+  // The estimate from ranges seen through the calibration moves along the line from where they were heard
+  // (exact for packets heard from one place, the leading term for a mote far from a short stretch of route)
+  // by as much as the distance it infers changes with the calibration.
+  Eigen::Matrix2d j = Eigen::Matrix2d::Zero();
+  const Eigen::Vector2d delta = mean - heard_from;
+  const double d = delta.norm();
+  if (!(d > kMinLinearisableDistanceM)) return j;
+  const Eigen::Vector2d u = delta / d;
+  const ranging::SensorCalibration cal = calibration();
+  // d(distance)/d(calibration) = -(d reading / d calibration) / (d reading / d distance).
+  const std::array<double, 2> g = config_.sensor.calibration_gradient(d, config_.path_loss);
+  ranging::PathLossModel path_loss = config_.path_loss;
+  path_loss.a_dbm += cal.a_offset_db;
+  path_loss.n_p += cal.n_p_offset;
+  const double slope = config_.sensor.slope(d, path_loss, cal);
+  for (int c = 0; c < 2; ++c) j.col(c) = -g[c] / slope * u;
+  return j;
+}
+
 void RangeOnlySlam::join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
-                         common::Time time, const ShadowingJoin& shadowing) {
-  ekf_.add_mote(id, mean, offset_cov, shadowing);
+                         common::Time time, const ShadowingJoin& shadowing, std::optional<Eigen::Vector2d> heard_from) {
+  ekf_.add_mote(id, mean, offset_cov, shadowing,
+                heard_from && ekf_.estimates_calibration() ? calibration_jacobian(mean, *heard_from)
+                                                           : Eigen::Matrix2d::Zero());
   Book& book = book_[id];
   book.init_time = time;
   // Watched only where the test is meaningful (measured in the hall, 100 seeds):
@@ -252,7 +274,7 @@ void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
     book.recent.clear();
     if (pend.pf->converged()) {
       const ClusterEstimate e = pend.pf->estimate();
-      join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross});
+      join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross}, pend.pf->robot_centroid());
     }
     return;
   }
@@ -288,7 +310,7 @@ void RangeOnlySlam::feed_initialiser(std::uint16_t id, const RingMeasurement& m,
     // cloud's covariance as the offset's. P_mm = P_pp + cov_pf is conservative (the robot uncertainty
     // already widened the weights), which we prefer to an overconfident first estimate.
     const ClusterEstimate e = pend.pf->estimate();
-    join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross});
+    join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross}, pend.pf->robot_centroid());
   } else {
     if (!pend.tri) pend.tri = std::make_unique<TrilaterationInitialiser>(config_.trilateration);
     const double r = ranges() ? m.range_m : config_.path_loss.range_from_dbm(m.rssi_dbm);
@@ -299,7 +321,7 @@ void RangeOnlySlam::feed_initialiser(std::uint16_t id, const RingMeasurement& m,
     // solution anywhere along the line of ambiguity): keep collecting and retry on the next range. Without
     // this the baseline would be a straw man that places motes kilometres away.
     if (!fix || !bounds_of(id).contains(fix->mean.x(), fix->mean.y())) return;
-    join(id, fix->mean, fix->cov, time);
+    join(id, fix->mean, fix->cov, time, {}, ekf_.robot_xy());
   }
 }
 
@@ -331,7 +353,8 @@ bool RangeOnlySlam::exclude(const MoteExclusion& e) {
     pend->second.pf->exclude(disc, rng_);
     if (pend->second.pf->converged()) {
       const ClusterEstimate c = pend->second.pf->estimate();  // join() drops the filter
-      join(e.mote_id, c.mean, c.cov, e.time, {c.shadowing_mean, c.shadowing_var, c.shadowing_cross});
+      join(e.mote_id, c.mean, c.cov, e.time, {c.shadowing_mean, c.shadowing_var, c.shadowing_cross},
+           pend->second.pf->robot_centroid());
     }
   }
   return true;

@@ -265,8 +265,11 @@ class RangeOnlySlam {
   void feed_initialiser(std::uint16_t id, const RingMeasurement& m, common::Time time);
   // The environment minus where the mote is known not to be.
   EnvironmentBounds bounds_of(std::uint16_t id) const;
+  // `heard_from`: where the initialiser's packets were heard from (their robot positions' mean), for the
+  // estimate's dependence on the calibration it used (EkfSlam::add_mote); none for a mote placed otherwise.
   void join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov, common::Time time,
-            const ShadowingJoin& shadowing = {});
+            const ShadowingJoin& shadowing = {}, std::optional<Eigen::Vector2d> heard_from = std::nullopt);
+  Eigen::Matrix2d calibration_jacobian(const Eigen::Vector2d& mean, const Eigen::Vector2d& heard_from) const;
   void ekf_update(std::uint16_t id, double rssi_dbm, const Decorrelation& d, common::Time time);
   void reinitialise(std::uint16_t id, common::Time time);
   // `z`: the packet's dBm (rssi) or range in metres (range kinds).

@@ -74,7 +74,11 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
   void on_heading_fix(const core::slam::HeadingFix& fix) override { recorder.slam_input(fix); }
   void on_exclusion(const core::slam::MoteExclusion& x) override { recorder.slam_input(x); }
   void on_range_observation(const core::slam::RangeObservation& obs) override {
-    recorder.slam_input(obs);
+    // The log holds what the filter reads: a range sensor's ranges, else the RSSI.
+    if (scenario.slam.sensor.measures_range() && obs.range_m)
+      recorder.slam_input(core::slam::RangeRecord{obs.time, obs.mote_id, *obs.range_m});
+    else
+      recorder.slam_input(obs);
     scoring.record_measurement(obs.mote_id, rig.robot_mote.position());
     if (recorder.events().wants(Category::kSlam))
       recorder.events().add(now(), Category::kSlam, "range_observation", {{"mote", obs.mote_id}, {"rssi_dbm", obs.rssi_dbm}});

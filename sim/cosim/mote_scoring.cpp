@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/cosim/robot_setup.hpp"
+#include "sim/radio/ranging_radio.hpp"
 #include "sim/scoring/consistency.hpp"
 #include "sim/scoring/crlb.hpp"
 
@@ -18,6 +20,22 @@ MoteScoring::MoteScoring(const scenario::Scenario& s)
                                               s.robot.odometry_error.wheel_base_scale, s.robot.wheel_base_m)) {
   for (const auto& o : s.objects)
     if (o.is_smart()) truth_[*o.mote_id] = {o.name, {o.pose.x, o.pose.y}, {}};
+  const std::uint64_t seed = s.run.seed;
+  const radio::RadioConfig& r = s.radio;
+  if (s.slam.sensor.measures_range()) {
+    const radio::RangingDeviceError robot = radio::ranging_device_error(r.ranging, seed, kRobotMoteAddress);
+    for (const auto& [id, t] : truth_) {
+      const radio::RangingDeviceError mote = radio::ranging_device_error(r.ranging, seed, id);
+      true_calibration_[id] = {r.ranging.scale + 0.5 * (robot.scale + mote.scale) - s.slam.sensor.scale,
+                               r.ranging.bias_m + 0.5 * (robot.bias_m + mote.bias_m) - s.slam.sensor.bias_m};
+    }
+  } else {
+    const double robot = radio::device_gain_db(r.channel, seed, kRobotMoteAddress);
+    for (const auto& [id, t] : truth_)
+      true_calibration_[id] = {r.channel.reference_power_dbm + r.phy.tx_power_dbm + robot +
+                                   radio::device_gain_db(r.channel, seed, id) - s.slam.path_loss.a_dbm,
+                               r.channel.path_loss_exponent - s.slam.path_loss.n_p};
+  }
 }
 
 void MoteScoring::record_measurement(std::uint16_t mote_id, const core::common::Point2D& robot_mote_truth) {
@@ -100,6 +118,26 @@ nlohmann::ordered_json MoteScoring::summary_json(const core::slam::RangeOnlySlam
       b["true_turn_scale"] = true_bias_.turn_scale;
     }
     s["odometry_bias"] = std::move(b);
+  }
+  const core::slam::SensorCalibrationEstimate cal = slam.calibration_estimate();
+  if (cal.first_sigma > 0.0 || cal.second_sigma > 0.0) {
+    // One estimate for all the motes: its truth is the mean over the motes heard of each link's.
+    const bool ranges = slam.config().sensor.measures_range();
+    std::array<double, 2> truth{0.0, 0.0};
+    for (const auto& [id, t] : truth_)
+      if (slam.mote(id))
+        for (int k = 0; k < 2; ++k) truth[k] += true_calibration_.at(id)[k] / static_cast<double>(heard);
+    nlohmann::ordered_json c;
+    const std::array<const char*, 2> names = ranges ? std::array<const char*, 2>{"range_scale", "range_bias_m"}
+                                                    : std::array<const char*, 2>{"a_offset_db", "n_p_offset"};
+    const std::array<double, 2> mean{cal.first, cal.second}, sigma{cal.first_sigma, cal.second_sigma};
+    for (int k = 0; k < 2; ++k) {
+      if (!(sigma[k] > 0.0)) continue;
+      c[names[k]] = mean[k];
+      c[std::string(names[k]) + "_sigma"] = sigma[k];
+      c[std::string("true_") + names[k]] = truth[k];
+    }
+    s["sensor_calibration"] = std::move(c);
   }
   return s;
 }

@@ -2,6 +2,7 @@
 // Scores the robot's mote map against the truth only the simulator knows: per mote error, the
 // Cramer-Rao bound of the robot's actual measurement positions, initialisation time, and NEES.
 #include <cstdint>
+#include <array>
 #include <map>
 #include <vector>
 
@@ -54,6 +55,9 @@ class MoteScoring {
   double decorrelation_m_;
   scoring::WheelRandomWalk wheels_;
   core::slam::OdometryBias true_bias_;  // what the encoders' calibration scales do (odometry_bias.hpp)
+  // The sensor calibration's truth per mote (what the filter's two calibration states would be on that
+  // link alone, sensor_calibration.hpp), from the radio's per-device draws.
+  std::map<std::uint16_t, std::array<double, 2>> true_calibration_;
 };
 
 }  // namespace smartobj::sim::cosim

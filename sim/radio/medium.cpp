@@ -30,7 +30,11 @@ Medium::Medium(kernel::Simulator& sim, RadioConfig config, const kernel::RandomS
       channel_(config_.channel, walls_, streams.master_seed()),
       fading_rng_(streams.stream("radio.fading")),
       reception_rng_(streams.stream("radio.reception")),
-      noise_mw_(dbm_to_mw(config_.phy.noise_floor_dbm)) {}
+      noise_mw_(dbm_to_mw(config_.phy.noise_floor_dbm)) {
+  if (config_.ranging.enabled) ranging_.emplace(config_.ranging, master_seed_);
+}
+
+double Medium::device_gain_db(std::uint16_t address) const { return device_gain_db_.at(by_address_.at(address)); }
 
 Medium::~Medium() = default;
 
@@ -44,6 +48,8 @@ RadioNode& Medium::add_node(std::uint16_t address, PositionProvider position) {
   nodes_.push_back(std::make_unique<RadioNode>(*this, index, address, std::move(position), config_.phy.tx_power_dbm));
   phy_.emplace_back();
   by_address_[address] = index;
+  device_gain_db_.push_back(radio::device_gain_db(config_.channel, master_seed_, address));
+  if (ranging_) ranging_->add_node(address);
   return *nodes_.back();
 }
 
@@ -106,6 +112,7 @@ void Medium::begin_transmission(RadioNode& sender, const core::ports::RadioFrame
     if (r == s) continue;
     rx_dbm[r] = channel_.received_power_dbm(tx.tx_power_dbm, sender.address(), ps, nodes_[r]->address(),
                                             nodes_[r]->position(), fading_rng_);
+    if (config_.channel.device_gain_sigma_db > 0.0) rx_dbm[r] += device_gain_db_[s] + device_gain_db_[r];
     tx.rx_mw[r] = dbm_to_mw(rx_dbm[r]);
   }
   ++stats_.transmissions;
@@ -222,6 +229,9 @@ void Medium::finish_reception(std::uint32_t index, const Transmission& tx) {
   rf.rssi_register = rssi_register(mw_to_dbm(rssi_mw), config_.phy.rssi_offset_dbm, config_.phy.rssi_register_min,
                                    config_.phy.rssi_register_max);
   rf.lqi = lqi_from_sinr_db(min_sinr_db);
+  if (ranging_)
+    rf.range_m = ranging_->measure(nodes_[tx.sender]->address(), nodes_[index]->address(),
+                                   core::common::distance(nodes_[tx.sender]->position(), nodes_[index]->position()));
   ++stats_.receptions;
   if (on_event_) {
     RadioEvent e = event_about(RadioEventKind::kReception, tx, nodes_[index]->address());

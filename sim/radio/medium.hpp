@@ -25,6 +25,7 @@
 #include "sim/radio/radio_config.hpp"
 #include "sim/radio/radio_events.hpp"
 #include "sim/radio/radio_node.hpp"
+#include "sim/radio/ranging_radio.hpp"
 #include "sim/radio/wall_map.hpp"
 
 namespace smartobj::sim::radio {
@@ -55,6 +56,10 @@ class Medium {
 
   const RadioConfig& config() const { return config_; }
   Channel& channel() { return channel_; }
+  // The ranging radio (RangingConfig), nullptr when the nodes have none.
+  const RangingRadio* ranging() const { return ranging_ ? &*ranging_ : nullptr; }
+  // A node's transmit-power and antenna-gain offset (ChannelConfig::device_gain_sigma_db; 0 without spread).
+  double device_gain_db(std::uint16_t address) const;
   kernel::Simulator& simulator() { return sim_; }
 
  private:
@@ -105,6 +110,8 @@ class Medium {
   core::common::Rng reception_rng_;
   double noise_mw_;
   std::vector<std::unique_ptr<RadioNode>> nodes_;
+  std::vector<double> device_gain_db_;  // by node index
+  std::optional<RangingRadio> ranging_;
   std::vector<PhyState> phy_;
   std::map<std::uint16_t, std::uint32_t> by_address_;
   std::vector<Transmission> on_air_;

@@ -27,6 +27,30 @@ struct ChannelConfig {
   bool fading_enabled = true;
   bool fading_rayleigh = false;
   double fading_k_db = 10.0;
+  // Parts differ: each node's transmit power and antenna gain are off the nominal by its own offset, drawn
+  // once per node from N(0, sigma^2) (stream "radio.device_gain.<address>") and added to every packet it
+  // sends and receives (an antenna's gain is the same both ways). CC2420 parts and their mountings differ by a
+  // few dB. 0: every node nominal.
+  double device_gain_sigma_db = 0.0;
+};
+
+// A ranging radio beside the CC2420 on every node (UWB two-way ranging, time of flight): each received frame
+// also reports the distance measured to its sender, z = (1 + s) d + b + e, floored at min_range_m, with e
+// Gaussian of sigma_m + sigma_per_m d and, with probability outlier_probability, a non-line-of-sight
+// over-read uniform in [0, outlier_max_m] on top. The link's s and b are the means `scale` and `bias_m` plus
+// the average of its two ends' own errors, drawn once per node from N(0, scale_sigma^2) and N(0,
+// bias_sigma_m^2) (stream "radio.ranging.device.<address>"); e and the outliers come from "radio.ranging".
+struct RangingConfig {
+  bool enabled = false;
+  double sigma_m = 0.1;
+  double sigma_per_m = 0.0;
+  double outlier_probability = 0.0;
+  double outlier_max_m = 10.0;
+  double scale = 0.0;
+  double scale_sigma = 0.0;
+  double bias_m = 0.0;
+  double bias_sigma_m = 0.0;
+  double min_range_m = 0.01;
 };
 
 struct PhyConfig {
@@ -60,6 +84,7 @@ struct RadioConfig {
   PhyConfig phy;
   MacConfig mac;
   EnergyConfig energy;
+  RangingConfig ranging;
 };
 
 // Human-readable problems with the configuration, empty when valid (the lead's YAML layer reports these

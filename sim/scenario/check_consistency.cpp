@@ -84,6 +84,13 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
                                 s.objects[j].name + "' begin with the same " +
                                 std::to_string(core::protocol::kMaxNameBytes) +
                                 " bytes, the name a mote replies with; the robot could not tell them apart");
+  // A range sensor's filter needs ranges to read, and a table sensor its table.
+  if (s.slam.sensor.measures_range() && !s.radio.ranging.enabled)
+    throw ScenarioError(s.slam.where, std::string("slam.sensor.kind: ") + core::ranging::to_string(s.slam.sensor.kind) +
+                                          " reads ranges, and the robot's radio measures none; set radio.ranging.enabled: true "
+                                          "or slam.sensor.kind: rssi");
+  if (s.slam.sensor.kind == core::ranging::RangeSensorKind::kTable && s.slam.calibration_file.empty())
+    throw ScenarioError(s.slam.where, "slam.sensor.kind: table reads its range sigma from a calibration table; give slam.calibration_file");
   if (s.mission) {
     std::vector<std::string> smart_names;
     for (const auto& o : s.objects)

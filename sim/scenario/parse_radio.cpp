@@ -18,6 +18,22 @@ void parse_channel(const YAML::Node& node, const ParseContext& ctx, radio::Chann
   c.fading_enabled = map.boolean("fading_enabled", c.fading_enabled);
   c.fading_rayleigh = map.boolean("fading_rayleigh", c.fading_rayleigh);
   c.fading_k_db = map.number("fading_k_db", c.fading_k_db, Range{-20.0, 40.0});
+  c.device_gain_sigma_db = map.number("device_gain_sigma_db", c.device_gain_sigma_db, Range{0.0, 20.0});
+  map.finish();
+}
+
+void parse_ranging(const YAML::Node& node, const ParseContext& ctx, radio::RangingConfig& r) {
+  MapReader map(node, "radio.ranging", ctx.file);
+  r.enabled = map.boolean("enabled", r.enabled);
+  r.sigma_m = map.number("sigma_m", r.sigma_m, Range{0.001, 100.0});
+  r.sigma_per_m = map.number("sigma_per_m", r.sigma_per_m, Range{0.0, 1.0});
+  r.outlier_probability = map.number("outlier_probability", r.outlier_probability, Range{0.0, 1.0});
+  r.outlier_max_m = map.number("outlier_max_m", r.outlier_max_m, Range{0.0, 1000.0});
+  r.scale = map.number("scale", r.scale, Range{-0.5, 0.5});
+  r.scale_sigma = map.number("scale_sigma", r.scale_sigma, Range{0.0, 0.5});
+  r.bias_m = map.number("bias_m", r.bias_m, Range{-100.0, 100.0});
+  r.bias_sigma_m = map.number("bias_sigma_m", r.bias_sigma_m, Range{0.0, 100.0});
+  r.min_range_m = map.number("min_range_m", r.min_range_m, Range{0.001, 100.0});
   map.finish();
 }
 
@@ -61,6 +77,7 @@ void parse_radio(const YAML::Node& node, const ParseContext& ctx, radio::RadioCo
   if (const YAML::Node n = map.child("phy")) parse_phy(n, ctx, out.phy);
   if (const YAML::Node n = map.child("mac")) parse_mac(n, ctx, out.mac);
   if (const YAML::Node n = map.child("energy")) parse_energy(n, ctx, out.energy);
+  if (const YAML::Node n = map.child("ranging")) parse_ranging(n, ctx, out.ranging);
   map.finish();
   // Cross-key rules (a CC2420 power level, min_be <= max_be, ...) live with the radio model itself.
   const std::vector<std::string> problems = radio::validate(out);

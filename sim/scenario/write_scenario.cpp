@@ -209,6 +209,7 @@ void write_radio(YAML::Emitter& out, const radio::RadioConfig& r) {
   kv(out, "fading_enabled", r.channel.fading_enabled);
   kv(out, "fading_rayleigh", r.channel.fading_rayleigh);
   kv(out, "fading_k_db", r.channel.fading_k_db);
+  kv(out, "device_gain_sigma_db", r.channel.device_gain_sigma_db);
   out << YAML::EndMap;
   out << YAML::Key << "phy" << YAML::Value << YAML::BeginMap;
   kv(out, "noise_floor_dbm", r.phy.noise_floor_dbm);
@@ -231,6 +232,18 @@ void write_radio(YAML::Emitter& out, const radio::RadioConfig& r) {
   kv(out, "rx_ma", r.energy.rx_ma);
   kv(out, "idle_ma", r.energy.idle_ma);
   kv(out, "sleep_ma", r.energy.sleep_ma);
+  out << YAML::EndMap;
+  out << YAML::Key << "ranging" << YAML::Value << YAML::BeginMap;
+  kv(out, "enabled", r.ranging.enabled);
+  kv(out, "sigma_m", r.ranging.sigma_m);
+  kv(out, "sigma_per_m", r.ranging.sigma_per_m);
+  kv(out, "outlier_probability", r.ranging.outlier_probability);
+  kv(out, "outlier_max_m", r.ranging.outlier_max_m);
+  kv(out, "scale", r.ranging.scale);
+  kv(out, "scale_sigma", r.ranging.scale_sigma);
+  kv(out, "bias_m", r.ranging.bias_m);
+  kv(out, "bias_sigma_m", r.ranging.bias_sigma_m);
+  kv(out, "min_range_m", r.ranging.min_range_m);
   out << YAML::EndMap;
   out << YAML::EndMap;
 }
