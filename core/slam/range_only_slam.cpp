@@ -6,6 +6,8 @@
 #include <cmath>
 #include <utility>
 
+#include <Eigen/LU>
+
 namespace smartobj::core::slam {
 
 const char* to_string(InitMethod m) { return m == InitMethod::kParticleFilter ? "pf" : "trilateration"; }
@@ -60,31 +62,39 @@ bool RangeOnlySlam::add_known_mote(std::uint16_t id, const Eigen::Vector2d& mean
   return true;
 }
 
-Eigen::Matrix2d RangeOnlySlam::calibration_jacobian(const Eigen::Vector2d& mean, const Eigen::Vector2d& heard_from) const {
-  // The estimate from ranges seen through the calibration moves along the line from where they were heard
-  // (exact for packets heard from one place, the leading term for a mote far from a short stretch of route)
-  // by as much as the distance it infers changes with the calibration.
-  Eigen::Matrix2d j = Eigen::Matrix2d::Zero();
-  const Eigen::Vector2d delta = mean - heard_from;
-  const double d = delta.norm();
-  if (!(d > kMinLinearisableDistanceM)) return j;
-  const Eigen::Vector2d u = delta / d;
+Eigen::Matrix2d RangeOnlySlam::calibration_jacobian(const Eigen::Vector2d& mean,
+                                                    const std::vector<Eigen::Vector2d>& heard) const {
+  // The initialiser's estimate is (near) the weighted least-squares fit of the readings z_i = h(|m - p_i|, c)
+  // for the calibration c it read them with; moving c moves the fit by J = -(H^T W H)^-1 H^T W G, H_i =
+  // slope_i u_i^T the geometry's rows, G_i the readings' calibration gradient, W their inverse variances.
+  // From packets heard at one place J is -g / slope along the line of sight.
   const ranging::SensorCalibration cal = calibration();
-  // d(distance)/d(calibration) = -(d reading / d calibration) / (d reading / d distance).
-  const std::array<double, 2> g = config_.sensor.calibration_gradient(d, config_.path_loss);
   ranging::PathLossModel path_loss = config_.path_loss;
   path_loss.a_dbm += cal.a_offset_db;
   path_loss.n_p += cal.n_p_offset;
-  const double slope = config_.sensor.slope(d, path_loss, cal);
-  for (int c = 0; c < 2; ++c) j.col(c) = -g[c] / slope * u;
-  return j;
+  Eigen::Matrix2d hwh = Eigen::Matrix2d::Zero(), hwg = Eigen::Matrix2d::Zero();
+  for (const Eigen::Vector2d& p : heard) {
+    const Eigen::Vector2d delta = mean - p;
+    const double d = delta.norm();
+    if (!(d > kMinLinearisableDistanceM)) continue;
+    const double slope = config_.sensor.slope(d, path_loss, cal);
+    const Eigen::Vector2d h = slope * delta / d;
+    const double sigma = ranges() ? range_sigma(d) : config_.sigma_db;
+    const double w = 1.0 / (sigma * sigma);
+    const std::array<double, 2> g = config_.sensor.calibration_gradient(d, config_.path_loss);
+    hwh += w * h * h.transpose();
+    hwg += w * h * Eigen::RowVector2d(g[0], g[1]);
+  }
+  // A small ridge keeps a fit from nearly collinear places finite; the initialisers refuse those anyway.
+  hwh += Eigen::Matrix2d::Identity() * 1e-9 * std::max(hwh.trace(), 1e-12);
+  return -hwh.inverse() * hwg;
 }
 
 void RangeOnlySlam::join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
-                         common::Time time, const ShadowingJoin& shadowing, std::optional<Eigen::Vector2d> heard_from) {
+                         common::Time time, const ShadowingJoin& shadowing, bool from_packets) {
   ekf_.add_mote(id, mean, offset_cov, shadowing,
-                heard_from && ekf_.estimates_calibration() ? calibration_jacobian(mean, *heard_from)
-                                                           : Eigen::Matrix2d::Zero());
+                from_packets && ekf_.estimates_calibration() ? calibration_jacobian(mean, book_[id].heard)
+                                                             : Eigen::Matrix2d::Zero());
   Book& book = book_[id];
   book.init_time = time;
   // Watched only where the test is meaningful (measured in the hall, 100 seeds):
@@ -93,8 +103,11 @@ void RangeOnlySlam::join(std::uint16_t id, const Eigen::Vector2d& mean, const Ei
   //    domain: 966 re-initialisations, mean error 1.80 -> 3.26 m);
   //  - range-domain innovations are biased by construction (inverting eq. (1) overestimates ranges by
   //    ~27 % at 6 dB), so the monitor flags good motes (6 dB: 546 re-initialisations, 17 -> 89 diverged).
-  //  - a range sensor's innovations are unbiased (the sensor's own ranges, its calibration estimated).
-  if (config_.init == InitMethod::kParticleFilter && (config_.domain == MeasurementDomain::kDb || ranges()))
+  //  - a range sensor's filter is not watched either: at 0.1 m its innovations are dominated by the robot's
+  //    drift, which is shared by every packet of a window, and the monitor reads that as a biased mote
+  //    (tests/core/slam/sensor_calibration_test.cpp's loop, the calibration given: 3-9 re-initialisations
+  //    per mote, mean mote error 0.43 m against 0.26 m unwatched).
+  if (config_.init == InitMethod::kParticleFilter && config_.domain == MeasurementDomain::kDb && !ranges())
     book.monitor.emplace(config_.reinitialisation);
   book.recent = InformationWindow<RingMeasurement>(config_.reinitialisation.window_packets);
   book.evidence.reset();
@@ -145,6 +158,7 @@ void RangeOnlySlam::observe(const RangeObservation& obs) {
   ++book.observations;
   const std::optional<Decorrelation> d = decorrelation(book);
   if (!d) return;
+  if (ekf_.estimates_calibration()) book.heard.push_back(ekf_.robot_xy());
   if (ekf_.has_mote(obs.mote_id)) {
     ekf_update(obs.mote_id, p, *d, obs.time);
   } else {
@@ -157,7 +171,9 @@ RingMeasurement RangeOnlySlam::ring_measurement(double z, const Decorrelation& d
   m.robot_xy = ekf_.robot_xy();
   m.robot_xy_cov = ekf_.pose_cov().topLeftCorner<2, 2>();
   if (ranges()) {
-    // The particle filter sees the range with the calibration estimated so far divided out.
+    // The particle filter sees the range with the calibration estimated so far divided out (taking that
+    // calibration's uncertainty as extra independent noise per range made its clouds wider and its joins
+    // worse: the loop of tests/core/slam/sensor_calibration_test.cpp, mean mote error 0.83 -> 1.32 m).
     m.range_m = calibrated_range(z);
   } else {
     m.rssi_dbm = z;
@@ -274,7 +290,7 @@ void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
     book.recent.clear();
     if (pend.pf->converged()) {
       const ClusterEstimate e = pend.pf->estimate();
-      join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross}, pend.pf->robot_centroid());
+      join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross}, true);
     }
     return;
   }
@@ -310,7 +326,7 @@ void RangeOnlySlam::feed_initialiser(std::uint16_t id, const RingMeasurement& m,
     // cloud's covariance as the offset's. P_mm = P_pp + cov_pf is conservative (the robot uncertainty
     // already widened the weights), which we prefer to an overconfident first estimate.
     const ClusterEstimate e = pend.pf->estimate();
-    join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross}, pend.pf->robot_centroid());
+    join(id, e.mean, e.cov, time, {e.shadowing_mean, e.shadowing_var, e.shadowing_cross}, true);
   } else {
     if (!pend.tri) pend.tri = std::make_unique<TrilaterationInitialiser>(config_.trilateration);
     const double r = ranges() ? m.range_m : config_.path_loss.range_from_dbm(m.rssi_dbm);
@@ -321,7 +337,7 @@ void RangeOnlySlam::feed_initialiser(std::uint16_t id, const RingMeasurement& m,
     // solution anywhere along the line of ambiguity): keep collecting and retry on the next range. Without
     // this the baseline would be a straw man that places motes kilometres away.
     if (!fix || !bounds_of(id).contains(fix->mean.x(), fix->mean.y())) return;
-    join(id, fix->mean, fix->cov, time, {}, ekf_.robot_xy());
+    join(id, fix->mean, fix->cov, time, {}, true);
   }
 }
 
@@ -354,7 +370,7 @@ bool RangeOnlySlam::exclude(const MoteExclusion& e) {
     if (pend->second.pf->converged()) {
       const ClusterEstimate c = pend->second.pf->estimate();  // join() drops the filter
       join(e.mote_id, c.mean, c.cov, e.time, {c.shadowing_mean, c.shadowing_var, c.shadowing_cross},
-           pend->second.pf->robot_centroid());
+           true);
     }
   }
   return true;

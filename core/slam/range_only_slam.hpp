@@ -253,6 +253,8 @@ class RangeOnlySlam {
     // While in the EKF, after joining from the particle filter: that filter, holding all the packets in its
     // likelihood grid (RangeOnlySlamConfig::rival_margin).
     std::unique_ptr<RingParticleFilter> evidence;
+    // With calibration states: the robot position of every packet used, for calibration_jacobian.
+    std::vector<Eigen::Vector2d> heard;
   };
   // A packet's shadowing correlation with its mote's previous used packet, and the variance factor that
   // inflates it where the shadowing is not tracked (and in the innovation monitor's view); nullopt: the
@@ -265,11 +267,12 @@ class RangeOnlySlam {
   void feed_initialiser(std::uint16_t id, const RingMeasurement& m, common::Time time);
   // The environment minus where the mote is known not to be.
   EnvironmentBounds bounds_of(std::uint16_t id) const;
-  // `heard_from`: where the initialiser's packets were heard from (their robot positions' mean), for the
-  // estimate's dependence on the calibration it used (EkfSlam::add_mote); none for a mote placed otherwise.
+  // `from_packets`: the estimate was made from the mote's packets (Book::heard), so it depends on the
+  // calibration they were read with (EkfSlam::add_mote); false for a mote placed otherwise.
   void join(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov, common::Time time,
-            const ShadowingJoin& shadowing = {}, std::optional<Eigen::Vector2d> heard_from = std::nullopt);
-  Eigen::Matrix2d calibration_jacobian(const Eigen::Vector2d& mean, const Eigen::Vector2d& heard_from) const;
+            const ShadowingJoin& shadowing = {}, bool from_packets = false);
+  // d mean / d calibration of a least-squares fit of `mean` to the packets in `heard`.
+  Eigen::Matrix2d calibration_jacobian(const Eigen::Vector2d& mean, const std::vector<Eigen::Vector2d>& heard) const;
   void ekf_update(std::uint16_t id, double rssi_dbm, const Decorrelation& d, common::Time time);
   void reinitialise(std::uint16_t id, common::Time time);
   // `z`: the packet's dBm (rssi) or range in metres (range kinds).

@@ -19,8 +19,9 @@ struct ReplayResult {
   std::vector<MoteEstimate> motes;     // by increasing id
 };
 
-// Range records are turned back into dBm with the config's path-loss model (the exact inverse of eq. (1)),
-// so they flow through the same pipeline as RSSI rows.
+// With the rssi sensor, range records are turned back into dBm with the config's path-loss model (the exact
+// inverse of eq. (1)), so they flow through the same pipeline as RSSI rows; a range sensor reads them as the
+// ranges they are, and refuses a log of rssi rows (ReplayLogError).
 ReplayResult run_replay(const ReplayLog& log, const RangeOnlySlamConfig& config, std::uint64_t seed);
 
 }  // namespace smartobj::core::slam

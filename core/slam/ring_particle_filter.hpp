@@ -196,10 +196,6 @@ class RingParticleFilter {
 
   bool converged() const { return converged_; }
   int updates() const { return updates_; }
-  // The mean of the robot positions used so far (zero before any): where the packets were heard from.
-  Eigen::Vector2d robot_centroid() const {
-    return updates_ > 0 ? Eigen::Vector2d(pos_sum_ / static_cast<double>(updates_)) : Eigen::Vector2d::Zero();
-  }
   // sqrt of the smallest eigenvalue of the scatter of the robot positions used so far.
   double lateral_spread_m() const;
   double last_ess() const { return last_ess_; }

@@ -1,1 +1,1 @@
-smartobj_test(core_ranging_tests SOURCES path_loss_test.cpp calibration_table_test.cpp wall_loss_model_test.cpp LIBS smartobj::core_ranging)
+smartobj_test(core_ranging_tests SOURCES path_loss_test.cpp calibration_table_test.cpp wall_loss_model_test.cpp range_sensor_model_test.cpp LIBS smartobj::core_ranging)
