@@ -18,7 +18,7 @@
 // other rows keep the inflated variances of --decorrelation.
 //
 //   bench_slam_accuracy [--quick] [--runs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB]
-//                       [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]
+//                       [--scenario hall|office|office_open|yard_ranging|office_cosim|office_cosim_walls|office_mission]
 // --jobs N runs N seeds at a time on threads (default: the machine's hardware threads); the output is the same
 // for every N. --first-seed N: seeds N .. N + runs - 1 (default 0), to split a long batch across processes. --list-diverged names
 // every mote more than 5 m off on stderr (source, sigma, variant, seed, mote, where it ended).
@@ -82,6 +82,8 @@ std::vector<std::unique_ptr<SlamDataSource>> make_sources(double odometry_varian
   }
   // The co-simulated office: the real radio stack and walls, the Box2D robot and its encoders. Its
   // odometry noise is the scenario's own (the variance scale does not apply).
+  // Ranges, not RSSI: run it with --set sensor.kind=gaussian_range (bench_range_sensors has its calibration).
+  s.push_back(std::make_unique<bench::slam::SyntheticSource>(bench::slam::yard_ranging_config()));
   s.push_back(std::make_unique<bench::slam::CoSimSource>("office_cosim", "scenarios/office.yaml", false));
   // The same runs with the walls and their losses known to the filter (slam.wall_losses).
   s.push_back(std::make_unique<bench::slam::CoSimSource>("office_cosim_walls", "scenarios/office.yaml", true));
@@ -130,16 +132,19 @@ std::map<std::uint16_t, std::vector<core::common::Point2D>> packet_positions(con
   std::map<std::uint16_t, std::vector<core::common::Point2D>> out;
   std::size_t k = 0;
   for (const auto& e : log.events) {
-    const auto* o = std::get_if<core::slam::RangeObservation>(&e);
-    if (!o) continue;
-    while (k + 1 < log.truth_poses.size() && log.truth_poses[k + 1].time <= o->time) ++k;
-    out[o->mote_id].push_back({log.truth_poses[k].pose.x, log.truth_poses[k].pose.y});
+    std::uint16_t id = 0;
+    core::common::Time t;
+    if (const auto* o = std::get_if<core::slam::RangeObservation>(&e)) id = o->mote_id, t = o->time;
+    else if (const auto* r = std::get_if<core::slam::RangeRecord>(&e)) id = r->mote_id, t = r->time;
+    else continue;
+    while (k + 1 < log.truth_poses.size() && log.truth_poses[k + 1].time <= t) ++k;
+    out[id].push_back({log.truth_poses[k].pose.x, log.truth_poses[k].pose.y});
   }
   return out;
 }
 
 int usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--jobs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--set KEY=VALUE]... [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|office_cosim|office_cosim_walls|office_mission]\n", argv0);
+  std::fprintf(stderr, "usage: %s [--quick] [--runs N] [--jobs N] [--extended] [--paper-checks] [--odometry-variance-scale K] [--sigma S] [--decorrelation D] [--odometry-bias S] [--track-shadowing NOISE_DB] [--set KEY=VALUE]... [--first-seed N] [--list-diverged] [--logs DIR] [--scenario hall|office|office_open|yard_ranging|office_cosim|office_cosim_walls|office_mission]\n", argv0);
   return 2;
 }
 

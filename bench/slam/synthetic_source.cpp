@@ -24,6 +24,20 @@ SyntheticConfig hall_config() {
   return c;
 }
 
+SyntheticConfig yard_ranging_config() {
+  SyntheticConfig c;
+  c.name = "yard_ranging";
+  c.bounds = {0.0, 0.0, 60.0, 40.0};
+  for (int lap = 0; lap < 2; ++lap)
+    for (const Point2D& p : {Point2D{5, 5}, Point2D{20, 5}, Point2D{20, 15}, Point2D{5, 15}}) c.route.push_back(p);
+  c.route.push_back({5, 5});
+  c.motes = 4;
+  c.max_motes = 8;
+  c.min_route_distance_m = 20.0;
+  c.ranging.enabled = true;
+  return c;
+}
+
 SyntheticConfig office_config() {
   SyntheticConfig c;
   c.name = "office";
@@ -69,6 +83,12 @@ double cross(const Point2D& o, const Point2D& a, const Point2D& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
 
+double segment_distance(const Point2D& p, const Point2D& a, const Point2D& b) {
+  const double vx = b.x - a.x, vy = b.y - a.y, len2 = vx * vx + vy * vy;
+  const double t = len2 > 0.0 ? std::clamp(((p.x - a.x) * vx + (p.y - a.y) * vy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + t * vx), p.y - (a.y + t * vy));
+}
+
 }  // namespace
 
 int walls_crossed(const std::vector<Wall>& walls, const Point2D& p, const Point2D& q) {
@@ -96,12 +116,24 @@ core::slam::ReplayLog SyntheticSource::generate(std::uint64_t seed, double sigma
   log.meta.emplace_back("bounds_m", std::to_string(c.bounds.min_x) + "," + std::to_string(c.bounds.min_y) + "," +
                                         std::to_string(c.bounds.max_x) + "," + std::to_string(c.bounds.max_y));
   std::vector<Point2D> motes;
-  for (int i = 0; i < c.motes; ++i) {
-    const Point2D m{layout.uniform(c.bounds.min_x + c.mote_margin_m, c.bounds.max_x - c.mote_margin_m),
-                    layout.uniform(c.bounds.min_y + c.mote_margin_m, c.bounds.max_y - c.mote_margin_m)};
+  const int count = c.max_motes > c.motes
+                        ? c.motes + static_cast<int>(layout.uniform_int(static_cast<std::uint64_t>(c.max_motes - c.motes + 1)))
+                        : c.motes;
+  auto far_enough = [&](const Point2D& m) {
+    for (std::size_t k = 0; k + 1 < c.route.size(); ++k)
+      if (segment_distance(m, c.route[k], c.route[k + 1]) < c.min_route_distance_m) return false;
+    return true;
+  };
+  for (int i = 0; i < count; ++i) {
+    Point2D m;
+    do {
+      m = {layout.uniform(c.bounds.min_x + c.mote_margin_m, c.bounds.max_x - c.mote_margin_m),
+           layout.uniform(c.bounds.min_y + c.mote_margin_m, c.bounds.max_y - c.mote_margin_m)};
+    } while (c.min_route_distance_m > 0.0 && !far_enough(m));
     motes.push_back(m);
     log.truth_motes[static_cast<std::uint16_t>(i + 1)] = m;
   }
+  if (c.ranging.enabled) log.meta.emplace_back("sensor.kind", "gaussian_range");
 
   Pose2D pose{c.route[0].x, c.route[0].y,
               std::atan2(c.route[1].y - c.route[0].y, c.route[1].x - c.route[0].x)};
@@ -145,6 +177,14 @@ core::slam::ReplayLog SyntheticSource::generate(std::uint64_t seed, double sigma
     if (tick % hello_every != 0) continue;
     for (std::size_t i = 0; i < motes.size(); ++i) {
       const Point2D r{pose.x, pose.y};
+      if (c.ranging.enabled) {
+        const SyntheticRanging& g = c.ranging;
+        const double d = core::common::distance(r, motes[i]);
+        double z = (1.0 + g.scale) * d + g.bias_m + shadow.normal(0.0, g.sigma_m + g.sigma_per_m * d);
+        if (shadow.uniform() < g.outlier_probability) z += shadow.uniform(0.0, g.outlier_max_m);
+        log.events.emplace_back(core::slam::RangeRecord{t, static_cast<std::uint16_t>(i + 1), std::max(z, 0.01)});
+        continue;
+      }
       const double dm = std::max(core::common::distance(r, motes[i]), 0.1);
       double p = c.path_loss.expected_dbm(dm) - c.wall_loss_db * walls_crossed(c.walls, r, motes[i]) +
                  shadow.normal(0.0, sigma_db);

@@ -25,12 +25,28 @@ struct Wall {
   core::common::Point2D b;
 };
 
+// A ranging radio instead of the CC2420's RSSI (UWB, time of flight): z = (1 + scale) d + bias_m + e, e
+// Gaussian of sigma_m + sigma_per_m d, and with probability outlier_probability an over-read uniform in [0,
+// outlier_max_m] on top; written as `range` rows. The filter is not told scale or bias.
+struct SyntheticRanging {
+  bool enabled = false;
+  double sigma_m = 0.1;
+  double sigma_per_m = 0.0;
+  double outlier_probability = 0.02;
+  double outlier_max_m = 10.0;
+  double scale = 0.05;
+  double bias_m = 0.0;
+};
+
 struct SyntheticConfig {
   std::string name;
   core::slam::EnvironmentBounds bounds;
   std::vector<core::common::Point2D> route;   // waypoints; the robot starts on the first, facing the second
   int motes = 8;
+  int max_motes = 0;                           // > motes: each seed draws its count in [motes, max_motes]
   double mote_margin_m = 0.5;                  // motes are drawn uniformly this far inside the bounds
+  double min_route_distance_m = 0.0;           // ... and at least this far from every waypoint leg
+  SyntheticRanging ranging;
   std::vector<Wall> walls;
   double wall_loss_db = 0.0;                   // per wall crossed by the robot-mote line
   double speed_mps = 0.4;
@@ -42,6 +58,9 @@ struct SyntheticConfig {
   core::slam::MotionNoise odometry_noise;
 };
 
+// A 60 m x 40 m yard, two laps of a 15 m x 10 m loop in its south-west corner, 4 to 8 beacons at least 20 m
+// from the loop (so 20-65 m away), ranged by a radio that over-reads by 5 % (0.1 m noise, 2 % outliers).
+SyntheticConfig yard_ranging_config();
 // 20 m x 20 m open hall, boustrophedon route with 4 m lanes.
 SyntheticConfig hall_config();
 // 10 m x 8 m office: corridor along y = 4 and three rooms on each side with doors, the route visits each

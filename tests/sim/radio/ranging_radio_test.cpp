@@ -8,7 +8,6 @@
 
 #include <cmath>
 #include <optional>
-#include <vector>
 
 #include "sim/radio/medium.hpp"
 
@@ -24,31 +23,32 @@ TEST(RangingRadio, RangesHaveTheConfiguredScaleBiasNoiseAndOutliers) {
   c.sigma_per_m = 0.005;
   c.scale = 0.05;
   c.bias_m = 0.3;
+  const double d = 40.0, sigma = 0.1 + 0.005 * d, truth = 1.05 * d + 0.3;
+  const int n = 20000;
+  {
+    RangingRadio r(c, 7);
+    r.add_node(0);
+    r.add_node(1);
+    double sum = 0.0, sum_sq = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double e = r.measure(0, 1, d) - truth;
+      sum += e;
+      sum_sq += e * e;
+    }
+    const double mean = sum / n;
+    EXPECT_NEAR(mean, 0.0, 4.0 * sigma / std::sqrt(n));
+    EXPECT_NEAR(std::sqrt(sum_sq / n - mean * mean), sigma, 0.03 * sigma);
+  }
   c.outlier_probability = 0.1;
   c.outlier_max_m = 8.0;
   RangingRadio r(c, 7);
   r.add_node(0);
   r.add_node(1);
-  const double d = 40.0, sigma = 0.1 + 0.005 * d;
-  const int n = 20000;
-  double sum = 0.0, sum_sq = 0.0;
-  int inliers = 0, outliers = 0;
-  for (int i = 0; i < n; ++i) {
-    const double e = r.measure(0, 1, d) - (1.05 * d + 0.3);
-    if (e > 5.0 * sigma) {
-      ++outliers;
-      continue;
-    }
-    ++inliers;
-    sum += e;
-    sum_sq += e * e;
-  }
-  const double mean = sum / inliers;
-  EXPECT_NEAR(mean, 0.0, 4.0 * sigma / std::sqrt(inliers));
-  EXPECT_NEAR(std::sqrt(sum_sq / inliers - mean * mean), sigma, 0.03 * sigma);
-  // Outliers over-read by U(0, 8 m): those within 5 sigma of the truth count as inliers.
+  int far = 0;
+  for (int i = 0; i < n; ++i) far += r.measure(0, 1, d) - truth > 5.0 * sigma;
+  // Outliers over-read by U(0, 8 m): those beyond 5 sigma are the share of them past 1.5 m.
   const double expected = 0.1 * n * (1.0 - 5.0 * sigma / 8.0);
-  EXPECT_NEAR(outliers, expected, 4.0 * std::sqrt(expected));
+  EXPECT_NEAR(far, expected, 4.0 * std::sqrt(expected));
 }
 
 TEST(RangingRadio, EachNodeDrawsItsOwnErrors) {

@@ -45,6 +45,12 @@ const Expected kCases[] = {
     {"route_localisation_unknown.yaml", 7, 3, "route.localisation: expected 'dead_reckoning' or 'slam', got 'gps'"},
     {"slam_negative_curvature_bias_sigma.yaml", 7, 32,
      "slam.odometry_bias.curvature_sigma_rad_per_m: expected a number in [0, 1], got -0.01"},
+    {"slam_sensor_kind_unknown.yaml", 7, 5, "slam.sensor.kind: expected 'rssi', 'gaussian_range' or 'table', got 'uwb'"},
+    {"slam_negative_range_scale_sigma.yaml", 7, 24,
+     "slam.self_calibration.range_scale_sigma: expected a number in [0, 0.5], got -0.1"},
+    {"radio_ranging_zero_sigma.yaml", 8, 14, "radio.ranging.sigma_m: expected a number in [0.001, 100], got 0"},
+    {"radio_ranging_unknown_key.yaml", 6, 28, "radio.ranging: unknown key 'scal' (did you mean 'scale'?)"},
+    {"radio_negative_device_gain_sigma.yaml", 6, 35, "radio.channel.device_gain_sigma_db: expected a number in [0, 20], got -3"},
     {"mote_id_zero.yaml", 4, 26, "objects[0].mote_id: expected an integer in [1, 65534], got 0"},
     {"mote_id_too_big.yaml", 6, 14, "objects[0].mote_id: expected an integer in [1, 65534], got 70000"},
     // Missing required keys: the location is the mapping that lacks the key.
@@ -67,6 +73,10 @@ const Expected kCases[] = {
     {"slam_renamed_key.yaml", 6, 3, "slam: unknown key 'particles' (it is now 'slam.particle_filter.particles')"},
     // Whole-scenario consistency.
     {"duplicate_mote_id.yaml", 5, 5, "objects[1].mote_id: 4 is already used by objects[0]"},
+    {"slam_range_sensor_without_ranging_radio.yaml", 6, 3,
+     "slam.sensor.kind: gaussian_range reads ranges, and the robot's radio measures none; set radio.ranging.enabled: true"},
+    {"slam_table_sensor_without_table.yaml", 8, 3,
+     "slam.sensor.kind: table reads its range sigma from a calibration table; give slam.calibration_file"},
     {"hello_names_collide.yaml", 8, 5, "objects[1].name: 'coffee_mug_kitchen_b' and 'coffee_mug_kitchen_a' begin with the same 16 bytes, the name a mote replies with"},
     {"duplicate_object_name.yaml", 5, 5, "objects[1].name: 'crate' is already used by objects[0]"},
     {"unknown_material.yaml", 4, 7, "world.walls[0].material: unknown material 'plasterboard'; define it under world.materials"},

@@ -136,6 +136,17 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(x.channel.fading_enabled, y.channel.fading_enabled);
   EXPECT_EQ(x.channel.fading_rayleigh, y.channel.fading_rayleigh);
   EXPECT_EQ(x.channel.fading_k_db, y.channel.fading_k_db);
+  EXPECT_EQ(x.channel.device_gain_sigma_db, y.channel.device_gain_sigma_db);
+  EXPECT_EQ(x.ranging.enabled, y.ranging.enabled);
+  EXPECT_EQ(x.ranging.sigma_m, y.ranging.sigma_m);
+  EXPECT_EQ(x.ranging.sigma_per_m, y.ranging.sigma_per_m);
+  EXPECT_EQ(x.ranging.outlier_probability, y.ranging.outlier_probability);
+  EXPECT_EQ(x.ranging.outlier_max_m, y.ranging.outlier_max_m);
+  EXPECT_EQ(x.ranging.scale, y.ranging.scale);
+  EXPECT_EQ(x.ranging.scale_sigma, y.ranging.scale_sigma);
+  EXPECT_EQ(x.ranging.bias_m, y.ranging.bias_m);
+  EXPECT_EQ(x.ranging.bias_sigma_m, y.ranging.bias_sigma_m);
+  EXPECT_EQ(x.ranging.min_range_m, y.ranging.min_range_m);
   EXPECT_EQ(x.phy.noise_floor_dbm, y.phy.noise_floor_dbm);
   EXPECT_EQ(x.phy.sensitivity_dbm, y.phy.sensitivity_dbm);
   EXPECT_EQ(x.phy.cca_threshold_dbm, y.phy.cca_threshold_dbm);
