@@ -63,7 +63,7 @@ struct RangeOnlySlamConfig {
   // What a packet measures (range_sensor_model.hpp). rssi: everything below as the paper has it. The range
   // kinds read RangeObservation::range_m and use it as it is: the EKF and the particle filter work on ranges
   // with the sensor's sigma (domain, sigma_db, the walls and the shadowing settings are RSSI's and do not
-  // apply), and the innovation monitor watches them (their innovations are unbiased, unlike eq. (1)'s).
+  // apply), and the innovation monitor does not watch them (RangeOnlySlam::join says why).
   ranging::RangeSensorModel sensor;
   // The sensor's calibration states (sensor_calibration.hpp): estimated with these prior sigmas where > 0.
   SensorCalibrationPrior self_calibration;
