@@ -82,7 +82,8 @@ std::vector<std::unique_ptr<SlamDataSource>> make_sources(double odometry_varian
   }
   // The co-simulated office: the real radio stack and walls, the Box2D robot and its encoders. Its
   // odometry noise is the scenario's own (the variance scale does not apply).
-  // Ranges, not RSSI: run it with --set sensor.kind=gaussian_range (bench_range_sensors has its calibration).
+  // Ranges, not RSSI: run it with --set sensor.kind=gaussian_range (bench_range_sensors has its calibration); its
+  // crlb columns are the RSSI bound's, and mean nothing for it.
   s.push_back(std::make_unique<bench::slam::SyntheticSource>(bench::slam::yard_ranging_config()));
   s.push_back(std::make_unique<bench::slam::CoSimSource>("office_cosim", "scenarios/office.yaml", false));
   // The same runs with the walls and their losses known to the filter (slam.wall_losses).
