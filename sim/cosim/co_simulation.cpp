@@ -63,7 +63,8 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
     }
     rig.medium.set_event_callback([this](const radio::RadioEvent& e) { log_radio_event(recorder.events(), e); });
     rig.observe_core(this);
-    faults = make_fault_injector(rig, recorder.events());
+    faults = make_fault_injector(rig, recorder.events(),
+                                 [this](std::size_t i, const core::common::Pose2D& p) { scoring.object_moved(i, p); });
   }
 
   Time now() const { return rig.sim.now(); }
@@ -74,7 +75,11 @@ struct CoSimulation::Impl final : core::robot::RobotObserver {
   void on_heading_fix(const core::slam::HeadingFix& fix) override { recorder.slam_input(fix); }
   void on_exclusion(const core::slam::MoteExclusion& x) override { recorder.slam_input(x); }
   void on_range_observation(const core::slam::RangeObservation& obs) override {
-    recorder.slam_input(obs);
+    // The log holds what the filter reads: a range sensor's ranges, else the RSSI.
+    if (scenario.slam.sensor.measures_range() && obs.range_m)
+      recorder.slam_input(core::slam::RangeRecord{obs.time, obs.mote_id, *obs.range_m});
+    else
+      recorder.slam_input(obs);
     scoring.record_measurement(obs.mote_id, rig.robot_mote.position());
     if (recorder.events().wants(Category::kSlam))
       recorder.events().add(now(), Category::kSlam, "range_observation", {{"mote", obs.mote_id}, {"rssi_dbm", obs.rssi_dbm}});
