@@ -373,6 +373,7 @@ int main(int argc, char** argv) {
   for (const auto& source : sources) {
     if (!o.only.empty() && source->name() != o.only) continue;
     if (o.only.empty() && o.quick && !source->fits_quick_mode()) continue;
+    if (o.only.empty() && !source->fits_the_default_filter()) continue;
     for (double sigma : o.sigmas) {
       std::vector<SeedScores> per_seed(static_cast<std::size_t>(o.runs));
       try {

@@ -35,6 +35,9 @@ class SlamDataSource {
   virtual std::optional<sim::scoring::WheelRandomWalk> true_wheel_noise() const { return std::nullopt; }
   // False for a source whose runs take many seconds each (a whole mission): --quick leaves it out unless named.
   virtual bool fits_quick_mode() const { return true; }
+  // False for a source of range-sensor data: the tool runs the RSSI filter unless --set sensor.kind says
+  // otherwise, so it is run only when named.
+  virtual bool fits_the_default_filter() const { return true; }
   // Must fill truth_motes and a truth_pose at (or before) every observation's time. Deterministic in seed.
   virtual core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const = 0;
 };

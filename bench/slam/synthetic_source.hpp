@@ -74,6 +74,7 @@ class SyntheticSource final : public SlamDataSource {
   core::slam::EnvironmentBounds bounds() const override { return config_.bounds; }
   core::slam::MotionNoise odometry_noise() const override { return config_.odometry_noise; }
   core::slam::ReplayLog generate(std::uint64_t seed, double sigma_db) const override;
+  bool fits_the_default_filter() const override { return !config_.ranging.enabled; }
   const SyntheticConfig& config() const { return config_; }
 
  private:

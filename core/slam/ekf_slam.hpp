@@ -85,8 +85,8 @@ class EkfSlam {
   // ignored) says how the initialiser's estimate depends on the calibration it used: the mote then joins as
   // m = p_robot + J (c - c_hat) + delta, correlated with the calibration as it was measured. Why: a mote
   // placed from ranges that over-read by 5 % is placed 5 % too far, and joined as independent of the scale
-  // it would hold the too-large map against the scale. What it is measured to achieve:
-  // bench/slam/README.md, "Range sensors and self-calibration".
+  // it would hold the too-large map against the scale. No gain from it is measured yet (bench/slam/README.md,
+  // "Range sensors and self-calibration").
   bool add_mote(std::uint16_t id, const Eigen::Vector2d& mean, const Eigen::Matrix2d& offset_cov,
                 const ShadowingJoin& shadowing = {},
                 const Eigen::Matrix2d& calibration_jacobian = Eigen::Matrix2d::Zero());

@@ -39,6 +39,10 @@ std::array<double, 2> calibration_sigmas(const RangeOnlySlamConfig& c) {
 std::optional<std::string> sensor_setup_problem(const RangeOnlySlamConfig& c) {
   if (c.sensor.kind == ranging::RangeSensorKind::kTable && !c.calibration)
     return "sensor.kind table reads its range sigma from a calibration table, and none is given";
+  // Ranges are divided by 1 + scale + the estimated scale error: 3 sigma of the prior must keep that positive.
+  if (c.sensor.kind != ranging::RangeSensorKind::kRssi &&
+      1.0 + c.sensor.scale - 3.0 * c.self_calibration.range_scale_sigma <= 0.1)
+    return "sensor.scale with 3 self_calibration.range_scale_sigma below it reaches a range scale of 0.1 or less";
   return std::nullopt;
 }
 
@@ -147,7 +151,8 @@ ranging::SensorCalibration RangeOnlySlam::calibration() const {
 
 double RangeOnlySlam::calibrated_range(double z) const {
   const ranging::SensorCalibration c = calibration();
-  return (z - config_.sensor.bias_m - c.range_bias_m) / (1.0 + config_.sensor.scale + c.range_scale);
+  // An estimate driven beyond its prior's 3 sigma (refused at set-up) must still not flip or blow up a range.
+  return (z - config_.sensor.bias_m - c.range_bias_m) / std::max(0.1, 1.0 + config_.sensor.scale + c.range_scale);
 }
 
 void RangeOnlySlam::observe(const RangeObservation& obs) {
@@ -296,6 +301,7 @@ void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
   }
   const InformationWindow<RingMeasurement> recent = std::move(book.recent);
   book.recent.clear();
+  book.heard.clear();  // the next join's calibration Jacobian is fitted to the packets of the new initialiser
   // The window's packets are the evidence against the old estimate: the new initialiser starts from them
   // (the robot positions they were heard from are the EKF's of the time).
   for (const RingMeasurement& m : recent) {

@@ -10,7 +10,7 @@ namespace smartobj::core::vision {
 namespace {
 
 
-double median(std::vector<double> v) {
+double median_of(std::vector<double> v) {
   if (v.empty()) return 0.0;
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
@@ -95,13 +95,13 @@ CepstrumReading read_cepstrum(const cv::Mat& polar, const CepstrumConfig& c, con
   std::vector<double> row(static_cast<std::size_t>(na)), dev(static_cast<std::size_t>(na));
   for (int r = 0; r < rows; ++r) {
     for (int a = 0; a < na; ++a) row[static_cast<std::size_t>(a)] = polar.at<float>(r, a);
-    med[static_cast<std::size_t>(r)] = median(row);
+    med[static_cast<std::size_t>(r)] = median_of(row);
     for (int a = 0; a < na; ++a) dev[static_cast<std::size_t>(a)] = std::abs(row[static_cast<std::size_t>(a)] - med[static_cast<std::size_t>(r)]);
-    spread[static_cast<std::size_t>(r)] = 1.4826 * median(dev);
+    spread[static_cast<std::size_t>(r)] = 1.4826 * median_of(dev);
   }
   // Near the origin the spread over directions is large (the envelope's own anisotropy); far out it
   // is estimation noise, the floor under every radius's scale.
-  const double floor = std::max(1e-12, median(std::vector<double>(spread.begin() + rows / 2, spread.end())));
+  const double floor = std::max(1e-12, median_of(std::vector<double>(spread.begin() + rows / 2, spread.end())));
   auto z = [&](int r, int a) {
     const auto i = static_cast<std::size_t>(r);
     return (med[i] - polar.at<float>(r, ((a % na) + na) % na)) / std::max(spread[i], floor);

@@ -149,5 +149,21 @@ TEST(SensorCalibration, JoinCarriesTheMotesDependenceOnTheCalibration) {
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(p).eigenvalues().minCoeff(), 0.0);
 }
 
+// Ranges are divided by 1 + scale + the estimated scale error: a prior that reaches a scale near 0 within 3
+// sigma is refused before the filter is built, RSSI is not concerned.
+TEST(SensorCalibration, APriorThatCouldReachAZeroRangeScaleIsRefused) {
+  RangeOnlySlamConfig c;
+  c.sensor.kind = ranging::RangeSensorKind::kGaussianRange;
+  c.sensor.scale = -0.5;
+  c.self_calibration.range_scale_sigma = 0.2;
+  ASSERT_TRUE(sensor_setup_problem(c).has_value());
+  EXPECT_NE(sensor_setup_problem(c)->find("range_scale_sigma"), std::string::npos);
+  c.self_calibration.range_scale_sigma = 0.1;
+  EXPECT_FALSE(sensor_setup_problem(c).has_value());
+  c.sensor.kind = ranging::RangeSensorKind::kRssi;
+  c.self_calibration.range_scale_sigma = 0.5;
+  EXPECT_FALSE(sensor_setup_problem(c).has_value());
+}
+
 }  // namespace
 }  // namespace smartobj::core::slam
