@@ -140,15 +140,26 @@ TEST(FrameOutput, PngErrorsNameThePathAndVideoIsWritten) {
   std::filesystem::remove(written);
 }
 
-TEST(CameraPort, FramesEndOnThePeriodAndCarryTheirTruth) {
-  kernel::Simulator sim;
+// A mug 2 m ahead, seen by a 160 x 120 camera at 10 frames a second.
+Scene mug_ahead() {
   Scene scene = testing::void_scene();
   scene.objects.push_back(mug());
   scene.objects.back().pose = {2.0, 0.0, 0.0};
+  return scene;
+}
+
+CameraConfig small_streaming_camera() {
   CameraConfig c;
   c.width = 160;
   c.height = 120;
   c.frame_rate_hz = 10.0;
+  return c;
+}
+
+TEST(CameraPort, FramesEndOnThePeriodAndCarryTheirTruth) {
+  kernel::Simulator sim;
+  const Scene scene = mug_ahead();
+  const CameraConfig c = small_streaming_camera();
   SimulatedCamera camera(scene, c, 3);
   CameraPort port(sim, camera, constant_twist_history({}, core::common::Time::zero(), 0.5, 0.0));
   std::vector<core::common::Time> stamps;
@@ -171,13 +182,8 @@ TEST(CameraPort, FramesEndOnThePeriodAndCarryTheirTruth) {
 // once: its noise depends on its own exposure alone, not on the frames skipped before it.
 TEST(CameraPort, OnlyFramesWhosePixelsAreAskedForAreRenderedAndTheyAreTheSame) {
   kernel::Simulator sim;
-  Scene scene = testing::void_scene();
-  scene.objects.push_back(mug());
-  scene.objects.back().pose = {2.0, 0.0, 0.0};
-  CameraConfig c;
-  c.width = 160;
-  c.height = 120;
-  c.frame_rate_hz = 10.0;
+  const Scene scene = mug_ahead();
+  const CameraConfig c = small_streaming_camera();
   const PoseHistory history = constant_twist_history({}, core::common::Time::zero(), 0.5, 0.3);
   SimulatedCamera camera(scene, c, 3);
   CameraPort port(sim, camera, history);
