@@ -34,6 +34,7 @@ set(SMARTOBJ_VISION_DIR ${PROJECT_SOURCE_DIR}/core/vision)
 add_executable(cloud_fuzz cloud_fuzz.cpp
   ${SMARTOBJ_VISION_DIR}/input_check.cpp
   ${SMARTOBJ_VISION_DIR}/opencv_extractors.cpp
+  ${SMARTOBJ_VISION_DIR}/blur_cepstrum.cpp
   ${SMARTOBJ_VISION_DIR}/blur_psf.cpp
   ${SMARTOBJ_VISION_DIR}/mobif.cpp
   ${SMARTOBJ_VISION_DIR}/descriptor_cloud.cpp
@@ -98,7 +99,8 @@ smartobj_fuzzer(replay_fuzz SOURCES replay_fuzz.cpp ${replay_sources}
 # A descriptor cache file: the block file reader and the block decoder behind its checks.
 smartobj_fuzzer(block_file_fuzz SOURCES block_file_fuzz.cpp ${PROJECT_SOURCE_DIR}/sim/cosim/block_file.cpp
                 ${SMARTOBJ_VISION_DIR}/input_check.cpp ${SMARTOBJ_VISION_DIR}/opencv_extractors.cpp
-                ${SMARTOBJ_VISION_DIR}/blur_psf.cpp ${SMARTOBJ_VISION_DIR}/mobif.cpp
+                ${SMARTOBJ_VISION_DIR}/blur_cepstrum.cpp
+  ${SMARTOBJ_VISION_DIR}/blur_psf.cpp ${SMARTOBJ_VISION_DIR}/mobif.cpp
                 ${SMARTOBJ_VISION_DIR}/descriptor_cloud.cpp ${SMARTOBJ_VISION_DIR}/cloud_block.cpp
                 LIBS opencv_core opencv_imgproc opencv_features2d opencv_flann Eigen3::Eigen)
 
