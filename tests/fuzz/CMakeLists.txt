@@ -30,18 +30,11 @@ set_tests_properties(protocol_fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
 
 # The contents of a mote's descriptor blocks (valid header and CRC when the input asks), decoded into a
 # cloud and recognised against a frame made from it: vision sources instrumented, OpenCV linked as is.
-set(SMARTOBJ_VISION_DIR ${PROJECT_SOURCE_DIR}/core/vision)
-add_executable(cloud_fuzz cloud_fuzz.cpp
-  ${SMARTOBJ_VISION_DIR}/input_check.cpp
-  ${SMARTOBJ_VISION_DIR}/opencv_extractors.cpp
-  ${SMARTOBJ_VISION_DIR}/blur_cepstrum.cpp
-  ${SMARTOBJ_VISION_DIR}/blur_psf.cpp
-  ${SMARTOBJ_VISION_DIR}/mobif.cpp
-  ${SMARTOBJ_VISION_DIR}/descriptor_cloud.cpp
-  ${SMARTOBJ_VISION_DIR}/cloud_block.cpp
-  ${SMARTOBJ_VISION_DIR}/matcher.cpp
-  ${SMARTOBJ_VISION_DIR}/geometric_check.cpp
-  ${SMARTOBJ_VISION_DIR}/recogniser.cpp)
+# (core_vision's own list, so a file added to the module is compiled here too.)
+get_target_property(vision_dir core_vision SOURCE_DIR)
+get_target_property(vision_sources core_vision SOURCES)
+list(TRANSFORM vision_sources PREPEND ${vision_dir}/)
+add_executable(cloud_fuzz cloud_fuzz.cpp ${vision_sources})
 target_include_directories(cloud_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(cloud_fuzz PRIVATE ${SMARTOBJ_FUZZ_FLAGS} -g -O1)
 target_link_options(cloud_fuzz PRIVATE ${SMARTOBJ_FUZZ_FLAGS})
@@ -97,12 +90,8 @@ smartobj_fuzz_sources(replay_sources core_slam)
 smartobj_fuzzer(replay_fuzz SOURCES replay_fuzz.cpp ${replay_sources}
                 LIBS smartobj::core_ranging smartobj::core_ports smartobj::core_common Eigen3::Eigen)
 # A descriptor cache file: the block file reader and the block decoder behind its checks.
-smartobj_fuzzer(block_file_fuzz SOURCES block_file_fuzz.cpp ${PROJECT_SOURCE_DIR}/sim/cosim/block_file.cpp
-                ${SMARTOBJ_VISION_DIR}/input_check.cpp ${SMARTOBJ_VISION_DIR}/opencv_extractors.cpp
-                ${SMARTOBJ_VISION_DIR}/blur_cepstrum.cpp
-  ${SMARTOBJ_VISION_DIR}/blur_psf.cpp ${SMARTOBJ_VISION_DIR}/mobif.cpp
-                ${SMARTOBJ_VISION_DIR}/descriptor_cloud.cpp ${SMARTOBJ_VISION_DIR}/cloud_block.cpp
-                LIBS opencv_core opencv_imgproc opencv_features2d opencv_flann Eigen3::Eigen)
+smartobj_fuzzer(block_file_fuzz SOURCES block_file_fuzz.cpp ${PROJECT_SOURCE_DIR}/sim/cosim/block_file.cpp ${vision_sources}
+                LIBS opencv_core opencv_imgproc opencv_features2d opencv_flann opencv_calib3d Eigen3::Eigen)
 
 # Seeded, fixed-count runs from the seeds. New inputs go to a scratch folder in the build tree (libFuzzer writes
 # into the first folder it is given), never into the sources.
