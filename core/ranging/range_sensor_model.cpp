@@ -45,6 +45,12 @@ std::array<double, 2> RangeSensorModel::calibration_gradient(double distance_m, 
   return {1.0, -10.0 * std::log10(distance_m / path_loss.d0_m)};
 }
 
+std::array<double, 2> RangeSensorModel::calibration_gradient_slope(double distance_m) const {
+  assert(distance_m > 0.0);
+  if (measures_range()) return {1.0, 0.0};
+  return {0.0, -10.0 / (distance_m * std::numbers::ln10)};
+}
+
 double RangeSensorModel::log_likelihood(double z, double distance_m, const PathLossModel& path_loss,
                                         const SensorCalibration& cal, double sigma_db, const CalibrationTable& table,
                                         double span_m) const {

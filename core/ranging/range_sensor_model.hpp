@@ -77,6 +77,9 @@ struct RangeSensorModel {
   // d expected / d (the two calibration quantities of this kind): (range_scale, range_bias_m) for the range
   // kinds, (a_offset_db, n_p_offset) for rssi.
   std::array<double, 2> calibration_gradient(double distance_m, const PathLossModel& path_loss) const;
+  // d calibration_gradient / d d: the mixed second derivatives of the reading in the distance and the
+  // calibration, for a second-order update (a scale error reads more of a longer distance).
+  std::array<double, 2> calibration_gradient_slope(double distance_m) const;
 
   // The log-likelihood of reading z at true distance d: rssi, Gaussian in dB of sigma_db; the range kinds,
   // (1 - eps) N(z; expected, sigma(d)^2) + eps / span_m, span_m the range an outlier is spread over.

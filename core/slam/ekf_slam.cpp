@@ -316,12 +316,26 @@ Eigen::Matrix<double, 2, 3> EkfSlam::mote_pose_cross_cov(std::uint16_t id) const
   return P_.block<2, 3>(offset_of(id), 0);
 }
 
-
-
 Eigen::Matrix2d EkfSlam::relative_cov(std::uint16_t id) const {
   const Eigen::Index j = offset_of(id);
   const Eigen::Matrix2d cross = P_.block<2, 2>(j, 0);
   return P_.block<2, 2>(j, j) + P_.topLeftCorner<2, 2>() - cross - cross.transpose();
+}
+
+Eigen::Matrix2d EkfSlam::relative_calibration_cov(std::uint16_t id) const {
+  const Eigen::Index j = offset_of(id);
+  Eigen::Matrix2d c = Eigen::Matrix2d::Zero();
+  for (int k = 0; k < 2; ++k)
+    if (const Eigen::Index i = calibration_index_[k]; i >= 0) c.col(k) = P_.block<2, 1>(j, i) - P_.block<2, 1>(0, i);
+  return c;
+}
+
+Eigen::Matrix2d EkfSlam::calibration_cov() const {
+  Eigen::Matrix2d c = Eigen::Matrix2d::Zero();
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      if (calibration_index_[a] >= 0 && calibration_index_[b] >= 0) c(a, b) = P_(calibration_index_[a], calibration_index_[b]);
+  return c;
 }
 
 }  // namespace smartobj::core::slam

@@ -125,6 +125,9 @@ class EkfSlam {
   Eigen::Matrix<double, 2, 3> mote_pose_cross_cov(std::uint16_t id) const;
   // cov(m - p_robot): what the measurement actually depends on.
   Eigen::Matrix2d relative_cov(std::uint16_t id) const;
+  // cov(m - p_robot, (c1, c2)) and cov((c1, c2)): zero rows and columns for a state not estimated.
+  Eigen::Matrix2d relative_calibration_cov(std::uint16_t id) const;
+  Eigen::Matrix2d calibration_cov() const;
   // Mote ids in join order (the order of their blocks in the state).
   const std::vector<std::uint16_t>& mote_ids() const { return order_; }
   // Views of the live state (for tests and diagnostics).

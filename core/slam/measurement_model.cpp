@@ -59,6 +59,18 @@ SecondOrderTerms second_order_terms(MeasurementDomain domain, const Eigen::Vecto
   return {0.5 * hs.trace(), 0.5 * (hs * hs).trace()};
 }
 
+SecondOrderTerms second_order_terms(const Eigen::Matrix2d& hessian_dd, const Eigen::Vector2d& u,
+                                    const Eigen::Vector2d& gradient_slope, const Eigen::Matrix2d& delta_cov,
+                                    const Eigen::Matrix2d& delta_c_cov, const Eigen::Matrix2d& c_cov) {
+  Eigen::Matrix4d h = Eigen::Matrix4d::Zero(), p;
+  h.topLeftCorner<2, 2>() = hessian_dd;
+  h.topRightCorner<2, 2>() = u * gradient_slope.transpose();
+  h.bottomLeftCorner<2, 2>() = h.topRightCorner<2, 2>().transpose();
+  p << delta_cov, delta_c_cov, delta_c_cov.transpose(), c_cov;
+  const Eigen::Matrix4d hp = h * p;
+  return {0.5 * hp.trace(), 0.5 * (hp * hp).trace()};
+}
+
 const char* to_string(MeasurementDomain d) { return d == MeasurementDomain::kRange ? "range" : "db"; }
 
 }  // namespace smartobj::core::slam

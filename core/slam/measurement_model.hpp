@@ -53,6 +53,15 @@ struct SecondOrderTerms {
 };
 SecondOrderTerms second_order_terms(MeasurementDomain domain, const Eigen::Vector2d& delta,
                                     const Eigen::Matrix2d& delta_cov, const ranging::PathLossModel& model);
+// The same over (delta, c), c the sensor's two calibration states (sensor_calibration.hpp) correlated with
+// delta: the reading's Hessian is [[hessian_dd, u g'^T], [g' u^T, 0]] (u the unit line of sight, g' the
+// calibration gradient's slope in the distance: a range's scale multiplies the distance) and the joint
+// covariance [[delta_cov, delta_c_cov], [., c_cov]]. Why: a scale state and a far mote's distance are
+// estimated together, and their product's linearisation error (sigma_s sigma_d: 0.1 x 4 m at a join) is
+// 40x a UWB reading's noise, which a first-order update takes as information it does not have.
+SecondOrderTerms second_order_terms(const Eigen::Matrix2d& hessian_dd, const Eigen::Vector2d& u,
+                                    const Eigen::Vector2d& gradient_slope, const Eigen::Matrix2d& delta_cov,
+                                    const Eigen::Matrix2d& delta_c_cov, const Eigen::Matrix2d& c_cov);
 // The Hessian itself (exposed for the numerical-derivative test).
 Eigen::Matrix2d measurement_hessian(MeasurementDomain domain, const Eigen::Vector2d& delta,
                                     const ranging::PathLossModel& model);

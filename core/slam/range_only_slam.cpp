@@ -212,8 +212,7 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   m.d_robot = pred.d_robot;
   m.d_mote = pred.d_mote;
   SecondOrderTerms so;
-  if (config_.second_order)
-    so = second_order_terms(domain(), ekf_.mote_mean(id) - ekf_.robot_xy(), ekf_.relative_cov(id), path_loss);
+  if (config_.second_order) so = second_order(id, path_loss);
   double independent_variance = 0.0;  // the packet's variance were it not correlated with the last one
   // The walls between the estimates: an offset on h (dB) or power given back before eq. (1) (range); a
   // range sensor's reading is taken as it is.
@@ -265,6 +264,23 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   if (book.monitor->inconsistent() || left_environment || outexplained) reinitialise(id, time);
 }
 
+SecondOrderTerms RangeOnlySlam::second_order(std::uint16_t id, const ranging::PathLossModel& path_loss) const {
+  const Eigen::Vector2d delta = ekf_.mote_mean(id) - ekf_.robot_xy();
+  SecondOrderTerms so = second_order_terms(domain(), delta, ekf_.relative_cov(id), path_loss);
+  // A range sensor reads (1 + s) d: its curvature in delta is the range's times that scale.
+  const double d = std::max(delta.norm(), kMinLinearisableDistanceM);
+  const double slope = ranges() ? config_.sensor.slope(d, config_.path_loss, calibration()) : 1.0;
+  if (ranges()) {
+    so.mean *= slope;
+    so.variance *= slope * slope;
+  }
+  if (!ekf_.estimates_calibration()) return so;
+  const std::array<double, 2> g = config_.sensor.calibration_gradient_slope(d);
+  return second_order_terms(slope * measurement_hessian(domain(), delta, path_loss), delta / d,
+                            Eigen::Vector2d(g[0], g[1]), ekf_.relative_cov(id), ekf_.relative_calibration_cov(id),
+                            ekf_.calibration_cov());
+}
+
 void RangeOnlySlam::fill_range_update(ScalarMeasurement& m, double z, const MeasurementPrediction& pred,
                                       const SecondOrderTerms& so, double& independent_variance) const {
   // h = (1 + s) d + b: the geometry's Jacobian scaled by 1 + s, and d, 1 on the calibration states. Sigma at
@@ -275,9 +291,9 @@ void RangeOnlySlam::fill_range_update(ScalarMeasurement& m, double z, const Meas
   m.d_robot = pred.d_robot * slope;
   m.d_mote = pred.d_mote * slope;
   m.d_calibration = config_.sensor.calibration_gradient(d, config_.path_loss);
-  m.innovation = z - (config_.sensor.expected(d, config_.path_loss, cal) + slope * so.mean);
+  m.innovation = z - (config_.sensor.expected(d, config_.path_loss, cal) + so.mean);
   const double s = range_sigma(d);
-  m.variance = s * s + slope * slope * so.variance;
+  m.variance = s * s + so.variance;
   independent_variance = m.variance;
 }
 

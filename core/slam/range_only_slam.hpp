@@ -280,6 +280,9 @@ class RangeOnlySlam {
   double range_sigma(double distance_m) const;
   // Range kinds: a reading with the current calibration divided out, z = (1 + s) d + b -> d.
   double calibrated_range(double z) const;
+  // The second-order terms of mote id's reading (measurement_model.hpp), in the reading's units; with
+  // calibration states, over the mote's offset and the calibration jointly.
+  SecondOrderTerms second_order(std::uint16_t id, const ranging::PathLossModel& path_loss) const;
   void fill_range_update(ScalarMeasurement& m, double z, const MeasurementPrediction& pred, const SecondOrderTerms& so,
                          double& independent_variance) const;
   bool ranges() const { return config_.sensor.measures_range(); }

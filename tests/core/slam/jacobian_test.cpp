@@ -109,3 +109,58 @@ TEST(BearingJacobian, MatchesNumericalDerivatives) {
 
 }  // namespace
 }  // namespace smartobj::core::slam
+
+#include <random>
+
+#include <Eigen/Cholesky>
+
+namespace smartobj::core::slam {
+namespace {
+
+// h = (1 + s) |delta| + b, a range sensor's reading with its scale and bias states.
+double scaled_range(const Eigen::Vector4d& x) { return (1.0 + x(2)) * x.head<2>().norm() + x(3); }
+
+TEST(SecondOrderWithCalibration, WithoutCalibrationUncertaintyIsTheGeometricTerm) {
+  const Eigen::Vector2d delta(12.0, -5.0);
+  Eigen::Matrix2d cov;
+  cov << 2.0, 0.3, 0.3, 1.0;
+  const ranging::PathLossModel model;
+  const SecondOrderTerms geometric = second_order_terms(MeasurementDomain::kRange, delta, cov, model);
+  const SecondOrderTerms joint = second_order_terms(measurement_hessian(MeasurementDomain::kRange, delta, model),
+                                                    delta.normalized(), {1.0, 0.0}, cov, Eigen::Matrix2d::Zero(),
+                                                    Eigen::Matrix2d::Zero());
+  EXPECT_NEAR(joint.mean, geometric.mean, 1e-12);
+  EXPECT_NEAR(joint.variance, geometric.variance, 1e-12);
+}
+
+// A far mote whose distance is correlated with the scale state, as it is after it joins: the mean of the
+// reading over the joint Gaussian is h(mean) plus the second-order term, the scale-distance product's
+// share included (it is most of it here).
+TEST(SecondOrderWithCalibration, MeanMatchesSampledScaledRange) {
+  const Eigen::Vector4d mean(30.0, 5.0, 0.0, 0.0);
+  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+  p.topLeftCorner<2, 2>() << 4.0, 0.0, 0.0, 9.0;
+  p(2, 2) = 0.01;
+  p(0, 2) = p(2, 0) = 0.15;
+  p(3, 3) = 0.25;
+  const Eigen::Matrix4d l = p.llt().matrixL();
+  std::mt19937_64 gen(7);
+  std::normal_distribution<double> normal;
+  double sum = 0.0;
+  constexpr int kSamples = 200'000;
+  for (int i = 0; i < kSamples; ++i) {
+    const Eigen::Vector4d w(normal(gen), normal(gen), normal(gen), normal(gen));
+    sum += scaled_range(mean + l * w);
+  }
+  const double sampled = sum / kSamples - scaled_range(mean);
+  const Eigen::Vector2d delta = mean.head<2>();
+  const SecondOrderTerms so = second_order_terms(
+      measurement_hessian(MeasurementDomain::kRange, delta, {}), delta.normalized(), {1.0, 0.0},
+      p.topLeftCorner<2, 2>(), p.block<2, 2>(0, 2), p.block<2, 2>(2, 2));
+  // The sampled mean's standard error is about 0.008 m; the cross term alone is u^T cov(delta, s) = 0.148 m.
+  EXPECT_NEAR(so.mean, sampled, 0.03) << "sampled " << sampled;
+  EXPECT_GT(so.mean, 0.2);
+}
+
+}  // namespace
+}  // namespace smartobj::core::slam
