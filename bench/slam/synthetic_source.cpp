@@ -35,6 +35,8 @@ SyntheticConfig yard_ranging_config() {
   c.max_motes = 8;
   c.min_route_distance_m = 20.0;
   c.ranging.enabled = true;
+  c.ranging.outlier_probability = 0.02;
+  c.ranging.scale = 0.05;
   return c;
 }
 
@@ -178,11 +180,11 @@ core::slam::ReplayLog SyntheticSource::generate(std::uint64_t seed, double sigma
     for (std::size_t i = 0; i < motes.size(); ++i) {
       const Point2D r{pose.x, pose.y};
       if (c.ranging.enabled) {
-        const SyntheticRanging& g = c.ranging;
+        const sim::radio::RangingConfig& g = c.ranging;
         const double d = core::common::distance(r, motes[i]);
         double z = (1.0 + g.scale) * d + g.bias_m + shadow.normal(0.0, g.sigma_m + g.sigma_per_m * d);
         if (shadow.uniform() < g.outlier_probability) z += shadow.uniform(0.0, g.outlier_max_m);
-        log.events.emplace_back(core::slam::RangeRecord{t, static_cast<std::uint16_t>(i + 1), std::max(z, 0.01)});
+        log.events.emplace_back(core::slam::RangeRecord{t, static_cast<std::uint16_t>(i + 1), std::max(z, g.min_range_m)});
         continue;
       }
       const double dm = std::max(core::common::distance(r, motes[i]), 0.1);

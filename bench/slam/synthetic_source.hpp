@@ -17,25 +17,13 @@
 #include "core/common/rng.hpp"
 #include "core/ranging/path_loss.hpp"
 #include "core/slam/motion_model.hpp"
+#include "sim/radio/radio_config.hpp"
 
 namespace smartobj::bench::slam {
 
 struct Wall {
   core::common::Point2D a;
   core::common::Point2D b;
-};
-
-// A ranging radio instead of the CC2420's RSSI (UWB, time of flight): z = (1 + scale) d + bias_m + e, e
-// Gaussian of sigma_m + sigma_per_m d, and with probability outlier_probability an over-read uniform in [0,
-// outlier_max_m] on top; written as `range` rows. The filter is not told scale or bias.
-struct SyntheticRanging {
-  bool enabled = false;
-  double sigma_m = 0.1;
-  double sigma_per_m = 0.0;
-  double outlier_probability = 0.02;
-  double outlier_max_m = 10.0;
-  double scale = 0.05;
-  double bias_m = 0.0;
 };
 
 struct SyntheticConfig {
@@ -46,7 +34,10 @@ struct SyntheticConfig {
   int max_motes = 0;                           // > motes: each seed draws its count in [motes, max_motes]
   double mote_margin_m = 0.5;                  // motes are drawn uniformly this far inside the bounds
   double min_route_distance_m = 0.0;           // ... and at least this far from every waypoint leg
-  SyntheticRanging ranging;
+  // A ranging radio instead of the CC2420's RSSI (UWB, time of flight), as the simulator's (radio_config.hpp):
+  // written as `range` rows, with the mean scale and bias for every beacon (the per-node spreads scale_sigma
+  // and bias_sigma_m are not drawn here). The filter is not told scale or bias.
+  sim::radio::RangingConfig ranging;
   std::vector<Wall> walls;
   double wall_loss_db = 0.0;                   // per wall crossed by the robot-mote line
   double speed_mps = 0.4;

@@ -17,25 +17,11 @@ MoteScoring::MoteScoring(const scenario::Scenario& s)
       wheels_(true_wheel_noise(s.robot)),
       true_bias_(core::slam::odometry_bias_of(s.robot.odometry_error.left_radius_scale,
                                               s.robot.odometry_error.right_radius_scale,
-                                              s.robot.odometry_error.wheel_base_scale, s.robot.wheel_base_m)) {
+                                              s.robot.odometry_error.wheel_base_scale, s.robot.wheel_base_m)),
+      sensor_(s.slam.sensor),
+      path_loss_(s.slam.path_loss) {
   for (const auto& o : s.objects)
     if (o.is_smart()) truth_[*o.mote_id] = {o.name, {o.pose.x, o.pose.y}, {}};
-  const std::uint64_t seed = s.run.seed;
-  const radio::RadioConfig& r = s.radio;
-  if (s.slam.sensor.measures_range()) {
-    const radio::RangingDeviceError robot = radio::ranging_device_error(r.ranging, seed, kRobotMoteAddress);
-    for (const auto& [id, t] : truth_) {
-      const radio::RangingDeviceError mote = radio::ranging_device_error(r.ranging, seed, id);
-      true_calibration_[id] = {r.ranging.scale + 0.5 * (robot.scale + mote.scale) - s.slam.sensor.scale,
-                               r.ranging.bias_m + 0.5 * (robot.bias_m + mote.bias_m) - s.slam.sensor.bias_m};
-    }
-  } else {
-    const double robot = radio::device_gain_db(r.channel, seed, kRobotMoteAddress);
-    for (const auto& [id, t] : truth_)
-      true_calibration_[id] = {r.channel.reference_power_dbm + r.phy.tx_power_dbm + robot +
-                                   radio::device_gain_db(r.channel, seed, id) - s.slam.path_loss.a_dbm,
-                               r.channel.path_loss_exponent - s.slam.path_loss.n_p};
-  }
 }
 
 void MoteScoring::record_measurement(std::uint16_t mote_id, const core::common::Point2D& robot_mote_truth) {
@@ -95,7 +81,8 @@ nlohmann::ordered_json MoteScoring::motes_json(const core::slam::RangeOnlySlam& 
 }
 
 nlohmann::ordered_json MoteScoring::summary_json(const core::slam::RangeOnlySlam& slam,
-                                                 const core::common::Pose2D& robot_truth) const {
+                                                 const core::common::Pose2D& robot_truth,
+                                                 const radio::Medium& medium) const {
   std::vector<double> errors, nees;
   std::size_t initialised = 0, heard = 0;
   for (const auto& [id, t] : truth_) {
@@ -132,12 +119,25 @@ nlohmann::ordered_json MoteScoring::summary_json(const core::slam::RangeOnlySlam
   }
   const core::slam::SensorCalibrationEstimate cal = slam.calibration_estimate();
   if (cal.first_sigma > 0.0 || cal.second_sigma > 0.0) {
-    // One estimate for all the motes: its truth is the mean over the motes heard of each link's.
+    // One estimate for all the motes: its truth is the mean over the motes heard of each link's (what the
+    // filter's two calibration states would be on that link alone, sensor_calibration.hpp).
     const bool ranges = slam.config().sensor.measures_range();
+    const radio::RadioConfig& r = medium.config();
     std::array<double, 2> truth{0.0, 0.0};
-    for (const auto& [id, t] : truth_)
-      if (slam.mote(id))
-        for (int k = 0; k < 2; ++k) truth[k] += true_calibration_.at(id)[k] / static_cast<double>(heard);
+    for (const auto& [id, t] : truth_) {
+      if (!slam.mote(id)) continue;
+      std::array<double, 2> link{0.0, 0.0};
+      if (ranges) {
+        const radio::RangingRadio* ranging = medium.ranging();
+        link = {ranging ? ranging->link_scale(kRobotMoteAddress, id) - sensor_.scale : -sensor_.scale,
+                ranging ? ranging->link_bias_m(kRobotMoteAddress, id) - sensor_.bias_m : -sensor_.bias_m};
+      } else {
+        link = {r.channel.reference_power_dbm + r.phy.tx_power_dbm + medium.device_gain_db(kRobotMoteAddress) +
+                    medium.device_gain_db(id) - path_loss_.a_dbm,
+                r.channel.path_loss_exponent - path_loss_.n_p};
+      }
+      for (int k = 0; k < 2; ++k) truth[k] += link[k] / static_cast<double>(heard);
+    }
     nlohmann::ordered_json c;
     const std::array<const char*, 2> names = ranges ? std::array<const char*, 2>{"range_scale", "range_bias_m"}
                                                     : std::array<const char*, 2>{"a_offset_db", "n_p_offset"};

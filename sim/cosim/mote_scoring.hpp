@@ -10,6 +10,7 @@
 
 #include "core/slam/range_only_slam.hpp"
 #include "sim/output/map_picture.hpp"
+#include "sim/radio/medium.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/scoring/slam_crlb.hpp"
 
@@ -42,8 +43,11 @@ class MoteScoring {
   // every smart object (est_xy and error_m null if never initialised), plus summary figures.
   nlohmann::ordered_json motes_json(const core::slam::RangeOnlySlam& slam,
                                     const std::map<std::uint16_t, double>& slam_bounds) const;
-  // Summary figures; with `odometry_bias` (estimate, sigma, truth) when the filter estimates a bias.
-  nlohmann::ordered_json summary_json(const core::slam::RangeOnlySlam& slam, const core::common::Pose2D& robot_truth) const;
+  // Summary figures; with `odometry_bias` (estimate, sigma, truth) when the filter estimates a bias, and
+  // `sensor_calibration` (estimate, sigma, truth) when it estimates the sensor's: the truth the medium's
+  // radios drew for the links to the robot (Medium::ranging's link scale and bias, Medium::device_gain_db).
+  nlohmann::ordered_json summary_json(const core::slam::RangeOnlySlam& slam, const core::common::Pose2D& robot_truth,
+                                      const radio::Medium& medium) const;
   std::vector<output::MoteEstimateMark> map_marks(const core::slam::RangeOnlySlam& slam) const;
 
  private:
@@ -59,9 +63,9 @@ class MoteScoring {
   double decorrelation_m_;
   scoring::WheelRandomWalk wheels_;
   core::slam::OdometryBias true_bias_;  // what the encoders' calibration scales do (odometry_bias.hpp)
-  // The sensor calibration's truth per mote (what the filter's two calibration states would be on that
-  // link alone, sensor_calibration.hpp), from the radio's per-device draws.
-  std::map<std::uint16_t, std::array<double, 2>> true_calibration_;
+  // The nominal constants the filter was given, against which its calibration states estimate the error.
+  core::ranging::RangeSensorModel sensor_;
+  core::ranging::PathLossModel path_loss_;
 };
 
 }  // namespace smartobj::sim::cosim

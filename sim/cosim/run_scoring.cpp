@@ -81,7 +81,7 @@ void RunScoring::write_metrics(nlohmann::ordered_json& m, const RunRig& rig, con
   m["stall_recoveries"] = driver.stall_recovery().recoveries();
   m["stall_retraces"] = driver.stall_recovery().retraces();
   m["events_dispatched"] = rig.sim.dispatched_count();
-  m["slam"] = motes_.summary_json(explorer.slam(), truth);
+  m["slam"] = motes_.summary_json(explorer.slam(), truth, rig.medium);
   m["trajectory_errors"] = {{"slam", output::trajectory_errors_json(recorder.slam_path(), recorder.record().truth)},
                             {"odometry", output::trajectory_errors_json(recorder.record().odometry, recorder.record().truth)}};
   const auto bounds = motes_.slam_bounds(recorder.replay());

@@ -29,13 +29,7 @@ std::vector<std::string> validate(const RadioConfig& c) {
   need(c.energy.supply_v > 0 && c.energy.rx_ma >= 0 && c.energy.idle_ma >= 0 && c.energy.sleep_ma >= 0,
        "energy: supply_v must be > 0 and currents >= 0");
   need(c.channel.device_gain_sigma_db >= 0, "channel.device_gain_sigma_db must be >= 0");
-  need(c.ranging.sigma_m > 0, "ranging.sigma_m must be > 0");
-  need(c.ranging.sigma_per_m >= 0, "ranging.sigma_per_m must be >= 0");
-  need(c.ranging.outlier_probability >= 0 && c.ranging.outlier_probability <= 1, "ranging.outlier_probability must be in [0, 1]");
-  need(c.ranging.outlier_max_m >= 0, "ranging.outlier_max_m must be >= 0");
-  need(c.ranging.scale > -1 && c.ranging.scale_sigma >= 0, "ranging.scale must be > -1 and scale_sigma >= 0");
-  need(c.ranging.bias_sigma_m >= 0, "ranging.bias_sigma_m must be >= 0");
-  need(c.ranging.min_range_m > 0, "ranging.min_range_m must be > 0");
+  // radio.ranging's keys are checked by their ranges (RangingConfig::fields), where they are read.
   return e;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/config_fields.hpp"
 #include "core/common/time.hpp"
 
 namespace smartobj::sim::radio {
@@ -51,6 +52,23 @@ struct RangingConfig {
   double bias_m = 0.0;
   double bias_sigma_m = 0.0;
   double min_range_m = 0.01;
+
+  // The one list of its keys: the scenario's parser and writer, the schema table and set_field read it.
+  static constexpr const char* kDefinedIn = "sim/radio/radio_config.hpp";
+  template <class Self, class V>
+  static void fields(Self& c, V& v) {
+    using core::config::Range;
+    v.field(c.enabled, {"enabled", "", {}, "every node has a ranging radio too (UWB, time of flight): each received frame reports a range"});
+    v.field(c.sigma_m, {"sigma_m", "m", Range::between(0.001, 100), "range noise sigma at zero distance"});
+    v.field(c.sigma_per_m, {"sigma_per_m", "", Range::between(0, 1), "range noise sigma's growth per metre of distance"});
+    v.field(c.outlier_probability, {"outlier_probability", "", Range::between(0, 1), "share of ranges that over-read (non-line-of-sight)"});
+    v.field(c.outlier_max_m, {"outlier_max_m", "m", Range::between(0, 1000), "an outlier over-reads by up to this, uniform"});
+    v.field(c.scale, {"scale", "", Range::between(-0.5, 0.5), "mean scale error of the ranges, z = (1 + s) d + b"});
+    v.field(c.scale_sigma, {"scale_sigma", "", Range::between(0, 0.5), "spread of each node's own scale error"});
+    v.field(c.bias_m, {"bias_m", "m", Range::between(-100, 100), "mean bias of the ranges"});
+    v.field(c.bias_sigma_m, {"bias_sigma_m", "m", Range::between(0, 100), "spread of each node's own bias"});
+    v.field(c.min_range_m, {"min_range_m", "m", Range::between(0.001, 100), "a range is floored at this"});
+  }
 };
 
 struct PhyConfig {

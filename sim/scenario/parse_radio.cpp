@@ -1,6 +1,7 @@
 // The `radio:` section maps key for key onto sim::radio::RadioConfig (sim/radio/radio_config.hpp),
 // whose defaults are the paper's constants and the published 802.15.4 / CC2420 figures.
 #include "sim/radio/radio_config.hpp"
+#include "sim/scenario/field_yaml.hpp"
 #include "sim/scenario/section_parsers.hpp"
 
 namespace smartobj::sim::scenario {
@@ -24,16 +25,7 @@ void parse_channel(const YAML::Node& node, const ParseContext& ctx, radio::Chann
 
 void parse_ranging(const YAML::Node& node, const ParseContext& ctx, radio::RangingConfig& r) {
   MapReader map(node, "radio.ranging", ctx.file);
-  r.enabled = map.boolean("enabled", r.enabled);
-  r.sigma_m = map.number("sigma_m", r.sigma_m, Range{0.001, 100.0});
-  r.sigma_per_m = map.number("sigma_per_m", r.sigma_per_m, Range{0.0, 1.0});
-  r.outlier_probability = map.number("outlier_probability", r.outlier_probability, Range{0.0, 1.0});
-  r.outlier_max_m = map.number("outlier_max_m", r.outlier_max_m, Range{0.0, 1000.0});
-  r.scale = map.number("scale", r.scale, Range{-0.5, 0.5});
-  r.scale_sigma = map.number("scale_sigma", r.scale_sigma, Range{0.0, 0.5});
-  r.bias_m = map.number("bias_m", r.bias_m, Range{-100.0, 100.0});
-  r.bias_sigma_m = map.number("bias_sigma_m", r.bias_sigma_m, Range{0.0, 100.0});
-  r.min_range_m = map.number("min_range_m", r.min_range_m, Range{0.001, 100.0});
+  read_fields(map, r);
   map.finish();
 }
 

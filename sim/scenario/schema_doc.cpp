@@ -73,6 +73,7 @@ std::string scenario_keys_markdown() {
   const Outputs outputs;
   out += "\n### `route:` (besides `waypoints`)\n\n" + table("route.", route);
   out += "\n### `discovery:`\n\n" + table("discovery.", discovery);
+  out += "\n### `radio.ranging:`\n\n" + table("radio.ranging.", radio::RangingConfig{});
   out += "\n### `slam:`\n\n" + table("slam.", slam);
   out += "\n### `mission:`\n\n" + table("mission.", mission);
   out += "\n### `run.outputs:`\n\n" + table("run.outputs.", outputs);

@@ -234,16 +234,7 @@ void write_radio(YAML::Emitter& out, const radio::RadioConfig& r) {
   kv(out, "sleep_ma", r.energy.sleep_ma);
   out << YAML::EndMap;
   out << YAML::Key << "ranging" << YAML::Value << YAML::BeginMap;
-  kv(out, "enabled", r.ranging.enabled);
-  kv(out, "sigma_m", r.ranging.sigma_m);
-  kv(out, "sigma_per_m", r.ranging.sigma_per_m);
-  kv(out, "outlier_probability", r.ranging.outlier_probability);
-  kv(out, "outlier_max_m", r.ranging.outlier_max_m);
-  kv(out, "scale", r.ranging.scale);
-  kv(out, "scale_sigma", r.ranging.scale_sigma);
-  kv(out, "bias_m", r.ranging.bias_m);
-  kv(out, "bias_sigma_m", r.ranging.bias_sigma_m);
-  kv(out, "min_range_m", r.ranging.min_range_m);
+  write_fields(out, r.ranging);
   out << YAML::EndMap;
   out << YAML::EndMap;
 }
