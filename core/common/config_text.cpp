@@ -1,4 +1,5 @@
 #include "core/common/config_text.hpp"
+#include "core/common/quoted_value.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -32,7 +33,7 @@ std::optional<std::int64_t> parse_integer(std::string_view s) {
   return v;
 }
 
-std::string got(std::string_view text) { return ", got '" + std::string(text) + "'"; }
+std::string got(std::string_view text) { return ", got " + core::common::quoted_value(text); }
 
 template <class Int>
 std::optional<std::string> integer_from_text(std::string_view text, const Field& f, Int& out) {
@@ -72,6 +73,14 @@ std::string shortest(double v) {
   if (v == 0.0) return "0";
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string exact_number(double v) {
+  const double magnitude = std::abs(v);
+  if (v == 0.0 || magnitude < 1e-4 || magnitude >= 1e15 || !std::isfinite(v)) return shortest(v);
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
   return std::string(buf, r.ptr);
 }
 

@@ -9,11 +9,15 @@
 #include <vector>
 
 #include "core/common/config_fields.hpp"
+#include "core/common/quoted_value.hpp"
 #include "core/common/time.hpp"
 
 namespace smartobj::core::config {
 
 std::string shortest(double v);
+// A number as a message prints it: the shortest digits that read back as `v` (so 10.00001 never shows as the
+// limit 10 it breaks), without an exponent for magnitudes from 1e-4 to 1e15 (100000 s, not 1e+05 s).
+std::string exact_number(double v);
 
 std::string to_text(double v);
 std::string to_text(int v);
@@ -50,7 +54,7 @@ std::optional<std::string> from_text(std::string_view text, const Field&, E& out
     out = *v;
     return std::nullopt;
   }
-  return "expected " + enum_choices<E>() + ", got '" + std::string(text) + "'";
+  return "expected " + enum_choices<E>() + ", got " + core::common::quoted_value(text);
 }
 template <TextSetting T>
 std::optional<std::string> from_text(std::string_view text, const Field&, T& out) {

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string_view>
 
+#include "core/common/quoted_value.hpp"
+
 namespace smartobj::core::ranging {
 namespace {
 
@@ -61,18 +63,18 @@ CalibrationTable CalibrationTable::from_csv_text(const std::string& text, const 
     const std::string_view t = trim(line);
     if (t.empty() || t.front() == '#') continue;
     if (!header_seen) {
-      if (t != "distance_m,sigma_m") fail(source_name, line_no, "expected header 'distance_m,sigma_m', got '" + std::string(t) + "'");
+      if (t != "distance_m,sigma_m") fail(source_name, line_no, "expected header 'distance_m,sigma_m', got " + core::common::quoted_value(t));
       header_seen = true;
       continue;
     }
     const auto comma = t.find(',');
     if (comma == std::string_view::npos || t.find(',', comma + 1) != std::string_view::npos)
-      fail(source_name, line_no, "expected two comma-separated numbers 'distance_m,sigma_m', got '" + std::string(t) + "'");
+      fail(source_name, line_no, "expected two comma-separated numbers 'distance_m,sigma_m', got " + core::common::quoted_value(t));
     CalibrationRow row;
     if (!parse_double(t.substr(0, comma), row.distance_m) || row.distance_m < 0.0)
-      fail(source_name, line_no, "expected distance_m as a number >= 0, got '" + std::string(trim(t.substr(0, comma))) + "'");
+      fail(source_name, line_no, "expected distance_m as a number >= 0, got " + core::common::quoted_value(trim(t.substr(0, comma))));
     if (!parse_double(t.substr(comma + 1), row.sigma_m) || row.sigma_m <= 0.0)
-      fail(source_name, line_no, "expected sigma_m as a number > 0, got '" + std::string(trim(t.substr(comma + 1))) + "'");
+      fail(source_name, line_no, "expected sigma_m as a number > 0, got " + core::common::quoted_value(trim(t.substr(comma + 1))));
     if (!rows.empty() && row.distance_m <= rows.back().distance_m)
       fail(source_name, line_no, "expected distance_m greater than the previous row's (" + std::to_string(rows.back().distance_m) + ")");
     rows.push_back(row);

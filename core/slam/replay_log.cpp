@@ -9,6 +9,8 @@
 #include <string_view>
 #include <type_traits>
 
+#include "core/common/quoted_value.hpp"
+
 namespace smartobj::core::slam {
 namespace {
 
@@ -41,19 +43,19 @@ class LineParser {
     double v = 0.0;
     const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
     if (f.empty() || r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(v))
-      fail(std::string("expected ") + name + " as a finite number, got '" + std::string(f) + "'");
+      fail(std::string("expected ") + name + " as a finite number, got " + core::common::quoted_value(f));
     return v;
   }
   std::int64_t integer(std::string_view f, const char* name) const {
     std::int64_t v = 0;
     const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
     if (f.empty() || r.ec != std::errc() || r.ptr != f.data() + f.size())
-      fail(std::string("expected ") + name + " as an integer, got '" + std::string(f) + "'");
+      fail(std::string("expected ") + name + " as an integer, got " + core::common::quoted_value(f));
     return v;
   }
   std::uint16_t mote_id(std::string_view f) const {
     const auto v = integer(f, "mote_id");
-    if (v < 0 || v > 0xFFFF) fail("expected mote_id in 0..65535, got '" + std::string(f) + "'");
+    if (v < 0 || v > 0xFFFF) fail("expected mote_id in 0..65535, got " + core::common::quoted_value(f));
     return static_cast<std::uint16_t>(v);
   }
   common::Time time(std::string_view f) const { return common::Time::ns(integer(f, "time_ns")); }
@@ -128,28 +130,28 @@ ReplayLog read_replay_log_text(const std::string& text, const std::string& sourc
     } else if (kind == "range") {
       p.arity(f, 4, "range,time_ns,mote_id,range_m");
       RangeRecord r{p.time(f[1]), p.mote_id(f[2]), p.number(f[3], "range_m")};
-      if (!(r.range_m > 0.0)) p.fail("expected range_m > 0, got '" + std::string(f[3]) + "'");
+      if (!(r.range_m > 0.0)) p.fail("expected range_m > 0, got " + core::common::quoted_value(f[3]));
       check_order(r.time);
       log.events.emplace_back(r);
     } else if (kind == "camera_fix") {
       p.arity(f, 7, "camera_fix,time_ns,mote_id,range_m,bearing_rad,sigma_range_m,sigma_bearing_rad");
       CameraFix c{p.time(f[1]), p.mote_id(f[2]), p.number(f[3], "range_m"), p.number(f[4], "bearing_rad"),
                   p.number(f[5], "sigma_range_m"), p.number(f[6], "sigma_bearing_rad")};
-      if (!(c.range_m > 0.0)) p.fail("expected range_m > 0, got '" + std::string(f[3]) + "'");
+      if (!(c.range_m > 0.0)) p.fail("expected range_m > 0, got " + core::common::quoted_value(f[3]));
       if (!(c.sigma_range_m > 0.0) || !(c.sigma_bearing_rad > 0.0)) p.fail("expected sigmas > 0");
       check_order(c.time);
       log.events.emplace_back(c);
     } else if (kind == "heading_fix") {
       p.arity(f, 4, "heading_fix,time_ns,heading_rad,sigma_rad");
       HeadingFix h{p.time(f[1]), p.number(f[2], "heading_rad"), p.number(f[3], "sigma_rad")};
-      if (!(h.sigma_rad > 0.0)) p.fail("expected sigma_rad > 0, got '" + std::string(f[3]) + "'");
+      if (!(h.sigma_rad > 0.0)) p.fail("expected sigma_rad > 0, got " + core::common::quoted_value(f[3]));
       check_order(h.time);
       log.events.emplace_back(h);
     } else if (kind == "exclusion") {
       p.arity(f, 6, "exclusion,time_ns,mote_id,x_m,y_m,radius_m");
       MoteExclusion x{p.time(f[1]), p.mote_id(f[2]), p.number(f[3], "x_m"), p.number(f[4], "y_m"),
                       p.number(f[5], "radius_m")};
-      if (!(x.radius_m > 0.0)) p.fail("expected radius_m > 0, got '" + std::string(f[5]) + "'");
+      if (!(x.radius_m > 0.0)) p.fail("expected radius_m > 0, got " + core::common::quoted_value(f[5]));
       check_order(x.time);
       log.events.emplace_back(x);
     } else if (kind == "truth_pose") {
@@ -167,7 +169,7 @@ ReplayLog read_replay_log_text(const std::string& text, const std::string& sourc
       const auto second = line.find(',', first + 1);
       log.meta.push_back({std::string(f[1]), std::string(trim(line.substr(second + 1))), line_no});
     } else {
-      p.fail("expected a record kind (odom, rssi, range, camera_fix, heading_fix, exclusion, truth_pose, truth_mote, meta), got '" + std::string(kind) + "'");
+      p.fail("expected a record kind (odom, rssi, range, camera_fix, heading_fix, exclusion, truth_pose, truth_mote, meta), got " + core::common::quoted_value(kind));
     }
   }
   if (!header) throw ReplayLogError(source_name + ":" + std::to_string(line_no) + ": expected header 'smartobj-replay," + std::to_string(kReplayFormatVersion) + "', file is empty");

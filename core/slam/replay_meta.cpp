@@ -8,6 +8,7 @@
 
 #include "core/common/config_text.hpp"
 #include "core/common/did_you_mean.hpp"
+#include "core/common/quoted_value.hpp"
 #include "core/ranging/calibration_table.hpp"
 
 namespace smartobj::core::slam {
@@ -53,7 +54,7 @@ std::vector<double> numbers(const MetaError& err, std::string_view text, char se
     double v = 0.0;
     const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
     if (f.empty() || r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(v))
-      err.fail(std::string("expected ") + layout + " as finite numbers, got '" + std::string(f) + "'");
+      err.fail(std::string("expected ") + layout + " as finite numbers, got " + core::common::quoted_value(f));
     out.push_back(v);
     if (c == std::string_view::npos) break;
     text.remove_prefix(c + 1);
@@ -84,12 +85,12 @@ void apply_data(RangeOnlySlamConfig& config, const std::string& key, const std::
     std::uint64_t v = 0;
     const auto r = std::from_chars(value.data(), value.data() + value.size(), v);
     if (value.empty() || r.ec != std::errc() || r.ptr != value.data() + value.size())
-      err.fail("expected an integer in [0, 2^64), got '" + value + "'");
+      err.fail("expected an integer in [0, 2^64), got " + core::common::quoted_value(value));
     seed = v;
   } else if (key == "bounds_m") {
     const auto n = numbers(err, value, ',', "'min_x,min_y,max_x,max_y'");
     if (n.size() != 4 || !(n[2] > n[0]) || !(n[3] > n[1]))
-      err.fail("expected 'min_x,min_y,max_x,max_y' with max > min, got '" + value + "'");
+      err.fail("expected 'min_x,min_y,max_x,max_y' with max > min, got " + core::common::quoted_value(value));
     for (double v : n)
       if (std::abs(v) > kMaxBoundsCoordinateM)
         err.fail("a coordinate of " + shortest(v) + " m is beyond the largest supported, " +
@@ -97,17 +98,17 @@ void apply_data(RangeOnlySlamConfig& config, const std::string& key, const std::
     config.bounds = {n[0], n[1], n[2], n[3]};
   } else if (key == "start_pose") {
     const auto p = numbers(err, value, ',', "'x,y,theta'");
-    if (p.size() != 3) err.fail("expected 'x,y,theta', got '" + value + "'");
+    if (p.size() != 3) err.fail("expected 'x,y,theta', got " + core::common::quoted_value(value));
     config.initial_pose = {p[0], p[1], p[2]};
   } else if (key == "rssi_offset_dbm") {
     const auto n = numbers(err, value, ',', "one number");
-    if (n.size() != 1) err.fail("expected one number, got '" + value + "'");
+    if (n.size() != 1) err.fail("expected one number, got " + core::common::quoted_value(value));
     config.path_loss.rssi_offset_dbm = n[0];
   } else if (key == "walls") {
     std::vector<ranging::AttenuatingWall> walls;
     for (const auto item : split(value, ';')) {
       const auto f = numbers(err, item, ':', "'ax:ay:bx:by:loss_db;...'");
-      if (f.size() != 5) err.fail("expected 'ax:ay:bx:by:loss_db;...', got '" + std::string(item) + "'");
+      if (f.size() != 5) err.fail("expected 'ax:ay:bx:by:loss_db;...', got " + core::common::quoted_value(item));
       walls.push_back({Eigen::Vector2d(f[0], f[1]), Eigen::Vector2d(f[2], f[3]), f[4]});
     }
     try {
@@ -119,7 +120,7 @@ void apply_data(RangeOnlySlamConfig& config, const std::string& key, const std::
     std::vector<ranging::CalibrationRow> rows;
     for (const auto row : split(value, ';')) {
       const auto f = numbers(err, row, ':', "'distance_m:sigma_m;...'");
-      if (f.size() != 2) err.fail("expected 'distance_m:sigma_m;...', got '" + std::string(row) + "'");
+      if (f.size() != 2) err.fail("expected 'distance_m:sigma_m;...', got " + core::common::quoted_value(row));
       rows.push_back({f[0], f[1]});
     }
     try {

@@ -8,17 +8,18 @@
 #include <memory>
 #include <sstream>
 
+#include "core/common/quoted_value.hpp"
 #include "sim/batch/layout.hpp"
 #include "sim/batch/plan.hpp"
-#include "sim/batch/report.hpp"
 #include "sim/batch/process_pool.hpp"
 #include "sim/batch/progress.hpp"
+#include "sim/batch/report.hpp"
 #include "sim/batch/run_single.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/cli/exit_codes.hpp"
 #include "sim/cli/option_checks.hpp"
-#include "sim/cli/version.hpp"
 #include "sim/cli/scenario_loading.hpp"
+#include "sim/cli/version.hpp"
 
 namespace smartobj::sim::cli {
 
@@ -163,7 +164,7 @@ int run_worker(const WorkerArgs& w) {
   run.program_version = program_version();
   for (const std::string& s : w.set) {
     const std::size_t eq = s.find('=');
-    if (eq == std::string::npos) throw UsageError("--set '" + s + "': expected KEY=VALUE");
+    if (eq == std::string::npos) throw UsageError("--set " + core::common::quoted_value(s) + ": expected KEY=VALUE");
     run.settings.push_back({s.substr(0, eq), s.substr(eq + 1)});
   }
   run_single(run, load_options());

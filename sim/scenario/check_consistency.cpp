@@ -3,9 +3,11 @@
 #include <map>
 
 #include "core/common/did_you_mean.hpp"
+#include "core/common/quoted_value.hpp"
 #include "core/protocol/messages.hpp"
-#include "sim/scenario/section_parsers.hpp"
+#include "sim/scenario/bounds_text.hpp"
 #include "sim/scenario/point_text.hpp"
+#include "sim/scenario/section_parsers.hpp"
 #include "sim/scenario/size_limits.hpp"
 
 namespace smartobj::sim::scenario {
@@ -27,17 +29,17 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
     const Wall& w = s.walls[i];
     const std::string what = "world.walls[" + std::to_string(i) + "]";
     if (!s.materials.count(w.material)) {
-      std::string message = what + ".material: unknown material '" + w.material + "'";
+      std::string message = what + ".material: unknown material " + core::common::quoted_value(w.material);
       if (const auto m = core::common::closest_match(w.material, material_names)) message += " (did you mean '" + *m + "'?)";
       else message += "; define it under world.materials";
       throw ScenarioError(w.where, message);
     }
     for (const Point2D& p : w.points)
-      if (!inside(s.bounds, p)) throw ScenarioError(w.where, what + ": point " + point_text(p) + " is outside world.bounds");
+      if (!inside(s.bounds, p)) throw ScenarioError(w.where, what + ": point " + point_text(p) + " is " + outside_bounds_text(s.bounds));
   }
   for (std::size_t i = 0; i < s.furniture.size(); ++i)
     if (!inside(s.bounds, {s.furniture[i].pose.x, s.furniture[i].pose.y}))
-      throw ScenarioError(s.furniture[i].where, "world.furniture[" + std::to_string(i) + "]: centre is outside world.bounds");
+      throw ScenarioError(s.furniture[i].where, "world.furniture[" + std::to_string(i) + "]: centre is " + outside_bounds_text(s.bounds));
 
   std::map<std::string, std::size_t> names;
   std::map<std::uint16_t, std::size_t> motes;
@@ -46,9 +48,9 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
     const SceneObject& o = s.objects[i];
     const std::string what = "objects[" + std::to_string(i) + "]";
     if (!inside(s.bounds, {o.pose.x, o.pose.y}))
-      throw ScenarioError(o.where, what + ": position " + point_text({o.pose.x, o.pose.y}) + " is outside world.bounds");
+      throw ScenarioError(o.where, what + ": position " + point_text({o.pose.x, o.pose.y}) + " is " + outside_bounds_text(s.bounds));
     if (auto [it, fresh] = names.emplace(o.name, i); !fresh)
-      throw ScenarioError(o.where, what + ".name: '" + o.name + "' is already used by objects[" +
+      throw ScenarioError(o.where, what + ".name: " + core::common::quoted_value(o.name) + " is already used by objects[" +
                                        std::to_string(it->second) + "]");
     if (o.mote_id && ++smart > kMaxMotes)
       throw ScenarioError(o.where, what + ": more than " + std::to_string(kMaxMotes) +
@@ -64,12 +66,12 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
   const Robot& r = s.robot;
   const Point2D start{r.start.x, r.start.y};
   const SourceLocation& robot_where = r.where;
-  if (!inside(s.bounds, start)) throw ScenarioError(robot_where, "robot.start: " + point_text(start) + " is outside world.bounds");
+  if (!inside(s.bounds, start)) throw ScenarioError(robot_where, "robot.start: " + point_text(start) + " is " + outside_bounds_text(s.bounds));
   for (std::size_t i = 0; i < s.route.waypoints.size(); ++i)
     if (!inside(s.bounds, s.route.waypoints[i]))
       throw ScenarioError(i < s.route.waypoint_where.size() ? s.route.waypoint_where[i] : s.route.where,
                           "route.waypoints[" + std::to_string(i) + "]: " + point_text(s.route.waypoints[i]) +
-                                             " is outside world.bounds");
+                                             " is " + outside_bounds_text(s.bounds));
   if (!s.route.waypoints.empty() && s.route.cruise_speed_mps > r.max_wheel_speed_mps)
     throw ScenarioError(s.route.where, "route.cruise_speed_mps: " + std::to_string(s.route.cruise_speed_mps) +
                                            " exceeds robot.max_wheel_speed_mps (" +
@@ -103,7 +105,7 @@ void check_consistency(const Scenario& s, const ParseContext& /*ctx*/) {
       if (o.is_smart()) smart_names.push_back(o.name);
     for (const std::string& t : s.mission->targets)
       if (std::find(smart_names.begin(), smart_names.end(), t) == smart_names.end()) {
-        std::string message = "mission.targets: '" + t + "' is not the name of a smart object";
+        std::string message = "mission.targets: " + core::common::quoted_value(t) + " is not the name of a smart object";
         if (const auto m = core::common::closest_match(t, smart_names)) message += " (did you mean '" + *m + "'?)";
         throw ScenarioError(s.mission->where, message);
       }

@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "core/common/did_you_mean.hpp"
+#include "core/common/quoted_value.hpp"
+#include "sim/scenario/bounds_text.hpp"
 #include "sim/scenario/footprint.hpp"
 #include "sim/scenario/point_text.hpp"
 #include "sim/scenario/section_parsers.hpp"
@@ -13,17 +15,14 @@ namespace {
 
 bool within_bounds(const Bounds& b, Point2D p) { return p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y; }
 
-std::string seconds(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g s", v);
-  return buf;
-}
+// Shortest exact form: a time just past the run's end must not print as the end itself.
+std::string seconds(double v) { return core::config::exact_number(v) + " s"; }
 
 void check_name(const Fault& f, const std::string& what, const std::string& key, const std::string& name,
                 const std::vector<std::string>& names, const char* noun) {
   for (const auto& n : names)
     if (n == name) return;
-  std::string message = what + "." + key + ": '" + name + "' is not the name of " + noun;
+  std::string message = what + "." + key + ": " + core::common::quoted_value(name) + " is not the name of " + noun;
   if (const auto m = core::common::closest_match(name, names)) message += " (did you mean '" + *m + "'?)";
   throw ScenarioError(f.where_of(key), message);
 }
@@ -72,14 +71,14 @@ void check_faults(const Scenario& s) {
     if (takes(FaultKey::kObject)) check_name(f, what, "object", f.object, all, "an object");
     if (f.area && !(within_bounds(s.bounds, f.area->min) && within_bounds(s.bounds, f.area->max)))
       throw ScenarioError(f.where_of("area"), what + ".area: " + point_text(f.area->min) + " .. " +
-                                                  point_text(f.area->max) + " reaches outside world.bounds");
+                                                  point_text(f.area->max) + " reaches " + outside_bounds_text(s.bounds));
     if (f.kind == FaultKind::kKidnap && !within_bounds(s.bounds, {f.to.x, f.to.y}))
-      throw ScenarioError(f.where_of("to"), what + ".to: " + point_text(f.to.x, f.to.y) + " is outside world.bounds");
+      throw ScenarioError(f.where_of("to"), what + ".to: " + point_text(f.to.x, f.to.y) + " is " + outside_bounds_text(s.bounds));
     if (f.kind == FaultKind::kKidnap)
       check_body_clear(s, f.to, f.where_of("to"), what + ".to: " + point_text(f.to.x, f.to.y));
     if (f.kind == FaultKind::kObjectMoved) {
       if (!within_bounds(s.bounds, {f.to.x, f.to.y}))
-        throw ScenarioError(f.where_of("to"), what + ".to: " + point_text(f.to.x, f.to.y) + " is outside world.bounds");
+        throw ScenarioError(f.where_of("to"), what + ".to: " + point_text(f.to.x, f.to.y) + " is " + outside_bounds_text(s.bounds));
       for (const auto& o : s.objects)
         if (o.name == f.object) {
           SceneObject moved = o;
@@ -88,7 +87,7 @@ void check_faults(const Scenario& s) {
             for (const Footprint& segment : wall_footprints(s.walls[w]))
               if (overlap_depth(footprint_of(moved), segment) > 0.01)
                 throw ScenarioError(f.where_of("to"), what + ".to: " + point_text(f.to.x, f.to.y) +
-                                                          " puts '" + o.name + "' inside world.walls[" + std::to_string(w) + "]");
+                                                          " puts " + core::common::quoted_value(o.name) + " inside world.walls[" + std::to_string(w) + "]");
         }
     }
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/scenario/bounds_text.hpp"
 #include "sim/scenario/footprint.hpp"
 #include "sim/scenario/point_text.hpp"
 #include "sim/scenario/section_parsers.hpp"
@@ -93,7 +94,7 @@ void check_body_clear(const Scenario& s, const Pose2D& pose, const SourceLocatio
   placed.start = pose;
   const Footprint body = robot_footprint(placed);
   for (const Footprint& side : boundary_footprints(s.bounds))
-    if (overlap_depth(body, side) > 0.0) throw ScenarioError(where, at + ": the robot's body reaches outside world.bounds");
+    if (overlap_depth(body, side) > 0.0) throw ScenarioError(where, at + ": the robot's body reaches " + outside_bounds_text(s.bounds));
   for (std::size_t w = 0; w < s.walls.size(); ++w)
     for (const Footprint& segment : wall_footprints(s.walls[w]))
       if (overlap_depth(body, segment) > 0.0) throw ScenarioError(where, at + " overlaps " + wall_name(w));

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/common/did_you_mean.hpp"
+#include "core/common/quoted_value.hpp"
 
 namespace smartobj::sim::scenario {
 
@@ -65,7 +66,7 @@ std::optional<std::string> EventSelection::parse(std::string_view text, EventSel
     const std::string_view name = trimmed(rest.substr(0, comma));
     const std::optional<EventSelection> selection = named(name);
     if (!selection) {
-      std::string error = "expected " + accepted() + ", got '" + std::string(name) + "'";
+      std::string error = "expected " + accepted() + ", got " + core::common::quoted_value(name);
       if (const auto guess = core::common::closest_match(name, every_name())) error += " (did you mean '" + *guess + "'?)";
       return error;
     }

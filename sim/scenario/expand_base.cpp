@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/common/quoted_value.hpp"
 #include "sim/scenario/section_parsers.hpp"
 
 namespace smartobj::sim::scenario {
@@ -13,6 +14,18 @@ namespace smartobj::sim::scenario {
 namespace {
 
 constexpr int kMaxBaseDepth = 8;
+
+// The base file as its messages name it: relative to the working directory when it lies below it
+// ("scenarios/office.yaml", not "/home/u/smartobj/scenarios/faults/../office.yaml").
+std::string display_path(const std::filesystem::path& path) {
+  const std::filesystem::path normal = path.lexically_normal();
+  std::error_code ec;
+  const std::filesystem::path here = std::filesystem::current_path(ec);
+  if (ec) return normal.string();
+  const std::filesystem::path relative = normal.lexically_relative(here);
+  const bool below = !relative.empty() && *relative.begin() != "..";
+  return below ? relative.string() : normal.string();
+}
 
 YAML::Node expand(const YAML::Node& root, const ParseContext& ctx, int depth) {
   if (!root.IsMap() || !root["base"].IsDefined()) return expand_generator(root, ctx);
@@ -26,17 +39,17 @@ YAML::Node expand(const YAML::Node& root, const ParseContext& ctx, int depth) {
   std::ifstream in;
   if (regular) in.open(path, std::ios::binary);
   if (!regular || !in)
-    fail_at(key, ctx.file, "base: file not found: '" + given + "' (looked for " + path.string() + ")");
+    fail_at(key, ctx.file, "base: file not found: " + core::common::quoted_value(given) + " (looked for " + path.string() + ")");
   std::ostringstream text;
   text << in.rdbuf();
-  const ParseContext base_ctx{path.string(), std::filesystem::absolute(path).parent_path(), ctx.options};
-  YAML::Node base = load_single_document(text.str(), path.string());
-  if (!base.IsMap()) fail_at(key, ctx.file, "base: '" + given + "' is not a scenario (a YAML mapping)");
+  const ParseContext base_ctx{display_path(path), std::filesystem::absolute(path).parent_path(), ctx.options, ctx.origins};
+  YAML::Node base = load_single_document(text.str(), base_ctx.file);
+  if (!base.IsMap()) fail_at(key, ctx.file, "base: " + core::common::quoted_value(given) + " is not a scenario (a YAML mapping)");
   base = expand(base, base_ctx, depth + 1);
   base.remove("name");  // the scenario is named after its own file
   YAML::Node out = root;
   out.remove("base");
-  overlay(out, base);
+  overlay(out, base, *ctx.origins, base_ctx.file);
   return expand_generator(out, ctx);
 }
 

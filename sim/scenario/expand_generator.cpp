@@ -12,13 +12,23 @@ namespace {
 
 }  // namespace
 
-void overlay(YAML::Node file, const YAML::Node& under) {
+void overlay(YAML::Node file, const YAML::Node& under, NodeOrigins& origins, const std::string& under_file) {
   for (const auto& kv : under) {
     const std::string key = kv.first.Scalar();
     const YAML::Node& const_file = file;
     const YAML::Node mine = const_file[key];
-    if (!mine.IsDefined()) file[key] = kv.second;
-    else if (mine.IsMap() && kv.second.IsMap()) overlay(file[key], kv.second);
+    if (!mine.IsDefined()) {
+      file[key] = kv.second;
+      origins.add_subtree(kv.second, under_file);
+      // The key itself is made anew in `file`, without a position: it stands for `under`'s key.
+      const YAML::Mark m = kv.first.Mark();
+      const SourceLocation* deeper = origins.find(kv.first);
+      const SourceLocation key_where = deeper ? *deeper : SourceLocation{under_file, m.line + 1, m.column + 1};
+      for (const auto& made : file)
+        if (made.first.IsScalar() && made.first.Scalar() == key) origins.add_key(made.first, key_where);
+    } else if (mine.IsMap() && kv.second.IsMap()) {
+      overlay(file[key], kv.second, origins, under_file);
+    }
   }
 }
 
@@ -50,7 +60,7 @@ YAML::Node expand_generator(const YAML::Node& root, const ParseContext& ctx) {
   // The file's own tree (a handle to it: its nodes keep their locations), without the section.
   YAML::Node out = root;
   out.remove("generator");
-  overlay(out, generated);
+  overlay(out, generated, *ctx.origins, ctx.file + " (its generator: section's building)");
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/common/config_fields.hpp"
+#include "core/common/quoted_value.hpp"
 #include "core/common/time.hpp"
 #include "sim/scenario/map_reader.hpp"
 
@@ -36,7 +37,7 @@ class YamlFieldReader {
     if (const auto parsed = core::config::enum_from_name<E>(text)) v = *parsed;
     else
       throw ScenarioError(map_.location_of(f.key), map_.path_of(f.key) + ": expected " + core::config::enum_choices<E>() +
-                                                       ", got '" + text + "'");
+                                                       ", got " + core::common::quoted_value(text));
   }
   // A text setting as a scalar, or as a sequence of scalars read as their comma-separated list (an item that
   // does not parse on its own is the error's location).

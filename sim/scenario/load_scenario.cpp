@@ -63,7 +63,9 @@ Scenario parse_document(const YAML::Node& root, const ParseContext& ctx) {
 }
 
 Scenario load_text(const std::string& yaml, const std::string& file, const LoadConfig& options) {
-  ParseContext ctx{file, std::filesystem::absolute(std::filesystem::path(file)).parent_path(), &options};
+  NodeOrigins origins;
+  const NodeOrigins::Scope scope(origins);  // errors at nodes of a base file name that file
+  ParseContext ctx{file, std::filesystem::absolute(std::filesystem::path(file)).parent_path(), &options, &origins};
   const YAML::Node root = load_single_document(yaml, file);
   return parse_document(expand_base(root, ctx), ctx);
 }

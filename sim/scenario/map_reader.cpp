@@ -4,19 +4,15 @@
 #include <charconv>
 #include <cmath>
 #include <map>
-#include <sstream>
 
+#include "core/common/config_text.hpp"
 #include "core/common/did_you_mean.hpp"
+#include "core/common/quoted_value.hpp"
+#include "sim/scenario/node_origins.hpp"
 
 namespace smartobj::sim::scenario {
 
 namespace {
-
-std::string format_number(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
 
@@ -36,6 +32,8 @@ const std::map<std::string, std::string>& renamed_keys() {
 }  // namespace
 
 SourceLocation location_of(const YAML::Node& node, const std::string& file) {
+  if (const NodeOrigins* origins = NodeOrigins::active())
+    if (const SourceLocation* where = origins->find(node)) return *where;
   const YAML::Mark mark = node.Mark();
   return {file, mark.line + 1, mark.column + 1};
 }
@@ -50,7 +48,7 @@ std::string describe_node(const YAML::Node& node) {
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Null: return "nothing (null)";
     case YAML::NodeType::Scalar:
-      return (is_quoted(node) ? "the string \"" : "'") + node.Scalar() + (is_quoted(node) ? "\"" : "'");
+      return (is_quoted(node) ? "the string " : "") + core::common::quoted_value(node.Scalar());
     default: return "an undefined value";
   }
 }
@@ -60,7 +58,7 @@ double to_number(const YAML::Node& node, const std::string& what, const std::str
   if (!node.IsScalar() || is_quoted(node) || !YAML::convert<double>::decode(node, v) || !std::isfinite(v))
     fail_at(node, file, what + ": expected " + range.describe() + ", got " + describe_node(node));
   if (!range.contains(v))
-    fail_at(node, file, what + ": expected " + range.describe() + ", got " + format_number(v));
+    fail_at(node, file, what + ": expected " + range.describe() + ", got " + core::config::exact_number(v));
   return v;
 }
 
@@ -164,7 +162,7 @@ void MapReader::missing(const std::vector<std::string>& keys) const {
     if (!kv.first.IsScalar() || std::find(known_.begin(), known_.end(), kv.first.Scalar()) != known_.end()) continue;
     const std::string& candidate = kv.first.Scalar();
     if (const auto meant = core::common::closest_match(candidate, keys))
-      throw ScenarioError(location_of(candidate), where + ": unknown key '" + candidate + "' (did you mean '" + *meant +
+      throw ScenarioError(location_of(candidate), where + ": unknown key " + core::common::quoted_value(candidate) + " (did you mean '" + *meant +
                                                       "'?); " + required + " is required");
   }
   throw ScenarioError(location(), where + ": missing required key '" + keys.front() + "'" +
@@ -178,16 +176,19 @@ void MapReader::finish() const {
     // yaml-cpp keeps the first of two equal keys silently; a scenario with both is ambiguous.
     if (std::find(seen.begin(), seen.end(), key) != seen.end())
       throw ScenarioError(scenario::location_of(kv.first, file_),
-                          (path_.empty() ? std::string("scenario") : path_) + ": duplicate key '" + key + "'");
+                          (path_.empty() ? std::string("scenario") : path_) + ": duplicate key " + core::common::quoted_value(key));
     seen.push_back(key);
     if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
-    std::string message = (path_.empty() ? std::string("scenario") : path_) + ": unknown key '" + key + "'";
+    std::string message = (path_.empty() ? std::string("scenario") : path_) + ": unknown key " + core::common::quoted_value(key);
     if (const auto moved = renamed_keys().find(path_of(key)); moved != renamed_keys().end())
       throw ScenarioError(scenario::location_of(kv.first, file_), message + " (it is now '" + moved->second + "')");
     if (const auto suggestion = core::common::closest_match(key, known_)) message += " (did you mean '" + *suggestion + "'?)";
     else {
       message += "; expected one of:";
-      for (const auto& k : known_) message += " " + k;
+      std::vector<std::string> listed;  // a key read twice (has() then child()) is listed once
+      for (const auto& k : known_)
+        if (std::find(listed.begin(), listed.end(), k) == listed.end()) listed.push_back(k);
+      for (const auto& k : listed) message += " " + k;
     }
     throw ScenarioError(scenario::location_of(kv.first, file_), message);
   }

@@ -1,5 +1,6 @@
 // The `camera:` section (sim::camera::CameraConfig) and `world.lighting` (sim::camera::Lighting). The
 // camera's mount comes from robot.camera_mount, so it is not repeated here.
+#include "core/common/quoted_value.hpp"
 #include "sim/camera/camera_config.hpp"
 #include "sim/camera/scene.hpp"
 #include "sim/scenario/parse_helpers.hpp"
@@ -28,7 +29,7 @@ void parse_camera(const YAML::Node& node, const ParseContext& ctx, camera::Camer
     const std::string mode = ex.string("mode", c.exposure.mode == camera::ExposurePolicy::Mode::kAuto ? "auto" : "fixed");
     if (mode == "auto") c.exposure.mode = camera::ExposurePolicy::Mode::kAuto;
     else if (mode == "fixed") c.exposure.mode = camera::ExposurePolicy::Mode::kFixed;
-    else throw ScenarioError(ex.location_of("mode"), "camera.exposure.mode: expected 'auto' or 'fixed', got '" + mode + "'");
+    else throw ScenarioError(ex.location_of("mode"), "camera.exposure.mode: expected 'auto' or 'fixed', got " + core::common::quoted_value(mode));
     c.exposure.fixed_exposure_ms = ex.number("exposure_ms", c.exposure.fixed_exposure_ms, camera::kExposureRangeMs);
     c.exposure.fixed_gain = ex.number("gain", c.exposure.fixed_gain, Range{0.1, 64.0});
     c.exposure.max_exposure_ms = ex.number("max_exposure_ms", c.exposure.max_exposure_ms, camera::kExposureRangeMs);
@@ -72,7 +73,7 @@ void parse_lighting(const YAML::Node& node, const ParseContext& ctx, camera::Lig
       const std::string type = lm.string("type", "point");
       if (type == "point") light.type = camera::Light::Type::kPoint;
       else if (type == "directional") light.type = camera::Light::Type::kDirectional;
-      else throw ScenarioError(lm.location_of("type"), what + ".type: expected 'point' or 'directional', got '" + type + "'");
+      else throw ScenarioError(lm.location_of("type"), what + ".type: expected 'point' or 'directional', got " + core::common::quoted_value(type));
       const YAML::Node at = lm.required_child("position");
       if (!at.IsSequence() || at.size() != 3) fail_at(at, ctx.file, what + ".position: expected [x, y, z]");
       light.x = to_number(at[0], what + ".position[0]", ctx.file);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/common/did_you_mean.hpp"
+#include "core/common/quoted_value.hpp"
 #include "sim/radio/phy.hpp"
 #include "sim/scenario/parse_helpers.hpp"
 #include "sim/scenario/section_parsers.hpp"
@@ -56,7 +57,7 @@ Fault parse_fault(const YAML::Node& node, const std::string& what, const std::st
     if (kind == k.name) info = &k;
   }
   if (!info) {
-    std::string message = what + ".kind: unknown fault kind '" + kind + "'";
+    std::string message = what + ".kind: unknown fault kind " + core::common::quoted_value(kind);
     if (const auto m = core::common::closest_match(kind, names)) message += " (did you mean '" + *m + "'?)";
     message += "; expected one of:";
     for (const auto& n : names) message += " " + n;

@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "core/common/did_you_mean.hpp"
+#include "core/common/quoted_value.hpp"
 #include "sim/scenario/parse_helpers.hpp"
 #include "sim/scenario/section_parsers.hpp"
 #include "sim/scenario/size_limits.hpp"
@@ -19,7 +20,7 @@ void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, s
     name = map.string("texture", "");
     const auto& known = ctx.options->known_textures;
     if (!known.empty() && std::find(known.begin(), known.end(), name) == known.end()) {
-      std::string message = map.path_of("texture") + ": unknown built-in texture '" + name + "'";
+      std::string message = map.path_of("texture") + ": unknown built-in texture " + core::common::quoted_value(name);
       if (const auto s = core::common::closest_match(name, known)) message += " (did you mean '" + *s + "'?)";
       else {
         message += "; expected one of:";
@@ -40,7 +41,7 @@ void parse_texture(MapReader& map, const ParseContext& ctx, std::string& name, s
     // The camera reads the file only when a mission starts: a file it cannot read would fail that run late.
     const std::string looked = given == resolved.string() ? "" : " (looked at " + resolved.string() + ")";
     if (std::filesystem::file_size(resolved, ec) == 0)
-      throw ScenarioError(map.location_of("texture_file"), map.path_of("texture_file") + ": '" + given + "' is empty" + looked);
+      throw ScenarioError(map.location_of("texture_file"), map.path_of("texture_file") + ": " + core::common::quoted_value(given) + " is empty" + looked);
     if (ctx.options->decodes_image && !ctx.options->decodes_image(resolved.string()))
       throw ScenarioError(map.location_of("texture_file"), map.path_of("texture_file") + ": '" + given +
                                                                 "' is not an image the camera can decode (PNG, JPEG, ...)" + looked);
@@ -90,7 +91,7 @@ SceneObject parse_object(const YAML::Node& node, const std::string& what, const 
       throw ScenarioError(map.location_of("size_m"), what + ".size_m: a cylinder takes 'diameter_m', not 'size_m'");
     map.child("size_m");
   } else {
-    throw ScenarioError(map.location_of("shape"), what + ".shape: expected 'box' or 'cylinder', got '" + shape + "'");
+    throw ScenarioError(map.location_of("shape"), what + ".shape: expected 'box' or 'cylinder', got " + core::common::quoted_value(shape));
   }
   o.height_m = map.required_number("height_m", Range{0.01, 3.0});
   parse_texture(map, ctx, o.texture, o.texture_file, o.texture_variant, true);
@@ -103,7 +104,7 @@ SceneObject parse_object(const YAML::Node& node, const std::string& what, const 
     if (!m)
       throw ScenarioError(map.location_of("descriptor_method"), what + ".descriptor_method: expected " +
                                                                     core::config::enum_choices<core::vision::Method>() +
-                                                                    ", got '" + method + "'");
+                                                                    ", got " + core::common::quoted_value(method));
     o.descriptor_method = *m;
   } else {
     map.child("descriptor_method");

@@ -1,6 +1,7 @@
 // The `slam:` section: the robot's range-only SLAM settings (their field list), and the calibration file.
 #include <filesystem>
 
+#include "core/common/quoted_value.hpp"
 #include "core/ranging/calibration_table.hpp"
 #include "sim/scenario/field_yaml.hpp"
 #include "sim/scenario/section_parsers.hpp"
@@ -19,7 +20,7 @@ void parse_slam(const YAML::Node& node, const ParseContext& ctx, Slam& out) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(p, ec))
       throw ScenarioError(map.location_of("calibration_file"),
-                          "slam.calibration_file: file not found: '" + given + "' (looked for " + p.string() + ")");
+                          "slam.calibration_file: file not found: " + core::common::quoted_value(given) + " (looked for " + p.string() + ")");
     try {
       (void)core::ranging::CalibrationTable::from_csv_file(p.string());
     } catch (const core::ranging::CalibrationError& e) {

@@ -64,14 +64,17 @@ void parse_world(const YAML::Node& node, const ParseContext& ctx, Scenario& out)
     const Point2D side{out.bounds.max.x - out.bounds.min.x, out.bounds.max.y - out.bounds.min.y};
     if (side.x <= 0.0 || side.y <= 0.0) fail_at(bounds_node, ctx.file, "world.bounds: expected max > min on both axes");
     if (side.x > kMaxBoundsSideM || side.y > kMaxBoundsSideM)
-      fail_at(bounds_node, ctx.file, "world.bounds: " + core::config::shortest(side.x) + " m x " +
-                                         core::config::shortest(side.y) + " m, expected at most " +
-                                         core::config::shortest(kMaxBoundsSideM) + " m on each side");
+      fail_at(bounds_node, ctx.file, "world.bounds: " + core::config::exact_number(side.x) + " m x " +
+                                         core::config::exact_number(side.y) + " m, expected at most " +
+                                         core::config::exact_number(kMaxBoundsSideM) + " m on each side");
   }
   out.materials = kBuiltinMaterials;
   if (const YAML::Node materials = map.child("materials")) {
     MapReader list(materials, "world.materials", ctx.file);
     for (const auto& kv : materials) {
+      // A material is named by its key: a null, empty or non-scalar key names nothing a wall could use.
+      if (!kv.first.IsScalar() || kv.first.Scalar().empty())
+        fail_at(kv.first, ctx.file, "world.materials: a material needs a name (its key), got " + describe_node(kv.first));
       const std::string name = kv.first.Scalar();
       MapReader m(list.child(name), "world.materials." + name, ctx.file);
       out.materials[name].loss_db = m.required_number("loss_db", Range{0.0, 100.0});

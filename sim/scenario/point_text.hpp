@@ -9,7 +9,7 @@
 namespace smartobj::sim::scenario {
 
 inline std::string point_text(double x, double y) {
-  return "(" + core::config::shortest(x) + ", " + core::config::shortest(y) + ")";
+  return "(" + core::config::exact_number(x) + ", " + core::config::exact_number(y) + ")";
 }
 inline std::string point_text(const core::common::Point2D& p) { return point_text(p.x, p.y); }
 

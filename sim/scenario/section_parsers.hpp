@@ -7,6 +7,7 @@
 
 #include "sim/scenario/load_scenario.hpp"
 #include "sim/scenario/map_reader.hpp"
+#include "sim/scenario/node_origins.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace smartobj::sim::radio {
@@ -23,6 +24,7 @@ struct ParseContext {
   std::string file;
   std::filesystem::path base_dir;  // relative files are resolved against the scenario's folder
   const LoadConfig* options = nullptr;
+  NodeOrigins* origins = nullptr;  // where the nodes an overlay brings in came from (node_origins.hpp)
 };
 
 void parse_world(const YAML::Node& node, const ParseContext& ctx, Scenario& out);
@@ -42,7 +44,9 @@ void parse_lighting(const YAML::Node& node, const ParseContext& ctx, camera::Lig
 YAML::Node expand_generator(const YAML::Node& root, const ParseContext& ctx);
 // Adds to `file` (the user's nodes, which keep their locations for messages) what `under` has and it lacks:
 // a key of the file wins, nested mappings merge, lists are taken whole (a generated building, a base: file).
-void overlay(YAML::Node file, const YAML::Node& under);
+// Lays `file` over `under`: keys of `file` win, nested mappings merge. The nodes taken from `under` are recorded
+// in `origins` as read from `under_file`.
+void overlay(YAML::Node file, const YAML::Node& under, NodeOrigins& origins, const std::string& under_file);
 // The one YAML document of a scenario file's text; a syntax error or a second document (after '---') is a
 // ScenarioError at its line in `file`.
 YAML::Node load_single_document(const std::string& text, const std::string& file);

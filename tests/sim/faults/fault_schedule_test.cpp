@@ -106,7 +106,7 @@ TEST(FaultSchedule, BadEntriesAreErrorsThatSayWhereAndWhat) {
   EXPECT_EQ(load_error(room_faults("  - {kind: camera_outage, at_s: 10, until_s: 20, duration_s: 5}\n")),
             "test.yaml:12:50: error: faults[0]: give either until_s or duration_s, not both");
   EXPECT_EQ(load_error(room_faults("  - {kind: interference, at_s: 1, loss_rate: 0.5, area: {min: [4, 4], max: [7, 6]}}\n")),
-            "test.yaml:12:51: error: faults[0].area: (4, 4) .. (7, 6) reaches outside world.bounds");
+            "test.yaml:12:51: error: faults[0].area: (4, 4) .. (7, 6) reaches outside world.bounds (0, 0) .. (6, 5)");
   EXPECT_EQ(load_error(room_faults("  - {kind: interference, at_s: 1, loss_rate: 1.5}\n")),
             "test.yaml:12:46: error: faults[0].loss_rate: expected a number in [0, 1], got 1.5");
   EXPECT_EQ(load_error(room_faults("  - {kind: slippery_floor, at_s: 1, slip: 0.3, area: {min: [2, 2], max: [1, 3]}}\n")),
@@ -116,9 +116,9 @@ TEST(FaultSchedule, BadEntriesAreErrorsThatSayWhereAndWhat) {
   EXPECT_EQ(load_error(room_faults("  - {kind: kidnap, at_s: 1, to: {x: 3, y: 1}}\n")),
             "test.yaml:12:29: error: faults[0].to: (3, 1) overlaps world.walls[0]");
   EXPECT_EQ(load_error(room_faults("  - {kind: kidnap, at_s: 1, to: {x: 9, y: 1}}\n")),
-            "test.yaml:12:29: error: faults[0].to: (9, 1) is outside world.bounds");
+            "test.yaml:12:29: error: faults[0].to: (9, 1) is outside world.bounds (0, 0) .. (6, 5)");
   EXPECT_EQ(load_error(room_faults("  - {kind: kidnap, at_s: 1, to: {x: 5.9, y: 1}}\n")),
-            "test.yaml:12:29: error: faults[0].to: (5.9, 1): the robot's body reaches outside world.bounds");
+            "test.yaml:12:29: error: faults[0].to: (5.9, 1): the robot's body reaches outside world.bounds (0, 0) .. (6, 5)");
   EXPECT_EQ(load_error(room_faults("  - {kind: object_moved, at_s: 1, object: crate, to: {x: 3, y: 1}}\n")),
             "test.yaml:12:50: error: faults[0].to: (3, 1) puts 'crate' inside world.walls[0]");
   EXPECT_EQ(load_error(room_faults("  kind: mote_off\n")), "test.yaml:12:3: error: faults: expected a list, got a mapping");

@@ -66,7 +66,7 @@ TEST(CheckGeometry, TheRobotsBodyMustStartClearOfEverything) {
   EXPECT_EQ(load_error(room_with_desk("").replace(room_with_desk("").find("x: 1.0, y: 1.0"), 14, "x: 4.5, y: 3.5")),
             "test.yaml:8:10: error: robot.start: (4.5, 3.5) overlaps world.furniture[0] 'desk'");
   EXPECT_EQ(load_error(room_with_desk("").replace(room_with_desk("").find("x: 1.0, y: 1.0"), 14, "x: 0.1, y: 1.0")),
-            "test.yaml:8:10: error: robot.start: (0.1, 1): the robot's body reaches outside world.bounds");
+            "test.yaml:8:10: error: robot.start: (0.1, 1): the robot's body reaches outside world.bounds (0, 0) .. (6, 5)");
   EXPECT_EQ(load_error(room_with("objects:\n" + object("box", 1.3, 1.0))),
             "test.yaml:6:10: error: robot.start: (1, 1) overlaps objects[0] 'box'");
   // An object on a desk is above the body: only the desk counts, and it is elsewhere.

@@ -28,7 +28,7 @@ const Expected kCases[] = {
     // Wrong types.
     {"string_for_number.yaml", 6, 17, "robot.wheel_base_m: expected a number in [0.05, 2], got 'wide'"},
     {"list_for_mapping.yaml", 5, 10, "robot.start: expected a mapping, got a list"},
-    {"quoted_number.yaml", 6, 12, "robot.mass_kg: expected a number in [0.1, 500], got the string \"9.0\""},
+    {"quoted_number.yaml", 6, 12, "robot.mass_kg: expected a number in [0.1, 500], got the string '9.0'"},
     {"bool_expected.yaml", 8, 9, "route.loop: expected true or false, got 'sometimes'"},
     {"encoder_ticks_fractional.yaml", 5, 26, "robot.encoder_ticks_per_rev: expected an integer in [1, 1000000], got '500.5'"},
     {"objects_not_a_list.yaml", 4, 3, "objects: expected a list, got a mapping"},
@@ -90,7 +90,7 @@ const Expected kCases[] = {
     {"invalid_yaml.yaml", 3, 1, "invalid YAML: end of map flow not found"},
     {"empty.yaml", 1, 1, "scenario: the file is empty"},
     {"two_documents.yaml", 5, 1, "a second YAML document: a scenario file holds one (remove the '---' and what follows)"},
-    {"start_just_outside_bounds.yaml", 3, 16, "robot.start: (10.00001, 1) is outside world.bounds"},
+    {"start_just_outside_bounds.yaml", 3, 16, "robot.start: (10.00001, 1) is outside world.bounds (0, 0) .. (10, 10)"},
     // Contradictory or malformed shapes.
     {"texture_and_texture_file.yaml", 4, 88, "objects[0]: give either 'texture' (a built-in name) or 'texture_file', not both"},
     {"texture_variant_with_file.yaml", 4, 119,
