@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "sim/cosim/mote_scoring.hpp"
 #include "sim/cosim/object_scoring.hpp"
 #include "sim/cosim/run_recorder.hpp"
 #include "sim/cosim/run_rig.hpp"
+#include "sim/output/picture_encoding.hpp"
 
 namespace smartobj::sim::cosim {
 
@@ -64,8 +64,7 @@ void MapSnapshots::take(const std::string& tag) {
   if (!rig_.scenario.run.outputs.map_png) return;
   output::MapContent map = current_map();
   map.scenario = &rig_.scenario;
-  std::vector<std::uint8_t> png;
-  cv::imencode(".png", output::draw_map(map), png);
+  const std::vector<std::uint8_t> png = output::encode_drawing_png(output::draw_map(map));
   const Time now = rig_.sim.now();
   char name[96];
   std::snprintf(name, sizeof name, "maps/%02d_t%04lld_%s.png", taken_++, static_cast<long long>(std::llround(now.seconds())),

@@ -2,9 +2,9 @@
 
 #include <cstdio>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sim/output/picture_encoding.hpp"
 #include "sim/output/picture_text.hpp"
 
 namespace smartobj::sim::cosim {
@@ -35,9 +35,8 @@ void MissionFrames::on_recognition(const core::ports::CameraFrame& frame, const 
   std::snprintf(caption, sizeof caption, "t=%.2f s  mote %u '%s' (%s): %d inliers of %d, %.2f m, bearing %.1f deg",
                 frame.exposure_end.seconds(), static_cast<unsigned>(mote), name.c_str(), phase.c_str(), r.inliers,
                 r.correspondences, r.distance_m, r.bearing_rad * 180.0 / 3.14159265358979);
-  std::vector<std::uint8_t> png;
-  cv::imencode(".png", draw_recognition(frame.pixels(), r, caption), png);
-  record.extra_files["recognitions/" + key + ".png"] = std::string(png.begin(), png.end());
+  const std::vector<std::uint8_t> jpeg = output::encode_frame_jpeg(draw_recognition(frame.pixels(), r, caption));
+  record.extra_files["recognitions/" + key + ".jpg"] = std::string(jpeg.begin(), jpeg.end());
 }
 
 void MissionFrames::on_captured(const camera::CapturedFrame& f) {

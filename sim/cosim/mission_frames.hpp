@@ -1,6 +1,6 @@
 #pragma once
 // The camera's side of a mission run's outputs:
-//  - recognitions/: the frames where the robot found its target, with the matched keypoints, the object's
+//  - recognitions/ (JPEG): the frames where the robot found its target, with the matched keypoints, the object's
 //    predicted extent and the verdict drawn on them (like the paper's Fig. 3), one per target and phase;
 //  - frames/ (run.outputs.frames) and camera.mp4 or .avi (run.outputs.video): every frame the camera took.
 // Frame files and the video are written to a staging folder as the run goes (they would not fit in memory)

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/output/map_legend.hpp"
+#include "sim/output/picture_encoding.hpp"
 #include "sim/output/picture_text.hpp"
 
 namespace smartobj::sim::output {
@@ -239,7 +240,10 @@ cv::Mat draw_map(const MapContent& content, double pixels_per_m, MapPictureInfo*
 }
 
 void write_map_png(const MapContent& content, const std::string& path) {
-  if (!cv::imwrite(path, draw_map(content))) throw std::runtime_error("cannot write " + path);
+  const std::vector<std::uint8_t> png = encode_drawing_png(draw_map(content));
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  if (!out.flush()) throw std::runtime_error("cannot write " + path);
 }
 
 }  // namespace smartobj::sim::output

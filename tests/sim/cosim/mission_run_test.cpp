@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "sim/cosim/co_simulation.hpp"
 #include "sim/output/run_record.hpp"
 #include "sim/scenario/load_scenario.hpp"
@@ -39,6 +41,13 @@ TEST(MissionRun, SameSeedGivesIdenticalFilesThroughEveryPhase) {
                             "mission_scan", "mission_complete"})
     EXPECT_NE(events.find("\"type\":\"" + std::string(phase) + "\""), std::string::npos) << phase;
   EXPECT_TRUE(fs::exists(a / "maps")) << "map snapshots";
+  // Recognition frames are JPEG: they decode, and the two runs wrote the same bytes.
+  ASSERT_TRUE(fs::is_directory(a / "recognitions"));
+  for (const auto& f : fs::directory_iterator(a / "recognitions")) {
+    EXPECT_EQ(f.path().extension(), ".jpg") << f.path();
+    EXPECT_FALSE(cv::imread(f.path().string()).empty()) << f.path();
+    EXPECT_EQ(slurp(f.path()), slurp(b / "recognitions" / f.path().filename())) << f.path();
+  }
   fs::remove_all(a);
   fs::remove_all(b);
 }
