@@ -1,8 +1,10 @@
 #include "sim/scoring/slam_crlb.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <variant>
 #include <vector>
@@ -71,6 +73,47 @@ void scalar_update(Eigen::MatrixXd& p, Eigen::VectorXd& ph, const std::array<std
   p = 0.5 * (p + p.transpose()).eval();
 }
 
+// The noise of the log's fixes against its truth (SlamBoundModel::FixNoise::kMeasured): rms of the camera
+// ranges' relative error, of their bearings' and of the headings' errors; empty for a kind with too few fixes.
+struct MeasuredFixNoise {
+  std::optional<double> range_fraction;
+  std::optional<double> bearing_rad;
+  std::optional<double> heading_rad;
+};
+
+MeasuredFixNoise measure_fix_noise(const core::slam::ReplayLog& log) {
+  TruthPath truth(log.truth_poses);
+  double range2 = 0.0, bearing2 = 0.0, heading2 = 0.0;
+  int fixes = 0, headings = 0;
+  for (const auto& e : log.events) {
+    if (const auto* fix = std::get_if<core::slam::CameraFix>(&e)) {
+      const auto mote = log.truth_motes.find(fix->mote_id);
+      if (mote == log.truth_motes.end()) continue;
+      const Pose2D at = truth.at(fix->time);
+      const double dx = mote->second.x - at.x, dy = mote->second.y - at.y, d = std::hypot(dx, dy);
+      if (d < core::slam::kMinLinearisableDistanceM) continue;
+      const double range_error = (fix->range_m - d) / d;
+      const double bearing_error = core::common::wrap_angle(fix->bearing_rad - (std::atan2(dy, dx) - at.theta));
+      range2 += range_error * range_error;
+      bearing2 += bearing_error * bearing_error;
+      ++fixes;
+    } else if (const auto* h = std::get_if<core::slam::HeadingFix>(&e)) {
+      const double error = core::common::wrap_angle(h->heading_rad - truth.at(h->time).theta);
+      heading2 += error * error;
+      ++headings;
+    }
+  }
+  // A zero rms (noise-free synthetic fixes) is floored so the bound's updates stay finite.
+  auto rms = [](double sum2, int n) { return std::max(std::sqrt(sum2 / n), 1e-6); };
+  MeasuredFixNoise out;
+  if (fixes >= kMinFixesMeasured) {
+    out.range_fraction = rms(range2, fixes);
+    out.bearing_rad = rms(bearing2, fixes);
+  }
+  if (headings >= kMinFixesMeasured) out.heading_rad = rms(heading2, headings);
+  return out;
+}
+
 }  // namespace
 
 std::map<std::uint16_t, double> slam_crlb_rms(const core::slam::ReplayLog& log, const SlamBoundModel& model) {
@@ -90,6 +133,8 @@ std::map<std::uint16_t, double> slam_crlb_rms(const core::slam::ReplayLog& log, 
   }
   const double k = 10.0 * model.n_p / std::numbers::ln10;  // |d h / d distance| * distance
 
+  const MeasuredFixNoise measured =
+      model.fix_noise == SlamBoundModel::FixNoise::kMeasured ? measure_fix_noise(log) : MeasuredFixNoise{};
   TruthPath truth(log.truth_poses);
   Pose2D pose = log.truth_poses.front().pose;
   std::vector<bool> heard(static_cast<std::size_t>(motes), false);
@@ -119,16 +164,18 @@ std::map<std::uint16_t, double> slam_crlb_rms(const core::slam::ReplayLog& log, 
       if (d < core::slam::kMinLinearisableDistanceM) continue;
       const int mi = mote_index(it->second);
       const Eigen::Vector2d u = delta / d, b = Eigen::Vector2d(-delta.y(), delta.x()) / (d * d);
+      const double sigma_range = measured.range_fraction ? *measured.range_fraction * d : fix->sigma_range_m;
+      const double sigma_bearing = measured.bearing_rad.value_or(fix->sigma_bearing_rad);
       // Range |m - r| and bearing atan2(m - r) - theta: independent noises, one update each.
-      scalar_update<4>(p, ph, {{{0, -u.x()}, {1, -u.y()}, {mi, u.x()}, {mi + 1, u.y()}}},
-                       fix->sigma_range_m * fix->sigma_range_m);
+      scalar_update<4>(p, ph, {{{0, -u.x()}, {1, -u.y()}, {mi, u.x()}, {mi + 1, u.y()}}}, sigma_range * sigma_range);
       scalar_update<5>(p, ph, {{{0, -b.x()}, {1, -b.y()}, {2, -1.0}, {mi, b.x()}, {mi + 1, b.y()}}},
-                       fix->sigma_bearing_rad * fix->sigma_bearing_rad);
+                       sigma_bearing * sigma_bearing);
       continue;
     }
     if (const auto* h = std::get_if<core::slam::HeadingFix>(&e); h && model.heading_fixes) {
       // A compass reading of the heading: H = e_theta, with its stated noise.
-      scalar_update<1>(p, ph, {{{2, 1.0}}}, h->sigma_rad * h->sigma_rad);
+      const double sigma = measured.heading_rad.value_or(h->sigma_rad);
+      scalar_update<1>(p, ph, {{{2, 1.0}}}, sigma * sigma);
       continue;
     }
     const auto* obs = std::get_if<core::slam::RangeObservation>(&e);

@@ -41,11 +41,20 @@ struct SlamBoundModel {
   double sigma_db = 4.0;
   double n_p = 2.0;
   double decorrelation_m = 0.0;  // <= 0: independent shadowing per packet
-  // Camera fixes in the log (range and bearing of the object from the robot centre, with the noise each
-  // fix states): what a map with fused camera fixes can reach.
+  // Camera fixes in the log (range and bearing of the object from the robot centre): what a map with fused
+  // camera fixes can reach.
   bool camera_fixes = true;
-  bool heading_fixes = true;  // floor-compass headings with their stated noise (heading_fix.hpp)
+  bool heading_fixes = true;  // floor-compass headings (heading_fix.hpp)
+  // The noise a bound gives the fixes. A fix states the sigma its filter assumes, which can be far from the
+  // data's (the office mission's camera ranges state 0.23 m and err by 0.08 m rms, headings 0.009 and 0.006
+  // rad): a bound taking the stated noise is no bound, an estimator beats it. kMeasured takes each kind's rms
+  // error against the log's truth (camera ranges relative to the range, bearings, headings), the stated
+  // sigma for a kind with fewer than kMinFixesMeasured fixes.
+  enum class FixNoise { kStated, kMeasured };
+  FixNoise fix_noise = FixNoise::kMeasured;
 };
+
+inline constexpr int kMinFixesMeasured = 5;
 
 // sqrt(trace) of each heard mote's bound covariance (m). Needs log.truth_poses and log.truth_motes;
 // motes never heard are absent.

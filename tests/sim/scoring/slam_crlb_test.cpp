@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/common/rng.hpp"
 #include "sim/scoring/crlb.hpp"
 
 namespace smartobj::sim::scoring {
@@ -138,6 +139,49 @@ TEST(SlamCrlb, ACameraFixTiesTheMoteToTheRobotsUncertainty) {
   with_fix = slam_crlb_rms(log, m);
   EXPECT_GT(with_fix.at(1), 0.01);
   EXPECT_LT(with_fix.at(1), radio_only.at(1));
+}
+
+// Camera fixes of mote 1 and compass headings every 2 s whose errors have sigmas `actual`, stating `stated`.
+core::slam::ReplayLog with_noisy_fixes(core::slam::ReplayLog log, double actual_scale, double stated_scale) {
+  core::common::Rng rng(11);
+  std::vector<core::slam::ReplayEvent> events;
+  std::size_t k = 0;
+  int tick = 0;
+  for (const auto& e : log.events) {
+    events.push_back(e);
+    const auto* inc = std::get_if<core::ports::OdometryIncrement>(&e);
+    if (!inc || ++tick % 20 != 0) continue;
+    while (k + 1 < log.truth_poses.size() && log.truth_poses[k + 1].time <= inc->time) ++k;
+    const Pose2D at = log.truth_poses[k].pose;
+    const Point2D m = kMotes.at(1);
+    const double d = std::hypot(m.x - at.x, m.y - at.y);
+    const double bearing = std::atan2(m.y - at.y, m.x - at.x) - at.theta;
+    events.emplace_back(core::slam::CameraFix{inc->time, 1, d * (1.0 + rng.normal(0.0, 0.05 * actual_scale)),
+                                              bearing + rng.normal(0.0, 0.01 * actual_scale), 0.05 * stated_scale * d,
+                                              0.01 * stated_scale});
+    events.emplace_back(core::slam::HeadingFix{inc->time, at.theta + rng.normal(0.0, 0.005 * actual_scale),
+                                               0.005 * stated_scale});
+  }
+  log.events = std::move(events);
+  return log;
+}
+
+// A bound must take the data's noise, not the noise the fixes state: fixes that overstate their sigma three
+// times get the bound of fixes that state it right, and the stated noise gives a looser (larger) one.
+TEST(SlamCrlb, FixesAreBoundedWithTheirMeasuredNoiseNotTheStatedOne) {
+  const auto overstated = with_noisy_fixes(square_run(), 1.0, 3.0);
+  const auto honest = with_noisy_fixes(square_run(), 1.0, 1.0);
+  SlamBoundModel stated_model;
+  stated_model.fix_noise = SlamBoundModel::FixNoise::kStated;
+  const auto measured = slam_crlb_rms(overstated, SlamBoundModel{});
+  const auto truthful = slam_crlb_rms(honest, stated_model);
+  const auto stated = slam_crlb_rms(overstated, stated_model);
+  for (const std::uint16_t id : {1, 2}) {
+    // The fixes' sample rms is within about 15 % of their sigma (over 40 fixes).
+    EXPECT_NEAR(measured.at(id), truthful.at(id), 0.2 * truthful.at(id)) << id;
+    EXPECT_GT(stated.at(id), measured.at(id)) << id;
+  }
+  EXPECT_GT(stated.at(1), 1.3 * measured.at(1));  // the mote the fixes are of
 }
 
 TEST(SlamCrlb, MotesNeverHeardAreAbsentAndALogWithoutTruthIsAnError) {
