@@ -141,6 +141,7 @@ void Mission::tick() {
   const Time now = timer_.now();
   // The path for a stall's retrace, also while exploring, scanning or facing an object.
   recovery_.observe(explorer_.driver().odometry_estimate().pose());
+  watch_localisation();
   const bool driving = phase_ == MissionPhase::kTravel || phase_ == MissionPhase::kApproach;
   const bool timed_out = now - phase_start_ > (driving ? leg_allowance_ : config_.phase_timeout);
   switch (phase_) {

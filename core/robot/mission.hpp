@@ -160,6 +160,10 @@ class Mission {
   bool mid_recovery() const;
   void replan_if_recovered();
   void command(double v, double omega);
+  // Each tick: SLAM's verdict on its own pose (RangeOnlySlam::robot_lost) told as an event, and a pose found
+  // again acted on (mission_localisation.cpp).
+  void watch_localisation();
+  void resume_from_found_pose();
   // A mote estimate pulled back inside the building (biased ranges can push one outside it).
   common::Point2D clamped_to_bounds(const slam::MoteEstimate& est) const;
 
@@ -191,6 +195,8 @@ class Mission {
   std::vector<ObjectLabel> labels_;
   std::map<std::uint16_t, GiveUp> given_up_;
   ports::TimerHandle tick_timer_;
+  int times_lost_seen_ = 0;        // SLAM's counts as last told
+  int relocalisations_seen_ = 0;
   common::Time next_compass_frame_;
 };
 

@@ -26,6 +26,8 @@ const char* to_string(MissionEventType t) {
     case MissionEventType::kLabelled: return "labelled";
     case MissionEventType::kGaveUp: return "gave_up";
     case MissionEventType::kNotFound: return "not_found";
+    case MissionEventType::kRobotLost: return "robot_lost";
+    case MissionEventType::kRelocalised: return "relocalised";
     case MissionEventType::kComplete: return "complete";
   }
   return "?";

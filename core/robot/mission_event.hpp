@@ -31,6 +31,8 @@ enum class MissionEventType {
   kLabelled,
   kGaveUp,
   kNotFound,          // a wanted name no mote answered to
+  kRobotLost,         // SLAM declared the robot lost (many mapped motes disagree with its pose at once)
+  kRelocalised,       // SLAM found the robot again from its map: the plan is made anew from the new pose
   kComplete,          // last (tests go through every type up to it)
 };
 // The name the event log gives it (after "mission_").

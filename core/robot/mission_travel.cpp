@@ -74,7 +74,8 @@ void Mission::drive_leg() {
 // instead of pushing until the phase times out. With max_learned_detour_m, an obstacle that would close a
 // passage the plan shows open is not kept (mission_config.hpp).
 void Mission::learn_obstacle() {
-  if (!planner_ || !leg_goal_) {
+  // A lost robot does not know where it stalled: an obstacle learned there would block a place it is not at.
+  if (!planner_ || !leg_goal_ || explorer_.slam().robot_lost()) {
     ++leg_bumps_;
     return;
   }

@@ -299,6 +299,14 @@ bool EkfSlam::remove_mote(std::uint16_t id) {
   return true;
 }
 
+void EkfSlam::reset_pose(const common::Pose2D& pose, const Eigen::Matrix3d& cov) {
+  const auto n = static_cast<Eigen::Index>(dim_);
+  mu_.head<3>() << pose.x, pose.y, common::wrap_angle(pose.theta);
+  P_.block(0, 0, 3, n).setZero();
+  P_.block(0, 0, n, 3).setZero();
+  P_.topLeftCorner<3, 3>() = 0.5 * (cov + cov.transpose());
+}
+
 Eigen::Index EkfSlam::offset_of(std::uint16_t id) const {
   const auto it = index_.find(id);
   assert(it != index_.end());

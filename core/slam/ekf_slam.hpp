@@ -100,6 +100,10 @@ class EkfSlam {
   // later motes move up by one block). O(n^2). Returns false if `id` is not in the state. What the mote's
   // updates did to the robot and the other motes stays: the EKF cannot take them back.
   bool remove_mote(std::uint16_t id);
+  // The robot's pose found anew (robot_relocaliser.hpp): mean and covariance of x, y, theta replaced, and their
+  // cross-covariances with every other state (motes, bias, calibration) set to zero, as the new pose was not
+  // estimated from this filter's pose. The rest of P is untouched, so P stays PSD (block diagonal in the pose).
+  void reset_pose(const common::Pose2D& pose, const Eigen::Matrix3d& cov);
 
   // Kalman update; rejected (state untouched) if y^2/S > gate_nis (gate_nis <= 0 disables gating).
   UpdateOutcome update(std::uint16_t id, const ScalarMeasurement& m, double gate_nis);

@@ -52,10 +52,12 @@ RangeOnlySlam::RangeOnlySlam(RangeOnlySlamConfig config, common::Rng rng)
       rng_(rng),
       ekf_(config_.initial_pose, config_.initial_pose_cov, config_.motion, config_.odometry_bias,
            tracks_shadowing(config_) ? config_.sigma_db : 0.0, calibration_sigmas(config_)),
-      median_(config_.median_window) {}
+      median_(config_.median_window),
+      pose_monitor_(config_.relocalisation) {}
 
 void RangeOnlySlam::predict(const ports::OdometryIncrement& u) {
   ekf_.predict(u);
+  if (relocaliser_) relocaliser_->predict(u);
   travelled_m_ += std::abs(u.delta_distance_m);
 }
 
@@ -164,8 +166,12 @@ void RangeOnlySlam::observe(const RangeObservation& obs) {
   const std::optional<Decorrelation> d = decorrelation(book);
   if (!d) return;
   if (ekf_.estimates_calibration()) book.heard.push_back(ekf_.robot_xy());
-  if (ekf_.has_mote(obs.mote_id)) {
+  if (relocaliser_) {
+    observe_while_lost(obs.mote_id, p, *d, obs.time);
+  } else if (ekf_.has_mote(obs.mote_id)) {
     ekf_update(obs.mote_id, p, *d, obs.time);
+  } else if (watch_pending(obs.mote_id, p, *d, obs.time)) {
+    observe_while_lost(obs.mote_id, p, *d, obs.time);
   } else {
     feed_initialiser(obs.mote_id, ring_measurement(p, *d), obs.time);
   }
@@ -252,6 +258,7 @@ void RangeOnlySlam::ekf_update(std::uint16_t id, double rssi_dbm, const Decorrel
   if (!ekf_.has_shadowing_states()) monitor_hph = out.innovation_variance - m.variance;
   book.monitor->add(monitor_innovation, monitor_variance, monitor_hph, independent_variance);
   book.recent.push(before, 1.0 / inflation);
+  if (robot_declared_lost(id, monitor_innovation, monitor_variance, monitor_hph, independent_variance, time)) return;
   // Re-initialised too when the estimate has left the environment, where the particle filter's prior (and
   // the world) has no mote: the EKF, which knows nothing of the bounds, can drag a mote that joined on the
   // wrong mode through a wall and out, explaining quiet packets by distance (measured in the office mission
@@ -283,6 +290,7 @@ void RangeOnlySlam::fill_range_update(ScalarMeasurement& m, double z, const Meas
 
 void RangeOnlySlam::reinitialise(std::uint16_t id, common::Time time) {
   ekf_.remove_mote(id);
+  pose_monitor_.forget(id);
   Book& book = book_[id];
   book.init_time.reset();
   book.monitor.reset();
@@ -388,6 +396,7 @@ bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
   if (!std::isfinite(fix.range_m) || !std::isfinite(fix.bearing_rad) || fix.range_m < kMinLinearisableDistanceM ||
       !(fix.sigma_range_m > 0.0) || !(fix.sigma_bearing_rad > 0.0))
     return false;
+  if (relocaliser_) return false;  // a fix from a pose that is wrong would place the mote wrong
   const common::Pose2D p = ekf_.pose();
   if (!ekf_.has_mote(id)) {
     // Join as robot + offset (EkfSlam::add_mote). The offset's direction depends on the heading, which
@@ -430,6 +439,11 @@ bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
 
 bool RangeOnlySlam::observe_heading(const HeadingFix& fix) {
   if (!std::isfinite(fix.heading_rad) || !(fix.sigma_rad > 0.0) || !std::isfinite(fix.sigma_rad)) return false;
+  if (relocaliser_) {
+    relocaliser_->observe_heading(fix.heading_rad, fix.sigma_rad, *relocalisation_rng_);
+    relocalise_if_found();
+    return false;
+  }
   const double innovation = common::wrap_angle(fix.heading_rad - ekf_.pose().theta);
   return ekf_.update_heading(innovation, fix.sigma_rad * fix.sigma_rad, config_.gate_nis).applied;
 }

@@ -36,6 +36,9 @@
 #include "core/slam/mote_exclusion.hpp"
 #include "core/slam/range_observation.hpp"
 #include "core/slam/ring_particle_filter.hpp"
+#include "core/slam/pose_consistency_monitor.hpp"
+#include "core/slam/relocalisation_config.hpp"
+#include "core/slam/robot_relocaliser.hpp"
 #include "core/slam/rssi_median_filter.hpp"
 #include "core/slam/sensor_calibration.hpp"
 #include "core/slam/trilateration.hpp"
@@ -136,6 +139,12 @@ struct RangeOnlySlamConfig {
   // Office mission at 6 dB, 100 seeds: 0.25 and 0.5 m re-initialise 2 and 1 of 800 motes; 1 m lets a mote
   // that converged on the wrong side walk out of the building.
   double left_environment_margin_m = 0.5;
+  // The robot's own pose watched against the map (pose_consistency_monitor.hpp) and found again from it when
+  // wrong (robot_relocaliser.hpp). While lost, the EKF only predicts: packets of mapped motes weigh the pose
+  // search, those of motes still initialising are held and given to their initialisers, moved by the
+  // correction, once the pose is found; heading and camera fixes are not used (RangeOnlySlam::observe says why).
+  // Watched where the innovation monitor is (join() lists where), as it reads the same innovations.
+  RelocalisationConfig relocalisation;
 
   static constexpr const char* kDefinedIn = "core/slam/range_only_slam.hpp";
   // Not listed, as the host derives them from its world or the log: calibration (a table, from a file),
@@ -163,6 +172,7 @@ struct RangeOnlySlamConfig {
     v.section("particle_filter", c.particle_filter);
     v.section("trilateration", c.trilateration);
     v.section("reinitialisation", c.reinitialisation);
+    v.section("relocalisation", c.relocalisation);
   }
 };
 
@@ -233,6 +243,11 @@ class RangeOnlySlam {
   std::optional<MoteEstimate> mote(std::uint16_t id) const;
   // Live particle clouds (motes still initialising with the particle filter), by increasing id.
   std::vector<ParticleCloud> particle_clouds() const;
+  // The robot is lost from the moment many mapped motes disagree with its pose at once until the pose search
+  // finds it again (RangeOnlySlamConfig::relocalisation); each declaration and each finding is counted.
+  bool robot_lost() const { return relocaliser_.has_value(); }
+  int times_lost() const { return times_lost_; }
+  int relocalisations() const { return relocalisations_; }
   const EkfSlam& ekf() const { return ekf_; }
   const RangeOnlySlamConfig& config() const { return config_; }
 
@@ -275,6 +290,28 @@ class RangeOnlySlam {
   Eigen::Matrix2d calibration_jacobian(const Eigen::Vector2d& mean, const std::vector<Eigen::Vector2d>& heard) const;
   void ekf_update(std::uint16_t id, double rssi_dbm, const Decorrelation& d, common::Time time);
   void reinitialise(std::uint16_t id, common::Time time);
+  // The pose monitor fed with one packet's innovation of a mapped mote; true when that declared the robot lost.
+  bool robot_declared_lost(std::uint16_t id, double innovation, double r, double hph, double nominal_variance,
+                           common::Time time);
+  // A packet heard while lost (robot_relocaliser.hpp): it weighs the pose search or is held.
+  void observe_while_lost(std::uint16_t id, double z, const Decorrelation& d, common::Time time);
+  // Where a mote stands for the pose watch and search: its EKF estimate, or its grid's posterior cluster while
+  // initialising if that is sharp (RelocalisationConfig::placed_sigma_m); nullopt: not placed yet.
+  struct PlacedMote {
+    Eigen::Vector2d mean;
+    Eigen::Matrix2d cov;
+  };
+  std::optional<PlacedMote> placed(std::uint16_t id) const;
+  // A packet of a mote still initialising, before its initialiser takes it: the pose watch sees its innovation
+  // against the grid's cluster if placed. True when that declared the robot lost.
+  bool watch_pending(std::uint16_t id, double z, const Decorrelation& d, common::Time time);
+  // The expected reading of `mote` from `at` and its slope in the distance.
+  std::pair<double, double> expected_reading(const Eigen::Vector2d& at, const Eigen::Vector2d& mote) const;
+  // The log-likelihood of packet `z` of a mapped mote (mean, cov) were the robot at `at`.
+  double packet_log_likelihood(double z, const Decorrelation& d, const Eigen::Vector2d& at, const Eigen::Vector2d& mote,
+                               const Eigen::Matrix2d& mote_cov) const;
+  // When the pose search has found the robot: the EKF's pose reset to it, the held packets given on.
+  void relocalise_if_found();
   // `z`: the packet's dBm (rssi) or range in metres (range kinds).
   RingMeasurement ring_measurement(double z, const Decorrelation& d) const;
   double range_sigma(double distance_m) const;
@@ -293,6 +330,17 @@ class RangeOnlySlam {
   std::map<std::uint16_t, Pending> pending_;
   std::map<std::uint16_t, Book> book_;
   double travelled_m_ = 0.0;  // odometry path length so far
+  PoseConsistencyMonitor pose_monitor_;
+  std::optional<RobotRelocaliser> relocaliser_;  // while the robot is lost
+  std::optional<common::Rng> relocalisation_rng_;  // seeded from rng_ when lost: a run never lost draws nothing more
+  struct HeldPacket {
+    std::uint16_t id;
+    RingMeasurement m;
+    common::Time time;
+  };
+  std::vector<HeldPacket> held_;  // packets of motes still initialising, heard while lost
+  int times_lost_ = 0;
+  int relocalisations_ = 0;
 };
 
 }  // namespace smartobj::core::slam

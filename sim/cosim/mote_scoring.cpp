@@ -112,6 +112,9 @@ nlohmann::ordered_json MoteScoring::summary_json(const core::slam::RangeOnlySlam
   s["mote_mean_error_m"] = errors.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(scoring::mean(errors));
   s["mote_rms_error_m"] = errors.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(scoring::rms(errors));
   s["mote_mean_nees"] = nees.empty() ? nlohmann::ordered_json(nullptr) : finite_or_null(scoring::mean(nees));
+  // The robot's own pose found wrong and found again (core/slam/robot_relocaliser.hpp): 0 where nothing went wrong.
+  s["robot_lost"] = slam.times_lost();
+  s["relocalisations"] = slam.relocalisations();
   const auto pose = slam.pose();
   s["robot_final_error_m"] = std::hypot(pose.x - robot_truth.x, pose.y - robot_truth.y);
   s["robot_final_nees"] = finite_or_null(scoring::pose_nees(pose, robot_truth, slam.pose_cov()));
