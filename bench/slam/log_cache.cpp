@@ -7,7 +7,7 @@
 namespace smartobj::bench::slam {
 
 core::slam::ReplayLog cached_or_generated(const SlamDataSource& source, std::uint64_t seed, double sigma_db,
-                                          const std::string& dir) {
+                                          const std::string& dir, LogContent content) {
   namespace fs = std::filesystem;
   char name[160];
   std::snprintf(name, sizeof name, "%s_%gdb_seed%llu.csv", source.name().c_str(), sigma_db,
@@ -15,7 +15,7 @@ core::slam::ReplayLog cached_or_generated(const SlamDataSource& source, std::uin
   const fs::path path = fs::path(dir) / name;
   if (fs::exists(path)) {
     core::slam::ReplayLog log = core::slam::read_replay_log_file(path.string());
-    keep_radio_only(log);
+    if (content == LogContent::kRadioOnly) keep_radio_only(log);
     if (log.truth_poses.empty()) throw core::slam::ReplayLogError(path.string() + ":0: no truth_pose row, nothing to score");
     return log;
   }

@@ -6,8 +6,9 @@
 // on identical data (bench/slam/README.md, the same-data rows), and a cluster can generate once and replay many times.
 //
 // Files: <dir>/<source>_<sigma>db_seed<seed>.csv in core/slam/REPLAY_FORMAT.md, written whole under a temporary
-// name and then renamed, so an interrupted run leaves no half log behind. Camera fixes and exclusions are dropped
-// on reading too, so a log exported by `smartobj run` stays range-only here.
+// name and then renamed, so an interrupted run leaves no half log behind. With kRadioOnly, camera fixes and
+// exclusions are dropped on reading too, so a log exported by `smartobj run` stays range-only here; kWhole keeps
+// the log as the source made it (a benchmark that gives one filter everything a run exports).
 #include <cstdint>
 #include <string>
 
@@ -16,8 +17,10 @@
 
 namespace smartobj::bench::slam {
 
+enum class LogContent { kRadioOnly, kWhole };
+
 // Throws core::slam::ReplayLogError (naming the file) for a log that cannot be read or written.
 core::slam::ReplayLog cached_or_generated(const SlamDataSource& source, std::uint64_t seed, double sigma_db,
-                                          const std::string& dir);
+                                          const std::string& dir, LogContent content = LogContent::kRadioOnly);
 
 }  // namespace smartobj::bench::slam

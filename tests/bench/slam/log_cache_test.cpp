@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench/slam/run_export_source.hpp"
 #include "bench/slam/synthetic_source.hpp"
 
 namespace smartobj::bench::slam {
@@ -56,6 +57,28 @@ TEST(LogCache, CameraFixesAndExclusionsInASavedLogAreNotReplayed) {
     EXPECT_FALSE(std::holds_alternative<core::slam::CameraFix>(e));
     EXPECT_FALSE(std::holds_alternative<core::slam::MoteExclusion>(e));
   }
+  fs::remove_all(dir);
+}
+
+TEST(LogCache, AWholeLogKeepsItsCameraRowsAndRangesOnlyKeepsOdometryAndPackets) {
+  const fs::path dir = fresh_dir("smartobj-log-cache-whole");
+  const SyntheticSource source(hall_config());
+  core::slam::ReplayLog log = source.generate(2, 4.0);
+  const core::common::Time t = core::slam::event_time(log.events.back());
+  log.events.push_back(core::slam::CameraFix{t, 1, 2.0, 0.1, 0.05, 0.02});
+  log.events.push_back(core::slam::HeadingFix{t, 0.3, 0.01});
+  log.events.push_back(core::slam::RangeRecord{t, 2, 4.5});
+  fs::create_directories(dir);
+  core::slam::write_replay_log_file((dir / "hall_4db_seed2.csv").string(), log);
+  core::slam::ReplayLog read = cached_or_generated(source, 2, 4.0, dir.string(), LogContent::kWhole);
+  EXPECT_EQ(text_of(read), text_of(log));
+  keep_ranges_only(read);
+  ASSERT_EQ(read.events.size(), log.events.size() - 2);
+  EXPECT_TRUE(std::holds_alternative<core::slam::RangeRecord>(read.events.back()));
+  for (const auto& e : read.events)
+    EXPECT_TRUE(std::holds_alternative<core::ports::OdometryIncrement>(e) ||
+                std::holds_alternative<core::slam::RangeObservation>(e) ||
+                std::holds_alternative<core::slam::RangeRecord>(e));
   fs::remove_all(dir);
 }
 
