@@ -21,6 +21,8 @@ cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 if [[ -d "$cache_from" && ! -d "$build/descriptor-cache" ]]; then cp -r "$cache_from" "$build/descriptor-cache"; fi
 # detect_leaks: a leak is a finding too. The program's own child processes (mc workers, the CLI tests) inherit these.
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
+# Leaks inside third-party libraries (libOSMesa's context state) are suppressed by name, nothing of smartobj.
+export LSAN_OPTIONS="suppressions=$PWD/bench/sanitize/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 start=$SECONDS
 set +e
