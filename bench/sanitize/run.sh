@@ -26,7 +26,9 @@ export LSAN_OPTIONS="suppressions=$PWD/bench/sanitize/lsan.supp:print_suppressio
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 start=$SECONDS
 set +e
-ctest --test-dir "$build" -j "$jobs" --output-on-failure --timeout 3600 "$@" > "$build/ctest.log" 2>&1
+# package_consumer is left out: it builds a separate project against the installed libraries without the
+# sanitizer flags, which cannot link against sanitized objects (a packaging check, run by the Release suite).
+ctest --test-dir "$build" -j "$jobs" --output-on-failure --timeout 3600 -E '^package_consumer$' "$@" > "$build/ctest.log" 2>&1
 code=$?
 set -e
 grep -E "tests passed|tests failed|Total Test time" "$build/ctest.log" || true
