@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "sim/batch/collect.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace {
 
@@ -62,7 +63,7 @@ const json& tolerance_for(const json& tolerances, const std::string& key) {
 TEST(Regression, MetricsMatchTheGoldenValues) {
   json golden = json::parse(slurp(kGolden));
   const bool update = std::getenv("SMARTOBJ_UPDATE_GOLDEN") && std::string(std::getenv("SMARTOBJ_UPDATE_GOLDEN")) == "1";
-  const fs::path tmp = fs::temp_directory_path() / "smartobj-regression";
+  const fs::path tmp = smartobj::test::temp_path("smartobj-regression");
   fs::remove_all(tmp);
   for (json& c : golden.at("cases")) {
     const std::string name = c.at("name").get<std::string>();

@@ -5,17 +5,39 @@
 
 #include <filesystem>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 namespace smartobj::test {
 
+// A path in the temporary folder that is this process's own: `name` with the process id before its
+// extension (smartobj-x.png -> smartobj-x-1234.png). Whatever is there is removed when the process exits,
+// so a test that stops at a failed assertion leaves nothing behind either.
+inline std::filesystem::path temp_path(const std::string& name) {
+  struct RemovedAtExit {
+    std::vector<std::filesystem::path> paths;
+    ~RemovedAtExit() {
+      std::error_code ignored;
+      for (const auto& p : paths) std::filesystem::remove_all(p, ignored);
+    }
+  };
+  static RemovedAtExit owned;
+  const std::filesystem::path name_path(name);
+  const std::filesystem::path p = std::filesystem::temp_directory_path() /
+                                  (name_path.stem().string() + "-" + std::to_string(::getpid()) +
+                                   name_path.extension().string());
+  owned.paths.push_back(p);
+  return p;
+}
+
 class ScratchDir {
  public:
   ScratchDir()
-      : path_(std::filesystem::temp_directory_path() /
-              ("smartobj-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name()) +
-               "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" + std::to_string(::getpid()))) {
+      : path_(temp_path("smartobj-" +
+                        std::string(::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name()) + "-" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -8,6 +8,7 @@
 
 #include "bench/slam/run_export_source.hpp"
 #include "bench/slam/synthetic_source.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::bench::slam {
 namespace {
@@ -21,7 +22,7 @@ std::string text_of(const core::slam::ReplayLog& log) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  const fs::path dir = smartobj::test::temp_path(name);
   fs::remove_all(dir);
   return dir;
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/io/trajectory.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::core::io {
 namespace {
@@ -13,7 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(RunDirectory, NothingAppearsUntilCommitAndAnAbandonedRunLeavesNothing) {
-  const fs::path final_path = fs::temp_directory_path() / "smartobj-rundir-test";
+  const fs::path final_path = smartobj::test::temp_path("smartobj-rundir-test");
   fs::remove_all(final_path);
   {
     RunDirectory dir(final_path);
@@ -26,7 +27,7 @@ TEST(RunDirectory, NothingAppearsUntilCommitAndAnAbandonedRunLeavesNothing) {
 }
 
 TEST(RunDirectory, CommitReplacesAnEarlierRun) {
-  const fs::path final_path = fs::temp_directory_path() / "smartobj-rundir-replace";
+  const fs::path final_path = smartobj::test::temp_path("smartobj-rundir-replace");
   fs::remove_all(final_path);
   for (const char* content : {"first", "second"}) {
     RunDirectory dir(final_path);

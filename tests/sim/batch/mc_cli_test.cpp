@@ -4,6 +4,7 @@
 
 #include "tests/support/run_smartobj.hpp"
 #include "tests/support/slurp.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 #include <algorithm>
 #include <array>
@@ -27,7 +28,7 @@ std::string exe() { return smartobj::test::smartobj_exe(); }
 using smartobj::test::slurp;
 
 fs::path fresh(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("smartobj-mc-test-" + name);
+  const fs::path p = smartobj::test::temp_path("smartobj-mc-test-" + name);
   fs::remove_all(p);
   return p;
 }

@@ -13,6 +13,7 @@
 #include "sim/batch/plots.hpp"
 #include "sim/batch/python_interpreter.hpp"
 #include "sim/batch/summary.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::sim::batch {
 namespace {
@@ -59,7 +60,7 @@ json mote_metrics(const std::vector<std::pair<int, bool>>& motes) {
 json draw(const std::vector<VariantData>& data, const std::string& test) {
   const PythonChoice python = choose_python_from_environment();
   if (python.path.empty()) return nullptr;
-  const fs::path dir = fs::temp_directory_path() / ("smartobj-plot-script-" + test);
+  const fs::path dir = smartobj::test::temp_path("smartobj-plot-script-" + test);
   fs::remove_all(dir);
   fs::create_directories(dir / "fake" / "matplotlib");
   std::ofstream(dir / "fake" / "matplotlib" / "__init__.py") << "def use(backend): pass\n";
@@ -73,6 +74,8 @@ json draw(const std::vector<VariantData>& data, const std::string& test) {
   std::ifstream in(dir / "calls.json");
   std::stringstream text;
   text << in.rdbuf();
+  in.close();
+  fs::remove_all(dir);
   return json::parse(text.str());
 }
 

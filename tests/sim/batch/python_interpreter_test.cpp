@@ -1,4 +1,5 @@
 #include "sim/batch/python_interpreter.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +14,8 @@ namespace fs = std::filesystem;
 // A folder holding an executable `python3` and a non-executable one in another folder.
 struct Pythons {
   // One folder per test: ctest runs the tests of this file as parallel processes.
-  fs::path root = fs::temp_directory_path() /
-                  (std::string("smartobj-python-choice-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path root = smartobj::test::temp_path(std::string("smartobj-python-choice-") +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::path good = root / "bin", plain = root / "plain", empty = root / "empty";
   Pythons() {
     fs::remove_all(root);

@@ -1,4 +1,5 @@
 #include "sim/camera/frame_output.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -14,7 +15,7 @@ namespace fs = std::filesystem;
 
 // A moving disc, so the encoder has motion to code.
 std::string write_clip(const std::string& name, cv::Size size, int frames, VideoCodec* codec = nullptr) {
-  const std::string path = (fs::temp_directory_path() / name).string();
+  const std::string path = (smartobj::test::temp_path(name)).string();
   VideoRecorder video(path, 10.0, size);
   for (int i = 0; i < frames; ++i) {
     cv::Mat img(size, CV_8UC3, cv::Scalar(200, 180, 40));

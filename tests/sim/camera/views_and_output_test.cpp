@@ -12,6 +12,7 @@
 #include "sim/camera/frame_output.hpp"
 #include "sim/camera/reference_views.hpp"
 #include "tests/sim/camera/test_scenes.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::sim::camera {
 namespace {
@@ -127,7 +128,7 @@ TEST(FrameOutput, PngErrorsNameThePathAndVideoIsWritten) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/no/such/dir/frame.png"), std::string::npos);
   }
-  const auto path = (std::filesystem::temp_directory_path() / "smartobj_camera_test.mp4").string();
+  const auto path = (smartobj::test::temp_path("smartobj_camera_test.mp4")).string();
   std::string written;
   {
     VideoRecorder video(path, 10.0, img.size());

@@ -54,7 +54,7 @@ TEST(Cli, ValidateAcceptsTheOfficeAndRejectsABadFileWithItsLocation) {
 }
 
 TEST(Cli, RunWritesTheRunDirectoryAndABadScenarioWritesNothing) {
-  const fs::path out = fs::temp_directory_path() / "smartobj-cli-run";
+  const fs::path out = smartobj::test::temp_path("smartobj-cli-run");
   fs::remove_all(out);
   const Result r = smartobj("run scenarios/office.yaml --seed 4 --duration 5 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -70,7 +70,7 @@ TEST(Cli, RunWritesTheRunDirectoryAndABadScenarioWritesNothing) {
 // run.outputs.events from the command line: a category alone logs only its types (and the resolved scenario
 // says so); a misspelt one is an invalid scenario that lists the valid names.
 TEST(Cli, SetSelectsTheEventCategoriesAndRefusesAnUnknownOne) {
-  const fs::path out = fs::temp_directory_path() / "smartobj-cli-events";
+  const fs::path out = smartobj::test::temp_path("smartobj-cli-events");
   fs::remove_all(out);
   const Result r = smartobj("run scenarios/office.yaml --duration 3 --set run.outputs.events=radio --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -99,7 +99,7 @@ using smartobj::test::slurp;
 // A mission that fuses camera fixes and floor-compass headings into SLAM (the office does) logs them in
 // replay.csv, so its map replays exactly too.
 TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
-  const fs::path dir = fs::temp_directory_path() / "smartobj-cli-replay-fused";
+  const fs::path dir = smartobj::test::temp_path("smartobj-cli-replay-fused");
   fs::remove_all(dir);
   ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 3 --duration 130 --set mission.label_from_map=true --out " +
                      (dir / "run").string()).exit_code,
@@ -135,7 +135,7 @@ TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
 // holds the exclusion, and the replay still reproduces the map. The seed is one whose mission shows a failed
 // search: the event depends on the order the mission visits the motes and on where SLAM then puts them.
 TEST(Cli, AFailedSearchExcludesThePlaceAndTheReplayStillReproducesTheMap) {
-  const fs::path dir = fs::temp_directory_path() / "smartobj-cli-replay-excluded";
+  const fs::path dir = smartobj::test::temp_path("smartobj-cli-replay-excluded");
   fs::remove_all(dir);
   // Explored by dead reckoning, as when this seed was found to show a failed search.
   ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 5 --duration 195 --set route.localisation=dead_reckoning --out " +
@@ -163,8 +163,8 @@ TEST(Cli, AFailedSearchExcludesThePlaceAndTheReplayStillReproducesTheMap) {
 }
 
 TEST(Cli, ReplayOfAnExportedRunReproducesItsMoteEstimatesExactly) {
-  const fs::path run = fs::temp_directory_path() / "smartobj-cli-replay-run";
-  const fs::path replay = fs::temp_directory_path() / "smartobj-cli-replay-out";
+  const fs::path run = smartobj::test::temp_path("smartobj-cli-replay-run");
+  const fs::path replay = smartobj::test::temp_path("smartobj-cli-replay-out");
   fs::remove_all(run);
   fs::remove_all(replay);
   ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 5 --duration 40 --out " + run.string()).exit_code, 0);
@@ -178,18 +178,19 @@ TEST(Cli, ReplayOfAnExportedRunReproducesItsMoteEstimatesExactly) {
 }
 
 TEST(Cli, ReplayRejectsAMalformedLogWithItsLine) {
-  const fs::path log = fs::temp_directory_path() / "smartobj-bad-replay.csv";
+  const smartobj::test::ScratchDir scratch;
+  const fs::path log = scratch.path() / "bad-replay.csv", out = scratch.path() / "out";
   std::ofstream(log) << "smartobj-replay,1\nodom,100,0.1\n";
-  const Result r = smartobj("replay " + log.string() + " --out " + (fs::temp_directory_path() / "smartobj-bad-replay-out").string());
+  const Result r = smartobj("replay " + log.string() + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find(":2:"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "smartobj-bad-replay-out"));
+  EXPECT_FALSE(fs::exists(out));
 }
 
 // A misspelled setting in a log's meta rows must not replay as if it said nothing.
 TEST(Cli, ReplayRejectsAMisspelledMetaKeyNamingItsLineAndTheNearestKey) {
-  const fs::path log = fs::temp_directory_path() / "smartobj-misspelled-replay.csv";
-  const fs::path out = fs::temp_directory_path() / "smartobj-misspelled-replay-out";
+  const smartobj::test::ScratchDir scratch;
+  const fs::path log = scratch.path() / "misspelled-replay.csv", out = scratch.path() / "out";
   std::ofstream(log) << "smartobj-replay,2\nmeta,source,test\nmeta,sigma_dB,5\nodom,100,0.1,0\n";
   const Result r = smartobj("replay " + log.string() + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
@@ -201,8 +202,8 @@ TEST(Cli, ReplayRejectsAMisspelledMetaKeyNamingItsLineAndTheNearestKey) {
 // A log that gives no environment box: the replay infers one from the data, says so, and records it; a
 // mote it has not mapped has no coordinates in motes.csv; the trajectory is scored against the truth.
 TEST(Cli, ReplayWithoutBoundsInfersThemWarnsAndScoresTheTrajectory) {
-  const fs::path log = fs::temp_directory_path() / "smartobj-unbounded-replay.csv";
-  const fs::path out = fs::temp_directory_path() / "smartobj-unbounded-replay-out";
+  const fs::path log = smartobj::test::temp_path("smartobj-unbounded-replay.csv");
+  const fs::path out = smartobj::test::temp_path("smartobj-unbounded-replay-out");
   fs::remove_all(out);
   {
     std::ofstream f(log);
@@ -233,8 +234,8 @@ TEST(Cli, ReplayWithoutBoundsInfersThemWarnsAndScoresTheTrajectory) {
 }
 
 TEST(Cli, RenderWritesAFrameAndBlurNeedsMoreSubframes) {
-  const fs::path sharp = fs::temp_directory_path() / "smartobj-render-sharp.png";
-  const fs::path blurred = fs::temp_directory_path() / "smartobj-render-blur.png";
+  const fs::path sharp = smartobj::test::temp_path("smartobj-render-sharp.png");
+  const fs::path blurred = smartobj::test::temp_path("smartobj-render-blur.png");
   const Result a = smartobj("render scenarios/office.yaml --pose 1.0,1.5,0.9 --out " + sharp.string());
   ASSERT_EQ(a.exit_code, 0) << a.output;
   EXPECT_NE(a.output.find("640x480"), std::string::npos) << a.output;
@@ -254,7 +255,7 @@ TEST(Cli, RenderWritesAFrameAndBlurNeedsMoreSubframes) {
 namespace {
 
 TEST(Cli, CloudBuildsMoteBlocksFromRenderedReferenceViews) {
-  const fs::path out = fs::temp_directory_path() / "smartobj-cloud-mug.csv";
+  const fs::path out = smartobj::test::temp_path("smartobj-cloud-mug.csv");
   fs::remove(out);
   const Result r = smartobj("cloud scenarios/office.yaml --object mug --distances 1 --step-deg 90 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -275,8 +276,8 @@ TEST(Cli, CloudBuildsMoteBlocksFromRenderedReferenceViews) {
 namespace {
 
 TEST(Cli, RunTakesAGlobOfScenariosAndWritesOneDirectoryEach) {
-  const fs::path dir = fs::temp_directory_path() / "smartobj-cli-batch-in";
-  const fs::path out = fs::temp_directory_path() / "smartobj-cli-batch-out";
+  const fs::path dir = smartobj::test::temp_path("smartobj-cli-batch-in");
+  const fs::path out = smartobj::test::temp_path("smartobj-cli-batch-out");
   fs::remove_all(dir);
   fs::remove_all(out);
   fs::create_directories(dir);
@@ -311,7 +312,7 @@ std::string stdout_of(const std::string& args) {
 const std::string kSmall = "run scenarios/mission_small.yaml --duration 1 ";
 
 TEST(Cli, RunSetsScenarioKeysByTheirDottedPathsAndTheResolvedScenarioHoldsThem) {
-  const fs::path out = fs::temp_directory_path() / "smartobj-cli-set";
+  const fs::path out = smartobj::test::temp_path("smartobj-cli-set");
   fs::remove_all(out);
   const std::string yaml = slurp("scenarios/mission_small.yaml");
   ASSERT_NE(yaml.find("\nslam:\n  sigma_db: 8\n"), std::string::npos) << "the test sets a value the file holds";
@@ -325,7 +326,7 @@ TEST(Cli, RunSetsScenarioKeysByTheirDottedPathsAndTheResolvedScenarioHoldsThem) 
 }
 
 TEST(Cli, RunSetRejectsAnUnknownKeyByNameAndAMalformedArgumentAsUsage) {
-  const fs::path out = fs::temp_directory_path() / "smartobj-cli-set-bad";
+  const fs::path out = smartobj::test::temp_path("smartobj-cli-set-bad");
   fs::remove_all(out);
   Result r = smartobj(kSmall + "--set slam.sigma_bd=5 --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
@@ -351,7 +352,7 @@ TEST(Cli, RunSetRejectsAnUnknownKeyByNameAndAMalformedArgumentAsUsage) {
 }
 
 TEST(Cli, RunQuietPrintsNothingVerboseSaysWhatStartsAndTheDefaultIsOneLine) {
-  const fs::path out = fs::temp_directory_path() / "smartobj-cli-quiet";
+  const fs::path out = smartobj::test::temp_path("smartobj-cli-quiet");
   fs::remove_all(out);
   const std::string args = kSmall + "--out " + out.string();
   const Result quiet = smartobj(args + " --quiet");
@@ -394,7 +395,7 @@ TEST(Cli, VersionNamesTheCommitAndTheResolvedScenarioRecordsTheSameProgram) {
   if (fs::exists(".git")) {
     EXPECT_NE(v.output.find(" (git "), std::string::npos) << v.output;
   }
-  const fs::path out = fs::temp_directory_path() / "smartobj-cli-version";
+  const fs::path out = smartobj::test::temp_path("smartobj-cli-version");
   fs::remove_all(out);
   ASSERT_EQ(smartobj("run scenarios/mission_small.yaml --duration 1 --quiet --out " + out.string()).exit_code, 0);
   const std::string program = v.output.substr(0, v.output.size() - 1);

@@ -9,6 +9,7 @@
 
 #include "tests/support/run_smartobj.hpp"
 #include "tests/support/slurp.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace {
 
@@ -18,9 +19,8 @@ using smartobj::test::Result;
 using smartobj::test::smartobj;
 
 TEST(GenerateCli, WritesAFileThatValidatesAndTheSameFlagsWriteTheSameBytes) {
-  const fs::path dir = fs::temp_directory_path() / "smartobj-generate-cli";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const smartobj::test::ScratchDir scratch;
+  const fs::path& dir = scratch.path();
   const std::string a = (dir / "a.yaml").string(), b = (dir / "b.yaml").string();
   const Result first = smartobj("generate --seed 9 --size 12x8 --rooms 3 --objects 5 --dummies 4 --lighting dim --out " + a);
   ASSERT_EQ(first.exit_code, 0) << first.output;
@@ -38,7 +38,7 @@ TEST(GenerateCli, WritesAFileThatValidatesAndTheSameFlagsWriteTheSameBytes) {
 }
 
 TEST(GenerateCli, BadFlagsAreUsageErrorsThatWriteNothing) {
-  const fs::path out = fs::temp_directory_path() / "smartobj-generate-bad.yaml";
+  const fs::path out = smartobj::test::temp_path("smartobj-generate-bad.yaml");
   fs::remove(out);
   const std::string to = " --out " + out.string();
   for (const char* flags : {"--seed 1 --rooms 0", "--seed 1 --objects 61", "--seed 1 --size 14", "--seed 1 --size 3x9",

@@ -25,6 +25,7 @@
 
 #include "tests/support/run_smartobj.hpp"
 #include "tests/support/scenario_files.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace {
 
@@ -41,7 +42,7 @@ class ScenarioFamilyRuns : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ScenarioFamilyRuns, RunsShortToCompletionAndWritesItsOutputs) {
   const std::string path = GetParam();
-  const fs::path out = fs::temp_directory_path() / ("smartobj-family-" + fs::path(path).stem().string());
+  const fs::path out = smartobj::test::temp_path("smartobj-family-" + fs::path(path).stem().string());
   fs::remove_all(out);
   const Result run = smartobj("run " + path + " --quiet --duration " + std::to_string(kShortDurationS) + " --out " +
                               out.string() +

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sim/scenario/load_scenario.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::sim::cosim {
 namespace {
@@ -23,7 +24,7 @@ fs::path run_office(std::uint64_t seed, const std::string& tag) {
   const scenario::Scenario s = scenario::load_scenario("scenarios/office.yaml");
   CoSimulation cosim(s, {seed, 30.0, "smartobj test"});
   const output::RunRecord record = cosim.run();
-  const fs::path out = fs::temp_directory_path() / ("smartobj-cosim-test-" + tag);
+  const fs::path out = smartobj::test::temp_path("smartobj-cosim-test-" + tag);
   output::write_run(record, out.string());
   return out;
 }

@@ -8,6 +8,7 @@
 #include "sim/cosim/co_simulation.hpp"
 #include "sim/scenario/load_scenario.hpp"
 #include "tests/support/slurp.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::sim::cosim {
 namespace {
@@ -20,7 +21,7 @@ fs::path run_office(bool map_video, const std::string& tag) {
   s.run.outputs.map_video_period_s = 2.0;
   CoSimulation cosim(s, {5, 5.5, "smartobj test"});
   const output::RunRecord record = cosim.run();
-  const fs::path out = fs::temp_directory_path() / ("smartobj-map-animation-test-" + tag);
+  const fs::path out = smartobj::test::temp_path("smartobj-map-animation-test-" + tag);
   output::write_run(record, out.string());
   return out;
 }

@@ -14,6 +14,7 @@
 #include "sim/cosim/co_simulation.hpp"
 #include "sim/output/run_record.hpp"
 #include "sim/scenario/load_scenario.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::sim::cosim {
 namespace {
@@ -26,7 +27,7 @@ fs::path run_small(const scenario::Scenario& s, const std::string& tag) {
   EXPECT_TRUE(s.run.outputs.events.has(scenario::EventCategory::kMission)) << "these tests read the mission's events";
   CoSimulation cosim(s, {1, std::nullopt, "smartobj test"});
   const output::RunRecord record = cosim.run();
-  const fs::path out = fs::temp_directory_path() / ("smartobj-mission-test-" + tag);
+  const fs::path out = smartobj::test::temp_path("smartobj-mission-test-" + tag);
   output::write_run(record, out.string());
   return out;
 }
@@ -128,7 +129,7 @@ TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
   s.slam.pending_from_grid = false;  // the grid's mode for motes still initialising steers the robot elsewhere
   const auto run = [&](const std::string& tag) {
     CoSimulation cosim(s, {7, 160.0, "smartobj test"});
-    const fs::path out = fs::temp_directory_path() / ("smartobj-mission-test-" + tag);
+    const fs::path out = smartobj::test::temp_path("smartobj-mission-test-" + tag);
     output::write_run(cosim.run(), out.string());
     const std::string events = slurp(out / "events.jsonl");
     fs::remove_all(out);

@@ -12,6 +12,7 @@
 
 #include "sim/cosim/co_simulation.hpp"
 #include "sim/scenario/load_scenario.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::sim::cosim {
 namespace {
@@ -62,7 +63,7 @@ TEST(RangeSensorRun, GaussianRangeMapsTheOfficeAndLearnsTheScale) {
 }
 
 TEST(RangeSensorRun, TableSensorMapsTheOffice) {
-  const std::filesystem::path table = std::filesystem::temp_directory_path() / "smartobj-range-sensor-table.csv";
+  const std::filesystem::path table = smartobj::test::temp_path("smartobj-range-sensor-table.csv");
   std::ofstream(table) << "distance_m,sigma_m\n0,0.1\n20,0.1\n";
   scenario::Scenario s = office_ranging(core::ranging::RangeSensorKind::kTable);
   s.slam.calibration_file = table.string();

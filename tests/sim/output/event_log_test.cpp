@@ -7,6 +7,7 @@
 
 #include "tests/support/gunzip.hpp"
 #include "tests/support/slurp.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::sim::output {
 namespace {
@@ -17,7 +18,7 @@ using scenario::EventCategory;
 using scenario::EventCompression;
 using scenario::EventSelection;
 
-fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("smartobj-event-log-test-" + name); }
+fs::path temp(const std::string& name) { return smartobj::test::temp_path("smartobj-event-log-test-" + name); }
 
 TEST(EventLog, WritesTimeAndTypeFirstThenTheFieldsInOrder) {
   EventLog log(EventSelection::all(), EventCompression::kNone, temp("order"));

@@ -19,6 +19,7 @@
 #include "sim/scenario/load_scenario.hpp"
 #include "tests/support/gunzip.hpp"
 #include "tests/support/slurp.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::sim::output {
 namespace {
@@ -97,7 +98,7 @@ std::string run_log(scenario::Scenario s, std::optional<double> duration_s, Even
   s.run.outputs.events_compression = compression;
   s.run.outputs.map_png = false;
   cosim::CoSimulation cosim(s, {1, duration_s, "smartobj test"});
-  const fs::path out = fs::temp_directory_path() / ("smartobj-events-doc-test-" + tag);
+  const fs::path out = smartobj::test::temp_path("smartobj-events-doc-test-" + tag);
   write_run(cosim.run(), out.string());
   const bool gz = compression == EventCompression::kGzip;
   EXPECT_EQ(fs::exists(out / "events.jsonl"), !gz && !events.empty()) << tag;

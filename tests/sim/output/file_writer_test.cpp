@@ -6,6 +6,7 @@
 
 #include "tests/support/gunzip.hpp"
 #include "tests/support/slurp.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::sim::output {
 namespace {
@@ -29,8 +30,8 @@ void write_in_pieces(const fs::path& path, EventCompression compression, const s
 
 TEST(FileWriter, PlainAndGzipReadBackAsTheBytesWritten) {
   const std::string text = sample_text();
-  const fs::path plain = fs::temp_directory_path() / "smartobj-file-writer-plain";
-  const fs::path gz = fs::temp_directory_path() / "smartobj-file-writer.gz";
+  const fs::path plain = smartobj::test::temp_path("smartobj-file-writer-plain");
+  const fs::path gz = smartobj::test::temp_path("smartobj-file-writer.gz");
   write_in_pieces(plain, EventCompression::kNone, text);
   write_in_pieces(gz, EventCompression::kGzip, text);
   EXPECT_EQ(test::slurp(plain), text);
@@ -44,7 +45,7 @@ TEST(FileWriter, PlainAndGzipReadBackAsTheBytesWritten) {
 }
 
 TEST(FileWriter, AnEmptyGzipFileIsAValidStream) {
-  const fs::path gz = fs::temp_directory_path() / "smartobj-file-writer-empty.gz";
+  const fs::path gz = smartobj::test::temp_path("smartobj-file-writer-empty.gz");
   write_in_pieces(gz, EventCompression::kGzip, "");
   EXPECT_GT(fs::file_size(gz), 0u);
   EXPECT_EQ(test::gunzip(gz), "");

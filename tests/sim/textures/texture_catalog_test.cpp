@@ -1,4 +1,5 @@
 #include "sim/textures/texture_catalog.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -92,14 +93,14 @@ TEST(TextureCatalog, UnknownNameAndMissingFileAreClearErrors) {
   } catch (const TextureError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/label.png"), std::string::npos);
   }
-  const auto junk = std::filesystem::temp_directory_path() / "smartobj_not_an_image.png";
+  const auto junk = smartobj::test::temp_path("smartobj_not_an_image.png");
   std::ofstream(junk) << "not an image";
   EXPECT_THROW(load_texture_image(junk.string()), TextureError);
   std::filesystem::remove(junk);
 }
 
 TEST(TextureCatalog, LoadsUserImage) {
-  const auto path = std::filesystem::temp_directory_path() / "smartobj_user_texture.png";
+  const auto path = smartobj::test::temp_path("smartobj_user_texture.png");
   ASSERT_TRUE(cv::imwrite(path.string(), make_texture("book")));
   EXPECT_TRUE(same_bytes(load_texture_image(path.string()), make_texture("book")));
   std::filesystem::remove(path);
