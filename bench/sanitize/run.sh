@@ -5,7 +5,8 @@
 # inputs, not by the build); the clouds the tests build themselves are still built under the sanitizers.
 #   bench/sanitize/run.sh [ctest options...]      e.g. -R Scenario to run a subset
 # Knobs: BUILD (build/asan), JOBS (2), CACHE_FROM (build/release/descriptor-cache), TARGETS (default: everything;
-# e.g. "smartobj sim_scenario_tests" builds and so runs only those test programs). Writes BUILD/ctest.log and
+# e.g. "smartobj sim_scenario_tests" builds and so runs only those test programs), BENCH (OFF; ON builds the
+# benchmarks too, whose test program bench_slam_tests is then part of the suite). Writes BUILD/ctest.log and
 # prints ctest's summary.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
@@ -15,7 +16,7 @@ cache_from=${CACHE_FROM:-build/release/descriptor-cache}
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-      -DSMARTOBJ_BUILD_BENCH=OFF -DSMARTOBJ_WERROR=OFF >/dev/null
+      -DSMARTOBJ_BUILD_BENCH="${BENCH:-OFF}" -DSMARTOBJ_WERROR=OFF >/dev/null
 read -r -a targets <<< "${TARGETS:-all}"
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 if [[ -d "$cache_from" && ! -d "$build/descriptor-cache" ]]; then cp -r "$cache_from" "$build/descriptor-cache"; fi
