@@ -2,5 +2,5 @@
 # CC2420 RSSI and energy, the shared medium and the nodes implementing core::ports::Radio.
 smartobj_module(sim_radio
   SOURCES radio_config.cpp phy.cpp wall_map.cpp channel.cpp radio_events.cpp radio_node.cpp ranging_radio.cpp medium.cpp
-  PUBLIC_LIBS smartobj::sim_kernel smartobj::core_ports
+  PUBLIC_LIBS smartobj::sim_kernel smartobj::core_ports smartobj::core_ranging
   PRIVATE_LIBS box2d::box2d)

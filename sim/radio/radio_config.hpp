@@ -37,7 +37,8 @@ struct ChannelConfig {
 
 // A ranging radio beside the CC2420 on every node (UWB two-way ranging, time of flight): each received frame
 // also reports the distance measured to its sender, z = (1 + s) d + b + e, floored at min_range_m, with e
-// Gaussian of sigma_m + sigma_per_m d and, with probability outlier_probability, a non-line-of-sight
+// Gaussian of sigma_m + sigma_per_m d (or of the sigma a distance_m,sigma_m table gives at d, a filter's
+// calibration table measured on real radios) and, with probability outlier_probability, a non-line-of-sight
 // over-read uniform in [0, outlier_max_m] on top. The link's s and b are the means `scale` and `bias_m` plus
 // the average of its two ends' own errors, drawn once per node from N(0, scale_sigma^2) and N(0,
 // bias_sigma_m^2) (stream "radio.ranging.device.<address>"); e and the outliers come from "radio.ranging".
@@ -52,6 +53,7 @@ struct RangingConfig {
   double bias_m = 0.0;
   double bias_sigma_m = 0.0;
   double min_range_m = 0.01;
+  std::string sigma_table_file;  // absolute once parsed; empty: sigma_m + sigma_per_m d
 
   // The one list of its keys: the scenario's parser and writer, the schema table and set_field read it.
   static constexpr const char* kDefinedIn = "sim/radio/radio_config.hpp";
@@ -68,6 +70,7 @@ struct RangingConfig {
     v.field(c.bias_m, {"bias_m", "m", Range::between(-100, 100), "mean bias of the ranges"});
     v.field(c.bias_sigma_m, {"bias_sigma_m", "m", Range::between(0, 100), "spread of each node's own bias"});
     v.field(c.min_range_m, {"min_range_m", "m", Range::between(0.001, 100), "a range is floored at this"});
+    v.field(c.sigma_table_file, {"sigma_table_file", "", {}, "distance_m,sigma_m CSV of the noise sigma by true distance, relative to the scenario (replaces sigma_m and sigma_per_m); absent: sigma_m + sigma_per_m d"});
   }
 };
 

@@ -22,7 +22,14 @@ double device_gain_db(const ChannelConfig& config, std::uint64_t master_seed, st
 }
 
 RangingRadio::RangingRadio(const RangingConfig& config, std::uint64_t master_seed)
-    : config_(config), master_seed_(master_seed), rng_(core::common::Rng::stream(master_seed, "radio.ranging")) {}
+    : config_(config), master_seed_(master_seed), rng_(core::common::Rng::stream(master_seed, "radio.ranging")) {
+  if (!config_.sigma_table_file.empty())
+    sigma_table_ = core::ranging::CalibrationTable::from_csv_file(config_.sigma_table_file);
+}
+
+double RangingRadio::noise_sigma_m(double distance_m) const {
+  return sigma_table_ ? sigma_table_->sigma_at(distance_m) : config_.sigma_m + config_.sigma_per_m * distance_m;
+}
 
 void RangingRadio::add_node(std::uint16_t address) { devices_[address] = ranging_device_error(config_, master_seed_, address); }
 
@@ -35,8 +42,7 @@ double RangingRadio::link_bias_m(std::uint16_t a, std::uint16_t b) const {
 }
 
 double RangingRadio::measure(std::uint16_t a, std::uint16_t b, double distance_m) {
-  double z = (1.0 + link_scale(a, b)) * distance_m + link_bias_m(a, b) +
-             rng_.normal(0.0, config_.sigma_m + config_.sigma_per_m * distance_m);
+  double z = (1.0 + link_scale(a, b)) * distance_m + link_bias_m(a, b) + rng_.normal(0.0, noise_sigma_m(distance_m));
   // Drawn only when outliers are configured, so the Gaussian part's numbers do not depend on them.
   if (config_.outlier_probability > 0.0 && rng_.uniform() < config_.outlier_probability)
     z += rng_.uniform(0.0, config_.outlier_max_m);

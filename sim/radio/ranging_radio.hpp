@@ -4,8 +4,10 @@
 // model's numbers.
 #include <cstdint>
 #include <map>
+#include <optional>
 
 #include "core/common/rng.hpp"
+#include "core/ranging/calibration_table.hpp"
 #include "sim/radio/radio_config.hpp"
 
 namespace smartobj::sim::radio {
@@ -31,12 +33,15 @@ class RangingRadio {
   double link_bias_m(std::uint16_t a, std::uint16_t b) const;
   // One measured range between a and b at true distance d.
   double measure(std::uint16_t a, std::uint16_t b, double distance_m);
+  // The noise sigma at true distance d: the table's when the config names one.
+  double noise_sigma_m(double distance_m) const;
 
  private:
   RangingConfig config_;
   std::uint64_t master_seed_;
   core::common::Rng rng_;
   std::map<std::uint16_t, RangingDeviceError> devices_;
+  std::optional<core::ranging::CalibrationTable> sigma_table_;
 };
 
 }  // namespace smartobj::sim::radio

@@ -3,6 +3,7 @@
 #include "sim/radio/radio_config.hpp"
 #include "sim/scenario/field_yaml.hpp"
 #include "sim/scenario/section_parsers.hpp"
+#include "sim/scenario/sigma_table_file.hpp"
 
 namespace smartobj::sim::scenario {
 
@@ -26,6 +27,7 @@ void parse_channel(const YAML::Node& node, const ParseContext& ctx, radio::Chann
 void parse_ranging(const YAML::Node& node, const ParseContext& ctx, radio::RangingConfig& r) {
   MapReader map(node, "radio.ranging", ctx.file);
   read_fields(map, r);
+  resolve_sigma_table_file(map, "sigma_table_file", ctx.base_dir, r.sigma_table_file);
   map.finish();
 }
 

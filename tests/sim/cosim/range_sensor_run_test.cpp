@@ -1,12 +1,11 @@
 // Each range sensor model end to end in the simulator: the office explored by a robot whose radio also
-// ranges (UWB-like: 5 % scale error, 0.1 m noise, 2 % outliers) with its filter of the gaussian_range or the
-// table kind, and by the CC2420 alone with parts spread by 3 dB and A estimated. The motes are mapped, the
+// ranges (UWB-like: 5 % scale error, 2 % outliers; 0.1 m noise, or noise by a measured table) with its filter
+// of the gaussian_range or the table kind, and by the CC2420 alone with parts spread by 3 dB and A estimated. The motes are mapped, the
 // exported log holds what the filter read, and with ranges the calibration the filter estimated holds the
 // truth the radio drew within 3 sigma.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -62,11 +61,15 @@ TEST(RangeSensorRun, GaussianRangeMapsTheOfficeAndLearnsTheScale) {
   EXPECT_NE(log.find("meta,sensor.kind,gaussian_range"), std::string::npos);
 }
 
-TEST(RangeSensorRun, TableSensorMapsTheOffice) {
-  const std::filesystem::path table = smartobj::test::temp_path("smartobj-range-sensor-table.csv");
-  std::ofstream(table) << "distance_m,sigma_m\n0,0.1\n20,0.1\n";
+// The radio's noise grows with distance as a measured table says (not as sigma_m + sigma_per_m d), and the
+// filter is given the same table.
+TEST(RangeSensorRun, TableSensorMapsTheOfficeFromATableRadio) {
+  const smartobj::test::ScratchDir scratch;
+  const std::string table = scratch / "sigma.csv";
+  std::ofstream(table) << "distance_m,sigma_m\n0,0.05\n3,0.08\n8,0.25\n";
   scenario::Scenario s = office_ranging(core::ranging::RangeSensorKind::kTable);
-  s.slam.calibration_file = table.string();
+  s.radio.ranging.sigma_table_file = table;
+  s.slam.calibration_file = table;
   CoSimulation cosim(s, {3, kExploreS, "smartobj test"});
   expect_mapped_and_calibrated(cosim.run(), "range_scale", "range_bias_m");
 }

@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <optional>
 
 #include "sim/radio/medium.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace smartobj::sim::radio {
 namespace {
@@ -49,6 +51,35 @@ TEST(RangingRadio, RangesHaveTheConfiguredScaleBiasNoiseAndOutliers) {
   // Outliers over-read by U(0, 8 m): those beyond 5 sigma are the share of them past 1.5 m.
   const double expected = 0.1 * n * (1.0 - 5.0 * sigma / 8.0);
   EXPECT_NEAR(far, expected, 4.0 * std::sqrt(expected));
+}
+
+// A measured table of sigma by distance replaces sigma_m + sigma_per_m d: the noise follows it, interpolated
+// between rows and held beyond the last.
+TEST(RangingRadio, ASigmaTableSetsTheNoiseAtEachDistance) {
+  const smartobj::test::ScratchDir scratch;
+  const std::string table = scratch / "sigma.csv";
+  std::ofstream(table) << "distance_m,sigma_m\n0,0.05\n4,0.1\n12,0.5\n";
+  RangingConfig c;
+  c.enabled = true;
+  c.sigma_m = 3.0;  // ignored: the table has the say
+  c.sigma_table_file = table;
+  RangingRadio r(c, 5);
+  r.add_node(0);
+  r.add_node(1);
+  EXPECT_DOUBLE_EQ(r.noise_sigma_m(8.0), 0.3);
+  EXPECT_DOUBLE_EQ(r.noise_sigma_m(30.0), 0.5);
+  const int n = 20000;
+  for (const double d : {2.0, 8.0}) {
+    const double sigma = r.noise_sigma_m(d);
+    double sum = 0.0, sum_sq = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double e = r.measure(0, 1, d) - d;
+      sum += e;
+      sum_sq += e * e;
+    }
+    const double mean = sum / n;
+    EXPECT_NEAR(std::sqrt(sum_sq / n - mean * mean), sigma, 0.03 * sigma) << d;
+  }
 }
 
 TEST(RangingRadio, EachNodeDrawsItsOwnErrors) {

@@ -87,6 +87,7 @@ const Expected kCases[] = {
     {"cruise_above_max_wheel_speed.yaml", 7, 3, "route.cruise_speed_mps: 0.800000 exceeds robot.max_wheel_speed_mps"},
     // Files and syntax.
     {"missing_texture_file.yaml", 4, 76, "objects[0].texture_file: file not found: 'no_such_texture.png'"},
+    {"missing_ranging_sigma_table.yaml", 6, 28, "radio.ranging.sigma_table_file: file not found: 'no_such_table.csv'"},
     {"invalid_yaml.yaml", 3, 1, "invalid YAML: end of map flow not found"},
     {"empty.yaml", 1, 1, "scenario: the file is empty"},
     {"two_documents.yaml", 5, 1, "a second YAML document: a scenario file holds one (remove the '---' and what follows)"},
