@@ -11,6 +11,10 @@
 #include <string>
 #include <vector>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <CLI/CLI.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -220,6 +224,44 @@ int run_main(const FrameSource& src, const std::vector<MethodSpec>& specs, const
   return 0;
 }
 
+// Extraction alone (no clouds, no matching): CPU time per frame and features kept, every method on the
+// same frames in turn, each frame described `repeat` times (for a profiler; the mean is reported).
+int run_extract_only(const FrameSource& src, const std::vector<MethodSpec>& specs, const std::vector<double>& blurs,
+                     int frames, int repeat) {
+  std::printf("method,blur_px,extract_ms,features,extract_vs_sift\n");
+  std::vector<std::unique_ptr<FeatureExtractor>> ex;
+  std::size_t sift = specs.size();
+  for (std::size_t m = 0; m < specs.size(); ++m) {
+    ex.push_back(extractor_for(specs[m]));
+    if (specs[m].label == "sift") sift = m;
+  }
+  // One untimed call each first: OpenCV's first call pays its one-off set-up (in the main mode the
+  // clouds are built before any frame is timed).
+  {
+    const TestFrame tf = src.frame(0, blurs.front());
+    for (std::size_t m = 0; m < specs.size(); ++m) ex[m]->extract(tf.frame.image, cv::Mat(), nullptr);
+  }
+  for (double blur : blurs) {
+    std::vector<double> ms(specs.size(), 0.0), features(specs.size(), 0.0);
+    for (int f = 0; f < frames; ++f) {
+      const TestFrame tf = src.frame(f, blur);
+      for (std::size_t m = 0; m < specs.size(); ++m)
+        for (int r = 0; r < repeat; ++r) {
+          const double t0 = cpu_ms();
+          const FeatureSet fs = ex[m]->extract(tf.frame.image, cv::Mat(), specs[m].use_prior ? &tf.prior : nullptr);
+          ms[m] += cpu_ms() - t0;
+          features[m] += static_cast<double>(fs.size());
+        }
+    }
+    const double n = static_cast<double>(frames) * repeat;
+    for (std::size_t m = 0; m < specs.size(); ++m)
+      std::printf("%s,%g,%.1f,%.0f,%.2f\n", specs[m].label.c_str(), blur, ms[m] / n, features[m] / n,
+                  sift < specs.size() ? ms[m] / std::max(1e-9, ms[sift]) : std::nan(""));
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 int run_block_loss(const FrameSource& src, const std::vector<double>& blurs, int frames, const CloudConfig& cp,
                    std::uint64_t seed) {
   std::printf("method,blocks_lost,blur_px,recognition_rate,false_positive_rate,mean_blocks\n");
@@ -323,7 +365,8 @@ int run_merge_stats(const FrameSource& src) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Recognition benchmark: MoBIF vs SIFT, ORB, AKAZE on synthetic frames"};
-  bool quick = false, variants = false, block_loss = false, merge_stats = false;
+  bool quick = false, variants = false, block_loss = false, merge_stats = false, extract_only = false;
+  int repeat = 1;
   int frames = 0;
   std::uint64_t seed = 1;
   std::size_t budget = 0;
@@ -345,6 +388,8 @@ int main(int argc, char** argv) {
   app.add_flag("--variants", variants, "also run MoBIF/SIFT ablations (prior, compensation, geometry, FLANN)");
   app.add_flag("--block-loss", block_loss, "recognition vs fraction of cloud blocks lost");
   app.add_flag("--merge-stats", merge_stats, "descriptor distance statistics behind the merge threshold");
+  app.add_flag("--extract-only", extract_only, "extraction CPU time and features per method only (no clouds, no matching)");
+  app.add_option("--repeat", repeat, "--extract-only: describe each frame this many times")->check(CLI::PositiveNumber);
   app.add_option("--frames", frames, "frames per blur level")->check(CLI::PositiveNumber);
   app.add_option("--blur", blurs, "blur lengths in px");
   app.add_option("--seed", seed, "master seed");
@@ -352,6 +397,13 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   // One thread: timings comparable between methods and independent of the other jobs on the machine.
   cv::setNumThreads(1);
+#ifdef __GLIBC__
+  // Keep freed memory in the heap: with glibc's defaults a SIFT pyramid's 5 MB buffers are mapped and
+  // unmapped anew, and whether a call pays those page faults depends on what ran before it (SIFT alone
+  // on 30 px frames 32 ms, right after MoBIF 61 ms). Timed methods then differ by their own work.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   std::unique_ptr<FrameSource> source;
   try {
     if (source_name == "photos") {
@@ -404,6 +456,7 @@ int main(int argc, char** argv) {
   cp.byte_budget = budget;
   if (blurs.empty()) blurs = quick ? std::vector<double>{0, 15, 30} : std::vector<double>{0, 5, 10, 15, 20, 25, 30};
   if (frames == 0) frames = quick ? 8 : 40;
+  if (extract_only) return run_extract_only(src, method_specs(variants, only), blurs, frames, repeat);
   if (block_loss) return run_block_loss(src, quick ? std::vector<double>{0} : std::vector<double>{0, 15}, frames, cp, seed);
   return run_main(src, method_specs(variants, only), blurs, frames, cp);
 }

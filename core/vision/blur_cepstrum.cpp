@@ -23,12 +23,38 @@ double parabolic(double l, double m, double r) {
   return std::abs(den) > 1e-12 ? std::clamp(0.5 * (l - r) / den, -0.5, 0.5) : 0.0;
 }
 
+// Separable Hann taper: w(y, x) = a(x) a(y) / 4, rounded once to float.
 cv::Mat hann(int n) {
+  std::vector<double> a(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) a[static_cast<std::size_t>(i)] = 1 - std::cos(2 * std::numbers::pi * (i + 0.5) / n);
   cv::Mat w(n, n, CV_32F);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x)
-      w.at<float>(y, x) = static_cast<float>(0.25 * (1 - std::cos(2 * std::numbers::pi * (x + 0.5) / n)) * (1 - std::cos(2 * std::numbers::pi * (y + 0.5) / n)));
+      w.at<float>(y, x) = static_cast<float>(0.25 * a[static_cast<std::size_t>(x)] * a[static_cast<std::size_t>(y)]);
   return w;
+}
+
+// Reflect-101 index (OpenCV's default border): -1 -> 1, n -> n - 2.
+int reflect101(int i, int n) { return i < 0 ? -i : (i >= n ? 2 * n - 2 - i : i); }
+
+// Mean squared central difference (x and y, halved) of the n x n window at (x0, y0); pixels outside
+// the window are read from the image around it, as a filter on a sub-matrix does.
+double window_gradient_energy(const cv::Mat& img32, int x0, int y0, int n) {
+  double sx = 0, sy = 0;
+  for (int y = y0; y < y0 + n; ++y) {
+    const float* up = img32.ptr<float>(reflect101(y - 1, img32.rows));
+    const float* row = img32.ptr<float>(y);
+    const float* down = img32.ptr<float>(reflect101(y + 1, img32.rows));
+    for (int x = x0; x < x0 + n; ++x) {
+      // Sobel with ksize 1 is twice the central difference: the factor 0.25 below undoes it.
+      const float gx = row[reflect101(x + 1, img32.cols)] - row[reflect101(x - 1, img32.cols)];
+      const float gy = down[x] - up[x];
+      sx += static_cast<double>(gx * gx);
+      sy += static_cast<double>(gy * gy);
+    }
+  }
+  const double area = static_cast<double>(n) * n;
+  return 0.25 * (sx / area + sy / area);
 }
 
 }  // namespace
@@ -39,24 +65,27 @@ cv::Mat mean_power_spectrum(const cv::Mat& img32, const CepstrumConfig& c, int& 
   windows = 0;
   if (img32.cols < n || img32.rows < n) return {};
   const cv::Mat w = hann(n);
-  cv::Mat sum = cv::Mat::zeros(n, n, CV_32F), tile, spec, planes[2], p;
+  // Buffers reused by every window: one DFT per window and no allocation inside the loop.
+  cv::Mat sum = cv::Mat::zeros(n, n, CV_32F), tile(n, n, CV_32F), spec(n, n, CV_32FC2);
   // Windows centred in the image: the margins left over are split evenly.
   const int x0 = ((img32.cols - n) % c.stride_px) / 2, y0 = ((img32.rows - n) % c.stride_px) / 2;
   for (int y = y0; y + n <= img32.rows; y += c.stride_px)
     for (int x = x0; x + n <= img32.cols; x += c.stride_px) {
+      if (window_gradient_energy(img32, x, y, n) < c.min_texture) continue;
       const cv::Mat roi = img32(cv::Rect(x, y, n, n));
-      cv::Mat gx, gy;
-      cv::Sobel(roi, gx, CV_32F, 1, 0, 1);
-      cv::Sobel(roi, gy, CV_32F, 0, 1, 1);
-      // Sobel with ksize 1 is the central difference times 2.
-      const double energy = 0.25 * (cv::mean(gx.mul(gx))[0] + cv::mean(gy.mul(gy))[0]);
-      if (energy < c.min_texture) continue;
-      tile = roi - cv::mean(roi)[0];
-      tile = tile.mul(w);
+      const float mean = static_cast<float>(cv::mean(roi)[0]);
+      for (int r = 0; r < n; ++r) {
+        const float* in = roi.ptr<float>(r);
+        const float* taper = w.ptr<float>(r);
+        float* out = tile.ptr<float>(r);
+        for (int k = 0; k < n; ++k) out[k] = (in[k] - mean) * taper[k];
+      }
       cv::dft(tile, spec, cv::DFT_COMPLEX_OUTPUT);
-      cv::split(spec, planes);
-      p = planes[0].mul(planes[0]) + planes[1].mul(planes[1]);
-      sum += p;
+      for (int r = 0; r < n; ++r) {
+        const cv::Vec2f* f = spec.ptr<cv::Vec2f>(r);
+        float* acc = sum.ptr<float>(r);
+        for (int k = 0; k < n; ++k) acc[k] += f[k][0] * f[k][0] + f[k][1] * f[k][1];
+      }
       ++windows;
     }
   if (windows == 0) return {};

@@ -32,11 +32,29 @@ struct StructureTensor {
   }
 };
 
+// Mean products of the 3 x 3 Sobel derivatives (reflect-101 border), in one pass without gradient
+// images: on integer grey levels every term is exact, so this equals the filtered-image means.
 StructureTensor structure_tensor(const cv::Mat& img32) {
-  cv::Mat gx, gy;
-  cv::Sobel(img32, gx, CV_32F, 1, 0, 3);
-  cv::Sobel(img32, gy, CV_32F, 0, 1, 3);
-  return {cv::mean(gx.mul(gx))[0], cv::mean(gx.mul(gy))[0], cv::mean(gy.mul(gy))[0]};
+  const int rows = img32.rows, cols = img32.cols;
+  auto reflect = [](int i, int n) { return i < 0 ? -i : (i >= n ? 2 * n - 2 - i : i); };
+  double xx = 0, xy = 0, yy = 0;
+  for (int y = 0; y < rows; ++y) {
+    const float* a = img32.ptr<float>(reflect(y - 1, rows));
+    const float* b = img32.ptr<float>(y);
+    const float* c = img32.ptr<float>(reflect(y + 1, rows));
+    auto add = [&](int x, int l, int r) {
+      const float gx = (a[r] - a[l]) + 2 * (b[r] - b[l]) + (c[r] - c[l]);
+      const float gy = (c[l] + 2 * c[x] + c[r]) - (a[l] + 2 * a[x] + a[r]);
+      xx += static_cast<double>(gx * gx);
+      xy += static_cast<double>(gx * gy);
+      yy += static_cast<double>(gy * gy);
+    };
+    add(0, reflect(-1, cols), reflect(1, cols));
+    for (int x = 1; x + 1 < cols; ++x) add(x, x - 1, x + 1);
+    if (cols > 1) add(cols - 1, reflect(cols - 2, cols), reflect(cols, cols));
+  }
+  const double n = static_cast<double>(rows) * cols;
+  return {xx / n, xy / n, yy / n};
 }
 
 // A score above its threshold as a confidence in [0, 1): 0 at the threshold, 0.5 at twice it.

@@ -104,6 +104,11 @@ cv::Mat MobifExtractor::compensated(const cv::Mat& gray, const PsfMap& psf, doub
   if (dom.length_px >= params_.quarter_res_blur_px) scale = 0.25;
   if (scale < 1.0) cv::resize(img, img, cv::Size(), scale, scale, cv::INTER_AREA);
   if (params_.compensation == BlurCompensation::kNone) return img;
+  // Most frames are sharp: nothing to compensate, so no weight maps (0 + img * 1 would be img).
+  const bool any = std::any_of(psf.clusters.begin(), psf.clusters.end(), [&](const LinearPsf& c) {
+    return c.length_px >= params_.min_compensated_blur_px;
+  });
+  if (!any) return img;
 
   // Weight of each cluster per pixel: its tile indicator, bilinearly upsampled so tile seams are soft.
   cv::Mat out = cv::Mat::zeros(img.size(), CV_32F);

@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/rng.hpp"
+#include "core/vision/blur_cepstrum.hpp"
 #include "core/vision/blur_psf.hpp"
 #include "core/vision/mobif.hpp"
 #include "synthetic_images.hpp"
@@ -148,6 +149,76 @@ TEST(BlurPsf, AxialFusionNeitherShrinksNorTurnsAgreeingEstimates) {
   // No image reading: the prior alone; no prior: the image alone.
   EXPECT_DOUBLE_EQ(fuse_axial(LinearPsf{}, odo, 0.5).length_px, 25.0);
   EXPECT_DOUBLE_EQ(fuse_axial(weak, LinearPsf{}, 0.5).length_px, 5.5);
+}
+
+// The Welch spectrum without per-window images must equal the plain one: each window's flatness test
+// from Sobel images of the window (pixels beyond it read from the image around it), its tapered DFT.
+TEST(BlurCepstrum, MeanPowerSpectrumEqualsTheWindowByWindowDefinition) {
+  cv::Mat scene = background(10, {480, 352});
+  paste(scene, poster(11), homography(0.8, 20.0, {200, 180}, 320));
+  cv::Mat gray = gray_of(scene), img32;
+  gray(cv::Rect(0, 0, 200, 160)).setTo(128);  // flat windows, skipped
+  gray.convertTo(img32, CV_32F);
+  for (const int stride : {64, 32}) {
+    CepstrumConfig c;
+    c.stride_px = stride;
+    int windows = 0;
+    const cv::Mat fast = mean_power_spectrum(img32, c, windows);
+    const int n = c.window_px;
+    cv::Mat w(n, n, CV_32F);
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        w.at<float>(y, x) = static_cast<float>(0.25 * (1 - std::cos(2 * kPi * (x + 0.5) / n)) * (1 - std::cos(2 * kPi * (y + 0.5) / n)));
+    cv::Mat sum = cv::Mat::zeros(n, n, CV_32F);
+    int expected = 0, skipped = 0;
+    const int x0 = ((img32.cols - n) % stride) / 2, y0 = ((img32.rows - n) % stride) / 2;
+    for (int y = y0; y + n <= img32.rows; y += stride)
+      for (int x = x0; x + n <= img32.cols; x += stride) {
+        const cv::Mat roi = img32(cv::Rect(x, y, n, n));
+        cv::Mat gx, gy, spec, planes[2];
+        cv::Sobel(roi, gx, CV_32F, 1, 0, 1);
+        cv::Sobel(roi, gy, CV_32F, 0, 1, 1);
+        if (0.25 * (cv::mean(gx.mul(gx))[0] + cv::mean(gy.mul(gy))[0]) < c.min_texture) {
+          ++skipped;
+          continue;
+        }
+        cv::Mat tile = roi - cv::mean(roi)[0];
+        tile = tile.mul(w);
+        cv::dft(tile, spec, cv::DFT_COMPLEX_OUTPUT);
+        cv::split(spec, planes);
+        sum += planes[0].mul(planes[0]) + planes[1].mul(planes[1]);
+        ++expected;
+      }
+    ASSERT_GT(skipped, 0);
+    ASSERT_EQ(windows, expected);
+    EXPECT_EQ(cv::norm(fast, sum / expected, cv::NORM_INF), 0.0) << "stride " << stride;
+  }
+}
+
+// A frame whose blur is below min_compensated_blur_px is only normalised; a longer one is deconvolved.
+TEST(MobifCompensation, ASharpFrameIsOnlyNormalised) {
+  cv::Mat scene = background(12);
+  paste(scene, poster(13), homography(1.0, 0.0, {320, 240}, 320));
+  const cv::Mat gray = gray_of(scene);
+  const MobifExtractor mobif;
+  PsfMap psf = estimate_psf_map(gray, mobif.params().psf);
+  double unit = 0;
+  const cv::Mat normalised = mobif.compensated(gray, PsfMap{}, unit);
+  for (const double length : {0.0, 6.0, 15.0}) {
+    for (auto& c : psf.clusters) c = LinearPsf{0.3, length, 1.0, PsfShape::kLinear};
+    for (auto& p : psf.patches) p.cluster = 0;
+    double scale = 0;
+    const cv::Mat out = mobif.compensated(gray, psf, scale);
+    if (length < mobif.params().min_compensated_blur_px) {
+      EXPECT_EQ(scale, 1.0);
+      EXPECT_EQ(cv::norm(out, normalised, cv::NORM_INF), 0.0) << length << " px";
+    } else {
+      EXPECT_EQ(scale, 0.5);  // above half_res_blur_px
+      cv::Mat half;
+      cv::resize(normalised, half, out.size(), 0, 0, cv::INTER_AREA);
+      EXPECT_GT(cv::norm(out, half, cv::NORM_INF), 1.0) << length << " px";
+    }
+  }
 }
 
 }  // namespace
