@@ -2,7 +2,8 @@
 // Writes CSV to stdout (one row per method and blur level):
 //   method,blur_px,recognition_rate,false_positive_rate,correct_matches,extract_ms,match_ms
 // --block-loss writes recognition against the fraction of cloud blocks lost instead, --merge-stats
-// the descriptor-distance statistics that set the cloud merge threshold. See README.md.
+// the descriptor-distance statistics that set the cloud merge threshold, --extract-only the extraction
+// CPU time per method alone. See README.md.
 #include <cmath>
 #include <ctime>
 #include <cstdio>
