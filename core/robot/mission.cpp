@@ -87,7 +87,13 @@ Mission::Mission(MissionConfig config, ports::Drive& drive, ports::Odometry& odo
       extractor_(frame_extractor(config_.method, config_.frame_max_features)),
       recovery_(StallRecoveryConfig{.wheel_base_m = config_.explore.route.wheel_base_m}) {
   assert(config_.max_learned_detour_m >= 0);
-  if (config_.floor_plan) planner_.emplace(*config_.floor_plan, config_.planner);
+  if (config_.floor_plan) {
+    planner_.emplace(*config_.floor_plan, config_.planner);
+    // The exploration goes round what it bumps into, as the legs do (learn_obstacle).
+    explorer_.driver().plan_round_clutter(
+        *config_.floor_plan, config_.planner,
+        {.ahead_m = config_.learned_obstacle_ahead_m, .size_m = config_.learned_obstacle_size_m});
+  }
   queue_ = TargetQueue(config_.retry_moved_m);
   // A looping route never ends by itself: its timeout is all there is.
   const Pose2D start = config_.explore.start;

@@ -9,6 +9,7 @@
 #include "core/ports/odometry.hpp"
 #include "core/ports/timer.hpp"
 #include "core/robot/dead_reckoning.hpp"
+#include "core/robot/learned_clutter.hpp"
 #include "core/robot/stall_recovery.hpp"
 #include "core/robot/waypoint_follower.hpp"
 
@@ -27,12 +28,24 @@ class RouteDriver {
   // Steer by this pose instead of dead reckoning. Dead reckoning goes on, and stalls are still detected
   // from it.
   void steer_by(std::function<common::Pose2D()> pose) { steer_pose_ = std::move(pose); }
+  // Learn stalls into this floor plan and plan ways round them (the planner's clearance: the robot's body).
+  void plan_round_clutter(const FloorPlan& plan, GridPlannerConfig planner, LearnedClutterConfig config = {}) {
+    clutter_.emplace(plan, planner, config);
+  }
+  const std::optional<LearnedClutter>& clutter() const { return clutter_; }
+  // Ways round learned clutter taken so far.
+  int detours() const { return detours_; }
   const DeadReckoning& odometry_estimate() const { return dead_reckoning_; }
   const WaypointFollower& follower() const { return follower_; }
   const StallRecovery& stall_recovery() const { return stall_recovery_; }
 
  private:
   void tick();
+  // The wheel speeds towards the detour's next point, or the route's; a new route target after clutter was
+  // learned gets a way round when the straight line to it is not free.
+  WheelSpeeds steer(const common::Pose2D& pose);
+  // Starts a detour to the follower's target when the straight way is blocked and a way round exists.
+  bool go_round(const common::Pose2D& pose);
   common::Pose2D steering_pose() const { return steer_pose_ ? steer_pose_() : dead_reckoning_.pose(); }
 
   ports::Drive& drive_;
@@ -41,6 +54,10 @@ class RouteDriver {
   WaypointFollower follower_;
   StallRecovery stall_recovery_;
   int stalls_on_target_ = 0;  // stalls since the follower's target last changed
+  std::optional<LearnedClutter> clutter_;
+  std::optional<WaypointFollower> detour_;  // the way round to the follower's target, without the target itself
+  bool replan_pending_ = false;             // a stall or a skip: look for a way round once the escape is over
+  int detours_ = 0;
   common::Time period_;
   ports::TimerHandle tick_timer_;
   std::function<common::Pose2D()> steer_pose_;

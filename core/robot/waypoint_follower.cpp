@@ -35,6 +35,16 @@ void WaypointFollower::skip() {
   advance();
 }
 
+bool WaypointFollower::sharp_turn_at_goal(const common::Pose2D& pose) const {
+  const auto& wps = config_.waypoints;
+  const std::size_t next = index_ + 1 < wps.size() ? index_ + 1 : (config_.loop ? 0 : index_);
+  if (next == index_) return false;
+  const common::Point2D goal = wps[index_], after = wps[next];
+  const double in = std::atan2(goal.y - pose.y, goal.x - pose.x);
+  const double out = std::atan2(after.y - goal.y, after.x - goal.x);
+  return std::abs(common::wrap_angle(out - in)) > config_.turn_in_place_rad;
+}
+
 WheelSpeeds WaypointFollower::update(const common::Pose2D& pose) {
   if (finished_) return {};
   const auto& wps = config_.waypoints;
@@ -53,7 +63,16 @@ WheelSpeeds WaypointFollower::update(const common::Pose2D& pose) {
   if (std::abs(error) > config_.turn_in_place_rad) return command(0.0, omega);
   double v = config_.cruise_speed_mps * std::cos(error);
   const bool last = !config_.loop && index_ + 1 == wps.size();
-  if (last) v *= std::min(1.0, distance / config_.slow_down_radius_m + 0.2);
+  if (config_.slow_down_radius_m > 0) {
+    if (last) {
+      v *= std::min(1.0, distance / config_.slow_down_radius_m + 0.2);
+    } else if (sharp_turn_at_goal(pose)) {
+      // A turn the robot makes on the spot: arriving at cruise speed, the wheels' acceleration limit swings the
+      // body on through the turn, towards the corner the path turns round (a door frame, a desk's end).
+      const double beyond = std::max(0.0, distance - config_.goal_tolerance_m);
+      v *= std::clamp(beyond / config_.slow_down_radius_m, kMinTurnApproach, 1.0);
+    }
+  }
   return command(v, omega);
 }
 

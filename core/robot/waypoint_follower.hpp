@@ -23,7 +23,8 @@ struct WaypointFollowerConfig {
   double max_wheel_speed_mps = 0.75;
   double heading_gain = 2.0;         // rad/s of turn rate per rad of heading error
   double turn_in_place_rad = 0.8;    // above this heading error, rotate without advancing
-  double slow_down_radius_m = 0.5;   // approach speed ramps down inside this distance (last waypoint only)
+  // Approach speed ramps down inside this distance of the last waypoint and of one the robot turns at on the spot.
+  double slow_down_radius_m = 0.5;   // 0: none
   int max_stalls_per_waypoint = 3;   // a waypoint stalled on this often is given up (RouteDriver)
 
   static constexpr const char* kDefinedIn = "core/robot/waypoint_follower.hpp";
@@ -36,7 +37,7 @@ struct WaypointFollowerConfig {
     v.field(c.goal_tolerance_m, {"goal_tolerance_m", "m", Range::between(0.01, 5), "a waypoint counts as reached within this"});
     v.field(c.heading_gain, {"heading_gain", "1/s", Range::between(0.01, 100), "turn rate per radian of heading error"});
     v.field(c.turn_in_place_rad, {"turn_in_place", "rad", Range::between(0.01, 3.1416), "above this heading error the robot turns without advancing"});
-    v.field(c.slow_down_radius_m, {"slow_down_radius_m", "m", Range::between(0, 10), "the approach to the last waypoint slows down inside this"});
+    v.field(c.slow_down_radius_m, {"slow_down_radius_m", "m", Range::between(0, 10), "the approach to the last waypoint, and to one the route turns at on the spot, slows down inside this; 0: none"});
     v.field(c.max_stalls_per_waypoint, {"max_stalls_per_waypoint", "", Range::between(1, 1000), "stalls on the way to one waypoint before it is skipped (clutter the route was not drawn around)"});
   }
 };
@@ -58,7 +59,11 @@ class WaypointFollower {
   const WaypointFollowerConfig& config() const { return config_; }
 
  private:
+  // Whether the route turns at the current waypoint by more than turn_in_place_rad (so the robot stops to turn).
+  bool sharp_turn_at_goal(const common::Pose2D& pose) const;
   WheelSpeeds command(double v, double omega) const;
+  // Slowest approach to such a turn, as a fraction of cruise speed (so the waypoint is still reached).
+  static constexpr double kMinTurnApproach = 0.25;
   // On to the next waypoint; false when the route has ended.
   bool advance();
 

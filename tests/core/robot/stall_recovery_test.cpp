@@ -146,5 +146,38 @@ TEST(RouteDriver, SkipsAWaypointItKeepsStallingOnAndDrivesOn) {
   EXPECT_NEAR(base.pose().x, 7.5, 0.2);
 }
 
+// A box on the floor (not in the floor plan) across the straight way between two waypoints, in an open room.
+bool on_floor_box(const Pose2D& p) { return body_overlaps(p, {2.8, 1.7, 3.2, 2.3}); }
+
+TEST(RouteDriver, GoesRoundClutterItStalledOnWithAFloorPlan) {
+  FloorPlan room;
+  room.min = {0, 0};
+  room.max = {6, 4};
+  for (const bool with_plan : {false, true}) {
+    FakeTimer timer;
+    FakeBase::Config c;
+    c.start = {1.0, 2.0, 0};
+    c.blocked = on_floor_box;
+    FakeBase base(timer, c);
+    RouteDriver driver(base, timer, route({{2.0, 2.0}, {5.0, 2.0}}), base.pose(), Time::ms(50));
+    if (with_plan) driver.plan_round_clutter(room, {.clearance_m = 0.32});
+    base.set_handler([&](const ports::OdometryIncrement& inc) { driver.on_odometry(inc); });
+    driver.start();
+    while (!driver.follower().finished() && timer.now() < Time::s(120)) timer.advance(Time::ms(50));
+    ASSERT_TRUE(driver.follower().finished()) << (with_plan ? "with" : "without") << " the plan";
+    if (with_plan) {
+      // One stall, then round the box to the waypoint beyond it.
+      EXPECT_EQ(driver.stall_recovery().recoveries(), 1);
+      EXPECT_EQ(driver.follower().skipped(), 0u);
+      EXPECT_GE(driver.detours(), 1);
+      EXPECT_NEAR(base.pose().x, 5.0, 0.2);
+    } else {
+      // Straight at it until the waypoint is given up.
+      EXPECT_EQ(driver.stall_recovery().recoveries(), driver.follower().config().max_stalls_per_waypoint);
+      EXPECT_EQ(driver.follower().skipped(), 1u);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace smartobj::core::robot

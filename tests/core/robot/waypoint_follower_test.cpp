@@ -36,6 +36,21 @@ TEST(WaypointFollower, VisitsEveryWaypointInOrderAndStops) {
   EXPECT_LT(min_distance_to_second, config.goal_tolerance_m + 1e-9);
 }
 
+TEST(WaypointFollower, SlowsDownBeforeATurnItMakesOnTheSpot) {
+  WaypointFollowerConfig turn;
+  turn.waypoints = {{2, 0}, {2, 2}, {4, 2}};
+  WaypointFollowerConfig straight = turn;
+  straight.waypoints = {{2, 0}, {4, 0}, {4, 2}};
+  const common::Pose2D near{1.6, 0, 0};  // 0.4 m before the first waypoint, heading at it
+  const auto speed = [](WheelSpeeds w) { return (w.left_mps + w.right_mps) / 2; };
+  const double turning = speed(WaypointFollower(turn).update(near));
+  EXPECT_NEAR(speed(WaypointFollower(straight).update(near)), straight.cruise_speed_mps, 1e-9);
+  EXPECT_LT(turning, 0.6 * turn.cruise_speed_mps);
+  EXPECT_GE(turning, 0.25 * turn.cruise_speed_mps - 1e-9);  // WaypointFollower::kMinTurnApproach
+  // Far from the turn it cruises.
+  EXPECT_NEAR(speed(WaypointFollower(turn).update({0, 0, 0})), turn.cruise_speed_mps, 1e-9);
+}
+
 TEST(WaypointFollower, WheelSpeedsNeverExceedTheLimit) {
   WaypointFollowerConfig config;
   config.waypoints = {{-3, 0.1}};
