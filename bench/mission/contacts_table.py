@@ -5,7 +5,8 @@ For each contact (events.jsonl, category `robot`, on by default) it finds, from 
 truth.tum: the obstacle nearest the robot's true body (a wall, a wall's free end, i.e. a door frame, furniture, or
 an object standing on the floor), the mission's phase (from the mission events before it), what the body was doing
 in the 0.5 s before (driving, turning in place, backing off) and the SLAM pose's error then (slam.tum). Contacts
-within 3 s and 0.3 m of the previous one are one episode (a body grinding on the same spot).
+within 3 s and 0.3 m of the previous one are one episode (a body grinding on the same spot); an episode within 0.3 m
+of an earlier one is a repeat (the robot came back to what it had bumped into).
   python3 bench/mission/contacts_table.py RUNS_DIR
 """
 import bisect
@@ -137,6 +138,9 @@ def motion(truth, t):
         return "turning in place"
     if abs(forward) < 0.02:
         return "pushing (still)"
+    # Faster than the follower's arcs turn (heading_gain x turn_in_place): an on-the-spot turn begun at speed.
+    if turn / 0.5 > 1.6:
+        return "swinging into a turn"
     return "driving"
 
 
@@ -150,7 +154,7 @@ def main():
         scenario = yaml.safe_load((run / "scenario.yaml").read_text())
         obs = obstacles(scenario)
         truth, slam = read_tum(run / "truth.tum"), read_tum(run / "slam.tum")
-        phase, last = "explore", None
+        phase, last, starts = "explore", None, []
         count = 0
         for line in events.read_text().splitlines():
             e = json.loads(line)
@@ -161,10 +165,14 @@ def main():
             t = e["t"]
             true_pose, est = pose_at(truth, t), pose_at(slam, t)
             new_episode = last is None or t - last[0] > 3 or math.hypot(e["x"] - last[1], e["y"] - last[2]) > 0.3
+            # Another episode where an earlier one was: the robot came back to what it had bumped into.
+            repeat = new_episode and any(math.hypot(e["x"] - x, e["y"] - y) < 0.3 for x, y in starts)
+            if new_episode:
+                starts.append((e["x"], e["y"]))
             last = (t, e["x"], e["y"])
             rows.append({
                 "run": str(run.relative_to(root)), "phase": phase, "kind": nearest_kind(obs, true_pose),
-                "doing": motion(truth, t), "episode": new_episode,
+                "doing": motion(truth, t), "episode": new_episode, "repeat": repeat,
                 "pos_err": math.hypot(true_pose[0] - est[0], true_pose[1] - est[1]),
                 "head_err": abs(math.degrees(wrap(true_pose[2] - est[2]))),
             })
@@ -178,6 +186,7 @@ def main():
         c = collections.Counter(r[key] for r in rows)
         e = collections.Counter(r[key] for r in rows if r["episode"])
         print(f"by {key}: " + ", ".join(f"{k} {v} ({e[k]} episodes)" for k, v in c.most_common()))
+    print(f"episodes where an earlier one was (the same obstacle met again): {sum(r['repeat'] for r in rows)}")
     c = collections.Counter((r["phase"], r["kind"]) for r in rows)
     print("phase x obstacle: " + ", ".join(f"{p}/{k} {v}" for (p, k), v in c.most_common()))
     for name, sel in (("all", rows), ("explore", [r for r in rows if r["phase"] == "explore"])):
