@@ -129,33 +129,34 @@ TEST(Cli, ReplayOfAMissionWithCameraFixesReproducesItsMoteEstimatesExactly) {
   fs::remove_all(dir);
 }
 
-// office.yaml, seed 5, explored by dead reckoning: at 107.9 s the mission searches for the mug around (3.51, 4.48),
-// 2.4 m from it, where the packets along the route put its mote, and 4 sweeps do not see it (188.1 s). The
-// mission tells SLAM the mote is not there (the mote, still initialising, stays out of the map), the replay log
-// holds the exclusion, and the replay still reproduces the map. The seed is one whose mission shows a failed
-// search: the event depends on the order the mission visits the motes and on where SLAM then puts them.
+// office.yaml, seed 5, explored by dead reckoning and swept only +-10 degrees round each estimate: the search for the
+// shoe box (mote 6) fails from its 4 viewpoints (275.7 s). The mission tells SLAM the mote is not there (the mote is
+// initialised again), the replay log holds the exclusion, and the replay still reproduces the map. The narrow sweep
+// makes a failed search likely; which mote's fails depends on the order the mission visits them and on where SLAM
+// then puts them.
 TEST(Cli, AFailedSearchExcludesThePlaceAndTheReplayStillReproducesTheMap) {
   const fs::path dir = smartobj::test::temp_path("smartobj-cli-replay-excluded");
   fs::remove_all(dir);
   // Explored by dead reckoning, as when this seed was found to show a failed search.
-  ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 5 --duration 195 --set route.localisation=dead_reckoning --out " +
+  ASSERT_EQ(smartobj("run scenarios/office.yaml --seed 5 --duration 280 --set route.localisation=dead_reckoning "
+                     "--set mission.scan_half_width=0.17 --out " +
                      (dir / "run").string())
                 .exit_code,
             0);
   ASSERT_NE(slurp(dir / "run" / "scenario.yaml").find("\n  not_seen_radius_m: 1\n"), std::string::npos)
       << "the office mission no longer excludes failed searches: give this test a scenario that does";
-  EXPECT_NE(slurp(dir / "run" / "events.jsonl").find("\"type\":\"mission_excluded\",\"mote\":2,"), std::string::npos);
+  EXPECT_NE(slurp(dir / "run" / "events.jsonl").find("\"type\":\"mission_excluded\",\"mote\":6,"), std::string::npos);
   const std::string log = slurp(dir / "run" / "replay.csv");
-  ASSERT_NE(log.find("\nexclusion,"), std::string::npos) << "no exclusion in 195 s: the test proves nothing";
+  ASSERT_NE(log.find("\nexclusion,"), std::string::npos) << "no exclusion in 280 s: the test proves nothing";
   const auto metrics = nlohmann::json::parse(slurp(dir / "run" / "metrics.json"));
-  bool mug_mote_found = false;
+  bool excluded_mote_found = false;
   for (const auto& m : metrics["motes"])
-    if (m["id"] == 2) {
-      mug_mote_found = true;
+    if (m["id"] == 6) {
+      excluded_mote_found = true;
       // Excluded while still initialising it stays out of the map; a mapped mote would be initialised again.
       EXPECT_TRUE(m["est_xy"].is_null() || m["reinitialisations"].get<int>() >= 1) << m.dump();
     }
-  EXPECT_TRUE(mug_mote_found) << "mote 2 is not in metrics.json's motes";
+  EXPECT_TRUE(excluded_mote_found) << "mote 6 is not in metrics.json's motes";
   const Result r = smartobj("replay " + (dir / "run" / "replay.csv").string() + " --out " + (dir / "replay").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(slurp(dir / "run" / "motes.csv"), slurp(dir / "replay" / "motes.csv"));
