@@ -22,10 +22,11 @@ nlohmann::ordered_json xy(core::common::Point2D p) { return nlohmann::ordered_js
 FaultInjector::FaultInjector(const scenario::Scenario& scenario, FaultTargets targets)
     : scenario_(scenario), t_(std::move(targets)) {
   bool interference = false;
+  const std::vector<std::string> streams = scenario::fault_stream_names(scenario_.faults);
   for (std::size_t i = 0; i < scenario_.faults.size(); ++i) {
     const auto& f = scenario_.faults[i];
     State& st = state_.emplace_back();
-    st.rng = t_.streams.stream(scenario::fault_stream_name(i, f));
+    st.rng = t_.streams.stream(streams[i]);
     interference = interference || f.kind == FaultKind::kInterference;
     if (f.kind == FaultKind::kCameraOutage && !t_.camera)
       throw std::invalid_argument("faults[" + std::to_string(i) + "]: a camera outage needs a mission (the camera runs only in one)");
@@ -62,6 +63,7 @@ std::uint16_t FaultInjector::mote_id(const std::string& name) const {
 void FaultInjector::log(std::size_t i, const char* type, nlohmann::ordered_json fields) {
   if (!t_.events.wants(Category::kFault)) return;
   nlohmann::ordered_json f{{"fault", i}, {"kind", scenario::fault_kind_info(scenario_.faults[i].kind).name}};
+  if (!scenario_.faults[i].name.empty()) f["name"] = scenario_.faults[i].name;
   for (auto& [k, v] : fields.items()) f[k] = v;
   t_.events.add(t_.sim.now(), Category::kFault, type, f);
 }
@@ -237,7 +239,9 @@ nlohmann::ordered_json FaultInjector::metrics() const {
     k["ended"] = k["ended"].get<int>() + (s.ended ? 1 : 0);
     began += s.began ? 1 : 0;
     ended += s.ended ? 1 : 0;
-    nlohmann::ordered_json item{{"kind", kind}, {"at_s", f.at_s}};
+    nlohmann::ordered_json item{{"kind", kind}};
+    if (!f.name.empty()) item["name"] = f.name;
+    item["at_s"] = f.at_s;
     item["until_s"] = f.until_s ? nlohmann::ordered_json(*f.until_s) : nlohmann::ordered_json(nullptr);
     item["began"] = s.began;
     item["began_s"] = s.began_s ? nlohmann::ordered_json(*s.began_s) : nlohmann::ordered_json(nullptr);

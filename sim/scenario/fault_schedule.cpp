@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/common/config_text.hpp"
+
 namespace smartobj::sim::scenario {
 
 const std::vector<FaultKindInfo>& fault_kinds() {
@@ -64,8 +66,47 @@ const char* fault_key_doc(FaultKey key) {
   return "?";
 }
 
-std::string fault_stream_name(std::size_t index, const Fault& f) {
-  return "fault." + std::to_string(index) + "." + fault_kind_info(f.kind).name;
+std::string fault_content_key(const Fault& f) {
+  using core::config::exact_number;
+  const FaultKindInfo& info = fault_kind_info(f.kind);
+  const auto point = [&](core::common::Point2D p) { return exact_number(p.x) + "," + exact_number(p.y); };
+  std::string key = std::string(info.name) + ".at_s=" + exact_number(f.at_s);
+  if (f.until_s) key += ".until_s=" + exact_number(*f.until_s);
+  auto keys = info.required;
+  keys.insert(keys.end(), info.optional.begin(), info.optional.end());
+  for (FaultKey k : keys) {
+    std::string value;
+    switch (k) {
+      case FaultKey::kMote: value = f.mote; break;
+      case FaultKey::kObject: value = f.object; break;
+      case FaultKey::kTxPowerDbm: value = exact_number(f.tx_power_dbm); break;
+      case FaultKey::kLossRate: value = exact_number(f.loss_rate); break;
+      case FaultKey::kArea:
+        if (!f.area) continue;
+        value = point(f.area->min) + ":" + point(f.area->max);
+        break;
+      case FaultKey::kTo: value = point({f.to.x, f.to.y}) + "," + exact_number(f.to.theta); break;
+      case FaultKey::kSlip: value = exact_number(f.slip); break;
+      case FaultKey::kCapacityJ: value = exact_number(f.capacity_j); break;
+    }
+    key += std::string(".") + fault_key_name(k) + "=" + value;
+  }
+  return key;
+}
+
+std::vector<std::string> fault_stream_names(const std::vector<Fault>& faults) {
+  std::vector<std::string> names;
+  std::map<std::string, int> seen;  // content key -> faults of that content so far
+  for (const Fault& f : faults) {
+    if (!f.name.empty()) {
+      names.push_back("fault.named." + f.name);
+      continue;
+    }
+    const std::string key = fault_content_key(f);
+    const int k = ++seen[key];
+    names.push_back("fault." + key + (k > 1 ? "#" + std::to_string(k) : ""));
+  }
+  return names;
 }
 
 }  // namespace smartobj::sim::scenario

@@ -2,7 +2,7 @@
 // The scenario's `faults:` list: timed events of a real building the robot meets (a mote dying, a burst of
 // interference, a kidnapping, ...). Each kind is declared once in kFaultKinds with the keys it takes and what it
 // means; the parser, the resolved scenario and the schema docs read that table. sim/faults turns the list into
-// kernel events, each fault drawing from its own named random stream (fault_stream_name).
+// kernel events, each fault drawing from its own named random stream (fault_stream_names).
 #include <array>
 #include <cstddef>
 #include <map>
@@ -38,6 +38,7 @@ struct FaultArea {
 
 struct Fault {
   FaultKind kind = FaultKind::kMoteOff;
+  std::string name;                         // optional, unique in the list: names the fault's random stream
   double at_s = 0.0;
   std::optional<double> until_s;            // the fault's end; absent: it lasts to the end of the run
   std::string mote;                         // mote kinds: the smart object whose mote it hits
@@ -71,7 +72,12 @@ const FaultKindInfo& fault_kind_info(FaultKind kind);
 const char* fault_key_name(FaultKey key);
 const char* fault_key_doc(FaultKey key);
 
-// "fault.<index>.<kind>": the fault's own random stream, so adding a fault never changes another model's numbers.
-std::string fault_stream_name(std::size_t index, const Fault& f);
+// The fault's content as text: its kind and every key it takes with its exact value (not its name, its place in
+// the list or where it was written). Two faults with the same content key do the same thing.
+std::string fault_content_key(const Fault& f);
+// Each fault's own random stream, by a key that inserting, removing or reordering other faults does not change:
+// "fault.named.<name>" for a named fault, else "fault.<content key>", with "#<k>" appended for the k-th (k >= 2)
+// fault of identical content (in list order). So adding a fault never changes another fault's numbers.
+std::vector<std::string> fault_stream_names(const std::vector<Fault>& faults);
 
 }  // namespace smartobj::sim::scenario

@@ -64,6 +64,11 @@ Fault parse_fault(const YAML::Node& node, const std::string& what, const std::st
     throw ScenarioError(map.location_of("kind"), message);
   }
   f.kind = info->kind;
+  if (map.has("name")) {
+    f.name = map.required_string("name");
+    if (f.name.empty()) throw ScenarioError(map.location_of("name"), what + ".name: must not be empty (or leave it out)");
+  }
+  map.child("name");  // a key of every kind, for the unknown-key message
   f.at_s = map.required_number("at_s", kTimeRange);
   if (info->has_end) {
     if (map.has("until_s") && map.has("duration_s"))
@@ -83,7 +88,7 @@ Fault parse_fault(const YAML::Node& node, const std::string& what, const std::st
   for (FaultKey k : info->optional)
     if (map.has(fault_key_name(k))) read_key(map, k, f, what, file);
   map.finish();
-  for (const auto& key : {"at_s", "until_s", "duration_s", "mote", "object", "area", "to"})
+  for (const auto& key : {"name", "at_s", "until_s", "duration_s", "mote", "object", "area", "to"})
     if (map.has(key)) f.key_where[key] = map.location_of(key);
   return f;
 }
@@ -92,8 +97,16 @@ Fault parse_fault(const YAML::Node& node, const std::string& what, const std::st
 
 void parse_faults(const YAML::Node& node, const ParseContext& ctx, Scenario& out) {
   expect_sequence(node, "faults", ctx.file);
-  for (std::size_t i = 0; i < node.size(); ++i)
-    out.faults.push_back(parse_fault(node[i], "faults[" + std::to_string(i) + "]", ctx.file));
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    Fault f = parse_fault(node[i], "faults[" + std::to_string(i) + "]", ctx.file);
+    // A name is the key of the fault's random stream: two faults of one name would share it.
+    for (std::size_t j = 0; j < out.faults.size(); ++j)
+      if (!f.name.empty() && out.faults[j].name == f.name)
+        throw ScenarioError(f.where_of("name"), "faults[" + std::to_string(i) + "].name: " +
+                                                    core::common::quoted_value(f.name) + " is already the name of faults[" +
+                                                    std::to_string(j) + "]; fault names must be unique");
+    out.faults.push_back(std::move(f));
+  }
 }
 
 }  // namespace smartobj::sim::scenario

@@ -52,7 +52,10 @@ std::string fault_table() {
     if (k.has_end) keys += (keys.empty() ? "" : ", ") + std::string("`until_s` or `duration_s` (optional)");
     out += "| `" + std::string(k.name) + "` | " + (keys.empty() ? "(none)" : keys) + " | " + k.doc + " |\n";
   }
-  out += "\n| key | accepted |\n|---|---|\n| `at_s` | s, in [0, run.duration_s) |\n"
+  out += "\n| key | accepted |\n|---|---|\n"
+         "| `name` | optional, any kind: a text unique in the list, the key of the fault's random stream (absent: the "
+         "fault's content is; see scenarios/faults/README.md) |\n"
+         "| `at_s` | s, in [0, run.duration_s) |\n"
          "| `until_s` | s, after `at_s`, at most run.duration_s; absent: to the end of the run |\n"
          "| `duration_s` | s, > 0: `until_s` = `at_s` + `duration_s` |\n";
   for (int k = 0; k <= static_cast<int>(FaultKey::kCapacityJ); ++k) {

@@ -292,6 +292,7 @@ void write_faults(YAML::Emitter& out, const std::vector<Fault>& faults) {
     const FaultKindInfo& info = fault_kind_info(f.kind);
     out << YAML::BeginMap;
     out << YAML::Key << "kind" << YAML::Value << info.name;
+    if (!f.name.empty()) kv(out, "name", f.name);
     kv(out, "at_s", f.at_s);
     if (f.until_s) kv(out, "until_s", *f.until_s);
     auto keys = info.required;

@@ -139,6 +139,22 @@ TEST(FaultRuns, AnInterferenceBurstLosesItsRateOfFramesInsideItsAreaAndIsDetermi
   EXPECT_EQ(run(burst, 16, dir, "again").metrics.dump(), o.metrics.dump());
 }
 
+// A fault inserted before another leaves the other's random draws as they were: the burst alone and the burst
+// behind a second one that loses nothing (rate 0, its own stream) lose the same frames.
+TEST(FaultRuns, AFaultInsertedBeforeAnotherLeavesItsDrawsUnchanged) {
+  test::ScratchDir dir;
+  const std::string burst = "  - {kind: interference, at_s: 0, loss_rate: 0.5}\n";
+  const auto losses = [](const Outcome& o) {
+    std::vector<std::string> out;
+    for (const auto& e : o.of_type("radio_loss"))
+      if (e["reason"] == "interference") out.push_back(e.dump());
+    return out;
+  };
+  const auto alone = losses(run(burst, 12, dir, "alone"));
+  ASSERT_GT(alone.size(), 5u);
+  EXPECT_EQ(losses(run("  - {kind: interference, at_s: 0, loss_rate: 0}\n" + burst, 12, dir, "behind")), alone);
+}
+
 TEST(FaultRuns, AKidnappedRobotIsMovedWithoutItsOdometryNoticingAndItsEstimateIsThrownOff) {
   test::ScratchDir dir;
   const Outcome o = run("  - {kind: kidnap, at_s: 8, to: {x: 4.8, y: 1.2, theta_deg: 180}}\n", 14, dir, "kidnap");

@@ -49,13 +49,45 @@ TEST(FaultSchedule, EveryKindLoadsWithTheKeysItTakes) {
   EXPECT_NEAR(s.faults[4].to.theta, 1.5707963267948966, 1e-12);
   EXPECT_EQ(s.faults[7].object, "crate");
   EXPECT_DOUBLE_EQ(s.faults[8].capacity_j, 2.5);
-  EXPECT_EQ(fault_stream_name(2, s.faults[2]), "fault.2.interference");
 
   // The resolved scenario holds the same schedule, and loads back as it.
   const std::string written = write_scenario_yaml(s, {"test", 1});
   const Scenario again = load_scenario_from_string(written, "resolved.yaml");
   ASSERT_EQ(again.faults.size(), s.faults.size());
   EXPECT_EQ(write_scenario_yaml(again, {"test", 1}), written);
+}
+
+// A fault's stream is named by the fault, not by its index: inserting one before it, or moving it, keeps its name;
+// two identical faults get distinct streams by their order among themselves; a name given replaces the content.
+TEST(FaultSchedule, StreamNamesDoNotDependOnAFaultsPlaceInTheList) {
+  const std::string burst = "  - {kind: interference, at_s: 1, duration_s: 4, loss_rate: 0.5}\n";
+  const std::string outage = "  - {kind: tx_power, at_s: 5, mote: lamp, tx_power_dbm: -25}\n";
+  const auto names = [](const std::string& faults) {
+    return fault_stream_names(load_scenario_from_string(room_faults(faults), "test.yaml").faults);
+  };
+  const auto alone = names(burst);
+  ASSERT_EQ(alone.size(), 1u);
+  EXPECT_EQ(alone[0], "fault.interference.at_s=1.until_s=5.loss_rate=0.5");
+  EXPECT_EQ(names(outage + burst).at(1), alone[0]);
+  EXPECT_EQ(names(burst + outage).at(0), alone[0]);
+  const auto twice = names(burst + outage + burst);
+  EXPECT_EQ(twice[0], alone[0]);
+  EXPECT_EQ(twice[2], alone[0] + "#2");
+  EXPECT_NE(names("  - {kind: interference, at_s: 1, duration_s: 4, loss_rate: 0.25}\n")[0], alone[0]);
+  EXPECT_EQ(names("  - {kind: interference, name: microwave, at_s: 1, loss_rate: 0.5}\n")[0], "fault.named.microwave");
+}
+
+TEST(FaultSchedule, ANameIsUniqueAndNotEmptyAndWrittenBack) {
+  EXPECT_EQ(load_error(room_faults("  - {kind: camera_outage, name: a, at_s: 10, until_s: 20}\n"
+                                   "  - {kind: camera_outage, name: a, at_s: 30, until_s: 40}\nmission: {}\n")),
+            "test.yaml:13:36: error: faults[1].name: 'a' is already the name of faults[0]; fault names must be unique");
+  EXPECT_EQ(load_error(room_faults("  - {kind: camera_outage, name: '', at_s: 10}\nmission: {}\n")),
+            "test.yaml:12:36: error: faults[0].name: must not be empty (or leave it out)");
+  const Scenario s = load_scenario_from_string(room_faults("  - {kind: mote_off, name: unplugged, at_s: 10, mote: lamp}\n"),
+                                               "test.yaml");
+  const std::string written = write_scenario_yaml(s, {"test", 1});
+  EXPECT_NE(written.find("name: unplugged"), std::string::npos);
+  EXPECT_EQ(load_scenario_from_string(written, "resolved.yaml").faults.at(0).name, "unplugged");
 }
 
 TEST(FaultSchedule, PowerFaultsOfOneMoteMustNotOverlapAndACameraOutageNeedsAMission) {
