@@ -142,6 +142,12 @@ void Mission::tick() {
   // The path for a stall's retrace, also while exploring, scanning or facing an object.
   recovery_.observe(explorer_.driver().odometry_estimate().pose());
   watch_localisation();
+  if (wandering()) {
+    wander();
+    schedule_compass_frame();
+    tick_timer_ = timer_.call_in(config_.explore.control_period, [this] { tick(); });
+    return;
+  }
   const bool driving = phase_ == MissionPhase::kTravel || phase_ == MissionPhase::kApproach;
   const bool timed_out = now - phase_start_ > (driving ? leg_allowance_ : config_.phase_timeout);
   switch (phase_) {

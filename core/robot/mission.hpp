@@ -164,6 +164,9 @@ class Mission {
   // again acted on (mission_localisation.cpp).
   void watch_localisation();
   void resume_from_found_pose();
+  // Whether the robot wanders this tick (lost, in a phase that drives or looks; lost_wander_speed_mps > 0).
+  bool wandering() const;
+  void wander();
   // A mote estimate pulled back inside the building (biased ranges can push one outside it).
   common::Point2D clamped_to_bounds(const slam::MoteEstimate& est) const;
 
@@ -196,6 +199,9 @@ class Mission {
   std::map<std::uint16_t, GiveUp> given_up_;
   ports::TimerHandle tick_timer_;
   int times_lost_seen_ = 0;        // SLAM's counts as last told
+  std::optional<double> wander_heading_;  // the odometry heading a wander's turn on the spot is turning to
+  bool wander_escaping_ = false;          // a stall's escape under way while wandering
+  double wander_side_ = 1.0;              // the next turn's side
   int relocalisations_seen_ = 0;
   common::Time next_compass_frame_;
 };

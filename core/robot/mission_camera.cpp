@@ -90,6 +90,7 @@ bool Mission::new_scan_heading(double heading) {
 
 void Mission::on_frame(const ports::CameraFrame& frame) {
   if (config_.floor_compass) read_compass(frame);
+  if (wandering()) return;  // an object sighted from a wrong pose would be placed wrong
   if (target_ && phase_ == MissionPhase::kScan && frame.exposure_start >= phase_start_) ++target_->scan_frames;
   if (!target_ || !target_->recogniser) return;
   if (phase_ != MissionPhase::kScan && phase_ != MissionPhase::kRefine) return;

@@ -55,6 +55,13 @@ struct MissionConfig {
   // at cruise speed.
   common::Time explore_timeout = common::Time::s(400);
   common::Time phase_timeout = common::Time::s(90);  // travel, transfer, scan and approach each
+  // While SLAM has the robot lost (travelling, scanning or approaching), the robot wanders instead of going on
+  // with a leg planned from the wrong pose: straight at lost_wander_speed_mps, and after each stall's escape a
+  // turn on the spot of lost_wander_turn_rad (alternating sides). Why: the pose search learns only from packets
+  // heard from new places (a robot pressed against a wall by its old leg hears none), and a scan or a leg that
+  // fails while lost says nothing of the target. 0: go on with the leg as before.
+  double lost_wander_speed_mps = 0.3;
+  double lost_wander_turn_rad = 2.0;
   common::Time sleep = common::Time::s(15);  // SLEEP to the other motes in Discovery Mode
   double search_radius_m = 1.5;     // scan from this far from the mote's radio estimate
   double standoff_m = 1.5;          // look at the recognised object from this far
@@ -141,6 +148,8 @@ struct MissionConfig {
     v.field(c.fuse_camera, {"fuse_camera", "", {}, "with localisation slam: refined camera fixes go into the SLAM map"});
     v.field(c.label_from_map, {"label_from_map", "", {}, "with fuse_camera: a label is its mote's map estimate at the end, not the camera's fix at the robot's pose"});
     v.field(c.explore_timeout, {"explore_timeout_s", "s", Range::between(1, 1e6), "exploration ends after this, or (a route that does not loop) after twice the route at cruise speed if longer"});
+    v.field(c.lost_wander_speed_mps, {"lost_wander_speed_mps", "m/s", Range::between(0, 5), "while the robot is lost it wanders straight at this speed (0: it goes on with its leg)"});
+    v.field(c.lost_wander_turn_rad, {"lost_wander_turn", "rad", Range::between(0.1, 3.1416), "and turns this much on the spot after each stall"});
     v.field(c.phase_timeout, {"phase_timeout_s", "s", Range::between(1, 1e5), "travel, transfer, scan and approach each give up after this (a leg: or twice its path at cruise speed)"});
     v.field(c.sleep, {"sleep_s", "s", Range::between(0, 3600), "SLEEP sent to the other motes in Discovery Mode (covers the transfer)"});
     v.field(c.search_radius_m, {"search_radius_m", "m", Range::between(0.5, 10), "scan from this far from the mote's radio estimate"});

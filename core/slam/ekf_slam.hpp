@@ -112,6 +112,9 @@ class EkfSlam {
   // A direct measurement of the robot's heading (a compass): innovation z - theta (wrapped by the caller),
   // variance R. Same gating and covariance update as a range; H touches the heading only, so v = P e_theta.
   UpdateOutcome update_heading(double innovation, double variance, double gate_nis);
+  // Adds `variance` to the heading's (its cross-covariances kept: P stays positive semi-definite): the heading
+  // is found less certain than the filter had it (RangeOnlySlam::observe_heading says when).
+  void inflate_heading_variance(double variance) { P_(2, 2) += variance; }
 
   bool has_mote(std::uint16_t id) const { return index_.count(id) != 0; }
   std::size_t mote_count() const { return index_.size(); }

@@ -412,7 +412,15 @@ bool RangeOnlySlam::observe_fix(const CameraFix& fix) {
   if (!std::isfinite(fix.range_m) || !std::isfinite(fix.bearing_rad) || fix.range_m < kMinLinearisableDistanceM ||
       !(fix.sigma_range_m > 0.0) || !(fix.sigma_bearing_rad > 0.0))
     return false;
-  if (relocaliser_) return false;  // a fix from a pose that is wrong would place the mote wrong
+  if (relocaliser_) {
+    // A fix from a pose that is wrong would place the mote wrong; of a placed mote, it weighs the pose search.
+    if (const std::optional<PlacedMote> mote = placed(id)) {
+      relocaliser_->observe_pose(id, [&](const common::Pose2D& at) { return fix_log_likelihood(fix, *mote, at); },
+                                 *relocalisation_rng_);
+      relocalise_if_found(fix.time);
+    }
+    return false;
+  }
   const common::Pose2D p = ekf_.pose();
   if (!ekf_.has_mote(id)) {
     // Join as robot + offset (EkfSlam::add_mote). The offset's direction depends on the heading, which
@@ -457,11 +465,30 @@ bool RangeOnlySlam::observe_heading(const HeadingFix& fix) {
   if (!std::isfinite(fix.heading_rad) || !(fix.sigma_rad > 0.0) || !std::isfinite(fix.sigma_rad)) return false;
   if (relocaliser_) {
     relocaliser_->observe_heading(fix.heading_rad, fix.sigma_rad, *relocalisation_rng_);
-    relocalise_if_found();
+    relocalise_if_found(fix.time);
     return false;
   }
   const double innovation = common::wrap_angle(fix.heading_rad - ekf_.pose().theta);
-  return ekf_.update_heading(innovation, fix.sigma_rad * fix.sigma_rad, config_.gate_nis).applied;
+  const double variance = fix.sigma_rad * fix.sigma_rad;
+  if (ekf_.update_heading(innovation, variance, config_.gate_nis).applied) {
+    refused_headings_.clear();
+    return true;
+  }
+  // Refused fixes that agree with each other and not with the estimate (RelocalisationConfig::heading_reset_*).
+  const RelocalisationConfig& r = config_.relocalisation;
+  if (r.heading_reset_fixes == 0 || std::abs(innovation) < r.heading_reset_min_rad) {
+    refused_headings_.clear();
+    return false;
+  }
+  refused_headings_.push_back(innovation);
+  if (refused_headings_.size() > static_cast<std::size_t>(r.heading_reset_fixes)) refused_headings_.pop_front();
+  if (refused_headings_.size() < static_cast<std::size_t>(r.heading_reset_fixes)) return false;
+  const auto [lo, hi] = std::minmax_element(refused_headings_.begin(), refused_headings_.end());
+  if (*hi - *lo > r.heading_reset_agreement_rad || (*lo < 0.0) != (*hi < 0.0)) return false;
+  refused_headings_.clear();
+  ekf_.inflate_heading_variance(innovation * innovation);
+  ++heading_resets_;
+  return ekf_.update_heading(innovation, variance, 0.0).applied;
 }
 
 std::optional<MoteEstimate> RangeOnlySlam::mote(std::uint16_t id) const {

@@ -9,6 +9,7 @@
 // A mote is unknown until its first packet; it then lives in its initialiser (particle filter, or the
 // trilateration baseline) and joins the EKF when that has converged. A mote never heard never exists.
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -142,7 +143,8 @@ struct RangeOnlySlamConfig {
   // The robot's own pose watched against the map (pose_consistency_monitor.hpp) and found again from it when
   // wrong (robot_relocaliser.hpp). While lost, the EKF only predicts: packets of mapped motes weigh the pose
   // search, those of motes still initialising are held and given to their initialisers, moved by the
-  // correction, once the pose is found; heading and camera fixes are not used (RangeOnlySlam::observe says why).
+  // correction, once the pose is found; heading fixes and camera fixes of placed motes' objects weigh the search
+  // instead of the EKF (a fix against a wrong pose would place its mote wrong).
   // Watched where the innovation monitor is (join() lists where), as it reads the same innovations.
   RelocalisationConfig relocalisation;
 
@@ -248,6 +250,8 @@ class RangeOnlySlam {
   bool robot_lost() const { return relocaliser_.has_value(); }
   int times_lost() const { return times_lost_; }
   int relocalisations() const { return relocalisations_; }
+  // Times the heading was widened to take refused compass fixes (RelocalisationConfig::heading_reset_fixes).
+  int heading_resets() const { return heading_resets_; }
   const EkfSlam& ekf() const { return ekf_; }
   const RangeOnlySlamConfig& config() const { return config_; }
 
@@ -311,7 +315,9 @@ class RangeOnlySlam {
   double packet_log_likelihood(double z, const Decorrelation& d, const Eigen::Vector2d& at, const Eigen::Vector2d& mote,
                                const Eigen::Matrix2d& mote_cov) const;
   // When the pose search has found the robot: the EKF's pose reset to it, the held packets given on.
-  void relocalise_if_found();
+  void relocalise_if_found(common::Time time);
+  // The log-likelihood of a camera fix of a placed mote's object were the robot at `at`.
+  double fix_log_likelihood(const CameraFix& fix, const PlacedMote& mote, const common::Pose2D& at) const;
   // `z`: the packet's dBm (rssi) or range in metres (range kinds).
   RingMeasurement ring_measurement(double z, const Decorrelation& d) const;
   double range_sigma(double distance_m) const;
@@ -344,6 +350,9 @@ class RangeOnlySlam {
   std::vector<HeldPacket> held_;  // packets of motes still initialising, heard while lost
   int times_lost_ = 0;
   int relocalisations_ = 0;
+  int heading_resets_ = 0;
+  std::deque<double> refused_headings_;  // innovations of the heading fixes the gate refused in a row
+  common::Time rearm_at_ = common::Time::zero();  // the detector judges packets from then on (rearm_s)
 };
 
 }  // namespace smartobj::core::slam

@@ -20,7 +20,7 @@ constexpr double kFoundHeadingVarFloor = 0.03 * 0.03;
 
 bool RangeOnlySlam::robot_declared_lost(std::uint16_t id, double innovation, double r, double hph,
                                         double nominal_variance, common::Time time) {
-  if (!config_.relocalisation.enabled) return false;
+  if (!config_.relocalisation.enabled || time < rearm_at_) return false;
   pose_monitor_.add(time, id, innovation, r, hph, nominal_variance);
   if (!pose_monitor_.robot_lost(time)) return false;
   ++times_lost_;
@@ -69,6 +69,23 @@ bool RangeOnlySlam::watch_pending(std::uint16_t id, double z, const Decorrelatio
   return robot_declared_lost(id, z - expected, nominal * d.inflation, hph, nominal, time);
 }
 
+double RangeOnlySlam::fix_log_likelihood(const CameraFix& fix, const PlacedMote& mote, const common::Pose2D& at) const {
+  const Eigen::Vector2d delta = mote.mean - Eigen::Vector2d(at.x, at.y);
+  const double dist = std::max(delta.norm(), kMinLinearisableDistanceM);
+  const Eigen::Vector2d u = delta / dist, n(-u.y(), u.x());
+  // The mote's own uncertainty along the line of sight widens the range, across it the bearing.
+  const double var_range = fix.sigma_range_m * fix.sigma_range_m + u.dot(mote.cov * u);
+  const double var_bearing = fix.sigma_bearing_rad * fix.sigma_bearing_rad + n.dot(mote.cov * n) / (dist * dist);
+  const double e_range = fix.range_m - dist;
+  const double e_bearing = common::wrap_angle(fix.bearing_rad - (std::atan2(delta.y(), delta.x()) - at.theta));
+  const double gauss = std::exp(-0.5 * (e_range * e_range / var_range + e_bearing * e_bearing / var_bearing)) /
+                       (2.0 * std::numbers::pi * std::sqrt(var_range * var_bearing));
+  // A fix of the wrong object (a look-alike) is an outlier spread over the building and every bearing.
+  const double eps = config_.relocalisation.outlier_probability;
+  const double span = std::hypot(config_.bounds.width(), config_.bounds.height()) * 2.0 * std::numbers::pi;
+  return std::log((1.0 - eps) * gauss + eps / span + 1e-300);
+}
+
 double RangeOnlySlam::packet_log_likelihood(double z, const Decorrelation& d, const Eigen::Vector2d& at,
                                             const Eigen::Vector2d& mote, const Eigen::Matrix2d& mote_cov) const {
   const Eigen::Vector2d delta = mote - at;
@@ -101,10 +118,10 @@ void RangeOnlySlam::observe_while_lost(std::uint16_t id, double z, const Decorre
   if (!mote) return;
   relocaliser_->observe(id, [&](const Eigen::Vector2d& at) { return packet_log_likelihood(z, d, at, mote->mean, mote->cov); },
                         *relocalisation_rng_);
-  relocalise_if_found();
+  relocalise_if_found(time);
 }
 
-void RangeOnlySlam::relocalise_if_found() {
+void RangeOnlySlam::relocalise_if_found(common::Time time) {
   if (!relocaliser_->found()) return;
   const RelocalisedPose found = relocaliser_->estimate();
   Eigen::Matrix3d cov = found.cov;
@@ -117,6 +134,7 @@ void RangeOnlySlam::relocalise_if_found() {
   ekf_.reset_pose(found.pose, cov);
   relocaliser_.reset();
   ++relocalisations_;
+  rearm_at_ = time + common::Time::from_seconds(config_.relocalisation.rearm_s);
   // Every window of innovations was taken against the wrong pose.
   for (auto& [id, book] : book_) {
     if (book.monitor) book.monitor->clear();

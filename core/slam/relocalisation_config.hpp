@@ -50,6 +50,24 @@ struct RelocalisationConfig {
   double found_heading_sigma_rad = 0.35;
   double found_heading_share = 0.5;  // of the cloud's weight in the heading's dominant quarter turn
   int min_packets = 20;
+  // ... and all of that on found_updates measurements in a row.
+  int found_updates = 1;
+  // A pose found is not judged by the detector for rearm_s: the EKF, given the found pose with the cloud's
+  // covariance, needs the next packets to pull it onto the map; judged at once, the innovations of that
+  // pull-in would declare it lost again.
+  double rearm_s = 0.0;
+
+  // The heading alone, while the robot is not lost: heading_reset_fixes heading fixes in a row that the EKF's gate
+  // refused, of one sign, each at least heading_reset_min_rad and within heading_reset_agreement_rad of each
+  // other, say that the heading is wrong and not the compass (a turn the odometry over-counted: on a floor where
+  // the wheels slip 20 %, a 110 degree sweep is counted 22 degrees too far). The heading's variance is then
+  // widened by the innovation squared and the fix applied: the estimate comes back to the compass, which the
+  // gate would refuse for ever, before it passes 45 degrees, where the compass (read modulo a quarter turn)
+  // would resolve it a quarter turn wrong. Two fixes and 20 degrees: turning on the spot at 0.5 rad/s with a
+  // fix every 1.25 s, the error of a 20 % slip grows by 8 degrees a fix. 0: off.
+  int heading_reset_fixes = 2;
+  double heading_reset_agreement_rad = 0.35;
+  double heading_reset_min_rad = 0.15;
 
   static constexpr const char* kDefinedIn = "core/slam/relocalisation_config.hpp";
   template <class Self, class V>
@@ -73,6 +91,11 @@ struct RelocalisationConfig {
     v.field(c.found_heading_sigma_rad, {"found_heading_sigma", "rad", Range::between(0.001, 3.1416), "and its heading sigma below this"});
     v.field(c.found_heading_share, {"found_heading_share", "", Range::between(0.25, 1), "and that heading's quarter turn holds at least this share of the cloud"});
     v.field(c.min_packets, {"min_packets", "", Range::between(1, 1e6), "packets of mapped motes the search weighs before it may be found"});
+    v.field(c.found_updates, {"found_updates", "", Range::between(1, 1e6), "measurements in a row after which the cloud must be converged before it is found"});
+    v.field(c.heading_reset_fixes, {"heading_reset_fixes", "", Range::between(0, 1000), "heading fixes in a row refused by the gate, agreeing, before the heading is widened to take them (0: never)"});
+    v.field(c.heading_reset_agreement_rad, {"heading_reset_agreement", "rad", Range::between(0.001, 1), "the spread of their innovations at most this"});
+    v.field(c.heading_reset_min_rad, {"heading_reset_min", "rad", Range::between(0, 0.7854), "and each innovation at least this"});
+    v.field(c.rearm_s, {"rearm_s", "s", Range::between(0, 3600), "after a pose is found, the detector does not judge it for this long"});
   }
 };
 

@@ -40,6 +40,7 @@ void RobotRelocaliser::start(common::Rng& rng) {
   pending_distance_m_ = pending_turn_rad_ = 0.0;
   packets_ = 0;
   motes_heard_.clear();
+  streak_ = 0;
 }
 
 void RobotRelocaliser::predict(const ports::OdometryIncrement& u) {
@@ -66,15 +67,21 @@ void RobotRelocaliser::move_particles(common::Rng& rng) {
 
 void RobotRelocaliser::observe(int mote, const std::function<double(const Eigen::Vector2d&)>& log_likelihood,
                                common::Rng& rng) {
+  observe_pose(mote, [&](const common::Pose2D& p) { return log_likelihood({p.x, p.y}); }, rng);
+}
+
+void RobotRelocaliser::observe_pose(int mote, const std::function<double(const common::Pose2D&)>& log_likelihood,
+                                    common::Rng& rng) {
   if (particles_.empty()) return;
   move_particles(rng);
   for (Particle& p : particles_) {
-    p.log_weight += log_likelihood({p.pose.x, p.pose.y});
+    p.log_weight += log_likelihood(p.pose);
     p.fresh = false;
   }
   ++packets_;
   if (std::find(motes_heard_.begin(), motes_heard_.end(), mote) == motes_heard_.end()) motes_heard_.push_back(mote);
   normalise_and_resample(rng);
+  count_convergence();
 }
 
 void RobotRelocaliser::observe_heading(double heading_rad, double sigma_rad, common::Rng& rng) {
@@ -91,6 +98,7 @@ void RobotRelocaliser::observe_heading(double heading_rad, double sigma_rad, com
     p.fresh = false;
   }
   normalise_and_resample(rng);
+  count_convergence();
 }
 
 void RobotRelocaliser::normalise_and_resample(common::Rng& rng) {
@@ -182,7 +190,7 @@ RelocalisedPose RobotRelocaliser::estimate() const {
   return out;
 }
 
-bool RobotRelocaliser::found() const {
+bool RobotRelocaliser::converged_now() const {
   if (particles_.empty() || packets_ < config_.min_packets || static_cast<int>(motes_heard_.size()) < config_.min_motes)
     return false;
   const RelocalisedPose e = estimate();

@@ -8,6 +8,7 @@
 //   r.predict(increment);                          // every odometry increment while lost
 //   r.observe(log_likelihood_of_a_robot_position, rng);   // every packet of a mapped mote
 //   r.observe_heading(heading, sigma, rng);        // every heading fix
+//   r.observe_pose(mote, log_likelihood_of_a_robot_pose, rng);   // every camera fix of a mapped mote's object
 //   if (r.found()) pose = r.estimate();
 //
 // Why a particle filter and not the EKF's own update: the pose can be anywhere (a kidnapping carries the robot
@@ -44,8 +45,14 @@ class RobotRelocaliser {
   // the mote and the walls). `mote` counts the distinct motes heard.
   void observe(int mote, const std::function<double(const Eigen::Vector2d&)>& log_likelihood, common::Rng& rng);
   void observe_heading(double heading_rad, double sigma_rad, common::Rng& rng);
+  // A measurement of the whole pose (a camera's range and bearing to a mapped mote's object: the bearing fixes
+  // the heading absolutely, which the compass, modulo a quarter turn, cannot).
+  void observe_pose(int mote, const std::function<double(const common::Pose2D&)>& log_likelihood, common::Rng& rng);
 
-  bool found() const;
+  // Converged (converged_now) on each of the last found_updates measurements: one update's cloud can look
+  // sharp by chance (a resampling that kept copies of few particles) or settle on a mirror image the next
+  // packets refute.
+  bool found() const { return streak_ >= config_.found_updates; }
   // The cloud's weighted mean and covariance of the position, and the circular mean and variance of the heading
   // within its dominant quarter turn; its fresh uniform particles left out.
   RelocalisedPose estimate() const;
@@ -62,6 +69,10 @@ class RobotRelocaliser {
   // The odometry since the particles last moved, applied to each with noise before a measurement weighs them.
   void move_particles(common::Rng& rng);
   void normalise_and_resample(common::Rng& rng);
+  // After each measurement: whether the cloud is converged now (sigmas and heading share under the found_*
+  // settings, enough packets from enough motes), counted into streak_.
+  bool converged_now() const;
+  void count_convergence() { streak_ = converged_now() ? streak_ + 1 : 0; }
   Particle uniform_particle(common::Rng& rng) const;
 
   RelocalisationConfig config_;
@@ -72,6 +83,7 @@ class RobotRelocaliser {
   double pending_turn_rad_ = 0.0;
   int packets_ = 0;
   std::vector<int> motes_heard_;
+  int streak_ = 0;  // consecutive measurements after which the cloud was converged
 };
 
 }  // namespace smartobj::core::slam

@@ -2,7 +2,8 @@
 // The scenario's fault schedule (sim/scenario/fault_schedule.hpp) as kernel events: each fault begins at its
 // at_s and, where it has one, ends at its until_s, acting on the world, the radio or the camera (FaultTargets),
 // logged (category `fault`, sim/output/EVENTS.md) and counted (metrics.json's `faults`). A fault that draws
-// (an interference burst's losses, a rebooted mote's firmware) draws from its own stream, fault_stream_name().
+// (an interference burst's losses, a rebooted mote's firmware) draws from its own stream, named by the fault
+// (fault_stream_names()).
 #include <cstddef>
 #include <optional>
 #include <vector>

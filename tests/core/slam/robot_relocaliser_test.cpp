@@ -24,12 +24,16 @@ struct CircleRun {
   double found_after_s = -1.0;
   double final_error_m = 0.0;
   double worst_error_after_found_m = 0.0;
+  double lost_again_after_found_s = -1.0;
 };
 
 // `kidnap_at_s` < 0: no kidnapping. The robot's truth and its odometry share the increments; the kidnapping
 // turns the truth by half a circle about the centre (position and heading), which the odometry never sees.
-CircleRun drive_circle(double kidnap_at_s, double duration_s, std::uint64_t seed) {
+// `again_when_found`: carried off once more at the moment the first pose is found (the rearm test).
+CircleRun drive_circle(double kidnap_at_s, double duration_s, std::uint64_t seed, const RelocalisationConfig& r = {},
+                       bool again_when_found = false) {
   RangeOnlySlamConfig c;
+  c.relocalisation = r;
   c.bounds = EnvironmentBounds(0, 0, 10, 8);
   common::Pose2D truth{5.0, 1.0, 0.0};
   c.initial_pose = truth;
@@ -66,8 +70,11 @@ CircleRun drive_circle(double kidnap_at_s, double duration_s, std::uint64_t seed
     }
     const double error = std::hypot(slam.pose().x - truth.x, slam.pose().y - truth.y);
     if (slam.times_lost() > out.times_lost && out.lost_after_s < 0 && kidnapped) out.lost_after_s = t - kidnap_at_s;
-    if (slam.relocalisations() > out.relocalisations && out.found_after_s < 0 && kidnapped)
+    if (slam.times_lost() > out.times_lost && out.found_after_s >= 0) out.lost_again_after_found_s = t - kidnap_at_s - out.found_after_s;
+    if (slam.relocalisations() > out.relocalisations && out.found_after_s < 0 && kidnapped) {
       out.found_after_s = t - kidnap_at_s;
+      if (again_when_found) truth = {10.0 - truth.x, 8.0 - truth.y, common::wrap_angle(truth.theta + std::numbers::pi)};
+    }
     out.times_lost = slam.times_lost();
     out.relocalisations = slam.relocalisations();
     if (out.found_after_s >= 0 && !slam.robot_lost()) out.worst_error_after_found_m = std::max(out.worst_error_after_found_m, error);
@@ -94,6 +101,92 @@ TEST(RobotRelocaliser, AConsistentRunIsNeverDeclaredLost) {
     EXPECT_EQ(r.times_lost, 0) << "seed " << seed;
     EXPECT_LT(r.final_error_m, 1.0) << "seed " << seed;
   }
+}
+
+// A pose found is not judged again for rearm_s: carried off once more the moment it is found, the robot is not
+// declared lost again within rearm_s (here, not at all: meanwhile the EKF has pulled the map onto the wrong pose,
+// which is why rearm_s is 0 by default); with 0 it is declared lost again within seconds.
+TEST(RobotRelocaliser, AFoundPoseIsNotJudgedAgainForRearmS) {
+  RelocalisationConfig r;
+  r.rearm_s = 40.0;
+  const CircleRun held = drive_circle(60.0, 400.0, 1, r, true);
+  ASSERT_GE(held.found_after_s, 0.0);
+  EXPECT_TRUE(held.lost_again_after_found_s < 0.0 || held.lost_again_after_found_s >= r.rearm_s)
+      << held.lost_again_after_found_s;
+  r.rearm_s = 0.0;
+  const CircleRun at_once = drive_circle(60.0, 400.0, 1, r, true);
+  EXPECT_GE(at_once.lost_again_after_found_s, 0.0);
+  EXPECT_LT(at_once.lost_again_after_found_s, 40.0);
+}
+
+// Four motes at the corners of a square around a robot at its centre look the same turned by a quarter turn, and
+// the compass reads the heading modulo a quarter turn: the search settles on one of four headings by chance
+// (wrong in some of four seeds). Camera fixes of one mote's object (range and bearing) pick the right one in all.
+TEST(RobotRelocaliser, ACameraFixResolvesTheQuarterTurnTheCompassCannot) {
+  const std::vector<Eigen::Vector2d> motes{{1, 1}, {7, 1}, {7, 7}, {1, 7}};
+  const common::Pose2D truth{4.0, 4.0, 0.3};
+  const ranging::PathLossModel path_loss;
+  const auto heading_error = [&](std::uint64_t seed, bool fixes) {
+    RelocalisationConfig cfg;
+    cfg.particles = 1000;
+    RobotRelocaliser r(cfg, EnvironmentBounds(0, 0, 8, 8));
+    common::Rng rng(seed), noise(seed + 100);
+    r.start(rng);
+    for (int k = 0; k < 15; ++k) {
+      for (std::size_t i = 0; i < motes.size(); ++i) {
+        const double z = path_loss.expected_dbm((motes[i] - Eigen::Vector2d(truth.x, truth.y)).norm()) + noise.normal(0, 1);
+        r.observe(static_cast<int>(i), [&](const Eigen::Vector2d& at) {
+          const double e = z - path_loss.expected_dbm((motes[i] - at).norm());
+          return -0.5 * e * e;
+        }, rng);
+      }
+      r.observe_heading(truth.theta + noise.normal(0, 0.02), 0.02, rng);
+    }
+    const Eigen::Vector2d d = motes[0] - Eigen::Vector2d(truth.x, truth.y);
+    const double range = d.norm(), bearing = common::wrap_angle(std::atan2(d.y(), d.x()) - truth.theta);
+    for (int k = 0; fixes && k < 5; ++k)
+      r.observe_pose(0, [&](const common::Pose2D& p) {
+        const Eigen::Vector2d e = motes[0] - Eigen::Vector2d(p.x, p.y);
+        const double er = range - e.norm(), eb = common::wrap_angle(bearing - (std::atan2(e.y(), e.x()) - p.theta));
+        return -0.5 * (er * er / 0.01 + eb * eb / 0.0025);
+      }, rng);
+    EXPECT_TRUE(r.found()) << "seed " << seed;
+    return std::abs(common::wrap_angle(r.estimate().pose.theta - truth.theta));
+  };
+  int wrong_without = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    EXPECT_LT(heading_error(seed, true), 0.35) << "seed " << seed;  // the right quarter turn, within the found sigma
+    wrong_without += heading_error(seed, false) > 1.0 ? 1 : 0;
+  }
+  EXPECT_GE(wrong_without, 1);
+}
+
+// The cloud must hold converged on found_updates measurements in a row: with more, it is found later, on the
+// same draws.
+TEST(RobotRelocaliser, FoundUpdatesDelaysTheVerdictOnTheSameDraws) {
+  const auto packets_when_found = [](int found_updates) {
+    RelocalisationConfig cfg;
+    cfg.found_updates = found_updates;
+    RobotRelocaliser r(cfg, EnvironmentBounds(0, 0, 10, 8));
+    common::Rng rng(9), noise(10);
+    r.start(rng);
+    const std::vector<Eigen::Vector2d> motes{{1, 1}, {9, 1}, {9, 7}, {1, 7}, {5, 4}, {3, 5}};
+    const Eigen::Vector2d truth(6.0, 2.5);
+    ranging::PathLossModel path_loss;
+    for (int k = 0; k < 2000 && !r.found(); ++k) {
+      const std::size_t i = static_cast<std::size_t>(k) % motes.size();
+      const double z = path_loss.expected_dbm((motes[i] - truth).norm()) + noise.normal(0, 2);
+      r.observe(static_cast<int>(i), [&](const Eigen::Vector2d& at) {
+        const double e = z - path_loss.expected_dbm((motes[i] - at).norm());
+        return -0.5 * e * e / 4.0;
+      }, rng);
+      if (k % 6 == 5) r.observe_heading(0.2, 0.02, rng);
+    }
+    return r.found() ? r.packets() : -1;
+  };
+  const int once = packets_when_found(1);
+  ASSERT_GT(once, 0);
+  EXPECT_GE(packets_when_found(10), once + 7);  // 9 more measurements, at most 2 of them heading fixes
 }
 
 TEST(PoseConsistencyMonitor, OneMoteFarOffCannotDeclareTheRobotLostAlone) {

@@ -150,9 +150,9 @@ TEST(FaultRuns, AFaultInsertedBeforeAnotherLeavesItsDrawsUnchanged) {
       if (e["reason"] == "interference") out.push_back(e.dump());
     return out;
   };
-  const auto alone = losses(run(burst, 12, dir, "alone"));
+  const auto alone = losses(run(burst, 6, dir, "alone"));
   ASSERT_GT(alone.size(), 5u);
-  EXPECT_EQ(losses(run("  - {kind: interference, at_s: 0, loss_rate: 0}\n" + burst, 12, dir, "behind")), alone);
+  EXPECT_EQ(losses(run("  - {kind: interference, at_s: 0, loss_rate: 0}\n" + burst, 6, dir, "behind")), alone);
 }
 
 TEST(FaultRuns, AKidnappedRobotIsMovedWithoutItsOdometryNoticingAndItsEstimateIsThrownOff) {

@@ -80,13 +80,13 @@ TEST(FaultSchedule, StreamNamesDoNotDependOnAFaultsPlaceInTheList) {
 TEST(FaultSchedule, ANameIsUniqueAndNotEmptyAndWrittenBack) {
   EXPECT_EQ(load_error(room_faults("  - {kind: camera_outage, name: a, at_s: 10, until_s: 20}\n"
                                    "  - {kind: camera_outage, name: a, at_s: 30, until_s: 40}\nmission: {}\n")),
-            "test.yaml:13:36: error: faults[1].name: 'a' is already the name of faults[0]; fault names must be unique");
+            "test.yaml:13:27: error: faults[1].name: 'a' is already the name of faults[0]; fault names must be unique");
   EXPECT_EQ(load_error(room_faults("  - {kind: camera_outage, name: '', at_s: 10}\nmission: {}\n")),
-            "test.yaml:12:36: error: faults[0].name: must not be empty (or leave it out)");
+            "test.yaml:12:27: error: faults[0].name: must not be empty (or leave it out)");
   const Scenario s = load_scenario_from_string(room_faults("  - {kind: mote_off, name: unplugged, at_s: 10, mote: lamp}\n"),
                                                "test.yaml");
   const std::string written = write_scenario_yaml(s, {"test", 1});
-  EXPECT_NE(written.find("name: unplugged"), std::string::npos);
+  EXPECT_NE(written.find("name: \"unplugged\""), std::string::npos);
   EXPECT_EQ(load_scenario_from_string(written, "resolved.yaml").faults.at(0).name, "unplugged");
 }
 
@@ -114,9 +114,9 @@ TEST(FaultSchedule, BadEntriesAreErrorsThatSayWhereAndWhat) {
             "of: mote_off tx_power interference camera_outage kidnap slippery_floor blocked_passage object_moved battery");
   // A key of another kind is unknown here, and the message lists this kind's keys.
   EXPECT_EQ(load_error(room_faults("  - {kind: mote_off, at_s: 1, mote: lamp, loss_rate: 0.5}\n")),
-            "test.yaml:12:43: error: faults[0]: unknown key 'loss_rate'; expected one of: kind at_s until_s duration_s mote");
+            "test.yaml:12:43: error: faults[0]: unknown key 'loss_rate'; expected one of: kind name at_s until_s duration_s mote");
   EXPECT_EQ(load_error(room_faults("  - {kind: kidnap, at_s: 10, until_s: 20, to: {x: 1, y: 4}}\n")),
-            "test.yaml:12:30: error: faults[0]: unknown key 'until_s'; expected one of: kind at_s to");
+            "test.yaml:12:30: error: faults[0]: unknown key 'until_s'; expected one of: kind name at_s to");
   EXPECT_EQ(load_error(room_faults("  - {kind: mote_off, at_s: 1}\n")),
             "test.yaml:12:5: error: faults[0]: missing required key 'mote'");
   EXPECT_EQ(load_error(room_faults("  - {kind: mote_off, at_s: 1, mote: lamb}\n")),
