@@ -9,6 +9,9 @@ object the fault hit was found, the mission's time against the baseline, and the
   - kidnap, slippery_floor: seconds until the SLAM pose error came back under max(1 m, error at the start + 0.5 m)
     (metrics faults.schedule[*].pose_recovered_after_s; never: the run ended first);
   - blocked_passage: collisions more than the baseline; object_moved, battery: as mote_off.
+For kidnap and slippery_floor also: runs declared lost / found again (metrics slam.robot_lost, relocalisations), and
+*copes*: runs that completed the mission, had the pose back (pose_recovered_after_s, the last return under the
+threshold) within POSE_BACK_S of the fault and found at least the baseline's objects on the same seed less one.
 Usage: faults_table.py OUT
 """
 import csv
@@ -16,6 +19,9 @@ import json
 import os
 import statistics
 import sys
+
+POSE_BACK_S = 120.0
+POSE_FAULTS = ("kidnap", "slippery_floor")
 
 
 def load(run_dir):
@@ -88,14 +94,15 @@ def main(out):
         if s == "office" and code == 0:
             base[seed] = load(os.path.join(out, f"office-seed{seed}"))[0]
     print("| scenario | fault | runs | crashed / hung | missions done | objects found (baseline) | "
-          "its object found | mission time vs baseline | recovery |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "its object found | mission time vs baseline | recovery | copes |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for s in scenarios:
         seeds = sorted(seed for sc, seed in status if sc == s)
         crashed = sum(1 for seed in seeds if status[(s, seed)] not in (0, 124))
         hung = sum(1 for seed in seeds if status[(s, seed)] == 124)
         done, objs, objs_base, own, dt, rec, extra_collisions = 0, [], [], [], [], [], []
         kind, what = "none", ""
+        lost, relocated, copes = 0, 0, 0
         for seed in seeds:
             if status[(s, seed)] != 0:
                 continue
@@ -114,6 +121,12 @@ def main(out):
                     own.append(1 if all(found(m, n) for n in names) else 0)
                 r, what = recovery(m, ev)
                 rec.append(r)
+                if sched[0]["kind"] in POSE_FAULTS:
+                    slam = m.get("slam", {})
+                    lost += 1 if slam.get("robot_lost", 0) > 0 else 0
+                    relocated += 1 if slam.get("relocalisations", 0) > 0 else 0
+                    copes += 1 if (m.get("mission", {}).get("complete") and r is not None and r <= POSE_BACK_S and
+                                   b and found(m) >= found(b) - 1) else 0
                 if what == "collisions" and b:
                     extra_collisions.append(m["collisions"] - b["collisions"])
         n = len(seeds)
@@ -124,10 +137,13 @@ def main(out):
         elif what:
             got = [r for r in rec if r is not None]
             rec_text = f"{what} {fmt(mean(got))} s ({len(got)} of {len(rec)})"
+            if kind in POSE_FAULTS:
+                rec_text += f"; lost {lost}, found {relocated}"
         else:
             rec_text = "-"
         print(f"| {s} | {kind} | {n} | {crashed} / {hung} | {done} / {ok} | {fmt(mean(objs))} ({fmt(mean(objs_base))}) | "
-              f"{own_text} | {('+' if (mean(dt) or 0) >= 0 else '') + fmt(mean(dt))} s | {rec_text} |")
+              f"{own_text} | {('+' if (mean(dt) or 0) >= 0 else '') + fmt(mean(dt))} s | {rec_text} | "
+              f"{f'{copes} / {ok}' if kind in POSE_FAULTS else '-'} |")
 
 
 if __name__ == "__main__":
