@@ -178,8 +178,8 @@ TEST(FaultRuns, AKidnappedRobotIsMovedWithoutItsOdometryNoticingAndItsEstimateIs
 
 TEST(FaultRuns, OnASlipperyFloorTheOdometryCountsMoreThanTheRobotMoves) {
   test::ScratchDir dir;
-  const Outcome base = run("", 15, dir, "base");
-  const Outcome slip = run("  - {kind: slippery_floor, at_s: 0, slip: 0.5, area: {min: [0, 0], max: [6, 5]}}\n", 15, dir, "slip");
+  const Outcome base = run("", 20, dir, "base");
+  const Outcome slip = run("  - {kind: slippery_floor, at_s: 0, slip: 0.5, area: {min: [0, 0], max: [6, 5]}}\n", 20, dir, "slip");
   EXPECT_LT(slip.metrics["distance_m"].get<double>(), base.metrics["distance_m"].get<double>());
   EXPECT_GT(slip.metrics["odometry_final_error_m"].get<double>(), 3 * base.metrics["odometry_final_error_m"].get<double>() + 0.2);
 }
