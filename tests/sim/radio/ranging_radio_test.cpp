@@ -18,6 +18,23 @@ namespace {
 
 using core::common::Point2D;
 
+struct ErrorMoments {
+  double mean = 0.0;
+  double sigma = 0.0;
+};
+
+// The mean and sigma of n ranges from node 0 to node 1 at true distance d, less `truth`.
+ErrorMoments range_errors(RangingRadio& r, double d, double truth, int n) {
+  double sum = 0.0, sum_sq = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double e = r.measure(0, 1, d) - truth;
+    sum += e;
+    sum_sq += e * e;
+  }
+  const double mean = sum / n;
+  return {mean, std::sqrt(sum_sq / n - mean * mean)};
+}
+
 TEST(RangingRadio, RangesHaveTheConfiguredScaleBiasNoiseAndOutliers) {
   RangingConfig c;
   c.enabled = true;
@@ -31,15 +48,9 @@ TEST(RangingRadio, RangesHaveTheConfiguredScaleBiasNoiseAndOutliers) {
     RangingRadio r(c, 7);
     r.add_node(0);
     r.add_node(1);
-    double sum = 0.0, sum_sq = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double e = r.measure(0, 1, d) - truth;
-      sum += e;
-      sum_sq += e * e;
-    }
-    const double mean = sum / n;
-    EXPECT_NEAR(mean, 0.0, 4.0 * sigma / std::sqrt(n));
-    EXPECT_NEAR(std::sqrt(sum_sq / n - mean * mean), sigma, 0.03 * sigma);
+    const ErrorMoments e = range_errors(r, d, truth, n);
+    EXPECT_NEAR(e.mean, 0.0, 4.0 * sigma / std::sqrt(n));
+    EXPECT_NEAR(e.sigma, sigma, 0.03 * sigma);
   }
   c.outlier_probability = 0.1;
   c.outlier_max_m = 8.0;
@@ -71,14 +82,7 @@ TEST(RangingRadio, ASigmaTableSetsTheNoiseAtEachDistance) {
   const int n = 20000;
   for (const double d : {2.0, 8.0}) {
     const double sigma = r.noise_sigma_m(d);
-    double sum = 0.0, sum_sq = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double e = r.measure(0, 1, d) - d;
-      sum += e;
-      sum_sq += e * e;
-    }
-    const double mean = sum / n;
-    EXPECT_NEAR(std::sqrt(sum_sq / n - mean * mean), sigma, 0.03 * sigma) << d;
+    EXPECT_NEAR(range_errors(r, d, d, n).sigma, sigma, 0.03 * sigma) << d;
   }
 }
 
