@@ -1,9 +1,6 @@
 #include "sim/cosim/run_recorder.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <filesystem>
 #include <sstream>
 
@@ -14,19 +11,12 @@ namespace smartobj::sim::cosim {
 
 using Category = scenario::EventCategory;
 
-namespace {
-// Outside the run directory, which does not exist yet: write_run() moves the file in.
-std::filesystem::path staging_file_for_events() {
-  static std::atomic<int> counter{0};
-  return std::filesystem::temp_directory_path() /
-         ("smartobj-events-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-}
-}  // namespace
-
 RunRecorder::RunRecorder(const scenario::Scenario& s, std::string program_version) : scenario_(s) {
   record_.scenario = &s;
   record_.program_version = std::move(program_version);
-  record_.events = output::EventLog(s.run.outputs.events, s.run.outputs.events_compression, staging_file_for_events());
+  // Outside the run directory, which does not exist yet (output::EventLog).
+  record_.events = output::EventLog(s.run.outputs.events, s.run.outputs.events_compression,
+                                    std::filesystem::temp_directory_path());
   for (const auto& o : s.objects)
     if (o.is_smart()) replay_.truth_motes[*o.mote_id] = {o.pose.x, o.pose.y};
 }

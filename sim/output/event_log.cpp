@@ -1,7 +1,6 @@
 #include "sim/output/event_log.hpp"
 
 #include <cassert>
-#include <system_error>
 #include <utility>
 
 namespace smartobj::sim::output {
@@ -12,49 +11,21 @@ constexpr std::size_t kBufferBytes = 1 << 20;
 }  // namespace
 
 EventLog::EventLog(scenario::EventSelection selection, scenario::EventCompression compression,
-                   std::filesystem::path file)
+                   const std::filesystem::path& folder)
     : selection_(selection), compression_(compression) {
   if (selection_.empty()) return;
-  writer_ = std::make_unique<FileWriter>(file, compression);
-  file_ = std::move(file);
+  writer_ = std::make_unique<FileWriter>(folder, "the event log", compression);
   buffer_.reserve(kBufferBytes + 4096);
 }
 
-EventLog::~EventLog() { discard(); }
-
-EventLog::EventLog(EventLog&& other) noexcept
-    : selection_(other.selection_),
-      compression_(other.compression_),
-      writer_(std::move(other.writer_)),
-      file_(std::exchange(other.file_, std::nullopt)),
-      buffer_(std::move(other.buffer_)),
-      count_(other.count_) {}
-
-EventLog& EventLog::operator=(EventLog&& other) noexcept {
-  if (this == &other) return *this;
-  discard();
-  selection_ = other.selection_;
-  compression_ = other.compression_;
-  writer_ = std::move(other.writer_);
-  file_ = std::exchange(other.file_, std::nullopt);
-  buffer_ = std::move(other.buffer_);
-  count_ = other.count_;
-  return *this;
-}
-
-void EventLog::discard() {
-  writer_.reset();
-  if (file_) {
-    std::error_code ec;  // gone already when the run directory took it
-    std::filesystem::remove(*file_, ec);
-  }
-  file_.reset();
-}
+EventLog::~EventLog() = default;
+EventLog::EventLog(EventLog&& other) noexcept = default;
+EventLog& EventLog::operator=(EventLog&& other) noexcept = default;
 
 void EventLog::add(core::common::Time time, scenario::EventCategory category, std::string_view type,
                    const nlohmann::ordered_json& fields) {
   if (!wants(category)) return;
-  assert(writer_ && "add() after finish()");
+  assert(writer_ && !finished_ && "add() after finish()");
   assert(fields.is_object() && !fields.contains("t") && !fields.contains("type"));
   buffer_ += "{\"t\":";
   buffer_ += nlohmann::ordered_json(time.seconds()).dump();
@@ -79,10 +50,15 @@ void EventLog::flush() {
 }
 
 void EventLog::finish() {
-  if (!writer_) return;
+  if (!writer_ || finished_) return;
   flush();
   writer_->close();
-  writer_.reset();
+  finished_ = true;
+}
+
+void EventLog::copy_to(const std::filesystem::path& path) const {
+  assert(writer_ && finished_ && "copy_to() before finish()");
+  writer_->copy_to(path);
 }
 
 std::string EventLog::file_name() const {

@@ -2,12 +2,12 @@
 // The run's event log (JSON Lines, sim/output/EVENTS.md): one object per event, "t" (seconds) and "type" first,
 // then its fields in insertion order. Only the categories the scenario selects are logged, and a caller asks
 // wants() before it builds an event's fields, so an event not logged costs a bit test. The lines go to a file
-// as the run goes, through a buffer (the radio's packets alone are 40+ MB for a mission): the file is a
-// staging file outside the run directory, which takes it in when the run is written (write_run()).
+// as the run goes, through a buffer (the radio's packets alone are 40+ MB for a mission): an unnamed file
+// (file_writer.hpp) outside the run directory, which does not exist yet; write_run() copies it in. A run that
+// is killed leaves nothing of it behind.
 #include <cstddef>
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <string>
 #include <string_view>
 
@@ -22,9 +22,10 @@ namespace smartobj::sim::output {
 class EventLog {
  public:
   EventLog() = default;  // logs nothing and has no file
-  // Logs `selection` into `file` (created now, gzip-compressed if asked); nothing and no file when the
-  // selection is empty. The file is removed with the log unless it was moved away before.
-  EventLog(scenario::EventSelection selection, scenario::EventCompression compression, std::filesystem::path file);
+  // Logs `selection` into an unnamed file in `folder` (made now, gzip-compressed if asked); nothing and no file
+  // when the selection is empty.
+  EventLog(scenario::EventSelection selection, scenario::EventCompression compression,
+           const std::filesystem::path& folder);
   ~EventLog();
   EventLog(EventLog&& other) noexcept;
   EventLog& operator=(EventLog&& other) noexcept;
@@ -37,18 +38,19 @@ class EventLog {
   void finish();
 
   std::size_t size() const { return count_; }  // lines logged
-  // The log's file, if it has one, and the name it takes in a run directory.
-  const std::optional<std::filesystem::path>& file() const { return file_; }
+  // Whether it has a file (a selection was logged), the name the file takes in a run directory, and, after
+  // finish(), its bytes written to `path` (throws naming `path` when it cannot).
+  bool has_file() const { return writer_ != nullptr; }
   std::string file_name() const;
+  void copy_to(const std::filesystem::path& path) const;
 
  private:
   void flush();
-  void discard();
 
   scenario::EventSelection selection_ = scenario::EventSelection::none();
   scenario::EventCompression compression_ = scenario::EventCompression::kNone;
   std::unique_ptr<FileWriter> writer_;
-  std::optional<std::filesystem::path> file_;
+  bool finished_ = false;
   std::string buffer_;
   std::size_t count_ = 0;
 };

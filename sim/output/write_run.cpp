@@ -12,7 +12,7 @@ void write_run(const RunRecord& record, const std::string& out_dir) {
   dir.write_text("scenario.yaml", scenario::write_scenario_yaml(s, {record.program_version, s.run.seed}));
   dir.write_text("truth.tum", core::io::to_tum(record.truth));
   dir.write_text("odometry.tum", core::io::to_tum(record.odometry));
-  if (const auto& events = record.events.file()) dir.move_in(record.events.file_name(), *events);
+  if (record.events.has_file()) record.events.copy_to(dir.file(record.events.file_name()));
   dir.write_text("metrics.json", record.metrics.dump(2) + "\n");
   nlohmann::ordered_json timing;
   timing["setup_wall_time_s"] = record.setup_wall_time_s;

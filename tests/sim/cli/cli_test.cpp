@@ -1,5 +1,7 @@
 // Drives the real smartobj binary: exit codes, messages and the run directory, as a user sees them.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
 
 #include "tests/support/slurp.hpp"
 
@@ -64,6 +66,35 @@ TEST(Cli, RunWritesTheRunDirectoryAndABadScenarioWritesNothing) {
   fs::remove_all(out);
   const Result bad = smartobj("run tests/sim/scenario/malformed/unknown_key_nested.yaml --out " + out.string());
   EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A run killed with -9 mid-way leaves nothing in the temporary folder (its event log is an unnamed file,
+// sim/output/file_writer.hpp, which the kernel frees with the process) and no run directory.
+TEST(Cli, ARunKilledMidWayLeavesNothingInTheTemporaryFolder) {
+  const smartobj::test::ScratchDir tmp;  // the run's TMPDIR
+  const fs::path out = smartobj::test::temp_path("smartobj-cli-killed-run");
+  const std::string cmd = "TMPDIR=" + tmp.path().string() + " " + smartobj::test::smartobj_exe() +
+                          " run tests/regression/scenarios/corridor.yaml -q --set route.loop=true --duration 1000000 --out " + out.string() +
+                          " >/dev/null 2>&1 & echo $!";
+  FILE* shell = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(shell, nullptr);
+  int pid = 0;
+  ASSERT_EQ(std::fscanf(shell, "%d", &pid), 1);
+  ::pclose(shell);
+  // Wait until the run has its event log open (a descriptor into TMPDIR), at most a minute.
+  const fs::path fds = "/proc/" + std::to_string(pid) + "/fd";
+  bool log_open = false;
+  for (int i = 0; i < 1200 && !log_open; ++i) {
+    std::error_code ec;
+    for (fs::directory_iterator it(fds, ec), end; !ec && it != end; it.increment(ec))
+      log_open = log_open || fs::read_symlink(it->path(), ec).string().starts_with(tmp.path().string());
+    if (!log_open) ::usleep(50'000);
+  }
+  ::kill(pid, SIGKILL);
+  for (int i = 0; i < 200 && fs::exists(fds); ++i) ::usleep(50'000);  // gone, or a zombie without descriptors
+  EXPECT_TRUE(log_open) << "the run never opened its event log";
+  EXPECT_TRUE(fs::is_empty(tmp.path()));
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -99,8 +99,10 @@ TEST(CoSimulation, OfficeRunDiscoversEveryMoteAndLogsRangesAndLossesWithReasons)
   CoSimulation cosim(s, {1, 60.0, "smartobj test"});
   const output::RunRecord r = cosim.run();
   EXPECT_EQ(r.metrics.at("discovery").at("motes_discovered").get<int>(), 8);
-  ASSERT_TRUE(r.events.file());
-  const std::string log = smartobj::test::slurp(*r.events.file());
+  ASSERT_TRUE(r.events.has_file());
+  const std::filesystem::path events = smartobj::test::temp_path("smartobj-cosim-events.jsonl");
+  r.events.copy_to(events);
+  const std::string log = smartobj::test::slurp(events);
   std::size_t discovered = 0, ranges = 0, losses_with_reason = 0;
   for (std::size_t at = 0; (at = log.find("\"type\":\"mote_discovered\"", at)) != std::string::npos; ++at) ++discovered;
   for (std::size_t at = 0; (at = log.find("\"type\":\"range_observation\"", at)) != std::string::npos; ++at) ++ranges;

@@ -21,11 +21,14 @@ std::string sample_text() {
   return text;
 }
 
+// Written into an unnamed file in the temporary folder, then copied to `path`.
 void write_in_pieces(const fs::path& path, EventCompression compression, const std::string& text) {
-  FileWriter w(path, compression);
+  FileWriter w(fs::temp_directory_path(), "the test's file", compression);
   for (std::size_t at = 0, piece = 1; at < text.size(); at += piece, piece = piece * 7 % 100003 + 1)
     w.write(std::string_view(text).substr(at, piece));
   w.close();
+  w.copy_to(path);
+  EXPECT_EQ(fs::file_size(path), w.size());
 }
 
 TEST(FileWriter, PlainAndGzipReadBackAsTheBytesWritten) {
@@ -52,13 +55,24 @@ TEST(FileWriter, AnEmptyGzipFileIsAValidStream) {
   fs::remove(gz);
 }
 
-TEST(FileWriter, AFileThatCannotBeCreatedIsNamed) {
-  try {
-    FileWriter w("/nonexistent-folder/events.jsonl", EventCompression::kNone);
-    FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent-folder/events.jsonl"), std::string::npos) << e.what();
-  }
+TEST(FileWriter, AFolderOrCopyThatCannotBeWrittenIsNamed) {
+  const auto error_of = [](auto&& f) {
+    try {
+      f();
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string folder = error_of([] { FileWriter w("/nonexistent-folder", "the log", EventCompression::kNone); });
+  EXPECT_NE(folder.find("the log (an unnamed file in /nonexistent-folder)"), std::string::npos) << folder;
+  FileWriter w(fs::temp_directory_path(), "the log", EventCompression::kNone);
+  w.write("a line\n");
+  const std::string early = error_of([&] { w.copy_to(smartobj::test::temp_path("smartobj-file-writer-early")); });
+  EXPECT_NE(early.find("still being written"), std::string::npos) << early;
+  w.close();
+  const std::string copy = error_of([&] { w.copy_to("/nonexistent-folder/events.jsonl"); });
+  EXPECT_NE(copy.find("cannot write /nonexistent-folder/events.jsonl"), std::string::npos) << copy;
 }
 
 }  // namespace
