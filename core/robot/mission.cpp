@@ -197,7 +197,9 @@ void Mission::tick() {
         if (!go_to_next_viewpoint()) give_up("not visible from any viewpoint", true);
       } else {
         // The scan rate while sweeping (a constant blur), slowing down only on the last few degrees.
-        const double rate = config_.scan_turn_rate_rad_s;
+        double rate = config_.scan_turn_rate_rad_s;
+        if (config_.scan_max_blur_px > 0 && blur_px_per_rad_ > 0)
+          rate = std::min(rate, config_.scan_max_blur_px / blur_px_per_rad_);
         command(0, std::clamp(config_.scan_turn_gain * error, -rate, rate));
       }
       break;

@@ -202,6 +202,39 @@ TEST(Mission, AScanWhoseFramesNeverShowTheObjectGivesUpAfterItsViewpoints) {
   EXPECT_EQ(w.heard->first("complete")->detail, "0 objects labelled; mote 5 given up: not visible from any viewpoint");
 }
 
+// A sweep turns no faster than smears a frame by scan_max_blur_px, by the frames' exposure and focal length: a
+// longer exposure (dim light) gives a slower sweep, a short one leaves the nominal rate.
+TEST(Mission, ASweepTurnsNoFasterThanItsBlurLimitAllowsForTheExposure) {
+  const auto fastest_sweep_rate = [](Time exposure) {
+    MissionConfig config = basic_config();
+    config.viewpoints = 1;
+    config.scan_max_blur_px = 0.5;
+    FakeCamera::Config camera;
+    camera.intrinsics = intrinsics(160, 120);
+    camera.exposure = exposure;
+    World w(config, {ScriptedMote{5, "mug", {4, 3}, poster_blocks(20)}}, blank_scene(), camera);
+    w.start_with_known_motes();
+    w.run();
+    EXPECT_TRUE(w.mission->done()) << w.heard->story();
+    const auto scan = w.heard->first("scan"), not_seen = w.heard->first("not_seen");
+    EXPECT_TRUE(scan && not_seen) << w.heard->story();
+    double fastest = 0;
+    const Time step = Time::ms(100);
+    for (Time t = scan->time + step; not_seen && t <= not_seen->time; t += step)
+      fastest = std::max(fastest, std::abs(common::wrap_angle(w.base->pose_at(t).theta - w.base->pose_at(t - step).theta)) /
+                                      step.seconds());
+    return fastest;
+  };
+  const double fx = intrinsics(160, 120).fx;
+  // 20 ms: 0.5 px / (fx * 0.02 s) = 0.19 rad/s, under the nominal 0.70.
+  EXPECT_LE(fastest_sweep_rate(Time::ms(20)), 0.5 / (fx * 0.020) * 1.05);
+  EXPECT_GT(fastest_sweep_rate(Time::ms(20)), 0.5 / (fx * 0.020) * 0.8);
+  // 2 ms: the limit (1.9 rad/s) is above the nominal rate, which holds.
+  const double nominal = MissionConfig{}.scan_turn_rate_rad_s;
+  EXPECT_GT(fastest_sweep_rate(Time::ms(2)), 0.8 * nominal);
+  EXPECT_LE(fastest_sweep_rate(Time::ms(2)), 1.05 * nominal);
+}
+
 // A sweep too slow to finish: the scan ends at the phase timeout, and so does each of the others.
 TEST(Mission, AScanIsCutShortAtThePhaseTimeout) {
   MissionConfig config = basic_config();
