@@ -196,10 +196,11 @@ void Mission::tick() {
         ++t.failed_sweeps;
         if (!go_to_next_viewpoint()) give_up("not visible from any viewpoint", true);
       } else {
-        // The scan rate while sweeping (a constant blur), slowing down only on the last few degrees.
+        // The scan rate while sweeping (a constant blur, capped by scan_max_blur_px), slowing down only on the
+        // last few degrees.
         double rate = config_.scan_turn_rate_rad_s;
-        if (config_.scan_max_blur_px > 0 && blur_px_per_rad_ > 0)
-          rate = std::min(rate, config_.scan_max_blur_px / blur_px_per_rad_);
+        if (config_.scan_max_blur_px > 0 && blur_px_per_rad_s_ > 0)
+          rate = std::min(rate, config_.scan_max_blur_px / blur_px_per_rad_s_);
         command(0, std::clamp(config_.scan_turn_gain * error, -rate, rate));
       }
       break;

@@ -189,7 +189,7 @@ class Mission {
 
   MissionPhase phase_ = MissionPhase::kExplore;
   int frames_described_ = 0;
-  double blur_px_per_rad_ = 0.0;  // a turn's smear in the last frame: fx * exposure (0 before the first frame)
+  double blur_px_per_rad_s_ = 0.0;  // px of smear per rad/s of turn in the last frame: fx * exposure (0: none yet)
   common::Time phase_start_;
   common::Time explore_allowance_;  // explore_timeout, or longer for a long route
   common::Time leg_allowance_;      // this travel or approach phase's: phase_timeout, or longer for a long leg

@@ -89,7 +89,7 @@ bool Mission::new_scan_heading(double heading) {
 }
 
 void Mission::on_frame(const ports::CameraFrame& frame) {
-  blur_px_per_rad_ = frame.intrinsics.fx * (frame.exposure_end - frame.exposure_start).seconds();
+  blur_px_per_rad_s_ = frame.intrinsics.fx * (frame.exposure_end - frame.exposure_start).seconds();
   if (config_.floor_compass) read_compass(frame);
   if (wandering()) return;  // an object sighted from a wrong pose would be placed wrong
   if (target_ && phase_ == MissionPhase::kScan && frame.exposure_start >= phase_start_) ++target_->scan_frames;

@@ -67,10 +67,11 @@ struct MissionConfig {
   double standoff_m = 1.5;          // look at the recognised object from this far
   double scan_turn_rate_rad_s = 0.6981317007977318;  // 40 deg/s
   // ...and no faster than smears a frame by this many pixels, by the last frame's exposure and focal length
-  // (blur = fx * exposure * rate). Why: in dim light the auto exposure lengthens the frame (8 -> 20 ms), and at
+  // (blur = fx * exposure * rate). Why: in dim light the auto exposure lengthens the exposure (8 -> 20 ms), and at
   // 40 deg/s small objects were smeared past recognition (measured in generated dim buildings: the phone, 26 px
-  // wide from 1.5 m, was recognised in 3 of 10 runs). 2 px is what a lit frame has at 40 deg/s with the default
-  // 90-degree lens, so lit scans are unchanged. 0: no limit.
+  // wide from 1.5 m, was recognised in 3 of 10 runs). A lit frame with the default camera (640 px, 90 degrees,
+  // 8 ms) has 1.8 px at 40 deg/s, under the limit; a longer lens, more pixels or a longer exposure slows lit
+  // sweeps too. 0: no limit.
   double scan_max_blur_px = 2.0;
   double scan_half_width_rad = 1.9198621771937625;  // sweep +-110 degrees around the radio estimate's direction
   // A scan frame is described only if the robot's heading differs by at least this from that of every frame
@@ -161,7 +162,7 @@ struct MissionConfig {
     v.field(c.search_radius_m, {"search_radius_m", "m", Range::between(0.5, 10), "scan from this far from the mote's radio estimate"});
     v.field(c.standoff_m, {"standoff_m", "m", Range::between(0.5, 5), "look at the recognised object from this far"});
     v.field(c.scan_turn_rate_rad_s, {"scan_turn_rate", "rad/s", Range::between(0.017, 3.1416), "turn rate while scanning"});
-    v.field(c.scan_max_blur_px, {"scan_max_blur_px", "px", Range::between(0, 1000), "and no faster than smears a frame by this much, by the last frame's exposure and focal length; 0: no limit"});
+    v.field(c.scan_max_blur_px, {"scan_max_blur_px", "px", Range::between(0, 1000), "the sweep turns no faster than smears a frame by this much, by the last frame's exposure and focal length; 0: no limit"});
     v.field(c.scan_half_width_rad, {"scan_half_width", "rad", Range::between(0.17, 3.1416), "the sweep's half width around the radio estimate's direction"});
     v.field(c.scan_frame_spacing_rad, {"scan_frame_spacing", "rad", Range::between(0, 0.5236), "a scan frame within this of a heading already described is not described; 0: every frame"});
     v.field(c.viewpoints, {"viewpoints", "", Range::between(1, 16), "scan positions tried per target before giving up"});

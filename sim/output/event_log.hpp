@@ -4,7 +4,7 @@
 // wants() before it builds an event's fields, so an event not logged costs a bit test. The lines go to a file
 // as the run goes, through a buffer (the radio's packets alone are 40+ MB for a mission): an unnamed file
 // (file_writer.hpp) outside the run directory, which does not exist yet; write_run() copies it in. A run that
-// is killed leaves nothing of it behind.
+// is killed leaves no event log behind.
 #include <cstddef>
 #include <filesystem>
 #include <memory>

@@ -29,6 +29,7 @@ bool write_all(int fd, const char* data, std::size_t size) {
   while (size > 0) {
     const ssize_t n = ::write(fd, data, size);
     if (n < 0 && errno == EINTR) continue;
+    if (n == 0) errno = EIO;  // no error reported, and no progress
     if (n <= 0) return false;
     data += n;
     size -= static_cast<std::size_t>(n);
@@ -49,15 +50,18 @@ int open_unnamed(const std::filesystem::path& folder) {
 
 FileWriter::FileWriter(const std::filesystem::path& folder, std::string what, scenario::EventCompression compression)
     : what_(std::move(what) + " (an unnamed file in " + folder.string() + ")") {
-  fd_ = open_unnamed(folder);
-  if (fd_ < 0) throw std::runtime_error("cannot create " + what_ + ": " + error_text());
   if (compression == scenario::EventCompression::kGzip) {
-    deflater_ = std::make_unique<Deflater>();
-    if (deflateInit2(&deflater_->stream, Z_DEFAULT_COMPRESSION, Z_DEFLATED, kGzipWindowBits, kMemLevel,
-                     Z_DEFAULT_STRATEGY) != Z_OK) {
-      ::close(fd_);
+    auto deflater = std::make_unique<Deflater>();
+    if (deflateInit2(&deflater->stream, Z_DEFAULT_COMPRESSION, Z_DEFLATED, kGzipWindowBits, kMemLevel,
+                     Z_DEFAULT_STRATEGY) != Z_OK)
       throw std::runtime_error("cannot start gzip compression of " + what_);
-    }
+    deflater_ = std::move(deflater);
+  }
+  // Last, so nothing can throw after it: a constructor that throws runs no destructor to close the file.
+  fd_ = open_unnamed(folder);
+  if (fd_ < 0) {
+    if (deflater_) deflateEnd(&deflater_->stream);
+    throw std::runtime_error("cannot create " + what_ + ": " + error_text());
   }
 }
 
@@ -67,7 +71,10 @@ FileWriter::~FileWriter() {
 }
 
 void FileWriter::put(const char* data, std::size_t size) {
-  if (!write_all(fd_, data, size)) throw std::runtime_error("cannot write " + what_ + ": " + error_text());
+  if (!write_all(fd_, data, size)) {
+    failed_ = true;
+    throw std::runtime_error("cannot write " + what_ + ": " + error_text());
+  }
   size_ += size;
 }
 
@@ -87,9 +94,11 @@ void FileWriter::write(std::string_view bytes) {
 }
 
 void FileWriter::close() {
-  if (closed_) return;
-  closed_ = true;
-  if (!deflater_) return;
+  if (closed_ || failed_) return;
+  if (!deflater_) {
+    closed_ = true;
+    return;
+  }
   z_stream& z = deflater_->stream;
   z.next_in = nullptr;
   z.avail_in = 0;
@@ -100,11 +109,16 @@ void FileWriter::close() {
     status = deflate(&z, Z_FINISH);
     put(deflater_->chunk.data(), deflater_->chunk.size() - z.avail_out);
   } while (status == Z_OK);
-  if (status != Z_STREAM_END) throw std::runtime_error("cannot finish gzip compression of " + what_);
+  if (status != Z_STREAM_END) {
+    failed_ = true;
+    throw std::runtime_error("cannot finish gzip compression of " + what_);
+  }
+  closed_ = true;
 }
 
 void FileWriter::copy_to(const std::filesystem::path& path) const {
   const auto fail = [&](const std::string& why) { return std::runtime_error("cannot write " + path.string() + ": " + why); };
+  if (failed_) throw fail("an earlier write of " + what_ + " failed");
   if (!closed_) throw fail(what_ + " is still being written");
   const int out = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (out < 0) throw fail(error_text());

@@ -24,7 +24,8 @@ class FileWriter {
   FileWriter& operator=(const FileWriter&) = delete;
 
   void write(std::string_view bytes);
-  // Ends the compressed stream; throws if anything could not be written. No write() after it.
+  // Ends the compressed stream; throws if anything could not be written (the file is then not copied). No write()
+  // after it.
   void close();
   // After close(): creates (or truncates) `path` and writes the file's bytes there; throws naming `path`.
   void copy_to(const std::filesystem::path& path) const;
@@ -39,6 +40,7 @@ class FileWriter {
   std::uintmax_t size_ = 0;
   std::unique_ptr<Deflater> deflater_;  // null: plain
   bool closed_ = false;
+  bool failed_ = false;  // a write threw: the file is incomplete, and copy_to() refuses it
 };
 
 }  // namespace smartobj::sim::output

@@ -218,21 +218,23 @@ TEST(Mission, ASweepTurnsNoFasterThanItsBlurLimitAllowsForTheExposure) {
     EXPECT_TRUE(w.mission->done()) << w.heard->story();
     const auto scan = w.heard->first("scan"), not_seen = w.heard->first("not_seen");
     EXPECT_TRUE(scan && not_seen) << w.heard->story();
+    if (!scan || !not_seen) return 0.0;
     double fastest = 0;
     const Time step = Time::ms(100);
-    for (Time t = scan->time + step; not_seen && t <= not_seen->time; t += step)
+    for (Time t = scan->time + step; t <= not_seen->time; t += step)
       fastest = std::max(fastest, std::abs(common::wrap_angle(w.base->pose_at(t).theta - w.base->pose_at(t - step).theta)) /
                                       step.seconds());
     return fastest;
   };
   const double fx = intrinsics(160, 120).fx;
   // 20 ms: 0.5 px / (fx * 0.02 s) = 0.19 rad/s, under the nominal 0.70.
-  EXPECT_LE(fastest_sweep_rate(Time::ms(20)), 0.5 / (fx * 0.020) * 1.05);
-  EXPECT_GT(fastest_sweep_rate(Time::ms(20)), 0.5 / (fx * 0.020) * 0.8);
+  const double limited = fastest_sweep_rate(Time::ms(20));
+  EXPECT_LE(limited, 0.5 / (fx * 0.020) * 1.05);
+  EXPECT_GT(limited, 0.5 / (fx * 0.020) * 0.8);
   // 2 ms: the limit (1.9 rad/s) is above the nominal rate, which holds.
-  const double nominal = MissionConfig{}.scan_turn_rate_rad_s;
-  EXPECT_GT(fastest_sweep_rate(Time::ms(2)), 0.8 * nominal);
-  EXPECT_LE(fastest_sweep_rate(Time::ms(2)), 1.05 * nominal);
+  const double nominal = MissionConfig{}.scan_turn_rate_rad_s, unlimited = fastest_sweep_rate(Time::ms(2));
+  EXPECT_GT(unlimited, 0.8 * nominal);
+  EXPECT_LE(unlimited, 1.05 * nominal);
 }
 
 // A sweep too slow to finish: the scan ends at the phase timeout, and so does each of the others.

@@ -1,6 +1,8 @@
 // Drives the real smartobj binary: exit codes, messages and the run directory, as a user sees them.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "tests/support/slurp.hpp"
@@ -15,6 +17,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -74,26 +77,38 @@ TEST(Cli, RunWritesTheRunDirectoryAndABadScenarioWritesNothing) {
 TEST(Cli, ARunKilledMidWayLeavesNothingInTheTemporaryFolder) {
   const smartobj::test::ScratchDir tmp;  // the run's TMPDIR
   const fs::path out = smartobj::test::temp_path("smartobj-cli-killed-run");
-  const std::string cmd = "TMPDIR=" + tmp.path().string() + " " + smartobj::test::smartobj_exe() +
-                          " run tests/regression/scenarios/corridor.yaml -q --set route.loop=true --duration 1000000 --out " + out.string() +
-                          " >/dev/null 2>&1 & echo $!";
-  FILE* shell = ::popen(cmd.c_str(), "r");
-  ASSERT_NE(shell, nullptr);
-  int pid = 0;
-  ASSERT_EQ(std::fscanf(shell, "%d", &pid), 1);
-  ::pclose(shell);
-  // Wait until the run has its event log open (a descriptor into TMPDIR), at most a minute.
-  const fs::path fds = "/proc/" + std::to_string(pid) + "/fd";
-  bool log_open = false;
-  for (int i = 0; i < 1200 && !log_open; ++i) {
-    std::error_code ec;
-    for (fs::directory_iterator it(fds, ec), end; !ec && it != end; it.increment(ec))
-      log_open = log_open || fs::read_symlink(it->path(), ec).string().starts_with(tmp.path().string());
-    if (!log_open) ::usleep(50'000);
+  std::vector<std::string> args = {smartobj::test::smartobj_exe(), "run", "tests/regression/scenarios/corridor.yaml",
+                                   "-q", "--set", "route.loop=true", "--duration", "1000000", "--out", out.string()};
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {  // the run, with its own temporary folder and its output silenced
+    ::setenv("TMPDIR", tmp.path().c_str(), 1);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
   }
-  ::kill(pid, SIGKILL);
-  for (int i = 0; i < 200 && fs::exists(fds); ++i) ::usleep(50'000);  // gone, or a zombie without descriptors
-  EXPECT_TRUE(log_open) << "the run never opened its event log";
+  // Wait until the run has its event log open (a descriptor into TMPDIR), at most a minute, unless it ends first.
+  const fs::path fds = "/proc/" + std::to_string(pid) + "/fd";
+  bool log_open = false, ended = false;
+  int status = 0;
+  for (int i = 0; i < 1200 && !log_open && !ended; ++i) {
+    ended = ::waitpid(pid, &status, WNOHANG) == pid;
+    std::error_code ec;
+    for (fs::directory_iterator it(fds, ec), end; !ended && !ec && it != end; it.increment(ec))
+      log_open = log_open || fs::read_symlink(it->path(), ec).string().starts_with(tmp.path().string());
+    if (!log_open && !ended) ::usleep(50'000);
+  }
+  if (!ended) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+  }
+  ASSERT_TRUE(log_open) << "the run never opened its event log (it ended with status " << status << ")";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
   EXPECT_TRUE(fs::is_empty(tmp.path()));
   EXPECT_FALSE(fs::exists(out));
 }
