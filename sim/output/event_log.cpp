@@ -25,7 +25,7 @@ EventLog& EventLog::operator=(EventLog&& other) noexcept = default;
 void EventLog::add(core::common::Time time, scenario::EventCategory category, std::string_view type,
                    const nlohmann::ordered_json& fields) {
   if (!wants(category)) return;
-  assert(writer_ && !finished_ && "add() after finish()");
+  assert(writer_ && !writer_->closed() && "add() after finish()");
   assert(fields.is_object() && !fields.contains("t") && !fields.contains("type"));
   buffer_ += "{\"t\":";
   buffer_ += nlohmann::ordered_json(time.seconds()).dump();
@@ -50,14 +50,13 @@ void EventLog::flush() {
 }
 
 void EventLog::finish() {
-  if (!writer_ || finished_) return;
+  if (!writer_ || writer_->closed()) return;
   flush();
   writer_->close();
-  finished_ = true;
 }
 
 void EventLog::copy_to(const std::filesystem::path& path) const {
-  assert(writer_ && finished_ && "copy_to() before finish()");
+  assert(writer_ && writer_->closed() && "copy_to() before finish()");
   writer_->copy_to(path);
 }
 

@@ -50,7 +50,6 @@ class EventLog {
   scenario::EventSelection selection_ = scenario::EventSelection::none();
   scenario::EventCompression compression_ = scenario::EventCompression::kNone;
   std::unique_ptr<FileWriter> writer_;
-  bool finished_ = false;
   std::string buffer_;
   std::size_t count_ = 0;
 };

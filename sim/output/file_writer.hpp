@@ -27,6 +27,7 @@ class FileWriter {
   // Ends the compressed stream; throws if anything could not be written (the file is then not copied). No write()
   // after it.
   void close();
+  bool closed() const { return closed_; }
   // After close(): creates (or truncates) `path` and writes the file's bytes there; throws naming `path`.
   void copy_to(const std::filesystem::path& path) const;
   std::uintmax_t size() const { return size_; }  // bytes in the file
