@@ -165,7 +165,7 @@ void Mission::tick() {
       if (timed_out || leg_bumps_ > config_.max_bumps_per_leg) {
         emit(timed_out ? Event::kTravelTimeout : Event::kTravelBlocked, target_->id,
              std::to_string(leg_bumps_) + " bumps on the way");
-        if (!go_to_next_viewpoint()) give_up("could not reach a viewpoint", true);
+        if (!go_to_next_viewpoint()) search_ended("could not reach a viewpoint");
       } else if (leg_->finished() && !mid_recovery()) {
         enter_discovery_mode();
       } else {
@@ -194,7 +194,7 @@ void Mission::tick() {
         emit(Event::kNotSeen, t.id, "sweep of +-" + fixed(config_.scan_half_width_rad * 180 / std::numbers::pi, 0) +
                                         " deg around the estimate without the object");
         ++t.failed_sweeps;
-        if (!go_to_next_viewpoint()) give_up("not visible from any viewpoint", true);
+        if (!go_to_next_viewpoint()) search_ended("not visible from any viewpoint");
       } else {
         // The scan rate while sweeping (a constant blur, capped by scan_max_blur_px), slowing down only on the
         // last few degrees.
@@ -208,7 +208,7 @@ void Mission::tick() {
     case MissionPhase::kApproach:
       if (timed_out) {
         emit(Event::kApproachTimeout, target_->id);
-        label(false);
+        end_refine();
       } else if (!leg_->finished() || mid_recovery()) {
         replan_if_recovered();
         drive_leg();
@@ -228,7 +228,7 @@ void Mission::tick() {
       break;
     case MissionPhase::kRefine:
       command(0, 0);
-      if (timed_out) label(!target_->refined.empty());
+      if (timed_out) end_refine();
       break;
     case MissionPhase::kDone:
       return;

@@ -132,13 +132,22 @@ class Mission {
   // Whether a scan frame at this heading is to be described (MissionConfig::scan_frame_spacing_rad); if so it
   // is recorded as described.
   bool new_scan_heading(double heading);
-  // A scan's sighting at `seen`, from a robot at `at` at `time` (mid-exposure).
-  void on_sighting(const vision::Recognition& r, const common::Pose2D& at, common::Point2D seen, common::Time time);
+  // A scan's sighting at `seen`, from a robot at `at` at `time` (mid-exposure), in a frame of intrinsics `k`.
+  void on_sighting(const vision::Recognition& r, const ports::CameraIntrinsics& k, const common::Pose2D& at,
+                   common::Point2D seen, common::Time time);
   // The floor compass (MissionConfig::floor_compass): the frame's heading reading into SLAM.
   void read_compass(const ports::CameraFrame& frame);
   // Outside scanning and refining, the camera streams only for the compass's next frame.
   void schedule_compass_frame();
+  // Drive to `distance` from the sighted object on the line from it to the robot, then face it and refine.
+  void approach(double distance);
   void start_refine();
+  // The stand-off frames are done: a label from what they saw, a second look from nearer, or, with nothing
+  // seen from still frames, on to the next viewpoint with the sighting kept (MissionConfig::label_unconfirmed).
+  void end_refine();
+  // The target's viewpoints are used up: labelled from its last unconfirmed sighting if it had one, else
+  // given up for `reason` (a failed search).
+  void search_ended(const std::string& reason);
   void label(bool refined);
   // `search_failed`: the camera search around the estimate found nothing (no viewpoint saw the object or
   // could be reached), which a later estimate may change, or, when no sweep was made at all, a later way

@@ -26,6 +26,11 @@ Point2D in_robot_frame(const Pose2D& pose, Point2D p) {
   return {c * dx + s * dy, -s * dx + c * dy};
 }
 
+// A look from nearer keeps the sighted object's box this fraction of the frame's height inside its top and
+// bottom edges, and no wider than this fraction of the frame (plausible_sighting refuses boxes over 0.6).
+constexpr double kFramingMargin = 0.1;
+constexpr double kFramingMaxWidth = 0.5;
+
 }  // namespace
 
 void Mission::schedule_compass_frame() {
@@ -75,6 +80,7 @@ void Mission::start_scan() {
   t.scan_step = 0;
   t.scan_frames = 0;
   t.described_headings.clear();
+  t.looked_closer = false;
   set_phase(MissionPhase::kScan);
   emit(Event::kScan, t.id, std::to_string(t.cloud_size) + " descriptors");
 }
@@ -125,7 +131,7 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
          std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m" +
              (plausible ? ", at " + xy(p) + ": behind a wall or outside the plan's bounds" : ""));
   if (phase_ == MissionPhase::kScan) {
-    if (seen) on_sighting(r, at, p, mid_exposure(frame));
+    if (seen) on_sighting(r, frame.intrinsics, at, p, mid_exposure(frame));
     return;
   }
   ++target_->refine_frames_seen;
@@ -135,24 +141,33 @@ void Mission::on_frame(const ports::CameraFrame& frame) {
     target_->last_seen = mid_exposure(frame);
   }
   if (static_cast<int>(target_->refined.size()) >= config_.refine_frames) label(true);
-  else if (target_->refine_frames_seen >= config_.refine_attempts) label(!target_->refined.empty());
+  else if (target_->refine_frames_seen >= config_.refine_attempts) end_refine();
 }
 
-void Mission::on_sighting(const vision::Recognition& r, const Pose2D& at, Point2D seen, Time time) {
+void Mission::on_sighting(const vision::Recognition& r, const ports::CameraIntrinsics& k, const Pose2D& at,
+                          Point2D seen, Time time) {
   Target& t = *target_;
   t.sighting = seen;
   t.sighting_relative = in_robot_frame(at, seen);
+  const Pose2D cam = camera_pose(at, config_.camera_mount);
+  t.nearest_framed_m = config_.camera_mount.x_m +
+                       nearest_framed_distance(r, k, config_.camera_mount, std::hypot(seen.x - cam.x, seen.y - cam.y),
+                                               kFramingMargin, kFramingMaxWidth);
   t.sighting_time = time;
   t.facing = seen;
   emit(Event::kSighted, t.id,
        "at " + xy(seen) + ", " + std::to_string(r.inliers) + " inliers, " + fixed(r.distance_m) + " m");
+  approach(config_.standoff_m);
+}
+
+void Mission::approach(double distance) {
+  Target& t = *target_;
   // Stand off on the line from the object to the robot.
+  const Point2D seen = *t.sighting;
   const Pose2D here = pose();
   const double d = std::hypot(here.x - seen.x, here.y - seen.y);
   Point2D goal{here.x, here.y};
-  if (d > 1e-6) {
-    goal = {seen.x + (here.x - seen.x) / d * config_.standoff_m, seen.y + (here.y - seen.y) / d * config_.standoff_m};
-  }
+  if (d > 1e-6) goal = {seen.x + (here.x - seen.x) / d * distance, seen.y + (here.y - seen.y) / d * distance};
   if (planner_ && !planner_->free(goal)) {
     if (const auto free = planner_->nearest_free(goal, config_.standoff_free_search_m)) goal = *free;
     else goal = {here.x, here.y};
@@ -168,6 +183,44 @@ void Mission::start_refine() {
   target_->refined_relative.clear();
   target_->refine_frames_seen = 0;
   set_phase(MissionPhase::kRefine);
+}
+
+void Mission::end_refine() {
+  Target& t = *target_;
+  if (!t.refined.empty()) {
+    label(true);
+    return;
+  }
+  const Pose2D here = pose();
+  const double d = std::hypot(here.x - t.sighting->x, here.y - t.sighting->y);
+  const double nearer = std::max(config_.standoff_near_m, t.nearest_framed_m);
+  if (config_.standoff_near_m > 0 && !t.looked_closer && d > nearer + config_.standoff_near_step_m) {
+    t.looked_closer = true;
+    emit(Event::kCloserLook, t.id, "no stand-off frame of " + std::to_string(t.refine_frames_seen) +
+                                       " recognised it; looking from " + fixed(nearer) + " m");
+    approach(nearer);
+    return;
+  }
+  const Point2D seen = *t.sighting;
+  const bool agreed = std::any_of(t.unconfirmed.begin(), t.unconfirmed.end(), [&](Point2D p) {
+    return std::hypot(p.x - seen.x, p.y - seen.y) <= config_.sighting_agreement_m;
+  });
+  if (agreed) {
+    label(false);
+    return;
+  }
+  emit(Event::kUnconfirmed, t.id, "sighted at " + xy(seen) + ", not recognised in a still frame");
+  if (config_.label_unconfirmed) {
+    label(false);
+    return;
+  }
+  t.unconfirmed.push_back(seen);
+  if (!go_to_next_viewpoint()) search_ended("no viewpoint left");
+}
+
+void Mission::search_ended(const std::string& reason) {
+  if (target_ && !target_->unconfirmed.empty()) label(false);  // from the last sighting (Target::sighting)
+  else give_up(reason, true);
 }
 
 void Mission::label(bool refined) {

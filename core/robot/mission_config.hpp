@@ -65,6 +65,16 @@ struct MissionConfig {
   common::Time sleep = common::Time::s(15);  // SLEEP to the other motes in Discovery Mode
   double search_radius_m = 1.5;     // scan from this far from the mote's radio estimate
   double standoff_m = 1.5;          // look at the recognised object from this far
+  // When no still frame from the stand-off recognises the object (small, or half hidden from there), it is
+  // looked at once more from this far, on the same line. 0: no second look.
+  double standoff_near_m = 0.8;
+  // A sweep frame is moving and blurred: a sighting no still frame confirms (even from standoff_near_m) is
+  // kept, and the target's next viewpoints are tried, for a still view or a second sweep sighting within
+  // sighting_agreement_m of it; only when they are used up is the label the last sighting. Why: a cloud that
+  // matched a neighbouring object in one sweep frame gave a false label. Unconfirmed sightings do not count as
+  // failed sweeps (not_seen_radius_m). true: label from the first unconfirmed sighting at once.
+  bool label_unconfirmed = false;
+  double sighting_agreement_m = 0.5;
   double scan_turn_rate_rad_s = 0.6981317007977318;  // 40 deg/s
   // ...and no faster than smears a frame by this many pixels, by the last frame's exposure and focal length
   // (blur = fx * exposure * rate). Why: in dim light the auto exposure lengthens the exposure (8 -> 20 ms), and at
@@ -133,6 +143,8 @@ struct MissionConfig {
   double facing_max_turn_rate_rad_s = 0.6;
   // A stand-off goal inside an obstacle moves to the nearest free point within this [m].
   double standoff_free_search_m = 1.0;
+  // The second look (standoff_near_m) is taken only if it brings the robot at least this much nearer [m].
+  double standoff_near_step_m = 0.2;
   // Floor of a camera fix's range sigma, however near the object [m].
   double camera_range_sigma_min_m = 0.05;
   // Failed sweeps (one per viewpoint) before a search excludes its place (not_seen_radius_m) [count].
@@ -161,6 +173,9 @@ struct MissionConfig {
     v.field(c.sleep, {"sleep_s", "s", Range::between(0, 3600), "SLEEP sent to the other motes in Discovery Mode (covers the transfer)"});
     v.field(c.search_radius_m, {"search_radius_m", "m", Range::between(0.5, 10), "scan from this far from the mote's radio estimate"});
     v.field(c.standoff_m, {"standoff_m", "m", Range::between(0.5, 5), "look at the recognised object from this far"});
+    v.field(c.standoff_near_m, {"standoff_near_m", "m", Range::between(0, 5), "when the stand-off frames miss the object, look once more from this far (0: no second look)"});
+    v.field(c.label_unconfirmed, {"label_unconfirmed", "", {}, "label at once from a sweep sighting no still frame confirmed (false: try the other viewpoints first, for a still view or an agreeing sighting)"});
+    v.field(c.sighting_agreement_m, {"sighting_agreement_m", "m", Range::between(0, 10), "two sweep sightings from different viewpoints this near each other confirm the object"});
     v.field(c.scan_turn_rate_rad_s, {"scan_turn_rate", "rad/s", Range::between(0.017, 3.1416), "turn rate while scanning"});
     v.field(c.scan_max_blur_px, {"scan_max_blur_px", "px", Range::between(0, 1000), "the sweep turns no faster than smears a frame by this much, by the last frame's exposure and focal length; 0: no limit"});
     v.field(c.scan_half_width_rad, {"scan_half_width", "rad", Range::between(0.17, 3.1416), "the sweep's half width around the radio estimate's direction"});
@@ -190,6 +205,7 @@ struct MissionConfig {
     v.field(c.facing_tolerance_rad, {"facing_tolerance", "rad", Range::between(0.001, 1), "at the stand-off, the camera faces the object within this"});
     v.field(c.facing_turn_gain, {"facing_turn_gain", "1/s", Range::between(0.01, 100), "turn rate per radian of bearing error while turning to face the object"});
     v.field(c.facing_max_turn_rate_rad_s, {"facing_max_turn_rate", "rad/s", Range::between(0.01, 10), "turn-rate limit while turning to face the object"});
+    v.field(c.standoff_near_step_m, {"standoff_near_step_m", "m", Range::between(0, 5), "the second look from standoff_near_m is taken only if it brings the robot at least this much nearer"});
     v.field(c.standoff_free_search_m, {"standoff_free_search_m", "m", Range::between(0, 10), "a stand-off goal inside an obstacle moves to the nearest free point within this"});
     v.field(c.camera_range_sigma_min_m, {"camera_range_sigma_min_m", "m", Range::between(0.001, 10), "floor of a camera fix's range sigma, however near the object"});
     v.field(c.exclusion_min_failed_sweeps, {"exclusion_min_failed_sweeps", "", Range::between(1, 100), "failed sweeps (one per viewpoint) before a search excludes its place"});

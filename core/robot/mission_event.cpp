@@ -23,6 +23,8 @@ const char* to_string(MissionEventType t) {
     case MissionEventType::kSighted: return "sighted";
     case MissionEventType::kApproach: return "approach";
     case MissionEventType::kApproachTimeout: return "approach_timeout";
+    case MissionEventType::kCloserLook: return "closer_look";
+    case MissionEventType::kUnconfirmed: return "unconfirmed";
     case MissionEventType::kLabelled: return "labelled";
     case MissionEventType::kGaveUp: return "gave_up";
     case MissionEventType::kNotFound: return "not_found";

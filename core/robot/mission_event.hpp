@@ -28,6 +28,8 @@ enum class MissionEventType {
   kSighted,
   kApproach,
   kApproachTimeout,
+  kCloserLook,        // the stand-off frames missed the object: it is looked at again from nearer
+  kUnconfirmed,       // no still frame confirmed the sweep's sighting
   kLabelled,
   kGaveUp,
   kNotFound,          // a wanted name no mote answered to

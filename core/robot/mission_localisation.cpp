@@ -91,7 +91,7 @@ void Mission::resume_from_found_pose() {
         set_phase(MissionPhase::kTravel);
         leg_allowance_ = last_leg_allowance_;
       } else if (!go_to_next_viewpoint()) {
-        give_up("could not reach a viewpoint", true);
+        search_ended("could not reach a viewpoint");
       }
       break;
     case MissionPhase::kApproach:

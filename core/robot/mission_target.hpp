@@ -49,6 +49,9 @@ struct Mission::Target {
   Point2D sighting_relative;
   Time sighting_time, last_seen;
   int refine_frames_seen = 0;
+  std::vector<Point2D> unconfirmed;       // sightings no still frame confirmed, one per viewpoint
+  bool looked_closer = false;              // the second look from standoff_near_m was taken
+  double nearest_framed_m = 0;             // robot to object: nearer, the sighted object leaves the frame
 };
 
 // The extractor for the camera's frames of a cloud of method `m` (mission.cpp).

@@ -37,6 +37,27 @@ inline common::Point2D sighted_position(const common::Pose2D& pose, const Camera
   return {cam.x + c * ahead - s * left, cam.y + s * ahead + c * left};
 }
 
+// The nearest horizontal distance from the camera at which the object recognised as `r`, seen from
+// `distance` (horizontal, camera to object), still fits in the frame when the camera faces it: its box's top
+// and bottom within the rows `margin` (a fraction of the height) inside the frame's edges, and its width at most
+// `max_width` of the frame's. Why: a box on the floor seen from 1.5 m leaves the bottom of a level camera's
+// frame from 0.7 m, and a look from nearer then sees less of it, not more.
+inline double nearest_framed_distance(const vision::Recognition& r, const ports::CameraIntrinsics& k,
+                                      const CameraMount2D& mount, double distance, double margin,
+                                      double max_width) {
+  if (!(k.fy > 0 && k.height > 0 && k.width > 0 && r.box.height > 0)) return distance;
+  double nearest = r.box.width * distance / (max_width * k.width);
+  const double lowest = mount.pitch_rad - std::atan((k.height * (1.0 - margin) - k.cy) / k.fy);
+  const double highest = mount.pitch_rad + std::atan((k.cy - k.height * margin) / k.fy);
+  // Elevation above the horizontal of the box's bottom and top rows, and the height of each below or above
+  // the camera, which does not change as the camera comes nearer.
+  const double bottom = mount.pitch_rad - std::atan((r.box.y + r.box.height - k.cy) / k.fy);
+  const double top = mount.pitch_rad - std::atan((r.box.y - k.cy) / k.fy);
+  if (bottom < 0) nearest = std::max(nearest, lowest < 0 ? distance * std::tan(bottom) / std::tan(lowest) : distance);
+  if (top > 0) nearest = std::max(nearest, highest > 0 ? distance * std::tan(top) / std::tan(highest) : distance);
+  return nearest;
+}
+
 // A recognition the mission may act on. The geometric check can pass on a handful of scattered matches
 // that agree by chance on a huge, close object (seen in the office: 5 inliers across the whole frame,
 // "0.24 m away"). A real sighting is of plausible size and distance, and its inliers lie on the object.

@@ -91,10 +91,12 @@ TEST(Mission, WithoutAFloorPlanStallsStillCountAgainstMaxBumpsPerLeg) {
 }
 
 // An approach that never arrives (the base stops for good after the sighting): at the phase timeout the
-// target is labelled from its scan sighting alone.
-TEST(Mission, AnApproachThatNeverArrivesIsLabelledFromTheScanSighting) {
+// target is labelled from its scan sighting alone, when unconfirmed sightings may be labels.
+TEST(Mission, AnApproachThatNeverArrivesIsLabelledFromTheScanSightingWhenAllowed) {
   MissionConfig config = basic_config();
   config.phase_timeout = Time::s(8);
+  config.label_unconfirmed = true;
+  config.standoff_near_m = 0;
   const Point2D object{4.5, 2.5};
   World w(config, {ScriptedMote{5, "poster", object, poster_blocks()}}, poster_scene(object, config.camera_mount));
   w.start_with_known_motes();
@@ -116,29 +118,100 @@ TEST(Mission, AnApproachThatNeverArrivesIsLabelledFromTheScanSighting) {
   EXPECT_LT(std::hypot(labels[0].position.x - object.x, labels[0].position.y - object.y), 0.4);
 }
 
-// The object seen in the scan, then gone from the stand-off's frames: after refine_attempts frames without it
-// the target is labelled from the scan sighting.
-TEST(Mission, AnObjectLostAtTheStandOffIsLabelledFromItsScanSighting) {
+// By default a stuck approach does not label at once: the robot tries to look from nearer, and only when the
+// target has no viewpoint left is the label its scan sighting.
+TEST(Mission, AnApproachThatNeverArrivesIsLabelledFromTheScanSightingOnceNoViewpointIsLeft) {
+  MissionConfig config = basic_config();
+  config.phase_timeout = Time::s(8);
+  config.viewpoints = 1;
+  const Point2D object{4.5, 2.5};
+  World w(config, {ScriptedMote{5, "poster", object, poster_blocks()}}, poster_scene(object, config.camera_mount));
+  w.start_with_known_motes();
+  ASSERT_TRUE(w.run_until("approach")) << w.heard->story();
+  w.base->set_blocked([](const Pose2D&) { return true; });
+  w.run();
+  ASSERT_TRUE(w.mission->done()) << w.heard->story();
+  EXPECT_EQ(w.heard->count("approach_timeout"), 2) << w.heard->story();
+  EXPECT_EQ(w.heard->count("closer_look"), 1) << w.heard->story();
+  const auto unconfirmed = w.heard->first("unconfirmed"), labelled = w.heard->first("labelled");
+  ASSERT_TRUE(unconfirmed && labelled) << w.heard->story();
+  EXPECT_LE(unconfirmed->time, labelled->time);
+  EXPECT_TRUE(contains(labelled->detail, "(scan sighting only)")) << labelled->detail;
+  EXPECT_EQ(w.heard->count("gave_up"), 0);
+  ASSERT_EQ(w.mission->labels().size(), 1U);
+  EXPECT_FALSE(w.mission->labels()[0].refined);
+}
+
+// The object seen in the scan, then gone for good: after refine_attempts frames without it the robot looks once
+// more from nearer, and after as many frames again the sighting is unconfirmed. With label_unconfirmed the label
+// is that sighting at once; by default the other viewpoints are tried first, and as none sees it, the label is
+// the sighting when they are used up. The place is not excluded: the object was seen there.
+TEST(Mission, AnObjectLostAtTheStandOffIsLookedAtFromNearerThenLabelledFromItsSighting) {
+  for (const bool label_unconfirmed : {false, true}) {
+    SCOPED_TRACE(label_unconfirmed ? "label_unconfirmed" : "default");
+    MissionConfig config = basic_config();
+    config.label_unconfirmed = label_unconfirmed;
+    config.not_seen_radius_m = 1.0;
+    const Point2D object{4.5, 2.5};
+    auto shown = std::make_shared<bool>(true);
+    FakeCamera::Scene scene = [shown, seen = poster_scene(object, config.camera_mount)](const Pose2D& p) {
+      return *shown ? seen(p) : cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128));
+    };
+    World w(config, {ScriptedMote{5, "poster", object, poster_blocks()}}, scene);
+    w.start_with_known_motes();
+    ASSERT_TRUE(w.run_until("sighted")) << w.heard->story();
+    *shown = false;
+    const std::size_t before = w.heard->recognitions.size();
+    ASSERT_TRUE(w.run_until("unconfirmed")) << w.heard->story();
+    EXPECT_EQ(w.heard->recognitions.size() - before, 2 * static_cast<std::size_t>(config.refine_attempts));
+    ASSERT_TRUE(w.heard->first("closer_look")) << w.heard->story();
+    ASSERT_EQ(w.heard->of("approach").size(), 2U) << w.heard->story();
+    // Nearer than the stand-off, not nearer than standoff_near_m (the poster's framing may stop it sooner).
+    const double first_look = distance(*w.heard->pose_at_first("closer_look"), object);
+    const double last_look = distance(*w.heard->pose_at_first("unconfirmed"), object);
+    EXPECT_NEAR(first_look, config.standoff_m, 0.25);
+    EXPECT_LT(last_look, first_look - config.standoff_near_step_m) << w.heard->story();
+    EXPECT_GT(last_look, config.standoff_near_m - 0.1) << w.heard->story();
+    w.run();
+    ASSERT_TRUE(w.mission->done()) << w.heard->story();
+    const auto labelled = w.heard->first("labelled");
+    ASSERT_TRUE(labelled) << w.heard->story();
+    EXPECT_TRUE(contains(labelled->detail, "(scan sighting only)"));
+    ASSERT_EQ(w.mission->labels().size(), 1U);
+    EXPECT_FALSE(w.mission->labels()[0].refined);
+    EXPECT_LT(std::hypot(w.mission->labels()[0].position.x - object.x, w.mission->labels()[0].position.y - object.y), 0.4);
+    EXPECT_EQ(w.heard->count("excluded"), 0) << w.heard->story();
+    if (label_unconfirmed) {
+      EXPECT_EQ(w.heard->count("travel"), 1) << w.heard->story();
+    } else {
+      EXPECT_EQ(w.heard->count("travel"), config.viewpoints) << "every viewpoint is tried\n" << w.heard->story();
+      EXPECT_EQ(w.heard->count("not_seen"), config.viewpoints - 1) << w.heard->story();
+    }
+  }
+}
+
+// An object that only the sweep frames recognise (here: hidden whenever the camera faces it, as the still
+// frames do) is labelled when a sweep from a second viewpoint sights it where the first did.
+TEST(Mission, TwoAgreeingSweepSightingsFromTwoViewpointsMakeALabel) {
   MissionConfig config = basic_config();
   const Point2D object{4.5, 2.5};
-  auto shown = std::make_shared<bool>(true);
-  FakeCamera::Scene scene = [shown, seen = poster_scene(object, config.camera_mount)](const Pose2D& p) {
-    return *shown ? seen(p) : cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128));
+  const CameraMount2D mount = config.camera_mount;
+  FakeCamera::Scene scene = [object, mount, seen = poster_scene(object, mount)](const Pose2D& p) {
+    const Pose2D cam = camera_pose(p, mount);
+    const double bearing = common::wrap_angle(std::atan2(object.y - cam.y, object.x - cam.x) - cam.theta);
+    return std::abs(bearing) > 0.15 ? seen(p) : cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128));
   };
   World w(config, {ScriptedMote{5, "poster", object, poster_blocks()}}, scene);
   w.start_with_known_motes();
-  ASSERT_TRUE(w.run_until("sighted")) << w.heard->story();
-  *shown = false;
-  const std::size_t before = w.heard->recognitions.size();
   w.run();
   ASSERT_TRUE(w.mission->done()) << w.heard->story();
-  EXPECT_EQ(w.heard->recognitions.size() - before, static_cast<std::size_t>(config.refine_attempts));
-  const auto labelled = w.heard->first("labelled");
-  ASSERT_TRUE(labelled) << w.heard->story();
-  EXPECT_TRUE(contains(labelled->detail, "(scan sighting only)")) << labelled->detail;
-  EXPECT_EQ(w.heard->count("approach_timeout"), 0);
-  ASSERT_EQ(w.mission->labels().size(), 1U);
-  EXPECT_FALSE(w.mission->labels()[0].refined);
+  EXPECT_EQ(w.heard->count("unconfirmed"), 1) << w.heard->story();
+  EXPECT_EQ(w.heard->count("sighted"), 2) << w.heard->story();
+  const auto labels = w.mission->labels();
+  ASSERT_EQ(labels.size(), 1U) << w.heard->story();
+  EXPECT_FALSE(labels[0].refined);
+  EXPECT_LT(std::hypot(labels[0].position.x - object.x, labels[0].position.y - object.y), config.sighting_agreement_m);
+  EXPECT_EQ(w.heard->count("travel"), 2) << "labelled at the second viewpoint\n" << w.heard->story();
 }
 
 // A target none of whose viewpoints could be reached is tried once more when nothing else is left, if retries

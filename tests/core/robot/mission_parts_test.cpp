@@ -114,6 +114,30 @@ TEST(ObjectSighting, RefusesHugeCloseOrScatteredRecognitions) {
   EXPECT_FALSE(plausible_sighting(r, k));
 }
 
+// A level camera (fy 320, rows 0-480, 10 % margin: rows 48-432 are tan 0.6 above and below the axis).
+TEST(ObjectSighting, TheNearestFramedDistanceKeepsTheBoxInsideTheFrame) {
+  const CameraMount2D level{0.0, 0.0, 0.0};
+  vision::Recognition r;
+  r.present = true;
+  // Bottom row 360 seen from 1.5 m: 0.5625 m below the camera, at the frame's margin row from 0.9375 m.
+  r.box = cv::Rect2f(300, 300, 40, 60);
+  EXPECT_NEAR(nearest_framed_distance(r, pinhole(), level, 1.5, 0.1, 0.5), 1.5 * 0.375 / 0.6, 1e-6);
+  // Its top above the camera too (row 60): the top limits first.
+  r.box = cv::Rect2f(300, 60, 40, 300);
+  EXPECT_NEAR(nearest_framed_distance(r, pinhole(), level, 1.5, 0.1, 0.5), 1.5 * 0.5625 / 0.6, 1e-6);
+  // Rows near the axis: only the width, 160 px at 1.5 m, half the frame's 640 from 0.75 m.
+  r.box = cv::Rect2f(240, 220, 160, 40);
+  EXPECT_NEAR(nearest_framed_distance(r, pinhole(), level, 1.5, 0.1, 0.5), 0.75, 1e-6);
+  // The same bottom point (0.5625 m below, 1.5 m ahead) in a camera pitched 0.3 rad down: its lowest row
+  // looks 0.3 rad further down, so the point stays framed down to 0.5625 / tan(0.3 + atan 0.6).
+  const CameraMount2D down{0.0, 0.0, 0.0, -0.3};
+  const double bottom_row = 240.0 + 320.0 * std::tan(std::atan(0.375) - 0.3);
+  r.box = cv::Rect2f(300, 200, 40, static_cast<float>(bottom_row - 200.0));
+  EXPECT_NEAR(nearest_framed_distance(r, pinhole(), down, 1.5, 0.1, 0.5), 0.5625 / std::tan(0.3 + std::atan(0.6)), 1e-4);
+  // Without intrinsics: no nearer look.
+  EXPECT_EQ(nearest_framed_distance(r, {}, level, 1.5, 0.1, 0.5), 1.5);
+}
+
 // room_with_door: a wall at x = 3 with its door between y = 1.5 and 2.5, the building 6 x 4 m.
 TEST(ObjectSighting, RefusesWhatIsClearlyBehindAnOpaqueWallOrOutsideTheBuilding) {
   FloorPlan plan = test::room_with_door();

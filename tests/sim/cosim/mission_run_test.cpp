@@ -108,7 +108,7 @@ TEST(MissionRun, AnObjectDescribedWithAnotherMethodIsSearchedWithThatMethod) {
   }
 }
 
-// office.yaml, seed 7: at 174.7 s the robot stalls in the door from the west room to the south-east one, on
+// office.yaml, seed 7: at 204.5 s the robot stalls in the door from the west room to the south-east one, on
 // its way to the laptop, its pose off by a few tenths of a metre. With max_learned_detour_m (the office sets 5 m) the door stays open in its plan and the
 // leg is retried with the steering shifted across it; at 0 the stall becomes an obstacle in the door. Until
 // that stall the two runs are the same.
@@ -128,7 +128,7 @@ TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
   s.slam.shadowing_decorrelation_m = 1.0;
   s.slam.pending_from_grid = false;  // the grid's mode for motes still initialising steers the robot elsewhere
   const auto run = [&](const std::string& tag) {
-    CoSimulation cosim(s, {7, 180.0, "smartobj test"});
+    CoSimulation cosim(s, {7, 210.0, "smartobj test"});
     const fs::path out = smartobj::test::temp_path("smartobj-mission-test-" + tag);
     output::write_run(cosim.run(), out.string());
     const std::string events = slurp(out / "events.jsonl");
@@ -146,7 +146,7 @@ TEST(MissionRun, AStallThatWouldCloseADoorIsRetriedShiftedNotLearned) {
   const auto stall_line = retried.rfind('\n', veto) + 1;
   EXPECT_EQ(retried.substr(0, stall_line), learned.substr(0, stall_line));
   const std::string same_stall =
-      R"json("t":174.7,"type":"mission_bump","mote":5,"detail":"obstacle learned at (3.63, 3.40)")json";
+      R"json("t":204.5,"type":"mission_bump","mote":5,"detail":"obstacle learned at (3.62, 3.35)")json";
   EXPECT_NE(learned.find(same_stall, stall_line), std::string::npos);
 }
 
