@@ -208,6 +208,7 @@ void Mission::tick() {
     case MissionPhase::kApproach:
       if (timed_out) {
         emit(Event::kApproachTimeout, target_->id);
+        target_->looked_closer = true;  // a second approach from where this one stuck would stick too
         end_refine();
       } else if (!leg_->finished() || mid_recovery()) {
         replan_if_recovered();

@@ -142,8 +142,10 @@ class Mission {
   // Drive to `distance` from the sighted object on the line from it to the robot, then face it and refine.
   void approach(double distance);
   void start_refine();
-  // The stand-off frames are done: a label from what they saw, a second look from nearer, or, with nothing
-  // seen from still frames, on to the next viewpoint with the sighting kept (MissionConfig::label_unconfirmed).
+  // The stand-off frames are done (or the stand-off cannot be reached): a label from what they saw; else one
+  // look from nearer (Target::looked_closer); else a label from the sighting if an earlier unconfirmed one of
+  // this target agrees with it, or at once with MissionConfig::label_unconfirmed; else on to the next
+  // viewpoint with the sighting kept.
   void end_refine();
   // The target's viewpoints are used up: labelled from its last unconfirmed sighting if it had one, else
   // given up for `reason` (a failed search).

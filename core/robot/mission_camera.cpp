@@ -173,6 +173,7 @@ void Mission::approach(double distance) {
     else goal = {here.x, here.y};
   }
   probe_ = {};
+  t.refine_frames_seen = 0;
   if (!drive_to(goal)) drive_to({here.x, here.y});
   set_phase(MissionPhase::kApproach);
   emit(Event::kApproach, t.id, "to " + xy(goal));
@@ -196,8 +197,8 @@ void Mission::end_refine() {
   const double nearer = std::max(config_.standoff_near_m, t.nearest_framed_m);
   if (config_.standoff_near_m > 0 && !t.looked_closer && d > nearer + config_.standoff_near_step_m) {
     t.looked_closer = true;
-    emit(Event::kCloserLook, t.id, "no stand-off frame of " + std::to_string(t.refine_frames_seen) +
-                                       " recognised it; looking from " + fixed(nearer) + " m");
+    emit(Event::kCloserLook, t.id, "none of " + std::to_string(t.refine_frames_seen) +
+                                       " still frames recognised it; looking from " + fixed(nearer) + " m");
     approach(nearer);
     return;
   }

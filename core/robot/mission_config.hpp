@@ -70,9 +70,10 @@ struct MissionConfig {
   double standoff_near_m = 0.8;
   // A sweep frame is moving and blurred: a sighting no still frame confirms (even from standoff_near_m) is
   // kept, and the target's next viewpoints are tried, for a still view or a second sweep sighting within
-  // sighting_agreement_m of it; only when they are used up is the label the last sighting. Why: a cloud that
-  // matched a neighbouring object in one sweep frame gave a false label. Unconfirmed sightings do not count as
-  // failed sweeps (not_seen_radius_m). true: label from the first unconfirmed sighting at once.
+  // sighting_agreement_m of it (the label is then that later sighting); only when they are used up is the
+  // label the last sighting. Why: a cloud that matched a neighbouring object in one sweep frame gave a false
+  // label. Unconfirmed sightings do not count as failed sweeps (not_seen_radius_m). true: label from the first
+  // unconfirmed sighting at once (with standoff_near_m 0 too, the labelling of before).
   bool label_unconfirmed = false;
   double sighting_agreement_m = 0.5;
   double scan_turn_rate_rad_s = 0.6981317007977318;  // 40 deg/s

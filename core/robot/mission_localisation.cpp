@@ -101,7 +101,12 @@ void Mission::resume_from_found_pose() {
         target_->refined_relative.clear();
         set_phase(MissionPhase::kApproach);
       } else {
-        label(false);
+        // No way to the stand-off from the found pose: what was seen from the wrong one is not kept, and the
+        // sighting is confirmed elsewhere or is the label at the end (end_refine), with no look from nearer.
+        target_->refined.clear();
+        target_->refined_relative.clear();
+        target_->looked_closer = true;
+        end_refine();
       }
       break;
     case MissionPhase::kExplore:   // the route is followed by the pose it steers by, now the found one

@@ -41,7 +41,8 @@ inline common::Point2D sighted_position(const common::Pose2D& pose, const Camera
 // `distance` (horizontal, camera to object), still fits in the frame when the camera faces it: its box's top
 // and bottom within the rows `margin` (a fraction of the height) inside the frame's edges, and its width at most
 // `max_width` of the frame's. Why: a box on the floor seen from 1.5 m leaves the bottom of a level camera's
-// frame from 0.7 m, and a look from nearer then sees less of it, not more.
+// frame from 0.7 m, and a look from nearer then sees less of it, not more. An estimate: the rows are taken as
+// undistorted and the box as straight ahead (a box seen off-axis reads a little taller, so nearer stops sooner).
 inline double nearest_framed_distance(const vision::Recognition& r, const ports::CameraIntrinsics& k,
                                       const CameraMount2D& mount, double distance, double margin,
                                       double max_width) {

@@ -118,8 +118,8 @@ TEST(Mission, AnApproachThatNeverArrivesIsLabelledFromTheScanSightingWhenAllowed
   EXPECT_LT(std::hypot(labels[0].position.x - object.x, labels[0].position.y - object.y), 0.4);
 }
 
-// By default a stuck approach does not label at once: the robot tries to look from nearer, and only when the
-// target has no viewpoint left is the label its scan sighting.
+// By default a stuck approach does not label at once (and is not tried again from nearer): only when the target
+// has no viewpoint left is the label its scan sighting.
 TEST(Mission, AnApproachThatNeverArrivesIsLabelledFromTheScanSightingOnceNoViewpointIsLeft) {
   MissionConfig config = basic_config();
   config.phase_timeout = Time::s(8);
@@ -131,8 +131,8 @@ TEST(Mission, AnApproachThatNeverArrivesIsLabelledFromTheScanSightingOnceNoViewp
   w.base->set_blocked([](const Pose2D&) { return true; });
   w.run();
   ASSERT_TRUE(w.mission->done()) << w.heard->story();
-  EXPECT_EQ(w.heard->count("approach_timeout"), 2) << w.heard->story();
-  EXPECT_EQ(w.heard->count("closer_look"), 1) << w.heard->story();
+  EXPECT_EQ(w.heard->count("approach_timeout"), 1) << w.heard->story();
+  EXPECT_EQ(w.heard->count("closer_look"), 0) << w.heard->story();
   const auto unconfirmed = w.heard->first("unconfirmed"), labelled = w.heard->first("labelled");
   ASSERT_TRUE(unconfirmed && labelled) << w.heard->story();
   EXPECT_LE(unconfirmed->time, labelled->time);
