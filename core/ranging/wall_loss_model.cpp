@@ -1,5 +1,6 @@
 #include "core/ranging/wall_loss_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -7,16 +8,41 @@
 namespace smartobj::core::ranging {
 namespace {
 
-double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
+double cross(double ux, double uy, double vx, double vy) { return ux * vy - uy * vx; }
 
-// Proper crossing of segments p + t r and q + s w, 0 < t, s < 1 (strictly: touching is not crossing).
-bool crosses(const Eigen::Vector2d& p, const Eigen::Vector2d& r, const Eigen::Vector2d& q, const Eigen::Vector2d& w) {
-  const double denom = cross(r, w);
-  if (denom == 0.0) return false;  // parallel or collinear: runs along the wall, not through it
-  const Eigen::Vector2d qp = q - p;
-  const double t = cross(qp, w) / denom;
-  const double s = cross(qp, r) / denom;
-  return t > 0.0 && t < 1.0 && s > 0.0 && s < 1.0;
+// The segment from -> to crosses wall a -> b properly (touching or running along it is not crossing) when
+// `from` and `to` lie strictly on opposite sides of the wall's line and a and b strictly on opposite sides of
+// the segment's line. Products of signs, no division: the same arithmetic for one point and for arrays.
+struct WallTerms {
+  double ax, ay, wx, wy;  // a, and b - a
+  double side_from;       // cross(from - a, b - a): which side of the wall's line `from` is on (0: on it)
+  double arx, ary, brx, bry;  // a - from, b - from
+};
+
+WallTerms terms(const AttenuatingWall& w, const Eigen::Vector2d& from) {
+  WallTerms t{};
+  t.ax = w.a.x();
+  t.ay = w.a.y();
+  t.wx = w.b.x() - w.a.x();
+  t.wy = w.b.y() - w.a.y();
+  t.side_from = cross(from.x() - t.ax, from.y() - t.ay, t.wx, t.wy);
+  t.arx = w.a.x() - from.x();
+  t.ary = w.a.y() - from.y();
+  t.brx = w.b.x() - from.x();
+  t.bry = w.b.y() - from.y();
+  return t;
+}
+
+// Both products negative: the crossing. As one max, so the loop has no branch and vectorises.
+double crossing_test(const WallTerms& t, double fx, double fy, double x, double y) {
+  const double side_to = cross(x - t.ax, y - t.ay, t.wx, t.wy);
+  const double rx = x - fx, ry = y - fy;
+  return std::max(side_to * t.side_from, cross(t.arx, t.ary, rx, ry) * cross(t.brx, t.bry, rx, ry));
+}
+
+void add_crossings(const WallTerms& t, double loss, double fx, double fy, const double* __restrict xs,
+                   const double* __restrict ys, std::size_t n, double* __restrict out) {
+  for (std::size_t i = 0; i < n; ++i) out[i] += crossing_test(t, fx, fy, xs[i], ys[i]) < 0.0 ? loss : 0.0;
 }
 
 }  // namespace
@@ -34,10 +60,18 @@ WallLossModel::WallLossModel(std::vector<AttenuatingWall> walls) : walls_(std::m
 
 double WallLossModel::loss_db(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {
   double loss = 0.0;
-  const Eigen::Vector2d r = to - from;
-  for (const auto& w : walls_)
-    if (crosses(from, r, w.a, w.b - w.a)) loss += w.loss_db;
+  loss_db(from, &to.x(), &to.y(), 1, &loss);
   return loss;
+}
+
+void WallLossModel::loss_db(const Eigen::Vector2d& from, const double* xs, const double* ys, std::size_t n,
+                            double* out) const {
+  for (std::size_t i = 0; i < n; ++i) out[i] = 0.0;
+  for (const auto& w : walls_) {
+    const WallTerms t = terms(w, from);
+    if (t.side_from == 0.0) continue;  // `from` on the wall's line: no segment from it crosses the wall
+    add_crossings(t, w.loss_db, from.x(), from.y(), xs, ys, n, out);
+  }
 }
 
 }  // namespace smartobj::core::ranging

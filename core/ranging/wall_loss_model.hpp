@@ -10,7 +10,10 @@
 // shadowing the filter is told of; it dominated both the initialisers and the EKF (bench/slam).
 // Why the Jacobian ignores the walls: the loss is piecewise constant in r and m, so its derivative is zero
 // almost everywhere; the EKF's linearisation is the free-space one plus a known offset.
-// Cost: O(walls) per evaluation; a floor plan has tens of walls, a particle update a thousand particles.
+// Cost: O(walls) per evaluation; a floor plan has tens of walls, a particle update a thousand particles, so
+// the filters ask for all of a packet's places at once (loss_db over arrays: the walls' terms are set once
+// per packet and the test is branch-free over the places).
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -32,6 +35,9 @@ class WallLossModel {
   // Sum of loss_db over the walls the segment from -> to crosses. A segment that only touches a wall at
   // an end point, or runs along it, does not cross it (a mote standing against a wall is not behind it).
   double loss_db(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
+  // The same from one point to n points (xs[i], ys[i]), into out[i]: the same test and the same sums, so
+  // out[i] equals loss_db(from, {xs[i], ys[i]}) to the bit.
+  void loss_db(const Eigen::Vector2d& from, const double* xs, const double* ys, std::size_t n, double* out) const;
 
   bool empty() const { return walls_.empty(); }
   const std::vector<AttenuatingWall>& walls() const { return walls_; }

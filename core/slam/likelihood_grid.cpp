@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/slam/exp_or_zero.hpp"
+
 namespace smartobj::core::slam {
 
 LikelihoodGrid::LikelihoodGrid(const EnvironmentBounds& bounds, int max_cells, double min_cell_m) : bounds_(bounds) {
@@ -13,6 +15,12 @@ LikelihoodGrid::LikelihoodGrid(const EnvironmentBounds& bounds, int max_cells, d
   cell_x_ = bounds.width() / nx_;
   cell_y_ = bounds.height() / ny_;
   log_likelihood_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0.0);
+  centre_x_.resize(log_likelihood_.size());
+  centre_y_.resize(log_likelihood_.size());
+  for_each_cell([&](std::size_t k, double x, double y) {
+    centre_x_[k] = x;
+    centre_y_[k] = y;
+  });
   any_free_ = any_free_centre();
 }
 
@@ -20,15 +28,6 @@ bool LikelihoodGrid::any_free_centre() const {
   bool any = false;
   for_each_cell([&](std::size_t, double x, double y) { any = any || bounds_.contains(x, y); });
   return any;
-}
-
-void LikelihoodGrid::add(const std::function<double(double, double)>& log_likelihood) {
-  for_each_cell([&](std::size_t k, double x, double y) { log_likelihood_[k] += log_likelihood(x, y); });
-}
-
-void LikelihoodGrid::add(const std::function<double(double, double, double&)>& log_likelihood) {
-  state_.resize(log_likelihood_.size(), 0.0);
-  for_each_cell([&](std::size_t k, double x, double y) { log_likelihood_[k] += log_likelihood(x, y, state_[k]); });
 }
 
 double LikelihoodGrid::best_posterior_cell() const {
@@ -43,7 +42,7 @@ double LikelihoodGrid::log_mean_likelihood() const {
   double sum = 0.0;
   std::size_t n = 0;
   for_each_posterior_cell([&](std::size_t k, double, double) {
-    sum += std::exp(log_likelihood_[k] - best);
+    sum += exp_or_zero(log_likelihood_[k] - best);
     ++n;
   });
   return best + std::log(sum / static_cast<double>(n));
@@ -66,7 +65,7 @@ LikelihoodGrid::Mode LikelihoodGrid::posterior_mode(double radius) const {
   Eigen::Matrix2d sq = Eigen::Matrix2d::Zero();
   const double cell_var_x = cell_x_ * cell_x_ / 12.0, cell_var_y = cell_y_ * cell_y_ / 12.0;
   for_each_posterior_cell([&](std::size_t k, double x, double y) {
-    const double w = std::exp(log_likelihood_[k] - best);
+    const double w = exp_or_zero(log_likelihood_[k] - best);
     total += w;
     const Eigen::Vector2d c(x, y);
     if ((c - at).squaredNorm() > radius * radius) return;
@@ -93,7 +92,7 @@ std::vector<Eigen::Vector2d> LikelihoodGrid::sample(std::size_t n, common::Rng& 
   double total = 0.0;
   for_each_posterior_cell([&](std::size_t k, double, double) {
     cells.push_back(k);
-    weights.push_back(std::isfinite(best) ? std::exp(log_likelihood_[k] - best) : 1.0);
+    weights.push_back(std::isfinite(best) ? exp_or_zero(log_likelihood_[k] - best) : 1.0);
     total += weights.back();
   });
   const double step = total / static_cast<double>(n);

@@ -10,7 +10,7 @@
 // of the true position's). A grid of a couple of thousand cells costs about what the particles cost per
 // packet and misses nothing wider than a cell.
 #include <algorithm>
-#include <functional>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,11 +25,32 @@ class LikelihoodGrid {
   // Square cells of side max(min_cell_m, sqrt(area / max_cells)), covering the bounds.
   LikelihoodGrid(const EnvironmentBounds& bounds, int max_cells, double min_cell_m = 0.2);
 
-  // Adds log_likelihood(x, y) at every cell centre.
-  void add(const std::function<double(double, double)>& log_likelihood);
-  // The same for a likelihood with a state per cell (tracked shadowing, correlated_shadowing.hpp): each
-  // call gets that cell's state, 0 before the first call, to read and update.
-  void add(const std::function<double(double, double, double&)>& log_likelihood);
+  // Adds a log-likelihood at every cell centre: either all cells in one call (PacketLikelihood's arrays),
+  // f(xs, ys, n, out) writing the log-likelihoods at the n centres (xs[k], ys[k]) into out, or one cell at a
+  // time, f(x, y) returning it.
+  template <class F>
+  void add(F&& f) {
+    scratch_.resize(log_likelihood_.size());
+    if constexpr (std::is_invocable_r_v<double, F&, double, double>) {
+      for (std::size_t k = 0; k < scratch_.size(); ++k) scratch_[k] = f(centre_x_[k], centre_y_[k]);
+    } else {
+      f(centre_x_.data(), centre_y_.data(), centre_x_.size(), scratch_.data());
+    }
+    for (std::size_t k = 0; k < scratch_.size(); ++k) log_likelihood_[k] += scratch_[k];
+  }
+  // The same for a likelihood with a state per cell (tracked shadowing, correlated_shadowing.hpp), 0 before
+  // the first call, to read and update: f(xs, ys, n, state, out), or f(x, y, state) one cell at a time.
+  template <class F>
+  void add_with_state(F&& f) {
+    state_.resize(log_likelihood_.size(), 0.0);
+    scratch_.resize(log_likelihood_.size());
+    if constexpr (std::is_invocable_r_v<double, F&, double, double, double&>) {
+      for (std::size_t k = 0; k < scratch_.size(); ++k) scratch_[k] = f(centre_x_[k], centre_y_[k], state_[k]);
+    } else {
+      f(centre_x_.data(), centre_y_.data(), centre_x_.size(), state_.data(), scratch_.data());
+    }
+    for (std::size_t k = 0; k < scratch_.size(); ++k) log_likelihood_[k] += scratch_[k];
+  }
 
   struct Split {
     double inside;   // best cell whose centre is within `radius` of the point (-inf if none)
@@ -75,6 +96,8 @@ class LikelihoodGrid {
   double cell_x_ = 1.0, cell_y_ = 1.0;
   std::vector<double> log_likelihood_;  // row-major, y outer
   std::vector<double> state_;           // the same layout; sized by the first stateful add
+  std::vector<double> centre_x_, centre_y_;  // the cells' centres, the same layout
+  std::vector<double> scratch_;             // one add's log-likelihoods
   std::size_t cell_index(double x, double y) const {
     const int i = std::clamp(static_cast<int>((x - bounds_.min_x) / cell_x_), 0, nx_ - 1);
     const int j = std::clamp(static_cast<int>((y - bounds_.min_y) / cell_y_), 0, ny_ - 1);

@@ -32,7 +32,9 @@ ClusterEstimate RingParticleFilter::cluster_from(Eigen::Vector2d mean) const {
       mass += p.weight;
     }
     if (mass <= 0.0) break;
-    mean = acc / mass;
+    const Eigen::Vector2d shifted = acc / mass;
+    if (shifted == mean) break;  // a fixed point: the remaining steps would not move it
+    mean = shifted;
   }
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   double in_mass = 0.0;

@@ -9,10 +9,12 @@
 
 #include <Eigen/Cholesky>
 
+#include "core/slam/exp_or_zero.hpp"
+
 namespace smartobj::core::slam {
 namespace {
 
-constexpr double kMinRhoM = 0.05;
+constexpr double kMinRhoM = PacketLikelihood::kMinRhoM;
 
 }  // namespace
 
@@ -56,58 +58,30 @@ double RingParticleFilter::expected_z(double rho) const {
   return domain_ == MeasurementDomain::kRange ? rho : model_.expected_dbm(rho);
 }
 
-RingParticleFilter::Residual RingParticleFilter::residual(const Sigma& s, const RingMeasurement& m, double px,
-                                                          double py) const {
-  const double dx = px - m.robot_xy.x(), dy = py - m.robot_xy.y();
-  const double rho = std::max(std::hypot(dx, dy), kMinRhoM);
-  const double ux = dx / rho, uy = dy / rho;
-  const double proj = ux * ux * m.robot_xy_cov(0, 0) + 2.0 * ux * uy * m.robot_xy_cov(0, 1) + uy * uy * m.robot_xy_cov(1, 1);
-  const double slope = dz_drho(rho);
-  // Range domain: the noise of eq. (1)'s range grows with the true distance, so the likelihood takes the
-  // table's sigma at the particle's distance (sigma at the measured range would let every loud packet
-  // pull the cloud in with a falsely small sigma).
-  double var_z = s.var_z;
-  if (domain_ == MeasurementDomain::kRange) {
-    const double sr = table_.sigma_at(rho);
-    var_z = sr * sr * m.noise_variance_scale;
-  }
-  const double pose_var = slope * slope * std::max(0.0, proj);
-  double e = s.z - expected_z(rho);
-  if (!walls_.empty()) {
-    const double loss = walls_.loss_db(m.robot_xy, Eigen::Vector2d(px, py));
-    if (loss > 0.0)
-      e = domain_ == MeasurementDomain::kRange ? model_.range_from_dbm(m.rssi_dbm + loss) - rho
-                                               : s.z - (expected_z(rho) - loss);
-  }
-  return {e, var_z + pose_var, pose_var};
+PacketLikelihood RingParticleFilter::likelihood(const Sigma& s, const RingMeasurement& m) const {
+  LikelihoodModel model;
+  model.domain = domain_;
+  model.path_loss = &model_;
+  model.table = &table_;
+  model.walls = &walls_;
+  model.outlier_probability = config_.outlier_probability;
+  model.floor_density = floor_density_;
+  PacketTerms p;
+  p.robot_xy = m.robot_xy;
+  p.robot_xy_cov = m.robot_xy_cov;
+  p.z = s.z;
+  p.var_z = s.var_z;
+  p.rssi_dbm = m.rssi_dbm;
+  p.noise_variance_scale = m.noise_variance_scale;
+  return PacketLikelihood(model, p);
 }
 
-double RingParticleFilter::mixture_log_likelihood(double e, double var) const {
-  const double gauss = std::exp(-0.5 * e * e / var) / std::sqrt(2.0 * std::numbers::pi * var);
-  return std::log((1.0 - config_.outlier_probability) * gauss + floor_density_);
-}
-
-double RingParticleFilter::log_likelihood(const Sigma& s, const RingMeasurement& m, double px, double py) const {
-  const Residual r = residual(s, m, px, py);
-  return mixture_log_likelihood(r.e, r.var);
-}
-
-double RingParticleFilter::tracked_step(const Sigma& s, const RingMeasurement& m, double px, double py,
-                                        const ShadowingVariance& var, double& mu) const {
-  const Residual r = residual(s, m, px, py);
-  const double innovation = r.e - mu;
-  const double s_var = var.innovation_variance() + r.pose_var;
-  const double inlier = (1.0 - config_.outlier_probability) * std::exp(-0.5 * innovation * innovation / s_var) /
-                        std::sqrt(2.0 * std::numbers::pi * s_var);
-  const double floor = floor_density_;
-  // An outlier says nothing about the shadowing: the mean moves by the packet's chance of being an inlier.
-  mu += inlier / (inlier + floor) * var.variance() / s_var * innovation;
-  return std::log(inlier + floor);
-}
-
-double RingParticleFilter::particle_log_likelihood(const Sigma& s, const RingMeasurement& m, std::size_t i) {
-  if (!tracked()) return log_likelihood(s, m, xs_[i], ys_[i]);
-  return tracked_step(s, m, xs_[i], ys_[i], shadow_var_, shadow_[i]);
+void RingParticleFilter::particle_log_likelihoods(const PacketLikelihood& l, std::vector<double>& out) {
+  out.resize(xs_.size());
+  if (tracked())
+    l.tracked(xs_.data(), ys_.data(), xs_.size(), shadow_var_, shadow_.data(), out.data());
+  else
+    l.log_likelihoods(xs_.data(), ys_.data(), xs_.size(), out.data());
 }
 
 void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
@@ -142,16 +116,19 @@ void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
     }
     xs_[i] = p.x;
     ys_[i] = p.y;
-    if (!bounds_.contains(p.x, p.y)) {
+  }
+  particle_log_likelihoods(likelihood(s, m), scratch_);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!bounds_.contains(xs_[i], ys_[i])) {
       logw_[i] = -std::numeric_limits<double>::infinity();
       continue;
     }
-    const double rho = std::max(std::hypot(p.x - m.robot_xy.x(), p.y - m.robot_xy.y()), kMinRhoM);
+    const double rho = std::max(std::hypot(xs_[i] - m.robot_xy.x(), ys_[i] - m.robot_xy.y()), kMinRhoM);
     const double e = (s.z - expected_z(rho)) / sample_sigma;
-    const double q_ring = std::exp(-0.5 * e * e) / (std::sqrt(2.0 * std::numbers::pi) * sample_sigma) *
+    const double q_ring = exp_or_zero(-0.5 * e * e) / (std::sqrt(2.0 * std::numbers::pi) * sample_sigma) *
                           std::abs(dz_drho(rho)) / (2.0 * std::numbers::pi * rho);
     const double q = ring_share * q_ring + (1.0 - ring_share) / free_area_;
-    logw_[i] = particle_log_likelihood(s, m, i) - std::log(q);
+    logw_[i] = scratch_[i] - std::log(q);
   }
 }
 
@@ -175,10 +152,10 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
       shadow_var_.predict(m.shadowing_rho);
       for (double& mu : shadow_) mu *= m.shadowing_rho;
     }
+    particle_log_likelihoods(likelihood(s, m), scratch_);
     for (std::size_t i = 0; i < n; ++i) {
       // Roughening can push a particle out of the environment, where the prior is zero.
-      logw_[i] = bounds_.contains(xs_[i], ys_[i]) ? logw_[i] + particle_log_likelihood(s, m, i)
-                                                  : -std::numeric_limits<double>::infinity();
+      logw_[i] = bounds_.contains(xs_[i], ys_[i]) ? logw_[i] + scratch_[i] : -std::numeric_limits<double>::infinity();
     }
   }
   record(s, m, first);
@@ -189,15 +166,16 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
 void RingParticleFilter::record(const Sigma& s, const RingMeasurement& m, bool first) {
   // Every packet enters the grid: it weighs the re-injected particles, tests the cluster for rivals (with
   // ambiguity_margin > 0) and, after the join, is what a restart starts from.
+  const PacketLikelihood l = likelihood(s, m);
   if (tracked()) {
     // The grid's cells keep their own shadowing means, under the particles' shared variance.
     const double rho = first ? 0.0 : m.shadowing_rho;
-    grid_.add([&](double x, double y, double& mu) {
-      mu *= rho;
-      return tracked_step(s, m, x, y, shadow_var_, mu);
+    grid_.add_with_state([&](const double* xs, const double* ys, std::size_t n, double* mu, double* out) {
+      for (std::size_t k = 0; k < n; ++k) mu[k] *= rho;
+      l.tracked(xs, ys, n, shadow_var_, mu, out);
     });
   } else {
-    grid_.add([&](double x, double y) { return log_likelihood(s, m, x, y); });
+    grid_.add([&](const double* xs, const double* ys, std::size_t n, double* out) { l.log_likelihoods(xs, ys, n, out); });
   }
   if (tracked()) shadow_var_.update();
   pos_sum_ += m.robot_xy;
@@ -220,7 +198,7 @@ void RingParticleFilter::normalise_and_estimate() {
   shown_.resize(n);
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double w = std::isfinite(max_lw) ? std::exp(logw_[i] - max_lw) : 1.0;
+    const double w = std::isfinite(max_lw) ? exp_or_zero(logw_[i] - max_lw) : 1.0;
     shown_[i] = {xs_[i], ys_[i], w};
     sum += w;
   }
@@ -261,21 +239,27 @@ void RingParticleFilter::resample_and_roughen(common::Rng& rng) {
   double cum = shown_[0].weight;
   std::size_t src = 0;
   const std::vector<double> shadow_before = tracked() ? shadow_ : std::vector<double>{};
+  std::vector<double> parent_x(n), parent_y(n);
   for (std::size_t i = 0; i < n; ++i) {
     while (u > cum && src + 1 < n) cum += shown_[++src].weight;
     if (tracked()) shadow_[i] = shadow_before[src];
     const Eigen::Vector2d e(rng.normal(), rng.normal());
     const Eigen::Vector2d j = l * e;
-    xs_[i] = shown_[src].x + j.x();
-    ys_[i] = shown_[src].y + j.y();
-    if (tracked() && last_) {
-      // The shadowing mean is what the parent's place left unexplained of the packets; the jittered place
-      // leaves that much more or less of the last one.
-      const Stored& last = *last_;
-      shadow_[i] += residual(last.s, last.m, xs_[i], ys_[i]).e - residual(last.s, last.m, shown_[src].x, shown_[src].y).e;
-    }
+    parent_x[i] = shown_[src].x;
+    parent_y[i] = shown_[src].y;
+    xs_[i] = parent_x[i] + j.x();
+    ys_[i] = parent_y[i] + j.y();
     logw_[i] = -std::log(static_cast<double>(n));
     u += step;
+  }
+  if (tracked() && last_) {
+    // The shadowing mean is what the parent's place left unexplained of the packets; the jittered place
+    // leaves that much more or less of the last one.
+    const PacketLikelihood last = likelihood(last_->s, last_->m);
+    std::vector<double> at_child(n), at_parent(n);
+    last.residuals(xs_.data(), ys_.data(), n, at_child.data(), nullptr, nullptr);
+    last.residuals(parent_x.data(), parent_y.data(), n, at_parent.data(), nullptr, nullptr);
+    for (std::size_t i = 0; i < n; ++i) shadow_[i] += at_child[i] - at_parent[i];
   }
 }
 

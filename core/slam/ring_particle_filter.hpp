@@ -72,6 +72,7 @@
 #include "core/slam/environment_bounds.hpp"
 #include "core/slam/likelihood_grid.hpp"
 #include "core/slam/measurement_model.hpp"
+#include "core/slam/packet_likelihood.hpp"
 
 namespace smartobj::core::slam {
 
@@ -226,21 +227,11 @@ class RingParticleFilter {
   Sigma measurement(const RingMeasurement& m) const;
   double dz_drho(double rho) const;
   double expected_z(double rho) const;
-  struct Residual {
-    double e;         // measurement minus expected, walls included
-    double var;       // its variance: the measurement's and the robot position's
-    double pose_var;  // the robot position's share of var
-  };
-  Residual residual(const Sigma& s, const RingMeasurement& m, double px, double py) const;
-  double mixture_log_likelihood(double e, double var) const;  // Gaussian with the outlier floor
-  double log_likelihood(const Sigma& s, const RingMeasurement& m, double px, double py) const;
+  // The packet's likelihood, for any number of places at once (packet_likelihood.hpp).
+  PacketLikelihood likelihood(const Sigma& s, const RingMeasurement& m) const;
+  // One packet at every particle, into out (tracked: also updates shadow_).
+  void particle_log_likelihoods(const PacketLikelihood& l, std::vector<double>& out);
   bool tracked() const { return config_.track_shadowing && domain_ == MeasurementDomain::kDb; }
-  // Tracked shadowing: the log-likelihood of one packet at (px, py) given that place's shadowing mean `mu`
-  // (already predicted to this packet), and mu's update; `var` is shadow_var_ as predicted to this packet.
-  double tracked_step(const Sigma& s, const RingMeasurement& m, double px, double py, const ShadowingVariance& var,
-                      double& mu) const;
-  // One packet at particle i, in either mode (tracked: also updates shadow_[i]).
-  double particle_log_likelihood(const Sigma& s, const RingMeasurement& m, std::size_t i);
   void seed(const RingMeasurement& m, common::Rng& rng);
   // The packet into the grid, the counters and last_ (shadow_var_ already predicted to it).
   void record(const Sigma& s, const RingMeasurement& m, bool first);
@@ -269,6 +260,7 @@ class RingParticleFilter {
     Sigma s;
   };
   std::vector<double> xs_, ys_, logw_;
+  std::vector<double> scratch_;     // one packet's log-likelihoods at the particles
   std::vector<double> shadow_;      // tracked shadowing: each particle's shadowing mean (dB)
   ShadowingVariance shadow_var_;    // and its variance, the same for every particle
   std::optional<Stored> last_;        // the last packet, for the roughened particles' shadowing means

@@ -1,6 +1,9 @@
 #include "core/ranging/wall_loss_model.hpp"
 
+#include <random>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -49,4 +52,49 @@ TEST(WallLossModel, RejectsDegenerateWallsNamingThem) {
 }
 
 }  // namespace
+// The crossing test written the other way, with the crossing point's parameters (t along the segment, s along
+// the wall), for points not on a wall's line.
+double reference_loss(const WallLossModel& m, const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  double loss = 0.0;
+  for (const auto& w : m.walls()) {
+    const Eigen::Vector2d r = to - from, e = w.b - w.a, q = w.a - from;
+    const double denom = cross(r, e);
+    if (denom == 0.0) continue;
+    const double t = cross(q, e) / denom, s = cross(q, r) / denom;
+    if (t > 0.0 && t < 1.0 && s > 0.0 && s < 1.0) loss += w.loss_db;
+  }
+  return loss;
+}
+
+TEST(WallLossModel, ManyPointsAtOnceAreEachPointAlone) {
+  const WallLossModel m = two_walls();
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(-1.0, 11.0);
+  std::vector<double> xs, ys;
+  for (int i = 0; i < 500; ++i) {
+    xs.push_back(u(gen));
+    ys.push_back(u(gen));
+  }
+  // On a wall, at its ends, on its line beyond it: the cases where only the exact test is right.
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{4, 3}, {4, 0}, {4, 8}, {4, 9.5}, {7, 5}, {10, 5}, {11, 5}}) {
+    xs.push_back(x);
+    ys.push_back(y);
+  }
+  for (const Eigen::Vector2d& from : {Eigen::Vector2d(1, 1), Eigen::Vector2d(6, 2), Eigen::Vector2d(8, 7), Eigen::Vector2d(4, 2)}) {
+    std::vector<double> batch(xs.size(), -1.0);
+    m.loss_db(from, xs.data(), ys.data(), xs.size(), batch.data());
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const Eigen::Vector2d to(xs[i], ys[i]);
+      ASSERT_EQ(batch[i], m.loss_db(from, to)) << "point " << i;
+      if (i < 500) {
+        ASSERT_EQ(batch[i], reference_loss(m, from, to)) << "point " << i;
+      }
+    }
+  }
+  // From a point on a wall's line (the drywall's, x = 4) nothing crosses that wall.
+  EXPECT_EQ(m.loss_db({4, 2}, {8, 2}), 0.0);
+  EXPECT_EQ(m.loss_db({4, 2}, {8, 7}), 12.0);
+}
+
 }  // namespace smartobj::core::ranging
