@@ -83,8 +83,11 @@ std::vector<MethodSpec> method_specs_all(bool variants) {
   s = {"mobif-quarter", Method::kMobif, {}, false, {}};
   s.mobif.quarter_res_blur_px = 22;
   out.push_back(s);
-  s = {"mobif-nsr005", Method::kMobif, {}, false, {}};
-  s.mobif.wiener_nsr = 0.005;
+  s = {"mobif-nsr002", Method::kMobif, {}, false, {}};
+  s.mobif.wiener_nsr = 0.002;
+  out.push_back(s);
+  s = {"mobif-nsr02", Method::kMobif, {}, false, {}};
+  s.mobif.wiener_nsr = 0.02;
   out.push_back(s);
   s = {"mobif-nsr05", Method::kMobif, {}, false, {}};
   s.mobif.wiener_nsr = 0.05;

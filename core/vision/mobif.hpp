@@ -45,7 +45,7 @@ struct MobifConfig {
   int spatial_grid = 4;
   int candidate_factor = 2;              // DoG responses described per budgeted feature before the grid choice
   double contrast_threshold = 0.04;      // DoG threshold on the normalised image (SIFT default)
-  double wiener_nsr = 0.02;              // noise-to-signal ratio of the Wiener filter
+  double wiener_nsr = 0.005;             // noise-to-signal ratio of the Wiener filter (MOBIF.md)
   // Reference views are also described after an isotropic L x L box blur for each L here (px), so the
   // cloud holds what an isotropised blurred frame looks like. Geometric steps of ~1.45.
   std::vector<double> reference_blur_levels_px = {9.0, 13.0, 19.0, 28.0};
