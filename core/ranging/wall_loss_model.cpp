@@ -12,11 +12,12 @@ double cross(double ux, double uy, double vx, double vy) { return ux * vy - uy *
 
 // The segment from -> to crosses wall a -> b properly (touching or running along it is not crossing) when
 // `from` and `to` lie strictly on opposite sides of the wall's line and a and b strictly on opposite sides of
-// the segment's line. Products of signs, no division: the same arithmetic for one point and for arrays.
+// the segment's line: two products of cross products, each negative. No division, so the same arithmetic for
+// one point and for arrays.
 struct WallTerms {
   double ax, ay, wx, wy;  // a, and b - a
   double side_from;       // cross(from - a, b - a): which side of the wall's line `from` is on (0: on it)
-  double arx, ary, brx, bry;  // a - from, b - from
+  double a_from_x, a_from_y, b_from_x, b_from_y;  // a - from, b - from
 };
 
 WallTerms terms(const AttenuatingWall& w, const Eigen::Vector2d& from) {
@@ -26,23 +27,25 @@ WallTerms terms(const AttenuatingWall& w, const Eigen::Vector2d& from) {
   t.wx = w.b.x() - w.a.x();
   t.wy = w.b.y() - w.a.y();
   t.side_from = cross(from.x() - t.ax, from.y() - t.ay, t.wx, t.wy);
-  t.arx = w.a.x() - from.x();
-  t.ary = w.a.y() - from.y();
-  t.brx = w.b.x() - from.x();
-  t.bry = w.b.y() - from.y();
+  t.a_from_x = w.a.x() - from.x();
+  t.a_from_y = w.a.y() - from.y();
+  t.b_from_x = w.b.x() - from.x();
+  t.b_from_y = w.b.y() - from.y();
   return t;
 }
 
-// Both products negative: the crossing. As one max, so the loop has no branch and vectorises.
-double crossing_test(const WallTerms& t, double fx, double fy, double x, double y) {
+// Negative: the segment crosses the wall (both products negative). As one max, so the loop has no branch and
+// vectorises. Points on a line are decided by the rounding of the products, as any test does; a NaN product is
+// ignored by max (non-finite coordinates are refused before they get here).
+double crossing_margin(const WallTerms& t, double fx, double fy, double x, double y) {
   const double side_to = cross(x - t.ax, y - t.ay, t.wx, t.wy);
   const double rx = x - fx, ry = y - fy;
-  return std::max(side_to * t.side_from, cross(t.arx, t.ary, rx, ry) * cross(t.brx, t.bry, rx, ry));
+  return std::max(side_to * t.side_from, cross(t.a_from_x, t.a_from_y, rx, ry) * cross(t.b_from_x, t.b_from_y, rx, ry));
 }
 
 void add_crossings(const WallTerms& t, double loss, double fx, double fy, const double* __restrict xs,
                    const double* __restrict ys, std::size_t n, double* __restrict out) {
-  for (std::size_t i = 0; i < n; ++i) out[i] += crossing_test(t, fx, fy, xs[i], ys[i]) < 0.0 ? loss : 0.0;
+  for (std::size_t i = 0; i < n; ++i) out[i] += crossing_margin(t, fx, fy, xs[i], ys[i]) < 0.0 ? loss : 0.0;
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ class WallLossModel {
   // an end point, or runs along it, does not cross it (a mote standing against a wall is not behind it).
   double loss_db(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
   // The same from one point to n points (xs[i], ys[i]), into out[i]: the same test and the same sums, so
-  // out[i] equals loss_db(from, {xs[i], ys[i]}) to the bit.
+  // out[i] equals loss_db(from, {xs[i], ys[i]}) to the bit. out must not overlap xs or ys.
   void loss_db(const Eigen::Vector2d& from, const double* xs, const double* ys, std::size_t n, double* out) const;
 
   bool empty() const { return walls_.empty(); }

@@ -96,7 +96,7 @@ void PacketLikelihood::log_likelihoods(const double* xs, const double* ys, std::
   });
 }
 
-void PacketLikelihood::tracked(const double* xs, const double* ys, std::size_t n, const ShadowingVariance& shadow,
+void PacketLikelihood::tracked_log_likelihoods(const double* xs, const double* ys, std::size_t n, const ShadowingVariance& shadow,
                                double* mu, double* out) const {
   const double inlier_share = 1.0 - model_.outlier_probability;
   const double two_pi = 2.0 * std::numbers::pi;

@@ -5,8 +5,9 @@
 // time (glibc's run-time FMA versions are faster than Eigen's SSE2 ones). The last block is padded, and a
 // place's value is the same whatever its index or the number of places asked for: a function of the place and
 // the packet alone.
-// Why: one place at a time, the initialising motes took 89 % of an exploration run's wall time (bench/world,
-// W2 in bench/README.md).
+// The distance is sqrt(dx^2 + dy^2) (vectorised), not std::hypot: the two can differ in the last bit.
+// Why: one place at a time, SLAM took 86-91 % of an exploration run's wall time, nearly all of it these
+// likelihoods (bench/world, W2 in bench/README.md).
 #include <cstddef>
 
 #include <Eigen/Core>
@@ -53,7 +54,8 @@ class PacketLikelihood {
   void log_likelihoods(const double* xs, const double* ys, std::size_t n, double* out) const;
   // Tracked shadowing: the likelihood given each place's shadowing mean mu[i] (already predicted to this
   // packet, with shared variance `shadow`), and mu[i]'s update by the packet's chance of being an inlier.
-  void tracked(const double* xs, const double* ys, std::size_t n, const ShadowingVariance& shadow, double* mu,
+  // Outputs may not overlap the inputs or each other.
+  void tracked_log_likelihoods(const double* xs, const double* ys, std::size_t n, const ShadowingVariance& shadow, double* mu,
                double* out) const;
 
  private:

@@ -78,10 +78,16 @@ PacketLikelihood RingParticleFilter::likelihood(const Sigma& s, const RingMeasur
 
 void RingParticleFilter::particle_log_likelihoods(const PacketLikelihood& l, std::vector<double>& out) {
   out.resize(xs_.size());
-  if (tracked())
-    l.tracked(xs_.data(), ys_.data(), xs_.size(), shadow_var_, shadow_.data(), out.data());
-  else
+  if (!tracked()) {
     l.log_likelihoods(xs_.data(), ys_.data(), xs_.size(), out.data());
+    return;
+  }
+  // A particle outside the environment is not weighed (its weight is zero), so its shadowing mean stays.
+  std::vector<std::pair<std::size_t, double>> outside;
+  for (std::size_t i = 0; i < xs_.size(); ++i)
+    if (!bounds_.contains(xs_[i], ys_[i])) outside.emplace_back(i, shadow_[i]);
+  l.tracked_log_likelihoods(xs_.data(), ys_.data(), xs_.size(), shadow_var_, shadow_.data(), out.data());
+  for (const auto& [i, mu] : outside) shadow_[i] = mu;
 }
 
 void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
@@ -117,7 +123,7 @@ void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
     xs_[i] = p.x;
     ys_[i] = p.y;
   }
-  particle_log_likelihoods(likelihood(s, m), scratch_);
+  particle_log_likelihoods(likelihood(s, m), packet_log_likelihoods_);
   for (std::size_t i = 0; i < n; ++i) {
     if (!bounds_.contains(xs_[i], ys_[i])) {
       logw_[i] = -std::numeric_limits<double>::infinity();
@@ -128,7 +134,7 @@ void RingParticleFilter::seed(const RingMeasurement& m, common::Rng& rng) {
     const double q_ring = exp_or_zero(-0.5 * e * e) / (std::sqrt(2.0 * std::numbers::pi) * sample_sigma) *
                           std::abs(dz_drho(rho)) / (2.0 * std::numbers::pi * rho);
     const double q = ring_share * q_ring + (1.0 - ring_share) / free_area_;
-    logw_[i] = scratch_[i] - std::log(q);
+    logw_[i] = packet_log_likelihoods_[i] - std::log(q);
   }
 }
 
@@ -152,10 +158,10 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
       shadow_var_.predict(m.shadowing_rho);
       for (double& mu : shadow_) mu *= m.shadowing_rho;
     }
-    particle_log_likelihoods(likelihood(s, m), scratch_);
+    particle_log_likelihoods(likelihood(s, m), packet_log_likelihoods_);
     for (std::size_t i = 0; i < n; ++i) {
       // Roughening can push a particle out of the environment, where the prior is zero.
-      logw_[i] = bounds_.contains(xs_[i], ys_[i]) ? logw_[i] + scratch_[i] : -std::numeric_limits<double>::infinity();
+      logw_[i] = bounds_.contains(xs_[i], ys_[i]) ? logw_[i] + packet_log_likelihoods_[i] : -std::numeric_limits<double>::infinity();
     }
   }
   record(s, m, first);
@@ -172,7 +178,7 @@ void RingParticleFilter::record(const Sigma& s, const RingMeasurement& m, bool f
     const double rho = first ? 0.0 : m.shadowing_rho;
     grid_.add_with_state([&](const double* xs, const double* ys, std::size_t n, double* mu, double* out) {
       for (std::size_t k = 0; k < n; ++k) mu[k] *= rho;
-      l.tracked(xs, ys, n, shadow_var_, mu, out);
+      l.tracked_log_likelihoods(xs, ys, n, shadow_var_, mu, out);
     });
   } else {
     grid_.add([&](const double* xs, const double* ys, std::size_t n, double* out) { l.log_likelihoods(xs, ys, n, out); });

@@ -260,7 +260,7 @@ class RingParticleFilter {
     Sigma s;
   };
   std::vector<double> xs_, ys_, logw_;
-  std::vector<double> scratch_;     // one packet's log-likelihoods at the particles
+  std::vector<double> packet_log_likelihoods_;  // one packet's, at the particles
   std::vector<double> shadow_;      // tracked shadowing: each particle's shadowing mean (dB)
   ShadowingVariance shadow_var_;    // and its variance, the same for every particle
   std::optional<Stored> last_;        // the last packet, for the roughened particles' shadowing means

@@ -51,7 +51,6 @@ TEST(WallLossModel, RejectsDegenerateWallsNamingThem) {
   EXPECT_THROW(WallLossModel({{{0, 0}, {1, 0}, -1.0}}), std::invalid_argument);
 }
 
-}  // namespace
 // The crossing test written the other way, with the crossing point's parameters (t along the segment, s along
 // the wall), for points not on a wall's line.
 double reference_loss(const WallLossModel& m, const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
@@ -92,9 +91,15 @@ TEST(WallLossModel, ManyPointsAtOnceAreEachPointAlone) {
       }
     }
   }
-  // From a point on a wall's line (the drywall's, x = 4) nothing crosses that wall.
+  // The edge cases' values: to a point on a wall, at its end, on its line beyond it, nothing is crossed...
+  EXPECT_EQ(m.loss_db({1, 1}, {4, 3}), 0.0);
+  EXPECT_EQ(m.loss_db({8, 7}, {7, 5}), 0.0);
+  EXPECT_EQ(m.loss_db({8, 7}, {11, 5}), 0.0);
+  EXPECT_EQ(m.loss_db({1, 1}, {4, 8}), 0.0);
+  // ...and from a point on a wall's line (the drywall's, x = 4) nothing crosses that wall.
   EXPECT_EQ(m.loss_db({4, 2}, {8, 2}), 0.0);
   EXPECT_EQ(m.loss_db({4, 2}, {8, 7}), 12.0);
 }
 
+}  // namespace
 }  // namespace smartobj::core::ranging

@@ -104,7 +104,7 @@ TEST_P(PacketLikelihoodTest, TrackedShadowingMovesTheMeanByTheInlierChance) {
     mu.push_back(0.1 * static_cast<double>(i % 7) - 0.3);
   }
   const std::vector<double> mu_before = mu;
-  l.tracked(xs.data(), ys.data(), pts.size(), shadow, mu.data(), ll.data());
+  l.tracked_log_likelihoods(xs.data(), ys.data(), pts.size(), shadow, mu.data(), ll.data());
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Reference r = reference(s, domain, p, xs[i], ys[i]);
     const double innovation = r.e - mu_before[i];
