@@ -11,14 +11,4 @@ double PathLossModel::range_from_dbm(double p_dbm) const {
   return d0_m * std::pow(10.0, (a_dbm - p_dbm) / (10.0 * n_p));
 }
 
-double PathLossModel::expected_dbm(double distance_m) const {
-  assert(distance_m > 0.0);
-  return a_dbm - 10.0 * n_p * std::log10(distance_m / d0_m);
-}
-
-double PathLossModel::dbm_slope_per_m(double distance_m) const {
-  assert(distance_m > 0.0);
-  return -10.0 * n_p / (distance_m * std::numbers::ln10);
-}
-
 }  // namespace smartobj::core::ranging

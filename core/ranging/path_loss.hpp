@@ -4,7 +4,10 @@
 //
 // Why a value type with public fields: the model is four numbers that scenarios, the filter and the
 // benchmarks all configure; a default-constructed model carries the paper's calibration.
+#include <cassert>
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 
 #include "core/common/config_fields.hpp"
 
@@ -38,10 +41,17 @@ struct PathLossModel {
   double range_from_register(std::int8_t rssi_register) const {
     return range_from_dbm(dbm_from_register(rssi_register));
   }
-  // The model's expected power at distance d (d > 0), i.e. h of the dB-domain update.
-  double expected_dbm(double distance_m) const;
+  // The model's expected power at distance d (d > 0), i.e. h of the dB-domain update. Inline: the particle
+  // filters evaluate it for every particle and grid cell of every packet.
+  double expected_dbm(double distance_m) const {
+    assert(distance_m > 0.0);
+    return a_dbm - 10.0 * n_p * std::log10(distance_m / d0_m);
+  }
   // d h / d d at distance d: -10 n_p / (d ln 10). Used by the dB-domain Jacobian and the PF's inflation.
-  double dbm_slope_per_m(double distance_m) const;
+  double dbm_slope_per_m(double distance_m) const {
+    assert(distance_m > 0.0);
+    return -10.0 * n_p / (distance_m * std::numbers::ln10);
+  }
 };
 
 }  // namespace smartobj::core::ranging

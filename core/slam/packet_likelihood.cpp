@@ -13,7 +13,6 @@ namespace {
 // (measured: exp 3.6 against 4.5 ns, log 2.4 against 4.6 ns a value).
 double exp_of(double v) { return exp_or_zero(v); }
 double log_of(double v) { return std::log(v); }
-double log10_of(double v) { return std::log10(v); }
 
 }  // namespace
 
@@ -52,11 +51,11 @@ PacketLikelihood::BlockResiduals PacketLikelihood::block_residuals(const Block& 
     r.pose_var = proj;
     expected = rho;
   } else {
-    // eq. (1) and its slope, as PathLossModel::expected_dbm and dbm_slope_per_m.
-    const Block slope = -10.0 * pl.n_p / (rho * std::numbers::ln10);
+    // eq. (1) and its slope, PathLossModel's own (inline), one place at a time: a libm log10 each.
+    const Block slope = rho.unaryExpr([&](double d) { return pl.dbm_slope_per_m(d); });
     r.pose_var = slope * slope * proj;
     r.var = Block::Constant(p.var_z);
-    expected = pl.a_dbm - 10.0 * pl.n_p * (rho / pl.d0_m).unaryExpr(&log10_of);
+    expected = rho.unaryExpr([&](double d) { return pl.expected_dbm(d); });
   }
   r.e = p.z - expected;
   if (model_.walls != nullptr && !model_.walls->empty()) {
@@ -96,8 +95,8 @@ void PacketLikelihood::log_likelihoods(const double* xs, const double* ys, std::
   });
 }
 
-void PacketLikelihood::tracked_log_likelihoods(const double* xs, const double* ys, std::size_t n, const ShadowingVariance& shadow,
-                               double* mu, double* out) const {
+void PacketLikelihood::tracked_log_likelihoods(const double* xs, const double* ys, std::size_t n,
+                                               const ShadowingVariance& shadow, double* mu, double* out) const {
   const double inlier_share = 1.0 - model_.outlier_probability;
   const double two_pi = 2.0 * std::numbers::pi;
   for_each_block(xs, ys, n, [&](std::size_t first, std::size_t count, const Block& x, const Block& y) {
@@ -106,7 +105,8 @@ void PacketLikelihood::tracked_log_likelihoods(const double* xs, const double* y
     for (std::size_t i = 0; i < kBlock; ++i) m[static_cast<Eigen::Index>(i)] = mu[first + std::min(i, count - 1)];
     const Block innovation = r.e - m;
     const Block s_var = shadow.innovation_variance() + r.pose_var;
-    const Block inlier = inlier_share * (-0.5 * innovation * innovation / s_var).unaryExpr(&exp_of) / (two_pi * s_var).sqrt();
+    const Block inlier =
+        inlier_share * (-0.5 * innovation * innovation / s_var).unaryExpr(&exp_of) / (two_pi * s_var).sqrt();
     const Block total = inlier + model_.floor_density;
     // An outlier says nothing about the shadowing: the mean moves by the packet's chance of being an inlier.
     const Block moved = m + inlier / total * shadow.variance() / s_var * innovation;

@@ -55,8 +55,8 @@ class PacketLikelihood {
   // Tracked shadowing: the likelihood given each place's shadowing mean mu[i] (already predicted to this
   // packet, with shared variance `shadow`), and mu[i]'s update by the packet's chance of being an inlier.
   // Outputs may not overlap the inputs or each other.
-  void tracked_log_likelihoods(const double* xs, const double* ys, std::size_t n, const ShadowingVariance& shadow, double* mu,
-               double* out) const;
+  void tracked_log_likelihoods(const double* xs, const double* ys, std::size_t n, const ShadowingVariance& shadow,
+                               double* mu, double* out) const;
 
  private:
   using Block = Eigen::Array<double, static_cast<int>(kBlock), 1>;

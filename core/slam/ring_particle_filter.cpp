@@ -161,7 +161,8 @@ void RingParticleFilter::update(const RingMeasurement& m, common::Rng& rng) {
     particle_log_likelihoods(likelihood(s, m), packet_log_likelihoods_);
     for (std::size_t i = 0; i < n; ++i) {
       // Roughening can push a particle out of the environment, where the prior is zero.
-      logw_[i] = bounds_.contains(xs_[i], ys_[i]) ? logw_[i] + packet_log_likelihoods_[i] : -std::numeric_limits<double>::infinity();
+      logw_[i] = bounds_.contains(xs_[i], ys_[i]) ? logw_[i] + packet_log_likelihoods_[i]
+                                                  : -std::numeric_limits<double>::infinity();
     }
   }
   record(s, m, first);
@@ -181,7 +182,9 @@ void RingParticleFilter::record(const Sigma& s, const RingMeasurement& m, bool f
       l.tracked_log_likelihoods(xs, ys, n, shadow_var_, mu, out);
     });
   } else {
-    grid_.add([&](const double* xs, const double* ys, std::size_t n, double* out) { l.log_likelihoods(xs, ys, n, out); });
+    grid_.add([&](const double* xs, const double* ys, std::size_t n, double* out) {
+      l.log_likelihoods(xs, ys, n, out);
+    });
   }
   if (tracked()) shadow_var_.update();
   pos_sum_ += m.robot_xy;
